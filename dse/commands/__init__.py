@@ -1,0 +1,7 @@
+"""One module per ``dse`` subcommand; each has ``register(subparsers)``.
+
+``COMMANDS`` lists them in ``--help`` order.  A command module parses and
+prints only; it calls library functions for the work.
+"""
+
+COMMANDS = ["simulate", "validate", "reproduce"]

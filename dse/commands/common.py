@@ -1,0 +1,26 @@
+"""Arguments and loading shared by several commands."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+__all__ = ["add_model_args", "load_model_and_scene"]
+
+
+def add_model_args(p: argparse.ArgumentParser, model_required: bool = True) -> None:
+    """MODEL, --scene and repeatable --set KEY=VALUE."""
+    if model_required:
+        p.add_argument("model", help="machine model YAML file (e.g. models/akashi92.yaml)")
+    p.add_argument("--scene", help="scene YAML file (default: the standard view of an n^3 volume)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a model key, e.g. --set vcp.node_latency_ns=250 (repeatable)")
+
+
+def load_model_and_scene(args):
+    """(machine config, scene config or None, scene source name, scene folder or None)."""
+    from ..config import load_machine, load_scene, parse_overrides
+    cfg = load_machine(args.model, parse_overrides(args.overrides))
+    scene = load_scene(args.scene) if args.scene else None
+    base = Path(args.scene).resolve().parent if args.scene else None
+    return cfg, scene, (args.scene or "(standard view)"), base

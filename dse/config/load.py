@@ -1,0 +1,126 @@
+"""Reading config files and applying ``--set`` overrides (the I/O edge of config)."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any, Iterable
+
+import yaml
+
+from ..errors import InputError
+from .base import Node, validate
+from .machine import MachineConfig
+from .scene import SceneConfig
+from .yamlsafe import parse_yaml
+
+__all__ = ["read_yaml_file", "parse_overrides", "apply_overrides", "load_machine",
+           "load_scene", "machine_from_dict", "detect_kind"]
+
+
+def read_yaml_file(path: str | Path) -> Any:
+    """Read and parse one YAML file; a missing or unreadable file is an InputError."""
+    p = Path(path)
+    src = str(path)
+    if not p.exists():
+        raise InputError("file not found", source=src)
+    if p.is_dir():
+        raise InputError("is a directory, not a file", source=src)
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read file: {exc.strerror}", source=src) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"not UTF-8 text (byte {exc.start})", source=src) from None
+    return parse_yaml(text, src)
+
+
+def parse_overrides(items: Iterable[str]) -> list[tuple[str, Any]]:
+    """``["a.b=1", ...]`` -> ``[("a.b", 1), ...]``; values are parsed as YAML scalars."""
+    out = []
+    for item in items:
+        if "=" not in item:
+            raise InputError("must be KEY=VALUE, e.g. vcp.node_latency_ns=250",
+                             source="--set", value=item)
+        key, _, text = item.partition("=")
+        key = key.strip()
+        if not key or any(not part for part in key.split(".")):
+            raise InputError("the key must be a dotted path such as memory.cycle_ns",
+                             source="--set", value=item)
+        try:
+            value = parse_yaml(text, "--set") if text.strip() else None
+        except InputError as exc:
+            raise InputError(exc.rule, source="--set", key=key, value=text) from None
+        if value is None and text.strip() not in ("null", "~"):
+            raise InputError("needs a value", source="--set", key=key, value=text)
+        out.append((key, value))
+    return out
+
+
+def apply_overrides(data: dict, overrides: Iterable[tuple[str, Any]],
+                    model: type[Node] | None = None) -> dict:
+    """A copy of ``data`` with each dotted key set; unknown keys are caught by validation."""
+    data = copy.deepcopy(data) if data is not None else {}
+    for key, value in overrides:
+        node = data
+        parts = key.split(".")
+        for depth, part in enumerate(parts[:-1]):
+            nxt = node.get(part) if isinstance(node, dict) else None
+            if nxt is None:
+                nxt = {}
+                node[part] = nxt
+            elif not isinstance(nxt, dict):
+                raise InputError(f"{'.'.join(parts[:depth + 1])} is not a mapping, so it has no "
+                                 f"key {parts[depth + 1]!r}", source="--set", key=key, value=value)
+            node = nxt
+        node[parts[-1]] = value
+    return data
+
+
+def machine_from_dict(data: Any, source: str,
+                      overrides: Iterable[tuple[str, Any]] = ()) -> MachineConfig:
+    """Validate plain data (plus overrides) into a :class:`MachineConfig`."""
+    overrides = list(overrides)
+    if not isinstance(data, dict):
+        raise InputError("the top level must be a mapping of keys to values", source=source,
+                         value=data)
+    merged = apply_overrides(data, overrides)
+    try:
+        return validate(MachineConfig, merged, source)
+    except InputError as exc:
+        # When the bad key came from --set, say so.
+        for key, value in overrides:
+            if exc.key and (exc.key == key or exc.key.startswith(key + ".")
+                            or key.startswith(exc.key + ".") and exc.rule == "unknown key"):
+                raise InputError(exc.rule, source=f"{source} with --set", key=exc.key,
+                                 value=value, fix=exc.fix) from None
+        raise
+
+
+def load_machine(path: str | Path | None, overrides: Iterable[tuple[str, Any]] = ()) -> MachineConfig:
+    """Load a machine model file (or the built-in defaults when ``path`` is None)."""
+    if path is None:
+        return machine_from_dict({}, "(built-in defaults)", overrides)
+    # An empty file is a mistake, not a request for the defaults.
+    return machine_from_dict(read_yaml_file(path), str(path), overrides)
+
+
+def load_scene(path: str | Path) -> SceneConfig:
+    """Load a scene file.  Relative volume paths stay relative to the scene file's folder."""
+    return validate(SceneConfig, read_yaml_file(path), str(path))
+
+
+def detect_kind(data: Any) -> str:
+    """Guess what a config file is from its top-level keys: machine, scene, sweep, calibration."""
+    if not isinstance(data, dict):
+        return "unknown"
+    keys = set(data)
+    if "camera" in keys:
+        return "scene"
+    if "axes" in keys or "design" in keys:
+        return "sweep"
+    if "observations" in keys or "parameters" in keys:
+        return "calibration"
+    return "machine"

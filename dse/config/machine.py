@@ -1,0 +1,122 @@
+"""The machine model file (``models/*.yaml``) as typed, frozen objects.
+
+Units are in the key names.  Defaults are the paper's machine where the paper
+gives a value and a documented assumption where it is silent
+(``docs/machine-model.md`` lists each with its source).
+"""
+
+from __future__ import annotations
+
+from typing import Literal, Optional
+
+from pydantic import Field, model_validator
+
+from .base import Node, Rule
+
+__all__ = ["MachineConfig", "SCHEMA_VERSION"]
+
+SCHEMA_VERSION = 1
+
+Pos = Field(gt=0)
+
+
+class VolumeCfg(Node):
+    """The volume memory's size: n voxels per edge (n^3 voxels, one byte each)."""
+    n: int = Field(512, ge=1, le=1_000_000, description="voxels per edge of the volume memory")
+    voxel_bytes: int = Field(1, ge=1, le=8, description="bytes per stored voxel")
+
+
+class ScreenCfg(Node):
+    """The screen: width x height pixels, one ray each."""
+    width: int = Field(512, ge=1, le=1_000_000, description="pixels")
+    height: int = Field(512, ge=1, le=1_000_000, description="pixels")
+
+
+class MemoryCfg(Node):
+    """The VMU banks' memory technology."""
+    cycle_ns: float = Field(100.0, gt=0, le=1e9, description="one random-access memory cycle")
+    copies: int = Field(3, ge=1, le=3,
+                        description="stored copies of the volume (3 = X, Y and Z banks)")
+
+
+class VmuCfg(Node):
+    """The VMU nodes of the parallel volume memory."""
+    nodes: Optional[int] = Field(None, ge=1, description="VMU nodes; default volume.n")
+    interpolation: Literal["discrete", "continuous"] = "discrete"
+    split_banks: bool = Field(
+        False, description="banks split by coordinate parity: the 4 reads of the "
+                           "continuous model in one cycle")
+
+
+class RdpCfg(Node):
+    """The ray dispatch processor."""
+    culling: bool = True
+    pixel_test_ns: float = Field(0.0, ge=0, le=1e9,
+                                 description="time to test one pixel's ray against the box")
+    ray_setup_ns: float = Field(50.0, ge=0, le=1e9,
+                                description="time to set up and send one dispatched ray")
+
+
+class LutCfg(Node):
+    """The c/alpha lookup tables (one per voxel stream, all in parallel)."""
+    latency_ns: float = Field(35.0, ge=0, le=1e9, description="one table look-up")
+    pipeline_stages: int = Field(1, ge=1, le=1024,
+                                 description="internal stages; a new ray every latency/stages")
+
+
+class VcpCfg(Node):
+    """The tree of voxel content processors."""
+    arity: int = Field(2, ge=2, le=64, description="children per VCP node")
+    node_latency_ns: float = Field(80.0, gt=0, le=1e9, description="one VCP node operation")
+    node_pipeline_stages: int = Field(1, ge=1, le=1024,
+                                      description="internal stages of a node; 1 = not pipelined")
+
+
+class SpCfg(Node):
+    """The screen processor."""
+    pixel_ns: float = Field(50.0, ge=0, le=1e9, description="time to store one pixel and its Z")
+
+
+class FifoCfg(Node):
+    """Depths (in rays) of the FIFOs between units."""
+    rdp_pvm: int = Field(4, ge=1, le=1_000_000)
+    pvm_lut: int = Field(4, ge=1, le=1_000_000)
+    lut_vcp: int = Field(4, ge=1, le=1_000_000)
+    vcp_sp: int = Field(4, ge=1, le=1_000_000)
+
+
+class HostCfg(Node):
+    """The host link through which the SCU loads the volume."""
+    link_mb_per_s: float = Field(10.0, gt=0, le=1e9, description="MB/s (10^6 bytes per second)")
+    load_volume: bool = Field(False, description="load the volume before the frame "
+                                                 "(false: the volume is already resident)")
+
+
+class MachineConfig(Node):
+    """A whole machine model."""
+    schema_version: int = Field(SCHEMA_VERSION, ge=1, le=SCHEMA_VERSION)
+    name: str = "machine"
+    description: str = ""
+    volume: VolumeCfg = VolumeCfg()
+    screen: ScreenCfg = ScreenCfg()
+    memory: MemoryCfg = MemoryCfg()
+    vmu: VmuCfg = VmuCfg()
+    rdp: RdpCfg = RdpCfg()
+    lut: LutCfg = LutCfg()
+    vcp: VcpCfg = VcpCfg()
+    sp: SpCfg = SpCfg()
+    fifo: FifoCfg = FifoCfg()
+    host: HostCfg = HostCfg()
+
+    @model_validator(mode="after")
+    def _nodes_fit(self) -> "MachineConfig":
+        if self.vmu.nodes is not None and self.vmu.nodes > self.volume.n:
+            raise Rule("vmu.nodes", self.vmu.nodes,
+                       f"must be <= volume.n = {self.volume.n} (a VMU node serves at "
+                       "least one plane)")
+        return self
+
+    @property
+    def vmu_nodes(self) -> int:
+        """VMU nodes, resolved (``vmu.nodes`` or ``volume.n``)."""
+        return self.vmu.nodes if self.vmu.nodes is not None else self.volume.n

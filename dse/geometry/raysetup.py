@@ -1,0 +1,129 @@
+"""The RDP's ray set-up: which pixels are dispatched, and what each ray is told.
+
+This is the one implementation of ray set-up; the timing model counts its
+rays and the renderer samples along them.
+
+For a ray o + t d the principal axis a is the axis of the largest |d_a|.  Ties
+(exact diagonals) go to the lowest axis index: x before y before z.  The two
+other axes, in increasing index order, are the in-plane axes (b, c).  The ray
+is sampled once on each plane a = i, i = 0 ... n-1; on plane i its in-plane
+position is ``entry + i * step`` with
+
+    entry = (o_b + t_0 d_b, o_c + t_0 d_c),  t_0 = (0 - o_a) / d_a
+    step  = (d_b / d_a, d_c / d_a)
+
+and consecutive samples are ``delta_d = |d| / |d_a|`` apart (1 ... sqrt(3)).
+When d_a > 0 the planes are visited near to far as i = 0 ... n-1; when
+d_a < 0 plane n-1 is the nearest (far to near in node order, as the paper's
+VMU nodes emit them).  The parameter of plane i is t_i = (i - o_a) / d_a;
+only samples with t_i > 0 are in front of the eye.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .box import meets_box, slab_interval
+from .camera import Camera, pixel_rays
+
+__all__ = ["RaySetup", "principal_axis", "dispatch_mask", "count_dispatched", "setup_rays",
+           "IN_PLANE_AXES"]
+
+#: In-plane axes (b, c) for each principal axis a.
+IN_PLANE_AXES = ((1, 2), (0, 2), (0, 1))
+
+
+def principal_axis(dirs: np.ndarray) -> np.ndarray:
+    """Index of the largest |component| of each direction; ties go to the lower axis."""
+    return np.argmax(np.abs(dirs), axis=-1).astype(np.int8)
+
+
+def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
+                  rows: slice | None = None) -> np.ndarray:
+    """Boolean (rows, width) mask of the pixels whose rays the RDP dispatches."""
+    origins, dirs = pixel_rays(camera, width, height, rows)
+    if not culling:
+        return np.ones(origins.shape[:-1], dtype=bool)
+    return meets_box(origins, dirs, dims)
+
+
+def count_dispatched(camera: Camera, width: int, height: int, dims, culling: bool = True,
+                     chunk_pixels: int = 1 << 20) -> int:
+    """Number of dispatched rays, computed in bands of rows to bound memory."""
+    if not culling:
+        return width * height
+    rows_per_chunk = max(1, chunk_pixels // max(width, 1))
+    total = 0
+    for q0 in range(0, height, rows_per_chunk):
+        total += int(np.count_nonzero(
+            dispatch_mask(camera, width, height, dims, True, slice(q0, q0 + rows_per_chunk))))
+    return total
+
+
+@dataclass(frozen=True)
+class RaySetup:
+    """What the RDP sends for each dispatched ray (arrays of length R, dispatch order).
+
+    pixel:    flat pixel index q * width + c (row-major: the RDP's scan order)
+    origin:   (R, 3) ray origins;  direction: (R, 3) unit directions
+    axis:     principal axis (0 = x, 1 = y, 2 = z);  sign: +1 or -1 along it
+    entry:    (R, 2) in-plane coordinates (b, c) on plane 0
+    step:     (R, 2) in-plane increments per plane
+    delta_d:  (R,) distance between consecutive samples along the ray
+    t_near, t_far: (R,) the ray's parametric interval inside the closed box
+    """
+    width: int
+    height: int
+    pixel: np.ndarray
+    origin: np.ndarray
+    direction: np.ndarray
+    axis: np.ndarray
+    sign: np.ndarray
+    entry: np.ndarray
+    step: np.ndarray
+    delta_d: np.ndarray
+    t_near: np.ndarray
+    t_far: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.pixel.shape[0])
+
+    def plane_t(self, i: np.ndarray | int) -> np.ndarray:
+        """Ray parameter t at plane i (broadcast over rays)."""
+        a = self.axis.astype(np.intp)
+        o_a = self.origin[np.arange(len(self)), a]
+        d_a = self.direction[np.arange(len(self)), a]
+        return (np.asarray(i, dtype=np.float64) - o_a) / d_a
+
+
+def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = True) -> RaySetup:
+    """Ray set-up for every dispatched pixel of the screen, in scan order."""
+    origins, dirs = pixel_rays(camera, width, height)
+    origins = origins.reshape(-1, 3)
+    dirs = dirs.reshape(-1, 3)
+    hi = np.asarray(dims, dtype=np.float64) - 1.0
+    t_near, t_far = slab_interval(origins, dirs, hi)
+    if culling:
+        keep = (t_far > 0.0) & (t_far >= np.maximum(t_near, 0.0))
+        pixel = np.flatnonzero(keep)
+        origins, dirs, t_near, t_far = origins[keep], dirs[keep], t_near[keep], t_far[keep]
+    else:
+        pixel = np.arange(width * height)
+    axis = principal_axis(dirs)
+    idx = np.arange(dirs.shape[0])
+    ax = axis.astype(np.intp)
+    d_a = dirs[idx, ax]
+    o_a = origins[idx, ax]
+    bc = np.asarray(IN_PLANE_AXES, dtype=np.intp)[ax]          # (R, 2)
+    d_bc = np.take_along_axis(dirs, bc, axis=1)
+    o_bc = np.take_along_axis(origins, bc, axis=1)
+    t0 = (0.0 - o_a) / d_a
+    entry = o_bc + t0[:, None] * d_bc
+    step = d_bc / d_a[:, None]
+    delta_d = np.linalg.norm(dirs, axis=1) / np.abs(d_a)
+    sign = np.where(d_a > 0, 1, -1).astype(np.int8)
+    return RaySetup(width=width, height=height, pixel=pixel, origin=origins, direction=dirs,
+                    axis=axis, sign=sign, entry=entry, step=step, delta_d=delta_d,
+                    t_near=t_near, t_far=t_far)

@@ -1,0 +1,40 @@
+"""What every machine unit shares: a name, its timing, and its busy/blocked/starved times.
+
+Each unit is a component with the same small contract: ``build`` (constructor),
+``connect(inp, out)`` (its FIFOs), ``run()`` (a kernel process generator), and
+the counters below, which ``stats.collect`` reads after the run.
+"""
+
+from __future__ import annotations
+
+from .timing import UnitTiming
+
+__all__ = ["Unit"]
+
+
+class Unit:
+    """Base of the units on the ray pipeline."""
+
+    name = "unit"
+
+    def __init__(self, env, timing: UnitTiming) -> None:
+        self.env = env
+        self.timing = timing
+        self.inp = None
+        self.out = None
+        self.busy_ps = 0       # time spent serving rays
+        self.blocked_ps = 0    # time a finished ray waited for room downstream
+        self.rays = 0
+        self.first_in_ps = None
+        self.last_out_ps = 0
+
+    def connect(self, inp, out) -> None:
+        """Attach the input and output FIFOs (None at the pipeline's ends)."""
+        self.inp = inp
+        self.out = out
+
+    def _check_connected(self, need_in: bool, need_out: bool) -> None:
+        if need_in and self.inp is None:
+            raise RuntimeError(f"unit {self.name!r} has no input FIFO (connect it first)")
+        if need_out and self.out is None:
+            raise RuntimeError(f"unit {self.name!r} has no output FIFO (connect it first)")

@@ -1,0 +1,1 @@
+"""Reports made from results: text summaries now, figures and HTML later."""

@@ -1,0 +1,44 @@
+"""Readable text summaries of timing results (no I/O: returns strings)."""
+
+from __future__ import annotations
+
+from ..config.machine import MachineConfig
+from ..result import TimingResult
+
+__all__ = ["timing_summary", "fmt_time"]
+
+
+def fmt_time(seconds: float) -> str:
+    """A time with a unit a person would pick (s, ms, us, ns)."""
+    a = abs(seconds)
+    if a >= 1:
+        return f"{seconds:.6g} s"
+    if a >= 1e-3:
+        return f"{seconds * 1e3:.6g} ms"
+    if a >= 1e-6:
+        return f"{seconds * 1e6:.6g} us"
+    return f"{seconds * 1e9:.6g} ns"
+
+
+def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:
+    """A few lines: the frame, the rays, the bottleneck and each unit's utilisation."""
+    j = r.to_json()
+    fps = j["frames_per_s"]
+    lines = [
+        f"machine {cfg.name}: n = {cfg.volume.n}, {cfg.screen.width}x{cfg.screen.height} screen, "
+        f"{cfg.memory.cycle_ns:g} ns memory cycle, {cfg.vmu_nodes} VMU nodes, "
+        f"{cfg.vmu.interpolation}, culling {'on' if cfg.rdp.culling else 'off'}",
+        f"fidelity:            {r.fidelity}" + (f" ({r.why})" if r.why else ""),
+        f"frame time:          {fmt_time(r.frame_time_s)}"
+        + (f"  ({fps:.4g} frames/s)" if fps else ""),
+        f"rays:                {r.rays_dispatched:,} dispatched of {r.rays_total:,} pixels "
+        f"({r.rays_total - r.rays_dispatched:,} culled)",
+        f"latency per ray:     {fmt_time(j['latency_s'])}",
+        f"initiation interval: {fmt_time(j['initiation_interval_s'])}",
+        f"bottleneck:          {r.bottleneck}",
+        "utilisation:         " + ", ".join(f"{k} {v:.1%}" for k, v in j["utilization"].items()),
+    ]
+    if r.load_ps:
+        lines.append(f"volume load:         {fmt_time(j['load_s'])}")
+    lines.append(f"wall time:           {r.wall_s:.3f} s")
+    return "\n".join(lines)

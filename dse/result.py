@@ -1,0 +1,86 @@
+"""The result of a timing question, the same for every fidelity tier."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+__all__ = ["UnitStats", "TimingResult", "PS"]
+
+PS = 1e-12  # seconds per picosecond (the model's time base)
+
+
+@dataclass(frozen=True)
+class UnitStats:
+    """What one unit did during the frame (times in ps)."""
+    busy_ps: int
+    blocked_ps: int = 0
+    rays: int = 0
+    interval_ps: int = 0
+    latency_ps: int = 0
+
+
+@dataclass(frozen=True)
+class TimingResult:
+    """Frame timing.  Times are integer ps inside; ``to_json`` gives seconds."""
+    fidelity: str
+    frame_time_ps: int
+    rays_total: int
+    rays_dispatched: int
+    latency_ps: int
+    initiation_interval_ps: float
+    bottleneck: str
+    units: dict[str, UnitStats]
+    load_ps: int = 0
+    ray_latency_mean_ps: Optional[float] = None
+    ray_latency_max_ps: Optional[int] = None
+    fifo_mean_occupancy: dict[str, float] = field(default_factory=dict)
+    fifo_max_occupancy: dict[str, int] = field(default_factory=dict)
+    events: Optional[int] = None
+    wall_s: float = 0.0
+    error_bound_ps: Optional[float] = None
+    why: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def frame_time_s(self) -> float:
+        return self.frame_time_ps * PS
+
+    def utilization(self) -> dict[str, float]:
+        """Busy fraction of each unit over the frame."""
+        T = self.frame_time_ps
+        return {k: (v.busy_ps / T if T > 0 else 0.0) for k, v in self.units.items()}
+
+    def to_json(self) -> dict[str, Any]:
+        """Plain JSON-safe dict, times in seconds (names carry units)."""
+        out: dict[str, Any] = {
+            "fidelity": self.fidelity,
+            "frame_time_s": self.frame_time_ps * PS,
+            "frames_per_s": (1.0 / (self.frame_time_ps * PS)) if self.frame_time_ps else None,
+            "rays_total": self.rays_total,
+            "rays_dispatched": self.rays_dispatched,
+            "rays_culled": self.rays_total - self.rays_dispatched,
+            "latency_s": self.latency_ps * PS,
+            "initiation_interval_s": self.initiation_interval_ps * PS,
+            "bottleneck": self.bottleneck,
+            "utilization": self.utilization(),
+            "units": {k: {"busy_s": v.busy_ps * PS, "blocked_s": v.blocked_ps * PS,
+                          "rays": v.rays, "interval_s": v.interval_ps * PS,
+                          "latency_s": v.latency_ps * PS} for k, v in self.units.items()},
+            "load_s": self.load_ps * PS,
+            "wall_s": self.wall_s,
+        }
+        if self.ray_latency_mean_ps is not None:
+            out["ray_latency_mean_s"] = self.ray_latency_mean_ps * PS
+            out["ray_latency_max_s"] = self.ray_latency_max_ps * PS
+        if self.fifo_mean_occupancy:
+            out["fifo_mean_occupancy"] = self.fifo_mean_occupancy
+            out["fifo_max_occupancy"] = self.fifo_max_occupancy
+        if self.events is not None:
+            out["events"] = self.events
+        if self.error_bound_ps is not None:
+            out["error_bound_s"] = self.error_bound_ps * PS
+        if self.why:
+            out["why"] = self.why
+        out.update(self.extra)
+        return out

@@ -1,0 +1,77 @@
+"""Resolving a scene for the timing question: the camera and the volume's box, nothing more."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .config.machine import MachineConfig
+from .config.scene import SceneConfig
+from .errors import InputError
+from .geometry.camera import Camera, camera_from_config
+
+__all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "STANDARD_VIEW"]
+
+#: The standard view (used when no scene is given): the whole n^3 volume seen
+#: obliquely from eye = centre + 3.2 n * normalize(1, -0.75, 0.5), z up,
+#: 30 degree vertical field of view, perspective.  For n = 512 on a 512 x 512
+#: screen, 57.3 % of the pixel rays meet the volume.
+STANDARD_VIEW = {"direction": (1.0, -0.75, 0.5), "distance_per_n": 3.2, "fov_deg": 30.0}
+
+
+def standard_scene(n: int) -> SceneConfig:
+    """The documented standard view of an n^3 volume."""
+    c = (n - 1) / 2.0
+    d = np.asarray(STANDARD_VIEW["direction"], dtype=float)
+    d /= np.linalg.norm(d)
+    eye = [float(c + STANDARD_VIEW["distance_per_n"] * n * x) for x in d]
+    return SceneConfig.model_validate({
+        "name": f"standard-{n}",
+        "description": "built-in standard oblique view of the whole volume",
+        "camera": {"eye": eye, "look_at": [c, c, c], "up": [0.0, 0.0, 1.0],
+                   "fov_deg": STANDARD_VIEW["fov_deg"], "projection": "perspective"},
+        "volume": {"dims": [n, n, n]},
+    }, strict=False)
+
+
+@dataclass(frozen=True)
+class SceneGeometry:
+    """What timing needs of a scene: a camera and the volume's dimensions."""
+    name: str
+    camera: Camera
+    dims: tuple[int, int, int]
+
+
+def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
+    vol = scene.volume
+    if vol.dims is not None:
+        dims = tuple(vol.dims)
+    elif vol.synthetic is not None:
+        size = vol.size
+        if size is None:
+            raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
+                             source=source, key="volume.size")
+        dims = (size,) * 3 if isinstance(size, int) else tuple(size)
+    else:
+        from .io.volume_header import volume_dims_from_header
+        path = Path(vol.path)
+        if not path.is_absolute() and base_dir is not None:
+            path = base_dir / path
+        dims = volume_dims_from_header(path, source)
+    return dims
+
+
+def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(scene)",
+                   base_dir: Path | None = None) -> SceneGeometry:
+    """The scene's camera and volume box, checked against the machine's volume memory."""
+    dims = _dims_of(scene, source, base_dir)
+    n = machine.volume.n
+    if max(dims) > n:
+        axis = "xyz"[int(np.argmax(dims))]
+        raise InputError(f"the scene's volume is {dims[0]}x{dims[1]}x{dims[2]} voxels, larger "
+                         f"than the machine's volume memory (volume.n = {n}) along {axis}",
+                         source=source, key="volume", value=list(dims),
+                         fix="use a machine with a larger volume.n or a smaller volume")
+    return SceneGeometry(name=scene.name, camera=camera_from_config(scene.camera), dims=dims)

@@ -1,0 +1,768 @@
+"""Environment, events and processes of the discrete-event kernel.
+
+The semantics are SimPy 4's for the subset implemented here: every scheduled
+event has the key ``(time, priority, sequence number)`` and events are
+processed in increasing key order, so a model gives the same timeline on both
+kernels.  Time is an int in the caller's unit.  docs/event-kernel.md explains
+the speed-ups and why each keeps SimPy's order:
+
+* events scheduled at ``now`` with delay 0 and priority URGENT or NORMAL go
+  to one of two FIFOs instead of the heap;
+* the event loop resumes a waiting process inline, and handles an event that
+  the process yields and that is certainly the next one to be processed at
+  once (the fast path, see :meth:`Environment._loop`);
+* one waiting process is stored in the event itself instead of a callback
+  list, and the trigger of a store/resource request (SimPy's first callback)
+  is run by the loop from the event's ``_side``;
+* slots and inlined construction of the hot events.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from heapq import heappop, heappush
+from itertools import count
+from operator import index as _as_index
+from typing import Any, Generator, Iterable, Optional
+
+__all__ = [
+    "Environment", "Event", "Timeout", "Initialize", "Process", "Condition",
+    "ConditionValue", "AllOf", "AnyOf", "Interrupt", "EmptySchedule",
+    "StopSimulation", "PENDING", "URGENT", "NORMAL", "Infinity",
+]
+
+PENDING: Any = object()
+"""Sentinel value of an event that has not been triggered yet."""
+URGENT = 0
+"""Priority of process start-ups, interrupts and ``run(until=t)`` stops."""
+NORMAL = 1
+"""Priority of everything else: timeouts, succeed/fail, process ends."""
+Infinity = float("inf")
+"""What :meth:`Environment.peek` returns when nothing is scheduled."""
+
+# ``Event._cbs`` holds the callbacks compactly: _NOCB (none yet), a Process
+# (the single waiter, by far the common case: no list to build, append to or
+# iterate), a list of callables, or None once processed.
+_NOCB: Any = ()
+_new = object.__new__
+
+
+class EmptySchedule(Exception):
+    """Raised by :meth:`Environment.step` when no event is scheduled."""
+
+
+class StopSimulation(Exception):
+    """Raised inside the event loop to end :meth:`Environment.run`."""
+
+    @classmethod
+    def callback(cls, event: "Event") -> None:
+        """Callback put on the *until* event of :meth:`Environment.run`."""
+        if event._ok:
+            raise cls(event._value)
+        raise event._value
+
+
+class Interrupt(Exception):
+    """Thrown into a process by :meth:`Process.interrupt`."""
+
+    @property
+    def cause(self) -> Any:
+        """The value given to :meth:`Process.interrupt`."""
+        return self.args[0]
+
+
+def _check_delay(delay: Any) -> int:
+    """Return *delay* as an int, or raise ValueError: time is integral."""
+    if isinstance(delay, (bool, float)):
+        # 5.0 is rejected too: accepting it would let fractional times creep
+        # in through arithmetic elsewhere in a model.
+        raise ValueError(f"delay must be a non-negative int, got {delay!r} "
+                         f"({type(delay).__name__}); time is an integer count "
+                         f"of the model's unit (the machine model uses ps)")
+    try:
+        delay = _as_index(delay)  # int subclasses and numpy integers
+    except TypeError:
+        raise ValueError(f"delay must be a non-negative int, got {delay!r} "
+                         f"({type(delay).__name__})") from None
+    if delay < 0:
+        raise ValueError(f"delay must be a non-negative int, got {delay}")
+    return delay
+
+
+class Event:
+    """An event that may happen at some point in simulated time.
+
+    It is *pending* until :meth:`succeed` or :meth:`fail` triggers it, which
+    schedules it for processing; when processed, its :attr:`callbacks` are
+    called with the event, and set to ``None``.
+    """
+
+    __slots__ = ("env", "_cbs", "_value", "_ok", "_defused")
+    # Store/resource requests set this so the loop runs their resource's
+    # trigger before the callbacks (SimPy has it as callbacks[0]): 1 = a put
+    # (``resource._trigger_get()`` if ``resource.get_queue``), 2 = a get
+    # (``resource._trigger_put()`` if ``resource.put_queue``).
+    _side = 0
+
+    def __init__(self, env: "Environment") -> None:
+        self.env = env
+        self._cbs = _NOCB
+        self._value = PENDING
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} object at {id(self):#x}>"
+
+    @property
+    def callbacks(self) -> Optional[list]:
+        """Callables to call with the event when processed; None afterwards."""
+        cbs = self._cbs
+        if cbs is None or cbs.__class__ is list:
+            return cbs
+        cbs = [] if cbs is _NOCB else [cbs]
+        self._cbs = cbs
+        return cbs
+
+    @callbacks.setter
+    def callbacks(self, value: Optional[list]) -> None:
+        self._cbs = value
+
+    @property
+    def triggered(self) -> bool:
+        """True once triggered (it may not have been processed yet)."""
+        return self._value is not PENDING
+
+    @property
+    def processed(self) -> bool:
+        """True once the callbacks have been called."""
+        return self._cbs is None
+
+    @property
+    def ok(self) -> bool:
+        """True if the event succeeded; AttributeError before it is triggered."""
+        return self._ok
+
+    @property
+    def defused(self) -> bool:
+        """True if a failure was handled, so it will not crash the run."""
+        return getattr(self, "_defused", False)
+
+    @defused.setter
+    def defused(self, value: bool) -> None:
+        self._defused = True
+
+    @property
+    def value(self) -> Any:
+        """The value (or exception) of the event; AttributeError while pending."""
+        if self._value is PENDING:
+            raise AttributeError(f"value of {self!r} is not yet available")
+        return self._value
+
+    def succeed(self, value: Any = None) -> "Event":
+        """Trigger the event successfully with *value*; it is processed now."""
+        if self._value is not PENDING:
+            raise RuntimeError(f"{self!r} has already been triggered")
+        self._ok = True
+        self._value = value
+        self.env._normal.append(self)  # == schedule(self, NORMAL, 0)
+        return self
+
+    def fail(self, exception: BaseException) -> "Event":
+        """Trigger the event as failed with *exception*; processed now."""
+        if self._value is not PENDING:
+            raise RuntimeError(f"{self!r} has already been triggered")
+        if not isinstance(exception, BaseException):
+            raise TypeError(f"{exception!r} is not an exception")
+        self._ok = False
+        self._defused = False
+        self._value = exception
+        self.env._normal.append(self)
+        return self
+
+    def trigger(self, event: "Event") -> None:
+        """Trigger with *event*'s outcome (usable as a callback)."""
+        self._ok = event._ok
+        self._value = event._value
+        self._defused = False
+        self.env._normal.append(self)
+
+    def __and__(self, other: "Event") -> "Condition":
+        return Condition(self.env, Condition.all_events, [self, other])
+
+    def __or__(self, other: "Event") -> "Condition":
+        return Condition(self.env, Condition.any_events, [self, other])
+
+
+class Timeout(Event):
+    """An event processed *delay* (an int >= 0) time units after creation."""
+
+    __slots__ = ()
+
+    def __init__(self, env: "Environment", delay: int, value: Any = None) -> None:
+        self.env = env
+        self._cbs = _NOCB
+        self._value = value
+        self._ok = True
+        env.schedule(self, NORMAL, delay)
+
+
+class Initialize(Event):
+    """Starts a process; URGENT, so it comes before same-time NORMAL events."""
+
+    __slots__ = ()
+
+    def __init__(self, env: "Environment", process: "Process") -> None:
+        self.env = env
+        self._cbs = process
+        self._value = None
+        self._ok = True
+        env._urgent.append(self)  # == schedule(self, URGENT, 0)
+
+
+class _Interruption(Event):
+    """Throws an :class:`Interrupt` into a process (URGENT, at once)."""
+
+    __slots__ = ("process",)
+
+    def __init__(self, process: "Process", cause: Any) -> None:
+        env = process.env
+        if process._value is not PENDING:
+            raise RuntimeError(f"{process!r} has terminated and cannot be interrupted")
+        if process is env._active_proc:
+            raise RuntimeError("a process is not allowed to interrupt itself")
+        self.env = env
+        self._cbs = [self._interrupt]
+        self._value = Interrupt(cause)
+        self._ok = False
+        self._defused = True
+        self.process = process
+        env._urgent.append(self)
+
+    def _interrupt(self, event: Event) -> None:
+        proc = self.process
+        if proc._value is not PENDING:
+            return  # it died handling an earlier interrupt
+        target = proc._target
+        if target._cbs is proc:
+            target._cbs = _NOCB
+        else:
+            target._cbs.remove(proc)
+        proc._resume(self)
+
+
+class Process(Event):
+    """Runs a generator that yields events; itself an event, which triggers
+    with the generator's return value (or fails with its exception).
+
+    A process is its own callback on the events it waits for (calling it
+    resumes it), so the loop can recognise it and resume it inline.
+    """
+
+    __slots__ = ("_generator", "_target")
+
+    def __init__(self, env: "Environment", generator: Generator) -> None:
+        if not hasattr(generator, "throw"):
+            raise ValueError(f"{generator!r} is not a generator")
+        self.env = env
+        self._cbs = _NOCB
+        self._value = PENDING
+        self._generator = generator
+        self._target: Event = Initialize(env, self)
+
+    def __repr__(self) -> str:
+        return f"<Process({self.name}) object at {id(self):#x}>"
+
+    @property
+    def name(self) -> str:
+        """Name of the generator function."""
+        return getattr(self._generator, "__name__", repr(self._generator))
+
+    @property
+    def target(self) -> Event:
+        """The event the process waits for (the last one, once it has ended)."""
+        return self._target
+
+    @property
+    def is_alive(self) -> bool:
+        """True until the generator returns or raises."""
+        return self._value is PENDING
+
+    def interrupt(self, cause: Any = None) -> None:
+        """Throw :class:`Interrupt` (*cause*) into the process, at once."""
+        _Interruption(self, cause)
+
+    def _resume(self, event: Event) -> None:
+        """Send *event*'s outcome into the generator; wait on what it yields.
+
+        The generic path (``step()``, interrupts, several waiters on one
+        event); ``Environment._loop`` inlines a copy with the fast path.
+        """
+        env = self.env
+        env._active_proc = self
+        gen = self._generator
+        while True:
+            try:
+                if event._ok:
+                    event = gen.send(event._value)
+                else:
+                    event._defused = True
+                    event = gen.throw(event._value)
+            except StopIteration as stop:
+                self._ok = True
+                self._value = stop.value
+                env._normal.append(self)
+                break
+            except BaseException as exc:
+                self._ok = False
+                self._defused = False
+                self._value = exc
+                env._normal.append(self)
+                break
+            try:
+                cbs = event._cbs
+            except AttributeError:
+                raise RuntimeError(_bad_yield(self, event)) from None
+            if cbs is None:
+                continue  # already processed: go on at once, like SimPy
+            if cbs is _NOCB:
+                event._cbs = self
+            elif cbs.__class__ is list:
+                cbs.append(self)
+            else:
+                event._cbs = [cbs, self]
+            break
+        self._target = event
+        env._active_proc = None
+
+    __call__ = _resume
+
+
+def _bad_yield(proc: Process, obj: Any) -> str:
+    """Message for a process that yielded something that is not an event."""
+    frame = getattr(proc._generator, "gi_frame", None)
+    where = f" at {frame.f_code.co_filename}:{frame.f_lineno}" if frame else ""
+    return (f"process {proc.name!r} yielded {obj!r} (type {type(obj).__name__})"
+            f"{where}; a process may only yield events (env.timeout(), "
+            f"store.get()/put(), resource.request(), processes, env.event())")
+
+
+def _run_trigger(ev: Event, side: int) -> None:
+    """Run the resource trigger of a processed request (see ``Event._side``)."""
+    res = ev.resource
+    if side == 1:
+        if res.get_queue:
+            res._trigger_get()
+    elif res.put_queue:
+        res._trigger_put()
+
+
+class ConditionValue:
+    """Result of a condition: its processed events in order, with dict-like
+    access to their values."""
+
+    __slots__ = ("events",)
+
+    def __init__(self) -> None:
+        self.events: list = []
+
+    def __getitem__(self, key: Event) -> Any:
+        if key not in self.events:
+            raise KeyError(str(key))
+        return key._value
+
+    def __contains__(self, key: Event) -> bool:
+        return key in self.events
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, ConditionValue):
+            return self.events == other.events
+        if isinstance(other, dict):
+            return self.todict() == other
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __iter__(self):
+        return iter(self.events)
+
+    def keys(self):
+        """The events."""
+        return iter(self.events)
+
+    def values(self):
+        """Their values."""
+        return (e._value for e in self.events)
+
+    def items(self):
+        """(event, value) pairs."""
+        return ((e, e._value) for e in self.events)
+
+    def todict(self) -> dict:
+        """A plain dict event -> value."""
+        return {e: e._value for e in self.events}
+
+    def __repr__(self) -> str:
+        return f"<ConditionValue {self.todict()}>"
+
+
+class Condition(Event):
+    """Triggers once ``evaluate(events, processed_count)`` is true; fails as
+    soon as one of *events* fails.  SimPy's algorithm."""
+
+    __slots__ = ("_evaluate", "_events", "_count", "_check_cb")
+
+    def __init__(self, env: "Environment", evaluate, events: Iterable[Event]) -> None:
+        Event.__init__(self, env)
+        self._evaluate = evaluate
+        self._events = tuple(events)
+        self._count = 0
+        self._check_cb = self._check  # one bound method, removable by identity
+        if not self._events:
+            self.succeed(ConditionValue())
+            return
+        for ev in self._events:
+            if ev.env is not env:
+                raise ValueError("it is not allowed to mix events from different environments")
+        for ev in self._events:
+            if ev._cbs is None:
+                self._check(ev)
+            else:
+                ev.callbacks.append(self._check_cb)
+        self.callbacks.append(self._build_value)
+
+    def _populate_value(self, value: ConditionValue) -> None:
+        for ev in self._events:
+            if isinstance(ev, Condition):
+                ev._populate_value(value)
+            elif ev._cbs is None:
+                value.events.append(ev)
+
+    def _build_value(self, event: Event) -> None:
+        self._remove_check_callbacks()
+        if event._ok:
+            self._value = ConditionValue()
+            self._populate_value(self._value)
+
+    def _remove_check_callbacks(self) -> None:
+        # Break the reference cycle with events that are still pending.
+        for ev in self._events:
+            cbs = ev._cbs
+            if cbs.__class__ is list and self._check_cb in cbs:
+                cbs.remove(self._check_cb)
+            if isinstance(ev, Condition):
+                ev._remove_check_callbacks()
+
+    def _check(self, event: Event) -> None:
+        if self._value is not PENDING:
+            return
+        self._count += 1
+        if not event._ok:
+            event._defused = True
+            self.fail(event._value)
+        elif self._evaluate(self._events, self._count):
+            self.succeed()
+
+    @staticmethod
+    def all_events(events: tuple, count: int) -> bool:
+        """True when every event has been processed."""
+        return len(events) == count
+
+    @staticmethod
+    def any_events(events: tuple, count: int) -> bool:
+        """True when at least one event has been processed."""
+        return count > 0 or len(events) == 0
+
+
+class AllOf(Condition):
+    """Condition met when all *events* have succeeded."""
+
+    __slots__ = ()
+
+    def __init__(self, env: "Environment", events: Iterable[Event]) -> None:
+        Condition.__init__(self, env, Condition.all_events, events)
+
+
+class AnyOf(Condition):
+    """Condition met when one of *events* has succeeded."""
+
+    __slots__ = ()
+
+    def __init__(self, env: "Environment", events: Iterable[Event]) -> None:
+        Condition.__init__(self, env, Condition.any_events, events)
+
+
+class Environment:
+    """The simulation clock and the schedule of pending events.
+
+    Time is an int (the caller's unit), starting at *initial_time*.  Pending
+    events are in a heap of ``(time, priority, seq, event)`` and in two FIFOs
+    for events scheduled at ``now`` with delay 0 (URGENT and NORMAL).
+    """
+
+    __slots__ = ("_now", "_queue", "_urgent", "_normal", "_eid",
+                 "_active_proc", "_processed")
+
+    def __init__(self, initial_time: int = 0) -> None:
+        if initial_time.__class__ is not int:
+            initial_time = _check_delay(initial_time)
+        self._now = initial_time
+        self._queue: list = []
+        self._urgent: deque = deque()
+        self._normal: deque = deque()
+        self._eid = count()
+        self._active_proc: Optional[Process] = None
+        self._processed = 0
+
+    @property
+    def now(self) -> int:
+        """The current simulated time."""
+        return self._now
+
+    @property
+    def active_process(self) -> Optional[Process]:
+        """The process whose generator is running, else None."""
+        return self._active_proc
+
+    @property
+    def events_processed(self) -> int:
+        """Number of events processed so far (each one's callbacks ran once)."""
+        return self._processed
+
+    def process(self, generator: Generator) -> Process:
+        """Start a :class:`Process` running *generator*, now (URGENT)."""
+        return Process(self, generator)
+
+    def timeout(self, delay: int = 0, value: Any = None) -> Timeout:
+        """An event processed *delay* (an int >= 0) units from now."""
+        ev = _new(Timeout)  # Timeout.__init__ inlined: this is a hot path
+        ev.env = self
+        ev._cbs = _NOCB
+        ev._value = value
+        ev._ok = True
+        if delay.__class__ is int and delay > 0:
+            heappush(self._queue, (self._now + delay, NORMAL, next(self._eid), ev))
+        else:
+            self.schedule(ev, NORMAL, delay)  # validates the delay
+        return ev
+
+    def event(self) -> Event:
+        """A new pending :class:`Event`, for ``succeed``/``fail`` later."""
+        return Event(self)
+
+    def all_of(self, events: Iterable[Event]) -> AllOf:
+        """Condition waiting for all *events*."""
+        return AllOf(self, events)
+
+    def any_of(self, events: Iterable[Event]) -> AnyOf:
+        """Condition waiting for one of *events*."""
+        return AnyOf(self, events)
+
+    def schedule(self, event: Event, priority: int = NORMAL, delay: int = 0) -> None:
+        """Schedule *event* for processing at ``now + delay`` with *priority*."""
+        if delay.__class__ is not int or delay < 0:
+            delay = _check_delay(delay)
+        if delay == 0 and priority == NORMAL:
+            self._normal.append(event)
+        elif delay == 0 and priority == URGENT:
+            self._urgent.append(event)
+        else:
+            heappush(self._queue, (self._now + delay, priority, next(self._eid), event))
+
+    def peek(self) -> Any:
+        """Time of the next scheduled event, or :data:`Infinity`."""
+        if self._urgent or self._normal:
+            return self._now
+        return self._queue[0][0] if self._queue else Infinity
+
+    def _pop(self) -> Event:
+        # Next event in key order.  A FIFO event has a larger sequence number
+        # than any heap entry with the same time and priority (those were
+        # scheduled at an earlier time), so the heap goes first only if its
+        # head is at ``now`` with a priority not above the FIFO's.
+        queue = self._queue
+        if self._urgent:
+            if queue and queue[0][0] == self._now and queue[0][1] <= URGENT:
+                return heappop(queue)[3]
+            return self._urgent.popleft()
+        if self._normal:
+            if queue and queue[0][0] == self._now and queue[0][1] <= NORMAL:
+                return heappop(queue)[3]
+            return self._normal.popleft()
+        if queue:
+            self._now, _, _, ev = heappop(queue)
+            return ev
+        raise EmptySchedule()
+
+    def step(self) -> None:
+        """Process the next event (only that one); EmptySchedule if none."""
+        ev = self._pop()
+        self._processed += 1
+        cbs = ev._cbs
+        ev._cbs = None
+        if ev._side:
+            _run_trigger(ev, ev._side)
+        if cbs.__class__ is list:
+            self._run_callbacks(ev, cbs)
+        elif cbs is not _NOCB:
+            cbs(ev)
+        if not ev._ok and not ev._defused:
+            raise ev._value
+
+    def _run_callbacks(self, ev: Event, cbs: list) -> None:
+        try:
+            for cb in cbs:
+                cb(ev)
+        except StopSimulation:
+            # Keep the callbacks not run yet; they run first when resumed.
+            ev._cbs = cbs[cbs.index(cb) + 1:]
+            heappush(self._queue, (self._now, -1, next(self._eid), ev))
+            raise
+
+    def run(self, until: Any = None) -> Any:
+        """Process events until none is left, or until time *until* (events
+        at that time are not processed), or until event *until* has been
+        processed (then its value is returned)."""
+        if until is not None:
+            if not isinstance(until, Event):
+                at = until if until.__class__ is int else _check_delay(until)
+                if at <= self._now:
+                    raise ValueError(f"run(until={at}) must be later than the "
+                                     f"current time now={self._now}")
+                until = Event(self)
+                until._ok = True
+                until._value = None
+                heappush(self._queue, (at, URGENT, next(self._eid), until))
+            elif until._cbs is None:
+                return until.value
+            until.callbacks.append(StopSimulation.callback)
+        try:
+            self._loop()
+        except StopSimulation as stop:
+            return stop.args[0]
+        if until is not None:
+            raise RuntimeError(f'no scheduled events left but "until" event '
+                               f'was not triggered: {until!r}')
+        return None
+
+    def _loop(self) -> None:
+        """step() until the schedule is empty, with the queues in locals and
+        the resumption of a single waiting process (Process._resume) inlined.
+
+        Fast path: when that process yields an event that is already
+        triggered and will certainly be the next event processed, process it
+        right here and go on with the generator, instead of queueing it and
+        coming back.  "Certainly" means: (1) the process was the event's only
+        callback, so nothing else runs before the loop picks the next event;
+        (2) the yielded event has no callbacks (its resource trigger, if any,
+        is run here as the loop would run it); (3) it is the head of the
+        NORMAL FIFO, the urgent FIFO is empty and no heap entry is at ``now``
+        with priority <= NORMAL, or it is the heap's head and both FIFOs are
+        empty.  The loop would then pop it next and do the same, in the same
+        order.
+        """
+        queue = self._queue
+        urgent = self._urgent
+        normal = self._normal
+        upop = urgent.popleft
+        npop = normal.popleft
+        nappend = normal.append
+        now = self._now
+        n = 0
+        try:
+            while True:
+                if urgent:
+                    if queue and queue[0][0] == now and queue[0][1] <= URGENT:
+                        ev = heappop(queue)[3]
+                    else:
+                        ev = upop()
+                elif normal:
+                    if queue and queue[0][0] == now and queue[0][1] <= NORMAL:
+                        ev = heappop(queue)[3]
+                    else:
+                        ev = npop()
+                elif queue:
+                    now, _, _, ev = heappop(queue)
+                    self._now = now
+                else:
+                    return
+                n += 1
+                proc = ev._cbs
+                ev._cbs = None
+                side = ev._side
+                if side:
+                    res = ev.resource
+                    if side == 1:
+                        if res.get_queue:
+                            res._trigger_get()
+                    elif res.put_queue:
+                        res._trigger_put()
+                if proc.__class__ is not Process:
+                    if proc is not _NOCB:
+                        self._run_callbacks(ev, proc)  # general list, rare
+                    if not ev._ok and not ev._defused:
+                        raise ev._value
+                    continue
+                # Process._resume(proc, ev) inlined, with the fast path.  No
+                # failure check afterwards: a process defuses what it gets.
+                self._active_proc = proc
+                gen = proc._generator
+                while True:
+                    try:
+                        if ev._ok:
+                            ev = gen.send(ev._value)
+                        else:
+                            ev._defused = True
+                            ev = gen.throw(ev._value)
+                    except StopIteration as stop:
+                        proc._ok = True
+                        proc._value = stop.value
+                        nappend(proc)
+                        break
+                    except BaseException as exc:
+                        proc._ok = False
+                        proc._defused = False
+                        proc._value = exc
+                        nappend(proc)
+                        break
+                    try:
+                        cbs = ev._cbs
+                    except AttributeError:
+                        raise RuntimeError(_bad_yield(proc, ev)) from None
+                    if cbs is _NOCB:
+                        if ev._value is PENDING or urgent:
+                            ev._cbs = proc
+                            break
+                        if normal:
+                            if normal[0] is not ev or (
+                                    queue and queue[0][0] == now and queue[0][1] <= NORMAL):
+                                ev._cbs = proc
+                                break
+                            npop()
+                        elif queue and queue[0][3] is ev:
+                            now = heappop(queue)[0]
+                            self._now = now
+                        else:
+                            ev._cbs = proc
+                            break
+                        # Process ev here, exactly as the loop would.
+                        n += 1
+                        ev._cbs = None
+                        side = ev._side
+                        if side:
+                            res = ev.resource
+                            if side == 1:
+                                if res.get_queue:
+                                    res._trigger_get()
+                            elif res.put_queue:
+                                res._trigger_put()
+                        continue
+                    if cbs is None:
+                        continue  # already processed: go on at once, like SimPy
+                    if cbs.__class__ is list:
+                        cbs.append(proc)
+                    else:
+                        ev._cbs = [cbs, proc]
+                    break
+                proc._target = ev
+                self._active_proc = None
+        finally:
+            self._processed += n

@@ -1,0 +1,1 @@
+"""Cheaper timing tiers, cross-checked against the event model (``dse.machine``)."""

@@ -1,0 +1,36 @@
+"""``dse validate``: check any config file by its kind (machine, scene, sweep, calibration)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .config.base import validate
+from .config.load import detect_kind, machine_from_dict, read_yaml_file
+from .config.scene import SceneConfig
+
+__all__ = ["validate_file", "VALIDATORS"]
+
+
+def _machine(data, source: str, path: Path) -> None:
+    machine_from_dict(data, source)
+
+
+def _scene(data, source: str, path: Path) -> None:
+    validate(SceneConfig, data, source)
+
+
+#: kind -> validator(data, source, path); later issues register sweeps and calibrations.
+VALIDATORS = {"machine": _machine, "scene": _scene}
+
+
+def validate_file(path: str | Path) -> str:
+    """Validate one file; returns its kind, raises InputError on the first problem."""
+    from .errors import InputError
+    data = read_yaml_file(path)
+    kind = detect_kind(data)
+    check = VALIDATORS.get(kind)
+    if check is None:
+        raise InputError(f"looks like a {kind} file, which this version cannot check yet",
+                         source=str(path))
+    check(data, str(path), Path(path))
+    return kind

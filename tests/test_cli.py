@@ -1,0 +1,97 @@
+"""The command line: JSON output, summaries, and bad input with exit status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from dse.cli import main
+
+from conftest import MODELS, ROOT, SCENES
+
+
+def _run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_simulate_json_has_the_promised_fields(capsys):
+    code, out, err = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--set",
+                          "rdp.culling=false", "--fidelity", "analytic", "--json")
+    assert code == 0
+    r = json.loads(out)
+    for key in ("frame_time_s", "rays_total", "rays_dispatched", "latency_s",
+                "initiation_interval_s", "bottleneck", "fidelity", "utilization", "wall_s"):
+        assert key in r
+    assert r["rays_dispatched"] == 262144
+    assert 0.0262144 <= r["frame_time_s"] <= 0.0262164
+    assert r["fidelity"] == "analytic"
+
+
+def test_simulate_summary_is_readable(capsys):
+    code, out, _ = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--scene",
+                        str(SCENES / "close-oblique.yaml"), "--set", "screen.width=64",
+                        "--set", "screen.height=64")
+    assert code == 0
+    assert "frame time:" in out and "bottleneck:" in out and "fidelity:            event" in out
+
+
+def test_repeated_set_overrides_apply(capsys):
+    code, out, _ = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--set",
+                        "vcp.node_latency_ns=250", "--set", "screen.width=32",
+                        "--set", "screen.height=32", "--json")
+    r = json.loads(out)
+    assert r["bottleneck"] == "vcp" and r["initiation_interval_s"] == pytest.approx(250e-9)
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["simulate", "nope.yaml"], "nope.yaml: file not found"),
+    (["simulate", "{model}", "--set", "vcp.latency=3"], "vcp.latency = 3: unknown key"),
+    (["simulate", "{model}", "--set", "screen.width=0"], "screen.width = 0: must be >= 1"),
+    (["simulate", "{model}", "--scene", "{bad_scene}"], "camera.eye"),
+    (["simulate", "{model}", "--scene", "{big_scene}"], "larger than the machine's volume"),
+    (["simulate", "{model}", "--set", "memory.cycle_ns"], "KEY=VALUE"),
+    (["validate", "{bad_scene}"], "camera.eye"),
+])
+def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle):
+    bad_scene = tmp_path / "bad.yaml"
+    bad_scene.write_text("camera: {eye: [1, 1, 1], look_at: [1, 1, 1]}\nvolume: {dims: [4, 4, 4]}\n")
+    big_scene = tmp_path / "big.yaml"
+    big_scene.write_text("camera: {eye: [0, -2000, 0], look_at: [0, 0, 0]}\n"
+                         "volume: {dims: [1024, 16, 16]}\n")
+    argv = [a.format(model=MODELS / "akashi92.yaml", bad_scene=bad_scene, big_scene=big_scene)
+            for a in argv]
+    code, out, err = _run(capsys, *argv)
+    assert code == 2
+    assert needle in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_validate_accepts_the_committed_files(capsys):
+    files = [str(MODELS / "akashi92.yaml")] + [str(p) for p in sorted(SCENES.glob("*.yaml"))]
+    code, out, err = _run(capsys, "validate", *files)
+    assert code == 0, err
+    assert out.count(": ok") == len(files)
+
+
+def test_console_script_runs_as_a_module():
+    r = subprocess.run([sys.executable, "-m", "dse", "simulate", str(MODELS / "akashi92.yaml"),
+                        "--set", "screen.width=0"], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+
+
+def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
+    import dse.reproduce as rep
+    monkeypatch.setattr(rep, "SIZES_N", (64, 512))
+    monkeypatch.setattr(rep, "CYCLES_NS", (25, 100))
+    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--quiet")
+    assert code == 0
+    md = (tmp_path / "reproduce.md").read_text()
+    assert "26.215255 ms" in md and "25.000000 ms" in md and "250,000" in md
+    data = json.loads((tmp_path / "results.json").read_text())
+    assert data["full_screen"]["event"]["rays_dispatched"] == 262144
+    assert data["full_screen"]["rel_diff"] < 1e-9
