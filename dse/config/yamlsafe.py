@@ -84,14 +84,17 @@ def parse_yaml(text: str, source: str) -> Any:
     if len(text.encode("utf-8", "surrogatepass")) > MAX_YAML_BYTES:
         raise InputError(f"file is larger than {MAX_YAML_BYTES} bytes; not a config file",
                          source=source)
-    loader = _Loader(text)
     try:
+        loader = _Loader(text)   # the reader already refuses non-printable characters
         try:
             data = loader.get_single_data()
         finally:
             loader.dispose()
     except InputError as exc:
         raise exc.with_source(source) from None
+    except yaml.reader.ReaderError as exc:
+        raise InputError(f"not a text file: character #x{exc.character:04x} at position "
+                         f"{exc.position} is not allowed in YAML", source=source) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
