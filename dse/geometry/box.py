@@ -24,7 +24,8 @@ def slab_interval(origins: np.ndarray, dirs: np.ndarray, hi: np.ndarray):
     hi = np.asarray(hi, dtype=np.float64)
     t_near = np.full(origins.shape[:-1], -np.inf)
     t_far = np.full(origins.shape[:-1], np.inf)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    # Tiny direction components give huge (or infinite) slab parameters: that is correct.
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for a in range(3):
             o = origins[..., a]
             d = dirs[..., a]

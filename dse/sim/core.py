@@ -8,20 +8,23 @@ the speed-ups and why each keeps SimPy's order:
 
 * events scheduled at ``now`` with delay 0 and priority URGENT or NORMAL go
   to one of two FIFOs instead of the heap;
-* the event loop resumes a waiting process inline, and handles an event that
-  the process yields and that is certainly the next one to be processed at
-  once (the fast path, see :meth:`Environment._loop`);
-* one waiting process is stored in the event itself instead of a callback
-  list, and the trigger of a store/resource request (SimPy's first callback)
-  is run by the loop from the event's ``_side``;
-* slots and inlined construction of the hot events.
+* the event loop resumes a waiting process inline, and processes an event
+  that the process yields and that is certainly the next one at once (the
+  fast path, see :meth:`Environment._loop`);
+* one waiting process is kept in the event itself instead of in a callback
+  list; the trigger of a store/resource request (SimPy's first callback) is
+  run by the loop from the event's kind;
+* every event the kernel makes is an instance of one class, ``_Event``:
+  CPython 3.11 specialises attribute access per type, so an event loop that
+  sees five event classes runs its attribute accesses unspecialised, about
+  15% slower overall.  ``Timeout``, ``StorePut`` etc. are therefore *kinds*
+  (``isinstance`` works through a metaclass), not separate classes.
 """
 
 from __future__ import annotations
 
 from collections import deque
 from heapq import heappop, heappush
-from itertools import count
 from operator import index as _as_index
 from typing import Any, Generator, Iterable, Optional
 
@@ -44,7 +47,15 @@ Infinity = float("inf")
 # (the single waiter, by far the common case: no list to build, append to or
 # iterate), a list of callables, or None once processed.
 _NOCB: Any = ()
-_new = object.__new__
+
+# Event kinds (``Event._kind``).  Odd kinds >= 3 are put-like requests: when
+# processed, ``resource._trigger_get()`` is due if ``resource.get_queue`` is
+# non-empty; even kinds >= 4 are get-like: ``resource._trigger_put()`` if
+# ``resource.put_queue`` is non-empty.  SimPy keeps that trigger as the
+# request's first callback; running it first is the same order.
+K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE = range(7)
+_KIND_NAMES = ("Event", "Timeout", "Initialize", "StorePut", "StoreGet",
+               "Request", "Release")
 
 
 class EmptySchedule(Exception):
@@ -71,21 +82,21 @@ class Interrupt(Exception):
         return self.args[0]
 
 
-def _check_delay(delay: Any) -> int:
+def _check_delay(delay: Any, what: str = "delay") -> int:
     """Return *delay* as an int, or raise ValueError: time is integral."""
     if isinstance(delay, (bool, float)):
         # 5.0 is rejected too: accepting it would let fractional times creep
         # in through arithmetic elsewhere in a model.
-        raise ValueError(f"delay must be a non-negative int, got {delay!r} "
+        raise ValueError(f"{what} must be a non-negative int, got {delay!r} "
                          f"({type(delay).__name__}); time is an integer count "
                          f"of the model's unit (the machine model uses ps)")
     try:
         delay = _as_index(delay)  # int subclasses and numpy integers
     except TypeError:
-        raise ValueError(f"delay must be a non-negative int, got {delay!r} "
+        raise ValueError(f"{what} must be a non-negative int, got {delay!r} "
                          f"({type(delay).__name__})") from None
     if delay < 0:
-        raise ValueError(f"delay must be a non-negative int, got {delay}")
+        raise ValueError(f"{what} must be a non-negative int, got {delay}")
     return delay
 
 
@@ -94,23 +105,22 @@ class Event:
 
     It is *pending* until :meth:`succeed` or :meth:`fail` triggers it, which
     schedules it for processing; when processed, its :attr:`callbacks` are
-    called with the event, and set to ``None``.
+    called with the event and set to ``None``.  Store and resource requests
+    are events too (``resource``, ``item`` and ``usage_since`` are theirs);
+    they can be cancelled, and used in ``with`` (a Request is released then).
     """
 
-    __slots__ = ("env", "_cbs", "_value", "_ok", "_defused")
-    # Store/resource requests set this so the loop runs their resource's
-    # trigger before the callbacks (SimPy has it as callbacks[0]): 1 = a put
-    # (``resource._trigger_get()`` if ``resource.get_queue``), 2 = a get
-    # (``resource._trigger_put()`` if ``resource.put_queue``).
-    _side = 0
+    __slots__ = ("env", "_cbs", "_value", "_ok", "_defused", "_kind",
+                 "resource", "item", "usage_since")
 
     def __init__(self, env: "Environment") -> None:
         self.env = env
         self._cbs = _NOCB
         self._value = PENDING
+        self._kind = K_EVENT
 
     def __repr__(self) -> str:
-        return f"<{type(self).__name__} object at {id(self):#x}>"
+        return f"<{_KIND_NAMES[self._kind]} object at {id(self):#x}>"
 
     @property
     def callbacks(self) -> Optional[list]:
@@ -157,6 +167,11 @@ class Event:
             raise AttributeError(f"value of {self!r} is not yet available")
         return self._value
 
+    @property
+    def request(self) -> "Event":
+        """For a Release: the Request it releases."""
+        return self.item
+
     def succeed(self, value: Any = None) -> "Event":
         """Trigger the event successfully with *value*; it is processed now."""
         if self._value is not PENDING:
@@ -185,6 +200,24 @@ class Event:
         self._defused = False
         self.env._normal.append(self)
 
+    def cancel(self) -> None:
+        """Withdraw a store/resource request that is not granted yet."""
+        if self._value is PENDING:
+            kind = self._kind
+            if kind == K_PUT or kind == K_REQUEST:
+                self.resource.put_queue.remove(self)
+            elif kind == K_GET:
+                self.resource.get_queue.remove(self)
+
+    def __enter__(self) -> "Event":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        self.cancel()
+        # A Request is released, as in SimPy, except on generator clean-up.
+        if self._kind == K_REQUEST and exc_type is not GeneratorExit:
+            self.resource.release(self)
+
     def __and__(self, other: "Event") -> "Condition":
         return Condition(self.env, Condition.all_events, [self, other])
 
@@ -192,30 +225,51 @@ class Event:
         return Condition(self.env, Condition.any_events, [self, other])
 
 
-class Timeout(Event):
-    """An event processed *delay* (an int >= 0) time units after creation."""
+class _Event(Event):
+    """The class of every event the kernel makes (see the module doc).
+
+    Same as :class:`Event`; its ``__init__`` is object's, so that creating
+    one is a cheap C-level call and the creator sets the fields.
+    """
 
     __slots__ = ()
-
-    def __init__(self, env: "Environment", delay: int, value: Any = None) -> None:
-        self.env = env
-        self._cbs = _NOCB
-        self._value = value
-        self._ok = True
-        env.schedule(self, NORMAL, delay)
+    __init__ = object.__init__  # type: ignore[assignment]
 
 
-class Initialize(Event):
-    """Starts a process; URGENT, so it comes before same-time NORMAL events."""
+class _Kind(type):
+    """Metaclass of the event kinds: ``isinstance(ev, Timeout)`` tests
+    ``ev._kind`` (all kernel events are ``_Event``; see the module doc)."""
 
-    __slots__ = ()
+    def __instancecheck__(cls, obj: Any) -> bool:
+        return isinstance(obj, Event) and getattr(obj, "_kind", None) == cls._code
 
-    def __init__(self, env: "Environment", process: "Process") -> None:
-        self.env = env
-        self._cbs = process
-        self._value = None
-        self._ok = True
-        env._urgent.append(self)  # == schedule(self, URGENT, 0)
+
+class Timeout(metaclass=_Kind):
+    """Kind of the events made by :meth:`Environment.timeout`.
+
+    ``Timeout(env, delay, value)`` is the same as ``env.timeout(delay, value)``.
+    """
+
+    _code = K_TIMEOUT
+
+    def __new__(cls, env: "Environment", delay: int, value: Any = None) -> Any:  # type: ignore[misc]
+        return env.timeout(delay, value)
+
+
+class Initialize(metaclass=_Kind):
+    """Kind of the event that starts a process (URGENT, at creation)."""
+
+    _code = K_INIT
+
+    def __new__(cls, env: "Environment", process: "Process") -> Any:  # type: ignore[misc]
+        ev = _Event()
+        ev.env = env
+        ev._cbs = process
+        ev._value = None
+        ev._ok = True
+        ev._kind = K_INIT
+        env._urgent.append(ev)  # == schedule(ev, URGENT, 0)
+        return ev
 
 
 class _Interruption(Event):
@@ -229,7 +283,7 @@ class _Interruption(Event):
             raise RuntimeError(f"{process!r} has terminated and cannot be interrupted")
         if process is env._active_proc:
             raise RuntimeError("a process is not allowed to interrupt itself")
-        self.env = env
+        Event.__init__(self, env)
         self._cbs = [self._interrupt]
         self._value = Interrupt(cause)
         self._ok = False
@@ -257,16 +311,15 @@ class Process(Event):
     resumes it), so the loop can recognise it and resume it inline.
     """
 
-    __slots__ = ("_generator", "_target")
+    __slots__ = ("_generator", "_target", "_send")
 
     def __init__(self, env: "Environment", generator: Generator) -> None:
         if not hasattr(generator, "throw"):
             raise ValueError(f"{generator!r} is not a generator")
-        self.env = env
-        self._cbs = _NOCB
-        self._value = PENDING
+        Event.__init__(self, env)
         self._generator = generator
-        self._target: Event = Initialize(env, self)
+        self._send = generator.send  # bound once, for the loop
+        self._target: Optional[Event] = Initialize(env, self)
 
     def __repr__(self) -> str:
         return f"<Process({self.name}) object at {id(self):#x}>"
@@ -277,8 +330,8 @@ class Process(Event):
         return getattr(self._generator, "__name__", repr(self._generator))
 
     @property
-    def target(self) -> Event:
-        """The event the process waits for (the last one, once it has ended)."""
+    def target(self) -> Optional[Event]:
+        """The event the process waits for (None once it has ended)."""
         return self._target
 
     @property
@@ -310,12 +363,14 @@ class Process(Event):
                 self._ok = True
                 self._value = stop.value
                 env._normal.append(self)
+                event = None
                 break
             except BaseException as exc:
                 self._ok = False
                 self._defused = False
                 self._value = exc
                 env._normal.append(self)
+                event = None
                 break
             try:
                 cbs = event._cbs
@@ -345,14 +400,16 @@ def _bad_yield(proc: Process, obj: Any) -> str:
             f"store.get()/put(), resource.request(), processes, env.event())")
 
 
-def _run_trigger(ev: Event, side: int) -> None:
-    """Run the resource trigger of a processed request (see ``Event._side``)."""
-    res = ev.resource
-    if side == 1:
-        if res.get_queue:
-            res._trigger_get()
-    elif res.put_queue:
-        res._trigger_put()
+def _run_trigger(ev: Event) -> None:
+    """Run the resource trigger of a processed request (see the kinds)."""
+    kind = ev._kind
+    if kind >= K_PUT:
+        res = ev.resource
+        if kind & 1:
+            if res.get_queue:
+                res._trigger_get()
+        elif res.put_queue:
+            res._trigger_put()
 
 
 class ConditionValue:
@@ -498,17 +555,19 @@ class Environment:
     for events scheduled at ``now`` with delay 0 (URGENT and NORMAL).
     """
 
-    __slots__ = ("_now", "_queue", "_urgent", "_normal", "_eid",
+    __slots__ = ("_now", "_queue", "_urgent", "_normal", "_seq", "_hot",
                  "_active_proc", "_processed")
 
     def __init__(self, initial_time: int = 0) -> None:
         if initial_time.__class__ is not int:
-            initial_time = _check_delay(initial_time)
+            initial_time = _check_delay(initial_time, "initial_time")
         self._now = initial_time
         self._queue: list = []
         self._urgent: deque = deque()
         self._normal: deque = deque()
-        self._eid = count()
+        self._seq = 0  # sequence number of the last heap entry
+        # True whenever the heap may hold an entry at time ``now`` (see _pop).
+        self._hot = False
         self._active_proc: Optional[Process] = None
         self._processed = 0
 
@@ -533,20 +592,27 @@ class Environment:
 
     def timeout(self, delay: int = 0, value: Any = None) -> Timeout:
         """An event processed *delay* (an int >= 0) units from now."""
-        ev = _new(Timeout)  # Timeout.__init__ inlined: this is a hot path
+        ev = _Event()
         ev.env = self
         ev._cbs = _NOCB
         ev._value = value
         ev._ok = True
+        ev._kind = K_TIMEOUT
         if delay.__class__ is int and delay > 0:
-            heappush(self._queue, (self._now + delay, NORMAL, next(self._eid), ev))
+            self._seq = seq = self._seq + 1
+            heappush(self._queue, (self._now + delay, NORMAL, seq, ev))
         else:
             self.schedule(ev, NORMAL, delay)  # validates the delay
         return ev
 
     def event(self) -> Event:
         """A new pending :class:`Event`, for ``succeed``/``fail`` later."""
-        return Event(self)
+        ev = _Event()
+        ev.env = self
+        ev._cbs = _NOCB
+        ev._value = PENDING
+        ev._kind = K_EVENT
+        return ev
 
     def all_of(self, events: Iterable[Event]) -> AllOf:
         """Condition waiting for all *events*."""
@@ -565,7 +631,10 @@ class Environment:
         elif delay == 0 and priority == URGENT:
             self._urgent.append(event)
         else:
-            heappush(self._queue, (self._now + delay, priority, next(self._eid), event))
+            if delay == 0:
+                self._hot = True
+            self._seq = seq = self._seq + 1
+            heappush(self._queue, (self._now + delay, priority, seq, event))
 
     def peek(self) -> Any:
         """Time of the next scheduled event, or :data:`Infinity`."""
@@ -577,18 +646,21 @@ class Environment:
         # Next event in key order.  A FIFO event has a larger sequence number
         # than any heap entry with the same time and priority (those were
         # scheduled at an earlier time), so the heap goes first only if its
-        # head is at ``now`` with a priority not above the FIFO's.
+        # head is at ``now`` with a priority not above the FIFO's.  Such heap
+        # entries exist only after time advanced to ``now`` (timeouts have
+        # delay > 0) or after an exotic schedule(); ``_hot`` records that.
         queue = self._queue
         if self._urgent:
-            if queue and queue[0][0] == self._now and queue[0][1] <= URGENT:
+            if self._hot and queue and queue[0][0] == self._now and queue[0][1] <= URGENT:
                 return heappop(queue)[3]
             return self._urgent.popleft()
         if self._normal:
-            if queue and queue[0][0] == self._now and queue[0][1] <= NORMAL:
+            if self._hot and queue and queue[0][0] == self._now and queue[0][1] <= NORMAL:
                 return heappop(queue)[3]
             return self._normal.popleft()
         if queue:
             self._now, _, _, ev = heappop(queue)
+            self._hot = True
             return ev
         raise EmptySchedule()
 
@@ -598,8 +670,7 @@ class Environment:
         self._processed += 1
         cbs = ev._cbs
         ev._cbs = None
-        if ev._side:
-            _run_trigger(ev, ev._side)
+        _run_trigger(ev)
         if cbs.__class__ is list:
             self._run_callbacks(ev, cbs)
         elif cbs is not _NOCB:
@@ -614,7 +685,9 @@ class Environment:
         except StopSimulation:
             # Keep the callbacks not run yet; they run first when resumed.
             ev._cbs = cbs[cbs.index(cb) + 1:]
-            heappush(self._queue, (self._now, -1, next(self._eid), ev))
+            self._hot = True
+            self._seq = seq = self._seq + 1
+            heappush(self._queue, (self._now, -1, seq, ev))
             raise
 
     def run(self, until: Any = None) -> Any:
@@ -623,14 +696,15 @@ class Environment:
         processed (then its value is returned)."""
         if until is not None:
             if not isinstance(until, Event):
-                at = until if until.__class__ is int else _check_delay(until)
+                at = until if until.__class__ is int else _check_delay(until, "run(until=...)")
                 if at <= self._now:
                     raise ValueError(f"run(until={at}) must be later than the "
                                      f"current time now={self._now}")
-                until = Event(self)
+                until = self.event()
                 until._ok = True
                 until._value = None
-                heappush(self._queue, (at, URGENT, next(self._eid), until))
+                self._seq = seq = self._seq + 1
+                heappush(self._queue, (at, URGENT, seq, until))
             elif until._cbs is None:
                 return until.value
             until.callbacks.append(StopSimulation.callback)
@@ -666,31 +740,51 @@ class Environment:
         npop = normal.popleft
         nappend = normal.append
         now = self._now
-        n = 0
+        n = 0  # events processed here; added to _processed on the way out
         try:
             while True:
+                # Pick the next event: the order rule of _pop(), inlined.
                 if urgent:
-                    if queue and queue[0][0] == now and queue[0][1] <= URGENT:
+                    if self._hot and queue and queue[0][0] == now and queue[0][1] <= URGENT:
                         ev = heappop(queue)[3]
                     else:
                         ev = upop()
                 elif normal:
-                    if queue and queue[0][0] == now and queue[0][1] <= NORMAL:
+                    if not self._hot:
+                        ev = npop()
+                    elif queue and queue[0][0] == now and queue[0][1] <= NORMAL:
                         ev = heappop(queue)[3]
                     else:
+                        self._hot = bool(queue) and queue[0][0] == now
                         ev = npop()
                 elif queue:
                     now, _, _, ev = heappop(queue)
                     self._now = now
+                    self._hot = True
                 else:
                     return
                 n += 1
                 proc = ev._cbs
                 ev._cbs = None
-                side = ev._side
-                if side:
+                # The resource trigger first (SimPy's callbacks[0]); Store's
+                # is inlined, being the hot case (Store._trigger_get/_put).
+                kind = ev._kind
+                if kind >= K_PUT:
                     res = ev.resource
-                    if side == 1:
+                    if kind == K_PUT:
+                        if res.get_queue and res.items:
+                            g = res.get_queue.popleft()
+                            g._ok = True
+                            g._value = res.items.popleft()
+                            nappend(g)
+                    elif kind == K_GET:
+                        if res.put_queue and len(res.items) < res._capacity:
+                            g = res.put_queue.popleft()
+                            res.items.append(g.item)
+                            g._ok = True
+                            g._value = None
+                            nappend(g)
+                    elif kind & 1:
                         if res.get_queue:
                             res._trigger_get()
                     elif res.put_queue:
@@ -704,24 +798,26 @@ class Environment:
                 # Process._resume(proc, ev) inlined, with the fast path.  No
                 # failure check afterwards: a process defuses what it gets.
                 self._active_proc = proc
-                gen = proc._generator
+                send = proc._send
                 while True:
                     try:
                         if ev._ok:
-                            ev = gen.send(ev._value)
+                            ev = send(ev._value)
                         else:
                             ev._defused = True
-                            ev = gen.throw(ev._value)
+                            ev = proc._generator.throw(ev._value)
                     except StopIteration as stop:
                         proc._ok = True
                         proc._value = stop.value
                         nappend(proc)
+                        ev = None  # SimPy: an ended process has no target
                         break
                     except BaseException as exc:
                         proc._ok = False
                         proc._defused = False
                         proc._value = exc
                         nappend(proc)
+                        ev = None  # SimPy: an ended process has no target
                         break
                     try:
                         cbs = ev._cbs
@@ -732,24 +828,39 @@ class Environment:
                             ev._cbs = proc
                             break
                         if normal:
-                            if normal[0] is not ev or (
-                                    queue and queue[0][0] == now and queue[0][1] <= NORMAL):
+                            if normal[0] is not ev or (self._hot and queue and
+                                    queue[0][0] == now and queue[0][1] <= NORMAL):
                                 ev._cbs = proc
                                 break
                             npop()
                         elif queue and queue[0][3] is ev:
                             now = heappop(queue)[0]
                             self._now = now
+                            self._hot = True
                         else:
                             ev._cbs = proc
                             break
-                        # Process ev here, exactly as the loop would.
+                        # Process ev here, exactly as the loop would (the
+                        # trigger code is repeated: a call would cost more).
                         n += 1
                         ev._cbs = None
-                        side = ev._side
-                        if side:
+                        kind = ev._kind
+                        if kind >= K_PUT:
                             res = ev.resource
-                            if side == 1:
+                            if kind == K_PUT:
+                                if res.get_queue and res.items:
+                                    g = res.get_queue.popleft()
+                                    g._ok = True
+                                    g._value = res.items.popleft()
+                                    nappend(g)
+                            elif kind == K_GET:
+                                if res.put_queue and len(res.items) < res._capacity:
+                                    g = res.put_queue.popleft()
+                                    res.items.append(g.item)
+                                    g._ok = True
+                                    g._value = None
+                                    nappend(g)
+                            elif kind & 1:
                                 if res.get_queue:
                                     res._trigger_get()
                             elif res.put_queue:

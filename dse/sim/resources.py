@@ -1,73 +1,73 @@
 """Store and Resource with SimPy's semantics, specialised for speed.
 
-SimPy implements both on a generic base: a request joins a queue, the
-*head* of the queue is tried once at creation, and when a request event is
+SimPy implements both on a generic base: a request joins a queue and the
+*head* of that queue is tried once, at creation; when a request event is
 processed it tries the head of the opposite queue (a processed get lets a
 blocked putter in, a processed put feeds a waiting getter, a processed
 release grants a waiting request).  Only the head is ever tried, once per
-trigger, so a blocked request waits its FIFO turn.  The code below performs
-the same steps at the same moments, inlined, which is why the timelines are
-identical; ``items`` and the queues are deques so that FIFO pops are O(1).
+trigger, so blocked requests are served in FIFO order.  The code below does
+the same steps at the same moments, inlined; the trigger on processing is run
+by the event loop from the request's kind (see ``core``).  ``items`` and the
+queues are deques so that FIFO pops are O(1).
+
+Requests are plain kernel events (one class, for speed); ``StorePut``,
+``StoreGet``, ``Request`` and ``Release`` are their kinds, for ``isinstance``.
 """
 
 from __future__ import annotations
 
 from collections import deque
-from typing import Any, Optional
+from typing import Any
 
-from .core import _NOCB, PENDING, Environment, Event, Infinity
+from .core import (_NOCB, K_GET, K_PUT, K_RELEASE, K_REQUEST, PENDING,
+                   Environment, Event, Infinity, _Event, _Kind)
 
 __all__ = ["Store", "StorePut", "StoreGet", "Resource", "Request", "Release"]
 
-_new = object.__new__
+
+class _RequestKind(_Kind):
+    """Kinds made only by their resource's methods."""
+
+    def __call__(cls, *args: Any, **kwargs: Any) -> Any:
+        raise TypeError(f"{cls.__name__} events are made by {cls._maker}")
 
 
-class StorePut(Event):
-    """Request to put ``item`` into a :class:`Store`; triggers once it is in."""
+class StorePut(metaclass=_RequestKind):
+    """Kind of ``Store.put(item)`` events; they trigger once ``item`` is in."""
 
-    __slots__ = ("resource", "item")
-    _side = 1  # when processed: the store's _trigger_get() (see core.Event)
-
-    def __enter__(self) -> "StorePut":
-        return self
-
-    def __exit__(self, exc_type, exc, tb) -> None:
-        self.cancel()
-
-    def cancel(self) -> None:
-        """Withdraw the request if it has not been granted yet."""
-        if self._value is PENDING:
-            self.resource.put_queue.remove(self)
+    _code = K_PUT
+    _maker = "Store.put(item)"
 
 
-class StoreGet(Event):
-    """Request to take the oldest item of a :class:`Store`; its value is the item."""
+class StoreGet(metaclass=_RequestKind):
+    """Kind of ``Store.get()`` events; their value is the item taken."""
 
-    __slots__ = ("resource",)
-    _side = 2  # when processed: the store's _trigger_put()
+    _code = K_GET
+    _maker = "Store.get()"
 
-    def __enter__(self) -> "StoreGet":
-        return self
 
-    def __exit__(self, exc_type, exc, tb) -> None:
-        self.cancel()
+class Request(metaclass=_RequestKind):
+    """Kind of ``Resource.request()`` events; they trigger when granted."""
 
-    def cancel(self) -> None:
-        """Withdraw the request if it has not been granted yet."""
-        if self._value is PENDING:
-            self.resource.get_queue.remove(self)
+    _code = K_REQUEST
+    _maker = "Resource.request()"
+
+
+class Release(metaclass=_RequestKind):
+    """Kind of ``Resource.release(req)`` events; they trigger at once."""
+
+    _code = K_RELEASE
+    _maker = "Resource.release(request)"
 
 
 class Store:
     """FIFO store of up to *capacity* items (unbounded by default).
 
-    ``put(item)`` and ``get()`` return events; a put blocks while the store is
-    full, a get while it is empty, and waiting requests are served in FIFO
-    order.
+    ``put(item)`` and ``get()`` return events; a put waits while the store is
+    full, a get while it is empty; waiting requests are served in FIFO order.
     """
 
-    __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue",
-                 "_sched")
+    __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue", "_sched")
 
     def __init__(self, env: Environment, capacity: Any = Infinity) -> None:
         if capacity <= 0:
@@ -84,16 +84,18 @@ class Store:
         """Maximum number of items."""
         return self._capacity
 
-    def put(self, item: Any) -> StorePut:
+    def put(self, item: Any) -> Event:
         """Request to put *item*; the event triggers once it is stored."""
-        ev = _new(StorePut)
+        ev = _Event()
         ev.env = self._env
         ev._cbs = _NOCB
-        ev._value = PENDING
+        ev._kind = K_PUT
         ev.resource = self
         ev.item = item
-        if self.put_queue:
-            self.put_queue.append(ev)
+        pq = self.put_queue
+        if pq:
+            ev._value = PENDING
+            pq.append(ev)
             self._trigger_put()
         elif len(self.items) < self._capacity:
             self.items.append(item)
@@ -101,29 +103,33 @@ class Store:
             ev._value = None
             self._sched(ev)
         else:
-            self.put_queue.append(ev)
+            ev._value = PENDING
+            pq.append(ev)
         return ev
 
-    def get(self) -> StoreGet:
+    def get(self) -> Event:
         """Request the oldest item; the event's value is the item."""
-        ev = _new(StoreGet)
+        ev = _Event()
         ev.env = self._env
         ev._cbs = _NOCB
-        ev._value = PENDING
+        ev._kind = K_GET
         ev.resource = self
-        if self.get_queue:
-            self.get_queue.append(ev)
+        gq = self.get_queue
+        if gq:
+            ev._value = PENDING
+            gq.append(ev)
             self._trigger_get()
         elif self.items:
             ev._ok = True
             ev._value = self.items.popleft()
             self._sched(ev)
         else:
-            self.get_queue.append(ev)
+            ev._value = PENDING
+            gq.append(ev)
         return ev
 
-    def _trigger_put(self, event: Optional[Event] = None) -> None:
-        # SimPy's _trigger_put: try the head of the put queue, once.
+    def _trigger_put(self) -> None:
+        """SimPy's _trigger_put: try the head of the put queue, once."""
         pq = self.put_queue
         if pq and len(self.items) < self._capacity:
             ev = pq.popleft()
@@ -132,8 +138,8 @@ class Store:
             ev._value = None
             self._sched(ev)
 
-    def _trigger_get(self, event: Optional[Event] = None) -> None:
-        # SimPy's _trigger_get: try the head of the get queue, once.
+    def _trigger_get(self) -> None:
+        """SimPy's _trigger_get: try the head of the get queue, once."""
         gq = self.get_queue
         if gq and self.items:
             ev = gq.popleft()
@@ -142,45 +148,13 @@ class Store:
             self._sched(ev)
 
 
+class Resource:
+    """*capacity* usage slots shared by processes, granted in FIFO order.
 
-
-class Request(Event):
-    """Request for a slot of a :class:`Resource`; triggers when granted.
-
-    As a context manager (``with res.request() as req: yield req``) it is
-    cancelled or released when the block exits.
+    ``with res.request() as req: yield req`` holds a slot for the block.
     """
 
-    __slots__ = ("resource", "usage_since")
-    _side = 1  # when processed: the resource's _trigger_get()
-
-    def __enter__(self) -> "Request":
-        return self
-
-    def __exit__(self, exc_type, exc, tb) -> None:
-        self.cancel()
-        # Like SimPy: do not release during generator clean-up.
-        if exc_type is not GeneratorExit:
-            self.resource.release(self)
-
-    def cancel(self) -> None:
-        """Withdraw the request if it has not been granted yet."""
-        if self._value is PENDING:
-            self.resource.put_queue.remove(self)
-
-
-class Release(Event):
-    """Release of a :class:`Request`'s slot; triggers at once."""
-
-    __slots__ = ("resource", "request")
-    _side = 2  # when processed: the resource's _trigger_put()
-
-
-class Resource:
-    """*capacity* usage slots shared by processes, granted in FIFO order."""
-
-    __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue",
-                 "_sched")
+    __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue", "_sched")
 
     def __init__(self, env: Environment, capacity: int = 1) -> None:
         if capacity <= 0:
@@ -207,31 +181,34 @@ class Resource:
         """Number of slots in use."""
         return len(self.users)
 
-    def request(self) -> Request:
+    def request(self) -> Event:
         """Ask for a slot; the event triggers when it is granted."""
-        ev = _new(Request)
+        ev = _Event()
         ev.env = self._env
         ev._cbs = _NOCB
         ev._value = PENDING
+        ev._kind = K_REQUEST
         ev.resource = self
         ev.usage_since = None
         self.put_queue.append(ev)
         self._trigger_put()
         return ev
 
-    def release(self, request: Request) -> Release:
+    def release(self, request: Event) -> Event:
         """Give back *request*'s slot (a no-op if it holds none)."""
-        ev = _new(Release)
+        ev = _Event()
         ev.env = self._env
         ev._cbs = _NOCB
         ev._value = PENDING
+        ev._kind = K_RELEASE
         ev.resource = self
-        ev.request = request
+        ev.item = request
         self.get_queue.append(ev)
         self._trigger_get()
         return ev
 
-    def _trigger_put(self, event: Optional[Event] = None) -> None:
+    def _trigger_put(self) -> None:
+        """Grant the oldest waiting request if a slot is free."""
         pq = self.put_queue
         if pq and len(self.users) < self._capacity:
             ev = pq.popleft()
@@ -241,16 +218,15 @@ class Resource:
             ev._value = None
             self._sched(ev)
 
-    def _trigger_get(self, event: Optional[Event] = None) -> None:
+    def _trigger_get(self) -> None:
+        """Perform the oldest pending release (always succeeds)."""
         gq = self.get_queue
         if gq:
             ev = gq.popleft()
             try:
-                self.users.remove(ev.request)
+                self.users.remove(ev.item)
             except ValueError:
-                pass  # releasing twice or a request never granted: allowed
+                pass  # releasing twice, or a request never granted: allowed
             ev._ok = True
             ev._value = None
             self._sched(ev)
-
-
