@@ -19,8 +19,20 @@ def _scene(data, source: str, path: Path) -> None:
     validate(SceneConfig, data, source)
 
 
+def _sweep(data, source: str, path: Path) -> None:
+    from .sweep.spec import check_sweep_data   # expands and validates every point
+    check_sweep_data(data, source, path)
+
+
+def _calibration(data, source: str, path: Path) -> None:
+    from .calibrate.problem import build_problem   # checks every observation's machine
+    from .config.calibration import calibration_from_data
+    build_problem(calibration_from_data(data, source, path), evaluate=False)
+
+
 #: kind -> validator(data, source, path); later issues register sweeps and calibrations.
-VALIDATORS = {"machine": _machine, "scene": _scene}
+VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
+              "calibration": _calibration}
 
 
 def validate_file(path: str | Path) -> str:

@@ -1,0 +1,57 @@
+"""``dse calibrate``: Bayesian calibration of model parameters from measurements (emcee)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+#: Exit status of a run whose chain did not converge (no posterior is reported).
+EXIT_NOT_CONVERGED = 3
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "calibrate", help="fit model parameters to measurements (Bayesian, emcee)",
+        description="Sample the posterior of the free parameters of a calibration file "
+                    "(priors, observations, fidelity, walkers, steps, seed) with emcee, check "
+                    "convergence and write the chain, summary.json, summary.md, a corner plot "
+                    "and posterior-predictive bands under --out. Exit status: 0 converged; "
+                    "2 bad input; 3 not converged (no summary is written; the message says "
+                    "what to change).")
+    p.add_argument("file", help="calibration YAML file (e.g. sweeps/calibrate/*.yaml)")
+    p.add_argument("--out", default=None,
+                   help="output folder (default: reports/calibrate/NAME, NAME the file's name)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="worker processes for the log-probability evaluations (default 1: in "
+                        "this process; more pays off only for the event tier)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="evaluate on a Dask scheduler (tcp://HOST:PORT) instead")
+    p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..calibrate import calibrate
+    from ..calibrate.executor import executor_map
+    from ..calibrate.report import refusal_message
+    from ..config.calibration import load_calibration
+    from ..io.calibration_out import write_calibration
+    cal = load_calibration(args.file)
+    out = Path(args.out) if args.out else Path("reports") / "calibrate" / cal.name
+    progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
+    with executor_map(args.jobs, args.scheduler) as map_fn:
+        outcome = calibrate(cal, map_fn=map_fn, progress=progress)
+    paths = write_calibration(outcome, out)
+    if not outcome.converged:
+        print(f"error: {refusal_message(outcome)}", file=sys.stderr)
+        print(f"(diagnostics and the chain are in {out}; no summary was written)",
+              file=sys.stderr)
+        return EXIT_NOT_CONVERGED
+    width = max(len(k) for k in outcome.problem.keys)
+    print(f"{'parameter':<{width}}  {'median':>12}  90 % interval")
+    for key in outcome.problem.keys:
+        s = outcome.summary[key]
+        print(f"{key:<{width}}  {s['median']:>12.6g}  [{s['q05']:.6g}, {s['q95']:.6g}]")
+    for p in paths:
+        print(p)
+    return 0

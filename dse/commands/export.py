@@ -1,0 +1,41 @@
+"""``dse export``: a sweep's results table as CSV (or Parquet, with pyarrow)."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    p = sub.add_parser("export", help="export sweep results to CSV or Parquet",
+                       description="Write the points table of a sweep's DIR/results.sqlite, "
+                                   "one row per point in index order, for pandas and friends.")
+    p.add_argument("dir", metavar="DIR", help="a sweep's results folder (or its results.sqlite)")
+    p.add_argument("--csv", metavar="FILE", help="write CSV here")
+    p.add_argument("--parquet", metavar="FILE", help="write Parquet here (needs pyarrow)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from pathlib import Path
+
+    from ..errors import InputError
+    from ..sweep.export import export_csv, export_parquet
+    from ..sweep.store import Store
+    if not args.csv and not args.parquet:
+        raise InputError("nothing to write", source="command line",
+                         fix="give --csv FILE and/or --parquet FILE")
+    if args.parquet:
+        import importlib.util
+        if importlib.util.find_spec("pyarrow") is None:   # refuse before writing anything
+            raise InputError("Parquet needs pyarrow, which is not installed",
+                             source="--parquet", value=args.parquet,
+                             fix="pip install pyarrow, or use --csv")
+    store = Store.open_existing(Path(args.dir))
+    try:
+        if args.csv:
+            n = export_csv(store, Path(args.csv))
+            print(f"{args.csv}: {n} rows")
+        if args.parquet:
+            n = export_parquet(store, Path(args.parquet))
+            print(f"{args.parquet}: {n} rows")
+    finally:
+        store.close()
+    return 0

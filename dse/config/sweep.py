@@ -1,0 +1,207 @@
+"""The sweep file (``sweeps/*.yaml``) as typed, frozen objects.
+
+A sweep names a base machine model, optional scenes, and axes over machine
+config keys; a design turns the axes into points.  Only the *shape* of the
+file is checked here (keys, types, which keys go together); whether each
+point is a valid machine is checked by ``dse.sweep.spec`` when the points are
+expanded, before anything runs.  ``docs/sweeps.md`` documents every key.
+"""
+
+from __future__ import annotations
+
+import difflib
+import typing
+from typing import Annotated, Any, Literal, Optional, Union
+
+from pydantic import Discriminator, Field, Tag, model_validator
+
+from .base import Node, Rule, _node_classes
+from .machine import MachineConfig
+
+__all__ = ["SweepConfig", "RangeAxis", "SWEEP_SCHEMA_VERSION", "DESIGNS", "SAMPLED_DESIGNS",
+           "OUTPUTS", "MAX_POINTS", "machine_leaf", "leaf_kind", "machine_leaves"]
+
+SWEEP_SCHEMA_VERSION = 1
+DESIGNS = ("grid", "zip", "random", "lhs", "sobol")
+#: Designs that draw ``samples`` points from the unit cube with ``seed``.
+SAMPLED_DESIGNS = ("random", "lhs", "sobol")
+OUTPUTS = ("timing", "image", "image_error")
+#: More candidate points than this is surely a mistake (and would take hours to validate).
+MAX_POINTS = 10_000_000
+
+Scalar = Union[bool, int, float, str, None]
+
+
+def machine_leaf(path: str) -> Any:
+    """The annotation of the machine config leaf at dotted ``path``, or None if there is none."""
+    cls: type[Node] = MachineConfig
+    parts = path.split(".")
+    for depth, part in enumerate(parts):
+        field = cls.model_fields.get(part)
+        if field is None:
+            return None
+        nodes = _node_classes(field.annotation)
+        if depth == len(parts) - 1:
+            return None if nodes else field.annotation
+        if not nodes:
+            return None
+        cls = nodes[0]
+    return None
+
+
+def machine_leaves() -> list[str]:
+    """Every leaf key of the machine config, dotted (``memory.cycle_ns``, ...)."""
+    out: list[str] = []
+
+    def walk(cls: type[Node], prefix: str) -> None:
+        for name, field in cls.model_fields.items():
+            nodes = _node_classes(field.annotation)
+            if nodes:
+                walk(nodes[0], f"{prefix}{name}.")
+            else:
+                out.append(prefix + name)
+    walk(MachineConfig, "")
+    return out
+
+
+def leaf_kind(annotation: Any) -> str:
+    """'int', 'float', 'bool', 'str' or 'choice' (a Literal) for a leaf annotation."""
+    args = [a for a in typing.get_args(annotation) if a is not type(None)]
+    if typing.get_origin(annotation) is Literal:
+        return "choice"
+    if typing.get_origin(annotation) is Union and len(args) == 1:
+        return leaf_kind(args[0])
+    for kind, typ in (("bool", bool), ("int", int), ("float", float), ("str", str)):
+        if annotation is typ:
+            return kind
+    return "other"
+
+
+def unknown_key_rule(key: str) -> str:
+    """The message for a key that is not a machine config leaf, with the closest matches."""
+    close = difflib.get_close_matches(key, machine_leaves(), n=3, cutoff=0.6)
+    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
+
+
+class RangeAxis(Node):
+    """A numeric range: ``{from: A, to: B, steps: K, scale: linear | log}``.
+
+    ``steps`` values from A to B inclusive (both ends exact).  Without ``steps``
+    the range is continuous: only the sampled designs (random, lhs, sobol) can
+    use it.  For an integer config key the values are rounded to integers.
+    """
+    from_: float = Field(alias="from")
+    to: float
+    steps: Optional[int] = Field(None, ge=1, le=MAX_POINTS)
+    scale: Literal["linear", "log"] = "linear"
+
+    @model_validator(mode="after")
+    def _check(self) -> "RangeAxis":
+        if self.scale == "log" and not (self.from_ > 0 and self.to > 0):
+            raise Rule("from" if self.from_ <= 0 else "to",
+                       self.from_ if self.from_ <= 0 else self.to,
+                       "must be > 0 for scale: log")
+        if self.steps == 1 and self.from_ != self.to:
+            raise Rule("steps", 1, "steps: 1 gives one value, so from and to must be equal")
+        return self
+
+
+def _axis_form(value: Any) -> str:
+    # A mapping is a range, anything else a list of values.  The tag names are ones
+    # dse.config.base drops from error paths, so errors read axes.KEY.from, not axes.KEY.dict.
+    return "dict" if isinstance(value, (dict, RangeAxis)) else "list[values]"
+
+
+#: An axis: a list of values, or a range mapping (errors come from the form used only).
+AxisSpec = Annotated[Union[Annotated[list[Scalar], Tag("list[values]")],
+                           Annotated[RangeAxis, Tag("dict")]], Discriminator(_axis_form)]
+
+
+class SweepConfig(Node):
+    """A whole sweep file."""
+    schema_version: int = Field(SWEEP_SCHEMA_VERSION, ge=1, le=SWEEP_SCHEMA_VERSION)
+    name: str = "sweep"
+    description: str = ""
+    model: Optional[str] = Field(None, description="base machine model, relative to the sweep "
+                                                   "file (default: the built-in defaults)")
+    scenes: Optional[list[str]] = Field(
+        None, min_length=1, description="scene files relative to the sweep file, or 'standard' "
+                                        "for the built-in view (default: [standard])")
+    design: Literal["grid", "zip", "random", "lhs", "sobol"] = "grid"
+    samples: Optional[int] = Field(None, ge=1, le=MAX_POINTS,
+                                   description="points drawn by random, lhs and sobol")
+    seed: Optional[int] = Field(None, ge=0, le=2**63 - 1)
+    axes: dict[str, AxisSpec]
+    derived: dict[str, Union[bool, int, float, str]] = Field(
+        default_factory=dict, description="key -> expression (or constant), in order")
+    constraints: list[str] = Field(default_factory=list,
+                                   description="expressions; a point is kept when all are true")
+    fidelity: str = "analytic"
+    outputs: list[Literal["timing", "image", "image_error"]] = Field(["timing"], min_length=1)
+    executor: Optional[str] = Field(None, description="local | serial | a dask scheduler "
+                                                      "address (tcp://HOST:PORT)")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _axis_shapes(cls, data: Any) -> Any:
+        # Clearer messages than the union's for the two common slips.
+        axes = data.get("axes") if isinstance(data, dict) else None
+        for key, value in (axes.items() if isinstance(axes, dict) else ()):
+            if not isinstance(value, (list, dict)):
+                raise Rule(f"axes.{key}", value, "must be a list of values or a range "
+                           "{from: A, to: B, steps: K, scale: linear | log}")
+            for i, v in enumerate(value if isinstance(value, list) else ()):
+                if isinstance(v, (list, dict)):
+                    raise Rule(f"axes.{key}[{i}]", v, "must be a number, a string, true/false "
+                               "or null")
+        return data
+
+    @model_validator(mode="after")
+    def _check(self) -> "SweepConfig":
+        sampled = self.design in SAMPLED_DESIGNS
+        if sampled and self.samples is None:
+            raise Rule("samples", None, f"is required with design: {self.design}")
+        if sampled and self.seed is None:
+            raise Rule("seed", None, f"is required with design: {self.design} (so the points "
+                       "are reproducible)")
+        if not sampled and self.samples is not None:
+            raise Rule("samples", self.samples, f"belongs to the sampled designs "
+                       f"({', '.join(SAMPLED_DESIGNS)}), not design: {self.design}")
+        if sampled and not self.axes:
+            raise Rule("axes", {}, f"design: {self.design} needs at least one axis")
+        for key, axis in self.axes.items():
+            ann = machine_leaf(key)
+            if ann is None:
+                raise Rule(f"axes.{key}", None, unknown_key_rule(key))
+            if isinstance(axis, list) and not axis:
+                raise Rule(f"axes.{key}", [], "needs at least one value")
+            if isinstance(axis, RangeAxis):
+                if leaf_kind(ann) not in ("int", "float"):
+                    raise Rule(f"axes.{key}", None, f"is a {leaf_kind(ann)} key, so it takes a "
+                               "list of values, not a numeric range")
+                if axis.steps is None and not sampled:
+                    raise Rule(f"axes.{key}.steps", None, f"is required with design: "
+                               f"{self.design} (only random, lhs and sobol sample a "
+                               "continuous range)")
+        if self.design == "zip" and self.axes:
+            lengths = {k: (len(a) if isinstance(a, list) else a.steps)
+                       for k, a in self.axes.items()}
+            first = next(iter(lengths))
+            for key, length in lengths.items():
+                if length != lengths[first]:
+                    raise Rule(f"axes.{key}", None, f"has {length} values but axes.{first} has "
+                               f"{lengths[first]}; design: zip needs axes of equal length")
+        for key in self.derived:
+            if machine_leaf(key) is None:
+                raise Rule(f"derived.{key}", None, unknown_key_rule(key))
+            if key in self.axes:
+                raise Rule(f"derived.{key}", None, "is also an axis; a key is either swept or "
+                           "derived, not both")
+        if len(set(self.outputs)) != len(self.outputs):
+            raise Rule("outputs", list(self.outputs), "lists an output twice")
+        if self.executor is not None and self.executor not in ("local", "serial") \
+                and "://" not in self.executor:
+            raise Rule("executor", self.executor, "must be local, serial or a dask scheduler "
+                       "address such as tcp://127.0.0.1:8786")
+        return self
