@@ -14,16 +14,19 @@ from pathlib import Path
 from .config.machine import MachineConfig
 from .config.scene import SceneConfig
 from .errors import InputError
-from .geometry.raysetup import dispatch_mask
+from .geometry.raysetup import screen_mask
 from .machine.assemble import simulate_event
 from .machine.raystream import RayStream, full_stream, stream_from_mask
 from .machine.timing import machine_timing
 from .result import TimingResult
 from .scenes import SceneGeometry, scene_geometry, standard_scene
 
-__all__ = ["FIDELITIES", "ray_stream", "resolve_geometry", "simulate", "MAX_SCREEN_PIXELS"]
+__all__ = ["FIDELITIES", "TIERS", "ray_stream", "resolve_geometry", "simulate", "run_tier",
+           "MAX_SCREEN_PIXELS"]
 
-FIDELITIES = ("event", "analytic")
+FIDELITIES = ("event", "analytic", "vector", "sampled", "auto")
+#: The tiers ``auto`` may choose among (``allow``), cheapest first.
+TIERS = ("analytic", "vector", "sampled", "event")
 #: Largest screen whose ray stream is built in memory (a 1-byte mask and an
 #: 8-byte gap per pixel at most): 2^26 pixels ~ 0.6 GB.
 MAX_SCREEN_PIXELS = 1 << 26
@@ -48,25 +51,56 @@ def ray_stream(cfg: MachineConfig, geom: SceneGeometry) -> RayStream:
                          key="screen.width", value=w)
     if not cfg.rdp.culling:
         return full_stream(pixels)
-    return stream_from_mask(dispatch_mask(geom.camera, w, h, geom.dims, True))
+    return stream_from_mask(screen_mask(geom.camera, w, h, geom.dims, True))
 
 
 def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: str = "event",
-             source: str = "(scene)", base_dir: Path | None = None, kernel=None) -> TimingResult:
-    """Frame timing of machine ``cfg`` on ``scene`` (standard view when None)."""
+             source: str = "(scene)", base_dir: Path | None = None, kernel=None,
+             allow: tuple[str, ...] | None = None, seed: int = 0) -> TimingResult:
+    """Frame timing of machine ``cfg`` on ``scene`` (standard view when None).
+
+    ``fidelity`` is one of FIDELITIES; ``auto`` picks the cheapest tier exact
+    for ``cfg`` among ``allow`` (default: all of TIERS).  ``seed`` drives the
+    sampled tier's draw (the same seed gives the same result).
+    """
     if fidelity not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source="--fidelity",
                          value=fidelity)
+    if allow is not None:
+        bad = [t for t in allow if t not in TIERS]
+        if bad or not allow:
+            raise InputError(f"must list one or more of {', '.join(TIERS)}", source="--allow",
+                             value=",".join(allow))
     t0 = time.perf_counter()
     geom = resolve_geometry(cfg, scene, source, base_dir)
     stream = ray_stream(cfg, geom)
     timing = machine_timing(cfg)
-    if fidelity == "analytic":
-        from .tiers.analytic import simulate_analytic
-        result = simulate_analytic(timing, stream)
-    else:
-        result = simulate_event(timing, stream, kernel=kernel)
+    result = run_tier(fidelity, timing, stream, kernel=kernel, allow=allow, seed=seed)
     from dataclasses import replace
     return replace(result, wall_s=time.perf_counter() - t0,
                    extra={**result.extra, "scene": geom.name,
                           "volume_dims": list(geom.dims)})
+
+
+def run_tier(fidelity: str, timing, stream: RayStream, *, kernel=None,
+             allow: tuple[str, ...] | None = None, seed: int = 0) -> TimingResult:
+    """One tier on a machine timing and a ray stream (no geometry, no files)."""
+    from dataclasses import replace
+    if fidelity == "auto":
+        from .tiers.choose import choose_tier
+        tier, why = choose_tier(timing, stream.pixels, stream.dispatched,
+                                tuple(allow) if allow else TIERS)
+        result = run_tier(tier, timing, stream, kernel=kernel, seed=seed)
+        return replace(result, why=f"{why}; {result.why}" if result.why else why,
+                       extra={**result.extra, "requested_fidelity": "auto"})
+    if fidelity == "analytic":
+        from .tiers.analytic import simulate_analytic
+        return simulate_analytic(timing, stream)
+    if fidelity == "vector":
+        from .tiers.vector import simulate_vector
+        return simulate_vector(timing, stream)
+    if fidelity == "sampled":
+        import numpy as np
+        from .tiers.sampled import simulate_sampled
+        return simulate_sampled(timing, stream, np.random.default_rng(seed), kernel=kernel)
+    return simulate_event(timing, stream, kernel=kernel)

@@ -1,32 +1,53 @@
-"""``dse reproduce``: the paper's headline figure, derived by the event model.
+"""``dse reproduce``: the paper's claims, derived by the model, as a full report.
 
-Computes (pure library calls) and then writes ``reproduce.md`` and
-``results.json`` under the output folder (atomically: a temp file renamed).
+Computes (library calls only; :func:`compute_reproduction`), then writes
+``reproduce.md``, ``index.html`` (self-contained), ``figures/`` and
+``results.json`` under the output folder, each file atomically.  The same
+model gives byte-identical files: no wall time or date is written.
+
+Which tier computes what (all exact where used; docs/tiers.md):
+
+* the headline (full screen) and the standard view with culling: the event
+  model, cross-checked by the closed form;
+* the n x memory-cycle table: the vector tier (exact for every
+  configuration), cross-checked by the closed form everywhere and by the
+  event model at the table's four corners;
+* the fine grid behind the figures, and the scenes and interpolation
+  variants: the closed form where ``analytic_exact`` says it is exact, else
+  the vector tier.
 """
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
 import json
-import os
-import tempfile
 import time
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Optional
 
 from . import __version__
-from .api import simulate
-from .config.load import load_machine
+from .api import ray_stream, resolve_geometry, run_tier, simulate
+from .config.load import load_machine, load_scene
 from .config.machine import MachineConfig
-from .machine.timing import vcp_depth
-from .report.text import fmt_time
+from .errors import InputError
+from .machine.timing import machine_timing, vcp_depth
+from .sweep.identity import canonical_json, sha256_hex
+from .sweep.metrics import flatten_metrics
+from .tiers.analytic import analytic_exact
 
 __all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
-           "CYCLES_NS", "SIZES_N", "PAPER_FRAME_S"]
+           "CYCLES_NS", "SIZES_N", "FINE_CYCLES_NS", "PAPER_FRAME_S", "PAPER_PIXELS",
+           "SCENES_DIR"]
 
 CYCLES_NS = (25, 50, 100, 150, 190)
 SIZES_N = (64, 128, 256, 512)
+#: The figures' memory cycles: every 5 ns from 25 to 190.
+FINE_CYCLES_NS = tuple(range(25, 191, 5))
 PAPER_FRAME_S = 25e-3
 PAPER_PIXELS = 250_000     # the paper's 1/4 Mpixel, read as 250,000
+#: The committed scenes (their files with a size known without reading a volume).
+SCENES_DIR = Path(__file__).resolve().parents[1] / "models" / "scenes"
 
 
 def _both(cfg: MachineConfig) -> dict:
@@ -37,9 +58,14 @@ def _both(cfg: MachineConfig) -> dict:
     return {"event": e, "analytic": a, "rel_diff": rel}
 
 
-def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | None = None) -> dict:
-    """All figures of the reproduction (event tier, cross-checked by the closed form)."""
-    say = progress or (lambda m: None)
+def _exact_tier(timing, stream) -> tuple[str, dict]:
+    """The closed form where it is exact, else the vector tier; (tier, result JSON)."""
+    exact, _why = analytic_exact(timing, stream.pixels, stream.dispatched)
+    tier = "analytic" if exact else "vector"
+    return tier, run_tier(tier, timing, stream).to_json()
+
+
+def _variant_maker(base: MachineConfig):
     data = base.model_dump(mode="json")
 
     def variant(**over) -> MachineConfig:
@@ -50,167 +76,223 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
         if "volume__n" in over:
             d["vmu"]["nodes"] = None
         return MachineConfig.model_validate_json(json.dumps(d))
+    return data, variant
 
+
+def _grid(variant, say) -> tuple[list, list, list, list]:
+    """The n x cycle table (vector + closed form), its event corners, and the fine grid."""
+    table, checks, fine, rows = [], [], [], []
+    corners = {(n, c) for n in (SIZES_N[0], SIZES_N[-1]) for c in (CYCLES_NS[0], CYCLES_NS[-1])}
+    for n in SIZES_N:
+        cfg_n = variant(volume__n=n, rdp__culling=True)
+        stream = ray_stream(cfg_n, resolve_geometry(cfg_n, None))
+        for c in CYCLES_NS:
+            say(f"n = {n}, memory cycle = {c} ns: vector tier and closed form ...")
+            timing = machine_timing(variant(volume__n=n, memory__cycle_ns=c, rdp__culling=True))
+            v = run_tier("vector", timing, stream).to_json()
+            a = run_tier("analytic", timing, stream).to_json()
+            rel = abs(v["frame_time_s"] - a["frame_time_s"]) / v["frame_time_s"]
+            table.append({"n": n, "cycle_ns": c, "vector": v, "analytic": a, "rel_diff": rel})
+            if (n, c) in corners:
+                say(f"n = {n}, memory cycle = {c} ns: event model (cross-check) ...")
+                e = run_tier("event", timing, stream).to_json()
+                checks.append({"n": n, "cycle_ns": c, "event_frame_time_s": e["frame_time_s"],
+                               "vector_frame_time_s": v["frame_time_s"],
+                               "equal": e["frame_time_s"] == v["frame_time_s"]})
+        say(f"n = {n}: fine grid of {len(FINE_CYCLES_NS)} memory cycles ...")
+        for c in FINE_CYCLES_NS:
+            cfg = variant(volume__n=n, memory__cycle_ns=c, rdp__culling=True)
+            tier, j = _exact_tier(machine_timing(cfg), stream)
+            fine.append({"n": n, "cycle_ns": c, "frame_time_s": j["frame_time_s"],
+                         "bottleneck": j["bottleneck"], "tier": tier})
+            rows.append(_store_row(len(rows), cfg, j, {"volume.n": n, "memory.cycle_ns": c}))
+    return table, checks, fine, rows
+
+
+def _store_row(index: int, cfg: MachineConfig, result: dict, values: dict) -> dict:
+    """A point in the sweep store's row format (so the sweep report's figures apply)."""
+    config_json = canonical_json(cfg.model_dump(mode="json"))
+    metrics = flatten_metrics(dict(result))
+    row = {"point_index": index, "config_hash": sha256_hex(config_json), "status": "done",
+           "frame_time_s": metrics.pop("frame_time_s"), "scene": "standard", "scene_index": 0,
+           "fidelity": metrics.get("tier", "analytic"), "outputs": "timing", "seed": 0,
+           "error": None, "wall_s": None, "tool_version": __version__,
+           "config_json": config_json}
+    row.update(values)
+    row.update(metrics)
+    return row
+
+
+def _scenes(variant, say) -> tuple[list, list]:
+    """Culling on the committed scenes whose size needs no volume file; (rows, skipped)."""
+    cfg_on, cfg_off = variant(rdp__culling=True), variant(rdp__culling=False)
+    timing = machine_timing(cfg_on)
+    out, skipped = [], []
+    files = sorted(SCENES_DIR.glob("*.yaml")) if SCENES_DIR.is_dir() else []
+    for f in files:
+        rel = f"models/scenes/{f.name}"
+        try:
+            scene = load_scene(f)
+        except InputError as exc:
+            skipped.append({"file": rel, "why": str(exc)})
+            continue
+        if scene.volume.path is not None:
+            skipped.append({"file": rel, "why": "its size is in a volume file"})
+            continue
+        say(f"scene {scene.name}: culling on and off ...")
+        geom = resolve_geometry(cfg_on, scene, str(f), f.parent)
+        on_stream = ray_stream(cfg_on, geom)
+        off_stream = ray_stream(cfg_off, geom)
+        tier, on = _exact_tier(timing, on_stream)
+        _, off = _exact_tier(machine_timing(cfg_off), off_stream)
+        out.append({"scene": scene.name, "file": rel, "dims": list(geom.dims),
+                    "rays_total": on["rays_total"], "rays_dispatched": on["rays_dispatched"],
+                    "culled_fraction": on["rays_culled"] / on["rays_total"],
+                    "frame_on_s": on["frame_time_s"], "frame_off_s": off["frame_time_s"],
+                    "bottleneck_on": on["bottleneck"], "tier": tier})
+    return out, skipped
+
+
+def _interpolation(variant, say) -> list:
+    """Discrete against continuous cost on the standard view (culling on)."""
+    cases = (("discrete", "discrete", False), ("continuous", "continuous", False),
+             ("continuous, split banks", "continuous", True),
+             ("paper's printed weights (bilinear_literal)", "bilinear_literal", False))
+    cfg0 = variant(rdp__culling=True)
+    stream = ray_stream(cfg0, resolve_geometry(cfg0, None))
+    out = []
+    for label, interp, split in cases:
+        say(f"interpolation: {label} ...")
+        timing = machine_timing(variant(rdp__culling=True, vmu__interpolation=interp,
+                                        vmu__split_banks=split))
+        tier, j = _exact_tier(timing, stream)
+        out.append({"variant": label, "interpolation": interp, "split_banks": split,
+                    "pvm_cycles_per_ray": timing.pvm_cycles_per_ray,
+                    "frame_time_s": j["frame_time_s"], "bottleneck": j["bottleneck"],
+                    "tier": tier})
+    return out
+
+
+def _trace(variant, say):
+    """The pipeline of the paper's machine on the standard view, traced ray by ray."""
+    from .report.replay import GANTT_RAYS
+    from .report.timeline import trace_window
+    say("pipeline timeline of the paper's machine (event model, traced) ...")
+    cfg = variant(rdp__culling=True)
+    stream = ray_stream(cfg, resolve_geometry(cfg, None))
+    timing = machine_timing(cfg)
+    mid = stream.dispatched // 2
+    return ((trace_window(timing, stream, 0, GANTT_RAYS), f"the first {GANTT_RAYS} rays"),
+            (trace_window(timing, stream, mid, GANTT_RAYS),
+             f"steady state: rays {mid:,} to {mid + GANTT_RAYS - 1:,} of {stream.dispatched:,} "
+             f"(labelled 0 to {GANTT_RAYS - 1})"))
+
+
+def _study(say) -> dict:
+    """The renderer's image study when this installation has it (else why not)."""
+    if importlib.util.find_spec("dse.render") is None or \
+            importlib.util.find_spec("dse.render.study") is None:
+        return {"status": "absent", "why": "this installation has no image study "
+                                           "(dse.render.study)"}
+    try:
+        mod = importlib.import_module("dse.render.study")
+        say("the renderer's image study ...")
+        data = mod.run_image_study(progress=say)
+        md = mod.study_markdown(data)
+        figs = list(mod.study_figures(data)) if hasattr(mod, "study_figures") else []
+    except Exception as exc:   # the report says what went wrong rather than crash
+        return {"status": "failed", "why": f"{type(exc).__name__}: {exc}"}
+    return {"status": "done", "data": data, "markdown": md, "figures": figs}
+
+
+def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | None = None,
+                         study: bool = True) -> dict:
+    """All figures of the reproduction (see the module docstring for the tiers).
+
+    Keys starting with ``_`` hold objects for the figures (traced windows,
+    store-format rows, the study's raw output), not written to results.json.
+    """
+    say = progress or (lambda m: None)
+    data, variant = _variant_maker(base)
     t0 = time.perf_counter()
     say("full-screen frame (culling off), event model ...")
     full = _both(variant(rdp__culling=False))
     say("standard view with culling, event model ...")
     culled = _both(variant(rdp__culling=True))
-    sweep = []
-    for n in SIZES_N:
-        for c in CYCLES_NS:
-            say(f"sweep: n = {n}, memory cycle = {c} ns ...")
-            r = _both(variant(volume__n=n, memory__cycle_ns=c, rdp__culling=True))
-            sweep.append({"n": n, "cycle_ns": c, **r})
+    table, checks, fine, rows = _grid(variant, say)
+    scenes, skipped = _scenes(variant, say)
+    interp = _interpolation(variant, say)
+    windows = _trace(variant, say)
+    st = _study(say) if study else {"status": "absent", "why": "not asked for"}
     say(f"done in {time.perf_counter() - t0:.1f} s")
     return {"tool_version": __version__, "machine": data, "full_screen": full,
-            "culled_standard_view": culled, "sweep": sweep,
-            "vcp_levels": vcp_depth(base.vmu_nodes, base.vcp.arity)}
+            "culled_standard_view": culled, "sweep": table, "event_checks": checks,
+            "fine_grid": fine, "scenes": scenes, "scenes_skipped": skipped,
+            "interpolation": interp,
+            "image_study": {k: v for k, v in st.items() if k in ("status", "why")},
+            "vcp_levels": vcp_depth(base.vmu_nodes, base.vcp.arity),
+            "_windows": windows, "_grid_rows": rows, "_study": st}
 
 
-def _limits_sentence(r: dict) -> str:
-    """Which other units limit the machine once the memory is fast enough (from the data)."""
-    others = {}
-    for p in r["sweep"]:
-        e = p["event"]
-        if e["bottleneck"] != "pvm":
-            u = e["units"][e["bottleneck"]]
-            others.setdefault((e["bottleneck"], u["interval_s"]), []).append(p["cycle_ns"])
-    if not others:
-        return "The memory (PVM) limits every case."
-    parts = [f"at {', '.join(str(c) for c in sorted(set(cycles)))} ns the {unit.upper()} "
-             f"({fmt_time(ii)} per ray) limits the machine"
-             for (unit, ii), cycles in sorted(others.items())]
-    return ("Where the memory is faster than another unit, that unit sets the pace: "
-            + "; ".join(parts) + ". A faster memory alone does not make a faster machine.")
+def reproduction_markdown(r: dict, bench: Optional[list] = None) -> str:
+    """The report as Markdown (the HTML page carries the same blocks)."""
+    from .report.markdown import to_markdown
+    from .report.reproduction import reproduction_document
+    return to_markdown(reproduction_document(r, bench=bench))
 
 
-def _ms(s: float) -> str:
-    return f"{s * 1e3:.6f} ms"
-
-
-def reproduction_markdown(r: dict) -> str:
-    """The report as Markdown (a later issue adds figures and HTML)."""
-    m = r["machine"]
-    fe, fa = r["full_screen"]["event"], r["full_screen"]["analytic"]
-    ce = r["culled_standard_view"]["event"]
-    cycle_s = m["memory"]["cycle_ns"] * 1e-9
-    pixels = m["screen"]["width"] * m["screen"]["height"]
-    lines = [
-        "# Reproducing Akashi et al.: 25 ms per frame",
-        "",
-        f"Generated by `dse reproduce` (dse {r['tool_version']}); every figure below is the "
-        "event model's (the discrete-event reference), cross-checked by the closed form.",
-        "",
-        "## The headline",
-        "",
-        f"The paper: {m['screen']['width']} x {m['screen']['height']} = 1/4 Mpixel, one pixel "
-        f"per {m['memory']['cycle_ns']:g} ns memory cycle, so 25 ms per frame.",
-        "",
-        "| quantity | value |",
-        "|---|---|",
-        f"| pixels on the screen | {pixels:,} |",
-        f"| rays dispatched (culling off) | {fe['rays_dispatched']:,} |",
-        f"| pixels x memory cycle | {pixels:,} x {m['memory']['cycle_ns']:g} ns = "
-        f"{_ms(pixels * cycle_s)} |",
-        f"| one ray's latency through the empty pipeline | {fmt_time(fe['latency_s'])} |",
-        f"| modelled frame, event model | {_ms(fe['frame_time_s'])} |",
-        f"| modelled frame, closed form | {_ms(fa['frame_time_s'])} "
-        f"(relative difference {r['full_screen']['rel_diff']:.1e}) |",
-        f"| initiation interval | {fmt_time(fe['initiation_interval_s'])} |",
-        f"| bottleneck | {fe['bottleneck']} |",
-        f"| paper's figure | {_ms(PAPER_FRAME_S)} |",
-        "",
-        f"**Why 26.2144 ms and not 25 ms.** 512 x 512 = {pixels:,} pixels, and "
-        f"{pixels:,} x 100 ns = {_ms(pixels * cycle_s)}. The paper writes the pixel count as "
-        f"1/4 Mpixel and multiplies as if 1/4 M were {PAPER_PIXELS:,} (decimal mega): "
-        f"{PAPER_PIXELS:,} x 100 ns = 25 ms, {(pixels / PAPER_PIXELS - 1) * 100:.2f} % short. "
-        "The machine itself needs one memory cycle per ray in the PVM, its slowest unit, so "
-        "the model's frame is (rays - 1) x 100 ns plus one ray's latency through the pipeline "
-        f"(RDP set-up, memory, LUT, the VCP tree's {r['vcp_levels']} levels, "
-        f"SP): {_ms(fe['frame_time_s'])}.",
-        "",
-        "## Ray culling on the standard view",
-        "",
-        "The standard view (docs/conventions.md) sees the whole 512^3 volume obliquely. The RDP "
-        "sends only the rays that meet the volume's box:",
-        "",
-        "| | rays dispatched | frame time | frames/s | bottleneck |",
-        "|---|---|---|---|---|",
-        f"| culling off | {fe['rays_dispatched']:,} | {_ms(fe['frame_time_s'])} | "
-        f"{fe['frames_per_s']:.2f} | {fe['bottleneck']} |",
-        f"| culling on | {ce['rays_dispatched']:,} | {_ms(ce['frame_time_s'])} | "
-        f"{ce['frames_per_s']:.2f} | {ce['bottleneck']} |",
-        "",
-        f"Culling removes {ce['rays_culled']:,} of {ce['rays_total']:,} rays "
-        f"({ce['rays_culled'] / ce['rays_total']:.1%}), and the frame shrinks in proportion: "
-        f"{fe['frame_time_s'] / ce['frame_time_s']:.3f}x faster.",
-        "",
-        "## Frame time over memory cycle and n (standard view, culling on)",
-        "",
-        "| n | " + " | ".join(f"{c} ns" for c in CYCLES_NS) + " |",
-        "|---|" + "---|" * len(CYCLES_NS),
-    ]
-    by = {(p["n"], p["cycle_ns"]): p for p in r["sweep"]}
-    for n in SIZES_N:
-        cells = []
-        for c in CYCLES_NS:
-            e = by[(n, c)]["event"]
-            cells.append(f"{e['frame_time_s'] * 1e3:.3f} ms ({e['bottleneck']})")
-        lines.append(f"| {n} | " + " | ".join(cells) + " |")
-    worst = max(p["rel_diff"] for p in r["sweep"])
-    lines += [
-        "",
-        "Each cell: the event model's frame time and, in brackets, the unit that limits it. "
-        "The standard view scales with n, so the number of dispatched rays is nearly the same "
-        "for every n; n changes the VCP tree's depth (latency) and the memory size, not the "
-        "rate. " + _limits_sentence(r) + " "
-        f"Largest relative difference between the closed form and the event model over the "
-        f"sweep: {worst:.1e}.",
-        "",
-        "## What the paper claims and what the model measures",
-        "",
-        "| claim | paper | model |",
-        "|---|---|---|",
-        f"| full 512 x 512 frame | 25 ms | {_ms(fe['frame_time_s'])} |",
-        f"| pixels per memory cycle (steady state) | 1 | "
-        f"{cycle_s / fe['initiation_interval_s']:.3f} (one ray every "
-        f"{fmt_time(fe['initiation_interval_s'])}) |",
-        f"| culling makes the frame shorter | yes | {_ms(ce['frame_time_s'])} on the standard "
-        "view |",
-        "",
-        "Assumed values where the paper is silent (RDP set-up 50 ns, LUT 35 ns, VCP node 80 ns, "
-        "SP 50 ns, FIFO depth 4) are listed with their reasons in docs/machine-model.md; any of "
-        "them can be changed with `--set`.",
-        "",
-    ]
-    return "\n".join(lines)
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+def _json_safe(value):
+    """Plain JSON of the study's data: drop wall times and anything not JSON."""
+    if isinstance(value, dict):
+        return {str(k): _json_safe(v) for k, v in value.items()
+                if not str(k).endswith("wall_s") and _json_safe(v) is not _SKIP}
+    if isinstance(value, (list, tuple)):
+        return [v for v in (_json_safe(x) for x in value) if v is not _SKIP]
+    if isinstance(value, (str, int, bool)) or value is None:
+        return value
+    if isinstance(value, float):
+        return value if value == value and abs(value) != float("inf") else None
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        import numpy as np
+        if isinstance(value, np.generic):
+            return _json_safe(value.item())
+    except ImportError:   # pragma: no cover
+        pass
+    return _SKIP
+
+
+_SKIP = object()
+
+
+def results_payload(result: dict) -> dict:
+    """What results.json holds: every number of the report, no wall times."""
+    payload = json.loads(json.dumps({k: v for k, v in result.items() if not k.startswith("_")}))
+    parts = [payload["full_screen"], payload["culled_standard_view"]]
+    for part in parts:
+        for tier in ("event", "analytic"):
+            part[tier].pop("wall_s", None)   # keep the committed results reproducible
+    for entry in payload["sweep"]:
+        for tier in ("vector", "analytic"):
+            entry[tier].pop("wall_s", None)
+    st = result.get("_study", {})
+    if st.get("status") == "done":
+        payload["image_study"]["data"] = _json_safe(st["data"])
+    return payload
 
 
 def run_reproduce(out_dir: Path, model: str | None = None,
-                  progress: Callable[[str], None] | None = None) -> list[Path]:
+                  progress: Callable[[str], None] | None = None, fmt: str = "png",
+                  bench: Optional[Path] = None, study: bool = True) -> list[Path]:
     """Compute the reproduction and write it under ``out_dir``; returns the files written."""
+    from .report.build import DEFAULT_BENCH
+    from .report.inputs import read_bench
+    from .report.output import write_report
+    from .report.reproduction import reproduction_document
     base = load_machine(model)
-    result = compute_reproduction(base, progress)
-    md = out_dir / "reproduce.md"
-    js = out_dir / "results.json"
-    payload = json.loads(json.dumps(result))
-    for part in [payload["full_screen"], payload["culled_standard_view"], *payload["sweep"]]:
-        for tier in ("event", "analytic"):
-            part[tier].pop("wall_s", None)   # keep the committed results reproducible
-    _atomic_write(js, json.dumps(payload, indent=1, sort_keys=True) + "\n")
-    _atomic_write(md, reproduction_markdown(result))
-    return [md, js]
+    result = compute_reproduction(base, progress, study=study)
+    bench_path = bench if bench is not None else (DEFAULT_BENCH if DEFAULT_BENCH.exists()
+                                                  else None)
+    records, files = read_bench(bench_path) if bench_path is not None else ([], [])
+    doc = reproduction_document(result, bench=records, bench_files=files, fmt=fmt)
+    payload = json.dumps(results_payload(result), indent=1, sort_keys=True) + "\n"
+    return write_report(doc, Path(out_dir), "reproduce.md", extra={"results.json": payload})

@@ -41,14 +41,26 @@ class TimingResult:
     error_bound_ps: Optional[float] = None
     why: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    #: 99 % confidence interval of the frame time (sampled tier), ps.
+    ci_ps: Optional[tuple[float, float]] = None
+    #: Frames simulated back to back; with more than one, frame_time_ps is the
+    #: steady-state period and run_ps the end of the last frame.
+    frames: int = 1
+    run_ps: Optional[int] = None
+    frame_ends_ps: tuple[int, ...] = ()
 
     @property
     def frame_time_s(self) -> float:
         return self.frame_time_ps * PS
 
+    @property
+    def horizon_ps(self) -> int:
+        """The time the unit statistics cover: the frame, or the whole run of several."""
+        return self.run_ps if (self.frames > 1 and self.run_ps) else self.frame_time_ps
+
     def utilization(self) -> dict[str, float]:
-        """Busy fraction of each unit over the frame."""
-        T = self.frame_time_ps
+        """Busy fraction of each unit over the frame (over the run when frames > 1)."""
+        T = self.horizon_ps
         return {k: (v.busy_ps / T if T > 0 else 0.0) for k, v in self.units.items()}
 
     def to_json(self) -> dict[str, Any]:
@@ -80,6 +92,12 @@ class TimingResult:
             out["events"] = self.events
         if self.error_bound_ps is not None:
             out["error_bound_s"] = self.error_bound_ps * PS
+        if self.ci_ps is not None:
+            out["ci_s"] = [self.ci_ps[0] * PS, self.ci_ps[1] * PS]
+        if self.frames > 1:
+            out["frames"] = self.frames
+            out["run_s"] = (self.run_ps or 0) * PS
+            out["frame_ends_s"] = [t * PS for t in self.frame_ends_ps]
         if self.why:
             out["why"] = self.why
         out.update(self.extra)

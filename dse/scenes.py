@@ -55,10 +55,9 @@ def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
                              source=source, key="volume.size")
         dims = (size,) * 3 if isinstance(size, int) else tuple(size)
     else:
+        from .io.volume import resolve_volume_path
         from .io.volume_header import volume_dims_from_header
-        path = Path(vol.path)
-        if not path.is_absolute() and base_dir is not None:
-            path = base_dir / path
+        path = resolve_volume_path(vol.path, base_dir)   # also pyvista-examples:NAME
         dims = volume_dims_from_header(path, source)
     return dims
 

@@ -18,11 +18,18 @@ screen:
 memory:
   cycle_ns: 100          # ns per memory cycle (paper: 100 ns memory access)
   copies: 3              # copies of the volume: X, Y and Z banks (paper: triplicated, 3 n^3 bytes)
+  refresh_interval_ns: 0 # ns between DRAM refresh requests; 0 = no refresh. Paper: silent;
+                         # assumption: off, as in the paper's figure (a DRAM of the era would
+                         # refresh about every 15600 ns)
+  refresh_ns: 0          # ns the banks are busy per refresh; 0 = off. Paper: silent
+                         # (a DRAM of the era: about 2 memory cycles)
 
 vmu:
   nodes: null            # VMU nodes; null = volume.n (paper: n nodes, node i holds the
                          # planes x=i, y=i, z=i); fewer nodes serve ceil(n/nodes) planes each
-  interpolation: discrete  # discrete | continuous (paper: both; discrete is the base design)
+  interpolation: discrete  # discrete | continuous | bilinear_literal (paper: discrete and
+                           # continuous; discrete is the base design; bilinear_literal is the
+                           # paper's printed formula with its extra -2xy, kept to show its effect)
   split_banks: false     # assumption: single-ported banks, so the continuous model's
                          # 4 reads per plane take 4 memory cycles
 
@@ -36,6 +43,11 @@ rdp:
 lut:
   latency_ns: 35         # ns per c/alpha table look-up; assumption: a 35 ns SRAM of the era
   pipeline_stages: 1     # assumption: one look-up at a time (not pipelined)
+  delta_d_levels: exact  # step-length corrected tables: an integer >= 1 (Delta-d in [1, sqrt 3]
+                         # quantised to that many levels) or exact. Paper: the LUT switches to a
+                         # table for the ray's Delta-d but gives no count; assumption: exact
+  output_bits: null      # bits of each LUT output (K and alpha'); null = float64.
+                         # Paper: silent; assumption: ideal arithmetic (study: 8 ... 16 bits)
 
 vcp:
   arity: 2               # paper: a binary tree of VCP nodes
@@ -43,9 +55,16 @@ vcp:
                          # assumption: one multiply-add under a memory cycle
   node_pipeline_stages: 1  # internal pipeline stages of a node; assumption: 1 (the paper
                            # pipelines the tree in depth, one level per stage)
+  datapath_bits: null    # bits of K and alpha inside the VCP nodes; null = float64.
+                         # Paper: silent; assumption: ideal arithmetic (study: 8 ... 16 bits)
 
 sp:
   pixel_ns: 50           # ns to store one pixel value and its Z; assumption: half a cycle
+  frame_filter_ns: 0     # ns per frame for the SP's screen filter (histogram equalisation,
+                         # depth-gradient shading) after the last pixel; paper: the SP filters
+                         # but gives no time; assumption: 0 (no filter in the headline figure)
+  double_buffer: false   # two screen memories, so the next frame is stored while the last one
+                         # is filtered; paper: silent; assumption: one screen memory
 
 fifo:                    # FIFO depths in rays between units; assumption: 4 each
   rdp_pvm: 4
@@ -56,3 +75,14 @@ fifo:                    # FIFO depths in rays between units; assumption: 4 each
 host:
   link_mb_per_s: 10      # MB/s (10^6 bytes/s) of the host link; assumption: a VME-class bus
   load_volume: false     # false: the volume is resident before the frame (paper's figure)
+  reload_per_frame: false  # true: a new volume (time-varying data) is loaded before every
+                           # frame; paper: animation of simulation output is a goal, but no
+                           # load scheme is given; assumption: false (a static volume)
+  broadcast: false       # true: the SCU sends one copy and the X, Y and Z banks store it at
+                         # once; false: memory.copies copies are sent; paper: silent
+  overlap: false         # true: the next frame's volume is loaded while this frame renders
+                         # (needs a second volume buffer); paper: silent; assumption: false
+
+run:
+  frames: 1              # frames simulated back to back; > 1 reports the steady-state frame
+                         # period (end of the last frame minus the end of the one before)

@@ -8,7 +8,7 @@ from .common import add_model_args, load_model_and_scene
 
 
 def register(sub) -> None:
-    from ..api import FIDELITIES
+    from ..api import FIDELITIES, TIERS
     p = sub.add_parser("simulate", help="frame time of a machine on a scene",
                        description="Frame timing of one machine model on one scene. Times in "
                                    "the JSON are in seconds; the event model runs in integer "
@@ -16,19 +16,45 @@ def register(sub) -> None:
     add_model_args(p)
     p.add_argument("--fidelity", choices=list(FIDELITIES), default="event",
                    help="event: the discrete-event model (the reference); analytic: closed "
-                        "form, exact when every ray costs the same in every unit "
-                        "(default: event)")
+                        "form, exact when every ray costs the same in every unit; vector: "
+                        "the model's exact recurrences over every ray; sampled: the event "
+                        "model on a sample of the rays, with a 99%% interval; auto: the "
+                        "cheapest tier exact for the model (default: event)")
+    p.add_argument("--allow", metavar="TIER[,TIER...]", default=None,
+                   help="with --fidelity auto: the tiers it may choose from "
+                        f"(default: all of {', '.join(TIERS)})")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the sampled tier's draw (default: 0)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from ..api import simulate
+    from ..errors import InputError
     cfg, scene, source, base = load_model_and_scene(args)
-    result = simulate(cfg, scene, fidelity=args.fidelity, source=source, base_dir=base)
+    allow = None
+    if args.allow is not None:
+        allow = tuple(t.strip() for t in args.allow.split(",") if t.strip())
+        if args.fidelity != "auto":
+            raise InputError("only applies with --fidelity auto", source="--allow",
+                             value=args.allow)
+    if args.seed < 0:
+        raise InputError("must be >= 0", source="--seed", value=args.seed)
+    result = simulate(cfg, scene, fidelity=args.fidelity, source=source, base_dir=base,
+                      allow=allow, seed=args.seed)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:
-        from ..report.text import timing_summary
+        from ..report.text import fmt_time, timing_summary
         print(timing_summary(cfg, result))
+        j = result.to_json()
+        if "ci_s" in j:
+            lo, hi = j["ci_s"]
+            print(f"99% interval:        {fmt_time(lo)} ... {fmt_time(hi)}")
+        elif j.get("error_bound_s") is not None:
+            print(f"error bound:         {fmt_time(j['error_bound_s'])}")
+        if result.frames > 1:
+            print(f"frames:              {result.frames} (frame time is the steady-state "
+                  f"period; the run ends at {fmt_time(j['run_s'])})")
     return 0

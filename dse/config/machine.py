@@ -7,7 +7,7 @@ gives a value and a documented assumption where it is silent
 
 from __future__ import annotations
 
-from typing import Literal, Optional
+from typing import Literal, Optional, Union
 
 from pydantic import Field, model_validator
 
@@ -37,12 +37,32 @@ class MemoryCfg(Node):
     cycle_ns: float = Field(100.0, gt=0, le=1e9, description="one random-access memory cycle")
     copies: int = Field(3, ge=1, le=3,
                         description="stored copies of the volume (3 = X, Y and Z banks)")
+    refresh_interval_ns: float = Field(
+        0.0, ge=0, le=1e12, description="time between DRAM refresh requests; 0 = no refresh")
+    refresh_ns: float = Field(0.0, ge=0, le=1e9,
+                              description="time the banks are busy for one refresh; 0 = off")
+
+    @model_validator(mode="after")
+    def _refresh(self) -> "MemoryCfg":
+        # Compared in whole picoseconds too, as the model counts time (docs/conventions.md).
+        ps = [int(round(v * 1000)) for v in (self.refresh_interval_ns, self.refresh_ns,
+                                            self.cycle_ns)]
+        if self.refresh_ns > 0 and (self.refresh_interval_ns < self.refresh_ns + self.cycle_ns
+                                    or ps[0] < ps[1] + max(ps[2], 1)):
+            raise Rule("refresh_interval_ns", self.refresh_interval_ns,
+                       f"must be >= refresh_ns + cycle_ns = {self.refresh_ns + self.cycle_ns:g} "
+                       "when refresh_ns > 0 (the banks must fit one memory cycle between "
+                       "refreshes); set refresh_ns: 0 to turn refresh off")
+        return self
 
 
 class VmuCfg(Node):
     """The VMU nodes of the parallel volume memory."""
     nodes: Optional[int] = Field(None, ge=1, description="VMU nodes; default volume.n")
-    interpolation: Literal["discrete", "continuous"] = "discrete"
+    interpolation: Literal["discrete", "continuous", "bilinear_literal"] = Field(
+        "discrete", description="discrete: the voxel a sample falls in; continuous: bilinear "
+                                "of the 4 voxels on the plane; bilinear_literal: the paper's "
+                                "printed weights (extra -2xy in the first), timed as continuous")
     split_banks: bool = Field(
         False, description="banks split by coordinate parity: the 4 reads of the "
                            "continuous model in one cycle")
@@ -62,6 +82,18 @@ class LutCfg(Node):
     latency_ns: float = Field(35.0, ge=0, le=1e9, description="one table look-up")
     pipeline_stages: int = Field(1, ge=1, le=1024,
                                  description="internal stages; a new ray every latency/stages")
+    delta_d_levels: Union[int, str] = Field(
+        "exact", description="step-length corrected tables: an integer >= 1 (Delta-d "
+                             "quantised to that many levels in [1, sqrt 3]) or \"exact\"")
+    output_bits: Optional[int] = Field(
+        None, ge=2, le=24, description="bits of each LUT output (K and alpha'); null = float64")
+
+    @model_validator(mode="after")
+    def _levels(self) -> "LutCfg":
+        v = self.delta_d_levels
+        if isinstance(v, str) and v != "exact" or isinstance(v, int) and not 1 <= v <= 4096:
+            raise Rule("delta_d_levels", v, 'must be an integer in 1 ... 4096 or "exact"')
+        return self
 
 
 class VcpCfg(Node):
@@ -70,11 +102,19 @@ class VcpCfg(Node):
     node_latency_ns: float = Field(80.0, gt=0, le=1e9, description="one VCP node operation")
     node_pipeline_stages: int = Field(1, ge=1, le=1024,
                                       description="internal stages of a node; 1 = not pipelined")
+    datapath_bits: Optional[int] = Field(
+        None, ge=2, le=24, description="bits of K and alpha in the VCP nodes; null = float64")
 
 
 class SpCfg(Node):
     """The screen processor."""
     pixel_ns: float = Field(50.0, ge=0, le=1e9, description="time to store one pixel and its Z")
+    frame_filter_ns: float = Field(
+        0.0, ge=0, le=1e12, description="per-frame filter (e.g. histogram equalisation) after "
+                                        "the frame's last pixel; 0 = none")
+    double_buffer: bool = Field(
+        False, description="two screen memories: the next frame's pixels are stored while "
+                           "the last frame is filtered")
 
 
 class FifoCfg(Node):
@@ -90,6 +130,19 @@ class HostCfg(Node):
     link_mb_per_s: float = Field(10.0, gt=0, le=1e9, description="MB/s (10^6 bytes per second)")
     load_volume: bool = Field(False, description="load the volume before the frame "
                                                  "(false: the volume is already resident)")
+    reload_per_frame: bool = Field(False, description="load a new volume before every frame "
+                                                      "(a time-varying data set)")
+    broadcast: bool = Field(False, description="send one copy that every bank stores at once, "
+                                               "instead of memory.copies copies")
+    overlap: bool = Field(False, description="load the next frame's volume while the current "
+                                             "frame renders (a second volume buffer)")
+
+
+class RunCfg(Node):
+    """What one simulation covers."""
+    frames: int = Field(1, ge=1, le=1000,
+                        description="frames rendered back to back; with more than one, the "
+                                    "frame time is the steady-state period")
 
 
 class MachineConfig(Node):
@@ -107,6 +160,7 @@ class MachineConfig(Node):
     sp: SpCfg = SpCfg()
     fifo: FifoCfg = FifoCfg()
     host: HostCfg = HostCfg()
+    run: RunCfg = RunCfg()
 
     @model_validator(mode="after")
     def _nodes_fit(self) -> "MachineConfig":

@@ -14,7 +14,9 @@ from pydantic import Field, model_validator
 
 from .base import Node, Rule
 
-__all__ = ["SceneConfig", "CameraCfg", "VolumeSource", "TransferCfg", "SCENE_SCHEMA_VERSION"]
+__all__ = ["SceneConfig", "CameraCfg", "VolumeSource", "TransferCfg", "SCENE_SCHEMA_VERSION",
+           "MaskCfg", "ScreenFilterCfg", "RenderOptions", "SphereParams", "BlobsParams",
+           "MarschnerLobbParams", "GENERATOR_PARAMS", "PYVISTA_EXAMPLES_PREFIX"]
 
 SCENE_SCHEMA_VERSION = 1
 
@@ -56,6 +58,49 @@ class CameraCfg(Node):
         return self
 
 
+#: ``volume.path: pyvista-examples:NAME`` names a file shipped in pyvista's
+#: ``examples`` package folder (a scene cannot hold an absolute site-packages path).
+PYVISTA_EXAMPLES_PREFIX = "pyvista-examples:"
+
+
+class SphereParams(Node):
+    """``synthetic: sphere``: a ball with a linear edge ramp (values in voxel units)."""
+    radius: Optional[float] = Field(
+        None, gt=0, description="voxels; default 0.35 * (smallest edge - 1)")
+    center: Optional[Vec3] = Field(None, description="voxel coordinates; default the grid centre")
+    edge_width: float = Field(2.0, gt=0, le=1000, description="voxels over which the value "
+                                                              "ramps from inside to outside")
+    inside: int = Field(255, ge=0, le=255, description="voxel value at the centre")
+    outside: int = Field(0, ge=0, le=255, description="voxel value far outside")
+
+
+class BlobsParams(Node):
+    """``synthetic: blobs``: a sum of Gaussian blobs, scaled so its maximum is ``peak``."""
+    count: int = Field(6, ge=1, le=1000, description="number of blobs")
+    seed: int = Field(1, ge=0, description="seed of the generator placing the blobs")
+    sigma_min: float = Field(0.05, gt=0, le=1, description="smallest blob sigma, as a "
+                                                           "fraction of the smallest edge")
+    sigma_max: float = Field(0.15, gt=0, le=1, description="largest blob sigma, same unit")
+    peak: int = Field(255, ge=1, le=255, description="voxel value of the field's maximum")
+
+    @model_validator(mode="after")
+    def _sigmas(self) -> "BlobsParams":
+        if self.sigma_min > self.sigma_max:
+            raise Rule("sigma_min", self.sigma_min, f"must be <= sigma_max = {self.sigma_max}")
+        return self
+
+
+class MarschnerLobbParams(Node):
+    """``synthetic: marschner-lobb``: Marschner & Lobb's (1994) test signal on [-1, 1]^3."""
+    f_m: float = Field(6.0, gt=0, le=1000, description="modulation frequency f_M")
+    alpha: float = Field(0.25, gt=0, le=1000, description="modulation amplitude alpha")
+
+
+#: generator name -> its parameter schema
+GENERATOR_PARAMS = {"sphere": SphereParams, "blobs": BlobsParams,
+                    "marschner-lobb": MarschnerLobbParams}
+
+
 class VolumeSource(Node):
     """Where the volume comes from: dimensions only, a file, or a generator."""
     dims: Optional[tuple[int, int, int]] = Field(
@@ -86,7 +131,45 @@ class VolumeSource(Node):
             raise Rule("size" if self.size is not None else "params",
                        self.size if self.size is not None else self.params,
                        "belongs to volume.synthetic, which is not given")
+        if self.synthetic is not None:
+            if self.synthetic not in GENERATOR_PARAMS:
+                raise Rule("synthetic", self.synthetic, "unknown generator; known: "
+                           + ", ".join(sorted(GENERATOR_PARAMS)))
+            if self.size is not None:
+                sizes = (self.size,) if isinstance(self.size, int) else self.size
+                if any(not 2 <= e <= 4096 for e in sizes):
+                    raise Rule("size", self.size, "every edge must be in 2 ... 4096 voxels")
+            self.generator_params()   # raises Rule on a bad parameter
+        if self.path is not None and self.path.startswith(PYVISTA_EXAMPLES_PREFIX):
+            name = self.path[len(PYVISTA_EXAMPLES_PREFIX):]
+            if not name or "/" in name or "\\" in name or name.startswith("."):
+                raise Rule("path", self.path, f"must be {PYVISTA_EXAMPLES_PREFIX}FILE with a "
+                           "plain file name, e.g. pyvista-examples:frog_tissues.vti")
         return self
+
+    def generator_params(self):
+        """The generator's parameters as its typed schema (``None`` without a generator)."""
+        if self.synthetic is None:
+            return None
+        import json
+        from pydantic import ValidationError
+        schema = GENERATOR_PARAMS[self.synthetic]
+        try:
+            return schema.model_validate_json(json.dumps(self.params or {}))
+        except ValidationError as exc:
+            err = exc.errors(include_url=False)[0]
+            loc = ".".join(str(p) for p in err.get("loc", ()) if not str(p).startswith(
+                ("function-", "constrained-")) and p not in ("int", "float", "none"))
+            key = f"params.{loc}" if loc else "params"
+            if err.get("type") == "extra_forbidden":
+                allowed = ", ".join(schema.model_fields)
+                raise Rule(key, err.get("input"), f"unknown parameter of generator "
+                           f"{self.synthetic}; allowed: {allowed}") from None
+            cause = (err.get("ctx") or {}).get("error")
+            if isinstance(cause, Rule):
+                raise Rule(f"params.{cause.key}", cause.value, cause.rule) from None
+            from .base import _rule
+            raise Rule(key, err.get("input"), _rule(err)) from None
 
 
 class TransferCfg(Node):
@@ -115,6 +198,73 @@ class TransferCfg(Node):
         return self
 
 
+class MaskCfg(Node):
+    """One mask of the VMU's mask-bit memory: the voxels it selects read as 0 (transparent).
+
+    ``type: plane``: a cut plane; voxels whose centre x satisfies
+    ``(x - point) . normal > 0`` (the side the normal points to) are masked.
+    ``type: box``: voxels whose centre lies in the closed box [lo, hi] are masked
+    (``invert: true``: those outside it are).
+    """
+    type: Literal["plane", "box"]
+    point: Optional[Vec3] = None
+    normal: Optional[Vec3] = None
+    lo: Optional[Vec3] = None
+    hi: Optional[Vec3] = None
+    invert: bool = False
+
+    @model_validator(mode="after")
+    def _fields(self) -> "MaskCfg":
+        need = ("point", "normal") if self.type == "plane" else ("lo", "hi")
+        other = ("lo", "hi") if self.type == "plane" else ("point", "normal")
+        for k in need:
+            if getattr(self, k) is None:
+                raise Rule(k, None, f"is required for a {self.type} mask")
+        for k in other:
+            if getattr(self, k) is not None:
+                raise Rule(k, list(getattr(self, k)), f"does not belong to a {self.type} mask "
+                           f"(it takes {' and '.join(need)})")
+        if self.type == "plane":
+            if self.invert:
+                raise Rule("invert", True, "applies to box masks only (flip the normal "
+                           "to mask the other side of a plane)")
+            if _norm(self.normal) == 0:
+                raise Rule("normal", list(self.normal), "must not be the zero vector")
+        elif any(a > b for a, b in zip(self.lo, self.hi)):
+            raise Rule("lo", list(self.lo), f"must be <= hi = {list(self.hi)} on every axis")
+        return self
+
+
+class ScreenFilterCfg(Node):
+    """The SP's filters (both off unless the scene asks for them)."""
+    depth_shading: bool = Field(False, description="depth-gradient shading from the Z image")
+    ambient: float = Field(0.25, ge=0, le=1, description="shading floor: shade = ambient + "
+                                                         "(1 - ambient) max(0, n . light)")
+    light: Vec3 = Field((0.0, 0.0, 1.0), description="light direction in camera coordinates "
+                                                     "(right, up, towards the viewer)")
+    histogram_equalization: bool = Field(False, description="equalise the luminance histogram")
+
+    @model_validator(mode="after")
+    def _light(self) -> "ScreenFilterCfg":
+        if _norm(self.light) == 0:
+            raise Rule("light", list(self.light), "must not be the zero vector")
+        return self
+
+
+class RenderOptions(Node):
+    """Renderer options: approximations (off by default) and the reference's step."""
+    early_ray_termination: Optional[float] = Field(
+        None, gt=0, le=1, description="stop a ray once its accumulated opacity reaches this "
+                                      "(null: off; the machine has no such stop)")
+    empty_space_skipping: Optional[float] = Field(
+        None, gt=0, lt=1, description="treat samples whose step opacity 1 - alpha' is below "
+                                      "this as empty (null: off; only exactly transparent "
+                                      "samples are skipped)")
+    reference_step: float = Field(0.25, gt=0, le=1, description="the reference renderer's "
+                                                                "largest step along a ray, "
+                                                                "in voxels")
+
+
 class SceneConfig(Node):
     """A scene: what the camera sees."""
     schema_version: int = Field(SCENE_SCHEMA_VERSION, ge=1, le=SCENE_SCHEMA_VERSION)
@@ -123,3 +273,6 @@ class SceneConfig(Node):
     camera: CameraCfg
     volume: VolumeSource
     transfer: TransferCfg = TransferCfg()
+    masks: tuple[MaskCfg, ...] = ()
+    sp: ScreenFilterCfg = ScreenFilterCfg()
+    render: RenderOptions = RenderOptions()

@@ -3,8 +3,8 @@
 from .box import meets_box, slab_interval
 from .camera import Camera, camera_from_config, pixel_rays
 from .raysetup import (IN_PLANE_AXES, RaySetup, count_dispatched, dispatch_mask,
-                       principal_axis, setup_rays)
+                       principal_axis, screen_mask, setup_rays)
 
 __all__ = ["meets_box", "slab_interval", "Camera", "camera_from_config", "pixel_rays",
            "IN_PLANE_AXES", "RaySetup", "count_dispatched", "dispatch_mask", "principal_axis",
-           "setup_rays"]
+           "screen_mask", "setup_rays"]

@@ -28,7 +28,8 @@ import numpy as np
 from .box import meets_box, slab_interval
 from .camera import Camera, pixel_rays
 
-__all__ = ["RaySetup", "principal_axis", "dispatch_mask", "count_dispatched", "setup_rays",
+__all__ = ["RaySetup", "principal_axis", "dispatch_mask", "screen_mask", "count_dispatched",
+           "setup_rays",
            "IN_PLANE_AXES"]
 
 #: In-plane axes (b, c) for each principal axis a.
@@ -47,6 +48,24 @@ def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool =
     if not culling:
         return np.ones(origins.shape[:-1], dtype=bool)
     return meets_box(origins, dirs, dims)
+
+
+def screen_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
+                chunk_pixels: int = 1 << 20) -> np.ndarray:
+    """The whole screen's dispatch mask (height, width), built in bands of rows.
+
+    Same result as ``dispatch_mask`` in one pass, but the float temporaries
+    (origins, directions, slab parameters: ~100 bytes a pixel) are bounded by
+    ``chunk_pixels`` instead of growing with the screen.
+    """
+    if not culling:
+        return np.ones((height, width), dtype=bool)
+    out = np.empty((height, width), dtype=bool)
+    rows_per_chunk = max(1, chunk_pixels // max(width, 1))
+    for q0 in range(0, height, rows_per_chunk):
+        band = slice(q0, min(height, q0 + rows_per_chunk))
+        out[band] = dispatch_mask(camera, width, height, dims, True, band)
+    return out
 
 
 def count_dispatched(camera: Camera, width: int, height: int, dims, culling: bool = True,
@@ -98,19 +117,24 @@ class RaySetup:
         return (np.asarray(i, dtype=np.float64) - o_a) / d_a
 
 
-def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = True) -> RaySetup:
-    """Ray set-up for every dispatched pixel of the screen, in scan order."""
-    origins, dirs = pixel_rays(camera, width, height)
+def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = True,
+               rows: slice | None = None) -> RaySetup:
+    """Ray set-up for every dispatched pixel of the screen, in scan order.
+
+    ``rows`` restricts it to a band of screen rows (pixel indices stay whole-screen ones).
+    """
+    origins, dirs = pixel_rays(camera, width, height, rows)
+    first = 0 if rows is None else (rows.start or 0) * width
     origins = origins.reshape(-1, 3)
     dirs = dirs.reshape(-1, 3)
     hi = np.asarray(dims, dtype=np.float64) - 1.0
     t_near, t_far = slab_interval(origins, dirs, hi)
     if culling:
         keep = (t_far > 0.0) & (t_far >= np.maximum(t_near, 0.0))
-        pixel = np.flatnonzero(keep)
+        pixel = np.flatnonzero(keep) + first
         origins, dirs, t_near, t_far = origins[keep], dirs[keep], t_near[keep], t_far[keep]
     else:
-        pixel = np.arange(width * height)
+        pixel = np.arange(origins.shape[0]) + first
     axis = principal_axis(dirs)
     idx = np.arange(dirs.shape[0])
     ax = axis.astype(np.intp)

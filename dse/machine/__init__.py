@@ -1,8 +1,8 @@
 """The machine's units as components on the event kernel, and their timing."""
 
-from .assemble import pick_bottleneck, simulate_event
+from .assemble import pick_bottleneck, run_event, simulate_event
 from .raystream import RayStream, full_stream, stream_from_mask
 from .timing import MachineTiming, UnitTiming, machine_timing, ns_to_ps, vcp_depth
 
-__all__ = ["pick_bottleneck", "simulate_event", "RayStream", "full_stream", "stream_from_mask",
-           "MachineTiming", "UnitTiming", "machine_timing", "ns_to_ps", "vcp_depth"]
+__all__ = ["pick_bottleneck", "run_event", "simulate_event", "RayStream", "full_stream",
+           "stream_from_mask", "MachineTiming", "UnitTiming", "machine_timing", "ns_to_ps", "vcp_depth"]

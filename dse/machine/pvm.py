@@ -3,17 +3,62 @@
 All nodes work on the same ray at once, so the PVM's time per ray is the
 memory cycles one node needs for it: ceil(n / nodes) planes, times 4 reads per
 plane for the continuous model on single-ported banks (1 with split banks or
-the discrete model).  The interval equals the latency (``timing.machine_timing``).
+the discrete model).  The PVM holds one ray: it takes a ray, reads its voxels,
+waits for room in the FIFO to the LUT, then takes the next (blocking after
+service).  With DRAM refresh on, the reads also wait for refreshes
+(``refresh.Banks``); in a multi-frame run the PVM signals when it has read
+the last ray of each frame, which frees that frame's volume buffer.
 """
 
 from __future__ import annotations
 
-from .stage import PipelinedStage
+from .refresh import Banks
+from .unit import Unit
 
 __all__ = ["Pvm"]
 
 
-class Pvm(PipelinedStage):
+class Pvm(Unit):
     """The VMU nodes as one stage on the ray stream."""
 
     name = "pvm"
+
+    def __init__(self, env, timing, machine, rays_per_frame: tuple[int, ...],
+                 signals=None) -> None:
+        super().__init__(env, timing)
+        self.cycles = machine.pvm_cycles_per_ray
+        self.banks = (Banks(machine.memory_cycle_ps, machine.refresh_interval_ps,
+                            machine.refresh_ps, machine.refresh_phase_ps)
+                      if machine.refresh_on else None)
+        self.frames = machine.frames
+        self.rays_per_frame = rays_per_frame
+        self.signals = signals   # FrameSignals when someone waits for read_done
+        self.last_read_ps = 0    # when the last ray's reads ended
+
+    def run(self):
+        self._check_connected(True, True)
+        env = self.env
+        inp, out = self.inp, self.out
+        get, put = inp.store.get, out.store.put
+        timeout = env.timeout
+        ii = self.timing.interval_ps
+        banks, cycles = self.banks, self.cycles
+        signals = self.signals
+        for f, d in enumerate(self.rays_per_frame):
+            for j in range(d):
+                ray = yield get()
+                now = env.now
+                inp.get_sum += now
+                if self.first_in_ps is None:
+                    self.first_in_ps = now
+                work = ii if banks is None else banks.serve(now, cycles) - now
+                if work:
+                    yield timeout(work)
+                self.busy_ps += work
+                self.rays += 1
+                self.last_read_ps = env.now
+                if signals is not None and j == d - 1:
+                    signals.fire("read_done", f)
+                t0 = env.now
+                yield put(ray)
+                self._stored(t0)

@@ -1,4 +1,13 @@
-"""The screen processor: stores each pixel value and its Z, ``sp.pixel_ns`` per pixel."""
+"""The screen processor: stores each pixel value and its Z, then filters the frame.
+
+Storing a pixel takes ``sp.pixel_ns``.  After a frame's last pixel (and once
+the RDP has tested the frame's last pixel) the SP filters the screen for
+``sp.frame_filter_ns``; the frame ends when the filter does.  With one screen
+memory the SP stores no pixel of the next frame until the filter is done, so
+the pipeline backs up behind it; with ``sp.double_buffer`` the next frame's
+pixels go to the other memory while a separate filter engine works, and only
+wait for the filter of the frame before last (which used that memory).
+"""
 
 from __future__ import annotations
 
@@ -12,34 +21,64 @@ class Sp(Unit):
 
     name = "sp"
 
-    def __init__(self, env, timing) -> None:
+    def __init__(self, env, timing, machine, rays_per_frame: tuple[int, ...], signals) -> None:
         super().__init__(env, timing)
+        self.filter_ps = machine.filter_ps
+        self.double = machine.double_buffer
+        self.frames = machine.frames
+        self.rays_per_frame = rays_per_frame
+        self.signals = signals
         self.done_ps: list[int] = []     # completion time of each ray, in order
         self.latency_sum_ps = 0
         self.latency_max_ps = 0
+        self.filter_busy_ps = 0
 
     def run(self):
         self._check_connected(True, False)
         env = self.env
+        sig = self.signals
         inp = self.inp
         get = inp.store.get
         timeout = env.timeout
         ps = self.timing.interval_ps
         done = self.done_ps
-        while True:
-            start = yield get()        # the ray carries the time its RDP test began
-            now = env.now
-            inp.get_sum += now
-            if self.first_in_ps is None:
-                self.first_in_ps = now
-            if ps:
-                yield timeout(ps)
-            self.busy_ps += ps
-            self.rays += 1
-            now = env.now
-            done.append(now)
-            lat = now - start
-            self.latency_sum_ps += lat
-            if lat > self.latency_max_ps:
-                self.latency_max_ps = lat
-            self.last_out_ps = now
+        F = self.filter_ps
+        # The frame whose filter must be over before this frame's pixels are stored.
+        back = 2 if self.double else 1
+        for f, d in enumerate(self.rays_per_frame):
+            if F and f >= back:
+                yield sig.end[f - back]
+            for _ in range(d):
+                start = yield get()        # the ray carries the time its RDP test began
+                now = env.now
+                inp.get_sum += now
+                if self.first_in_ps is None:
+                    self.first_in_ps = now
+                if ps:
+                    yield timeout(ps)
+                self.busy_ps += ps
+                self.rays += 1
+                now = env.now
+                done.append(now)
+                lat = now - start
+                self.latency_sum_ps += lat
+                if lat > self.latency_max_ps:
+                    self.latency_max_ps = lat
+                self.last_out_ps = now
+            sig.fire("stored", f)
+            if F and not self.double:
+                yield from self._filter(f)
+
+    def filter_run(self):
+        """The separate filter engine of a double-buffered SP: frames in order."""
+        sig = self.signals
+        for f in range(self.frames):
+            yield sig.stored[f]
+            yield from self._filter(f)
+
+    def _filter(self, f: int):
+        sig = self.signals
+        yield sig.scan_end[f]
+        yield self.env.timeout(self.filter_ps)
+        self.filter_busy_ps += self.filter_ps
+        sig.fire("end", f)

@@ -1,9 +1,17 @@
-"""A pipelined unit: busy for ``interval`` per ray, the ray leaves ``latency`` after entering.
+"""A pipelined unit: a new ray every ``interval``, each ray inside for at least ``latency``.
 
-Used by the LUT stage and the VCP tree (and the PVM, whose interval equals its
-latency).  The part of the latency beyond the interval is a pure delay line
-whose rays keep their order; a ray that reaches a full downstream FIFO waits
-at the line's end, and the unit counts that wait as blocked time.
+Used by the LUT stage and the VCP tree.  The exact rule (docs/machine-model.md,
+"Pipelined units and FIFOs"), for ray j of a unit with interval I, latency L
+and capacity C (``UnitTiming.capacity``, ceil(L / I)):
+
+    take_j  = max(ray j is in the input FIFO, take_{j-1} + I, leave_{j-C})
+    leave_j = max(take_j + L, ray j-F has left the output FIFO of depth F)
+
+The unit is busy for I per ray; the rest of the latency is a delay line whose
+rays keep their order.  A ray that reaches the end of the line while the
+output FIFO is full waits there (blocked time), still holding one of the C
+places; when all C are taken the unit takes no new ray.  With C = 1 (an
+unpipelined unit, L = I) this is blocking after service.
 """
 
 from __future__ import annotations
@@ -16,6 +24,11 @@ __all__ = ["PipelinedStage"]
 class PipelinedStage(Unit):
     """Generic pipelined stage on the ray stream."""
 
+    def __init__(self, env, timing) -> None:
+        super().__init__(env, timing)
+        self.inside = 0          # rays taken and not yet in the output FIFO
+        self._room = None        # event the unit waits on while all places are taken
+
     def run(self):
         self._check_connected(True, True)
         env = self.env
@@ -24,41 +37,55 @@ class PipelinedStage(Unit):
         timeout = env.timeout
         ii = self.timing.interval_ps
         tail = self.timing.latency_ps - ii
+        if tail <= 0:
+            # One place: take, serve, wait for room downstream, take the next.
+            while True:
+                ray = yield get()
+                now = env.now
+                inp.get_sum += now
+                if self.first_in_ps is None:
+                    self.first_in_ps = now
+                if ii:
+                    yield timeout(ii)
+                self.busy_ps += ii
+                self.rays += 1
+                t0 = env.now
+                yield put(ray)
+                self._stored(t0)
+        cap = self.timing.capacity
+        ready = self._ready
         while True:
+            if self.inside >= cap:
+                self._room = env.event()
+                yield self._room
             ray = yield get()
             now = env.now
             inp.get_sum += now
             if self.first_in_ps is None:
                 self.first_in_ps = now
+            self.inside += 1
             if ii:
                 yield timeout(ii)
             self.busy_ps += ii
             self.rays += 1
-            if tail > 0:
-                # The rest of the latency is a delay line: one timeout whose callback
-                # offers the ray downstream (cheaper than a process per ray).
-                timeout(tail, ray).callbacks.append(self._ready)
-            else:
-                t0 = env.now
-                yield put(ray)
-                self._stored(t0)
+            # The delay line: one timeout whose callback offers the ray downstream
+            # (cheaper than a process per ray).
+            timeout(tail, ray).callbacks.append(ready)
 
     def _ready(self, event) -> None:
         """A ray reached the end of the delay line: offer it to the next FIFO."""
         t0 = self.env.now
         put = self.out.store.put(event.value)
         if put.triggered:
-            self._stored(t0)
+            self._left(t0)
         else:
-            put.callbacks.append(lambda _e, t0=t0: self._stored(t0))
+            put.callbacks.append(lambda _e, t0=t0: self._left(t0))
 
-    def _stored(self, t0: int) -> None:
-        """Book-keeping once a ray is in the next FIFO (it waited since ``t0``)."""
-        out = self.out
-        now = self.env.now
-        self.blocked_ps += now - t0
-        out.put_sum += now
-        self.last_out_ps = now
-        n = len(out.store.items)
-        if n > out.max_len:
-            out.max_len = n
+    def _left(self, t0: int) -> None:
+        """The ray is in the next FIFO: book it and free its place."""
+        self._stored(t0)
+        self.inside -= 1
+        room = self._room
+        if room is not None:
+            self._room = None
+            room.succeed()

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from ..config.machine import MachineConfig
 
 __all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
-           "vcp_depth", "UNIT_ORDER"]
+           "vcp_depth", "stage_capacity", "UNIT_ORDER"]
 
 PS_PER_NS = 1000
 #: The ray pipeline, upstream first.  Ties for the bottleneck go to the earlier unit.
@@ -45,10 +45,17 @@ def vcp_depth(leaves: int, arity: int = 2) -> int:
 
 @dataclass(frozen=True)
 class UnitTiming:
-    """One unit's time per ray (interval) and time through it (latency), in ps."""
+    """One unit's time per ray (interval) and time through it (latency), in ps.
+
+    capacity: the most rays inside the unit at once (in service or in its
+    delay line), ceil(latency / interval); 1 for an unpipelined unit.  With
+    this capacity a unit that is never blocked downstream is never held up by
+    its own fullness (capacity * interval >= latency).
+    """
     name: str
     interval_ps: int
     latency_ps: int
+    capacity: int = 1
 
 
 @dataclass(frozen=True)
@@ -61,8 +68,24 @@ class MachineTiming:
     vcp_levels: int
     units: tuple[UnitTiming, ...]
     fifo_depths: tuple[int, ...]   # between consecutive units of UNIT_ORDER
-    load_ps: int              # SCU volume load before the frame (0 when resident)
+    load_ps: int              # SCU volume load before the first frame (0 when resident)
     culling: bool
+    refresh_interval_ps: int = 0   # DRAM refresh request period (0 = no refresh)
+    refresh_ps: int = 0            # banks busy per refresh
+    filter_ps: int = 0             # SP per-frame filter after the frame's last pixel
+    double_buffer: bool = False    # SP: two screen memories
+    reload_ps: int = 0             # SCU volume load before every later frame (0 = static volume)
+    overlap: bool = False          # the next frame's load may run while this frame renders
+    frames: int = 1                # frames simulated back to back
+    #: How long before ``refresh_interval_ps`` the first refresh is requested (0 <= phase <
+    #: interval; refresh k at k * interval - phase).  Not a config key: the sampled tier
+    #: sets it to place refreshes at random in its short runs.
+    refresh_phase_ps: int = 0
+
+    @property
+    def refresh_on(self) -> bool:
+        """True when DRAM refresh takes bank time."""
+        return self.refresh_ps > 0 and self.refresh_interval_ps > 0
 
     def unit(self, name: str) -> UnitTiming:
         for u in self.units:
@@ -81,7 +104,7 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     n = cfg.volume.n
     nodes = cfg.vmu_nodes
     planes_per_node = math.ceil(n / nodes)
-    reads_per_plane = 4 if (cfg.vmu.interpolation == "continuous" and not cfg.vmu.split_banks) else 1
+    reads_per_plane = 4 if (cfg.vmu.interpolation != "discrete" and not cfg.vmu.split_banks) else 1
     cycles = planes_per_node * reads_per_plane
     cycle_ps = ns_to_ps(cfg.memory.cycle_ns)
     test_ps = ns_to_ps(cfg.rdp.pixel_test_ns)
@@ -98,16 +121,41 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     units = (
         UnitTiming("rdp", test_ps + setup_ps, test_ps + setup_ps),
         UnitTiming("pvm", cycles * cycle_ps, cycles * cycle_ps),
-        UnitTiming("lut", lut_ii, lut_lat),
-        UnitTiming("vcp", vcp_ii, vcp_lat),
+        UnitTiming("lut", lut_ii, lut_lat, stage_capacity(lut_ii, lut_lat,
+                                                          cfg.lut.pipeline_stages)),
+        UnitTiming("vcp", vcp_ii, vcp_lat, stage_capacity(
+            vcp_ii, vcp_lat, levels * cfg.vcp.node_pipeline_stages)),
         UnitTiming("sp", sp_ps, sp_ps),
     )
-    load_ps = 0
-    if cfg.host.load_volume:
-        nbytes = cfg.memory.copies * n ** 3 * cfg.volume.voxel_bytes
-        load_ps = int(round(nbytes * 1e6 / cfg.host.link_mb_per_s))  # bytes / (MB/s) in ps
+    h = cfg.host
+    # One broadcast copy is stored by every bank at once; otherwise each copy is sent.
+    copies = 1 if h.broadcast else cfg.memory.copies
+    volume_ps = int(round(copies * n ** 3 * cfg.volume.voxel_bytes * 1e6 / h.link_mb_per_s))
+    load_ps = volume_ps if (h.load_volume or h.reload_per_frame) else 0
+    m = cfg.memory
     f = cfg.fifo
     return MachineTiming(rdp_test_ps=test_ps, rdp_setup_ps=setup_ps, pvm_cycles_per_ray=cycles,
                          memory_cycle_ps=cycle_ps, vcp_levels=levels, units=units,
                          fifo_depths=(f.rdp_pvm, f.pvm_lut, f.lut_vcp, f.vcp_sp),
-                         load_ps=load_ps, culling=cfg.rdp.culling)
+                         load_ps=load_ps, culling=cfg.rdp.culling,
+                         refresh_interval_ps=ns_to_ps(m.refresh_interval_ns),
+                         refresh_ps=ns_to_ps(m.refresh_ns),
+                         filter_ps=ns_to_ps(cfg.sp.frame_filter_ns),
+                         double_buffer=cfg.sp.double_buffer,
+                         reload_ps=volume_ps if h.reload_per_frame else 0,
+                         overlap=h.overlap, frames=cfg.run.frames)
+
+
+def stage_capacity(interval_ps: int, latency_ps: int, stages: int) -> int:
+    """Rays a pipelined unit holds at once: ceil(latency / interval).
+
+    Rounding the interval to whole picoseconds can make latency / interval a
+    little more than the number of physical stages; rounding up keeps
+    capacity * interval >= latency, so fullness never slows an unblocked unit.
+    A unit with a zero interval but a latency holds one ray per physical stage.
+    """
+    if latency_ps <= interval_ps:
+        return 1
+    if interval_ps == 0:
+        return max(1, stages)
+    return -(-latency_ps // interval_ps)

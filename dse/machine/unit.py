@@ -1,8 +1,8 @@
-"""What every machine unit shares: a name, its timing, and its busy/blocked/starved times.
+"""What every machine unit shares: a name, its timing, and its busy/blocked times.
 
 Each unit is a component with the same small contract: ``build`` (constructor),
 ``connect(inp, out)`` (its FIFOs), ``run()`` (a kernel process generator), and
-the counters below, which ``stats.collect`` reads after the run.
+the counters below, which ``assemble.simulate_event`` reads after the run.
 """
 
 from __future__ import annotations
@@ -38,3 +38,14 @@ class Unit:
             raise RuntimeError(f"unit {self.name!r} has no input FIFO (connect it first)")
         if need_out and self.out is None:
             raise RuntimeError(f"unit {self.name!r} has no output FIFO (connect it first)")
+
+    def _stored(self, t0: int) -> None:
+        """Book-keeping once a ray is in the next FIFO (it was ready at ``t0``)."""
+        out = self.out
+        now = self.env.now
+        self.blocked_ps += now - t0
+        out.put_sum += now
+        self.last_out_ps = now
+        n = len(out.store.items)
+        if n > out.max_len:
+            out.max_len = n

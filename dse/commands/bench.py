@@ -1,0 +1,51 @@
+"""``dse bench``: every fidelity tier on a committed set of design points."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+#: The committed design points, in the project's sweeps/bench/ (found from this file, so
+#: the command works from any folder of a source checkout).
+_ROOT = Path(__file__).resolve().parents[2]
+SWEEPS = {False: _ROOT / "sweeps/bench/tiers.yaml", True: _ROOT / "sweeps/bench/quick.yaml"}
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="benchmark the fidelity tiers: run time against error",
+                       description="Run every tier (analytic, vector, sampled, auto, event) on "
+                                   "the design points of a sweep file, compare each with the "
+                                   "event tier, time the event kernel against SimPy and the "
+                                   "renderer against VTK, and write summary.md, summary.json "
+                                   "and runtime_vs_error.png under --out.")
+    p.add_argument("--quick", action="store_true",
+                   help="the 6-point set (sweeps/bench/quick.yaml), 3 seeds of the sampled "
+                        "tier, small kernel and renderer runs: about a minute")
+    p.add_argument("--sweep", default=None,
+                   help="design points (default: sweeps/bench/tiers.yaml, or quick.yaml "
+                        "with --quick)")
+    p.add_argument("--out", default="reports/bench", help="output folder (default: reports/bench)")
+    p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..bench.report import write_report
+    from ..bench.tiers import run_bench
+    from ..errors import InputError
+    sweep = Path(args.sweep) if args.sweep else SWEEPS[args.quick]
+    if not sweep.exists():
+        raise InputError("sweep file not found", source="--sweep", value=str(sweep),
+                         fix="give --sweep FILE (the committed ones are in sweeps/bench/)")
+    try:
+        sweep = sweep.resolve().relative_to(Path.cwd())    # the report names it as typed
+    except ValueError:
+        pass
+    say = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
+    result = run_bench(sweep, quick=args.quick, progress=say)
+    for path in write_report(Path(args.out), result):
+        print(path)
+    missed = [k for k, c in result["checks"].items() if c["met"] is False]
+    if missed and not args.quiet:
+        print("targets missed: " + ", ".join(missed), file=sys.stderr)
+    return 0

@@ -1,0 +1,157 @@
+"""Images in and out, and image error, through OpenImageIO.
+
+* EXR: float32 linear RGB (lossless for the renderer's values to float32 rounding).
+* PNG: 8 bits per channel holding the *linear* values, round(255 x) clipped to
+  [0, 1] (no sRGB curve, so the PNG is the EXR to within 0.5/255).
+* Writing is atomic: a temporary file in the target folder, then a rename, so a
+  failed run never leaves a half-written image.
+* Error: RMS, PSNR = 20 log10(1 / RMS) (peak 1, linear RGB, alpha never compared),
+  maximum absolute error and its pixel, from ``ImageBufAlgo.compare``; NaN pixels are
+  counted separately (OIIO drops them from the mean and RMS); and the mean NVIDIA
+  FLIP error (``ImageBufAlgo.FLIP_diff``, LDR mode) as the perceptual metric.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+
+__all__ = ["write_exr", "write_png", "read_image", "compare_images", "ImageError",
+           "error_map", "write_image"]
+
+
+def _read_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()
+
+
+def _oiio():
+    import OpenImageIO as oiio
+    return oiio
+
+
+def _atomic_write(buf, path: Path, fmt) -> None:
+    oiio = _oiio()
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise InputError("the output folder does not exist", source="command line",
+                         value=str(path))
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=folder)
+    os.close(fd)
+    try:
+        os.chmod(tmp, 0o666 & ~_UMASK)       # mkstemp makes 0600; give the usual mode
+        if not buf.write(tmp, fmt):
+            raise InputError(f"cannot write the image: {buf.geterror() or oiio.geterror()}",
+                             source="command line", value=str(path))
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _buf(rgb: np.ndarray):
+    oiio = _oiio()
+    arr = np.ascontiguousarray(np.asarray(rgb, dtype=np.float32))
+    if arr.ndim == 2:
+        arr = arr[:, :, None]
+    return oiio.ImageBuf(arr)
+
+
+def write_exr(path, rgb: np.ndarray) -> None:
+    """Write a float EXR (linear, float32 channels)."""
+    _atomic_write(_buf(rgb), Path(path), _oiio().FLOAT)
+
+
+def write_png(path, rgb: np.ndarray) -> None:
+    """Write an 8-bit PNG of the linear values (round(255 x), clipped)."""
+    oiio = _oiio()
+    q = np.clip(np.floor(np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0) * 255.0 + 0.5), 0, 255)
+    arr = np.ascontiguousarray(q.astype(np.uint8))
+    if arr.ndim == 2:
+        arr = arr[:, :, None]
+    _atomic_write(oiio.ImageBuf(arr), Path(path), oiio.UINT8)
+
+
+def write_image(path, rgb: np.ndarray) -> None:
+    """EXR or PNG by the file's suffix."""
+    suffix = Path(path).suffix.lower()
+    if suffix == ".exr":
+        write_exr(path, rgb)
+    elif suffix == ".png":
+        write_png(path, rgb)
+    else:
+        raise InputError("must end in .exr or .png", source="command line", value=str(path))
+
+
+def read_image(path) -> np.ndarray:
+    """An image file as float64 (height, width, channels)."""
+    oiio = _oiio()
+    p = Path(path)
+    if not p.is_file():
+        raise InputError("image file not found", source=str(path))
+    buf = oiio.ImageBuf(str(p))
+    pixels = buf.get_pixels(oiio.FLOAT)
+    if pixels is None or buf.has_error:
+        raise InputError(f"cannot read the image: {buf.geterror()}", source=str(path))
+    return np.asarray(pixels, dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class ImageError:
+    """Error of a test image against a reference (RGB, linear, peak 1)."""
+    rms: float
+    psnr_db: float
+    max_error: float
+    max_pixel: tuple[int, int]
+    mean_error: float
+    nan_count: int
+    flip_mean: float
+
+    def to_json(self) -> dict:
+        d = asdict(self)
+        d["max_pixel"] = list(self.max_pixel)
+        return {k: (None if isinstance(v, float) and not np.isfinite(v) and k != "psnr_db"
+                    else v) for k, v in d.items()}
+
+
+def compare_images(test: np.ndarray, ref: np.ndarray, flip: bool = True) -> ImageError:
+    """RMS, PSNR, max error, NaN count (and FLIP) of ``test`` against ``ref`` (RGB only)."""
+    oiio = _oiio()
+    test = np.asarray(test, dtype=np.float64)[..., :3]
+    ref = np.asarray(ref, dtype=np.float64)[..., :3]
+    if test.shape != ref.shape:
+        raise InputError(f"image sizes differ: {test.shape[1]}x{test.shape[0]} against "
+                         f"{ref.shape[1]}x{ref.shape[0]}", source="compare")
+    nan_count = int(np.count_nonzero(np.isnan(test).any(axis=-1) | np.isnan(ref).any(axis=-1)))
+    a, b = _buf(test), _buf(ref)
+    h, w = test.shape[:2]
+    roi = oiio.ROI(0, w, 0, h, 0, 1, 0, 3)
+    cr = oiio.ImageBufAlgo.compare(a, b, 1e30, 1e30, roi=roi)
+    rms = float(cr.rms_error)
+    psnr = float("inf") if rms == 0 else float(20.0 * np.log10(1.0 / rms))
+    flip_mean = float("nan")
+    if flip:
+        fa = _buf(np.clip(np.nan_to_num(ref, nan=0.0), 0, 1))
+        fb = _buf(np.clip(np.nan_to_num(test, nan=0.0), 0, 1))
+        fd = oiio.ImageBufAlgo.FLIP_diff(fa, fb, hdr=0)
+        value = fd.spec().getattribute("FLIP:meanerror")
+        flip_mean = float(value) if value is not None else float("nan")
+    return ImageError(rms=rms, psnr_db=psnr, max_error=float(cr.maxerror),
+                      max_pixel=(int(cr.maxx), int(cr.maxy)), mean_error=float(cr.meanerror),
+                      nan_count=nan_count, flip_mean=flip_mean)
+
+
+def error_map(test: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Per-pixel absolute error |test - ref| (RGB), as an image."""
+    return np.abs(np.asarray(test, np.float64)[..., :3] - np.asarray(ref, np.float64)[..., :3])

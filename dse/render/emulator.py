@@ -1,0 +1,243 @@
+"""The machine image: the datapath of the digest, emulated step by step.
+
+RDP (``dse.geometry.setup_rays``: principal axis, sign, plane-0 entry point and
+per-plane increments, culling) -> VMU nodes (one sample on each plane i = 0 ... n-1,
+discrete / continuous / literal bilinear; outside or masked voxels read 0) ->
+c/alpha LUT (256 entries; the ray's Delta-d table, or exact) -> VCP tree (binary or
+``vcp.arity``-ary, over n leaves padded to a full tree with transparent leaves,
+children composited near before far) -> SP (optional filters).
+
+Timing-only settings (memory cycle, FIFOs, latencies, VMU node count) never enter
+here.  ``rdp.culling`` changes the image only when the LUT entry of value 0 is not
+exactly transparent: a dispatched ray that misses the volume then composites
+n samples of value 0 (as the hardware would), a culled ray is background.
+
+The screen is processed in bands of rows, each band's RDP set-up and datapath one
+task of a thread pool (the kernels release the GIL).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from ..config.machine import MachineConfig
+from ..config.scene import SceneConfig
+from ..errors import InputError
+from ..geometry.camera import Camera, camera_from_config
+from ..geometry.raysetup import setup_rays
+from ..machine.timing import vcp_depth
+from .fixedpoint import quantize, word_scale
+from .image import RenderImage
+from .masks import apply_masks
+from .transfer import (SQRT3, TransferTables, build_transfer, delta_d_level_index,
+                       delta_d_level_values)
+from .volumes import Volume, machine_banks
+
+__all__ = ["MachineEmulator", "render_machine", "check_fits", "INTERP_CODES"]
+
+INTERP_CODES = {"discrete": 0, "continuous": 1, "bilinear_literal": 2}
+#: Rows per band of the screen (a band is one task of the thread pool).
+BAND_ROWS = 32
+#: Points of the fine Delta-d grid over [1, sqrt 3] used by the exact mode.
+FINE_LEVELS = 1025
+
+
+def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
+    """A volume larger than the machine's volume memory is an input error."""
+    n = cfg.volume.n
+    if max(dims) > n:
+        axis = "xyz"[int(np.argmax(dims))]
+        raise InputError(f"the scene's volume is {dims[0]}x{dims[1]}x{dims[2]} voxels, larger "
+                         f"than the machine's volume memory (volume.n = {n}) along {axis}",
+                         source=source, key="volume", value=list(dims),
+                         fix="use a machine with a larger volume.n or a smaller volume")
+
+
+def _threads() -> int:
+    return max(1, min(os.cpu_count() or 1, 64))
+
+
+class MachineEmulator:
+    """A machine loaded with a volume and a transfer function, ready to render views.
+
+    Building it does what the SCU does before a frame: apply the masks (mask bits),
+    store the three copies of the volume and fill the LUT tables.
+
+    ``composite``: ``"auto"`` (the VCP tree whenever its rounding can matter, i.e. in
+    fixed point; near-to-far sequential in float64, where the two agree to rounding),
+    ``"tree"`` or ``"sequential"`` (to compare the two).
+    """
+
+    def __init__(self, cfg: MachineConfig, scene: SceneConfig, volume: Volume,
+                 source: str = "(scene)", composite: str = "auto",
+                 threads: int | None = None) -> None:
+        check_fits(volume.dims, cfg, source)
+        if composite not in ("auto", "tree", "sequential"):
+            raise ValueError(f"composite must be auto, tree or sequential, not {composite!r}")
+        self.cfg = cfg
+        self.scene = scene
+        self.volume = volume
+        self.composite = composite
+        self.threads = threads if threads is not None else _threads()
+        self.data = apply_masks(volume.data, scene.masks)
+        self.banks = machine_banks(self.data)
+        t = build_transfer(scene.transfer)
+        self.tables = t
+        with np.errstate(divide="ignore"):
+            self.log_t = np.log(t.transparency)          # alpha^d = exp(d log alpha)
+        # c_ok[v]: a sample whose alpha' is exactly 1 adds nothing (K = 0 when translucent;
+        # when premultiplied only if c(v) = 0).
+        self.c_ok = np.ones(256, dtype=bool) if not t.premultiplied else t.zero_color.copy()
+        self.null_v = t.null_alpha & self.c_ok
+        self._levels = self._level_tables(t)
+        # Fine grid of Delta-d for the exact mode's fast path (see kernels.machine_rays).
+        self.fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
+        self.fine_a = np.ascontiguousarray(t.transparency[None, :] ** self.fine_dd[:, None])
+        self.log_t0 = np.where(t.transparency > 0, self.log_t, 0.0)
+        if t.difference:
+            from .kernels import SKIP_BLOCK
+            ones = [np.ones([-(-d // SKIP_BLOCK) for d in b.shape], np.uint8) for b in self.banks]
+            self.skips = tuple(ones)
+        else:
+            from .leap import bank_skip_grids
+            self.skips = bank_skip_grids(self.data, cfg.vmu.interpolation, self.null_v)
+
+    def _level_tables(self, t: TransferTables):
+        lut = self.cfg.lut
+        if lut.delta_d_levels == "exact":
+            return None, np.ones(1), np.ones((1, 256)), np.zeros((1, 256, 3)), np.ones((1, 256))
+        dd = delta_d_level_values(int(lut.delta_d_levels))
+        lev_a = t.transparency[None, :] ** dd[:, None]
+        fac = dd[:, None] if t.premultiplied else 1.0 - lev_a
+        lev_kq = quantize(t.color[None, :, :] * fac[:, :, None], lut.output_bits)
+        lev_aq = quantize(lev_a, lut.output_bits)
+        return (int(lut.delta_d_levels), dd, np.ascontiguousarray(lev_a),
+                np.ascontiguousarray(lev_kq), np.ascontiguousarray(lev_aq))
+
+    def tree_order(self) -> bool:
+        """Whether rays are composited in the VCP's tree order (else near to far in sequence).
+
+        Early ray termination and empty-space skipping are sequential by nature.
+        """
+        opts = self.scene.render
+        if opts.early_ray_termination is not None or opts.empty_space_skipping is not None:
+            return False
+        if self.composite == "sequential":
+            return False
+        return self.composite == "tree" or self.cfg.vcp.datapath_bits is not None
+
+    def _fast(self, tree: bool) -> bool:
+        """Whether the lean float64 kernel applies (value model, near to far, no rounding)."""
+        cfg, opts = self.cfg, self.scene.render
+        return (not tree and not self.tables.difference and cfg.lut.output_bits is None
+                and cfg.vcp.datapath_bits is None and opts.early_ray_termination is None
+                and opts.empty_space_skipping is None
+                and cfg.vmu.interpolation != "bilinear_literal")
+
+    def _prepare(self, cam: Camera, rows: slice, tree: bool):
+        """The RDP set-up of one band of screen rows, as the kernel's arguments."""
+        from .kernels import machine_rays, machine_rays_fast
+
+        cfg, t = self.cfg, self.tables
+        w, h = cfg.screen.width, cfg.screen.height
+        t0 = time.perf_counter()
+        rs = setup_rays(cam, w, h, self.volume.dims, cfg.rdp.culling, rows)
+        n_rays = len(rs)
+        idx = np.arange(n_rays)
+        ax = rs.axis.astype(np.intp)
+        o_a = np.ascontiguousarray(rs.origin[idx, ax])
+        d_a = np.ascontiguousarray(rs.direction[idx, ax])
+        n_levels, lev_dd, lev_a, lev_kq, lev_aq = self._levels
+        level = (np.full(n_rays, -1, dtype=np.int64) if n_levels is None
+                 else delta_d_level_index(rs.delta_d, n_levels))
+        n = cfg.volume.n
+        arity = cfg.vcp.arity
+        depth = vcp_depth(n, arity)
+        pow_a = np.array([arity ** k for k in range(depth + 2)], dtype=np.int64)
+        opts = self.scene.render
+        ert, ess = opts.early_ray_termination, opts.empty_space_skipping
+        out = (np.zeros((n_rays, 3)), np.full(n_rays, np.inf), np.zeros(n_rays, dtype=np.int64))
+        dims = np.asarray(self.volume.dims, dtype=np.int64)
+        rays = (np.ascontiguousarray(rs.axis), np.ascontiguousarray(rs.sign), o_a, d_a,
+                np.ascontiguousarray(rs.entry), np.ascontiguousarray(rs.step),
+                np.ascontiguousarray(rs.delta_d), level)
+        interp = INTERP_CODES[cfg.vmu.interpolation]
+        if self._fast(tree):
+            args = (self.banks[0], self.banks[1], self.banks[2], self.skips[0], self.skips[1],
+                    self.skips[2], dims, n, *rays, interp, t.premultiplied, t.color,
+                    self.null_v, t.zero_is_null, lev_kq, lev_aq, self.fine_dd, self.fine_a,
+                    self.log_t0, *out)
+            kernel = machine_rays_fast
+        else:
+            args = (self.banks[0], self.banks[1], self.banks[2], dims, n, *rays, interp,
+                    t.difference, t.premultiplied, t.color, self.log_t, t.null_alpha,
+                    self.c_ok, t.zero_is_null, lev_dd, lev_a, lev_kq, lev_aq,
+                    word_scale(cfg.lut.output_bits), word_scale(cfg.vcp.datapath_bits),
+                    arity, arity ** depth, pow_a, tree,
+                    (1.0 - ert) if ert is not None else -1.0,
+                    float(ess) if ess is not None else 0.0, *out)
+            kernel = machine_rays
+        return rs.pixel, kernel, args, out, time.perf_counter() - t0
+
+    @staticmethod
+    def _run(prepared):
+        """The datapath of one prepared band (the kernel releases the GIL)."""
+        pixel, kernel, args, out, setup_s = prepared
+        kernel(*args)
+        return pixel, out[0], out[1], int(out[2].sum()), setup_s
+
+    def warm_up(self) -> None:
+        """Load (or compile) the kernel this machine uses, so that a timed frame does not."""
+        cam = camera_from_config(self.scene.camera)
+        self._run(self._prepare(cam, slice(0, 1), self.tree_order()))
+
+    def render(self, camera: Camera | None = None) -> RenderImage:
+        """The machine's image of the scene (or of ``camera``, for the same volume)."""
+        from .sp import apply_screen_filters
+
+        t_start = time.perf_counter()
+        cfg = self.cfg
+        cam = camera if camera is not None else camera_from_config(self.scene.camera)
+        w, h = cfg.screen.width, cfg.screen.height
+        tree = self.tree_order()
+        bands = [slice(q, min(q + BAND_ROWS, h)) for q in range(0, h, BAND_ROWS)]
+        if self.threads > 1 and len(bands) > 1:
+            # Each task sets up one band (numpy releases the GIL in its loops) and runs
+            # its datapath (the kernel releases it entirely); tasks go to idle workers.
+            with ThreadPoolExecutor(max_workers=self.threads) as pool:
+                parts = list(pool.map(lambda b: self._run(self._prepare(cam, b, tree)),
+                                      bands))
+        else:
+            parts = [self._run(self._prepare(cam, b, tree)) for b in bands]
+        rgb = np.zeros((h * w, 3))
+        z = np.full(h * w, np.inf)
+        for pixel, out_rgb, out_z, _, _ in parts:
+            rgb[pixel] = out_rgb
+            z[pixel] = out_z
+        rgb = rgb.reshape(h, w, 3)
+        z = z.reshape(h, w)
+        rgb = apply_screen_filters(rgb, z, cam, self.scene.sp)
+        wall = time.perf_counter() - t_start
+        n_rays = sum(len(p[0]) for p in parts)
+        depth = vcp_depth(cfg.volume.n, cfg.vcp.arity)
+        return RenderImage(
+            rgb=rgb, z=z, renderer="machine", rays_dispatched=n_rays,
+            samples=sum(p[3] for p in parts), wall_s=wall,
+            info={"machine_samples": n_rays * cfg.volume.n,
+                  "setup_cpu_s": sum(p[4] for p in parts),
+                  "interpolation": cfg.vmu.interpolation,
+                  "delta_d_levels": cfg.lut.delta_d_levels, "lut_bits": cfg.lut.output_bits,
+                  "vcp_bits": cfg.vcp.datapath_bits, "threads": self.threads,
+                  "compositing": (f"tree (arity {cfg.vcp.arity}, {depth} levels)" if tree
+                                  else "sequential near to far")})
+
+
+def render_machine(cfg: MachineConfig, scene: SceneConfig, volume: Volume,
+                   camera: Camera | None = None, source: str = "(scene)",
+                   composite: str = "auto") -> RenderImage:
+    """One frame of machine ``cfg`` on ``scene`` with ``volume``'s voxels."""
+    return MachineEmulator(cfg, scene, volume, source, composite).render(camera)

@@ -1,0 +1,691 @@
+"""Numba kernels of the machine emulator and the reference ray caster.
+
+Compiled with ``cache=True`` so that a second process loads the machine code
+instead of compiling again.  The machine kernels run one band of rays each and
+release the GIL (the emulator spreads bands over threads); the reference kernel
+is parallel itself, dealing blocks of consecutive rays (neighbouring pixels reuse
+the same cache lines) to its chunks round-robin so both cores get rays from the
+whole screen.
+
+Where a value is read from a bank the index arithmetic is unsigned: the run of
+planes read that way was checked to lie inside the volume, and unsigned indices
+spare the negative-index handling of every access.
+
+Nothing here knows about configs: the emulator and the reference prepare plain
+arrays and flags.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+__all__ = ["machine_rays", "machine_rays_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
+           "SKIP_SHIFT", "SKIP_BLOCK"]
+
+BLOCK_RAYS = 32
+N_CHUNKS = 64
+STACK = 72
+#: Empty-space leaping works on blocks of SKIP_BLOCK^3 voxels (SKIP_BLOCK = 2^SKIP_SHIFT).
+SKIP_SHIFT = 2
+SKIP_BLOCK = 1 << SKIP_SHIFT
+# Taylor coefficients of exp: 1/3!, 1/4!.
+C3 = 1.0 / 6.0
+C4 = 1.0 / 24.0
+
+INTERP_DISCRETE = 0
+INTERP_CONTINUOUS = 1
+INTERP_LITERAL = 2
+
+
+@njit(cache=True, inline="always")
+def _q(x, s):
+    """Round to the word grid k / s (s = 2^b - 1), saturating to [0, 1]; s == 0: float64."""
+    if s == 0.0:
+        return x
+    y = math.floor(x * s + 0.5) / s
+    if y > 1.0:
+        return 1.0
+    if y < 0.0:
+        return 0.0
+    return y
+
+
+@njit(cache=True, inline="always")
+def _read(bank, nb, nc, na, ib, ic, i):
+    if i < na and ib >= 0 and ib < nb and ic >= 0 and ic < nc:
+        return bank[ib, ic, i]
+    return np.uint8(0)
+
+
+@njit(cache=True, inline="always")
+def _bilinear(v0, v1, v2, v3, x, w, interp):
+    """The RALU's value on a plane, as the LUT address (nearest integer, halves up, 0 ... 255)."""
+    if interp == INTERP_LITERAL:
+        # The paper's printed weights: the first has an extra -2xy (they sum to 1 - 2xy).
+        val = (((1.0 - x) * (1.0 - w) - 2.0 * x * w) * v0 + x * (1.0 - w) * v1
+               + (1.0 - x) * w * v2 + x * w * v3)
+    else:
+        # (1-x)(1-y) v0 + x(1-y) v1 + (1-x) y v2 + x y v3, as two lerps and a lerp.
+        p = v0 + x * (v1 - v0)
+        q = v2 + x * (v3 - v2)
+        val = p + w * (q - p)
+    k = math.floor(val + 0.5)
+    if k < 0.0:
+        return np.int64(0)
+    if k > 255.0:
+        return np.int64(255)
+    return np.int64(k)
+
+
+@njit(cache=True, inline="always")
+def _sample(bank, nb, nc, na, interp, y, z, i):
+    """The voxel value the VMU node of plane i delivers (the LUT address, 0 ... 255).
+
+    Discrete: the voxel floor(c + 0.5) on each in-plane axis.  Continuous: bilinear of
+    the 4 voxels around the sample on its plane.  Voxels outside the volume read 0.
+    """
+    if interp == INTERP_DISCRETE:
+        return np.int64(_read(bank, nb, nc, na, int(math.floor(y + 0.5)),
+                              int(math.floor(z + 0.5)), i))
+    fy = math.floor(y)
+    fz = math.floor(z)
+    iy = int(fy)
+    iz = int(fz)
+    v0 = float(_read(bank, nb, nc, na, iy, iz, i))
+    v1 = float(_read(bank, nb, nc, na, iy + 1, iz, i))
+    v2 = float(_read(bank, nb, nc, na, iy, iz + 1, i))
+    v3 = float(_read(bank, nb, nc, na, iy + 1, iz + 1, i))
+    return _bilinear(v0, v1, v2, v3, y - fy, z - fz, interp)
+
+
+@njit(cache=True, inline="always")
+def _inside(eb, sb, ec, sc, fi, off, hb, hc, i, na):
+    """Whether the sample of plane i (float fi) has its whole footprint inside the volume:
+    0 <= c + off < h on both in-plane axes (discrete: off 0.5, h = n; bilinear: off 0,
+    h = n - 1), and i < na."""
+    ub = eb + fi * sb + off
+    uc = ec + fi * sc + off
+    return ub >= 0.0 and uc >= 0.0 and ub < hb and uc < hc and i < na
+
+
+@njit(cache=True)
+def _tree_insert(lev, q, k0, k1, k2, a, st_lev, st_par, st_k, st_a, sp, arity, vs):
+    """Insert a complete node (level ``lev``, index ``q``) into the streaming VCP tree."""
+    while True:
+        parent = q // arity
+        if sp > 0 and st_lev[sp - 1] == lev and st_par[sp - 1] == parent:
+            j = sp - 1
+            an = st_a[j]
+            st_k[j, 0] = _q(st_k[j, 0] + an * k0, vs)
+            st_k[j, 1] = _q(st_k[j, 1] + an * k1, vs)
+            st_k[j, 2] = _q(st_k[j, 2] + an * k2, vs)
+            st_a[j] = _q(an * a, vs)
+        else:
+            st_lev[sp] = lev
+            st_par[sp] = parent
+            st_k[sp, 0] = k0
+            st_k[sp, 1] = k1
+            st_k[sp, 2] = k2
+            st_a[sp] = a
+            sp += 1
+        if q % arity == arity - 1:
+            # Last child: the node is complete; carry it one level up.
+            sp -= 1
+            k0 = st_k[sp, 0]
+            k1 = st_k[sp, 1]
+            k2 = st_k[sp, 2]
+            a = st_a[sp]
+            lev += 1
+            q = parent
+        else:
+            return sp
+
+
+@njit(cache=True)
+def _tree_flush(p, pow_a, st_lev, st_par, st_k, st_a, sp, arity, vs):
+    """Close every partial node that ends at or before leaf position p (its other leaves are
+    transparent identities, which change nothing even in fixed point)."""
+    while sp > 0:
+        j = sp - 1
+        lev = st_lev[j]
+        if (st_par[j] + 1) * pow_a[lev + 1] <= p:
+            sp -= 1
+            sp = _tree_insert(lev + 1, st_par[sp], st_k[sp, 0], st_k[sp, 1], st_k[sp, 2],
+                              st_a[sp], st_lev, st_par, st_k, st_a, sp, arity, vs)
+        else:
+            break
+    return sp
+
+
+@njit(cache=True, inline="always")
+def _plane_range(e, s, lo, hi, i0, i1):
+    """Planes i in [i0, i1] where e + i s may lie in [lo, hi] (one plane of margin)."""
+    if s == 0.0:
+        if e < lo or e > hi:
+            return 1, 0
+        return i0, i1
+    u = (lo - e) / s
+    v = (hi - e) / s
+    if u > v:
+        u, v = v, u
+    a = int(math.floor(u)) - 1
+    b = int(math.ceil(v)) + 1
+    return max(a, i0), min(b, i1)
+
+
+@njit(cache=True, inline="always")
+def _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na, n_planes, interp, diff, zero_null):
+    """The planes a ray samples, in ray order, and the run of them read without tests.
+
+    Returns (count, i_first, k_lo, k_hi): plane i_first + k sign for k < count; for
+    k_lo <= k <= k_hi the sample's whole footprint is inside the volume (positions are
+    monotonic in i, so those planes form one run; it is found with the exact formula).
+    """
+    # Planes in front of the eye: t_i = (i - o_a) / d_a > 0.
+    if sg > 0:
+        i_lo = max(0, int(math.floor(oa)) + 1)
+        i_hi = n_planes - 1
+    else:
+        i_lo = 0
+        i_hi = min(n_planes - 1, int(math.ceil(oa)) - 1)
+    if zero_null:
+        # Samples outside the volume read 0, which adds nothing: visit only the planes
+        # whose sample can touch a voxel (the bounds tests decide for each sample).
+        if interp == INTERP_DISCRETE:
+            lob, hib, loc, hic = -0.5, nb - 0.5, -0.5, nc - 0.5
+        else:
+            lob, hib, loc, hic = -1.0, float(nb), -1.0, float(nc)
+        i_hi = min(i_hi, na - 1 + (1 if diff else 0))
+        i_lo, i_hi = _plane_range(eb, sb, lob, hib, i_lo, i_hi)
+        i_lo, i_hi = _plane_range(ec, sc, loc, hic, i_lo, i_hi)
+        if diff and i_lo <= i_hi:
+            # The difference of the first sample past the volume is not zero.
+            if sg > 0:
+                i_hi = min(i_hi + 1, n_planes - 1)
+            else:
+                i_lo = max(i_lo - 1, 0)
+    if i_lo > i_hi:
+        return 0, 0, 0, -1
+    count = i_hi - i_lo + 1
+    i_first = i_lo if sg > 0 else i_hi
+    sgf = float(sg)
+    fi0 = float(i_first)
+    if interp == INTERP_DISCRETE:
+        hb, hc, off = float(nb), float(nc), 0.5
+    else:
+        hb, hc, off = float(nb - 1), float(nc - 1), 0.0
+    k_lo = 0
+    while k_lo < count and not _inside(eb, sb, ec, sc, fi0 + k_lo * sgf, off, hb, hc,
+                                       i_first + k_lo * sg, na):
+        k_lo += 1
+    k_hi = count - 1
+    while k_hi >= k_lo and not _inside(eb, sb, ec, sc, fi0 + k_hi * sgf, off, hb, hc,
+                                       i_first + k_hi * sg, na):
+        k_hi -= 1
+    return count, i_first, k_lo, k_hi
+
+
+@njit(cache=True, nogil=True)
+def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, axis, sign,
+                      o_a, d_a, entry, step, delta_d, level, interp, premult, color, null_v,
+                      zero_null, lev_kq, lev_aq, fine_dd, fine_a, log_t0, out_rgb, out_z,
+                      out_samples):
+    """The float64 datapath of the value model, near to far (discrete or continuous).
+
+    Same results as :func:`machine_rays` with float64 words and sequential order; kept
+    apart so its loop stays small.  Sampling, the LUT and compositing are one pass per
+    part of the ray (the LUT/compositing lines appear twice: a call in this loop would
+    cost more than the work), leaping over exactly transparent space inside the volume
+    (``skip*``, exact: see dse/render/leap.py).  ``fine_a[j]`` is alpha^fine_dd[j] on a
+    fine grid of Delta-d; the exact mode takes alpha^dd from it with the series of
+    exp(eps log alpha) to the 4th power (``log_t0``: log alpha, 0 where alpha = 0):
+    |eps| <= 3.6e-4, so the first term left out is below 1e-16 relative for every
+    alpha >= 0.01 and far below the value itself for smaller ones.
+    """
+    n_rays = axis.shape[0]
+    fine_scale = (fine_dd.shape[0] - 1) / (fine_dd[fine_dd.shape[0] - 1] - fine_dd[0])
+    fine_flat = fine_a.reshape(-1)
+    lut = np.empty((256, 4))          # colour and log alpha of each entry, side by side
+    for v in range(256):
+        lut[v, 0] = color[v, 0]
+        lut[v, 1] = color[v, 1]
+        lut[v, 2] = color[v, 2]
+        lut[v, 3] = log_t0[v]
+    flat0 = bank0.reshape(-1)
+    flat1 = bank1.reshape(-1)
+    flat2 = bank2.reshape(-1)
+    gsk0 = skip0.reshape(-1)
+    gsk1 = skip1.reshape(-1)
+    gsk2 = skip2.reshape(-1)
+    for r in range(n_rays):
+        a_id = axis[r]
+        if a_id == 0:
+            bank = bank0
+            flat = flat0
+            gsk = gsk0
+            skip = skip0
+            nb, nc, na = dims[1], dims[2], dims[0]
+        elif a_id == 1:
+            bank = bank1
+            flat = flat1
+            gsk = gsk1
+            skip = skip1
+            nb, nc, na = dims[0], dims[2], dims[1]
+        else:
+            bank = bank2
+            flat = flat2
+            gsk = gsk2
+            skip = skip2
+            nb, nc, na = dims[0], dims[1], dims[2]
+        sg = np.int64(sign[r])
+        oa = o_a[r]
+        da = d_a[r]
+        eb = entry[r, 0]
+        ec = entry[r, 1]
+        sb = step[r, 0]
+        sc = step[r, 1]
+        dd = delta_d[r]
+        lvl = level[r]
+        jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
+        eps = dd - fine_dd[jr]
+        row = jr * 256
+        count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
+                                                 n_planes, interp, False, zero_null)
+        out_samples[r] = count
+        s0 = np.uint64(nc * na)
+        s1 = np.uint64(na)
+        t0 = np.uint64(skip.shape[1] * skip.shape[2])
+        t1 = np.uint64(skip.shape[2])
+        usg = np.uint64(sg) if sg > 0 else np.uint64(0) - np.uint64(1)   # wraps like -1
+        sgf = float(sg)
+        fi0 = float(i_first)
+        pk0 = 0.0
+        pk1 = 0.0
+        pk2 = 0.0
+        tr = 1.0
+        zdepth = np.inf
+        k = 0
+        while k < count:
+            fi = fi0 + k * sgf
+            if k == k_lo:
+                ui = np.uint64(i_first + k * sg)
+                look_at = k
+                while k <= k_hi:
+                    if interp == INTERP_DISCRETE:
+                        ub = np.uint64(eb + fi * sb + 0.5)    # floor(c + 0.5), c + 0.5 >= 0
+                        uc = np.uint64(ec + fi * sc + 0.5)
+                        v = np.int64(flat[ub * s0 + uc * s1 + ui])
+                    else:
+                        y = eb + fi * sb
+                        z = ec + fi * sc
+                        fy = math.floor(y)
+                        fz = math.floor(z)
+                        x = y - fy
+                        w = z - fz
+                        ub = np.uint64(fy)
+                        uc = np.uint64(fz)
+                        base = ub * s0 + uc * s1 + ui
+                        v0 = float(flat[base])
+                        v1 = float(flat[base + s0])
+                        v2 = float(flat[base + s1])
+                        v3 = float(flat[base + s0 + s1])
+                        p = v0 + x * (v1 - v0)
+                        q = v2 + x * (v3 - v2)
+                        # A convex combination of 0 ... 255: nearest integer, no clamp.
+                        v = np.int64(p + w * (q - p) + 0.5)
+                    if null_v[v]:
+                        if k >= look_at:
+                            # Leaping makes the next position wait for two loads; after a
+                            # block that cannot leap, step plainly across the next block.
+                            jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0
+                                                + (uc >> SKIP_SHIFT) * t1 + (ui >> SKIP_SHIFT)])
+                            if jump > 1:
+                                jump = min(jump, k_hi + 1 - k)
+                                k += jump
+                                fi += jump * sgf
+                                ui += np.uint64(jump) * usg
+                                continue
+                            look_at = k + SKIP_BLOCK
+                        k += 1
+                        fi += sgf
+                        ui += usg
+                        continue
+                    if lvl >= 0:
+                        k0 = lev_kq[lvl, v, 0]
+                        k1 = lev_kq[lvl, v, 1]
+                        k2 = lev_kq[lvl, v, 2]
+                        al = lev_aq[lvl, v]
+                    else:
+                        # alpha^dd = alpha^dd_j * exp(eps log alpha), |eps| <= 3.6e-4: a short series.
+                        e = eps * lut[v, 3]
+                        al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+                        f = dd if premult else 1.0 - al
+                        k0 = lut[v, 0] * f
+                        k1 = lut[v, 1] * f
+                        k2 = lut[v, 2] * f
+                    if al < 1.0 and zdepth == np.inf:
+                        zdepth = (fi - oa) / da
+                    pk0 += tr * k0
+                    pk1 += tr * k1
+                    pk2 += tr * k2
+                    tr *= al
+                    k += 1
+                    fi += sgf
+                    ui += usg
+                continue
+            v = _sample(bank, nb, nc, na, interp, eb + fi * sb, ec + fi * sc, i_first + k * sg)
+            k += 1
+            if null_v[v]:
+                continue
+            if lvl >= 0:
+                k0 = lev_kq[lvl, v, 0]
+                k1 = lev_kq[lvl, v, 1]
+                k2 = lev_kq[lvl, v, 2]
+                al = lev_aq[lvl, v]
+            else:
+                # alpha^dd = alpha^dd_j * exp(eps log alpha), |eps| <= 3.6e-4: a short series.
+                e = eps * lut[v, 3]
+                al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+                f = dd if premult else 1.0 - al
+                k0 = lut[v, 0] * f
+                k1 = lut[v, 1] * f
+                k2 = lut[v, 2] * f
+            if al < 1.0 and zdepth == np.inf:
+                zdepth = (fi - oa) / da
+            pk0 += tr * k0
+            pk1 += tr * k1
+            pk2 += tr * k2
+            tr *= al
+        out_rgb[r, 0] = pk0
+        out_rgb[r, 1] = pk1
+        out_rgb[r, 2] = pk2
+        out_z[r] = zdepth
+
+
+@njit(cache=True, nogil=True)
+def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entry, step,
+                 delta_d, level, interp, diff, premult, color, log_t, null_a, c_ok, zero_null,
+                 lev_dd, lev_a, lev_kq, lev_aq, ls, vs, arity, n_leaves, pow_a, tree, ert_t,
+                 ess, out_rgb, out_z, out_samples):
+    """Composite rays as the machine would (see docs/renderer.md); releases the GIL.
+
+    Per ray r: principal axis ``axis[r]`` and its sign, origin and direction components
+    along that axis ``o_a``/``d_a``, plane-0 entry point and per-plane step in the
+    in-plane axes, Delta-d, and the Delta-d table ``level[r]`` (-1: exact; tables
+    ``lev_*`` hold, per level, Delta-d, alpha' and the rounded K and alpha' of each value).
+    ``log_t`` is log(transparency) per LUT entry (alpha^d = exp(d log alpha)).
+    ``ls``/``vs`` are the LUT/VCP word scales (0: float64).  ``tree``: composite in the
+    VCP's tree order (arity, n_leaves = arity^levels, pow_a[k] = arity^k); else near to
+    far, stopping once the transparency falls to ``ert_t`` (-1: never).  ``ess`` > 0
+    drops samples whose opacity is below it.  Results: out_rgb (R, 3), out_z (R,)
+    (depth of the first sample with alpha' < 1, inf if none), out_samples (R,) plane
+    samples the ray took.
+    """
+    n_rays = axis.shape[0]
+    buf = np.zeros(n_planes + 2, dtype=np.int64)
+    tag = np.full(257, -1, dtype=np.int64)
+    cache_k = np.zeros((257, 3))
+    cache_a = np.zeros(257)
+    st_lev = np.zeros(STACK, dtype=np.int64)
+    st_par = np.zeros(STACK, dtype=np.int64)
+    st_k = np.zeros((STACK, 3))
+    st_a = np.zeros(STACK)
+    flat0 = bank0.reshape(-1)
+    flat1 = bank1.reshape(-1)
+    flat2 = bank2.reshape(-1)
+    for r in range(n_rays):
+        a_id = axis[r]
+        if a_id == 0:
+            bank = bank0
+            flat = flat0
+            nb, nc, na = dims[1], dims[2], dims[0]
+        elif a_id == 1:
+            bank = bank1
+            flat = flat1
+            nb, nc, na = dims[0], dims[2], dims[1]
+        else:
+            bank = bank2
+            flat = flat2
+            nb, nc, na = dims[0], dims[1], dims[2]
+        sg = np.int64(sign[r])
+        oa = o_a[r]
+        da = d_a[r]
+        eb = entry[r, 0]
+        ec = entry[r, 1]
+        sb = step[r, 0]
+        sc = step[r, 1]
+        dd = delta_d[r]
+        lvl = level[r]
+        out_rgb[r, 0] = 0.0
+        out_rgb[r, 1] = 0.0
+        out_rgb[r, 2] = 0.0
+        out_z[r] = np.inf
+        count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
+                                                 n_planes, interp, diff, zero_null)
+        out_samples[r] = count
+        s0 = np.uint64(nc * na)
+        s1 = np.uint64(na)
+        sgf = float(sg)
+        fi0 = float(i_first)
+        # The VMU nodes: every plane's sample, in ray order ...
+        for k in range(count):
+            fi = fi0 + k * sgf
+            if k >= k_lo and k <= k_hi:
+                ui = np.uint64(i_first + k * sg)
+                if interp == INTERP_DISCRETE:
+                    ub = np.uint64(eb + fi * sb + 0.5)
+                    uc = np.uint64(ec + fi * sc + 0.5)
+                    buf[k] = flat[ub * s0 + uc * s1 + ui]
+                else:
+                    y = eb + fi * sb
+                    z = ec + fi * sc
+                    fy = math.floor(y)
+                    fz = math.floor(z)
+                    base = np.uint64(fy) * s0 + np.uint64(fz) * s1 + ui
+                    buf[k] = _bilinear(float(flat[base]), float(flat[base + s0]),
+                                       float(flat[base + s1]), float(flat[base + s0 + s1]),
+                                       y - fy, z - fz, interp)
+            else:
+                buf[k] = _sample(bank, nb, nc, na, interp, eb + fi * sb, ec + fi * sc,
+                                 i_first + k * sg)
+        # ... then the LUT stage and the VCP.
+        prev = np.int64(0)
+        if diff:
+            ip = i_first - sg
+            if ip >= 0 and ip < n_planes:
+                prev = _sample(bank, nb, nc, na, interp, eb + float(ip) * sb,
+                               ec + float(ip) * sc, ip)
+        pk0 = 0.0
+        pk1 = 0.0
+        pk2 = 0.0
+        tr = 1.0
+        zdepth = np.inf
+        sp = 0
+        for k in range(count):
+            v = buf[k]
+            cur_i = i_first + k * sg
+            if diff:
+                ia = abs(v - prev)
+                prev = v
+            else:
+                ia = v
+            if null_a[ia] and c_ok[v]:
+                continue          # exactly transparent: an identity leaf
+            # The LUT stage: K and alpha' of this ray's Delta-d table, rounded to its word.
+            if not diff:
+                if lvl >= 0:
+                    k0 = lev_kq[lvl, v, 0]
+                    k1 = lev_kq[lvl, v, 1]
+                    k2 = lev_kq[lvl, v, 2]
+                    al = lev_aq[lvl, v]
+                else:
+                    if tag[v] != r:
+                        ax = math.exp(dd * log_t[v])
+                        f = dd if premult else 1.0 - ax
+                        cache_k[v, 0] = _q(color[v, 0] * f, ls)
+                        cache_k[v, 1] = _q(color[v, 1] * f, ls)
+                        cache_k[v, 2] = _q(color[v, 2] * f, ls)
+                        cache_a[v] = _q(ax, ls)
+                        tag[v] = r
+                    k0 = cache_k[v, 0]
+                    k1 = cache_k[v, 1]
+                    k2 = cache_k[v, 2]
+                    al = cache_a[v]
+            else:
+                if lvl >= 0:
+                    ax = lev_a[lvl, ia]
+                    f = lev_dd[lvl] if premult else 1.0 - ax
+                else:
+                    if tag[ia] != r:
+                        cache_a[ia] = math.exp(dd * log_t[ia])
+                        tag[ia] = r
+                    ax = cache_a[ia]
+                    f = dd if premult else 1.0 - ax
+                k0 = _q(color[v, 0] * f, ls)
+                k1 = _q(color[v, 1] * f, ls)
+                k2 = _q(color[v, 2] * f, ls)
+                al = _q(ax, ls)
+            if ess > 0.0 and 1.0 - al < ess:
+                continue          # empty-space skipping (approximate, off by default)
+            if al < 1.0 and zdepth == np.inf:
+                zdepth = (float(cur_i) - oa) / da
+            if vs != 0.0:
+                # A leaf enters the VCP as a VCP word.
+                k0 = _q(k0, vs)
+                k1 = _q(k1, vs)
+                k2 = _q(k2, vs)
+                al = _q(al, vs)
+            if tree:
+                p = cur_i if sg > 0 else n_leaves - 1 - cur_i
+                sp = _tree_flush(p, pow_a, st_lev, st_par, st_k, st_a, sp, arity, vs)
+                sp = _tree_insert(0, p, k0, k1, k2, al, st_lev, st_par, st_k, st_a, sp,
+                                  arity, vs)
+            else:
+                pk0 = _q(pk0 + tr * k0, vs)
+                pk1 = _q(pk1 + tr * k1, vs)
+                pk2 = _q(pk2 + tr * k2, vs)
+                tr = _q(tr * al, vs)
+                if tr <= ert_t:
+                    break
+        if tree:
+            sp = _tree_flush(n_leaves, pow_a, st_lev, st_par, st_k, st_a, sp, arity, vs)
+            if sp > 0:
+                pk0 = st_k[0, 0]
+                pk1 = st_k[0, 1]
+                pk2 = st_k[0, 2]
+        out_rgb[r, 0] = pk0
+        out_rgb[r, 1] = pk1
+        out_rgb[r, 2] = pk2
+        out_z[r] = zdepth
+
+
+# ----------------------------------------------------------------------------- reference
+
+@njit(cache=True, inline="always")
+def _pw(xp, fp, v):
+    """Piecewise-linear interpolation through (xp, fp), constant beyond the ends."""
+    m = xp.shape[0]
+    if v <= xp[0]:
+        return fp[0]
+    if v >= xp[m - 1]:
+        return fp[m - 1]
+    j = 1
+    while xp[j] < v:
+        j += 1
+    u = (v - xp[j - 1]) / (xp[j] - xp[j - 1])
+    return fp[j - 1] + u * (fp[j] - fp[j - 1])
+
+
+@njit(cache=True, inline="always")
+def _vox(vol, nx, ny, nz, x, y, z):
+    if x >= 0 and x < nx and y >= 0 and y < ny and z >= 0 and z < nz:
+        return float(vol[x, y, z])
+    return 0.0
+
+
+@njit(cache=True)
+def _trilinear(vol, nx, ny, nz, px, py, pz):
+    """Trilinear value at a point; voxels outside the volume count as 0."""
+    fx = math.floor(px)
+    fy = math.floor(py)
+    fz = math.floor(pz)
+    u = px - fx
+    v = py - fy
+    w = pz - fz
+    x = int(fx)
+    y = int(fy)
+    z = int(fz)
+    c00 = _vox(vol, nx, ny, nz, x, y, z) * (1 - u) + _vox(vol, nx, ny, nz, x + 1, y, z) * u
+    c10 = _vox(vol, nx, ny, nz, x, y + 1, z) * (1 - u) + _vox(vol, nx, ny, nz, x + 1, y + 1, z) * u
+    c01 = _vox(vol, nx, ny, nz, x, y, z + 1) * (1 - u) + _vox(vol, nx, ny, nz, x + 1, y, z + 1) * u
+    c11 = (_vox(vol, nx, ny, nz, x, y + 1, z + 1) * (1 - u)
+           + _vox(vol, nx, ny, nz, x + 1, y + 1, z + 1) * u)
+    c0 = c00 * (1 - v) + c10 * v
+    c1 = c01 * (1 - v) + c11 * v
+    return c0 * (1 - w) + c1 * w
+
+
+@njit(cache=True, parallel=True)
+def reference_kernel(vol, origins, dirs, t0, t1, h_max, delta_d, cxp, cr, cg, cb, oxp, oyp,
+                     diff, premult, out_rgb, out_z, out_samples):
+    """Float64 ray casting with trilinear interpolation and a uniform step per ray.
+
+    Each ray's interval [t0, t1] inside the box is cut into m = ceil(L / h_max) equal
+    steps h = L / m, sampled at their midpoints; a step's transparency is
+    (1 - opacity)^h exactly.  Colour and opacity are the control-point functions at
+    the interpolated value (no 256-entry table).  The difference model uses
+    |f(p) - f(p - Delta-d d)|, the difference over one plane spacing of the machine.
+    """
+    nx, ny, nz = vol.shape
+    n_rays = origins.shape[0]
+    n_blocks = (n_rays + BLOCK_RAYS - 1) // BLOCK_RAYS
+    for chunk in prange(N_CHUNKS):
+        for blk in range(chunk, n_blocks, N_CHUNKS):
+            for r in range(blk * BLOCK_RAYS, min(n_rays, (blk + 1) * BLOCK_RAYS)):
+                ts = max(t0[r], 0.0)
+                length = t1[r] - ts
+                out_rgb[r, 0] = 0.0
+                out_rgb[r, 1] = 0.0
+                out_rgb[r, 2] = 0.0
+                out_z[r] = np.inf
+                out_samples[r] = 0
+                if not length > 0.0:
+                    continue
+                m = int(math.ceil(length / h_max))
+                h = length / m
+                ox, oy, oz = origins[r, 0], origins[r, 1], origins[r, 2]
+                dx, dy, dz = dirs[r, 0], dirs[r, 1], dirs[r, 2]
+                back = delta_d[r]
+                p0 = 0.0
+                p1 = 0.0
+                p2 = 0.0
+                tr = 1.0
+                for k in range(m):
+                    t = ts + (k + 0.5) * h
+                    px = ox + t * dx
+                    py = oy + t * dy
+                    pz = oz + t * dz
+                    f = _trilinear(vol, nx, ny, nz, px, py, pz)
+                    if diff:
+                        g = _trilinear(vol, nx, ny, nz, px - back * dx, py - back * dy,
+                                       pz - back * dz)
+                        op = _pw(oxp, oyp, abs(f - g))
+                    else:
+                        op = _pw(oxp, oyp, f)
+                    if op <= 0.0 and not premult:
+                        continue
+                    a = (1.0 - op) ** h
+                    fac = h if premult else 1.0 - a
+                    p0 += tr * _pw(cxp, cr, f) * fac
+                    p1 += tr * _pw(cxp, cg, f) * fac
+                    p2 += tr * _pw(cxp, cb, f) * fac
+                    if op > 0.0 and out_z[r] == np.inf:
+                        out_z[r] = t
+                    tr *= a
+                out_rgb[r, 0] = p0
+                out_rgb[r, 1] = p1
+                out_rgb[r, 2] = p2
+                out_samples[r] = m

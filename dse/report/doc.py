@@ -1,0 +1,134 @@
+"""A report as a list of blocks, rendered to Markdown and to HTML from the same data.
+
+Both renderings walk the same blocks, so the Markdown file and the HTML page
+carry the same text and the same numbers (a test compares them).  Inline
+markup inside text is a small subset: ``code`` in backticks and **bold**.
+
+Blocks: :class:`Heading`, :class:`Para`, :class:`Bullets`, :class:`Table`,
+:class:`Figure`, :class:`Code`.  A :class:`Document` is a title plus blocks.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Optional, Sequence, Union
+
+__all__ = ["Heading", "Para", "Bullets", "Table", "Figure", "Code", "Block", "Document",
+           "slug", "INLINE"]
+
+#: Inline markup: `code` or **bold** (nothing else is interpreted).
+INLINE = re.compile(r"`([^`]+)`|\*\*([^*]+)\*\*")
+
+
+def slug(text: str) -> str:
+    """An HTML id / Markdown anchor for a heading: lower case, words joined by '-'."""
+    s = re.sub(r"[^0-9a-z]+", "-", INLINE.sub(lambda m: m.group(1) or m.group(2),
+                                                 text).lower())
+    return s.strip("-") or "section"
+
+
+@dataclass(frozen=True)
+class Heading:
+    """A section heading (level 2 or 3; level 1 is the document's title)."""
+    level: int
+    text: str
+
+
+@dataclass(frozen=True)
+class Para:
+    """A paragraph of text with inline markup."""
+    text: str
+
+
+@dataclass(frozen=True)
+class Bullets:
+    """A bulleted list; each item is text with inline markup."""
+    items: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of text cells.  ``align`` per column: 'l' or 'r' (numbers right)."""
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+    align: Optional[tuple[str, ...]] = None
+    caption: str = ""
+
+    def alignment(self) -> tuple[str, ...]:
+        if self.align is not None:
+            return self.align
+        out = []
+        for j in range(len(self.header)):
+            cells = [r[j] for r in self.rows if j < len(r) and r[j] not in ("", "-", "—")]
+            numeric = bool(cells) and all(re.match(r"^[-+−]?[\d.,]+(e[-+]?\d+)?\b", c)
+                                          for c in cells)
+            out.append("r" if numeric else "l")
+        return tuple(out)
+
+
+@dataclass(frozen=True)
+class Figure:
+    """An image: ``name`` is its file name under ``figures/``; ``data`` its bytes."""
+    name: str
+    data: bytes
+    caption: str
+    alt: str = ""
+
+    @property
+    def mime(self) -> str:
+        return "image/svg+xml" if self.name.endswith(".svg") else "image/png"
+
+
+@dataclass(frozen=True)
+class Code:
+    """Preformatted text (a command, a path list)."""
+    text: str
+
+
+Block = Union[Heading, Para, Bullets, Table, Figure, Code]
+
+
+@dataclass
+class Document:
+    """A titled list of blocks, appended in reading order."""
+    title: str
+    blocks: list = field(default_factory=list)
+
+    def add(self, *blocks: Block) -> "Document":
+        self.blocks.extend(blocks)
+        return self
+
+    def h2(self, text: str) -> "Document":
+        return self.add(Heading(2, text))
+
+    def h3(self, text: str) -> "Document":
+        return self.add(Heading(3, text))
+
+    def p(self, text: str) -> "Document":
+        return self.add(Para(text))
+
+    def bullets(self, items: Sequence[str]) -> "Document":
+        return self.add(Bullets(tuple(items)))
+
+    def table(self, header: Sequence[str], rows: Sequence[Sequence[str]],
+              align: Optional[Sequence[str]] = None, caption: str = "") -> "Document":
+        return self.add(Table(tuple(header), tuple(tuple(str(c) for c in r) for r in rows),
+                              tuple(align) if align is not None else None, caption))
+
+    def figure(self, fig: Optional[Figure]) -> "Document":
+        if fig is not None:
+            self.blocks.append(fig)
+        return self
+
+    def figures(self) -> list[Figure]:
+        """Every figure, in order (names are unique: later duplicates are an error)."""
+        figs = [b for b in self.blocks if isinstance(b, Figure)]
+        names = [f.name for f in figs]
+        if len(set(names)) != len(names):
+            dup = sorted({n for n in names if names.count(n) > 1})
+            raise ValueError(f"figure names used twice: {dup}")
+        return figs
+
+    def headings(self) -> list[Heading]:
+        return [b for b in self.blocks if isinstance(b, Heading)]

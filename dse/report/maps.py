@@ -1,0 +1,213 @@
+"""Maps over pairs of axes: a response as a heat map, and which unit limits each cell.
+
+A cell is one pair of levels (a continuous axis is cut into equal-count
+bins); its value is the median over the points in it, which differ in the
+other axes when there are more than two.  Cells without a done point are
+grey, marked ``failed`` when the points there failed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from .figures import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, fmt_num,
+                      unit_label)
+from .results import Axis, SweepResults
+from .sensitivity import bins_of
+
+__all__ = ["Grid", "cell_grid", "heatmap_figure", "bottleneck_figure", "bottleneck_of",
+           "MAX_BINS"]
+
+MAX_BINS = 8
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Rows of points by cell: ``cells[(i, j)]`` for level i of ``a`` and j of ``b``."""
+    a_labels: tuple[str, ...]
+    b_labels: tuple[str, ...]
+    cells: dict
+    failed: frozenset
+
+
+def _levels(axis: Axis, rows: list[dict]) -> tuple[list[int], tuple[str, ...]]:
+    if not axis.continuous:
+        return [axis.values.index(r[axis.key]) for r in rows], axis.labels
+    vals = [float(r[axis.key]) for r in rows]
+    bins = min(MAX_BINS, max(2, int(math.sqrt(len(vals)) / 2)))
+    idx = bins_of(vals, bins)
+    labels = []
+    for k in range(max(idx) + 1):
+        members = [v for v, i in zip(vals, idx) if i == k]
+        labels.append(f"{fmt_num(min(members), 3)}–{fmt_num(max(members), 3)}"
+                      if members else "")
+    # Bins that ended up empty (ties) are dropped from the labels.
+    used = sorted(set(idx))
+    remap = {k: n for n, k in enumerate(used)}
+    return [remap[i] for i in idx], tuple(labels[k] for k in used)
+
+
+def cell_grid(results: SweepResults, a: Axis, b: Optional[Axis]) -> Grid:
+    """Done points by (level of a, level of b); b None gives a single row."""
+    rows = results.rows
+    ia, la = _levels(a, rows)
+    if b is not None:
+        ib, lb = _levels(b, rows)
+    else:
+        ib, lb = [0] * len(rows), ("",)
+    cells: dict = {}
+    failed = set()
+    for r, i, j in zip(rows, ia, ib):
+        if r["status"] == "done" and r["frame_time_s"] is not None:
+            cells.setdefault((i, j), []).append(r)
+        else:
+            failed.add((i, j))
+    return Grid(la, lb, cells, frozenset(failed - set(cells)))
+
+
+def bottleneck_of(rows: Sequence[dict]) -> tuple[str, float]:
+    """The unit limiting most of ``rows`` (ties: upstream first) and its share."""
+    counts = {u: 0 for u in UNIT_ORDER}
+    for r in rows:
+        u = r.get("bottleneck") or "none"
+        counts[u] = counts.get(u, 0) + 1
+    best = max(counts, key=lambda u: (counts[u], -list(counts).index(u)))
+    return best, counts[best] / max(1, len(rows))
+
+
+def _decorate(ax, grid: Grid, a: Axis, b: Optional[Axis]) -> None:
+    ax.set_xticks(range(len(grid.a_labels)))
+    rot = 30 if sum(len(s) for s in grid.a_labels) > 36 else 0
+    ax.set_xticklabels(grid.a_labels, rotation=rot, ha="right" if rot else "center")
+    ax.set_xlabel(axis_label(a.key))
+    ax.set_yticks(range(len(grid.b_labels)))
+    ax.set_yticklabels(grid.b_labels)
+    if b is not None:
+        ax.set_ylabel(axis_label(b.key))
+    ax.grid(False)
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+
+
+def _missing(ax, grid: Grid, annotate: bool) -> None:
+    for i in range(len(grid.a_labels)):
+        for j in range(len(grid.b_labels)):
+            if (i, j) not in grid.cells:
+                ax.add_patch(_hatched(i, j))
+                if annotate and (i, j) in grid.failed:
+                    ax.text(i, j, "failed", ha="center", va="center", fontsize=7,
+                            color="#b00020")
+
+
+def _plain_ticks(axis) -> None:
+    """Colour-bar ticks as plain numbers (no offset, no 10^k notation)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+    axis.set_major_formatter(FuncFormatter(lambda v, _pos: fmt_num(float(v), 4)))
+    axis.set_minor_formatter(NullFormatter())
+
+
+def _hatched(i: int, j: int):
+    from matplotlib.patches import Rectangle
+    return Rectangle((i - 0.5, j - 0.5), 1, 1, facecolor="#eeeeee", edgecolor="#bbbbbb",
+                     hatch="xx", linewidth=0.0)
+
+
+def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], metric: str,
+                   name: str, caption: str, fmt: str = "png"):
+    """One heat map per pair of axes (median of ``metric`` per cell), or None."""
+    if not pairs:
+        return None
+    from matplotlib.colors import LogNorm, Normalize
+    scale = 1e3 if metric == "frame_time_s" else 1.0
+    unit = "frame time (ms)" if metric == "frame_time_s" else axis_label(metric)
+    grids = [(a, b, cell_grid(results, a, b)) for a, b in pairs]
+    cols = 1 if len(grids) == 1 else 2
+    nrows = -(-len(grids) // cols)
+    width = 7.0 if cols == 1 else 11.0
+    heights = [max(2.6, 0.34 * len(g.b_labels) + 1.6) for _, _, g in grids]
+    with figure(width, sum(heights[::cols]) + 0.4) as fig:
+        axs = fig.subplots(nrows, cols, squeeze=False)
+        for k, (a, b, g) in enumerate(grids):
+            ax = axs[k // cols][k % cols]
+            m = np.full((len(g.b_labels), len(g.a_labels)), np.nan)
+            for (i, j), rows in g.cells.items():
+                vals = sorted(float(r[metric]) * scale for r in rows
+                              if isinstance(r.get(metric), (int, float)))
+                if vals:
+                    m[j, i] = vals[len(vals) // 2]
+            finite = m[np.isfinite(m)]
+            if finite.size == 0:
+                ax.set_visible(False)
+                continue
+            lo, hi = float(finite.min()), float(finite.max())
+            if hi - lo < 0.02 * abs(hi):
+                # Differences under 2 % would otherwise span the whole colour map.
+                lo = hi - 0.02 * abs(hi) if hi else -1.0
+            norm = LogNorm(lo, hi) if lo > 0 and hi / lo >= 8 else Normalize(lo, hi or 1)
+            im = ax.imshow(np.ma.masked_invalid(m), origin="lower", aspect="auto",
+                           cmap="viridis", norm=norm)
+            small = len(g.a_labels) <= 14 and len(g.b_labels) <= 14
+            _missing(ax, g, small)
+            if small:
+                for (j, i), v in np.ndenumerate(m):
+                    if np.isfinite(v):
+                        bright = norm(v) > 0.6
+                        ax.text(i, j, fmt_num(float(v), 3), ha="center", va="center",
+                                fontsize=7 if len(g.a_labels) <= 8 else 6,
+                                color="black" if bright else "white")
+            _decorate(ax, g, a, b)
+            cb = fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02)
+            cb.set_label(unit)
+            _plain_ticks(cb.ax.yaxis)
+            others = len(results.axes) > 2
+            ax.set_title(f"{unit.split(' (')[0]}"
+                         + (" (median over the other axes)" if others else ""), loc="left")
+        for k in range(len(grids), nrows * cols):
+            axs[k // cols][k % cols].set_visible(False)
+        fig.tight_layout()
+        return finish(fig, name, caption, fmt, alt=f"heat maps of {unit}")
+
+
+def bottleneck_figure(results: SweepResults, a: Axis, b: Optional[Axis], name: str,
+                      caption: str, fmt: str = "png"):
+    """The unit that limits most points of each cell, coloured, with its share if < 100 %."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+    g = cell_grid(results, a, b)
+    codes = {u: k for k, u in enumerate(UNIT_ORDER + ("none",))}
+    m = np.full((len(g.b_labels), len(g.a_labels)), np.nan)
+    text = {}
+    for (i, j), rows in g.cells.items():
+        u, share = bottleneck_of(rows)
+        m[j, i] = codes[u]
+        text[(i, j)] = unit_label(u) + ("" if share >= 0.999 else f"\n{share:.0%}")
+    cmap = ListedColormap([UNIT_COLORS[u] for u in codes])
+    h = max(1.8, 0.34 * len(g.b_labels) + 1.5)
+    with figure(7.5, h + 0.5) as fig:
+        ax = fig.subplots()
+        ax.imshow(np.ma.masked_invalid(m), origin="lower", aspect="auto", cmap=cmap,
+                  vmin=-0.5, vmax=len(codes) - 0.5)
+        small = len(g.a_labels) <= 16 and len(g.b_labels) <= 16
+        _missing(ax, g, small)
+        if small:
+            for (i, j), t in text.items():
+                ax.text(i, j, t, ha="center", va="center", fontsize=7, color="white",
+                        fontweight="bold")
+        _decorate(ax, g, a, b)
+        if b is None:
+            ax.set_yticks([])
+        present = [u for u in codes if any(r.get("bottleneck") == u for rows in g.cells.values()
+                                           for r in rows)]
+        ax.legend(handles=[Patch(facecolor=UNIT_COLORS[u], label=unit_label(u))
+                           for u in present],
+                  loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False,
+                  title="limited by")
+        others = len(results.axes) > (2 if b is not None else 1)
+        ax.set_title("bottleneck" + (" (most points of the cell; share when not all)"
+                                     if others else ""), loc="left")
+        fig.tight_layout()
+        return finish(fig, name, caption, fmt, alt="bottleneck map")

@@ -1,0 +1,44 @@
+"""The ``auto`` tier: the cheapest tier that is exact for the configuration.
+
+Costs, cheapest first: analytic (microseconds, from the ray counts), vector
+(milliseconds, one compiled pass over the rays), sampled (the event model on
+a few per cent of the rays), event (the event model on every ray).  Every
+service time in the model is deterministic, so the vector tier is exact for
+every configuration and the analytic tier is exact inside the domain that
+``analytic_exact`` checks.  When the tiers the caller allows include no exact
+one, the most accurate allowed tier runs (sampled, with a confidence
+interval, before analytic); the result says which tier ran and why.
+"""
+
+from __future__ import annotations
+
+from ..machine.timing import MachineTiming
+from .analytic import analytic_exact
+
+__all__ = ["TIER_COST_ORDER", "choose_tier"]
+
+#: Tiers by cost, cheapest first (auto's search order among exact tiers).
+TIER_COST_ORDER = ("analytic", "vector", "sampled", "event")
+#: Tiers by accuracy when none allowed is exact: most accurate first.
+_INEXACT_PREFERENCE = ("event", "vector", "sampled", "analytic")
+
+
+def choose_tier(timing: MachineTiming, pixels: int, dispatched: int,
+                allowed: tuple[str, ...] = TIER_COST_ORDER) -> tuple[str, str]:
+    """(tier, why) for auto among ``allowed``."""
+    exact_an, why_an = analytic_exact(timing, pixels, dispatched)
+    exact = {"analytic": exact_an, "vector": True, "sampled": False, "event": True}
+    for tier in TIER_COST_ORDER:
+        if tier in allowed and exact[tier]:
+            if tier == "analytic":
+                return tier, "auto: analytic, the cheapest tier, is exact here"
+            if tier == "vector":
+                reason = (f"analytic is not exact ({why_an})" if "analytic" in allowed
+                          else "analytic is not allowed")
+                return tier, f"auto: vector, the cheapest exact tier allowed ({reason})"
+            return tier, "auto: event, the only exact tier allowed"
+    for tier in _INEXACT_PREFERENCE:
+        if tier in allowed:
+            return tier, (f"auto: no allowed tier is exact ({why_an}); {tier} is the most "
+                          "accurate one allowed")
+    raise ValueError("no tier allowed")

@@ -1,0 +1,116 @@
+"""A cheap approximate model of the frame, the sampled tier's control variate.
+
+The pipeline with little contention: the bursty RDP, blocked by the room in
+front of each unit up to the bottleneck; the PVM with its DRAM refreshes (the
+same rule as the event model) holding one ray; the LUT, VCP and SP taking a
+ray as soon as they have one and have served the last (their interval and
+latency, but no FIFO limits or capacity between them).  It gets the bursts
+and the refreshes right and misses what blocking after the PVM and full
+pipelined stages add; the event model on a sample of windows measures that.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..machine.timing import MachineTiming
+from .recurrence import _refresh_serve
+
+__all__ = ["proxy_d"]
+
+
+@njit(cache=True, nogil=True)
+def _proxy(gaps, bounds, t_start, test, setup, room, bneck, interval, latency, cycles,
+           cycle_ps, refresh_P, refresh_R, phase):
+    """D (the pixels before p tested, their rays stored) at each sorted boundary p."""
+    d = gaps.shape[0]
+    lag = 1
+    for k in range(5):
+        if room[k] > lag:
+            lag = room[k]
+    size = 1
+    while size < lag + 1:
+        size *= 2
+    mask = size - 1
+    take = np.zeros((5, size), dtype=np.int64)
+    last = np.zeros(5, dtype=np.int64)
+    state = np.zeros(3, dtype=np.int64)
+    state[0] = 1
+    out = np.empty(bounds.shape[0], dtype=np.int64)
+    nb = 0
+    free1 = 0
+    t = t_start
+    pix = -1                 # pixel of the last ray
+    leave_last = t_start
+    done_last = 0
+    for j in range(d):
+        q = pix + gaps[j]
+        # Boundaries up to this ray's pixel see the rays before it.
+        while nb < bounds.shape[0] and bounds[nb] <= q:
+            p = bounds[nb]
+            if j == 0:
+                out[nb] = t_start + p * test
+            else:
+                v = leave_last + (p - 1 - pix) * test
+                out[nb] = v if v > done_last else done_last
+            nb += 1
+        r = t + gaps[j] * test + setup
+        for k in range(1, bneck + 1):
+            if j >= room[k]:
+                v = take[k, (j - room[k]) & mask]
+                if v > r:
+                    r = v
+        t = r
+        s = r if r > free1 else free1
+        take[1, j & mask] = s
+        if refresh_R > 0:
+            x = _refresh_serve(s, cycles, cycle_ps, refresh_P, refresh_R, phase, state)
+        else:
+            x = s + interval[1]
+        free1 = x
+        for k in range(2, 5):
+            s = x
+            if j > 0 and last[k] + interval[k] > s:
+                s = last[k] + interval[k]
+            last[k] = s
+            take[k, j & mask] = s
+            x = s + latency[k]
+        leave_last = r
+        done_last = x if x > done_last else done_last
+        pix = q
+    while nb < bounds.shape[0]:
+        p = bounds[nb]
+        if d == 0:
+            out[nb] = t_start + p * test
+        else:
+            v = leave_last + (p - 1 - pix) * test
+            out[nb] = v if v > done_last else done_last
+        nb += 1
+    return out
+
+
+def proxy_d(timing: MachineTiming, gaps: np.ndarray, bounds, t_start: int = 0,
+            phase: int = 0) -> np.ndarray:
+    """D in ps at each of the sorted pixel boundaries ``bounds`` of one frame.
+
+    The RDP starts at ``t_start``; refresh k is due at k * interval - ``phase``.
+    """
+    interval = np.array([u.interval_ps for u in timing.units], dtype=np.int64)
+    latency = np.array([u.latency_ps for u in timing.units], dtype=np.int64)
+    per = interval.astype(float)
+    if timing.refresh_on:
+        P, R = timing.refresh_interval_ps, timing.refresh_ps
+        per[1] *= P / (P - R)
+    b = max(range(1, 5), key=lambda k: (per[k], -k))
+    # Rays that fit between the RDP and unit k: the FIFOs and places in between.
+    room = np.zeros(5, dtype=np.int64)
+    for k in range(1, b + 1):
+        room[k] = max(1, sum(timing.fifo_depths[:k]) + sum(u.capacity
+                                                          for u in timing.units[1:k]))
+    on = timing.refresh_on
+    return _proxy(np.ascontiguousarray(gaps, dtype=np.int64),
+                  np.ascontiguousarray(bounds, dtype=np.int64), t_start, timing.rdp_test_ps,
+                  timing.rdp_setup_ps, room, b, interval, latency, timing.pvm_cycles_per_ray,
+                  timing.memory_cycle_ps, timing.refresh_interval_ps if on else 0,
+                  timing.refresh_ps if on else 0, phase)
