@@ -14,15 +14,15 @@ from pathlib import Path
 from .config.machine import MachineConfig
 from .config.scene import SceneConfig
 from .errors import InputError
-from .geometry.raysetup import screen_mask
 from .machine.assemble import simulate_event
-from .machine.raystream import RayStream, full_stream, stream_from_mask
+from .machine.raystream import RayStream
+from .machine.streams import build_stream, stream_key
 from .machine.timing import machine_timing
 from .result import TimingResult
 from .scenes import SceneGeometry, scene_geometry, standard_scene
 
 __all__ = ["FIDELITIES", "TIERS", "ray_stream", "resolve_geometry", "simulate", "run_tier",
-           "MAX_SCREEN_PIXELS"]
+           "MAX_SCREEN_PIXELS", "stream_key", "needs_stream"]
 
 FIDELITIES = ("event", "analytic", "vector", "sampled", "auto")
 #: The tiers ``auto`` may choose among (``allow``), cheapest first.
@@ -40,18 +40,27 @@ def resolve_geometry(cfg: MachineConfig, scene: SceneConfig | None, source: str 
     return scene_geometry(scene, cfg, source, base_dir)
 
 
+def needs_stream(cfg: MachineConfig) -> bool:
+    """True when the ray counts alone do not describe the frame (per-ray PVM costs of
+    the skewed memory, or beams instead of pixels): tiers then need the ray stream."""
+    return bool(stream_key(cfg))
+
+
 def ray_stream(cfg: MachineConfig, geom: SceneGeometry) -> RayStream:
-    """The frame's ray stream: which pixels the RDP dispatches, in scan order."""
+    """The frame's ray stream: which pixels (or beams) the RDP dispatches, in scan order,
+    with each ray's PVM cycles when they vary (the skewed memory)."""
     w, h = cfg.screen.width, cfg.screen.height
     pixels = w * h
+    if cfg.rdp.dispatch == "beams":
+        a = geom.dims
+        pixels = max(a[0] * a[1], a[0] * a[2], a[1] * a[2])
+        w = pixels
     if pixels > MAX_SCREEN_PIXELS:
         raise InputError(f"a {w}x{h} screen has {pixels:,} pixels; building its ray stream "
                          f"needs about {pixels * 9 / 2**30:.1f} GiB, more than the "
                          f"{MAX_SCREEN_PIXELS:,}-pixel limit", source="screen",
                          key="screen.width", value=w)
-    if not cfg.rdp.culling:
-        return full_stream(pixels)
-    return stream_from_mask(screen_mask(geom.camera, w, h, geom.dims, True))
+    return build_stream(cfg, geom.camera, geom.dims)
 
 
 def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: str = "event",
@@ -86,10 +95,14 @@ def run_tier(fidelity: str, timing, stream: RayStream, *, kernel=None,
              allow: tuple[str, ...] | None = None, seed: int = 0) -> TimingResult:
     """One tier on a machine timing and a ray stream (no geometry, no files)."""
     from dataclasses import replace
+    if timing.per_ray_pvm and stream.pvm_cycles is None and fidelity != "analytic":
+        raise ValueError("a skewed memory's rays cost different memory cycles: build the "
+                         "stream with dse.api.ray_stream (it carries RayStream.pvm_cycles)")
     if fidelity == "auto":
+        from .tiers.analytic import cycle_stats
         from .tiers.choose import choose_tier
         tier, why = choose_tier(timing, stream.pixels, stream.dispatched,
-                                tuple(allow) if allow else TIERS)
+                                tuple(allow) if allow else TIERS, cycle_stats(stream))
         result = run_tier(tier, timing, stream, kernel=kernel, seed=seed)
         return replace(result, why=f"{why}; {result.why}" if result.why else why,
                        extra={**result.extra, "requested_fidelity": "auto"})

@@ -188,6 +188,38 @@ def _trace(variant, say):
              f"(labelled 0 to {GANTT_RAYS - 1})"))
 
 
+FRAME_SCENE = "blobs.yaml"
+FRAME_PIXELS = 160
+
+
+def _frames(variant, say) -> dict:
+    """The machine's frames of a committed scene beside the reference renderer's."""
+    if importlib.util.find_spec("dse.render") is None:
+        return {"status": "absent", "why": "this installation has no renderer (dse.render)"}
+    path = SCENES_DIR / FRAME_SCENE
+    try:
+        from .render.emulator import MachineEmulator
+        from .render.reference import render_reference
+        from .render.volumes import synthetic_volume
+        from .report.study_figures import psnr_db
+        say(f"frames of models/scenes/{FRAME_SCENE}: reference and machine ...")
+        scene = load_scene(path)
+        volume = synthetic_volume(scene.volume, str(path))
+        n = max(volume.dims)
+        ref = render_reference(scene, volume, FRAME_PIXELS, FRAME_PIXELS).rgb
+        frames = []
+        for interp in ("discrete", "continuous"):
+            cfg = variant(volume__n=n, screen__width=FRAME_PIXELS, screen__height=FRAME_PIXELS,
+                          vmu__interpolation=interp)
+            frames.append((interp, MachineEmulator(cfg, scene, volume, str(path)).render().rgb))
+    except Exception as exc:   # the report says what went wrong rather than crash
+        return {"status": "failed", "why": f"{type(exc).__name__}: {exc}"}
+    return {"status": "done", "scene": f"models/scenes/{FRAME_SCENE}", "n": n,
+            "pixels": FRAME_PIXELS,
+            "psnr_db": {name: psnr_db(img, ref) for name, img in frames},
+            "_reference": ref, "_frames": frames}
+
+
 def _study(say) -> dict:
     """The renderer's image study when this installation has it (else why not)."""
     if importlib.util.find_spec("dse.render") is None or \
@@ -224,6 +256,7 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
     interp = _interpolation(variant, say)
     windows = _trace(variant, say)
     st = _study(say) if study else {"status": "absent", "why": "not asked for"}
+    frames = _frames(variant, say) if study else {"status": "absent", "why": "not asked for"}
     say(f"done in {time.perf_counter() - t0:.1f} s")
     return {"tool_version": __version__, "machine": data, "full_screen": full,
             "culled_standard_view": culled, "sweep": table, "event_checks": checks,
@@ -231,7 +264,8 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
             "interpolation": interp,
             "image_study": {k: v for k, v in st.items() if k in ("status", "why")},
             "vcp_levels": vcp_depth(base.vmu_nodes, base.vcp.arity),
-            "_windows": windows, "_grid_rows": rows, "_study": st}
+            "frames": {k: v for k, v in frames.items() if not k.startswith("_")},
+            "_windows": windows, "_grid_rows": rows, "_study": st, "_frames": frames}
 
 
 def reproduction_markdown(r: dict, bench: Optional[list] = None) -> str:
@@ -290,6 +324,8 @@ def run_reproduce(out_dir: Path, model: str | None = None,
     from .report.reproduction import reproduction_document
     base = load_machine(model)
     result = compute_reproduction(base, progress, study=study)
+    result["model_source"] = (f"`{model}`" if model else
+                              "the built-in defaults (equal to `models/akashi92.yaml`)")
     bench_path = bench if bench is not None else (DEFAULT_BENCH if DEFAULT_BENCH.exists()
                                                   else None)
     records, files = read_bench(bench_path) if bench_path is not None else ([], [])

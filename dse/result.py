@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-__all__ = ["UnitStats", "TimingResult", "PS"]
+__all__ = ["UnitStats", "TimingResult", "PS", "hardware_fields", "per_instance_busy"]
 
 PS = 1e-12  # seconds per picosecond (the model's time base)
 
@@ -18,6 +18,8 @@ class UnitStats:
     rays: int = 0
     interval_ps: int = 0
     latency_ps: int = 0
+    #: Copies of the unit (several pipelines or RDPs); busy and blocked are their sums.
+    instances: int = 1
 
 
 @dataclass(frozen=True)
@@ -48,6 +50,10 @@ class TimingResult:
     frames: int = 1
     run_ps: Optional[int] = None
     frame_ends_ps: tuple[int, ...] = ()
+    #: Volume memory in bytes, every copy and buffer (``dse.machine.hardware``).
+    memory_bytes: Optional[int] = None
+    #: Hardware part counts (``dse.machine.hardware.hardware_cost``).
+    cost: dict[str, int] = field(default_factory=dict)
 
     @property
     def frame_time_s(self) -> float:
@@ -59,9 +65,11 @@ class TimingResult:
         return self.run_ps if (self.frames > 1 and self.run_ps) else self.frame_time_ps
 
     def utilization(self) -> dict[str, float]:
-        """Busy fraction of each unit over the frame (over the run when frames > 1)."""
+        """Busy fraction of each unit over the frame (over the run when frames > 1); a
+        unit with several instances: the mean over them."""
         T = self.horizon_ps
-        return {k: (v.busy_ps / T if T > 0 else 0.0) for k, v in self.units.items()}
+        return {k: (v.busy_ps / (T * v.instances) if T > 0 else 0.0)
+                for k, v in self.units.items()}
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON-safe dict, times in seconds (names carry units)."""
@@ -78,7 +86,9 @@ class TimingResult:
             "utilization": self.utilization(),
             "units": {k: {"busy_s": v.busy_ps * PS, "blocked_s": v.blocked_ps * PS,
                           "rays": v.rays, "interval_s": v.interval_ps * PS,
-                          "latency_s": v.latency_ps * PS} for k, v in self.units.items()},
+                          "latency_s": v.latency_ps * PS,
+                          **({"instances": v.instances} if v.instances != 1 else {})}
+                      for k, v in self.units.items()},
             "load_s": self.load_ps * PS,
             "wall_s": self.wall_s,
         }
@@ -98,7 +108,22 @@ class TimingResult:
             out["frames"] = self.frames
             out["run_s"] = (self.run_ps or 0) * PS
             out["frame_ends_s"] = [t * PS for t in self.frame_ends_ps]
+        if self.memory_bytes is not None:
+            out["memory_bytes"] = self.memory_bytes
+        if self.cost:
+            out["cost"] = dict(self.cost)
         if self.why:
             out["why"] = self.why
         out.update(self.extra)
         return out
+
+
+def hardware_fields(timing) -> dict[str, Any]:
+    """``memory_bytes`` and ``cost`` of a ``MachineTiming``, as TimingResult keywords."""
+    return {"memory_bytes": int(timing.memory_bytes), "cost": timing.cost_dict}
+
+
+def per_instance_busy(stats: dict[str, UnitStats]) -> dict[str, float]:
+    """Busy time per unit instance: what the bottleneck is picked on."""
+    return {k: (v.busy_ps / v.instances if v.instances > 1 else v.busy_ps)
+            for k, v in stats.items()}

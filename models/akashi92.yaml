@@ -17,6 +17,8 @@ screen:
 
 memory:
   cycle_ns: 100          # ns per memory cycle (paper: 100 ns memory access)
+  organisation: triplicated  # triplicated: node i holds the planes x=i, y=i, z=i (paper);
+                             # skewed: one copy, voxel (x,y,z) in module (x+y+z) mod nodes (Cube)
   copies: 3              # copies of the volume: X, Y and Z banks (paper: triplicated, 3 n^3 bytes)
   refresh_interval_ns: 0 # ns between DRAM refresh requests; 0 = no refresh. Paper: silent;
                          # assumption: off, as in the paper's figure (a DRAM of the era would
@@ -33,7 +35,14 @@ vmu:
   split_banks: false     # assumption: single-ported banks, so the continuous model's
                          # 4 reads per plane take 4 memory cycles
 
+pvm:
+  count: 1               # ray pipelines (PVM with its own volume copy, LUTs, VCP tree);
+                         # paper: one
+
 rdp:
+  count: 1               # RDPs: 1 (deals rays to the pipelines in turn) or pvm.count (paper: one)
+  dispatch: pixels       # pixels: one ray per screen pixel (paper: image order);
+                         # beams: one beam per voxel column, object order (Cube-4, VolumePro)
   culling: true          # paper: the RDP sends only the rays that meet the volume
   pixel_test_ns: 0       # ns per tested pixel; assumption: the box test of the next pixel
                          # overlaps the current ray's set-up, so a culled pixel costs no time

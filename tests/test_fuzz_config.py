@@ -75,7 +75,8 @@ def test_truncated_model_files(tmp_path, cut):
     "a: " + "[" * 5000 + "]" * 5000,
     "<<: *nope\n",
     "? [1, 2]\n: x\n",
-])
+], ids=["billion-laughs", "huge-int", "huge-float", "python-object", "binary", "nul-bytes",
+        "deep-nesting", "undefined-alias", "complex-key"])
 def test_hostile_documents_exit_2_via_the_cli(tmp_path, capsys, text):
     f = tmp_path / "m.yaml"
     f.write_bytes(text.encode("utf-8", "surrogatepass"))

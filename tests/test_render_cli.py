@@ -37,6 +37,7 @@ def test_render_compare_writes_images_and_reports_the_error(tmp_path, capsys):
     assert machine.shape == (40, 48, 3) and machine.max() > 0.1
     assert np.allclose(read_image(r["error_image"]), np.abs(machine - ref), atol=1e-6)
     assert read_image(tmp_path / "s.png").shape == (40, 48, 3)
+    assert read_image(r["error_png"]).shape == (40, 48, 3)
     z = read_image(tmp_path / "z.exr")[..., 0]
     assert np.all(z[machine.sum(axis=-1) == 0] == 0) and z.max() > 100   # 0 where no sample
 
@@ -50,7 +51,9 @@ def test_reference_renderer_and_text_summary(tmp_path, capsys):
 
 
 def test_literal_formula_and_fixed_point_through_set(tmp_path, capsys):
-    base = ["render", MODELS / "akashi92.yaml", "--scene", SCENES / "marschner-lobb.yaml",
+    # The sphere's opacity rises with the voxel value, so the literal formula's smaller
+    # values (its weights sum to 1 - 2xy) must give a dimmer image.
+    base = ["render", MODELS / "akashi92.yaml", "--scene", SCENES / "sphere.yaml",
             "--json", *SMALL]
     code, a, _ = _run(capsys, *base, "-o", tmp_path / "a.exr")
     code2, b, _ = _run(capsys, *base, "-o", tmp_path / "b.exr", "--set",

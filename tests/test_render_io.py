@@ -140,7 +140,13 @@ def test_scene_paths_are_relative_to_the_scene_and_pyvista_examples_resolve(tmp_
     fscene = validate(SceneConfig, {"camera": {"eye": [900, 0, 0], "look_at": [0, 0, 0]},
                                     "volume": {"path": "pyvista-examples:frog_tissues.vti"}},
                       "f.yaml")
-    assert scene_geometry(fscene, load_machine(None), "f.yaml").dims == (500, 470, 136)
+    from vtkmodules.vtkCommonCore import vtkObject
+    shown = vtkObject.GetGlobalWarningDisplay()
+    try:
+        assert scene_geometry(fscene, load_machine(None), "f.yaml").dims == (500, 470, 136)
+    finally:
+        # dse.io.volume_header turns VTK's warnings off for the whole process.
+        vtkObject.SetGlobalWarningDisplay(shown)
 
 
 def test_dims_only_scene_has_no_voxels_to_render():

@@ -19,7 +19,8 @@ def register(sub) -> None:
     add_model_args(p)
     p.add_argument("-o", "--output", required=True, metavar="OUT.exr",
                    help="the image to write (float EXR, linear RGB)")
-    p.add_argument("--png", metavar="OUT.png", help="also write an 8-bit PNG of the image")
+    p.add_argument("--png", metavar="OUT.png", help="also write an 8-bit PNG of the image "
+                   "(and, with --compare, OUT-error.png of the error map)")
     p.add_argument("--renderer", choices=["machine", "reference"], default="machine",
                    help="which image OUT.exr holds (default: machine)")
     p.add_argument("--compare", action="store_true",
@@ -102,7 +103,12 @@ def run(args) -> int:
         other_path = out.with_name(f"{out.stem}-{other.renderer}.exr")
         err_path = out.with_name(f"{out.stem}-error.exr")
         write_exr(other_path, other.rgb)
-        write_exr(err_path, error_map(machine.rgb, reference.rgb))
+        errors = error_map(machine.rgb, reference.rgb)
+        write_exr(err_path, errors)
+        if png is not None:
+            err_png = png.with_name(f"{png.stem}-error.png")
+            write_png(err_png, errors)
+            report["error_png"] = str(err_png)
         err = compare_images(machine.rgb, reference.rgb)
         report.update({
             f"{other.renderer}_image": str(other_path), "error_image": str(err_path),

@@ -1,4 +1,4 @@
-"""``dse reproduce``: the paper's headline figures, derived by the event model."""
+"""``dse reproduce``: the paper's claims, derived by the model, as a full report."""
 
 from __future__ import annotations
 
@@ -7,23 +7,37 @@ from pathlib import Path
 
 
 def register(sub) -> None:
-    p = sub.add_parser("reproduce", help="reproduce the paper's headline figures",
-                       description="Derive the paper's 25 ms/frame with the event model "
-                                   "(cross-checked by the closed form) and write the report "
-                                   "(Markdown and JSON) under --out.")
+    p = sub.add_parser("reproduce", help="reproduce the paper's figures as a report",
+                       description="Derive the paper's 25 ms/frame and its other claims with "
+                                   "the model (event model for the headline, exact tiers for "
+                                   "the grids) and write reproduce.md, index.html, figures/ "
+                                   "and results.json under --out. Deterministic: the same "
+                                   "model gives the same files.")
     p.add_argument("--out", default="reports/reproduce",
                    help="output folder (default: reports/reproduce)")
     p.add_argument("--model", default=None,
                    help="machine model (default: the built-in defaults, which equal "
                         "models/akashi92.yaml)")
+    p.add_argument("--format", default="png", choices=("png", "svg"),
+                   help="figure format (default: png)")
+    p.add_argument("--bench", default=None, metavar="PATH",
+                   help="benchmark results to show (default: reports/bench when it exists)")
+    p.add_argument("--no-images", action="store_true",
+                   help="leave out the rendered frames and the renderer's image study")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
+    from ..errors import InputError
     from ..reproduce import run_reproduce
+    if args.bench and not Path(args.bench).exists():
+        raise InputError("not found", source="--bench", value=args.bench)
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
-    paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress)
+    paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress,
+                          fmt=args.format, bench=Path(args.bench) if args.bench else None,
+                          study=not args.no_images)
     for p in paths:
-        print(p)
+        if p.parent.name != "figures":
+            print(p)
     return 0

@@ -33,8 +33,13 @@ class ScreenCfg(Node):
 
 
 class MemoryCfg(Node):
-    """The VMU banks' memory technology."""
+    """The VMU banks' memory technology and organisation."""
     cycle_ns: float = Field(100.0, gt=0, le=1e9, description="one random-access memory cycle")
+    organisation: Literal["triplicated", "skewed"] = Field(
+        "triplicated", description="triplicated: node i holds the planes x=i, y=i, z=i "
+                                   "(conflict-free for every ray); skewed: one copy, voxel "
+                                   "(x, y, z) in module (x + y + z) mod nodes (a ray costs "
+                                   "the accesses of its busiest module)")
     copies: int = Field(3, ge=1, le=3,
                         description="stored copies of the volume (3 = X, Y and Z banks)")
     refresh_interval_ns: float = Field(
@@ -44,6 +49,9 @@ class MemoryCfg(Node):
 
     @model_validator(mode="after")
     def _refresh(self) -> "MemoryCfg":
+        if self.organisation == "skewed" and self.copies != 1:
+            raise Rule("copies", self.copies, "must be 1 with memory.organisation: skewed "
+                       "(the skewed memory stores the volume once); set memory.copies: 1")
         # Compared in whole picoseconds too, as the model counts time (docs/conventions.md).
         ps = [int(round(v * 1000)) for v in (self.refresh_interval_ns, self.refresh_ns,
                                             self.cycle_ns)]
@@ -70,11 +78,27 @@ class VmuCfg(Node):
 
 class RdpCfg(Node):
     """The ray dispatch processor."""
+    count: int = Field(1, ge=1, le=1024,
+                       description="RDPs: 1 (one RDP deals the rays to the pvm.count "
+                                   "pipelines in turn) or pvm.count (one per pipeline, "
+                                   "pixels interleaved among them)")
+    dispatch: Literal["pixels", "beams"] = Field(
+        "pixels", description="pixels: one ray per screen pixel (image order, the paper); "
+                              "beams: one beam per voxel column of the volume along the "
+                              "view's principal axis, every voxel read once (object order, "
+                              "Cube-4 and VolumePro)")
     culling: bool = True
     pixel_test_ns: float = Field(0.0, ge=0, le=1e9,
                                  description="time to test one pixel's ray against the box")
     ray_setup_ns: float = Field(50.0, ge=0, le=1e9,
                                 description="time to set up and send one dispatched ray")
+
+
+class PvmCfg(Node):
+    """The ray pipelines: PVM (with its own copy of the volume), LUT and VCP tree."""
+    count: int = Field(1, ge=1, le=1024,
+                       description="ray pipelines; each has its own volume memory, LUTs "
+                                   "and VCP tree, and the SP stores their pixels in order")
 
 
 class LutCfg(Node):
@@ -154,6 +178,7 @@ class MachineConfig(Node):
     screen: ScreenCfg = ScreenCfg()
     memory: MemoryCfg = MemoryCfg()
     vmu: VmuCfg = VmuCfg()
+    pvm: PvmCfg = PvmCfg()
     rdp: RdpCfg = RdpCfg()
     lut: LutCfg = LutCfg()
     vcp: VcpCfg = VcpCfg()
@@ -168,6 +193,10 @@ class MachineConfig(Node):
             raise Rule("vmu.nodes", self.vmu.nodes,
                        f"must be <= volume.n = {self.volume.n} (a VMU node serves at "
                        "least one plane)")
+        if self.rdp.count not in (1, self.pvm.count):
+            raise Rule("rdp.count", self.rdp.count,
+                       f"must be 1 or pvm.count = {self.pvm.count} (one RDP for all the "
+                       "pipelines, or one per pipeline)")
         return self
 
     @property

@@ -14,6 +14,7 @@ an edge shorter than 2 voxels, NaN or infinite values) is an InputError.
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -46,13 +47,22 @@ def _read_dataset(path: Path, source: str, shown: str):
         raise InputError("volume file not found", source=source, key=KEY, value=shown)
     if not path.is_file():
         raise InputError("is not a file", source=source, key=KEY, value=shown)
-    vtkObject.GlobalWarningDisplayOff()   # VTK would print to stderr; we report instead
+    # VTK would print to stderr and pyvista warn: we report instead.  Both settings are
+    # process-wide, so they are restored afterwards.
+    shown_before = vtkObject.GetGlobalWarningDisplay()
+    vtkObject.GlobalWarningDisplayOff()
     try:
-        mesh = pyvista.read(str(path))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            mesh = pyvista.read(str(path))
+            if isinstance(mesh, pyvista.ImageData):
+                mesh.point_data.keys()         # arrays are read lazily by some readers
     except Exception as exc:  # pyvista/VTK raise many types on bad files
         msg = " ".join(str(exc).split())[:160] or type(exc).__name__
         raise InputError(f"cannot read the volume file: {msg}", source=source, key=KEY,
                          value=shown) from None
+    finally:
+        vtkObject.SetGlobalWarningDisplay(shown_before)
     if isinstance(mesh, pyvista.MultiBlock):
         raise InputError("holds several data sets (a multi-block file), not one image volume",
                          source=source, key=KEY, value=shown)

@@ -2,6 +2,9 @@
 
     SCU -> RDP -> [fifo] -> PVM -> [fifo] -> LUT -> [fifo] -> VCP -> [fifo] -> SP
 
+(with ``pvm.count`` = k, k copies of the PVM -> LUT -> VCP pipeline and their FIFOs,
+fed by one RDP or by k, into the one SP: ``dse.machine.lanes``).
+
 A run covers ``run.frames`` frames of the same ray stream, back to back.
 Frame f ends when the SP has stored (and filtered) its last pixel and the
 RDP has tested its last pixel; the first frame starts at t = 0, so its end
@@ -16,13 +19,16 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from ..result import TimingResult, UnitStats
+import numpy as np
+
+from ..result import TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .fifo import Fifo
 from .frames import FrameSignals
+from .lanes import lane_plan
 from .lut import Lut
 from .pvm import Pvm
 from .raystream import RayStream
-from .rdp import Rdp
+from .rdp import RayLog, Rdp, rdp_frames
 from .scu import Scu
 from .sp import Sp
 from .timing import UNIT_ORDER, MachineTiming
@@ -38,8 +44,9 @@ def default_kernel():
     return sim
 
 
-def pick_bottleneck(busy: dict[str, int]) -> str:
-    """The unit busiest over the frame; ties go to the upstream unit (UNIT_ORDER)."""
+def pick_bottleneck(busy: dict[str, float]) -> str:
+    """The unit busiest over the frame (per instance, with several pipelines or RDPs);
+    ties go to the upstream unit (UNIT_ORDER)."""
     best, best_busy = "none", 0
     for name in UNIT_ORDER:
         b = busy.get(name, 0)
@@ -62,7 +69,12 @@ def frame_ends(stored: list[int], scan_end: list[int], filter_ps: int) -> list[i
 
 @dataclass
 class EventRun:
-    """The units and signals of one finished event run (for collecting and for sampling)."""
+    """The units and signals of one finished event run (for collecting and for sampling).
+
+    ``units`` and ``fifos`` are the first pipeline's (RDP, PVM, LUT, VCP, SP and the
+    four FIFOs between them); ``all_units`` and ``all_fifos`` hold every instance, by
+    unit and FIFO name, when there are several pipelines or RDPs.
+    """
     timing: MachineTiming
     stream: RayStream
     rdp: Rdp
@@ -72,6 +84,9 @@ class EventRun:
     scu: Scu
     signals: FrameSignals
     events: int | None
+    all_units: dict = None
+    all_fifos: dict = None
+    log: RayLog = None
 
     @property
     def ends_ps(self) -> list[int]:
@@ -80,6 +95,17 @@ class EventRun:
         if self.timing.filter_ps:
             return list(t["end"])
         return frame_ends(t["stored"], t["scan_end"], 0)
+
+    @property
+    def last_read_ps(self) -> int:
+        """When the last memory read of the run ended (any pipeline)."""
+        return max(p.last_read_ps for p in self.all_units["pvm"])
+
+
+def _frame_cycles(stream: RayStream, timing: MachineTiming, idx: np.ndarray) -> list:
+    if stream.pvm_cycles is None:
+        return [timing.pvm_cycles_per_ray] * int(idx.size)
+    return stream.pvm_cycles[idx].tolist()
 
 
 def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
@@ -94,33 +120,51 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
     streams = tuple(frame_streams) if frame_streams is not None else (stream,) * timing.frames
     if len(streams) != timing.frames:
         raise ValueError(f"{len(streams)} frame streams for {timing.frames} frames")
-    rays = tuple(s.dispatched for s in streams)
+    K, R = timing.lanes, timing.rdps
+    plans = [lane_plan(s, K, R) for s in streams]
+    rays = [s.dispatched for s in streams]
+    offsets = np.concatenate([[0], np.cumsum(rays)[:-1]]).astype(np.int64).tolist()
+    log = RayLog(int(sum(rays)))
     # build
     signals = FrameSignals(env, timing.frames)
     scu = Scu(env, timing, signals)
-    rdp = Rdp(env, timing.unit("rdp"), timing, streams, signals)
+    empty = tuple(d == 0 for d in rays)
+    rdps = [Rdp(env, timing.unit("rdp"), timing, fr, signals, log, empty, R)
+            for fr in rdp_frames(plans, offsets, R)]
     needs_read_done = timing.reload_ps > 0 and timing.frames > 1
-    pvm = Pvm(env, timing.unit("pvm"), timing, rays, signals if needs_read_done else None)
-    lut = Lut(env, timing.unit("lut"))
-    vcp = Vcp(env, timing.unit("vcp"))
-    sp = Sp(env, timing.unit("sp"), timing, rays, signals)
-    units = [rdp, pvm, lut, vcp, sp]
+    lane_idx = [[pl.lane_rays(p) for pl in plans] for p in range(K)]
+    reading = tuple(sum(1 for p in range(K) if lane_idx[p][f].size) for f in range(len(plans)))
+    pvms = [Pvm(env, timing.unit("pvm"), timing,
+                tuple(_frame_cycles(s, timing, lane_idx[p][f]) for f, s in enumerate(streams)),
+                signals if needs_read_done else None, reading) for p in range(K)]
+    luts = [Lut(env, timing.unit("lut")) for _ in range(K)]
+    vcps = [Vcp(env, timing.unit("vcp")) for _ in range(K)]
+    sp = Sp(env, timing.unit("sp"), timing, tuple(pl.lane.tolist() for pl in plans), signals)
     # connect
-    fifos = [Fifo(kernel, env, f"{a.name}->{b.name}", depth)
-             for a, b, depth in zip(units, units[1:], timing.fifo_depths)]
-    rdp.connect(None, fifos[0])
-    for i, u in enumerate(units[1:-1], start=1):
-        u.connect(fifos[i - 1], fifos[i])
-    sp.connect(fifos[-1], None)
+    names = [f"{a}->{b}" for a, b in zip(UNIT_ORDER, UNIT_ORDER[1:])]
+    fifos = {nm: [Fifo(kernel, env, nm, depth) for _ in range(K)]
+             for nm, depth in zip(names, timing.fifo_depths)}
+    to_pvm, to_lut, to_vcp, to_sp = (fifos[nm] for nm in names)
+    for r, rdp in enumerate(rdps):
+        rdp.connect(None, to_pvm if R == 1 else [to_pvm[r]])
+    for p in range(K):
+        pvms[p].connect(to_pvm[p], to_lut[p])
+        luts[p].connect(to_lut[p], to_vcp[p])
+        vcps[p].connect(to_vcp[p], to_sp[p])
+    sp.connect(to_sp, None)
     # run
     env.process(scu.run())
-    for u in units:
+    for u in rdps + pvms + luts + vcps + [sp]:
         env.process(u.run())
     if timing.filter_ps and timing.double_buffer:
         env.process(sp.filter_run())
     env.run()
-    return EventRun(timing=timing, stream=stream, rdp=rdp, pvm=pvm, units=units, fifos=fifos,
-                    scu=scu, signals=signals, events=getattr(env, "events_processed", None))
+    all_units = {"rdp": rdps, "pvm": pvms, "lut": luts, "vcp": vcps, "sp": [sp]}
+    return EventRun(timing=timing, stream=stream, rdp=rdps[0], pvm=pvms[0],
+                    units=[rdps[0], pvms[0], luts[0], vcps[0], sp],
+                    fifos=[fifos[nm][0] for nm in names], scu=scu, signals=signals,
+                    events=getattr(env, "events_processed", None), all_units=all_units,
+                    all_fifos=fifos, log=log)
 
 
 def simulate_event(timing: MachineTiming, stream: RayStream, kernel=None) -> TimingResult:
@@ -133,7 +177,7 @@ def simulate_event(timing: MachineTiming, stream: RayStream, kernel=None) -> Tim
 def collect(run: EventRun, wall_s: float = 0.0) -> TimingResult:
     """The TimingResult of a finished event run."""
     timing, stream = run.timing, run.stream
-    rdp, pvm = run.rdp, run.pvm
+    rdp = run.rdp
     sp = run.units[-1]
     ends = run.ends_ps
     K = timing.frames
@@ -146,26 +190,32 @@ def collect(run: EventRun, wall_s: float = 0.0) -> TimingResult:
         ii = float(max(u.interval_ps for u in timing.units))
     first_latency = (sp.done_ps[0] - rdp.dispatch_ps[0]) if n else timing.latency_ps
     stats = {}
-    for u in run.units:
-        busy = u.busy_ps
-        if u is sp and not timing.double_buffer:
+    for name in UNIT_ORDER:
+        group = run.all_units[name]
+        busy = sum(u.busy_ps for u in group)
+        if name == "sp" and not timing.double_buffer:
             busy += sp.filter_busy_ps      # one screen memory: the SP itself filters
-        stats[u.name] = UnitStats(busy_ps=busy, blocked_ps=u.blocked_ps, rays=u.rays,
-                                  interval_ps=u.timing.interval_ps,
-                                  latency_ps=u.timing.latency_ps)
+        t = timing.unit(name)
+        stats[name] = UnitStats(busy_ps=busy, blocked_ps=sum(u.blocked_ps for u in group),
+                                rays=sum(u.rays for u in group), interval_ps=t.interval_ps,
+                                latency_ps=t.latency_ps, instances=len(group))
     extra = {}
-    if pvm.banks is not None:
-        extra["refresh_stall_s"] = pvm.banks.stall_ps * 1e-12
+    if run.pvm.banks is not None:
+        extra["refresh_stall_s"] = sum(p.banks.stall_ps for p in run.all_units["pvm"]) * 1e-12
     if timing.filter_ps:
         extra["filter_busy_s"] = sp.filter_busy_ps * 1e-12
+    fifos = run.all_fifos
     return TimingResult(
         fidelity="event", frame_time_ps=frame_ps, rays_total=stream.pixels,
         rays_dispatched=stream.dispatched, latency_ps=first_latency, initiation_interval_ps=ii,
-        bottleneck=pick_bottleneck({k: v.busy_ps for k, v in stats.items()}),
+        bottleneck=pick_bottleneck(per_instance_busy(stats)),
         units=stats, load_ps=timing.load_ps,
         ray_latency_mean_ps=(sp.latency_sum_ps / n) if n else 0.0,
         ray_latency_max_ps=sp.latency_max_ps,
-        fifo_mean_occupancy={f.name: f.mean_occupancy(run_ps) for f in run.fifos},
-        fifo_max_occupancy={f.name: f.max_len for f in run.fifos},
+        # Several pipelines: rays waiting in all of a FIFO's copies; the fullest copy.
+        fifo_mean_occupancy={nm: sum(f.mean_occupancy(run_ps) for f in fs)
+                             for nm, fs in fifos.items()},
+        fifo_max_occupancy={nm: max(f.max_len for f in fs) for nm, fs in fifos.items()},
         events=run.events, wall_s=wall_s, frames=K, run_ps=run_ps, frame_ends_ps=tuple(ends),
-        error_bound_ps=0.0, why="reference: the discrete-event model", extra=extra)
+        error_bound_ps=0.0, why="reference: the discrete-event model", extra=extra,
+        **hardware_fields(timing))

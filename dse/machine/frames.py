@@ -4,9 +4,9 @@ Frames follow each other through the same pipeline.  These kernel events
 carry what one unit must know of another at frame boundaries:
 
 * ``start[f]``     the SCU has loaded frame f's volume: the RDP may scan it;
-* ``read_done[f]`` the PVM has read the last voxels of frame f (its volume
-  buffer is free for the next load);
-* ``scan_end[f]``  the RDP has tested frame f's last pixel;
+* ``read_done[f]`` the PVM (every PVM, with several pipelines) has read the last
+  voxels of frame f (its volume buffer is free for the next load);
+* ``scan_end[f]``  the RDP (every RDP) has tested frame f's last pixel;
 * ``stored[f]``    the SP has stored frame f's last pixel;
 * ``end[f]``       frame f is finished (filtered when ``sp.frame_filter_ns``).
 
@@ -31,8 +31,18 @@ class FrameSignals:
         self.end = [env.event() for _ in range(frames)]
         self.times: dict[str, list[int]] = {k: [] for k in
                                             ("start", "read_done", "scan_end", "stored", "end")}
+        self._left: dict[tuple[str, int], int] = {}
 
     def fire(self, name: str, f: int) -> None:
         """Trigger signal ``name`` of frame ``f`` now, and record when."""
         getattr(self, name)[f].succeed()
         self.times[name].append(self.env.now)
+
+    def count_down(self, name: str, f: int, total: int) -> None:
+        """One of ``total`` parties (RDPs, PVM lanes) is done with frame ``f``: fire
+        signal ``name`` of that frame when the last one is."""
+        key = (name, f)
+        left = self._left.get(key, total) - 1
+        self._left[key] = left
+        if left == 0:
+            self.fire(name, f)

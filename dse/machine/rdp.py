@@ -8,70 +8,132 @@ culled pixels is folded into one wait, so a culled ray costs no event; the
 RDP's time per ray is therefore bursty: (culled pixels before it + 1) tests
 plus one set-up.  In a multi-frame run it scans frame f once the SCU has
 started it and it has finished frame f - 1.
+
+With several ray pipelines (``pvm.count``) one RDP deals its rays to their
+FIFOs in turn, or each pipeline has an RDP of its own that tests only its
+share of the pixels (``dse.machine.lanes``).
 """
 
 from __future__ import annotations
 
-from .raystream import RayStream
+from dataclasses import dataclass
+
+import numpy as np
+
 from .timing import MachineTiming, UnitTiming
 from .unit import Unit
 
-__all__ = ["Rdp"]
+__all__ = ["Rdp", "RdpFrame", "RayLog"]
+
+
+@dataclass(frozen=True)
+class RdpFrame:
+    """What one RDP does in one frame: its rays' gaps, the output (lane) of each, the
+    pixels it tests after its last ray, and each ray's index in the run."""
+    gaps: list
+    outs: list
+    trailing: int
+    index: list
+
+
+class RayLog:
+    """Per ray of the run (in scan order, frames back to back): when its RDP test began
+    and when it entered the FIFO to its PVM."""
+
+    def __init__(self, rays: int) -> None:
+        self.dispatch_ps = [0] * rays
+        self.sent_ps = [0] * rays
 
 
 class Rdp(Unit):
-    """Source of the ray pipeline."""
+    """Source of the ray pipeline(s)."""
 
     name = "rdp"
 
     def __init__(self, env, timing: UnitTiming, machine: MachineTiming,
-                 streams: tuple[RayStream, ...], signals) -> None:
+                 frames: tuple[RdpFrame, ...], signals, log: RayLog,
+                 empty_frames: tuple[bool, ...], n_rdps: int = 1) -> None:
         super().__init__(env, timing)
         self.test_ps = machine.rdp_test_ps
         self.setup_ps = machine.rdp_setup_ps
-        self.frames = machine.frames
-        self.streams = streams             # one per frame
+        self.frames = frames               # one per frame
         self.signals = signals
-        self.dispatch_ps: list[int] = []   # when each ray's own test began (its latency's start)
-        self.sent_ps: list[int] = []       # when each ray entered the FIFO to the PVM
+        self.log = log
+        self.empty = empty_frames          # frames in which no RDP dispatches a ray
+        self.n_rdps = n_rdps
+        self.outs = []
         self.done_ps = 0
+
+    def connect(self, inp, out) -> None:
+        """``out``: the FIFO to the PVM, or a list of one FIFO per lane it feeds."""
+        self.inp = inp
+        self.outs = list(out) if isinstance(out, (list, tuple)) else [out]
+        self.out = self.outs[0] if self.outs else None
+
+    @property
+    def dispatch_ps(self) -> list[int]:
+        """When each ray's own test began, for every ray of the run (all RDPs)."""
+        return self.log.dispatch_ps
+
+    @property
+    def sent_ps(self) -> list[int]:
+        """When each ray entered the FIFO to its PVM, for every ray of the run."""
+        return self.log.sent_ps
 
     def run(self):
         self._check_connected(False, True)
         env = self.env
         sig = self.signals
-        out = self.out
-        put = out.store.put
+        outs = self.outs
+        puts = [o.store.put for o in outs]
         timeout = env.timeout
         test, setup = self.test_ps, self.setup_ps
-        starts, sent = self.dispatch_ps, self.sent_ps
-        items = out.store.items
-        for f in range(self.frames):
-            gaps = self.streams[f].gaps.tolist()
-            trailing = self.streams[f].trailing
+        starts, sent = self.log.dispatch_ps, self.log.sent_ps
+        for f, fr in enumerate(self.frames):
             yield sig.start[f]
-            if not gaps:
-                sig.fire("read_done", f)       # no ray of this frame will read the volume
-            for gap in gaps:
+            if self.empty[f]:
+                # No ray of this frame will read the volume.
+                sig.count_down("read_done", f, self.n_rdps)
+            for gap, o, g in zip(fr.gaps, fr.outs, fr.index):
                 # Culled pixels before this ray: their tests, then this ray's own test and set-up.
                 if gap > 1 and test:
                     yield timeout((gap - 1) * test)
-                starts.append(env.now)
+                t_start = env.now
+                starts[g] = t_start
                 work = test + setup
                 if work:
                     yield timeout(work)
                 self.busy_ps += (gap - 1) * test + work
                 self.rays += 1
                 t0 = env.now
-                yield put(starts[-1])
+                yield puts[o](t_start)
                 now = env.now
-                sent.append(now)
+                sent[g] = now
                 self.blocked_ps += now - t0
+                out = outs[o]
                 out.put_sum += now
-                if len(items) > out.max_len:
-                    out.max_len = len(items)
-            if trailing and test:
-                yield timeout(trailing * test)
-                self.busy_ps += trailing * test
-            sig.fire("scan_end", f)
+                n = len(out.store.items)
+                if n > out.max_len:
+                    out.max_len = n
+            if fr.trailing and test:
+                yield timeout(fr.trailing * test)
+                self.busy_ps += fr.trailing * test
+            sig.count_down("scan_end", f, self.n_rdps)
         self.done_ps = env.now
+
+
+def rdp_frames(plans, offsets, rdps: int) -> list[tuple[RdpFrame, ...]]:
+    """Per RDP, its RdpFrame of every frame (from each frame's LanePlan)."""
+    out = []
+    for r in range(rdps):
+        frames = []
+        for plan, off in zip(plans, offsets):
+            idx = plan.rdp_rays(r) if rdps > 1 else np.arange(plan.lane.shape[0])
+            lanes = plan.lane[idx]
+            # One RDP feeds every lane (output = lane); an RDP per lane has one output.
+            outs = lanes.tolist() if rdps == 1 else [0] * idx.size
+            frames.append(RdpFrame(gaps=plan.gaps[idx].tolist(), outs=outs,
+                                   trailing=int(plan.trailing[r]),
+                                   index=(idx + off).tolist()))
+        out.append(tuple(frames))
+    return out

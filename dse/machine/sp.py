@@ -7,6 +7,8 @@ memory the SP stores no pixel of the next frame until the filter is done, so
 the pipeline backs up behind it; with ``sp.double_buffer`` the next frame's
 pixels go to the other memory while a separate filter engine works, and only
 wait for the filter of the frame before last (which used that memory).
+With several ray pipelines the SP stores the pixels in scan order, taking each
+from the FIFO of the pipeline that computed it.
 """
 
 from __future__ import annotations
@@ -21,37 +23,44 @@ class Sp(Unit):
 
     name = "sp"
 
-    def __init__(self, env, timing, machine, rays_per_frame: tuple[int, ...], signals) -> None:
+    def __init__(self, env, timing, machine, frame_lanes: tuple[list, ...], signals) -> None:
         super().__init__(env, timing)
+        self.inps = []
         self.filter_ps = machine.filter_ps
         self.double = machine.double_buffer
         self.frames = machine.frames
-        self.rays_per_frame = rays_per_frame
+        self.frame_lanes = frame_lanes     # per frame: the lane of each of its rays
         self.signals = signals
         self.done_ps: list[int] = []     # completion time of each ray, in order
         self.latency_sum_ps = 0
         self.latency_max_ps = 0
         self.filter_busy_ps = 0
 
+    def connect(self, inp, out) -> None:
+        """``inp``: the FIFO from the VCP, or a list of one per lane."""
+        self.inps = list(inp) if isinstance(inp, (list, tuple)) else [inp]
+        self.inp = self.inps[0] if self.inps else None
+        self.out = out
+
     def run(self):
         self._check_connected(True, False)
         env = self.env
         sig = self.signals
-        inp = self.inp
-        get = inp.store.get
+        inps = self.inps
+        gets = [i.store.get for i in inps]
         timeout = env.timeout
         ps = self.timing.interval_ps
         done = self.done_ps
         F = self.filter_ps
         # The frame whose filter must be over before this frame's pixels are stored.
         back = 2 if self.double else 1
-        for f, d in enumerate(self.rays_per_frame):
+        for f, lanes in enumerate(self.frame_lanes):
             if F and f >= back:
                 yield sig.end[f - back]
-            for _ in range(d):
-                start = yield get()        # the ray carries the time its RDP test began
+            for p in lanes:
+                start = yield gets[p]()    # the ray carries the time its RDP test began
                 now = env.now
-                inp.get_sum += now
+                inps[p].get_sum += now
                 if self.first_in_ps is None:
                     self.first_in_ps = now
                 if ps:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from ..config.machine import MachineConfig
 
 __all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
-           "vcp_depth", "stage_capacity", "UNIT_ORDER"]
+           "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane"]
 
 PS_PER_NS = 1000
 #: The ray pipeline, upstream first.  Ties for the bottleneck go to the earlier unit.
@@ -81,6 +81,28 @@ class MachineTiming:
     #: interval; refresh k at k * interval - phase).  Not a config key: the sampled tier
     #: sets it to place refreshes at random in its short runs.
     refresh_phase_ps: int = 0
+    lanes: int = 1                 # ray pipelines (pvm.count): PVM, LUT and VCP each
+    rdps: int = 1                  # RDPs: 1, or one per lane
+    #: True when a ray's PVM cycles depend on the ray (the skewed memory): the ray
+    #: stream must carry them (``RayStream.pvm_cycles``); pvm_cycles_per_ray is then
+    #: what an axis-parallel ray costs.
+    per_ray_pvm: bool = False
+    memory_bytes: int = 0          # volume memory, every copy and buffer (dse.machine.hardware)
+    #: Part counts (name, count) of dse.machine.hardware.hardware_cost.
+    cost: tuple = ()
+
+    @property
+    def cost_dict(self) -> dict[str, int]:
+        """The part counts as a dict."""
+        return dict(self.cost)
+
+    def instances(self, name: str) -> int:
+        """How many copies of unit ``name`` the machine has (lanes, RDPs)."""
+        if name == "rdp":
+            return self.rdps
+        if name in ("pvm", "lut", "vcp"):
+            return self.lanes
+        return 1
 
     @property
     def refresh_on(self) -> bool:
@@ -99,13 +121,22 @@ class MachineTiming:
         return sum(u.latency_ps for u in self.units)
 
 
+def reads_per_plane(cfg: MachineConfig) -> int:
+    """Memory reads per plane and ray: 4 for the continuous model on single-ported
+    banks, 1 for the discrete model, with split banks, or in beam order (every voxel
+    is read once; the pipelines interpolate from the beams they hold)."""
+    if cfg.rdp.dispatch == "beams":
+        return 1
+    return 4 if (cfg.vmu.interpolation != "discrete" and not cfg.vmu.split_banks) else 1
+
+
 def machine_timing(cfg: MachineConfig) -> MachineTiming:
     """Derive the per-unit timing of ``cfg`` (see docs/machine-model.md)."""
+    from .hardware import hardware_cost
     n = cfg.volume.n
     nodes = cfg.vmu_nodes
     planes_per_node = math.ceil(n / nodes)
-    reads_per_plane = 4 if (cfg.vmu.interpolation != "discrete" and not cfg.vmu.split_banks) else 1
-    cycles = planes_per_node * reads_per_plane
+    cycles = planes_per_node * reads_per_plane(cfg)
     cycle_ps = ns_to_ps(cfg.memory.cycle_ns)
     test_ps = ns_to_ps(cfg.rdp.pixel_test_ns)
     setup_ps = ns_to_ps(cfg.rdp.ray_setup_ns)
@@ -128,12 +159,14 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
         UnitTiming("sp", sp_ps, sp_ps),
     )
     h = cfg.host
-    # One broadcast copy is stored by every bank at once; otherwise each copy is sent.
-    copies = 1 if h.broadcast else cfg.memory.copies
+    # One broadcast copy is stored by every bank (of every pipeline) at once; otherwise
+    # each copy is sent, to each pipeline's volume memory.
+    copies = 1 if h.broadcast else cfg.memory.copies * cfg.pvm.count
     volume_ps = int(round(copies * n ** 3 * cfg.volume.voxel_bytes * 1e6 / h.link_mb_per_s))
     load_ps = volume_ps if (h.load_volume or h.reload_per_frame) else 0
     m = cfg.memory
     f = cfg.fifo
+    cost = hardware_cost(cfg)
     return MachineTiming(rdp_test_ps=test_ps, rdp_setup_ps=setup_ps, pvm_cycles_per_ray=cycles,
                          memory_cycle_ps=cycle_ps, vcp_levels=levels, units=units,
                          fifo_depths=(f.rdp_pvm, f.pvm_lut, f.lut_vcp, f.vcp_sp),
@@ -143,7 +176,10 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
                          filter_ps=ns_to_ps(cfg.sp.frame_filter_ns),
                          double_buffer=cfg.sp.double_buffer,
                          reload_ps=volume_ps if h.reload_per_frame else 0,
-                         overlap=h.overlap, frames=cfg.run.frames)
+                         overlap=h.overlap, frames=cfg.run.frames,
+                         lanes=cfg.pvm.count, rdps=cfg.rdp.count,
+                         per_ray_pvm=cfg.memory.organisation == "skewed",
+                         memory_bytes=cost["memory_bytes"], cost=tuple(cost.items()))
 
 
 def stage_capacity(interval_ps: int, latency_ps: int, stages: int) -> int:

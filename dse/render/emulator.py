@@ -12,14 +12,17 @@ here.  ``rdp.culling`` changes the image only when the LUT entry of value 0 is n
 exactly transparent: a dispatched ray that misses the volume then composites
 n samples of value 0 (as the hardware would), a culled ray is background.
 
-The screen is processed in bands of rows, each band's RDP set-up and datapath one
-task of a thread pool (the kernels release the GIL).
+The screen is processed in bands of rows: the calling thread sets up one band after
+another while a thread pool runs the datapath of the bands already set up (the
+kernels release the GIL).
 """
 
 from __future__ import annotations
 
 import os
+import threading
 import time
+from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -46,6 +49,42 @@ BAND_ROWS = 32
 FINE_LEVELS = 1025
 
 
+class _SetupCache:
+    """The last frames' RDP set-ups (per band), shared by the machines of one process.
+
+    Machines that differ only in what the datapath does with the rays (sampling model,
+    tables, word lengths: a sweep, the image study) see the same rays for the same view,
+    so their set-up is computed once.  Keyed by the camera, screen, volume size, culling
+    and band; a few frames' worth are kept.
+    """
+
+    def __init__(self, frames: int = 2) -> None:
+        self._lock = threading.Lock()
+        self._items: "OrderedDict[tuple, tuple]" = OrderedDict()
+        self._frames = frames
+
+    def get(self, key):
+        with self._lock:
+            hit = self._items.get(key)
+            if hit is not None:
+                self._items.move_to_end(key)
+            return hit
+
+    def put(self, key, value) -> None:
+        with self._lock:
+            self._items[key] = value
+            bands_per_frame = max(1, -(-key[8] // BAND_ROWS))
+            while len(self._items) > self._frames * bands_per_frame:
+                self._items.popitem(last=False)
+
+    def clear(self) -> None:
+        with self._lock:
+            self._items.clear()
+
+
+_SETUPS = _SetupCache()
+
+
 def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
     """A volume larger than the machine's volume memory is an input error."""
     n = cfg.volume.n
@@ -69,12 +108,13 @@ class MachineEmulator:
 
     ``composite``: ``"auto"`` (the VCP tree whenever its rounding can matter, i.e. in
     fixed point; near-to-far sequential in float64, where the two agree to rounding),
-    ``"tree"`` or ``"sequential"`` (to compare the two).
+    ``"tree"`` or ``"sequential"`` (to compare the two).  ``cache_setup``: reuse the RDP
+    set-up of a view rendered just before (by any machine); False times it every frame.
     """
 
     def __init__(self, cfg: MachineConfig, scene: SceneConfig, volume: Volume,
                  source: str = "(scene)", composite: str = "auto",
-                 threads: int | None = None) -> None:
+                 threads: int | None = None, cache_setup: bool = True) -> None:
         check_fits(volume.dims, cfg, source)
         if composite not in ("auto", "tree", "sequential"):
             raise ValueError(f"composite must be auto, tree or sequential, not {composite!r}")
@@ -82,6 +122,7 @@ class MachineEmulator:
         self.scene = scene
         self.volume = volume
         self.composite = composite
+        self.cache_setup = cache_setup
         self.threads = threads if threads is not None else _threads()
         self.data = apply_masks(volume.data, scene.masks)
         self.banks = machine_banks(self.data)
@@ -94,6 +135,8 @@ class MachineEmulator:
         self.c_ok = np.ones(256, dtype=bool) if not t.premultiplied else t.zero_color.copy()
         self.null_v = t.null_alpha & self.c_ok
         self._levels = self._level_tables(t)
+        # The level tables' K as (levels, channel, value), for the fast kernel's lookups.
+        self._lev_k = np.ascontiguousarray(self._levels[3].transpose(0, 2, 1))
         # Fine grid of Delta-d for the exact mode's fast path (see kernels.machine_rays).
         self.fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
         self.fine_a = np.ascontiguousarray(t.transparency[None, :] ** self.fine_dd[:, None])
@@ -145,15 +188,26 @@ class MachineEmulator:
         cfg, t = self.cfg, self.tables
         w, h = cfg.screen.width, cfg.screen.height
         t0 = time.perf_counter()
-        rs = setup_rays(cam, w, h, self.volume.dims, cfg.rdp.culling, rows)
-        n_rays = len(rs)
-        idx = np.arange(n_rays)
-        ax = rs.axis.astype(np.intp)
-        o_a = np.ascontiguousarray(rs.origin[idx, ax])
-        d_a = np.ascontiguousarray(rs.direction[idx, ax])
+        key = (cam.eye.tobytes(), cam.f.tobytes(), cam.r.tobytes(), cam.u.tobytes(),
+               cam.tan_half_fov, cam.parallel, cam.parallel_scale, w, h, self.volume.dims,
+               cfg.rdp.culling, rows.start, rows.stop)
+        rays = _SETUPS.get(key) if self.cache_setup else None
+        if rays is None:
+            rs = setup_rays(cam, w, h, self.volume.dims, cfg.rdp.culling, rows)
+            idx = np.arange(len(rs))
+            ax = rs.axis.astype(np.intp)
+            rays = (rs.pixel, np.ascontiguousarray(rs.axis), np.ascontiguousarray(rs.sign),
+                    np.ascontiguousarray(rs.origin[idx, ax]),
+                    np.ascontiguousarray(rs.direction[idx, ax]),
+                    np.ascontiguousarray(rs.entry), np.ascontiguousarray(rs.step),
+                    np.ascontiguousarray(rs.delta_d))
+            if self.cache_setup:
+                _SETUPS.put(key, rays)
+        pixel = rays[0]
+        n_rays = len(pixel)
         n_levels, lev_dd, lev_a, lev_kq, lev_aq = self._levels
         level = (np.full(n_rays, -1, dtype=np.int64) if n_levels is None
-                 else delta_d_level_index(rs.delta_d, n_levels))
+                 else delta_d_level_index(rays[7], n_levels))
         n = cfg.volume.n
         arity = cfg.vcp.arity
         depth = vcp_depth(n, arity)
@@ -162,15 +216,13 @@ class MachineEmulator:
         ert, ess = opts.early_ray_termination, opts.empty_space_skipping
         out = (np.zeros((n_rays, 3)), np.full(n_rays, np.inf), np.zeros(n_rays, dtype=np.int64))
         dims = np.asarray(self.volume.dims, dtype=np.int64)
-        rays = (np.ascontiguousarray(rs.axis), np.ascontiguousarray(rs.sign), o_a, d_a,
-                np.ascontiguousarray(rs.entry), np.ascontiguousarray(rs.step),
-                np.ascontiguousarray(rs.delta_d), level)
+        rays = (*rays[1:], level)
         interp = INTERP_CODES[cfg.vmu.interpolation]
         if self._fast(tree):
             args = (self.banks[0], self.banks[1], self.banks[2], self.skips[0], self.skips[1],
                     self.skips[2], dims, n, *rays, interp, t.premultiplied, t.color,
-                    self.null_v, t.zero_is_null, lev_kq, lev_aq, self.fine_dd, self.fine_a,
-                    self.log_t0, *out)
+                    self.null_v, t.zero_is_null, self._lev_k, lev_aq, self.fine_dd,
+                    self.fine_a, self.log_t0, *out)
             kernel = machine_rays_fast
         else:
             args = (self.banks[0], self.banks[1], self.banks[2], dims, n, *rays, interp,
@@ -181,7 +233,7 @@ class MachineEmulator:
                     (1.0 - ert) if ert is not None else -1.0,
                     float(ess) if ess is not None else 0.0, *out)
             kernel = machine_rays
-        return rs.pixel, kernel, args, out, time.perf_counter() - t0
+        return pixel, kernel, args, out, time.perf_counter() - t0
 
     @staticmethod
     def _run(prepared):
@@ -206,11 +258,12 @@ class MachineEmulator:
         tree = self.tree_order()
         bands = [slice(q, min(q + BAND_ROWS, h)) for q in range(0, h, BAND_ROWS)]
         if self.threads > 1 and len(bands) > 1:
-            # Each task sets up one band (numpy releases the GIL in its loops) and runs
-            # its datapath (the kernel releases it entirely); tasks go to idle workers.
+            # This thread sets up one band after another (numpy: keeping it in one thread
+            # spares the threads a fight over the GIL) while the pool runs the datapath
+            # of the bands already set up (the kernels release the GIL).
             with ThreadPoolExecutor(max_workers=self.threads) as pool:
-                parts = list(pool.map(lambda b: self._run(self._prepare(cam, b, tree)),
-                                      bands))
+                futures = [pool.submit(self._run, self._prepare(cam, b, tree)) for b in bands]
+                parts = [f.result() for f in futures]
         else:
             parts = [self._run(self._prepare(cam, b, tree)) for b in bands]
         rgb = np.zeros((h * w, 3))

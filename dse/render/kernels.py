@@ -31,6 +31,8 @@ STACK = 72
 #: Empty-space leaping works on blocks of SKIP_BLOCK^3 voxels (SKIP_BLOCK = 2^SKIP_SHIFT).
 SKIP_SHIFT = 2
 SKIP_BLOCK = 1 << SKIP_SHIFT
+#: A ray with at least this many kept samples gets its whole exact-mode LUT at once.
+TABLE_MIN = 48
 # Taylor coefficients of exp: 1/3!, 1/4!.
 C3 = 1.0 / 6.0
 C4 = 1.0 / 24.0
@@ -231,29 +233,41 @@ def _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na, n_planes, interp, diff, zero
 @njit(cache=True, nogil=True)
 def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, axis, sign,
                       o_a, d_a, entry, step, delta_d, level, interp, premult, color, null_v,
-                      zero_null, lev_kq, lev_aq, fine_dd, fine_a, log_t0, out_rgb, out_z,
+                      zero_null, lev_k, lev_a, fine_dd, fine_a, log_t0, out_rgb, out_z,
                       out_samples):
     """The float64 datapath of the value model, near to far (discrete or continuous).
 
     Same results as :func:`machine_rays` with float64 words and sequential order; kept
-    apart so its loop stays small.  Sampling, the LUT and compositing are one pass per
-    part of the ray (the LUT/compositing lines appear twice: a call in this loop would
-    cost more than the work), leaping over exactly transparent space inside the volume
-    (``skip*``, exact: see dse/render/leap.py).  ``fine_a[j]`` is alpha^fine_dd[j] on a
-    fine grid of Delta-d; the exact mode takes alpha^dd from it with the series of
-    exp(eps log alpha) to the 4th power (``log_t0``: log alpha, 0 where alpha = 0):
-    |eps| <= 3.6e-4, so the first term left out is below 1e-16 relative for every
-    alpha >= 0.01 and far below the value itself for smaller ones.
+    apart so its loops stay small.  Per ray, in three passes:
+
+    1. the VMU samples of every plane, leaping over exactly transparent space inside
+       the volume (``skip*``, exact: see dse/render/leap.py), keeping the values that
+       are not exactly transparent (and their plane) in order;
+    2. the LUT of the ray's Delta-d: in table mode the level's rows (``lev_k`` (L, 3,
+       256) K, ``lev_a`` (L, 256) alpha'); in exact mode alpha^dd from ``fine_a[j]`` =
+       alpha^fine_dd[j] (a fine grid of Delta-d) times the series of exp(eps log alpha)
+       to the 4th power (``log_t0``: log alpha, 0 where alpha = 0; |eps| <= 3.6e-4, so
+       the first term left out is below 1e-16 relative for alpha >= 0.01 and far below
+       the value itself for smaller alpha), for the kept samples one by one, or, for a
+       ray with many of them, for all 256 entries at once (a loop the compiler
+       vectorises);
+    3. compositing, near to far.
     """
     n_rays = axis.shape[0]
     fine_scale = (fine_dd.shape[0] - 1) / (fine_dd[fine_dd.shape[0] - 1] - fine_dd[0])
     fine_flat = fine_a.reshape(-1)
-    lut = np.empty((256, 4))          # colour and log alpha of each entry, side by side
+    c0 = np.ascontiguousarray(color[:, 0])
+    c1 = np.ascontiguousarray(color[:, 1])
+    c2 = np.ascontiguousarray(color[:, 2])
+    vals = np.zeros(n_planes + 1, dtype=np.int64)
+    ks = np.zeros(n_planes + 1, dtype=np.int64)
+    tk0 = np.zeros(256)
+    tk1 = np.zeros(256)
+    tk2 = np.zeros(256)
+    ta = np.ones(256)
+    keep = np.zeros(256, dtype=np.int64)
     for v in range(256):
-        lut[v, 0] = color[v, 0]
-        lut[v, 1] = color[v, 1]
-        lut[v, 2] = color[v, 2]
-        lut[v, 3] = log_t0[v]
+        keep[v] = 0 if null_v[v] else 1
     flat0 = bank0.reshape(-1)
     flat1 = bank1.reshape(-1)
     flat2 = bank2.reshape(-1)
@@ -289,12 +303,13 @@ def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, 
         sc = step[r, 1]
         dd = delta_d[r]
         lvl = level[r]
-        jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
-        eps = dd - fine_dd[jr]
-        row = jr * 256
         count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
                                                  n_planes, interp, False, zero_null)
         out_samples[r] = count
+        out_rgb[r, 0] = 0.0
+        out_rgb[r, 1] = 0.0
+        out_rgb[r, 2] = 0.0
+        out_z[r] = np.inf
         s0 = np.uint64(nc * na)
         s1 = np.uint64(na)
         t0 = np.uint64(skip.shape[1] * skip.shape[2])
@@ -302,11 +317,8 @@ def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, 
         usg = np.uint64(sg) if sg > 0 else np.uint64(0) - np.uint64(1)   # wraps like -1
         sgf = float(sg)
         fi0 = float(i_first)
-        pk0 = 0.0
-        pk1 = 0.0
-        pk2 = 0.0
-        tr = 1.0
-        zdepth = np.inf
+        # 1. Samples; kept ones are appended without a branch (m advances by 0 or 1).
+        m = 0
         k = 0
         while k < count:
             fi = fi0 + k * sgf
@@ -317,16 +329,29 @@ def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, 
                     if interp == INTERP_DISCRETE:
                         ub = np.uint64(eb + fi * sb + 0.5)    # floor(c + 0.5), c + 0.5 >= 0
                         uc = np.uint64(ec + fi * sc + 0.5)
-                        v = np.int64(flat[ub * s0 + uc * s1 + ui])
                     else:
                         y = eb + fi * sb
                         z = ec + fi * sc
                         fy = math.floor(y)
                         fz = math.floor(z)
-                        x = y - fy
-                        w = z - fz
                         ub = np.uint64(fy)
                         uc = np.uint64(fz)
+                    if k >= look_at:
+                        # Every SKIP_BLOCK planes: may the ray leap from here?
+                        jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
+                                            + (ui >> SKIP_SHIFT)])
+                        if jump > 1:
+                            jump = min(jump, k_hi + 1 - k)
+                            k += jump
+                            fi += jump * sgf
+                            ui += np.uint64(jump) * usg
+                            continue
+                        look_at = k + SKIP_BLOCK
+                    if interp == INTERP_DISCRETE:
+                        v = np.int64(flat[ub * s0 + uc * s1 + ui])
+                    else:
+                        x = y - fy
+                        w = z - fz
                         base = ub * s0 + uc * s1 + ui
                         v0 = float(flat[base])
                         v1 = float(flat[base + s0])
@@ -336,73 +361,77 @@ def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, 
                         q = v2 + x * (v3 - v2)
                         # A convex combination of 0 ... 255: nearest integer, no clamp.
                         v = np.int64(p + w * (q - p) + 0.5)
-                    if null_v[v]:
-                        if k >= look_at:
-                            # Leaping makes the next position wait for two loads; after a
-                            # block that cannot leap, step plainly across the next block.
-                            jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0
-                                                + (uc >> SKIP_SHIFT) * t1 + (ui >> SKIP_SHIFT)])
-                            if jump > 1:
-                                jump = min(jump, k_hi + 1 - k)
-                                k += jump
-                                fi += jump * sgf
-                                ui += np.uint64(jump) * usg
-                                continue
-                            look_at = k + SKIP_BLOCK
-                        k += 1
-                        fi += sgf
-                        ui += usg
-                        continue
-                    if lvl >= 0:
-                        k0 = lev_kq[lvl, v, 0]
-                        k1 = lev_kq[lvl, v, 1]
-                        k2 = lev_kq[lvl, v, 2]
-                        al = lev_aq[lvl, v]
-                    else:
-                        # alpha^dd = alpha^dd_j * exp(eps log alpha), |eps| <= 3.6e-4: a short series.
-                        e = eps * lut[v, 3]
-                        al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
-                        f = dd if premult else 1.0 - al
-                        k0 = lut[v, 0] * f
-                        k1 = lut[v, 1] * f
-                        k2 = lut[v, 2] * f
-                    if al < 1.0 and zdepth == np.inf:
-                        zdepth = (fi - oa) / da
-                    pk0 += tr * k0
-                    pk1 += tr * k1
-                    pk2 += tr * k2
-                    tr *= al
+                    vals[m] = v
+                    ks[m] = k
+                    m += keep[v]
                     k += 1
                     fi += sgf
                     ui += usg
                 continue
             v = _sample(bank, nb, nc, na, interp, eb + fi * sb, ec + fi * sc, i_first + k * sg)
+            vals[m] = v
+            ks[m] = k
+            m += keep[v]
             k += 1
-            if null_v[v]:
-                continue
+        if m == 0:
+            continue
+        # 2. and 3.: the LUT stage and compositing.
+        pk0 = 0.0
+        pk1 = 0.0
+        pk2 = 0.0
+        tr = 1.0
+        zk = -1
+        if lvl >= 0 or m >= TABLE_MIN:
             if lvl >= 0:
-                k0 = lev_kq[lvl, v, 0]
-                k1 = lev_kq[lvl, v, 1]
-                k2 = lev_kq[lvl, v, 2]
-                al = lev_aq[lvl, v]
+                tk0x = lev_k[lvl, 0]
+                tk1x = lev_k[lvl, 1]
+                tk2x = lev_k[lvl, 2]
+                tax = lev_a[lvl]
             else:
-                # alpha^dd = alpha^dd_j * exp(eps log alpha), |eps| <= 3.6e-4: a short series.
-                e = eps * lut[v, 3]
+                jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
+                eps = dd - fine_dd[jr]
+                row = jr * 256
+                for v in range(256):
+                    e = eps * log_t0[v]
+                    al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+                    f = dd if premult else 1.0 - al
+                    ta[v] = al
+                    tk0[v] = c0[v] * f
+                    tk1[v] = c1[v] * f
+                    tk2[v] = c2[v] * f
+                tk0x = tk0
+                tk1x = tk1
+                tk2x = tk2
+                tax = ta
+            for j in range(m):
+                v = vals[j]
+                al = tax[v]
+                if zk < 0 and al < 1.0:
+                    zk = ks[j]
+                pk0 += tr * tk0x[v]
+                pk1 += tr * tk1x[v]
+                pk2 += tr * tk2x[v]
+                tr *= al
+        else:
+            jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
+            eps = dd - fine_dd[jr]
+            row = jr * 256
+            for j in range(m):
+                v = vals[j]
+                e = eps * log_t0[v]
                 al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
                 f = dd if premult else 1.0 - al
-                k0 = lut[v, 0] * f
-                k1 = lut[v, 1] * f
-                k2 = lut[v, 2] * f
-            if al < 1.0 and zdepth == np.inf:
-                zdepth = (fi - oa) / da
-            pk0 += tr * k0
-            pk1 += tr * k1
-            pk2 += tr * k2
-            tr *= al
+                if zk < 0 and al < 1.0:
+                    zk = ks[j]
+                pk0 += tr * (c0[v] * f)
+                pk1 += tr * (c1[v] * f)
+                pk2 += tr * (c2[v] * f)
+                tr *= al
         out_rgb[r, 0] = pk0
         out_rgb[r, 1] = pk1
         out_rgb[r, 2] = pk2
-        out_z[r] = zdepth
+        if zk >= 0:
+            out_z[r] = (fi0 + zk * sgf - oa) / da
 
 
 @njit(cache=True, nogil=True)

@@ -3,7 +3,6 @@ benchmark's and calibration's results when a report has them."""
 
 from __future__ import annotations
 
-import math
 from typing import Optional, Sequence
 
 import numpy as np
@@ -172,7 +171,7 @@ def bench_figure(rows: Sequence[dict], name: str, caption: str, fmt: str = "png"
         ax.text(ax.get_xlim()[0], floor, " exact (0) drawn here", va="bottom", fontsize=7,
                 color="#666666")
         ax.set_xlabel("run time per point (s)")
-        ax.set_ylabel("relative error of the frame time against the event model")
+        ax.set_ylabel("relative error against the event model")
         ax.legend(title="tier", frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
         fig.tight_layout()
         return finish(fig, name, caption, fmt, alt="benchmark: run time against error")

@@ -7,20 +7,22 @@ design:
   x n³ x ``volume.voxel_bytes``; the paper's machine keeps 3 copies, one per
   principal axis, 3 x 512³ bytes = 384 MiB);
 * ``vmu_nodes``: VMU nodes (one memory bank set and RALU each);
-* ``vcp_nodes``: compositing nodes of the VCP tree over the VMU nodes' voxel
-  streams: ceil(leaves / arity) nodes on the first level, then ceil of that
-  over arity, up to the root (``leaves - 1`` for a full binary tree);
+* ``vcp_nodes``: nodes of the VCP tree over the VMU nodes' voxel streams,
+  ceil(width / arity) per level up to the root (``leaves - 1`` for a binary
+  tree over a power of two; a padded tree otherwise, as the timing assumes);
 * ``luts``: c/alpha look-up tables, one per voxel stream (per VMU node).
 
-A result that already carries ``memory_bytes`` or ``cost_*`` columns (the
-simulator's own cost figures) is used as it is: :func:`point_cost` prefers
-stored values to recomputed ones.
+The simulator's own count (``dse.machine.hardware``, which also knows several
+pipelines, volume buffers and the skewed memory) is used when this
+installation has it, and a result that already carries ``memory_bytes`` or
+``cost_*`` columns is used as it is: :func:`point_cost` prefers stored values
+to recomputed ones.
 """
 
 from __future__ import annotations
 
 import json
-from typing import Any, Mapping
+from typing import Any, Mapping, Optional
 
 __all__ = ["COST_MEASURES", "vcp_nodes", "machine_cost", "point_cost"]
 
@@ -32,9 +34,13 @@ COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
 
 
 def vcp_nodes(leaves: int, arity: int = 2) -> int:
-    """Nodes of a tree with ``arity`` children per node over ``leaves`` inputs."""
-    if leaves <= 1:
-        return 0
+    """Nodes of a tree with ``arity`` children per node over ``leaves`` inputs.
+
+    ceil(width / arity) nodes per level up to the root (``leaves - 1`` for a
+    binary tree over a power of two), the same count as
+    ``dse.machine.hardware``: a tree over a leaf count that is not a power of
+    the arity is padded, as its timing is (``machine.timing.vcp_depth``).
+    """
     total, width = 0, leaves
     while width > 1:
         width = -(-width // arity)
@@ -43,7 +49,14 @@ def vcp_nodes(leaves: int, arity: int = 2) -> int:
 
 
 def machine_cost(config: Mapping[str, Any]) -> dict[str, int]:
-    """The cost measures of a resolved machine config (a dict, as stored in a sweep)."""
+    """The cost measures of a resolved machine config (a dict, as stored in a sweep).
+
+    The simulator's own count (``dse.machine.hardware.hardware_cost``) when this
+    installation has it and the config validates; else counted here.
+    """
+    own = _simulator_cost(config)
+    if own is not None:
+        return own
     vol = config.get("volume", {})
     n = int(vol.get("n", 512))
     voxel = int(vol.get("voxel_bytes", 1))
@@ -52,6 +65,16 @@ def machine_cost(config: Mapping[str, Any]) -> dict[str, int]:
     arity = int(config.get("vcp", {}).get("arity", 2))
     return {"memory_bytes": copies * n ** 3 * voxel, "vmu_nodes": int(nodes),
             "vcp_nodes": vcp_nodes(int(nodes), arity), "luts": int(nodes)}
+
+
+def _simulator_cost(config: Mapping[str, Any]) -> Optional[dict[str, int]]:
+    try:
+        from ..config.machine import MachineConfig
+        from ..machine.hardware import hardware_cost
+        full = hardware_cost(MachineConfig.model_validate(dict(config)))
+    except (ImportError, ValueError, TypeError, AttributeError):
+        return None
+    return {k: int(full[k]) for k, _ in COST_MEASURES if k in full}
 
 
 def point_cost(row: Mapping[str, Any]) -> dict[str, int]:

@@ -56,10 +56,10 @@ def _panel(ax, w: Window, title: str) -> None:
                 # rays in flight inside are drawn in lanes below it.
                 _bar(ax, e, serve, y + 0.05, 0.35, facecolors=color, edgecolors="white",
                      linewidth=0.5)
-                lane_h = 0.42 / lanes
+                lane_h = 0.45 / lanes
                 yl = y - 0.4 + (k % lanes) * lane_h
                 _bar(ax, e + serve, lat_end - e - serve, yl, lane_h * 0.85, facecolors=color,
-                     alpha=0.45, edgecolors="none")
+                     alpha=0.6, edgecolors="none")
                 wait_from = max(e + serve, lat_end)
                 _bar(ax, wait_from, leave - wait_from, yl, lane_h * 0.85, facecolors="white",
                      edgecolors="#7f7f7f", hatch="////", linewidth=0.3)
@@ -88,7 +88,7 @@ def gantt_figure(windows: Sequence[tuple[Window, str]], name: str, caption: str,
         for ax, (w, title) in zip(axes, windows):
             _panel(ax, w, title)
         handles = [Patch(facecolor=RAY_COLORS[0], label="serving the ray (busy)"),
-                   Patch(facecolor=RAY_COLORS[0], alpha=0.45,
+                   Patch(facecolor=RAY_COLORS[0], alpha=0.6,
                          label="in the unit's pipeline (rest of its latency)"),
                    Patch(facecolor="white", edgecolor="#7f7f7f", hatch="////",
                          label="done, waiting for room in the next FIFO"),

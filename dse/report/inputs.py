@@ -5,7 +5,8 @@ benchmark's format is young:
 
 * **Benchmark** (``dse bench``, ``reports/bench/``): every JSON file in the
   folder (or the one file given) is searched for records, dicts with a tier
-  (``tier``, ``fidelity`` or ``method``), a run time (``wall_s``, ``run_s``,
+  (``tier``, ``fidelity`` or ``method``, or the record is the value of a key
+  named after a tier, as in ``summary.json``'s points), a run time (``wall_s``, ``run_s``,
   ``time_s``, ``seconds``, ``per_point_s``, ``mean_s``, ``median_s``, or the
   same in ms) and an error against the event model (``rel_error``,
   ``relative_error``, ``max_rel_error``, ``error_rel``, ``rel_err``,
@@ -47,21 +48,41 @@ def _walk(data: Any) -> Iterator[dict]:
             yield from _walk(v)
 
 
+def _run_and_error(d: dict, tier: str) -> tuple[Optional[float], Optional[float]]:
+    run = next((_num(d.get(k)) for k in RUN_KEYS if _num(d.get(k)) is not None), None)
+    if run is None:
+        ms = next((_num(d.get(k[:-2] + "_ms")) for k in RUN_KEYS
+                   if _num(d.get(k[:-2] + "_ms")) is not None), None)
+        run = ms / 1e3 if ms is not None else None
+    err = next((_num(d.get(k)) for k in ERROR_KEYS if _num(d.get(k)) is not None), None)
+    if err is None and tier == "event":
+        err = 0.0            # the reference: its error is zero by definition
+    return run, err
+
+
 def bench_records(data: Any, label: str = "") -> list[dict]:
-    """``{tier, run_s, error, label}`` records found anywhere in parsed benchmark JSON."""
+    """``{tier, run_s, error, label}`` records found anywhere in parsed benchmark JSON.
+
+    A record names its tier itself (``{"tier": "vector", "wall_s": ..., ...}``)
+    or is the value of a tier's name in its point (``{"label": ..., "vector":
+    {"wall_s": ..., "rel_error": ...}}``, as ``dse bench`` writes).
+    """
+    from ..api import FIDELITIES
     out = []
     for d in _walk(data):
-        tier = next((d[k] for k in TIER_KEYS if isinstance(d.get(k), str)), None)
-        run = next((_num(d.get(k)) for k in RUN_KEYS if _num(d.get(k)) is not None), None)
-        if run is None:
-            ms = next((_num(d.get(k[:-2] + "_ms")) for k in RUN_KEYS
-                       if _num(d.get(k[:-2] + "_ms")) is not None), None)
-            run = ms / 1e3 if ms is not None else None
-        err = next((_num(d.get(k)) for k in ERROR_KEYS if _num(d.get(k)) is not None), None)
-        if tier is None or run is None or err is None or run <= 0:
-            continue
         name = d.get("point") if d.get("point") is not None else d.get("label", label)
-        out.append({"tier": tier, "run_s": run, "error": err, "label": str(name)})
+        tier = next((d[k] for k in TIER_KEYS if isinstance(d.get(k), str)), None)
+        if tier is not None:
+            run, err = _run_and_error(d, tier)
+            if run is not None and err is not None and run > 0:
+                out.append({"tier": tier, "run_s": run, "error": err, "label": str(name)})
+            continue
+        for key, value in d.items():
+            if key in FIDELITIES and isinstance(value, dict) and not any(
+                    isinstance(value.get(k), str) for k in TIER_KEYS):
+                run, err = _run_and_error(value, key)
+                if run is not None and err is not None and run > 0:
+                    out.append({"tier": key, "run_s": run, "error": err, "label": str(name)})
     return out
 
 

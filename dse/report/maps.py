@@ -162,6 +162,9 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
             _decorate(ax, g, a, b)
             cb = fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02)
             cb.set_label(unit)
+            if isinstance(norm, LogNorm):
+                from matplotlib.ticker import LogLocator
+                cb.ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
             _plain_ticks(cb.ax.yaxis)
             others = len(results.axes) > 2
             ax.set_title(f"{unit.split(' (')[0]}"

@@ -11,12 +11,15 @@ from typing import Optional
 from .charts import bench_figure, cost_figure
 from .cost import COST_MEASURES, machine_cost, point_cost
 from .doc import Document
+from .figures import fmt_num
 from .gantt import gantt_figure
 from .maps import bottleneck_figure, heatmap_figure
 from .mdparse import blocks_from_markdown
+from .pareto import pareto_front
 from .repro_figures import bars_figure, cycle_lines_figure, headline_figure
 from .results import SweepResults, results_from_rows
 from .sensitivity import sensitivities
+from .study_figures import frames_figure, study_figures
 from .text import fmt_time
 
 __all__ = ["reproduction_document", "MAP_CYCLES_NS"]
@@ -171,15 +174,32 @@ def _interpolation(doc: Document, r: dict, fmt: str) -> None:
                            "standard view with culling.", fmt))
     st = r.get("_study") or {}
     doc.h3("Image error")
+    fr = r.get("_frames") or {}
+    if fr.get("status") == "done":
+        psnr = fr["psnr_db"]
+        shown = ", ".join(f"{k} {v:.2f} dB" if v is not None else f"{k} identical"
+                          for k, v in psnr.items())
+        doc.p(f"The machine's frames of `{fr['scene']}` (n = {fr['n']}, "
+              f"{fr['pixels']} x {fr['pixels']} screen) beside the float64 reference ray "
+              f"caster, and where they differ. PSNR against the reference: {shown}.")
+        doc.figure(frames_figure(fr["_reference"], fr["_frames"],
+                                 f"The reference and the machine's discrete and continuous "
+                                 f"frames of {fr['scene']} (sRGB-encoded for display), and "
+                                 "maps of the error.", fmt))
+    elif fr.get("why"):
+        doc.p(f"No frames: {fr['why']}.")
     if st.get("status") == "done":
         doc.p("From the renderer's image study (`dse.render.study`): the machine's images "
-              "against a reference ray caster.")
+              "against a reference ray caster over view angles, Δd tables and word lengths.")
+        figs = [_study_figure(f, k) for k, f in enumerate(st.get("figures") or [])]
+        figs = [f for f in figs if f is not None] or study_figures(st.get("data") or {}, fmt)
+        for f in figs:
+            doc.figure(f)
         doc.add(*blocks_from_markdown(st.get("markdown") or "", top_level=4))
-        for k, f in enumerate(st.get("figures") or []):
-            doc.figure(_study_figure(f, k))
     else:
         why = st.get("why") or r.get("image_study", {}).get("why", "not run")
-        doc.p(f"Not reported: {why}. The timing above does not depend on it.")
+        doc.p(f"The image study is not reported: {why}. The timing above does not depend "
+              "on it.")
 
 
 def _study_figure(f, k: int):
@@ -225,9 +245,13 @@ def _sweep(doc: Document, r: dict, fmt: str) -> None:
     if not fine:
         return
     tiers = sorted({p["tier"] for p in fine})
+    cycles = sorted({p["cycle_ns"] for p in fine})
+    steps = {b - a for a, b in zip(cycles, cycles[1:])}
+    every = (f"every {steps.pop():g} ns" if len(steps) == 1 else
+             f"at {len(cycles)} memory cycles")
     doc.figure(cycle_lines_figure(fine, SIZES_N, "sweep-lines",
-                                  f"Frame time against memory cycle for each n, every "
-                                  f"{FINE_STEP} ns ({', '.join(tiers)} tier: exact here). "
+                                  f"Frame time against memory cycle for each n, {every} "
+                                  f"({', '.join(tiers)} tier: exact here). "
                                   "Below 80 ns the VCP node, not the memory, sets the pace.",
                                   fmt))
     res = _grid_results(r)
@@ -254,21 +278,25 @@ def _sweep(doc: Document, r: dict, fmt: str) -> None:
     _cost(doc, res, fmt)
 
 
-FINE_STEP = 5
-
-
 def _cost(doc: Document, res: SweepResults, fmt: str) -> None:
     done = res.done
     costs = [point_cost(row) for row in done]
     labels = dict(COST_MEASURES)
     series = {k: [c[k] for c in costs] for k, _ in COST_MEASURES}
     doc.h3("Cost against speed")
+    times = [row["frame_time_s"] * 1e3 for row in done]
+    front = pareto_front(times, [float(c["memory_bytes"]) for c in costs])
+    names = "; ".join(f"n = {done[i]['volume.n']} at {fmt_num(done[i]['memory.cycle_ns'])} ns "
+                      f"({times[i]:.3f} ms, {costs[i]['memory_bytes'] / 2 ** 20:,.6g} MiB)"
+                      for i in front)
     doc.p("Hardware cost of the grid's machines: the volume memory with its 3 copies "
-          "(3 x n³ bytes), n VMU nodes, n - 1 VCP nodes and n c/α LUTs. A smaller volume "
-          "is cheaper in every measure and about as fast (the screen, not n, sets the ray "
-          "count); the Pareto front is the smallest n at each memory cycle that still "
-          "improves the frame.")
-    doc.figure(cost_figure([row["frame_time_s"] * 1e3 for row in done], series, labels,
+          "(3 x n³ bytes), n VMU nodes, n - 1 VCP nodes and n c/α LUTs (the VMU nodes and "
+          "the LUTs grow like the VCP nodes and are not drawn). The screen, not n, sets the "
+          "ray count, so a smaller volume is cheaper in every measure and about as fast. "
+          f"The Pareto front in memory against frame time has {len(front)} point"
+          f"{'' if len(front) == 1 else 's'}: {names}.")
+    series = {k: series[k] for k in ("memory_bytes", "vcp_nodes")}
+    doc.figure(cost_figure(times, series, labels,
                            [row.get("bottleneck") for row in done], "sweep-cost",
                            "Cost measures against frame time over the fine grid; the step "
                            "line joins the Pareto front. Vertical lines: 25 ms, 30 and 60 "
@@ -288,10 +316,14 @@ def _bench(doc: Document, bench: list, files: list, fmt: str) -> None:
         pts = [b for b in bench if b["tier"] == t]
         run = sorted(b["run_s"] for b in pts)
         rows.append((t, str(len(pts)), f"{run[len(run) // 2]:.3g}",
-                     f"{max(abs(b['error']) for b in pts):.2e}"))
+                     _error_text(max(abs(b["error"]) for b in pts))))
     doc.table(("tier", "points", "median run time (s)", "largest relative error"), rows)
     doc.figure(bench_figure(bench, "bench", "Run time against relative error per tier "
                             "(log-log).", fmt))
+
+
+def _error_text(err: float) -> str:
+    return "0 (exact)" if err == 0 else f"{err:.2e}"
 
 
 def _claims(doc: Document, r: dict) -> None:
@@ -349,13 +381,14 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
                           bench_files: Optional[list] = None, fmt: str = "png") -> Document:
     """The whole reproduction report."""
     doc = Document("Reproducing Akashi et al.: 25 ms per frame")
+    m = r["machine"]
     doc.p(f"Generated by `dse reproduce` (dse {r['tool_version']}). The headline and the "
           "standard view are the event model's (the discrete-event reference), cross-checked "
           "by the closed form; the grids use the exact vector tier or the closed form where "
           "it is exact, as each section says. The machine is "
-          f"`{r['machine']['name']}` ({r['machine']['volume']['n']}^3 voxels, {r['machine']['screen']['width']} x "
-          f"{r['machine']['screen']['height']} screen, {r['machine']['memory']['cycle_ns']:g} "
-          "ns memory cycle) unless a section says otherwise.")
+          f"{r.get('model_source', 'the built-in defaults')} ({m['volume']['n']}^3 voxels, "
+          f"{m['screen']['width']} x {m['screen']['height']} screen, "
+          f"{m['memory']['cycle_ns']:g} ns memory cycle) unless a section says otherwise.")
     _headline(doc, r, fmt)
     _culling(doc, r, fmt)
     _interpolation(doc, r, fmt)

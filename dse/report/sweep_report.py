@@ -179,6 +179,8 @@ def _level_table(doc: Document, res: SweepResults, axes: list[Axis]) -> None:
         header += [f"{axis_label(b.key)} = {lab}" for lab in g.b_labels]
     else:
         header += ["median (ms)", "min (ms)", "max (ms)", "limited by"]
+        if res.has_interval:
+            header.append("99 % interval (ms)")
     rows = []
     for i, lab in enumerate(g.a_labels):
         if b is not None:
@@ -195,8 +197,13 @@ def _level_table(doc: Document, res: SweepResults, axes: list[Axis]) -> None:
             if t:
                 rows.append([lab, ms(t[len(t) // 2]), ms(t[0]), ms(t[-1]),
                              unit_label(bottleneck_of(pts)[0])])
+                if res.has_interval:
+                    lo = [r["ci_low_s"] for r in pts if r.get("ci_low_s") is not None]
+                    hi = [r["ci_high_s"] for r in pts if r.get("ci_high_s") is not None]
+                    rows[-1].append(f"{ms(min(lo))} … {ms(max(hi))}" if lo and hi else "—")
             else:
-                rows.append([lab, "failed" if (i, 0) in g.failed else "—", "", "", ""])
+                rows.append([lab, "failed" if (i, 0) in g.failed else "—", "", "", ""]
+                            + ([""] if res.has_interval else []))
     others = len(res.axes) > (2 if b is not None else 1)
     doc.table(header, rows, caption=(
         "Frame time in ms" + (" (median over the other axes)" if others else "")
@@ -383,7 +390,8 @@ def _bench(doc: Document, inp: ReportInputs) -> None:
         pts = [r for r in inp.bench if r["tier"] == t]
         run = sorted(r["run_s"] for r in pts)
         err = max(abs(r["error"]) for r in pts)
-        rows.append((t, str(len(pts)), f"{run[len(run) // 2]:.3g}", f"{err:.2e}"))
+        rows.append((t, str(len(pts)), f"{run[len(run) // 2]:.3g}",
+                     "0 (exact)" if err == 0 else f"{err:.2e}"))
     doc.table(("tier", "points", "median run time (s)", "largest relative error"), rows)
     doc.figure(bench_figure(inp.bench, "bench", "Run time against relative error, per tier "
                             "(log-log; points with zero error sit on the dotted floor).",

@@ -37,8 +37,9 @@ _stats = {"geometry": 0, "counts": 0, "streams": 0}
 
 def geometry_key(scene_entry, cfg: MachineConfig) -> tuple:
     """The key of everything a frame's rays depend on."""
+    from ..api import stream_key   # () unless the rays' costs vary (skewed memory, beams)
     return (scene_entry.key, cfg.screen.width, cfg.screen.height, cfg.rdp.culling,
-            cfg.volume.n)
+            cfg.volume.n) + stream_key(cfg)
 
 
 def geometry(scene_entry, cfg: MachineConfig) -> SceneGeometry:

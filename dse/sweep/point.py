@@ -62,7 +62,7 @@ def _accepts(fn, name: str) -> bool:
 def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
     from .. import api
     from ..machine.timing import machine_timing
-    if fidelity == "analytic":
+    if fidelity == "analytic" and not getattr(api, "needs_stream", lambda c: False)(cfg):
         from ..tiers.analytic import simulate_analytic
         pixels, dispatched = cache.counts(scene_entry, cfg)
         return simulate_analytic(machine_timing(cfg), pixels=pixels, dispatched=dispatched)

@@ -8,23 +8,66 @@ that domain it is an approximation: DRAM refresh stretches the PVM's
 interval by interval / (interval - refresh); the RDP's tests of culled pixels
 give a lower bound; the steady-state period of several frames is the largest
 of the cycles a frame must go round (pipeline, filter, host link).
+
+Two more cases (docs/tiers.md): when the PVM's memory cycles vary from ray to
+ray (the skewed memory's bank conflicts), the frame lies between the bound
+from the cheapest ray and the PVM's total work, and the bound with every ray
+at its dearest: the tier reports the lower bound and the gap as its error
+bound.  With several pipelines (``pvm.count``) each unit instance serves its
+share of the rays; the result is a lower bound, without an error bound.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass, replace
 from fractions import Fraction
+
+import numpy as np
 
 from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
-from ..machine.timing import MachineTiming
-from ..result import TimingResult, UnitStats
+from ..machine.timing import MachineTiming, UnitTiming
+from ..result import TimingResult, UnitStats, hardware_fields
 
-__all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact"]
+__all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
+           "cycle_stats", "with_pvm_cycles"]
 
 
-def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int) -> tuple[bool, str]:
-    """(exact?, why): whether the closed form equals the event model for these counts."""
+@dataclass(frozen=True)
+class CycleStats:
+    """The PVM memory cycles of a frame's rays: least, most and their sum."""
+    least: int
+    most: int
+    total: int
+
+    @property
+    def varies(self) -> bool:
+        return self.least != self.most
+
+
+def cycle_stats(stream: RayStream | None) -> CycleStats | None:
+    """CycleStats of a stream's per-ray PVM cycles (None when it carries none)."""
+    if stream is None or stream.pvm_cycles is None or stream.dispatched == 0:
+        return None
+    c = stream.pvm_cycles
+    return CycleStats(int(c.min()), int(c.max()), int(np.sum(c, dtype=np.int64)))
+
+
+def with_pvm_cycles(timing: MachineTiming, cycles: int) -> MachineTiming:
+    """``timing`` with every ray taking ``cycles`` memory cycles in the PVM."""
+    ps = cycles * timing.memory_cycle_ps
+    units = tuple(UnitTiming("pvm", ps, ps, u.capacity) if u.name == "pvm" else u
+                  for u in timing.units)
+    return replace(timing, units=units, pvm_cycles_per_ray=cycles)
+
+
+def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
+                   cycles: CycleStats | None = None) -> tuple[bool, str]:
+    """(exact?, why): whether the closed form equals the event model for these counts.
+
+    ``cycles``: the per-ray PVM cycles of the stream, when it carries them.
+    """
     reasons = []
     if timing.refresh_on:
         reasons.append("DRAM refresh makes the PVM's time per ray vary")
@@ -36,31 +79,85 @@ def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int) -> tuple
             reasons.append(f"{u.name} holds fewer rays than its latency needs")
     if timing.frames > 1 and (timing.reload_ps or timing.filter_ps):
         reasons.append("frames interact through volume reloads or the SP filter")
+    if timing.per_ray_pvm and cycles is None:
+        reasons.append("the skewed memory's bank conflicts are not known from the ray "
+                       "counts (every ray taken as conflict-free: a lower bound)")
+    if cycles is not None and cycles.varies:
+        reasons.append(f"the PVM's memory cycles vary from ray to ray ({cycles.least} ... "
+                       f"{cycles.most}, bank conflicts)")
+    if timing.lanes > 1 or timing.rdps > 1:
+        reasons.append(f"the rays are dealt among {timing.lanes} pipelines "
+                       f"({timing.rdps} RDP{'s' if timing.rdps > 1 else ''})")
     if reasons:
         return False, "; ".join(reasons)
     return True, "every ray costs the same in every unit"
 
 
-def _stretched_interval(timing: MachineTiming) -> tuple[int, dict[str, float]]:
-    """Slowest interval, with the PVM's stretched by refresh; per-unit intervals."""
+def _stretched_interval(timing: MachineTiming, cycles: CycleStats | None = None,
+                        dispatched: int = 0):
+    """Slowest per-ray interval of one unit instance, with the PVM's stretched by
+    refresh (and its mean over the rays when their cycles vary), divided among the
+    instances of a unit; per-unit intervals."""
     # Integers (and exact fractions with refresh): 10^9 rays x 10^9 ps must not round.
     per = {u.name: u.interval_ps for u in timing.units}
+    if cycles is not None and dispatched:
+        per["pvm"] = Fraction(cycles.total * timing.memory_cycle_ps, dispatched)
     if timing.refresh_on:
         P, R = timing.refresh_interval_ps, timing.refresh_ps
         per["pvm"] = Fraction(per["pvm"] * P, P - R)   # the banks serve rays (P - R) of every P
+    for name in per:
+        k = timing.instances(name)
+        if k > 1:
+            per[name] = Fraction(per[name], k)
     return max(per.values()), per
 
 
-def analytic_frame_ps(timing: MachineTiming, pixels: int, dispatched: int) -> tuple[int, int, str]:
-    """(frame_ps, interval_ps, bottleneck) from counts alone (no ray stream needed)."""
-    interval, per = _stretched_interval(timing)
+def _render(timing: MachineTiming, pixels: int, d: int, cycles: CycleStats | None):
+    """(render, rdp_frame, interval, busy): the first frame's scan-to-last-pixel time."""
+    interval, per = _stretched_interval(timing, cycles, d)
     latency = timing.latency_ps
-    d = dispatched
     busy = {name: per[name] * d for name in per}
+    # Each RDP tests its share of the pixels (exactly when there is one).
+    R = timing.rdps
     rdp_frame = (pixels - d) * timing.rdp_test_ps + d * timing.unit("rdp").interval_ps
+    if R > 1:
+        rdp_frame = Fraction(rdp_frame, R)
     busy["rdp"] = rdp_frame
-    render = (d - 1) * interval + latency if d else 0
-    render = max(render, rdp_frame)
+    if not d:
+        return max(0, rdp_frame), rdp_frame, interval, busy
+    # One unit instance serves every k-th ray: ceil(d / k) of them.
+    terms = []
+    for u in timing.units:
+        k = timing.instances(u.name)
+        stretched = per[u.name] * k
+        if u.name == "pvm" and cycles is not None:
+            stretched = u.interval_ps     # the cheapest rays: cycles.least (see below)
+            if timing.refresh_on:
+                P, Rr = timing.refresh_interval_ps, timing.refresh_ps
+                stretched = Fraction(stretched * P, P - Rr)
+        terms.append((-(-d // k) - 1) * stretched)
+    render = max(terms) + latency
+    if cycles is not None:
+        # The PVM's own work, back to back, between the first ray's set-up and the
+        # last ray's way through the LUT, VCP and SP.
+        work = Fraction(cycles.total * timing.memory_cycle_ps, timing.lanes)
+        if timing.refresh_on:
+            P, Rr = timing.refresh_interval_ps, timing.refresh_ps
+            work = work * Fraction(P, P - Rr)
+        after = sum(u.latency_ps for u in timing.units[2:])
+        render = max(render, timing.unit("rdp").latency_ps + work + after)
+    return max(render, rdp_frame), rdp_frame, interval, busy
+
+
+def analytic_frame_ps(timing: MachineTiming, pixels: int, dispatched: int,
+                      cycles: CycleStats | None = None) -> tuple[int, int, str]:
+    """(frame_ps, interval_ps, bottleneck) from counts alone (no ray stream needed).
+
+    ``cycles``: the per-ray PVM cycles' statistics when the rays' costs vary
+    (``timing`` then has the cheapest ray's cost, see :func:`simulate_analytic`).
+    """
+    d = dispatched
+    render, rdp_frame, interval, busy = _render(timing, pixels, d, cycles)
     first = timing.load_ps + render + timing.filter_ps
     frame = first
     if timing.frames > 1:
@@ -89,38 +186,65 @@ def _period(timing: MachineTiming, d: int, interval: float, rdp_frame: int,
 
 def simulate_analytic(timing: MachineTiming, stream: RayStream | None = None, *,
                       pixels: int | None = None, dispatched: int | None = None) -> TimingResult:
-    """Closed-form frame timing from the ray counts (a stream, or the two counts)."""
+    """Closed-form frame timing from the ray counts (a stream, or the two counts).
+
+    A stream carrying per-ray PVM cycles (the skewed memory) gives the frame's
+    bounds from their least, greatest and total (see the module docstring).
+    """
     t_wall = time.perf_counter()
+    cycles = cycle_stats(stream)
     if stream is not None:
         pixels, dispatched = stream.pixels, stream.dispatched
     if pixels is None or dispatched is None:
         raise TypeError("simulate_analytic needs a stream or both pixels and dispatched")
-    frame, interval, bottleneck = analytic_frame_ps(timing, pixels, dispatched)
-    exact, why = analytic_exact(timing, pixels, dispatched)
+    exact, why = analytic_exact(timing, pixels, dispatched, cycles)
+    bound = 0.0 if exact else None
+    if cycles is not None and not cycles.varies:
+        timing, cycles = with_pvm_cycles(timing, cycles.least), None
+    if cycles is not None:
+        lo_t = with_pvm_cycles(timing, cycles.least)
+        frame, interval, bottleneck = analytic_frame_ps(lo_t, pixels, dispatched, cycles)
+        # Every ray at its dearest bounds the frame from above when nothing else varies.
+        only_cycles, _ = analytic_exact(replace(with_pvm_cycles(timing, cycles.most),
+                                                per_ray_pvm=False), pixels, dispatched)
+        if only_cycles:
+            hi, _, _ = analytic_frame_ps(with_pvm_cycles(timing, cycles.most), pixels,
+                                         dispatched)
+            bound = float(max(hi - frame, 0))
+            why += ("; the frame is the lower bound (cheapest rays, or the PVM's total work "
+                    "back to back), the error bound reaches every ray at its dearest")
+    else:
+        frame, interval, bottleneck = analytic_frame_ps(timing, pixels, dispatched)
+        if timing.lanes > 1 and not exact:
+            why += "; each unit instance serves its share of the rays: a lower bound"
     culled = pixels - dispatched
     K = timing.frames
     stats = {}
     for u in timing.units:
-        busy = u.interval_ps * dispatched + (culled * timing.rdp_test_ps if u.name == "rdp" else 0)
+        per_ray = u.interval_ps
+        busy = per_ray * dispatched
+        if u.name == "pvm" and cycles is not None:
+            busy = cycles.total * timing.memory_cycle_ps
+        if u.name == "rdp":
+            busy += culled * timing.rdp_test_ps
         stats[u.name] = UnitStats(busy_ps=busy * K, rays=dispatched * K,
-                                  interval_ps=u.interval_ps, latency_ps=u.latency_ps)
+                                  interval_ps=u.interval_ps, latency_ps=u.latency_ps,
+                                  instances=timing.instances(u.name))
     extra = {}
     run_ps = None
     ends: tuple[int, ...] = ()
     if K > 1:
-        first, _, _ = analytic_frame_ps(_one_frame(timing), pixels, dispatched)
+        one = replace(timing, frames=1)
+        if cycles is not None:
+            one = with_pvm_cycles(one, cycles.least)
+        first, _, _ = analytic_frame_ps(one, pixels, dispatched, cycles)
         ends = tuple(first + f * frame for f in range(K))
         run_ps = ends[-1]
     return TimingResult(
         fidelity="analytic", frame_time_ps=frame, rays_total=pixels, rays_dispatched=dispatched,
         latency_ps=timing.latency_ps, initiation_interval_ps=float(interval),
         bottleneck=bottleneck, units=stats, load_ps=timing.load_ps,
-        error_bound_ps=0.0 if exact else None,
+        error_bound_ps=bound,
         why=("exact: " if exact else "approximate: ") + why,
         wall_s=time.perf_counter() - t_wall, frames=K, run_ps=run_ps, frame_ends_ps=ends,
-        extra=extra)
-
-
-def _one_frame(timing: MachineTiming) -> MachineTiming:
-    from dataclasses import replace
-    return replace(timing, frames=1)
+        extra=extra, **hardware_fields(timing))

@@ -13,7 +13,7 @@ interval, before analytic); the result says which tier ran and why.
 from __future__ import annotations
 
 from ..machine.timing import MachineTiming
-from .analytic import analytic_exact
+from .analytic import CycleStats, analytic_exact
 
 __all__ = ["TIER_COST_ORDER", "choose_tier"]
 
@@ -24,9 +24,11 @@ _INEXACT_PREFERENCE = ("event", "vector", "sampled", "analytic")
 
 
 def choose_tier(timing: MachineTiming, pixels: int, dispatched: int,
-                allowed: tuple[str, ...] = TIER_COST_ORDER) -> tuple[str, str]:
-    """(tier, why) for auto among ``allowed``."""
-    exact_an, why_an = analytic_exact(timing, pixels, dispatched)
+                allowed: tuple[str, ...] = TIER_COST_ORDER,
+                cycles: CycleStats | None = None) -> tuple[str, str]:
+    """(tier, why) for auto among ``allowed``; ``cycles``: the stream's per-ray PVM
+    cycles when it carries them (``dse.tiers.analytic.cycle_stats``)."""
+    exact_an, why_an = analytic_exact(timing, pixels, dispatched, cycles)
     exact = {"analytic": exact_an, "vector": True, "sampled": False, "event": True}
     for tier in TIER_COST_ORDER:
         if tier in allowed and exact[tier]:

@@ -22,7 +22,7 @@ __all__ = ["proxy_d"]
 
 @njit(cache=True, nogil=True)
 def _proxy(gaps, bounds, t_start, test, setup, room, bneck, interval, latency, cycles,
-           cycle_ps, refresh_P, refresh_R, phase):
+           cycle_ps, refresh_P, refresh_R, phase, lanes):
     """D (the pixels before p tested, their rays stored) at each sorted boundary p."""
     d = gaps.shape[0]
     lag = 1
@@ -65,9 +65,9 @@ def _proxy(gaps, bounds, t_start, test, setup, room, bneck, interval, latency, c
         s = r if r > free1 else free1
         take[1, j & mask] = s
         if refresh_R > 0:
-            x = _refresh_serve(s, cycles, cycle_ps, refresh_P, refresh_R, phase, state)
+            x = _refresh_serve(s, cycles[j], cycle_ps, refresh_P, refresh_R, phase, state)
         else:
-            x = s + interval[1]
+            x = s + cycles[j] * cycle_ps // lanes
         free1 = x
         for k in range(2, 5):
             s = x
@@ -91,13 +91,23 @@ def _proxy(gaps, bounds, t_start, test, setup, room, bneck, interval, latency, c
 
 
 def proxy_d(timing: MachineTiming, gaps: np.ndarray, bounds, t_start: int = 0,
-            phase: int = 0) -> np.ndarray:
+            phase: int = 0, cycles: np.ndarray | None = None) -> np.ndarray:
     """D in ps at each of the sorted pixel boundaries ``bounds`` of one frame.
 
-    The RDP starts at ``t_start``; refresh k is due at k * interval - ``phase``.
+    The RDP starts at ``t_start``; refresh k is due at k * interval - ``phase``;
+    ``cycles``: each ray's PVM cycles (default: the machine's).  Several pipelines or
+    RDPs are folded into one of each, k times as fast (and without refresh): a cheap
+    stand-in that the sample corrects.
     """
-    interval = np.array([u.interval_ps for u in timing.units], dtype=np.int64)
+    lanes, rdps = timing.lanes, timing.rdps
+    interval = np.array([u.interval_ps // timing.instances(u.name) for u in timing.units],
+                        dtype=np.int64)
     latency = np.array([u.latency_ps for u in timing.units], dtype=np.int64)
+    if cycles is None:
+        cycles = np.full(np.shape(gaps)[0], timing.pvm_cycles_per_ray, dtype=np.int64)
+    if np.shape(cycles)[0]:
+        interval[1] = int(np.sum(cycles, dtype=np.int64)) * timing.memory_cycle_ps \
+            // (np.shape(cycles)[0] * lanes)
     per = interval.astype(float)
     if timing.refresh_on:
         P, R = timing.refresh_interval_ps, timing.refresh_ps
@@ -108,9 +118,10 @@ def proxy_d(timing: MachineTiming, gaps: np.ndarray, bounds, t_start: int = 0,
     for k in range(1, b + 1):
         room[k] = max(1, sum(timing.fifo_depths[:k]) + sum(u.capacity
                                                           for u in timing.units[1:k]))
-    on = timing.refresh_on
+    on = timing.refresh_on and lanes == 1
     return _proxy(np.ascontiguousarray(gaps, dtype=np.int64),
-                  np.ascontiguousarray(bounds, dtype=np.int64), t_start, timing.rdp_test_ps,
-                  timing.rdp_setup_ps, room, b, interval, latency, timing.pvm_cycles_per_ray,
+                  np.ascontiguousarray(bounds, dtype=np.int64), t_start,
+                  timing.rdp_test_ps // rdps, timing.rdp_setup_ps // rdps, room, b, interval,
+                  latency, np.ascontiguousarray(cycles, dtype=np.int64),
                   timing.memory_cycle_ps, timing.refresh_interval_ps if on else 0,
-                  timing.refresh_ps if on else 0, phase)
+                  timing.refresh_ps if on else 0, phase, lanes)

@@ -2,7 +2,10 @@
 
 For ray g of the run (frames back to back) and unit k (0 RDP, 1 PVM, 2 LUT,
 3 VCP, 4 SP) with interval I_k, latency L_k, capacity C_k and output FIFO
-depth F_k, the event model (dse/machine/) obeys, with take = s and leave = x:
+depth F_k, the event model (dse/machine/) obeys, with take = s and leave = x
+(with several pipelines, g - 1, g - C and g - F count the rays of ray g's own
+pipeline, and "RDP free" is its own RDP's; the PVM's reads take the ray's own
+memory cycles):
 
     RDP   x0_g = max(t_g + gap_g * test + setup, s1_{g-F0})   t_g: RDP free again
     unit  s_g  = max(x^{k-1}_g, s_{g-1} + I_k, x_{g-C_k})
@@ -68,10 +71,16 @@ def _refresh_serve(start, cycles, c, P, R, ph, state):
 
 
 @njit(cache=True, nogil=True)
-def run_recurrence(gaps, trailing, frames, test, setup, interval, latency, capacity, depth,
-                   cycles, cycle_ps, refresh_P, refresh_R, refresh_phase, load0, reload,
-                   overlap, filter_ps, double_buffer):
-    """One pass over the run; returns (ints per OUT_FIELDS, frame ends, frame starts)."""
+def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, latency,
+                   capacity, depth, cycles, cycle_ps, refresh_P, refresh_R, refresh_phase,
+                   load0, reload, overlap, filter_ps, double_buffer, lanes, rdps):
+    """One pass over the run; returns (ints per OUT_FIELDS, frame ends, frame starts).
+
+    Per ray j of a frame: ``gaps[j]`` pixels its RDP ``rdp_of[j]`` tests up to it,
+    ``lane[j]`` its pipeline, ``cycles[j]`` its memory cycles; ``trailing[r]``: pixels
+    RDP r tests after its last ray (``dse.machine.lanes.LanePlan``).  Lags inside a
+    pipeline count that pipeline's own rays.
+    """
     d = gaps.shape[0]
     lag = 1
     for k in range(4):
@@ -84,27 +93,30 @@ def run_recurrence(gaps, trailing, frames, test, setup, interval, latency, capac
     while size < lag + 2:
         size *= 2
     mask = size - 1
-    # Ring buffers: take (s) and leave (x) times per unit.
-    s = np.zeros((5, size), dtype=np.int64)
-    x = np.zeros((5, size), dtype=np.int64)
+    # Ring buffers per pipeline: take (s) and leave (x) times per unit, by the
+    # pipeline's own ray count.
+    s = np.zeros((lanes, 5, size), dtype=np.int64)
+    x = np.zeros((lanes, 5, size), dtype=np.int64)
     out = np.zeros(_NFIELDS, dtype=np.int64)
     ends = np.zeros(frames, dtype=np.int64)
     starts = np.zeros(frames, dtype=np.int64)
     read_done = np.zeros(frames, dtype=np.int64)
     stored = np.zeros(frames, dtype=np.int64)
-    occ_ptr = np.zeros(4, dtype=np.int64)          # per FIFO: rays already taken downstream
-    state = np.zeros(3, dtype=np.int64)
-    state[0] = 1
+    occ_ptr = np.zeros((lanes, 4), dtype=np.int64)  # per FIFO: rays already taken downstream
+    count = np.zeros(lanes, dtype=np.int64)         # rays each pipeline has had so far
+    prev_x1 = np.zeros(lanes, dtype=np.int64)
+    state = np.zeros((lanes, 3), dtype=np.int64)
+    for p in range(lanes):
+        state[p, 0] = 1
     refresh = refresh_R > 0 and refresh_P > 0
-    I1, I2, I3, I4 = interval[1], interval[2], interval[3], interval[4]
+    I2, I3, I4 = interval[2], interval[3], interval[4]
     L2, L3 = latency[2], latency[3]
     C2, C3 = capacity[2], capacity[3]
     F0, F1, F2, F3 = depth[0], depth[1], depth[2], depth[3]
-    rdp_free = 0          # the RDP has finished everything before this
+    rdp_free = np.zeros(rdps, dtype=np.int64)   # each RDP has finished everything before this
     sp_free = 0           # the SP may take its next ray (or pass a frame)
     load_end = 0
     g = -1                # global ray index
-    prev_x1 = 0
     prev_x4 = 0
     back = 2 if double_buffer else 1
     for f in range(frames):
@@ -117,94 +129,104 @@ def run_recurrence(gaps, trailing, frames, test, setup, interval, latency, capac
                 ls = read_done[prior]
             load_end = ls + L
         starts[f] = load_end
-        if starts[f] > rdp_free:
-            rdp_free = starts[f]
+        for r in range(rdps):
+            if starts[f] > rdp_free[r]:
+                rdp_free[r] = starts[f]
         if d == 0:
-            read_done[f] = rdp_free
+            v = 0
+            for r in range(rdps):
+                if rdp_free[r] > v:
+                    v = rdp_free[r]
+            read_done[f] = v
         # SP: the screen buffer of this frame is free once frame f - back is filtered.
         buf = 0
         if filter_ps > 0 and f >= back:
             buf = ends[f - back]
         if buf > sp_free:
             sp_free = buf
+        last_read = 0
         for j in range(d):
             g += 1
-            m = g & mask
+            p = lane[j]
+            rr = rdp_of[j]
+            mm = count[p]
+            count[p] = mm + 1
+            m = mm & mask
             # RDP
-            disp = rdp_free + (gaps[j] - 1) * test
+            disp = rdp_free[rr] + (gaps[j] - 1) * test
             r = disp + test + setup
             x0 = r
-            if g >= F0:
-                v = s[1, (g - F0) & mask]
+            if mm >= F0:
+                v = s[p, 1, (mm - F0) & mask]
                 if v > x0:
                     x0 = v
             out[5] += x0 - r
             out[0] += gaps[j] * test + setup
-            rdp_free = x0
-            x[0, m] = x0
+            rdp_free[rr] = x0
+            x[p, 0, m] = x0
             # PVM: one place, refresh-aware reads
-            s1 = x0 if x0 > prev_x1 else prev_x1
+            s1 = x0 if x0 > prev_x1[p] else prev_x1[p]
             if refresh:
-                e1 = _refresh_serve(s1, cycles, cycle_ps, refresh_P, refresh_R, refresh_phase,
-                                    state)
+                e1 = _refresh_serve(s1, cycles[j], cycle_ps, refresh_P, refresh_R,
+                                    refresh_phase, state[p])
             else:
-                e1 = s1 + I1
+                e1 = s1 + cycles[j] * cycle_ps
             x1 = e1
-            if g >= F1:
-                v = s[2, (g - F1) & mask]
+            if mm >= F1:
+                v = s[p, 2, (mm - F1) & mask]
                 if v > x1:
                     x1 = v
             out[1] += e1 - s1
             out[6] += x1 - e1
-            s[1, m] = s1
-            x[1, m] = x1
-            prev_x1 = x1
-            if j == d - 1:
-                read_done[f] = e1
+            s[p, 1, m] = s1
+            x[p, 1, m] = x1
+            prev_x1[p] = x1
+            if e1 > last_read:
+                last_read = e1
             # LUT
             s2 = x1
-            if g >= 1:
-                v = s[2, (g - 1) & mask] + I2
+            if mm >= 1:
+                v = s[p, 2, (mm - 1) & mask] + I2
                 if v > s2:
                     s2 = v
-            if g >= C2:
-                v = x[2, (g - C2) & mask]
+            if mm >= C2:
+                v = x[p, 2, (mm - C2) & mask]
                 if v > s2:
                     s2 = v
             x2 = s2 + L2
-            if g >= F2:
-                v = s[3, (g - F2) & mask]
+            if mm >= F2:
+                v = s[p, 3, (mm - F2) & mask]
                 if v > x2:
                     x2 = v
             out[2] += I2
             out[7] += x2 - (s2 + L2)
-            s[2, m] = s2
-            x[2, m] = x2
+            s[p, 2, m] = s2
+            x[p, 2, m] = x2
             # VCP
             s3 = x2
-            if g >= 1:
-                v = s[3, (g - 1) & mask] + I3
+            if mm >= 1:
+                v = s[p, 3, (mm - 1) & mask] + I3
                 if v > s3:
                     s3 = v
-            if g >= C3:
-                v = x[3, (g - C3) & mask]
+            if mm >= C3:
+                v = x[p, 3, (mm - C3) & mask]
                 if v > s3:
                     s3 = v
             x3 = s3 + L3
-            if g >= F3:
-                v = s[4, (g - F3) & mask]
+            if mm >= F3:
+                v = s[p, 4, (mm - F3) & mask]
                 if v > x3:
                     x3 = v
             out[3] += I3
             out[8] += x3 - (s3 + L3)
-            s[3, m] = s3
-            x[3, m] = x3
-            # SP
+            s[p, 3, m] = s3
+            x[p, 3, m] = x3
+            # SP: pixels in scan order, each from its pipeline's FIFO
             s4 = x3 if x3 > sp_free else sp_free
             x4 = s4 + I4
             sp_free = x4
             out[4] += I4
-            s[4, m] = s4
+            s[p, 4, m] = s4
             prev_x4 = x4
             # statistics
             lat = x4 - disp
@@ -218,20 +240,25 @@ def run_recurrence(gaps, trailing, frames, test, setup, interval, latency, capac
             out[11] += s2 - x1
             out[12] += s3 - x2
             out[13] += s4 - x3
-            # FIFO occupancy just after ray g entered: rays not yet taken downstream.
+            # FIFO occupancy just after ray g entered: its pipeline's rays not yet taken.
             for k in range(4):
-                xk = x[k, m]
-                p = occ_ptr[k]
-                while p <= g and s[k + 1, p & mask] <= xk:
-                    p += 1
-                occ_ptr[k] = p
-                occ = g + 1 - p
+                xk = x[p, k, m]
+                q = occ_ptr[p, k]
+                while q <= mm and s[p, k + 1, q & mask] <= xk:
+                    q += 1
+                occ_ptr[p, k] = q
+                occ = mm + 1 - q
                 if occ > out[14 + k]:
                     out[14 + k] = occ
-        # RDP: the pixels after the frame's last ray
-        rdp_free += trailing * test
-        out[0] += trailing * test
-        scan_end = rdp_free
+        if d > 0:
+            read_done[f] = last_read
+        # RDPs: the pixels after the frame's last ray
+        scan_end = 0
+        for r in range(rdps):
+            rdp_free[r] += trailing[r] * test
+            out[0] += trailing[r] * test
+            if rdp_free[r] > scan_end:
+                scan_end = rdp_free[r]
         stored[f] = prev_x4 if d > 0 else sp_free
         e = stored[f]
         if scan_end > e:
@@ -244,5 +271,8 @@ def run_recurrence(gaps, trailing, frames, test, setup, interval, latency, capac
             sp_free = ends[f]
     out[22] = prev_x4
     out[23] = g + 1
-    out[24] = state[2]
+    stall = 0
+    for p in range(lanes):
+        stall += state[p, 2]
+    out[24] = stall
     return out, ends, starts

@@ -31,15 +31,16 @@ from __future__ import annotations
 
 import math
 import time
+from fractions import Fraction
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..machine.assemble import pick_bottleneck, run_event
-from ..machine.raystream import RayStream
+from ..machine.raystream import RayStream, piece_of
 from ..machine.timing import MachineTiming
-from ..result import TimingResult, UnitStats
-from .analytic import _stretched_interval
+from ..result import TimingResult, UnitStats, hardware_fields
+from .analytic import _stretched_interval, cycle_stats
 from .proxy import proxy_d
 
 __all__ = ["SampleDesign", "simulate_sampled", "SampledEstimate", "estimate_frame"]
@@ -79,8 +80,10 @@ def _pipeline_rays(timing: MachineTiming) -> int:
 class _Runner:
     """Event runs on pieces of the scan, and D at pixel boundaries inside them."""
 
-    def __init__(self, timing: MachineTiming, q: np.ndarray, kernel, rng) -> None:
+    def __init__(self, timing: MachineTiming, q: np.ndarray, kernel, rng,
+                 cycles: np.ndarray | None = None) -> None:
         self.q = q
+        self.cycles = cycles     # per-ray PVM cycles of the frame (None: the machine's)
         self.kernel = kernel
         self.rng = rng
         self.test = timing.rdp_test_ps
@@ -101,17 +104,9 @@ class _Runner:
         load and the true refresh phase); otherwise the refreshes have ``phase``
         (``MachineTiming.refresh_phase_ps``), or a random one when None.
         """
-        q, parts, base = self.q, [], 0
-        for a, b in pieces:
-            lo, hi = np.searchsorted(q, [a, b])
-            parts.append(q[lo:hi] - a + base)
-            base += b - a
-        pos = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
-        if pos.size:
-            gaps = np.diff(pos, prepend=-1).astype(np.int64)
-            stream = RayStream(pixels=base, gaps=gaps, trailing=int(base - 1 - pos[-1]))
-        else:
-            stream = RayStream(pixels=base, gaps=np.zeros(0, dtype=np.int64), trailing=base)
+        q = self.q
+        stream = piece_of(q, self.cycles, pieces)
+        pos = stream.positions
         timing = self.bare
         if real_start:
             timing = replace(timing, load_ps=self.load_ps)
@@ -131,7 +126,7 @@ class _Runner:
                                done[m - 1]))
             else:
                 out.append(start + p * self.test)
-        return out, run.pvm.last_read_ps
+        return out, run.last_read_ps
 
     def joint(self, t0: int, hb: int) -> int:
         """Time from the end of one frame's pixels to the end of the next frame's first hb.
@@ -151,22 +146,13 @@ class _Runner:
                 self.rng.integers(0, joint.refresh_interval_ps)))
         q, pixels = self.q, self.pixels
         run = run_event(joint, None, self.kernel,
-                        frame_streams=(_piece(q, t0, pixels), _piece(q, 0, hb)))
+                        frame_streams=(piece_of(q, self.cycles, [(t0, pixels)]),
+                                       piece_of(q, self.cycles, [(0, hb)])))
         self.rays += int(np.searchsorted(q, pixels) - np.searchsorted(q, t0)
                          + np.searchsorted(q, hb))
         times = run.signals.times
         ends = [max(a, b) for a, b in zip(times["stored"], times["scan_end"])]
         return ends[1] - ends[0]
-
-
-def _piece(q: np.ndarray, a: int, b: int) -> RayStream:
-    """The pixels [a, b) of the scan as a stream of their own."""
-    lo, hi = np.searchsorted(q, [a, b])
-    pos = q[lo:hi] - a
-    if pos.size == 0:
-        return RayStream(pixels=b - a, gaps=np.zeros(0, dtype=np.int64), trailing=b - a)
-    return RayStream(pixels=b - a, gaps=np.diff(pos, prepend=-1).astype(np.int64),
-                     trailing=int(b - a - 1 - pos[-1]))
 
 
 def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Generator,
@@ -175,7 +161,8 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
     the stream is too short to be worth sampling."""
     pixels, d = stream.pixels, stream.dispatched
     q = np.cumsum(stream.gaps) - 1 if d else np.zeros(0, dtype=np.int64)
-    runner = _Runner(timing, q, kernel, rng)
+    cyc = stream.pvm_cycles
+    runner = _Runner(timing, q, kernel, rng, cyc)
     runner.pixels = pixels
     warm = design.warmup_rays or 2 * _pipeline_rays(timing) + 16
     per_sample = warm + design.rays_per_window
@@ -186,7 +173,7 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
     bounds = np.unique(np.append(np.arange(0, pixels, w_pix), pixels))
     W = bounds.size - 1
     # The control variate: D at every window boundary in the cheap model (real start time).
-    d_proxy = proxy_d(timing, stream.gaps, bounds, timing.load_ps) - timing.load_ps
+    d_proxy = proxy_d(timing, stream.gaps, bounds, timing.load_ps, cycles=cyc) - timing.load_ps
     proxy = np.diff(d_proxy)
     # Head: windows up to the one holding ray number `warm`, so later warm-ups fit the frame.
     c = int(np.searchsorted(bounds, q[min(warm, d - 1)], side="right"))
@@ -208,14 +195,15 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
         lo, hi = np.searchsorted(q, [a0, b])
         sub = q[lo:hi] - a0
         gaps = np.diff(sub, prepend=-1)
+        sub_cyc = None if cyc is None else cyc[lo:hi]
         cut = np.array([a - a0, b - a0])
         phase = 0
         if timing.refresh_on:
             # Put the run's refreshes where the cheap model puts them in the frame: the
             # window starts at d_proxy[i] (+ load) there, and at `here` in the run.
-            here = proxy_d(runner.bare, gaps, cut[:1])[0]
+            here = proxy_d(runner.bare, gaps, cut[:1], cycles=sub_cyc)[0]
             phase = int((d_proxy[i] + timing.load_ps - here) % timing.refresh_interval_ps)
-        pa, pb = proxy_d(runner.bare, gaps, cut, 0, phase)
+        pa, pb = proxy_d(runner.bare, gaps, cut, 0, phase, cycles=sub_cyc)
         (da, db), last = runner.run([(a0, b)], [a - a0, b - a0], phase=phase)
         return (db - da) - (pb - pa), db - last
 
@@ -273,11 +261,13 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
         why += ("; the cycles of a double-buffered filter or an overlapped reload are "
                 "combined in closed form, outside the interval")
     d = stream.dispatched
-    interval, per = _stretched_interval(timing)
-    busy = {name: per[name] * d for name in per}
-    busy["rdp"] = (stream.pixels - d) * timing.rdp_test_ps + d * timing.unit("rdp").interval_ps
-    stats = {u.name: UnitStats(busy_ps=int(round(busy[u.name])) * K, rays=d * K,
-                               interval_ps=u.interval_ps, latency_ps=u.latency_ps)
+    interval, per = _stretched_interval(timing, cycle_stats(stream), d)
+    busy = {name: per[name] * d for name in per}          # per unit instance
+    rdp_total = (stream.pixels - d) * timing.rdp_test_ps + d * timing.unit("rdp").interval_ps
+    busy["rdp"] = Fraction(rdp_total, timing.rdps)
+    stats = {u.name: UnitStats(busy_ps=int(round(busy[u.name] * timing.instances(u.name))) * K,
+                               rays=d * K, interval_ps=u.interval_ps, latency_ps=u.latency_ps,
+                               instances=timing.instances(u.name))
              for u in timing.units}
     frame_ps = int(round(frame))
     ends = tuple(int(round(first + f * frame)) for f in range(K)) if K > 1 else ()
@@ -289,7 +279,7 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
         why=why, wall_s=time.perf_counter() - t_wall, frames=K,
         run_ps=ends[-1] if ends else None, frame_ends_ps=ends,
         extra={"rays_simulated": est.rays_simulated, "windows_drawn": est.drawn,
-               "windows": est.windows})
+               "windows": est.windows}, **hardware_fields(timing))
 
 
 def _period(timing: MachineTiming, est: SampledEstimate) -> float:

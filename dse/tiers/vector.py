@@ -4,7 +4,9 @@ Every service time in the model is deterministic, so the frame is a max-plus
 recurrence over the rays (dse/tiers/recurrence.py): one compiled pass gives
 the same integer-picosecond times as the event model, FIFOs and blocking,
 DRAM refresh, the bursty RDP, the SP filter and volume reloads included.
-Statistics match the event model's, except that a FIFO's maximum occupancy
+Several pipelines, per-ray memory cycles (the skewed memory) and several
+RDPs are in the same pass (``dse.machine.lanes`` deals the rays as the event
+model does).  Statistics match the event model's, except that a FIFO's maximum occupancy
 counts a ray taken at the instant another enters as gone (the event model's
 count there depends on which of the two simultaneous events runs first).
 """
@@ -18,7 +20,8 @@ import numpy as np
 from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
 from ..machine.timing import UNIT_ORDER, MachineTiming
-from ..result import PS, TimingResult, UnitStats
+from ..machine.lanes import lane_plan
+from ..result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .recurrence import OUT_FIELDS, run_recurrence
 
 __all__ = ["simulate_vector", "recurrence_args"]
@@ -29,17 +32,24 @@ _FIFO_NAMES = tuple(f"{a}->{b}" for a, b in zip(UNIT_ORDER, UNIT_ORDER[1:]))
 def recurrence_args(timing: MachineTiming, stream: RayStream) -> tuple:
     """The arguments of ``run_recurrence`` for this machine and stream."""
     u = timing.units
-    return (np.ascontiguousarray(stream.gaps, dtype=np.int64), stream.trailing, timing.frames,
+    plan = lane_plan(stream, timing.lanes, timing.rdps)
+    cycles = (np.full(stream.dispatched, timing.pvm_cycles_per_ray, dtype=np.int64)
+              if stream.pvm_cycles is None
+              else np.ascontiguousarray(stream.pvm_cycles, dtype=np.int64))
+    return (np.ascontiguousarray(plan.gaps, dtype=np.int64),
+            np.ascontiguousarray(plan.lane, dtype=np.int64),
+            np.ascontiguousarray(plan.rdp, dtype=np.int64),
+            np.ascontiguousarray(plan.trailing, dtype=np.int64), timing.frames,
             timing.rdp_test_ps, timing.rdp_setup_ps,
             np.array([x.interval_ps for x in u], dtype=np.int64),
             np.array([x.latency_ps for x in u], dtype=np.int64),
             np.array([x.capacity for x in u], dtype=np.int64),
             np.array(timing.fifo_depths, dtype=np.int64),
-            timing.pvm_cycles_per_ray, timing.memory_cycle_ps,
+            cycles, timing.memory_cycle_ps,
             timing.refresh_interval_ps if timing.refresh_on else 0,
             timing.refresh_ps if timing.refresh_on else 0, timing.refresh_phase_ps,
             timing.load_ps, timing.reload_ps, timing.overlap,
-            timing.filter_ps, timing.double_buffer)
+            timing.filter_ps, timing.double_buffer, timing.lanes, timing.rdps)
 
 
 def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
@@ -61,7 +71,8 @@ def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
             busy += o["filter_busy"]      # one screen memory: the SP itself filters
         stats[unit.name] = UnitStats(busy_ps=busy, blocked_ps=o[f"blocked{k}"],
                                      rays=n, interval_ps=unit.interval_ps,
-                                     latency_ps=unit.latency_ps)
+                                     latency_ps=unit.latency_ps,
+                                     instances=timing.instances(unit.name))
     extra = {}
     if timing.refresh_on:
         extra["refresh_stall_s"] = o["refresh_stall"] * PS
@@ -72,7 +83,7 @@ def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
         rays_dispatched=stream.dispatched,
         latency_ps=o["first_latency"] if n else timing.latency_ps,
         initiation_interval_ps=ii,
-        bottleneck=pick_bottleneck({k: v.busy_ps for k, v in stats.items()}),
+        bottleneck=pick_bottleneck(per_instance_busy(stats)),
         units=stats, load_ps=timing.load_ps,
         ray_latency_mean_ps=(o["latency_sum"] / n) if n else 0.0,
         ray_latency_max_ps=o["latency_max"],
@@ -81,4 +92,4 @@ def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
         fifo_max_occupancy={name: o[f"maxocc{k}"] for k, name in enumerate(_FIFO_NAMES)},
         error_bound_ps=0.0, why="exact: every service time is deterministic",
         wall_s=time.perf_counter() - t_wall, frames=K, run_ps=run_ps,
-        frame_ends_ps=tuple(ends), extra=extra)
+        frame_ends_ps=tuple(ends), extra=extra, **hardware_fields(timing))

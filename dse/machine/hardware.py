@@ -1,0 +1,63 @@
+"""What a machine config takes to build: volume memory bytes and part counts.
+
+The model has no price list; cost is counted in parts that grow with the
+design (the same names ``dse.report.cost`` uses, so a report prefers these):
+
+* ``memory_bytes``: the volume memory, every copy stored: pvm.count pipelines
+  x (memory.copies, 3 for the triplicated planes, 1 for the skewed memory)
+  x n^3 x voxel_bytes, twice that with a second volume buffer (``host.overlap``
+  with ``host.reload_per_frame``);
+* ``vmu_nodes``: VMU nodes, each with its banks and RALU (per pipeline: vmu.nodes);
+* ``memory_banks``: independently addressed banks (memory.copies per node: the X, Y
+  and Z banks when triplicated, one module when skewed; x 4 with split banks);
+* ``luts``: c/alpha tables, one per voxel stream (per VMU node);
+* ``vcp_nodes``: nodes of each VCP tree (ceil(leaves / arity) per level up to the root);
+* ``vcp_levels``: depth of a tree;
+* ``rdps``, ``pipelines``, ``sps``: the units themselves;
+* ``shifter_ports``: a skewed memory needs a barrel shifter between its modules and the
+  pipeline's node order (Cube's), one port per module; 0 for the triplicated memory.
+"""
+
+from __future__ import annotations
+
+from ..config.machine import MachineConfig
+
+__all__ = ["memory_bytes", "hardware_cost", "vcp_tree_nodes"]
+
+
+def vcp_tree_nodes(leaves: int, arity: int = 2) -> int:
+    """Nodes of a tree with ``arity`` children per node over ``leaves`` inputs."""
+    total, width = 0, leaves
+    while width > 1:
+        width = -(-width // arity)
+        total += width
+    return total
+
+
+def memory_bytes(cfg: MachineConfig) -> int:
+    """Volume memory of ``cfg`` in bytes, every copy and buffer included."""
+    n, h = cfg.volume.n, cfg.host
+    buffers = 2 if (h.overlap and h.reload_per_frame) else 1
+    return cfg.pvm.count * buffers * cfg.memory.copies * n ** 3 * cfg.volume.voxel_bytes
+
+
+def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
+    """Part counts of ``cfg`` (see the module docstring); JSON-safe ints."""
+    from .timing import vcp_depth
+    k = cfg.pvm.count
+    nodes = cfg.vmu_nodes
+    split = 4 if cfg.vmu.split_banks else 1
+    banks_per_node = cfg.memory.copies * split     # the skewed memory has one copy
+    skewed = cfg.memory.organisation == "skewed"
+    return {
+        "memory_bytes": memory_bytes(cfg),
+        "vmu_nodes": k * nodes,
+        "memory_banks": k * nodes * banks_per_node,
+        "luts": k * nodes,
+        "vcp_nodes": k * vcp_tree_nodes(nodes, cfg.vcp.arity),
+        "vcp_levels": vcp_depth(nodes, cfg.vcp.arity),
+        "rdps": cfg.rdp.count,
+        "pipelines": k,
+        "sps": 1,
+        "shifter_ports": k * nodes if skewed else 0,
+    }

@@ -1,0 +1,234 @@
+"""``dse report DIR``: reports of real sweeps and of stores of every shape."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from dse.cli import main
+from dse.config.machine import MachineConfig
+from dse.sweep.identity import canonical_json, sha256_hex
+from dse.sweep.run import run_sweep
+from dse.sweep.store import Store
+
+from test_sweep_common import CLOSE, write_sweep
+
+#: Small screens keep the sweeps and the traced timeline fast.
+TINY = f"""
+name: tiny
+scenes: [standard, {CLOSE}]
+axes:
+  volume.n: [128, 256]
+  memory.cycle_ns: [25, 100, 190]
+derived:
+  vmu.nodes: volume.n
+  screen.width: 64
+  screen.height: 48
+  rdp.ray_setup_ns: memory.cycle_ns / 2
+constraints:
+  - max(scene.nx, scene.ny, scene.nz) <= volume.n
+fidelity: analytic
+"""
+
+
+def _report(capsys, *argv) -> tuple[int, str, str]:
+    code = main(["report", *argv, "--quiet"])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def _files(folder) -> dict:
+    return {p.relative_to(folder).as_posix(): p.read_bytes()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def make_store(folder, rows: list[dict], value_columns: list[str], **meta):
+    """A sweep store written through the store's own API (rows: config overrides + fields)."""
+    store = Store.open(folder)
+    store.set_meta({"identity": "test", "name": meta.get("name", "synthetic"),
+                    "sweep_file": "(none)", "value_columns": json.dumps(value_columns),
+                    "fidelity": meta.get("fidelity", "analytic"), "outputs": "timing",
+                    "planned_points": len(rows), "tool_version": "test"})
+    for i, spec in enumerate(rows):
+        over = spec.pop("config", {})
+        data = MachineConfig().model_dump(mode="json")
+        for key, value in over.items():
+            sec, name = key.split(".")
+            data[sec][name] = value
+        cfg = canonical_json(data)
+        row = {"point_index": i, "config_hash": sha256_hex(cfg + str(i)), "status": "done",
+               "frame_time_s": None, "scene": "standard", "scene_index": 0,
+               "fidelity": meta.get("fidelity", "analytic"), "outputs": "timing", "seed": i,
+               "error": None, "wall_s": 0.001, "tool_version": "test", "config_json": cfg}
+        row.update({k: over[k] for k in value_columns if k in over})
+        row.update(spec)
+        store.add_point(row)
+    store.close()
+
+
+def test_report_of_a_real_sweep_has_every_section_and_is_byte_identical(tmp_path, capsys):
+    s = run_sweep(write_sweep(tmp_path, TINY), tmp_path / "sweep", jobs=1, progress=False)
+    assert s.stored_done == 9
+    code, out, err = _report(capsys, str(tmp_path / "sweep"), "--out", str(tmp_path / "a"))
+    assert code == 0, err
+    assert str(tmp_path / "a" / "index.html") in out
+    code, _, _ = _report(capsys, str(tmp_path / "sweep"), "--out", str(tmp_path / "b"))
+    first, second = _files(tmp_path / "a"), _files(tmp_path / "b")
+    assert first == second                       # regenerating gives the same bytes
+    md = first["report.md"].decode()
+    for heading in ("## The question", "## Frame time", "## What limits each point",
+                    "### Pipeline timeline", "## Cost against speed", "## Sensitivity",
+                    "## Every point"):
+        assert heading in md
+    # axes recognised from the data; derived keys are not axes
+    assert "| `volume.n` | n (voxels per edge) | 2 | 128, 256 | `vmu.nodes` |" in md
+    assert "| `memory.cycle_ns` | memory cycle (ns) | 3 | 25, 100, 190 | `rdp.ray_setup_ns` |" \
+        in md
+    assert "| `scene` | scene | 2 | standard, close-oblique | — |" in md
+    assert "\n| `rdp.ray_setup_ns` |" not in md and "\n| `vmu.nodes` |" not in md
+    assert "`screen.width` = 64" in md
+    # every figure the Markdown links is written, and the HTML embeds each one
+    links = re.findall(r"\]\(figures/([^)]+)\)", md)
+    assert len(links) >= 6 and all(f"figures/{n}" in first for n in links)
+    page = first["index.html"].decode()
+    assert page.count('src="data:image/png;base64,') == len(links)
+    assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page
+    assert "<script" not in page
+
+
+def test_the_timeline_traces_the_chosen_point(tmp_path, capsys):
+    run_sweep(write_sweep(tmp_path, TINY), tmp_path / "sweep", jobs=1, progress=False)
+    code, _, err = _report(capsys, str(tmp_path / "sweep"), "--out", str(tmp_path / "r"),
+                           "--point", "2")
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "re-run on point 2 (volume.n = 128, memory.cycle_ns = 190, scene standard)" in md
+    # at 190 ns the PVM limits: every unit takes a new ray every 190 ns in the steady state
+    assert "| PVM | 190 | 190 | 190 |" in md
+    code, _, _ = _report(capsys, str(tmp_path / "sweep"), "--out", str(tmp_path / "n"),
+                         "--no-timeline")
+    assert "No timeline: left out (--no-timeline)." in (tmp_path / "n" / "report.md").read_text()
+
+
+def test_one_sampled_axis_shows_its_intervals(tmp_path, capsys):
+    rows = []
+    for k, c in enumerate((50.0, 100.0, 150.0)):
+        t = 0.01 + 0.001 * k
+        rows.append({"config": {"memory.cycle_ns": c}, "frame_time_s": t,
+                     "ci_low_s": t * 0.99, "ci_high_s": t * 1.01, "tier": "sampled",
+                     "bottleneck": "pvm", "utilization_pvm": 0.9})
+    make_store(tmp_path / "s", rows, ["memory.cycle_ns"], fidelity="sampled")
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"),
+                           "--no-timeline")
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "3 points are sampled estimates with a 99 % confidence interval" in md
+    assert "| 99 % interval (ms) |" in md
+    assert "| 100 | 11 | 11 | 11 | PVM | 10.89 … 11.11 |" in md
+
+
+def test_failed_points_and_categorical_axes(tmp_path, capsys):
+    rows = []
+    for interp in ("discrete", "continuous"):
+        for culling in (True, False):
+            ok = not (interp == "continuous" and not culling)
+            rows.append({"config": {"vmu.interpolation": interp, "rdp.culling": culling},
+                         "status": "done" if ok else "failed",
+                         "frame_time_s": (0.015 if culling else 0.026) * (4 if interp ==
+                                                                          "continuous" else 1)
+                         if ok else None,
+                         "error": None if ok else "RuntimeError: boom (at x.py:1)",
+                         "bottleneck": "pvm" if ok else None})
+    make_store(tmp_path / "s", rows, ["vmu.interpolation", "rdp.culling"])
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"))
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "4 stored (3 done, 1 failed)" in md
+    assert "## Failed points" in md and "RuntimeError: boom" in md
+    assert "vmu.interpolation = continuous, rdp.culling = false" in md
+    assert "| continuous, discrete |" in md and "| false, true |" in md
+    assert "failed" in md.split("## Frame time")[1].split("## What limits")[0]
+
+
+def test_a_single_point_sweep_still_reports(tmp_path, capsys):
+    make_store(tmp_path / "s", [{"config": {}, "frame_time_s": 0.015, "bottleneck": "pvm"}], [])
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"),
+                           "--no-timeline")
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "No value varies between the points" in md
+    assert "Fewer than two finished points or no axis" in md
+
+
+def test_many_axes_of_a_sampled_design(tmp_path, capsys):
+    body = """
+        name: lhs
+        design: lhs
+        samples: 24
+        seed: 3
+        axes:
+          memory.cycle_ns: {from: 25, to: 190}
+          lut.latency_ns: {from: 10, to: 100}
+          vcp.node_latency_ns: {from: 20, to: 320, scale: log}
+          rdp.ray_setup_ns: {from: 10, to: 200}
+          vmu.interpolation: [discrete, continuous]
+        derived:
+          screen.width: 32
+          screen.height: 32
+        fidelity: analytic
+        """
+    run_sweep(write_sweep(tmp_path, body), tmp_path / "s", jobs=1, progress=False)
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"))
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    sens = md.split("## Sensitivity")[1].split("##")[0]
+    for label in ("memory cycle (ns)", "LUT latency (ns)", "VCP node latency (ns)",
+                  "RDP ray setup (ns)", "interpolation"):
+        assert f"| {label} |" in sens
+    assert "regression" in sens          # no pairs in a Latin hypercube
+    assert "(continuous)" in md          # 24 distinct values of a range axis
+
+
+def test_image_benchmark_and_calibration_results_are_shown(tmp_path, capsys):
+    rows = [{"config": {"lut.delta_d_levels": lev}, "frame_time_s": 0.015, "bottleneck": "pvm",
+             "psnr_db": 30.0 + 5 * k, "rms": 0.03 / (k + 1)}
+            for k, lev in enumerate((1, 4, 16))]
+    make_store(tmp_path / "s", rows, ["lut.delta_d_levels"])
+    (tmp_path / "bench.json").write_text(json.dumps({"rows": [
+        {"tier": "analytic", "wall_s": 1e-5, "rel_error": 0.0},
+        {"tier": "sampled", "wall_s": 0.1, "rel_error": 2e-4},
+        {"tier": "event", "wall_s": 2.0, "rel_error": 0.0}]}))
+    cal = tmp_path / "cal"
+    cal.mkdir()
+    (cal / "predictive.json").write_text(json.dumps({"observations": [], "predict": {
+        "quantity": "frame_time_s", "unit": "s", "points": [
+            {"label": "n=128", "median": 0.0148, "q025": 0.0140, "q16": 0.0145, "q84": 0.0151,
+             "q975": 0.0156, "published": 0.0150}]}}))
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"),
+                           "--no-timeline", "--bench", str(tmp_path / "bench.json"),
+                           "--calibration", str(cal))
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "## Image quality" in md and "`psnr_db`: 30 to 40 (median 35)" in md
+    assert "## Benchmark: run time against error" in md
+    assert "| sampled | 1 | 0.1 | 2.00e-04 |" in md and "| event | 1 | 2 | 0 (exact) |" in md
+    assert "## Calibration: posterior-predictive bands" in md
+    assert "| n=128 | 0.0148 | 0.0145 … 0.0151 | 0.014 … 0.0156 | 0.015 |" in md
+    assert (tmp_path / "r" / "figures" / "image-psnr-db.png").exists()
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["{missing}"], "has no sweep results (no results.sqlite)"),
+    (["{sweep}", "--point", "99"], "--point = 99: is not a point of this sweep"),
+    (["{sweep}", "--bench", "{missing}"], "--bench = "),
+    (["{sweep}", "--calibration", "{sweep}"], "has no predictive.json"),
+])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv, needle):
+    make_store(tmp_path / "s", [{"config": {}, "frame_time_s": 0.015, "bottleneck": "pvm"}], [])
+    argv = [a.format(missing=tmp_path / "nope", sweep=tmp_path / "s") for a in argv]
+    code, out, err = _report(capsys, *argv, "--out", str(tmp_path / "r"))
+    assert code == 2
+    assert needle in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r" / "index.html").exists()
