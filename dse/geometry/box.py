@@ -21,27 +21,14 @@ def slab_interval(origins: np.ndarray, dirs: np.ndarray, hi: np.ndarray):
     Returns ``(t_near, t_far)`` arrays of the rays' leading shape; empty
     intervals have t_near > t_far (possibly +-inf).
     """
-    hi = np.asarray(hi, dtype=np.float64)
-    t_near = np.full(origins.shape[:-1], -np.inf)
-    t_far = np.full(origins.shape[:-1], np.inf)
-    # Tiny direction components give huge (or infinite) slab parameters: that is correct.
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for a in range(3):
-            o = origins[..., a]
-            d = dirs[..., a]
-            zero = d == 0.0
-            safe = np.where(zero, 1.0, d)
-            # Divide (not multiply by 1/d): grazing rays must land exactly on the face.
-            t0 = (0.0 - o) / safe
-            t1 = (hi[a] - o) / safe
-            lo_t = np.minimum(t0, t1)
-            hi_t = np.maximum(t0, t1)
-            inside = (o >= 0.0) & (o <= hi[a])
-            lo_t = np.where(zero, np.where(inside, -np.inf, np.inf), lo_t)
-            hi_t = np.where(zero, np.where(inside, np.inf, -np.inf), hi_t)
-            t_near = np.maximum(t_near, lo_t)
-            t_far = np.minimum(t_far, hi_t)
-    return t_near, t_far
+    from .kernels import slab_kernel
+    shape = origins.shape[:-1]
+    o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
+    d = np.ascontiguousarray(dirs, dtype=np.float64).reshape(-1, 3)
+    t_near = np.empty(o.shape[0])
+    t_far = np.empty(o.shape[0])
+    slab_kernel(o, d, np.ascontiguousarray(hi, dtype=np.float64), t_near, t_far)
+    return t_near.reshape(shape), t_far.reshape(shape)
 
 
 def meets_box(origins: np.ndarray, dirs: np.ndarray, dims) -> np.ndarray:

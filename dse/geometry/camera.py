@@ -53,20 +53,10 @@ def pixel_rays(camera: Camera, width: int, height: int, rows: slice | None = Non
 
     ``rows`` selects a band of screen rows (for processing large screens in chunks).
     """
+    from .kernels import pixel_rays_kernel
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
-    c = np.arange(width, dtype=np.float64)
-    q = np.arange(q0, q1, dtype=np.float64)
-    sx = (2.0 * (c + 0.5) / width - 1.0) * (width / height)
-    sy = 1.0 - 2.0 * (q + 0.5) / height
-    sx = sx[None, :, None]
-    sy = sy[:, None, None]
-    if camera.parallel:
-        s = camera.parallel_scale
-        origins = camera.eye + s * (sx * camera.r + sy * camera.u)
-        dirs = np.broadcast_to(camera.f, origins.shape).copy()
-    else:
-        t = camera.tan_half_fov
-        dirs = camera.f + t * (sx * camera.r + sy * camera.u)
-        dirs /= np.linalg.norm(dirs, axis=-1, keepdims=True)
-        origins = np.broadcast_to(camera.eye, dirs.shape).copy()
+    origins = np.empty((max(q1 - q0, 0), width, 3))
+    dirs = np.empty_like(origins)
+    pixel_rays_kernel(width, height, q0, q1, camera.eye, camera.f, camera.r, camera.u,
+                      camera.tan_half_fov, camera.parallel, camera.parallel_scale, origins, dirs)
     return origins, dirs

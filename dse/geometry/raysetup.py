@@ -25,8 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .box import meets_box, slab_interval
-from .camera import Camera, pixel_rays
+from .camera import Camera
 
 __all__ = ["RaySetup", "principal_axis", "dispatch_mask", "screen_mask", "count_dispatched",
            "setup_rays",
@@ -41,13 +40,21 @@ def principal_axis(dirs: np.ndarray) -> np.ndarray:
     return np.argmax(np.abs(dirs), axis=-1).astype(np.int8)
 
 
+def _cam_args(camera: Camera):
+    return (camera.eye, camera.f, camera.r, camera.u, camera.tan_half_fov, camera.parallel,
+            camera.parallel_scale)
+
+
 def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
                   rows: slice | None = None) -> np.ndarray:
     """Boolean (rows, width) mask of the pixels whose rays the RDP dispatches."""
-    origins, dirs = pixel_rays(camera, width, height, rows)
-    if not culling:
-        return np.ones(origins.shape[:-1], dtype=bool)
-    return meets_box(origins, dirs, dims)
+    from .kernels import mask_kernel
+    q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
+    keep = np.ones(max(q1 - q0, 0) * width, dtype=np.bool_)
+    if culling:
+        hi = np.asarray(dims, dtype=np.float64) - 1.0
+        mask_kernel(width, height, q0, q1, *_cam_args(camera), hi, keep)
+    return keep.reshape(max(q1 - q0, 0), width)
 
 
 def screen_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
@@ -123,31 +130,20 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
 
     ``rows`` restricts it to a band of screen rows (pixel indices stay whole-screen ones).
     """
-    origins, dirs = pixel_rays(camera, width, height, rows)
-    first = 0 if rows is None else (rows.start or 0) * width
-    origins = origins.reshape(-1, 3)
-    dirs = dirs.reshape(-1, 3)
+    from .kernels import setup_kernel
+    q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
+    keep = dispatch_mask(camera, width, height, dims, culling, slice(q0, q1)).reshape(-1)
+    idx = np.flatnonzero(keep)
+    slot = np.full(keep.size, -1, dtype=np.int64)
+    slot[idx] = np.arange(idx.size)
+    r = idx.size
+    origin, direction = np.empty((r, 3)), np.empty((r, 3))
+    t_near, t_far, delta_d = np.empty(r), np.empty(r), np.empty(r)
+    axis, sign = np.empty(r, dtype=np.int8), np.empty(r, dtype=np.int8)
+    entry, step = np.empty((r, 2)), np.empty((r, 2))
     hi = np.asarray(dims, dtype=np.float64) - 1.0
-    t_near, t_far = slab_interval(origins, dirs, hi)
-    if culling:
-        keep = (t_far > 0.0) & (t_far >= np.maximum(t_near, 0.0))
-        pixel = np.flatnonzero(keep) + first
-        origins, dirs, t_near, t_far = origins[keep], dirs[keep], t_near[keep], t_far[keep]
-    else:
-        pixel = np.arange(origins.shape[0]) + first
-    axis = principal_axis(dirs)
-    idx = np.arange(dirs.shape[0])
-    ax = axis.astype(np.intp)
-    d_a = dirs[idx, ax]
-    o_a = origins[idx, ax]
-    bc = np.asarray(IN_PLANE_AXES, dtype=np.intp)[ax]          # (R, 2)
-    d_bc = np.take_along_axis(dirs, bc, axis=1)
-    o_bc = np.take_along_axis(origins, bc, axis=1)
-    t0 = (0.0 - o_a) / d_a
-    entry = o_bc + t0[:, None] * d_bc
-    step = d_bc / d_a[:, None]
-    delta_d = np.linalg.norm(dirs, axis=1) / np.abs(d_a)
-    sign = np.where(d_a > 0, 1, -1).astype(np.int8)
-    return RaySetup(width=width, height=height, pixel=pixel, origin=origins, direction=dirs,
-                    axis=axis, sign=sign, entry=entry, step=step, delta_d=delta_d,
-                    t_near=t_near, t_far=t_far)
+    setup_kernel(width, height, q0, q1, *_cam_args(camera), hi, slot, origin, direction,
+                 t_near, t_far, axis, sign, entry, step, delta_d)
+    return RaySetup(width=width, height=height, pixel=idx + q0 * width, origin=origin,
+                    direction=direction, axis=axis, sign=sign, entry=entry, step=step,
+                    delta_d=delta_d, t_near=t_near, t_far=t_far)
