@@ -54,6 +54,17 @@ class TimingResult:
     memory_bytes: Optional[int] = None
     #: Hardware part counts (``dse.machine.hardware.hardware_cost``).
     cost: dict[str, int] = field(default_factory=dict)
+    #: Time the SCU spent loading volumes over the host link during the run, ps.
+    scu_busy_ps: int = 0
+
+    @property
+    def frame_bottleneck(self) -> str:
+        """What limits the frame: ``bottleneck`` (the busiest unit of the ray pipeline),
+        or ``scu`` when the SCU's volume loads over the host link took longer than that
+        unit's busy time (a time-varying volume on a slow link)."""
+        st = self.units.get(self.bottleneck)
+        top = (st.busy_ps / st.instances) if st is not None else 0
+        return "scu" if self.scu_busy_ps > top else self.bottleneck
 
     @property
     def frame_time_s(self) -> float:
@@ -83,6 +94,7 @@ class TimingResult:
             "latency_s": self.latency_ps * PS,
             "initiation_interval_s": self.initiation_interval_ps * PS,
             "bottleneck": self.bottleneck,
+            "frame_bottleneck": self.frame_bottleneck,
             "utilization": self.utilization(),
             "units": {k: {"busy_s": v.busy_ps * PS, "blocked_s": v.blocked_ps * PS,
                           "rays": v.rays, "interval_s": v.interval_ps * PS,
@@ -119,8 +131,11 @@ class TimingResult:
 
 
 def hardware_fields(timing) -> dict[str, Any]:
-    """``memory_bytes`` and ``cost`` of a ``MachineTiming``, as TimingResult keywords."""
-    return {"memory_bytes": int(timing.memory_bytes), "cost": timing.cost_dict}
+    """``memory_bytes``, ``cost`` and the SCU's load time over the run of a
+    ``MachineTiming``, as TimingResult keywords."""
+    scu = timing.load_ps + (timing.frames - 1) * timing.reload_ps
+    return {"memory_bytes": int(timing.memory_bytes), "cost": timing.cost_dict,
+            "scu_busy_ps": int(scu)}
 
 
 def per_instance_busy(stats: dict[str, UnitStats]) -> dict[str, float]:

@@ -29,6 +29,7 @@ from conftest import ROOT
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                   "--no-first-run", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--hide-scrollbars",
+                  "--disable-dev-shm-usage",
                   "--remote-debugging-port=0", "--window-size=1200,900"]
 TIMEOUT_S = 120.0
 

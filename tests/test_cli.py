@@ -88,7 +88,8 @@ def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
     import dse.reproduce as rep
     monkeypatch.setattr(rep, "SIZES_N", (64, 512))
     monkeypatch.setattr(rep, "CYCLES_NS", (25, 100))
-    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--quiet")
+    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--quiet",
+                          "--no-images")
     assert code == 0
     md = (tmp_path / "reproduce.md").read_text()
     assert "26.215255 ms" in md and "25.000000 ms" in md and "250,000" in md

@@ -193,7 +193,7 @@ def test_many_axes_of_a_sampled_design(tmp_path, capsys):
 
 def test_image_benchmark_and_calibration_results_are_shown(tmp_path, capsys):
     rows = [{"config": {"lut.delta_d_levels": lev}, "frame_time_s": 0.015, "bottleneck": "pvm",
-             "psnr_db": 30.0 + 5 * k, "rms": 0.03 / (k + 1)}
+             "psnr_db": 30.0 + 5 * k, "rms": 0.03 / (k + 1), "outputs": "timing,image_error"}
             for k, lev in enumerate((1, 4, 16))]
     make_store(tmp_path / "s", rows, ["lut.delta_d_levels"])
     (tmp_path / "bench.json").write_text(json.dumps({"rows": [
@@ -211,7 +211,7 @@ def test_image_benchmark_and_calibration_results_are_shown(tmp_path, capsys):
                            "--calibration", str(cal))
     assert code == 0, err
     md = (tmp_path / "r" / "report.md").read_text()
-    assert "## Image quality" in md and "`psnr_db`: 30 to 40 (median 35)" in md
+    assert "## Image quality" in md and "| `psnr_db` | 30 | 35 | 40 | 3 |" in md
     assert "## Benchmark: run time against error" in md
     assert "| sampled | 1 | 0.1 | 2.00e-04 |" in md and "| event | 1 | 2 | 0 (exact) |" in md
     assert "## Calibration: posterior-predictive bands" in md

@@ -18,8 +18,13 @@ __all__ = ["read_yaml_file", "parse_overrides", "apply_overrides", "load_machine
            "load_scene", "machine_from_dict", "detect_kind"]
 
 
+#: The largest config file read (bytes): a larger one, or an endless one such as a device
+#: (``model: /dev/zero``), is refused after reading this much rather than filling memory.
+MAX_CONFIG_BYTES = 16 << 20
+
+
 def read_yaml_file(path: str | Path) -> Any:
-    """Read and parse one YAML file; a missing or unreadable file is an InputError."""
+    """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError."""
     p = Path(path)
     src = str(path)
     if not p.exists():
@@ -27,9 +32,13 @@ def read_yaml_file(path: str | Path) -> Any:
     if p.is_dir():
         raise InputError("is a directory, not a file", source=src)
     try:
-        raw = p.read_bytes()
+        with open(p, "rb") as fh:
+            raw = fh.read(MAX_CONFIG_BYTES + 1)
     except OSError as exc:
         raise InputError(f"cannot read file: {exc.strerror}", source=src) from None
+    if len(raw) > MAX_CONFIG_BYTES:
+        raise InputError(f"is larger than {MAX_CONFIG_BYTES:,} bytes: not a config file",
+                         source=src)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -41,14 +41,18 @@ def volume_dims_from_header(path: str | Path, source: str, key: str = "volume.pa
     from vtkmodules.vtkCommonCore import vtkObject
     from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
 
-    vtkObject.GlobalWarningDisplayOff()   # VTK prints to stderr on bad files; we report instead
     reader = getattr(importlib.import_module(mod), cls)()
     reader.SetFileName(str(p))
+    # VTK prints to stderr on bad files; we report instead (and restore the setting).
+    shown = vtkObject.GetGlobalWarningDisplay()
+    vtkObject.GlobalWarningDisplayOff()
     try:
         reader.UpdateInformation()
     except Exception as exc:  # VTK rarely raises, but a broken file must not crash us
         raise InputError(f"cannot read the volume header: {exc}", source=source, key=key,
                          value=str(path)) from None
+    finally:
+        vtkObject.SetGlobalWarningDisplay(shown)
     info = reader.GetOutputInformation(0)
     extent = info.Get(sddp.WHOLE_EXTENT()) if info is not None else None
     if not extent or len(extent) != 6:

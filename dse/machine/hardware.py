@@ -13,7 +13,7 @@ design (the same names ``dse.report.cost`` uses, so a report prefers these):
 * ``luts``: c/alpha tables, one per voxel stream (per VMU node);
 * ``vcp_nodes``: nodes of each VCP tree (ceil(leaves / arity) per level up to the root);
 * ``vcp_levels``: depth of a tree;
-* ``rdps``, ``pipelines``, ``sps``: the units themselves;
+* ``rdps``, ``pipelines``: the units themselves (there is always one SP);
 * ``shifter_ports``: a skewed memory needs a barrel shifter between its modules and the
   pipeline's node order (Cube's), one port per module; 0 for the triplicated memory.
 """
@@ -42,7 +42,8 @@ def memory_bytes(cfg: MachineConfig) -> int:
 
 
 def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
-    """Part counts of ``cfg`` (see the module docstring); JSON-safe ints."""
+    """Part counts of ``cfg`` (see the module docstring; ``memory_bytes`` is reported
+    beside them, not among them); JSON-safe ints."""
     from .timing import vcp_depth
     k = cfg.pvm.count
     nodes = cfg.vmu_nodes
@@ -50,7 +51,6 @@ def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
     banks_per_node = cfg.memory.copies * split     # the skewed memory has one copy
     skewed = cfg.memory.organisation == "skewed"
     return {
-        "memory_bytes": memory_bytes(cfg),
         "vmu_nodes": k * nodes,
         "memory_banks": k * nodes * banks_per_node,
         "luts": k * nodes,
@@ -58,6 +58,5 @@ def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
         "vcp_levels": vcp_depth(nodes, cfg.vcp.arity),
         "rdps": cfg.rdp.count,
         "pipelines": k,
-        "sps": 1,
         "shifter_ports": k * nodes if skewed else 0,
     }

@@ -132,7 +132,7 @@ def reads_per_plane(cfg: MachineConfig) -> int:
 
 def machine_timing(cfg: MachineConfig) -> MachineTiming:
     """Derive the per-unit timing of ``cfg`` (see docs/machine-model.md)."""
-    from .hardware import hardware_cost
+    from .hardware import hardware_cost, memory_bytes
     n = cfg.volume.n
     nodes = cfg.vmu_nodes
     planes_per_node = math.ceil(n / nodes)
@@ -179,7 +179,7 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
                          overlap=h.overlap, frames=cfg.run.frames,
                          lanes=cfg.pvm.count, rdps=cfg.rdp.count,
                          per_ray_pvm=cfg.memory.organisation == "skewed",
-                         memory_bytes=cost["memory_bytes"], cost=tuple(cost.items()))
+                         memory_bytes=memory_bytes(cfg), cost=tuple(cost.items()))
 
 
 def stage_capacity(interval_ps: int, latency_ps: int, stages: int) -> int:

@@ -86,7 +86,10 @@ _SETUPS = _SetupCache()
 
 
 def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
-    """A volume larger than the machine's volume memory is an input error."""
+    """A volume larger than the machine's volume memory, or a screen too large to render in
+    this computer's memory (checked before anything is allocated), is an input error."""
+    from .budget import check_image_memory
+    check_image_memory(cfg.screen.width, cfg.screen.height, source)
     n = cfg.volume.n
     if max(dims) > n:
         axis = "xyz"[int(np.argmax(dims))]

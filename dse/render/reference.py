@@ -31,8 +31,10 @@ def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int
                      camera: Camera | None = None, step: float | None = None) -> RenderImage:
     """The reference image of ``scene`` on a ``width`` x ``height`` screen."""
     from .kernels import reference_kernel
+    from .budget import check_image_memory
     from .sp import apply_screen_filters
 
+    check_image_memory(width, height)
     t_start = time.perf_counter()
     cam = camera if camera is not None else camera_from_config(scene.camera)
     h_max = float(step if step is not None else scene.render.reference_step)

@@ -52,6 +52,8 @@ def synthetic_volume(vol_cfg, source: str = "(scene)") -> Volume:
         raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
                          source=source, key="volume.size")
     dims = (size,) * 3 if isinstance(size, int) else tuple(size)
+    from .budget import check_volume_memory
+    check_volume_memory(dims, source)
     params = vol_cfg.generator_params()
     data = generate(vol_cfg.synthetic, dims, params)
     return Volume(data=data, name=vol_cfg.synthetic, source=f"synthetic:{vol_cfg.synthetic}",

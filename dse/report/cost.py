@@ -51,27 +51,31 @@ def vcp_nodes(leaves: int, arity: int = 2) -> int:
 def machine_cost(config: Mapping[str, Any]) -> dict[str, int]:
     """The cost measures of a resolved machine config (a dict, as stored in a sweep).
 
-    The simulator's own count (``dse.machine.hardware.hardware_cost``) when this
-    installation has it and the config validates; else counted here.
+    Counted here, then replaced by the simulator's own count
+    (``dse.machine.hardware``) for every measure it gives, when this
+    installation has it and the config validates.
     """
-    own = _simulator_cost(config)
-    if own is not None:
-        return own
     vol = config.get("volume", {})
     n = int(vol.get("n", 512))
     voxel = int(vol.get("voxel_bytes", 1))
     copies = int(config.get("memory", {}).get("copies", 3))
     nodes = config.get("vmu", {}).get("nodes") or n
     arity = int(config.get("vcp", {}).get("arity", 2))
-    return {"memory_bytes": copies * n ** 3 * voxel, "vmu_nodes": int(nodes),
-            "vcp_nodes": vcp_nodes(int(nodes), arity), "luts": int(nodes)}
+    out = {"memory_bytes": copies * n ** 3 * voxel, "vmu_nodes": int(nodes),
+           "vcp_nodes": vcp_nodes(int(nodes), arity), "luts": int(nodes)}
+    out.update(_simulator_cost(config) or {})
+    return out
 
 
 def _simulator_cost(config: Mapping[str, Any]) -> Optional[dict[str, int]]:
     try:
         from ..config.machine import MachineConfig
         from ..machine.hardware import hardware_cost
-        full = hardware_cost(MachineConfig.model_validate(dict(config)))
+        cfg = MachineConfig.model_validate(dict(config))
+        full = dict(hardware_cost(cfg))
+        if "memory_bytes" not in full:
+            from ..machine.hardware import memory_bytes
+            full["memory_bytes"] = memory_bytes(cfg)
     except (ImportError, ValueError, TypeError, AttributeError):
         return None
     return {k: int(full[k]) for k, _ in COST_MEASURES if k in full}
@@ -80,7 +84,7 @@ def _simulator_cost(config: Mapping[str, Any]) -> Optional[dict[str, int]]:
 def point_cost(row: Mapping[str, Any]) -> dict[str, int]:
     """Cost of a stored sweep row: its own cost columns where present, else computed."""
     out = machine_cost(json.loads(row["config_json"]))
-    for key in list(out):
+    for key, _ in COST_MEASURES:
         for col in (key, f"cost_{key}"):
             v = row.get(col)
             if isinstance(v, (int, float)) and not isinstance(v, bool):

@@ -49,6 +49,17 @@ def _limits_sentence(r: dict) -> str:
             + "; ".join(parts) + ". A faster memory alone does not make a faster machine.")
 
 
+def _pace_sentence(fine: list) -> str:
+    """Where a unit other than the memory limits the fine grid (from the data)."""
+    others = sorted({(p["cycle_ns"], p["bottleneck"]) for p in fine if p["bottleneck"] != "pvm"})
+    if not others:
+        return "The memory (PVM) limits at every memory cycle."
+    cycles = [c for c, _ in others]
+    units = sorted({u.upper() for _, u in others})
+    return (f"From {fmt_num(min(cycles))} to {fmt_num(max(cycles))} ns the "
+            f"{' and '.join(units)}, not the memory, sets the pace.")
+
+
 def _grid_results(r: dict) -> SweepResults:
     meta = {"name": "reproduce: n x memory cycle", "value_columns":
             '["volume.n", "memory.cycle_ns"]', "fidelity": "analytic"}
@@ -252,8 +263,7 @@ def _sweep(doc: Document, r: dict, fmt: str) -> None:
     doc.figure(cycle_lines_figure(fine, SIZES_N, "sweep-lines",
                                   f"Frame time against memory cycle for each n, {every} "
                                   f"({', '.join(tiers)} tier: exact here). "
-                                  "Below 80 ns the VCP node, not the memory, sets the pace.",
-                                  fmt))
+                                  + _pace_sentence(fine), fmt))
     res = _grid_results(r)
     sub = [row for row in r["_grid_rows"] if row["memory.cycle_ns"] in MAP_CYCLES_NS]
     mres = results_from_rows("dse reproduce", res.meta, sub)
@@ -386,9 +396,9 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
           "standard view are the event model's (the discrete-event reference), cross-checked "
           "by the closed form; the grids use the exact vector tier or the closed form where "
           "it is exact, as each section says. The machine is "
-          f"{r.get('model_source', 'the built-in defaults')} ({m['volume']['n']}^3 voxels, "
-          f"{m['screen']['width']} x {m['screen']['height']} screen, "
-          f"{m['memory']['cycle_ns']:g} ns memory cycle) unless a section says otherwise.")
+          f"{r.get('model_source', 'the built-in defaults')}: {m['volume']['n']}^3 voxels, "
+          f"a {m['screen']['width']} x {m['screen']['height']} screen and a "
+          f"{m['memory']['cycle_ns']:g} ns memory cycle, unless a section says otherwise.")
     _headline(doc, r, fmt)
     _culling(doc, r, fmt)
     _interpolation(doc, r, fmt)

@@ -48,9 +48,10 @@ def _median(vals: list[float]) -> float:
 def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[float],
            metric: str, scene_axis: Optional[Axis]) -> None:
     xs = [_x(axis, r) for r in rows]
-    units = [r.get("bottleneck") or "none" for r in rows]
-    colors = [UNIT_COLORS.get(u, "#999999") for u in units]
     frame = metric == "frame_time_s"
+    units = [r.get("bottleneck") or "none" for r in rows]
+    # The limiting unit says something about time, not about an image metric.
+    colors = [UNIT_COLORS.get(u, "#999999") if frame else "#4c72b0" for u in units]
     if frame and results.has_interval:
         lo = [r.get("ci_low_s") for r in rows]
         hi = [r.get("ci_high_s") for r in rows]
@@ -136,7 +137,8 @@ def response_figure(results: SweepResults, metric: str, axes: Sequence[Axis], na
             for h, lab in zip(*ax.get_legend_handles_labels()):
                 if lab not in seen:
                     seen[lab] = h
-        present = [u for u in UNIT_ORDER if any(r.get("bottleneck") == u for r in rows)]
+        present = [u for u in UNIT_ORDER if frame and any(r.get("bottleneck") == u
+                                                          for r in rows)]
         for u in present:
             handles.append(Line2D([], [], marker="o", linestyle="none",
                                   color=UNIT_COLORS[u], markersize=5))

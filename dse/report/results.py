@@ -39,7 +39,7 @@ TIMING_PREFIXES = ("units_", "utilization_", "fifo_", "frames_per_s", "rays_", "
                    "initiation_interval_s", "load_s", "ray_latency_", "events", "error_bound_s",
                    "ci_", "frames", "run_s", "frame_ends_s", "why", "tier", "bottleneck",
                    "refresh_stall_s", "filter_busy_s", "requested_fidelity", "memory_bytes",
-                   "cost", "metric_", "volume_dims", "scene")
+                   "cost", "hardware", "metric_", "volume_dims", "scene", "frame_")
 
 
 @dataclass(frozen=True)
@@ -110,6 +110,9 @@ class SweepResults:
     def image_metrics(self) -> list[str]:
         """Numeric columns the renderer added (PSNR, RMS, ...), in table order."""
         from ..sweep.store import FIXED_COLUMNS
+        outputs = {o.strip() for r in self.rows for o in str(r.get("outputs") or "").split(",")}
+        if not outputs & {"image", "image_error"}:
+            return []          # a timing-only sweep: every measured column is timing
         skip = set(FIXED_COLUMNS) | set(self.value_columns)
         out = []
         for c in self.rows[0].keys() if self.rows else ():

@@ -298,10 +298,14 @@ def _cost(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
           "point is on the Pareto front when no other point is both faster and cheaper in "
           "that measure.")
     rows = []
+    # The simulator's further counts (banks, pipelines, ...) only where they vary.
+    keys = [k for k in keys if any(k in c for c in costs) and
+            (k in labels or len({c.get(k) for c in costs}) > 1)]
     for k in keys:
         vals = sorted(c[k] for c in costs if k in c)
         show = (lambda v: f"{v / 2 ** 20:,.6g}") if k == "memory_bytes" else fmt_num
-        rows.append((labels.get(k, axis_label(k)), show(vals[0]), show(vals[-1]),
+        rows.append((labels.get(k, axis_label(k.removeprefix("cost_"))), show(vals[0]),
+                     show(vals[-1]),
                      "yes" if vals[0] != vals[-1] else "no"))
     doc.table(("measure", "lowest", "highest", "varies"), rows)
     varying = [k for k in keys if len({c.get(k) for c in costs}) > 1]
@@ -357,17 +361,27 @@ def _sensitivity(doc: Document, res: SweepResults, sens, inp: ReportInputs) -> N
                                   "variance of ln(frame time) each explains alone.", inp.fmt))
 
 
+#: Image metrics drawn as figures, in this order of preference (the others are tabled).
+FIGURE_METRICS = ("psnr_db", "rms", "flip_mean", "max_error", "mean_error")
+MAX_IMAGE_FIGURES = 3
+
+
 def _images(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs) -> None:
-    metrics = res.image_metrics()
+    # Render wall times and speeds measure the run, not the image.
+    metrics = [m for m in res.image_metrics() if not m.endswith(("wall_s", "_per_s"))]
     if not metrics:
         return
     doc.h2("Image quality")
-    doc.p("Image metrics the renderer stored for these points (the machine's image against "
-          f"the reference): {', '.join(f'`{m}`' for m in metrics)}.")
+    doc.p("Image metrics the renderer stored for these points (the machine's image, and its "
+          "error against the reference renderer where the sweep asked for it).")
+    rows = []
     for m in metrics:
         vals = sorted(float(r[m]) for r in res.done if isinstance(r.get(m), (int, float)))
-        doc.p(f"`{m}`: {fmt_num(vals[0])} to {fmt_num(vals[-1])} (median "
-              f"{fmt_num(vals[len(vals) // 2])}) over {len(vals):,} points.")
+        rows.append((f"`{m}`", fmt_num(vals[0]), fmt_num(vals[len(vals) // 2]),
+                     fmt_num(vals[-1]), f"{len(vals):,}"))
+    doc.table(("metric", "lowest", "median", "highest", "points"), rows)
+    shown = [m for m in FIGURE_METRICS if m in metrics] or metrics
+    for m in shown[:MAX_IMAGE_FIGURES]:
         safe = m.replace("_", "-")
         doc.figure(response_figure(res, m, axes, f"image-{safe}",
                                    f"{axis_label(m)} against each swept axis.", inp.fmt))

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Optional
 
 from .. import __version__
+from ..provenance import git_revision
 from ..errors import InputError
 from .executors import Executor, WorkerLost, make_executor
 from .point import ChunkContext, Outcome, evaluate_chunk
@@ -113,7 +114,8 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
     store.set_meta({"identity": spec.identity, "name": spec.config.name,
                     "sweep_file": spec.source, "value_columns": json.dumps(spec.value_keys),
                     "fidelity": spec.fidelity, "outputs": ",".join(spec.outputs),
-                    "planned_points": kept, "tool_version": __version__})
+                    "planned_points": kept, "tool_version": __version__,
+                    "git_revision": git_revision() or "unknown"})
     summary.candidates = spec.candidates
     summary.dropped = spec.candidates - offered
     summary.duplicates = offered - kept

@@ -1,0 +1,36 @@
+# Peer: a VolumePro 500-like machine (Pfister et al., 1999), modelled in this framework.
+# Published (/work/shared/reference/peers.md): 256^3 x 12-bit at about 30 frames/s, more
+# than 500 M samples/s, parallel projection only, 4 pipelines at 125 MHz, one sample per
+# voxel, no early ray termination or space leaping.
+# Modelled as: object order (rdp.dispatch: beams, one beam per voxel column along the view's
+# principal axis; the base-plane image is warped to the screen by the host's texture
+# hardware, outside this model), a skewed volume memory of 4 modules (one per pipeline,
+# conflict-free for beams, so a 256-voxel beam takes ceil(256 / 4) = 64 clocks), every unit
+# at one 125 MHz clock per beam or less. The frame rate follows from the mechanism; nothing
+# here is fitted to the published figure. Use it with a parallel scene
+# (models/scenes/parallel-256.yaml).
+schema_version: 1
+name: volumepro500
+description: VolumePro 500-like - 4 pipelines at 125 MHz, 256^3, skewed memory, beam order
+
+volume:
+  n: 256                 # voxels per edge (peers.md: 256^3, seen)
+  voxel_bytes: 2         # 12-bit voxels stored in 16 bits (peers.md: 12-bit, seen; 16-bit words assumed)
+memory:
+  cycle_ns: 8            # ns; one voxel per module per 125 MHz clock (peers.md: 125 MHz, recalled)
+  organisation: skewed   # one copy across the pipelines' modules, beams conflict-free (assumption)
+  copies: 1              # the volume is stored once
+vmu:
+  nodes: 4               # memory modules / pipelines (peers.md: 4 pipelines, recalled)
+  interpolation: continuous  # trilinear samples, interpolated in the pipelines (timed as beams)
+pvm:
+  count: 1               # the 4 pipelines share one volume memory (they are the 4 nodes)
+rdp:
+  dispatch: beams        # object order: every voxel read once per frame (peers.md: one sample per voxel)
+  ray_setup_ns: 8        # ns per beam set-up, one clock (assumption)
+lut:
+  latency_ns: 8          # ns, one clock per classification (assumption)
+vcp:
+  node_latency_ns: 8     # ns, one clock per compositing step (assumption)
+sp:
+  pixel_ns: 8            # ns per base-plane pixel store, one clock (assumption)

@@ -1,0 +1,49 @@
+# Every architectural variant and peer of docs/variants.md, on the same three scenes with
+# voxels, timed (exact tier) and rendered against the reference: the comparison the report
+# ranks by frame time, memory bytes and image error, naming each point's bottleneck.
+#   dse sweep sweeps/variants.yaml        results in out/variants/results.sqlite (~1-2 min)
+#   dse report out/variants
+# One zip point per model file: column i of every axis is models/<name[i]>.yaml (the keys
+# where some variant differs from models/akashi92.yaml; tests/test_variants_sweep.py checks
+# that each point equals its model file). Metrics per point: frame_time_s, memory_bytes,
+# cost_* (part counts), bottleneck and frame_bottleneck (scu when the host link's volume
+# loads limit), psnr_db / rms (image error against the reference renderer).
+# The peers' images are those of the same samples ray-cast by the renderer (it does not
+# model beam order or the warp), so their image error compares interpolation only.
+schema_version: 1
+name: variants
+description: architectural variants and peers of the Akashi machine on three 64-128^3 scenes
+model: ../models/akashi92.yaml
+scenes:
+  - ../models/scenes/marschner-lobb.yaml    # 64^3 test signal, oblique perspective
+  - ../models/scenes/blobs.yaml             # 128^3 Gaussian blobs, oblique perspective
+  - ../models/scenes/ml-parallel-axis.yaml  # 64^3 test signal, axis-parallel parallel view
+design: zip
+axes:
+  name: [akashi92, akashi92-skewed, akashi92-continuous, akashi92-split-banks, akashi92-128-prototype, akashi92-256-32nodes, akashi92-2pvm, akashi92-4pvm, akashi92-4pvm-4rdp, akashi92-vcp4, akashi92-vcp-pipelined, akashi92-timevarying, akashi92-timevarying-broadcast, akashi92-timevarying-double, tech-dram190, tech-sram10, tech-wide, volumepro500, cube4-teramac, cube3, volumepro1000]
+  volume.n: [512, 512, 512, 512, 128, 256, 512, 512, 512, 512, 512, 512, 512, 512, 512, 512, 512, 256, 128, 512, 512]
+  volume.voxel_bytes: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 1, 2, 2]
+  memory.cycle_ns: [100, 100, 100, 100, 100, 100, 100, 100, 100, 100, 100, 100, 100, 100, 190, 10, 2, 8, 1041.667, 127, 8]
+  memory.organisation: [triplicated, skewed, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, triplicated, skewed, skewed, skewed, skewed]
+  memory.copies: [3, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 1, 1, 1, 1]
+  vmu.nodes: [null, null, null, null, 128, 32, null, null, null, null, null, null, null, null, null, null, null, 4, 4, 512, 8]
+  vmu.interpolation: [discrete, discrete, continuous, continuous, discrete, discrete, discrete, discrete, discrete, discrete, discrete, discrete, discrete, discrete, discrete, discrete, continuous, continuous, continuous, discrete, continuous]
+  vmu.split_banks: [false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false]
+  pvm.count: [1, 1, 1, 1, 1, 1, 2, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+  rdp.count: [1, 1, 1, 1, 1, 1, 1, 1, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+  rdp.dispatch: [pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, pixels, beams, beams, beams, beams]
+  rdp.ray_setup_ns: [50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 2, 8, 1041.667, 50, 8]
+  lut.latency_ns: [35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 35, 4, 8, 1041.667, 35, 8]
+  lut.pipeline_stages: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 1, 1, 1, 1]
+  vcp.arity: [2, 2, 2, 2, 2, 2, 2, 2, 2, 4, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2]
+  vcp.node_latency_ns: [80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 80, 4, 8, 1041.667, 80, 8]
+  vcp.node_pipeline_stages: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4, 1, 1, 1, 1, 1, 2, 1, 1, 1, 1]
+  sp.pixel_ns: [50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 50, 2, 8, 1041.667, 50, 8]
+  host.reload_per_frame: [false, false, false, false, false, false, false, false, false, false, false, true, true, true, false, false, false, false, false, false, false]
+  host.broadcast: [false, false, false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false]
+  host.overlap: [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false]
+  run.frames: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 1, 1, 1, 1, 1, 1, 1]
+constraints:
+  - max(scene.nx, scene.ny, scene.nz) <= volume.n
+fidelity: auto
+outputs: [timing, image_error]

@@ -1,0 +1,109 @@
+"""Fewer nodes than planes, split banks, VCP tree shape, beam order: invariants per variant."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from conftest import SCENES, machine
+from dse.api import ray_stream, resolve_geometry, simulate
+from dse.config import load_scene
+from dse.machine import machine_timing, simulate_event
+from dse.machine.timing import vcp_depth
+
+NS = 1000
+FULL = dict(screen__width=24, screen__height=24, rdp__culling=False)
+
+
+@pytest.mark.parametrize("n,nodes", [(512, 512), (512, 256), (512, 100), (512, 32),
+                                     (128, 128), (128, 7), (256, 32)])
+def test_time_per_ray_grows_as_ceil_n_over_nodes(n, nodes):
+    cfg = machine(volume__n=n, vmu__nodes=nodes, **FULL)
+    t = machine_timing(cfg)
+    per = math.ceil(n / nodes)
+    assert t.pvm_cycles_per_ray == per
+    assert t.unit("pvm").interval_ps == per * 100 * NS
+    r = simulate(cfg, fidelity="vector")
+    d = 24 * 24
+    # Memory-bound full screen: one ray per ceil(n / nodes) memory cycles.
+    assert r.frame_time_ps == (d - 1) * per * 100 * NS + t.latency_ps
+    assert r.bottleneck == "pvm"
+    assert r.cost["vmu_nodes"] == nodes and r.cost["luts"] == nodes
+
+
+def test_fewer_nodes_shrink_the_tree_and_keep_the_memory():
+    a = machine_timing(machine(volume__n=256))
+    b = machine_timing(machine(volume__n=256, vmu__nodes=32))
+    assert (a.vcp_levels, b.vcp_levels) == (8, 5)
+    assert a.memory_bytes == b.memory_bytes == 3 * 256 ** 3
+
+
+def test_split_banks_bring_the_continuous_model_back_to_one_cycle_per_plane():
+    disc = machine_timing(machine(**FULL))
+    cont = machine_timing(machine(vmu__interpolation="continuous", **FULL))
+    split = machine_timing(machine(vmu__interpolation="continuous", vmu__split_banks=True,
+                                   **FULL))
+    assert (disc.pvm_cycles_per_ray, cont.pvm_cycles_per_ray, split.pvm_cycles_per_ray) \
+        == (1, 4, 1)
+    rd, rc, rs = (simulate(c, fidelity="vector") for c in (
+        machine(**FULL), machine(vmu__interpolation="continuous", **FULL),
+        machine(vmu__interpolation="continuous", vmu__split_banks=True, **FULL)))
+    assert rs.frame_time_ps == rd.frame_time_ps
+    d = 24 * 24
+    # Three more cycles for every ray (the first ray's are in its latency).
+    assert rc.frame_time_ps - rd.frame_time_ps == d * 3 * 100 * NS
+    # Split banks cost banks, not bytes.
+    assert rs.memory_bytes == rd.memory_bytes
+    assert rs.cost["memory_banks"] == 4 * rd.cost["memory_banks"] == 4 * 3 * 512
+
+
+def test_split_banks_with_fewer_nodes_still_take_one_cycle_per_plane():
+    t = machine_timing(machine(vmu__interpolation="continuous", vmu__split_banks=True,
+                               volume__n=256, vmu__nodes=32))
+    assert t.pvm_cycles_per_ray == 8
+
+
+@pytest.mark.parametrize("nodes,arity,levels", [(512, 2, 9), (512, 4, 5), (512, 8, 3),
+                                                (100, 4, 4), (64, 4, 3), (1, 2, 0)])
+def test_vcp_depth_and_latency(nodes, arity, levels):
+    cfg = machine(volume__n=512, vmu__nodes=nodes, vcp__arity=arity)
+    t = machine_timing(cfg)
+    assert t.vcp_levels == levels == vcp_depth(nodes, arity)
+    assert t.unit("vcp").latency_ps == levels * 80 * NS
+
+
+def test_pipelined_vcp_nodes_accept_rays_faster_with_the_same_latency():
+    slow = dict(vcp__node_latency_ns=300, **FULL)
+    a = simulate(machine(**slow), fidelity="vector")
+    b = simulate(machine(vcp__node_pipeline_stages=4, **slow), fidelity="vector")
+    assert a.bottleneck == "vcp" and b.bottleneck == "pvm"
+    assert b.units["vcp"].latency_ps == a.units["vcp"].latency_ps == 9 * 300 * NS
+    assert b.units["vcp"].interval_ps == 75 * NS
+
+
+def test_a_4ary_tree_shortens_a_rays_latency():
+    a = simulate(machine(**FULL), fidelity="vector")
+    b = simulate(machine(vcp__arity=4, **FULL), fidelity="vector")
+    assert a.latency_ps - b.latency_ps == (9 - 5) * 80 * NS
+    assert b.cost["vcp_nodes"] == 128 + 32 + 8 + 2 + 1 and a.cost["vcp_nodes"] == 511
+
+
+def test_beam_order_reads_every_voxel_once_whatever_the_view():
+    cfg = machine(volume__n=64, vmu__nodes=4, memory__organisation="skewed",
+                  memory__copies=1, rdp__dispatch="beams", memory__cycle_ns=8,
+                  rdp__ray_setup_ns=8, lut__latency_ns=8, vcp__node_latency_ns=8,
+                  sp__pixel_ns=8)
+    frames = []
+    for scene in (None, load_scene(SCENES / "sphere.yaml")):
+        geom = resolve_geometry(cfg, scene, base_dir=SCENES)
+        s = ray_stream(cfg, geom)
+        assert s.dispatched == 64 * 64 and set(s.pvm_cycles.tolist()) == {16}
+        t = machine_timing(cfg)
+        ev = simulate_event(t, s)
+        frames.append(ev.frame_time_ps)
+        assert ev.frame_time_ps == (64 * 64 - 1) * 16 * 8 * NS + t.latency_ps
+    assert frames[0] == frames[1]
+    # Beam order reads one voxel per plane, whatever the interpolation.
+    assert machine_timing(machine(rdp__dispatch="beams",
+                                  vmu__interpolation="continuous")).pvm_cycles_per_ray == 1
