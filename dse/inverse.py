@@ -171,7 +171,7 @@ def _solve_count(timer: _Timer, key: str, target_ps: int):
             hi, best = mid, r
         else:
             lo = mid
-    rdp = f"{hi} RDPs" if both else "one RDP"
+    rdp = (f"{hi} RDPs" if hi > 1 else "1 RDP") if both else "one RDP"
     return Requirement(key, cur, hi, best.frame_time_s, best.frame_bottleneck,
                        _memory(best), f"{hi} pipeline{'s' if hi > 1 else ''}, {rdp}")
 

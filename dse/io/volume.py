@@ -119,11 +119,51 @@ def _to_voxels(arr: np.ndarray, window, source: str, shown: str):
     return window_to_uint8(arr, (lo, hi)), (float(lo), float(hi))
 
 
+_NRRD_BYTES = {"uint8": 1, "uchar": 1, "unsigned char": 1, "int8": 1, "signed char": 1,
+               "int16": 2, "short": 2, "uint16": 2, "ushort": 2, "unsigned short": 2,
+               "int32": 4, "int": 4, "uint32": 4, "uint": 4, "unsigned int": 4, "float": 4,
+               "int64": 8, "uint64": 8, "double": 8}
+
+
+def _check_nrrd_payload(path: Path, source: str, shown: str) -> None:
+    """A raw, attached NRRD whose data is shorter than its header's sizes is truncated.
+
+    VTK's reader pads such a file silently, so the header is checked against the file size.
+    """
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(65536)
+    except OSError:
+        return
+    end = head.find(b"\n\n")
+    if not head.startswith(b"NRRD") or end < 0:
+        return
+    fields = {}
+    for line in head[:end].decode("latin-1").splitlines()[1:]:
+        if ":" in line and not line.startswith("#"):
+            k, v = line.split(":", 1)
+            fields[k.strip().lower()] = v.strip().lower()
+    if fields.get("encoding") != "raw" or "data file" in fields or "datafile" in fields:
+        return
+    try:
+        sizes = [int(x) for x in fields["sizes"].split()]
+        need = int(np.prod(sizes, dtype=object)) * _NRRD_BYTES[fields["type"]]
+    except (KeyError, ValueError):
+        return
+    have = path.stat().st_size - (end + 2)
+    if have < need:
+        raise InputError(f"the header gives sizes {sizes} ({need:,} bytes of data) but the file "
+                         f"holds {have:,}: it is truncated or its header is wrong",
+                         source=source, key=KEY, value=shown)
+
+
 def read_volume_file(path: Path, array: str | None = None, window=None,
                      source: str = "(scene)", shown: str | None = None) -> Volume:
     """Read one volume file into uint8 voxels indexed [x, y, z]."""
     shown = shown if shown is not None else str(path)
     mesh = _read_dataset(Path(path), source, shown)
+    if Path(path).suffix.lower() == ".nrrd":
+        _check_nrrd_payload(Path(path), source, shown)
     dims = tuple(int(d) for d in mesh.dimensions)
     if min(dims) < 1 or mesh.n_points == 0:
         raise InputError("cannot read the volume file: it holds no voxels (empty, truncated "
