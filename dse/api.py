@@ -53,8 +53,14 @@ def ray_stream(cfg: MachineConfig, geom: SceneGeometry) -> RayStream:
     pixels = w * h
     if cfg.rdp.dispatch == "beams":
         a = geom.dims
-        pixels = max(a[0] * a[1], a[0] * a[2], a[1] * a[2])
-        w = pixels
+        beams = max(a[0] * a[1], a[0] * a[2], a[1] * a[2])
+        if beams > MAX_SCREEN_PIXELS:
+            raise InputError(f"a {a[0]}x{a[1]}x{a[2]} volume in beam order has up to "
+                             f"{beams:,} beams, more than the {MAX_SCREEN_PIXELS:,}-beam "
+                             "limit of an in-memory ray stream", source="volume",
+                             key="rdp.dispatch", value="beams",
+                             fix="use a smaller volume, or rdp.dispatch: pixels")
+        pixels = 0
     if pixels > MAX_SCREEN_PIXELS:
         raise InputError(f"a {w}x{h} screen has {pixels:,} pixels; building its ray stream "
                          f"needs about {pixels * 9 / 2**30:.1f} GiB, more than the "

@@ -43,3 +43,10 @@ def test_the_docs_state_every_error():
 def test_the_comparison_table_has_a_row_per_figure():
     rows = table([compare(f, ROOT) for f in PEERS[:2]]).splitlines()
     assert len(rows) == 4 and rows[0].startswith("| peer |")
+
+
+def test_an_unknown_quantity_is_refused():
+    import dataclasses
+    fig = dataclasses.replace(PEERS[0], quantity="furlongs")
+    with pytest.raises(ValueError, match="unknown quantity 'furlongs'"):
+        compare(fig, ROOT)

@@ -116,7 +116,7 @@ lanes_cfg = st.fixed_dictionaries({
 })
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(over=lanes_cfg, seed=st.integers(0, 2 ** 16), per_ray=st.booleans(),
        density=st.floats(0.0, 1.0), first=st.integers(0, 3))
 def test_vector_equals_event_with_pipelines_and_per_ray_costs(over, seed, per_ray, density,
@@ -145,3 +145,42 @@ def test_vector_equals_event_with_pipelines_and_per_ray_costs(over, seed, per_ra
     for name, occ in ev.fifo_mean_occupancy.items():
         assert vec.fifo_mean_occupancy[name] == pytest.approx(occ, rel=1e-12, abs=1e-12)
     assert vec.bottleneck == ev.bottleneck
+
+
+def test_lane_plan_refuses_rdps_that_are_neither_one_nor_the_lanes():
+    with pytest.raises(ValueError, match="rdps must be 1 or lanes"):
+        lane_plan(stream_from_mask(np.ones(4, bool)), 4, 2)
+
+
+def test_a_fifos_copies_read_as_one_in_scan_order():
+    from types import SimpleNamespace
+
+    from dse.machine.fifo import LaneFifos
+    from dse.machine import run_event
+    copies = [SimpleNamespace(depth=4, max_len=m, mean_occupancy=lambda h, m=m: m / 10,
+                              store=SimpleNamespace(put_ps=list(v), items=()))
+              for m, v in ((2, [10, 30]), (3, [20]))]
+    view = LaneFifos("a->b", copies, [0, 1, 0], [0, 0, 1])
+    assert view.store.put_ps == [10, 20, 30]
+    assert view.max_len == 3 and view.mean_occupancy(1) == pytest.approx(0.5)
+    with pytest.raises(AttributeError, match="not a per-ray list"):
+        view.store.items
+    # An event run with several pipelines shows one FIFO per unit boundary.
+    cfg = machine(volume__n=16, screen__width=5, screen__height=5, pvm__count=3)
+    run = run_event(machine_timing(cfg), stream_from_mask(np.ones(25, bool)))
+    assert [f.name for f in run.fifos] == ["rdp->pvm", "pvm->lut", "lut->vcp", "vcp->sp"]
+    assert all(len(v) == 3 for v in run.all_fifos.values())
+
+
+@pytest.mark.parametrize("rdps", [1, 3])
+def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(rdps):
+    from dse.api import ray_stream, resolve_geometry, run_tier
+    cfg = machine(pvm__count=3,
+                  rdp__count=rdps, rdp__pixel_test_ns=5, memory__cycle_ns=160,
+                  run__frames=2)
+    s = ray_stream(cfg, resolve_geometry(cfg, None))
+    t = machine_timing(cfg)
+    exact = run_tier("vector", t, s).frame_time_ps
+    samp = run_tier("sampled", t, s, seed=11)
+    assert samp.extra["rays_simulated"] < s.dispatched * 2
+    assert samp.ci_ps[0] <= exact <= samp.ci_ps[1]

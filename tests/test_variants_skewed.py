@@ -168,3 +168,21 @@ def test_skewed_needs_one_copy():
     with pytest.raises(InputError) as ei:
         machine(memory__organisation="skewed")
     assert "memory.copies" in str(ei.value) and "must be 1" in str(ei.value)
+
+
+def test_inconsistent_inputs_are_refused():
+    from dse.machine.raystream import RayStream
+    with pytest.raises(ValueError, match="2 pvm_cycles for 3 rays"):
+        RayStream(pixels=3, gaps=np.ones(3, np.int64), trailing=0,
+                  pvm_cycles=np.ones(2, np.int64))
+    with pytest.raises(ValueError, match="modules and n_planes must be >= 1"):
+        skewed_ray_cycles(np.zeros(1, int), np.ones(1, int), np.zeros(1), np.zeros((1, 2)),
+                          np.zeros((1, 2)), (4, 4, 4), 4, 0, "discrete", False)
+
+
+def test_a_beam_stream_too_large_for_memory_is_an_input_error():
+    cfg = machine(volume__n=16384, rdp__dispatch="beams", memory__organisation="skewed",
+                  memory__copies=1)
+    with pytest.raises(InputError) as ei:
+        ray_stream(cfg, resolve_geometry(cfg, None))
+    assert "beam order" in str(ei.value) and "rdp.dispatch" in str(ei.value)

@@ -4,7 +4,6 @@ cache keeps streams that differ in per-ray costs apart."""
 from __future__ import annotations
 
 import sqlite3
-from pathlib import Path
 
 import pytest
 

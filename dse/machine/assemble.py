@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..result import TimingResult, UnitStats, hardware_fields, per_instance_busy
-from .fifo import Fifo
+from .fifo import Fifo, LaneFifos
 from .frames import FrameSignals
 from .lanes import lane_plan
 from .lut import Lut
@@ -71,9 +71,10 @@ def frame_ends(stored: list[int], scan_end: list[int], filter_ps: int) -> list[i
 class EventRun:
     """The units and signals of one finished event run (for collecting and for sampling).
 
-    ``units`` and ``fifos`` are the first pipeline's (RDP, PVM, LUT, VCP, SP and the
-    four FIFOs between them); ``all_units`` and ``all_fifos`` hold every instance, by
-    unit and FIFO name, when there are several pipelines or RDPs.
+    ``units`` are the first pipeline's (RDP, PVM, LUT, VCP, SP) and ``fifos`` the four
+    FIFOs between them (with several pipelines, each a ``LaneFifos`` view of its copies
+    in scan order); ``all_units`` and ``all_fifos`` hold every instance, by unit and
+    FIFO name.
     """
     timing: MachineTiming
     stream: RayStream
@@ -160,9 +161,19 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
         env.process(sp.filter_run())
     env.run()
     all_units = {"rdp": rdps, "pvm": pvms, "lut": luts, "vcp": vcps, "sp": [sp]}
+    if K == 1:
+        seen = [fifos[nm][0] for nm in names]
+    else:
+        # One FIFO per unit boundary, as with one pipeline: the copies in scan order.
+        lane = np.concatenate([pl.lane for pl in plans]) if plans else np.zeros(0, np.int64)
+        local = np.zeros(lane.shape[0], dtype=np.int64)
+        for p in range(K):
+            idx = np.flatnonzero(lane == p)
+            local[idx] = np.arange(idx.size)
+        seen = [LaneFifos(nm, fifos[nm], lane.tolist(), local.tolist()) for nm in names]
     return EventRun(timing=timing, stream=stream, rdp=rdps[0], pvm=pvms[0],
                     units=[rdps[0], pvms[0], luts[0], vcps[0], sp],
-                    fifos=[fifos[nm][0] for nm in names], scu=scu, signals=signals,
+                    fifos=seen, scu=scu, signals=signals,
                     events=getattr(env, "events_processed", None), all_units=all_units,
                     all_fifos=fifos, log=log)
 

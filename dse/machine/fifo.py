@@ -27,3 +27,43 @@ class Fifo:
     def mean_occupancy(self, horizon_ps: int) -> float:
         """Time-averaged rays waiting over [0, horizon]."""
         return (self.get_sum - self.put_sum) / horizon_ps if horizon_ps > 0 else 0.0
+
+
+class LaneFifos:
+    """The k copies of one FIFO (one per pipeline) seen as one, in the run's scan order.
+
+    ``fifos``: the copies; ``lane`` and ``local``: for every ray of the run, its
+    pipeline and its index among that pipeline's rays.  Any per-ray list a copy's
+    store keeps (a tracing kernel's put and get times, for instance) reads through
+    ``store`` merged into scan order, so a caller that knows one FIFO per unit
+    sees every ray.
+    """
+
+    def __init__(self, name: str, fifos: list, lane, local) -> None:
+        self.name = name
+        self.fifos = fifos
+        self.depth = fifos[0].depth
+        self.store = _MergedStore(fifos, lane, local)
+
+    @property
+    def max_len(self) -> int:
+        return max(f.max_len for f in self.fifos)
+
+    def mean_occupancy(self, horizon_ps: int) -> float:
+        """Time-averaged rays waiting in all the copies together."""
+        return sum(f.mean_occupancy(horizon_ps) for f in self.fifos)
+
+
+class _MergedStore:
+    """Per-ray lists of the copies' stores, merged into scan order on access."""
+
+    def __init__(self, fifos, lane, local) -> None:
+        self._stores = [f.store for f in fifos]
+        self._lane = lane
+        self._local = local
+
+    def __getattr__(self, name: str):
+        parts = [getattr(s, name) for s in self._stores]
+        if not all(isinstance(p, list) for p in parts):
+            raise AttributeError(f"{name!r} is not a per-ray list of the FIFO's copies")
+        return [parts[p][m] for p, m in zip(self._lane, self._local)]

@@ -1,7 +1,9 @@
 """What a machine config takes to build: volume memory bytes and part counts.
 
 The model has no price list; cost is counted in parts that grow with the
-design (the same names ``dse.report.cost`` uses, so a report prefers these):
+design (the same names ``dse.report.cost`` uses, so a report prefers these).
+``memory_bytes`` is reported beside the part counts (``TimingResult.memory_bytes``),
+the others in ``TimingResult.cost``:
 
 * ``memory_bytes``: the volume memory, every copy stored: pvm.count pipelines
   x (memory.copies, 3 for the triplicated planes, 1 for the skewed memory)

@@ -89,7 +89,7 @@ def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
     """A volume larger than the machine's volume memory, or a screen too large to render in
     this computer's memory (checked before anything is allocated), is an input error."""
     from .budget import check_image_memory
-    check_image_memory(cfg.screen.width, cfg.screen.height, source)
+    check_image_memory(cfg.screen.width, cfg.screen.height, "screen")
     n = cfg.volume.n
     if max(dims) > n:
         axis = "xyz"[int(np.argmax(dims))]

@@ -20,6 +20,8 @@ plans the same points and runs exactly the ones missing.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+
 import json
 import shutil
 import time
@@ -237,6 +239,31 @@ def run_sweep(path: str | Path, out_dir: str | Path | None = None, *,
     if jobs is not None and jobs < 1:
         raise InputError("must be >= 1", source="--jobs", value=jobs)
     summary = SweepSummary(name=spec.config.name, db_path=out / DB_NAME, executor=kind)
+    with _storage_errors(out / DB_NAME):
+        return _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0)
+
+
+@contextmanager
+def _storage_errors(db: Path):
+    """A results file that cannot be written (full disk, read-only folder) is a clean error.
+
+    Every committed point stays stored (each is its own transaction), so a rerun once
+    there is room resumes where this run stopped.
+    """
+    import sqlite3
+    try:
+        yield
+    except (sqlite3.OperationalError, sqlite3.DatabaseError, OSError) as exc:
+        if isinstance(exc, OSError) and exc.errno is None:
+            raise
+        what = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise InputError(f"cannot write the results: {what}", source=str(db),
+                         fix="free disk space or make the folder writable (or choose another "
+                             "--out); the points already stored are kept and a rerun resumes "
+                             "them") from None
+
+
+def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0):
     dir_existed = out.exists()
     store = plan(spec, out, summary, progress)
     summary.plan_s = time.perf_counter() - t0

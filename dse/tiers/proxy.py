@@ -116,8 +116,9 @@ def proxy_d(timing: MachineTiming, gaps: np.ndarray, bounds, t_start: int = 0,
     # Rays that fit between the RDP and unit k: the FIFOs and places in between.
     room = np.zeros(5, dtype=np.int64)
     for k in range(1, b + 1):
-        room[k] = max(1, sum(timing.fifo_depths[:k]) + sum(u.capacity
-                                                          for u in timing.units[1:k]))
+        # Every pipeline has its own FIFOs and places (the SP's FIFO side too).
+        room[k] = max(1, lanes * (sum(timing.fifo_depths[:k]) + sum(
+            u.capacity for u in timing.units[1:k])))
     on = timing.refresh_on and lanes == 1
     return _proxy(np.ascontiguousarray(gaps, dtype=np.int64),
                   np.ascontiguousarray(bounds, dtype=np.int64), t_start,

@@ -74,7 +74,11 @@ class SampledEstimate:
 
 
 def _pipeline_rays(timing: MachineTiming) -> int:
-    return sum(timing.fifo_depths) + sum(u.capacity for u in timing.units)
+    """Rays the machine holds at most: FIFOs and unit places, of every pipeline."""
+    lane = timing.fifo_depths[0] + sum(timing.fifo_depths[1:]) + sum(
+        u.capacity for u in timing.units[1:4])
+    return timing.lanes * lane + timing.rdps * timing.units[0].capacity \
+        + timing.units[4].capacity
 
 
 class _Runner:
@@ -118,6 +122,8 @@ class _Runner:
         self.rays += stream.dispatched
         sent, done = run.rdp.sent_ps, run.units[-1].done_ps
         start = timing.load_ps
+        if timing.rdps > 1:
+            return self._d_rdps(stream, pos, points, sent, done, start), run.last_read_ps
         out = []
         for p in points:
             m = int(np.searchsorted(pos, p))          # rays before position p
@@ -127,6 +133,29 @@ class _Runner:
             else:
                 out.append(start + p * self.test)
         return out, run.last_read_ps
+
+    def _d_rdps(self, stream, pos, points, sent, done, start) -> list[int]:
+        """D at ``points`` with one RDP per pipeline: every RDP must have tested its own
+        pixels before the point (pixel q of the piece is RDP (first_pixel + q) mod k's)."""
+        k = self.timing.rdps
+        first = (np.arange(k) - stream.first_pixel) % k       # each RDP's first position
+        mine = [np.flatnonzero((pos + stream.first_pixel) % k == r) for r in range(k)]
+        out = []
+        for p in points:
+            m = int(np.searchsorted(pos, p))
+            v = done[m - 1] if m else start
+            for r in range(k):
+                own = max(0, -(-(p - int(first[r])) // k))   # RDP r's pixels before p
+                j = int(np.searchsorted(pos[mine[r]], p)) if mine[r].size else 0
+                if j:
+                    ray = int(mine[r][j - 1])
+                    done_local = (int(pos[ray]) - int(first[r])) // k
+                    t = sent[ray] + (own - 1 - done_local) * self.test
+                else:
+                    t = start + own * self.test
+                v = max(v, t)
+            out.append(v)
+        return out
 
     def joint(self, t0: int, hb: int) -> int:
         """Time from the end of one frame's pixels to the end of the next frame's first hb.

@@ -1,0 +1,37 @@
+"""``dse stress``: the fixed stress matrix, and its report in reports/stress/."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def register(sub) -> None:
+    from ..stress.matrix import CATEGORIES
+    p = sub.add_parser("stress", help="run the stress matrix (extreme and hostile input) and "
+                                      "write reports/stress/",
+                       description="Run a fixed matrix of extreme and hostile inputs (opacities "
+                                   "0 ... 1, odd n, thin volumes, fixed-point words, huge "
+                                   "screens, hostile YAML and volume files) and a "
+                                   "100,000-point analytic sweep; write README.md and "
+                                   "stress.json under --out.  Exit 1 if any case broke.")
+    p.add_argument("--out", default="reports/stress", help="output folder (default: "
+                                                           "reports/stress)")
+    p.add_argument("--only", action="append", choices=sorted(CATEGORIES), default=None,
+                   help="run only this category (repeatable)")
+    p.add_argument("--no-load", action="store_true", help="skip the 100,000-point sweep")
+    p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..errors import InputError
+    from ..stress.run import run_stress, write_report
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise InputError("is not a folder", source="--out", value=str(out))
+    res = run_stress(args.only, load=not args.no_load,
+                     progress=(lambda m: None) if args.quiet else print)
+    write_report(res, out)
+    print(f"stress: {sum(c['tried'] for c in res['categories'])} cases, {res['broken']} broken "
+          f"-> {out / 'README.md'}")
+    return 1 if res["broken"] else 0

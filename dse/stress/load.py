@@ -1,0 +1,92 @@
+"""The load check: a 100,000-point analytic sweep through ``dse sweep --jobs 2``.
+
+Its wall time, and the memory of the sweep process and its workers: the peak of their
+summed resident set sizes (sampled with psutil every 0.1 s), the sum over the first and
+last quarter of the run (flat memory: the second is not much above the first), and the
+largest single process's peak RSS from ``getrusage(RUSAGE_CHILDREN)``.
+"""
+
+from __future__ import annotations
+
+import resource
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+__all__ = ["SWEEP_100K", "load_sweep_check"]
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: 100 x 100 x 10 = 100,000 analytic points on small screens.
+SWEEP_100K = f"""schema_version: 1
+name: stress-100k
+model: {ROOT / 'models' / 'akashi92.yaml'}
+axes:
+  memory.cycle_ns: {{from: 25, to: 190, steps: 100}}
+  vcp.node_latency_ns: {{from: 20, to: 320, steps: 100, scale: log}}
+  vcp.node_pipeline_stages: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+derived:
+  screen.width: 64
+  screen.height: 48
+fidelity: analytic
+"""
+POINTS = 100_000
+
+
+def _tree_rss(proc) -> int:
+    import psutil
+    try:
+        p = psutil.Process(proc.pid)
+        procs = [p] + p.children(recursive=True)
+    except psutil.Error:
+        return 0
+    total = 0
+    for q in procs:
+        try:
+            total += q.memory_info().rss
+        except psutil.Error:
+            pass
+    return total
+
+
+def load_sweep_check(jobs: int = 2) -> dict:
+    """Run the 100,000-point sweep into a temporary folder; its figures and row checks."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        f = tmp / "stress-100k.yaml"
+        f.write_text(SWEEP_100K)
+        out = tmp / "out"
+        t0 = time.perf_counter()
+        proc = subprocess.Popen([sys.executable, "-m", "dse", "sweep", str(f), "--out", str(out),
+                                 "--quiet", "--jobs", str(jobs)], cwd=ROOT,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        samples = []
+        while proc.poll() is None:
+            samples.append((time.perf_counter() - t0, _tree_rss(proc)))
+            time.sleep(0.1)
+        err = proc.stderr.read().decode(errors="replace")
+        wall = time.perf_counter() - t0
+        child_max_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+        conn = sqlite3.connect(f"file:{out / 'results.sqlite'}?mode=ro", uri=True)
+        try:
+            n, distinct, done = conn.execute(
+                "SELECT COUNT(*), COUNT(DISTINCT point_index), SUM(status = 'done') "
+                "FROM points").fetchone()
+        finally:
+            conn.close()
+    quarter = max(1, len(samples) // 4)
+    first = max((s[1] for s in samples[:quarter]), default=0)
+    last = max((s[1] for s in samples[-quarter:]), default=0)
+    return {"points": POINTS, "jobs": jobs, "exit": proc.returncode, "stderr": err[-300:],
+            "wall_s": round(wall, 2), "points_per_s": round(POINTS / wall, 1),
+            "rows": n, "distinct_points": distinct, "done": done,
+            "peak_rss_tree_bytes": max((s[1] for s in samples), default=0),
+            "rss_first_quarter_bytes": first, "rss_last_quarter_bytes": last,
+            "largest_process_peak_rss_bytes": child_max_kib * 1024,
+            "rss_by_tenth_bytes": [max((s[1] for s in samples[k * len(samples) // 10:
+                                                                (k + 1) * len(samples) // 10]),
+                                       default=0) for k in range(10)],
+            "rss_samples": len(samples)}

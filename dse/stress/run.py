@@ -1,0 +1,111 @@
+"""Run the stress matrix and write ``reports/stress/README.md`` and ``stress.json``."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from .matrix import CATEGORIES, run_category
+
+__all__ = ["run_stress", "write_report"]
+
+
+def run_stress(categories=None, load: bool = True, progress=print) -> dict:
+    """Every category (or those named), then the 100,000-point load sweep unless ``load`` is off."""
+    out = {"categories": []}
+    for name in categories or CATEGORIES:
+        progress(f"stress: {name} ...")
+        out["categories"].append(run_category(name))
+    if load:
+        from .load import load_sweep_check
+        progress("stress: 100,000-point analytic sweep (--jobs 2) ...")
+        out["load_sweep"] = load_sweep_check()
+    out["broken"] = sum(c["broken"] for c in out["categories"]) + (
+        0 if not load or _load_ok(out["load_sweep"]) else 1)
+    return out
+
+
+def _load_ok(r: dict) -> bool:
+    return r["exit"] == 0 and r["rows"] == r["distinct_points"] == r["done"] == r["points"]
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.chmod(tmp, 0o644)        # mkstemp makes it private; a report is for everyone
+    os.replace(tmp, path)
+
+
+def _mib(b: int) -> str:
+    return f"{b / 2**20:,.0f} MiB"
+
+
+def markdown(res: dict) -> str:
+    lines = ["# Stress report", "",
+             "Written by `dse stress` (`python -m dse.stress`); how the cases and the bound are "
+             "chosen: [docs/stress.md](../../docs/stress.md).  *held*: a valid answer that "
+             "passed its checks, or, in `bad_input` and `too_large`, a clean one-line refusal "
+             "with exit status 2 (the expected outcome there); *refused*: a clean InputError "
+             "where an answer was possible; *broken*: a NaN, a range or bound violation, a "
+             "traceback or a wrong exit status.", "",
+             "| category | tried | held | refused | broken | wall s |",
+             "|---|---:|---:|---:|---:|---:|"]
+    for c in res["categories"]:
+        lines.append(f"| {c['category']} | {c['tried']} | {c['held']} | {c['refused']} | "
+                     f"{c['broken']} | {c['wall_s']} |")
+    lines += ["", f"**Broken cases: {res['broken']}.**", ""]
+    for c in res["categories"]:
+        for f in c["failures"]:
+            lines.append(f"- BROKEN {c['category']}: {f['case']}: {f['why']}")
+        for f in c["refusals"]:
+            lines.append(f"- refused ({c['category']}): {f['case']}: `{f['why']}`")
+    fp = next((c for c in res["categories"] if c["category"] == "fixed_point"), None)
+    if fp:
+        lines += ["", "## Fixed-point compositing error", "",
+                  "Max |pixel error| of the b-bit VCP (LUT words of the same b bits) against "
+                  "the exact float64 composite of the same LUT words, on a rod n voxels long "
+                  "seen along its length (every ray composites about n real samples); "
+                  "bound B(n, b) = (n - 1) u (1 + n u), u = 1/(2^b - 1).", "",
+                  "| bits | n | depth | samples/ray | tree error | sequential error | "
+                  "tree vs sequential | bound B | tree error / u |",
+                  "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in fp["table"]:
+            u = 1 / ((1 << r["bits"]) - 1)
+            lines.append(f"| {r['bits']} | {r['n']} | {r['depth']} | {r['max_samples']} | "
+                         f"{r['tree_vs_exact']:.3g} | {r['sequential_vs_exact']:.3g} | "
+                         f"{r['tree_vs_sequential']:.3g} | {r['bound']:.3g} | "
+                         f"{r['tree_vs_exact'] / u:.2f} |")
+    tl = next((c for c in res["categories"] if c["category"] == "too_large"), None)
+    if tl:
+        lines += ["", "## Requests too large for memory", "",
+                  "| request | exit | s | traced bytes before refusing | message |",
+                  "|---|---:|---:|---:|---|"]
+        for r in tl["cases"]:
+            msg = r["message"].replace("|", "\\|")
+            lines.append(f"| {r['case']} | {r['exit']} | {r['seconds']} | "
+                         f"{r['peak_traced_bytes']:,} | {msg} |")
+    ld = res.get("load_sweep")
+    if ld:
+        lines += ["", "## Load: 100,000-point analytic sweep", "",
+                  f"`dse sweep --jobs {ld['jobs']}` (100 x 100 x 10 grid, 64 x 48 screens): "
+                  f"exit {ld['exit']}, {ld['rows']:,} rows, {ld['distinct_points']:,} distinct "
+                  f"points, {ld['done']:,} done, in {ld['wall_s']} s "
+                  f"({ld['points_per_s']:,} points/s).", "",
+                  f"- peak summed RSS of the sweep process and its workers: "
+                  f"{_mib(ld['peak_rss_tree_bytes'])} (pages shared between processes are counted in each)",
+                  f"- largest single process peak RSS (getrusage RUSAGE_CHILDREN): "
+                  f"{_mib(ld['largest_process_peak_rss_bytes'])}",
+                  f"- summed RSS, first vs last quarter of the run: "
+                  f"{_mib(ld['rss_first_quarter_bytes'])} vs {_mib(ld['rss_last_quarter_bytes'])}",
+                  "- summed RSS by tenth of the run: "
+                  + ", ".join(_mib(b) for b in ld["rss_by_tenth_bytes"])]
+    return "\n".join(lines) + "\n"
+
+
+def write_report(res: dict, folder: Path) -> None:
+    _atomic_write(folder / "stress.json", json.dumps(res, indent=1, sort_keys=True) + "\n")
+    _atomic_write(folder / "README.md", markdown(res))
