@@ -172,15 +172,27 @@ def test_a_fifos_copies_read_as_one_in_scan_order():
     assert all(len(v) == 3 for v in run.all_fifos.values())
 
 
-@pytest.mark.parametrize("rdps", [1, 3])
-def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(rdps):
+@pytest.mark.parametrize("lanes,cycle_ns", [(3, 160), (3, 200), (2, 250)])
+def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(lanes, cycle_ns):
+    # 3 pipelines and 32-ray windows: the warm-ups must start in the frame's round-robin
+    # phase, or every window is off by the same amount (a bias the interval misses).
     from dse.api import ray_stream, resolve_geometry, run_tier
-    cfg = machine(pvm__count=3,
-                  rdp__count=rdps, rdp__pixel_test_ns=5, memory__cycle_ns=160,
-                  run__frames=2)
+    cfg = machine(pvm__count=lanes, memory__cycle_ns=cycle_ns)
     s = ray_stream(cfg, resolve_geometry(cfg, None))
     t = machine_timing(cfg)
     exact = run_tier("vector", t, s).frame_time_ps
-    samp = run_tier("sampled", t, s, seed=11)
-    assert samp.extra["rays_simulated"] < s.dispatched * 2
-    assert samp.ci_ps[0] <= exact <= samp.ci_ps[1]
+    for seed in (1, 2):
+        samp = run_tier("sampled", t, s, seed=seed)
+        assert samp.extra["rays_simulated"] < s.dispatched / 10
+        assert samp.ci_ps[0] <= exact <= samp.ci_ps[1]
+
+
+def test_the_sampled_tier_simulates_every_ray_with_several_rdps():
+    from dse.api import ray_stream, resolve_geometry, run_tier
+    cfg = machine(volume__n=64, screen__width=64, screen__height=64, pvm__count=2,
+                  rdp__count=2)
+    s = ray_stream(cfg, resolve_geometry(cfg, None))
+    t = machine_timing(cfg)
+    samp = run_tier("sampled", t, s, seed=1)
+    assert samp.frame_time_ps == run_tier("vector", t, s).frame_time_ps
+    assert "several RDPs" in samp.why

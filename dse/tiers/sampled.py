@@ -73,6 +73,15 @@ class SampledEstimate:
     drawn: int
 
 
+def _aligned(first_ray: int, timing: MachineTiming) -> int:
+    """The ray a warm-up starts at: with one RDP dealing rays to k pipelines in turn,
+    a multiple of k, so the pipelines take the piece's rays in the phase they take
+    them in the frame (their round-robin pattern is set by the frame's first rays)."""
+    if timing.lanes > 1 and timing.rdps == 1:
+        return first_ray - first_ray % timing.lanes
+    return first_ray
+
+
 def _pipeline_rays(timing: MachineTiming) -> int:
     """Rays the machine holds at most: FIFOs and unit places, of every pipeline."""
     lane = timing.fifo_depths[0] + sum(timing.fifo_depths[1:]) + sum(
@@ -122,8 +131,6 @@ class _Runner:
         self.rays += stream.dispatched
         sent, done = run.rdp.sent_ps, run.units[-1].done_ps
         start = timing.load_ps
-        if timing.rdps > 1:
-            return self._d_rdps(stream, pos, points, sent, done, start), run.last_read_ps
         out = []
         for p in points:
             m = int(np.searchsorted(pos, p))          # rays before position p
@@ -133,29 +140,6 @@ class _Runner:
             else:
                 out.append(start + p * self.test)
         return out, run.last_read_ps
-
-    def _d_rdps(self, stream, pos, points, sent, done, start) -> list[int]:
-        """D at ``points`` with one RDP per pipeline: every RDP must have tested its own
-        pixels before the point (pixel q of the piece is RDP (first_pixel + q) mod k's)."""
-        k = self.timing.rdps
-        first = (np.arange(k) - stream.first_pixel) % k       # each RDP's first position
-        mine = [np.flatnonzero((pos + stream.first_pixel) % k == r) for r in range(k)]
-        out = []
-        for p in points:
-            m = int(np.searchsorted(pos, p))
-            v = done[m - 1] if m else start
-            for r in range(k):
-                own = max(0, -(-(p - int(first[r])) // k))   # RDP r's pixels before p
-                j = int(np.searchsorted(pos[mine[r]], p)) if mine[r].size else 0
-                if j:
-                    ray = int(mine[r][j - 1])
-                    done_local = (int(pos[ray]) - int(first[r])) // k
-                    t = sent[ray] + (own - 1 - done_local) * self.test
-                else:
-                    t = start + own * self.test
-                v = max(v, t)
-            out.append(v)
-        return out
 
     def joint(self, t0: int, hb: int) -> int:
         """Time from the end of one frame's pixels to the end of the next frame's first hb.
@@ -220,7 +204,7 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
         """
         a, b = int(bounds[i]), int(bounds[i + 1])
         k = int(np.searchsorted(q, a))
-        a0 = int(q[k - warm]) if k > warm else 0
+        a0 = int(q[_aligned(k - warm, timing)]) if k > warm else 0
         lo, hi = np.searchsorted(q, [a0, b])
         sub = q[lo:hi] - a0
         gaps = np.diff(sub, prepend=-1)
@@ -257,7 +241,7 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
     flow = total
     if timing.frames > 1:
         # Frame f + 1's first windows run behind frame f's last rays, across the boundary.
-        t0 = int(q[max(d - warm, 0)])
+        t0 = int(q[_aligned(max(d - warm, 0), timing)])
         flow = total - head + runner.joint(t0, hb)
     return SampledEstimate(total, var, df, flow, read_offset, runner.rays, W, drawn + 1)
 
@@ -267,13 +251,18 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
     """Frame time estimate with a ``design.confidence`` interval from a sample of windows."""
     from scipy.special import stdtrit
     t_wall = time.perf_counter()
-    est = estimate_frame(timing, stream, rng, kernel, design)
+    # Several RDPs each set their own pipeline's rhythm from the frame's start, which a
+    # warm-up from empty does not recover (measured: biased by up to 0.6 %, intervals
+    # missing the exact frame): simulate every ray instead.
+    est = None if timing.rdps > 1 else estimate_frame(timing, stream, rng, kernel, design)
     if est is None:
         from ..machine.assemble import simulate_event
         r = simulate_event(timing, stream, kernel)
+        why = ("several RDPs: every ray simulated (a sample's warm-up does not recover "
+               "their pipelines' rhythm)" if timing.rdps > 1
+               else "the stream is too short to sample: every ray simulated")
         return replace(r, fidelity="sampled", ci_ps=(float(r.frame_time_ps),) * 2,
-                       error_bound_ps=None, wall_s=time.perf_counter() - t_wall,
-                       why="the stream is too short to sample: every ray simulated")
+                       error_bound_ps=None, wall_s=time.perf_counter() - t_wall, why=why)
     half = 0.0
     if est.var_ps2 > 0 and est.df > 0:
         half = float(stdtrit(est.df, 0.5 + design.confidence / 2)) * math.sqrt(est.var_ps2)
