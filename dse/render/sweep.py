@@ -22,7 +22,7 @@ TIMING_ONLY_KEYS = ("memory", "vmu.nodes", "vmu.split_banks", "rdp.pixel_test_ns
                     "rdp.ray_setup_ns", "lut.latency_ns", "lut.pipeline_stages",
                     "vcp.node_latency_ns", "vcp.node_pipeline_stages", "sp.pixel_ns",
                     "sp.frame_filter_ns", "sp.double_buffer", "fifo", "host", "run", "name",
-                    "description")
+                    "description", "pvm", "rdp.count", "rdp.dispatch")
 
 _lock = threading.Lock()
 _volumes: "OrderedDict[tuple, object]" = OrderedDict()

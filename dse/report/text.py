@@ -38,6 +38,12 @@ def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:
         f"bottleneck:          {r.bottleneck}",
         "utilisation:         " + ", ".join(f"{k} {v:.1%}" for k, v in j["utilization"].items()),
     ]
+    if j.get("memory_bytes") is not None:
+        cost = j.get("cost") or {}
+        parts = ", ".join(f"{k} {v:,}" for k, v in sorted(cost.items())
+                          if isinstance(v, (int, float)) and k != "memory_bytes")
+        lines.append(f"volume memory:       {j['memory_bytes']:,} bytes"
+                     f" ({j['memory_bytes'] / 2**20:,.0f} MiB)" + (f"; {parts}" if parts else ""))
     if r.load_ps:
         lines.append(f"volume load:         {fmt_time(j['load_s'])}")
     lines.append(f"wall time:           {r.wall_s:.3f} s")

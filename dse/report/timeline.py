@@ -92,7 +92,8 @@ class Window:
 def prefix_stream(stream: RayStream, start: int, stop: int) -> RayStream:
     """Rays ``start`` ... ``stop - 1`` of ``stream`` as a stream of their own."""
     gaps = np.asarray(stream.gaps[start:stop], dtype=np.int64)
-    return RayStream(pixels=int(gaps.sum()), gaps=gaps, trailing=0)
+    cycles = None if stream.pvm_cycles is None else np.asarray(stream.pvm_cycles[start:stop])
+    return RayStream(pixels=int(gaps.sum()), gaps=gaps, trailing=0, pvm_cycles=cycles)
 
 
 def trace_window(timing: MachineTiming, stream: RayStream, first: int, count: int,
