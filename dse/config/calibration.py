@@ -11,7 +11,6 @@ when the problem is built (``dse.calibrate.problem``), before any sampling.
 
 from __future__ import annotations
 
-import difflib
 import itertools
 import os
 import typing
@@ -22,8 +21,8 @@ from typing import Any, Literal, Optional, Union
 from pydantic import Field, field_validator, model_validator
 
 from ..errors import InputError
-from .base import Node, Rule, _node_classes, validate
-from .machine import MachineConfig
+from .base import Node, Rule, validate
+from .keys import machine_leaf, machine_leaves, unknown_key_rule
 from .scene import SceneConfig
 
 __all__ = ["CalibrationConfig", "PriorCfg", "ObservationCfg", "PredictCfg", "PredictPoint",
@@ -48,34 +47,6 @@ Scalar = Union[bool, int, float, str, None]
 
 # --- machine keys ---------------------------------------------------------------------------
 
-def machine_leaf(path: str) -> Any:
-    """The annotation of the machine config leaf at dotted ``path``, or None if there is none."""
-    cls: type[Node] = MachineConfig
-    parts = path.split(".")
-    for depth, part in enumerate(parts):
-        field = cls.model_fields.get(part)
-        if field is None:
-            return None
-        nodes = _node_classes(field.annotation)
-        if depth == len(parts) - 1:
-            return None if nodes else field.annotation
-        if not nodes:
-            return None
-        cls = nodes[0]
-    return None
-
-
-def _leaves(cls: type[Node] = MachineConfig, prefix: str = "") -> list[str]:
-    out: list[str] = []
-    for name, field in cls.model_fields.items():
-        nodes = _node_classes(field.annotation)
-        if nodes:
-            out.extend(_leaves(nodes[0], f"{prefix}{name}."))
-        else:
-            out.append(prefix + name)
-    return out
-
-
 def _is_float(annotation: Any) -> bool:
     if annotation is float:
         return True
@@ -85,19 +56,13 @@ def _is_float(annotation: Any) -> bool:
 
 def float_leaves() -> list[str]:
     """The machine keys a calibration can sample: every float leaf (``memory.cycle_ns``, ...)."""
-    return [k for k in _leaves() if _is_float(machine_leaf(k))]
-
-
-def _unknown_key(key: str, candidates: list[str]) -> str:
-    close = difflib.get_close_matches(key, candidates, n=3, cutoff=0.6)
-    hint = f"; did you mean {', '.join(close)}?" if close else ""
-    return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
+    return [k for k in machine_leaves() if _is_float(machine_leaf(k))]
 
 
 def _check_set_keys(where: str, overrides: dict) -> None:
     for key in overrides:
         if machine_leaf(key) is None:
-            raise Rule(f"{where}.{key}", None, _unknown_key(key, _leaves()))
+            raise Rule(f"{where}.{key}", None, unknown_key_rule(key))
 
 
 # --- parameters -----------------------------------------------------------------------------
@@ -385,7 +350,7 @@ class CalibrationConfig(Node):
         for key in self.parameters:
             ann = machine_leaf(key)
             if ann is None:
-                raise Rule(f"parameters.{key}", None, _unknown_key(key, floats))
+                raise Rule(f"parameters.{key}", None, unknown_key_rule(key, floats))
             if not _is_float(ann):
                 raise Rule(f"parameters.{key}", None, "is not a continuous (float) key; a "
                            "calibration samples float keys only, e.g. " + ", ".join(floats[:4]))

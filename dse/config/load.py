@@ -6,8 +6,6 @@ import copy
 from pathlib import Path
 from typing import Any, Iterable
 
-import yaml
-
 from ..errors import InputError
 from .base import Node, validate
 from .machine import MachineConfig

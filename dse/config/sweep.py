@@ -9,14 +9,12 @@ expanded, before anything runs.  ``docs/sweeps.md`` documents every key.
 
 from __future__ import annotations
 
-import difflib
-import typing
 from typing import Annotated, Any, Literal, Optional, Union
 
 from pydantic import Discriminator, Field, Tag, model_validator
 
-from .base import Node, Rule, _node_classes
-from .machine import MachineConfig
+from .base import Node, Rule
+from .keys import leaf_kind, machine_leaf, machine_leaves, unknown_key_rule
 
 __all__ = ["SweepConfig", "RangeAxis", "SWEEP_SCHEMA_VERSION", "DESIGNS", "SAMPLED_DESIGNS",
            "OUTPUTS", "MAX_POINTS", "machine_leaf", "leaf_kind", "machine_leaves"]
@@ -30,58 +28,6 @@ OUTPUTS = ("timing", "image", "image_error")
 MAX_POINTS = 10_000_000
 
 Scalar = Union[bool, int, float, str, None]
-
-
-def machine_leaf(path: str) -> Any:
-    """The annotation of the machine config leaf at dotted ``path``, or None if there is none."""
-    cls: type[Node] = MachineConfig
-    parts = path.split(".")
-    for depth, part in enumerate(parts):
-        field = cls.model_fields.get(part)
-        if field is None:
-            return None
-        nodes = _node_classes(field.annotation)
-        if depth == len(parts) - 1:
-            return None if nodes else field.annotation
-        if not nodes:
-            return None
-        cls = nodes[0]
-    return None
-
-
-def machine_leaves() -> list[str]:
-    """Every leaf key of the machine config, dotted (``memory.cycle_ns``, ...)."""
-    out: list[str] = []
-
-    def walk(cls: type[Node], prefix: str) -> None:
-        for name, field in cls.model_fields.items():
-            nodes = _node_classes(field.annotation)
-            if nodes:
-                walk(nodes[0], f"{prefix}{name}.")
-            else:
-                out.append(prefix + name)
-    walk(MachineConfig, "")
-    return out
-
-
-def leaf_kind(annotation: Any) -> str:
-    """'int', 'float', 'bool', 'str' or 'choice' (a Literal) for a leaf annotation."""
-    args = [a for a in typing.get_args(annotation) if a is not type(None)]
-    if typing.get_origin(annotation) is Literal:
-        return "choice"
-    if typing.get_origin(annotation) is Union and len(args) == 1:
-        return leaf_kind(args[0])
-    for kind, typ in (("bool", bool), ("int", int), ("float", float), ("str", str)):
-        if annotation is typ:
-            return kind
-    return "other"
-
-
-def unknown_key_rule(key: str) -> str:
-    """The message for a key that is not a machine config leaf, with the closest matches."""
-    close = difflib.get_close_matches(key, machine_leaves(), n=3, cutoff=0.6)
-    hint = f"; did you mean {', '.join(close)}?" if close else ""
-    return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
 
 
 class RangeAxis(Node):

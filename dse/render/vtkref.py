@@ -27,7 +27,7 @@ def _vtk():
         # Without this VTK first tries X and prints a warning before falling back to EGL.
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401  (registers the mappers)
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (registers the OpenGL back end)
     import vtk
     return vtk
 

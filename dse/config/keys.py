@@ -1,0 +1,69 @@
+"""Dotted keys of the machine config: which exist, their kinds, and a helpful refusal.
+
+Shared by every file type that names machine keys (sweeps, calibrations).
+"""
+
+from __future__ import annotations
+
+import difflib
+import typing
+from typing import Any, Literal, Union
+
+from .base import Node, _node_classes
+from .machine import MachineConfig
+
+__all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "unknown_key_rule"]
+
+
+def machine_leaf(path: str) -> Any:
+    """The annotation of the machine config leaf at dotted ``path``, or None if there is none."""
+    cls: type[Node] = MachineConfig
+    parts = path.split(".")
+    for depth, part in enumerate(parts):
+        field = cls.model_fields.get(part)
+        if field is None:
+            return None
+        nodes = _node_classes(field.annotation)
+        if depth == len(parts) - 1:
+            return None if nodes else field.annotation
+        if not nodes:
+            return None
+        cls = nodes[0]
+    return None
+
+
+def machine_leaves() -> list[str]:
+    """Every leaf key of the machine config, dotted (``memory.cycle_ns``, ...)."""
+    out: list[str] = []
+
+    def walk(cls: type[Node], prefix: str) -> None:
+        for name, field in cls.model_fields.items():
+            nodes = _node_classes(field.annotation)
+            if nodes:
+                walk(nodes[0], f"{prefix}{name}.")
+            else:
+                out.append(prefix + name)
+    walk(MachineConfig, "")
+    return out
+
+
+def leaf_kind(annotation: Any) -> str:
+    """'int', 'float', 'bool', 'str' or 'choice' (a Literal) for a leaf annotation."""
+    args = [a for a in typing.get_args(annotation) if a is not type(None)]
+    if typing.get_origin(annotation) is Literal:
+        return "choice"
+    if typing.get_origin(annotation) is Union and len(args) == 1:
+        return leaf_kind(args[0])
+    for kind, typ in (("bool", bool), ("int", int), ("float", float), ("str", str)):
+        if annotation is typ:
+            return kind
+    return "other"
+
+
+def unknown_key_rule(key: str, candidates: list[str] | None = None) -> str:
+    """The message for a key that is not a machine config leaf, with the closest matches
+    (among ``candidates``, default every leaf)."""
+    close = difflib.get_close_matches(key, candidates if candidates is not None
+                                      else machine_leaves(), n=3, cutoff=0.6)
+    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
