@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit, prange
 
 __all__ = ["pixel_ray", "slab", "pixel_rays_kernel", "slab_kernel", "mask_kernel",
-           "setup_kernel"]
+           "setup_kernel", "mask_kernel_serial", "setup_kernel_serial"]
 
 
 @njit(cache=True, inline="always")
@@ -77,8 +77,7 @@ def slab_kernel(origins, dirs, hi, t_near, t_far):
         t_far[k] = tf
 
 
-@njit(cache=True, parallel=True)
-def mask_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, keep):
+def _mask(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, keep):
     """keep[k] for every pixel k of rows q0 ... q1-1: does its ray meet the closed box?"""
     for qi in prange(q1 - q0):
         o = np.empty(3)
@@ -89,8 +88,7 @@ def mask_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, 
             keep[qi * width + c] = tf > 0.0 and tf >= (tn if tn > 0.0 else 0.0)
 
 
-@njit(cache=True, parallel=True)
-def setup_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, slot,
+def _setup(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, slot,
                  origin, direction, t_near, t_far, axis, sign, entry, step, delta_d):
     """Everything the RDP computes for each dispatched pixel k, written at ``slot[k]``
     (pixels with slot -1 are skipped).  Principal axis: largest |d_a|, ties to the lower axis.
@@ -124,3 +122,12 @@ def setup_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale,
             step[j, 0] = d[b] / d[a]
             step[j, 1] = d[cc] / d[a]
             delta_d[j] = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / abs(d[a])
+
+
+# The set-up is compiled twice from the same source: threaded for a whole screen, and
+# serial for a band of rows, whose caller (the renderer) already runs bands in parallel
+# and would otherwise have two thread pools fight over two cores.
+mask_kernel = njit(cache=True, parallel=True)(_mask)
+setup_kernel = njit(cache=True, parallel=True)(_setup)
+mask_kernel_serial = njit(cache=True, nogil=True)(_mask)      # callers may run bands in threads
+setup_kernel_serial = njit(cache=True, nogil=True)(_setup)

@@ -45,15 +45,26 @@ def _cam_args(camera: Camera):
             camera.parallel_scale)
 
 
+#: Below this many pixels a set-up runs in one thread (threads cost more than they save).
+THREADED_MIN_PIXELS = 1 << 17
+
+
+def _threaded(rows: slice | None, pixels: int) -> bool:
+    """Threaded kernels for a whole large screen; serial for bands (their caller runs
+    bands in parallel) and for small screens."""
+    return rows is None and pixels >= THREADED_MIN_PIXELS
+
+
 def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
                   rows: slice | None = None) -> np.ndarray:
     """Boolean (rows, width) mask of the pixels whose rays the RDP dispatches."""
-    from .kernels import mask_kernel
+    from .kernels import mask_kernel, mask_kernel_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = np.ones(max(q1 - q0, 0) * width, dtype=np.bool_)
     if culling:
         hi = np.asarray(dims, dtype=np.float64) - 1.0
-        mask_kernel(width, height, q0, q1, *_cam_args(camera), hi, keep)
+        kernel = mask_kernel if _threaded(rows, keep.size) else mask_kernel_serial
+        kernel(width, height, q0, q1, *_cam_args(camera), hi, keep)
     return keep.reshape(max(q1 - q0, 0), width)
 
 
@@ -130,7 +141,7 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
 
     ``rows`` restricts it to a band of screen rows (pixel indices stay whole-screen ones).
     """
-    from .kernels import setup_kernel
+    from .kernels import setup_kernel, setup_kernel_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = dispatch_mask(camera, width, height, dims, culling, slice(q0, q1)).reshape(-1)
     idx = np.flatnonzero(keep)
@@ -142,7 +153,8 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
     axis, sign = np.empty(r, dtype=np.int8), np.empty(r, dtype=np.int8)
     entry, step = np.empty((r, 2)), np.empty((r, 2))
     hi = np.asarray(dims, dtype=np.float64) - 1.0
-    setup_kernel(width, height, q0, q1, *_cam_args(camera), hi, slot, origin, direction,
+    kernel = setup_kernel if _threaded(rows, keep.size) else setup_kernel_serial
+    kernel(width, height, q0, q1, *_cam_args(camera), hi, slot, origin, direction,
                  t_near, t_far, axis, sign, entry, step, delta_d)
     return RaySetup(width=width, height=height, pixel=idx + q0 * width, origin=origin,
                     direction=direction, axis=axis, sign=sign, entry=entry, step=step,

@@ -261,11 +261,11 @@ class MachineEmulator:
         tree = self.tree_order()
         bands = [slice(q, min(q + BAND_ROWS, h)) for q in range(0, h, BAND_ROWS)]
         if self.threads > 1 and len(bands) > 1:
-            # This thread sets up one band after another (numpy: keeping it in one thread
-            # spares the threads a fight over the GIL) while the pool runs the datapath
-            # of the bands already set up (the kernels release the GIL).
+            # Each task sets up its band (the serial set-up kernels release the GIL) and
+            # runs its datapath (so do the datapath kernels), so both cores stay busy.
             with ThreadPoolExecutor(max_workers=self.threads) as pool:
-                futures = [pool.submit(self._run, self._prepare(cam, b, tree)) for b in bands]
+                futures = [pool.submit(lambda b=b: self._run(self._prepare(cam, b, tree)))
+                           for b in bands]
                 parts = [f.result() for f in futures]
         else:
             parts = [self._run(self._prepare(cam, b, tree)) for b in bands]
