@@ -116,40 +116,10 @@ def test_hostile_files_exit_2_via_the_cli(tmp_path, capsys, text, command):
 
 # ---------------------------------------------------------------- hostile volume files
 
-def _grid(data, name="density"):
-    import pyvista as pv
-    g = pv.ImageData(dimensions=data.shape)
-    g.point_data[name] = data.ravel(order="F")
-    return g
-
-
-def _nrrd(path, sizes, kind, payload: bytes):
-    head = f"NRRD0004\ntype: {kind}\ndimension: 3\nsizes: {sizes}\nencoding: raw\n\n"
-    path.write_bytes(head.encode() + payload)
-
-
 def _bad_files(tmp):
-    ramp = (np.arange(6 * 5 * 4) % 256).astype(np.uint8).reshape(6, 5, 4)
-    _grid(ramp).save(str(tmp / "ok.vti"))
-    full = (tmp / "ok.vti").read_bytes()
-    (tmp / "truncated.vti").write_bytes(full[: len(full) // 2])
-    (tmp / "empty.vti").write_bytes(b"")
-    (tmp / "garbage.nrrd").write_bytes(bytes(range(256)) * 8)
-    _nrrd(tmp / "short.nrrd", "10 10 10", "uint8", bytes(500))           # dims > data
-    _nrrd(tmp / "wrongtype.nrrd", "6 5 4", "double", bytes(120))         # 120 bytes, 120 doubles?
-    nan = ramp.astype(np.float32)
-    nan[1, 2, 3] = np.nan
-    _grid(nan).save(str(tmp / "nan.vti"))
-    inf = ramp.astype(np.float64)
-    inf[0, 0, 0] = -np.inf
-    _grid(inf).save(str(tmp / "inf.vti"))
-    _grid(ramp[:, :, :1].copy()).save(str(tmp / "image2d.vti"))
-    vec = _grid(ramp)
-    vec.point_data["v"] = np.zeros((ramp.size, 3))
-    vec.save(str(tmp / "twoarrays.vti"))
-    (tmp / "folder.vti").mkdir()
-    return ["truncated.vti", "empty.vti", "garbage.nrrd", "short.nrrd", "wrongtype.nrrd",
-            "nan.vti", "inf.vti", "image2d.vti", "twoarrays.vti", "folder.vti", "missing.vti"]
+    """The hostile volume files of the stress matrix (one set, shared with ``dse stress``)."""
+    from dse.stress.volumes import hostile_volume_files
+    return hostile_volume_files(tmp)
 
 
 def test_hostile_volume_files_exit_2_and_write_nothing(tmp_path, capsys):
