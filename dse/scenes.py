@@ -12,7 +12,8 @@ from .config.scene import SceneConfig
 from .errors import InputError
 from .geometry.camera import Camera, camera_from_config
 
-__all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "STANDARD_VIEW"]
+__all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "check_volume_fits",
+           "STANDARD_VIEW"]
 
 #: The standard view (used when no scene is given): the whole n^3 volume seen
 #: obliquely from eye = centre + 3.2 n * normalize(1, -0.75, 0.5), z up,
@@ -62,15 +63,19 @@ def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
     return dims
 
 
-def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(scene)",
-                   base_dir: Path | None = None) -> SceneGeometry:
-    """The scene's camera and volume box, checked against the machine's volume memory."""
-    dims = _dims_of(scene, source, base_dir)
-    n = machine.volume.n
+def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
+    """A scene volume larger than the machine's volume memory (``volume.n``) is an input error."""
     if max(dims) > n:
         axis = "xyz"[int(np.argmax(dims))]
         raise InputError(f"the scene's volume is {dims[0]}x{dims[1]}x{dims[2]} voxels, larger "
                          f"than the machine's volume memory (volume.n = {n}) along {axis}",
                          source=source, key="volume", value=list(dims),
                          fix="use a machine with a larger volume.n or a smaller volume")
+
+
+def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(scene)",
+                   base_dir: Path | None = None) -> SceneGeometry:
+    """The scene's camera and volume box, checked against the machine's volume memory."""
+    dims = _dims_of(scene, source, base_dir)
+    check_volume_fits(dims, machine.volume.n, source)
     return SceneGeometry(name=scene.name, camera=camera_from_config(scene.camera), dims=dims)

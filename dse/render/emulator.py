@@ -29,10 +29,10 @@ import numpy as np
 
 from ..config.machine import MachineConfig
 from ..config.scene import SceneConfig
-from ..errors import InputError
 from ..geometry.camera import Camera, camera_from_config
 from ..geometry.raysetup import setup_rays
 from ..machine.timing import vcp_depth
+from ..scenes import check_volume_fits
 from .fixedpoint import quantize, word_scale
 from .image import RenderImage
 from .masks import apply_masks
@@ -90,13 +90,7 @@ def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
     this computer's memory (checked before anything is allocated), is an input error."""
     from .budget import check_image_memory
     check_image_memory(cfg.screen.width, cfg.screen.height, "screen")
-    n = cfg.volume.n
-    if max(dims) > n:
-        axis = "xyz"[int(np.argmax(dims))]
-        raise InputError(f"the scene's volume is {dims[0]}x{dims[1]}x{dims[2]} voxels, larger "
-                         f"than the machine's volume memory (volume.n = {n}) along {axis}",
-                         source=source, key="volume", value=list(dims),
-                         fix="use a machine with a larger volume.n or a smaller volume")
+    check_volume_fits(dims, cfg.volume.n, source)
 
 
 def _threads() -> int:
