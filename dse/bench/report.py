@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import io
 import json
-import os
-import tempfile
 from pathlib import Path
+
+from ..io.atomic import atomic_write
 
 __all__ = ["bench_markdown", "runtime_error_png", "write_report", "REPORT_FILES"]
 
@@ -168,21 +168,6 @@ def runtime_error_png(r: dict) -> bytes:
     return buf.getvalue()
 
 
-def _atomic_write(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)     # mkstemp makes it private; a report is not
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _plain(obj):
     """numpy scalars as plain numbers (json's fallback)."""
     if hasattr(obj, "item"):
@@ -198,5 +183,5 @@ def write_report(out_dir: Path, r: dict) -> list[Path]:
     png = runtime_error_png(r)
     paths = [out_dir / name for name in REPORT_FILES]
     for path, data in zip(paths, (md, js, png)):
-        _atomic_write(path, data)
+        atomic_write(path, data)
     return paths

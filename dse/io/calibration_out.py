@@ -27,33 +27,19 @@ from __future__ import annotations
 
 import io
 import json
-import os
-import tempfile
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import InputError
+from .atomic import atomic_write
 
 __all__ = ["write_calibration", "npz_bytes", "atomic_write", "OUTPUT_FILES"]
 
 OUTPUT_FILES = ("chain.npz", "diagnostics.json", "trace.png", "run.json", "summary.json",
                 "summary.md", "corner.png", "predictive.json", "predictive.png")
 _EPOCH = (1980, 1, 1, 0, 0, 0)
-
-
-def atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.chmod(tmp, 0o644)   # mkstemp makes it private; results are ordinary files
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:

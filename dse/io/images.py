@@ -13,26 +13,16 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import InputError
+from .atomic import atomic_path
 
 __all__ = ["write_exr", "write_png", "read_image", "compare_images", "ImageError",
            "error_map", "write_image"]
-
-
-def _read_umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-_UMASK = _read_umask()
 
 
 def _oiio():
@@ -47,17 +37,10 @@ def _atomic_write(buf, path: Path, fmt) -> None:
     if not folder.is_dir():
         raise InputError("the output folder does not exist", source="command line",
                          value=str(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=folder)
-    os.close(fd)
-    try:
-        os.chmod(tmp, 0o666 & ~_UMASK)       # mkstemp makes 0600; give the usual mode
-        if not buf.write(tmp, fmt):
+    with atomic_path(path, suffix=path.suffix) as tmp:
+        if not buf.write(str(tmp), fmt):
             raise InputError(f"cannot write the image: {buf.geterror() or oiio.geterror()}",
                              source="command line", value=str(path))
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def _buf(rgb: np.ndarray):

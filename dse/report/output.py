@@ -8,11 +8,10 @@ extension), so the folder always matches the document.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 from ..errors import InputError
+from ..io.atomic import atomic_write
 from .doc import Document
 from .html import to_html
 from .markdown import FIGURE_DIR, to_markdown
@@ -20,25 +19,6 @@ from .markdown import FIGURE_DIR, to_markdown
 __all__ = ["atomic_write", "write_report"]
 
 _FIGURE_SUFFIXES = (".png", ".svg")
-
-
-def atomic_write(path: Path, data: bytes | str) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    raw = data.encode("utf-8") if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(raw)
-        # mkstemp makes the file private (0600); give it the usual permissions.
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _prepare(out_dir: Path) -> None:

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 
+from ..io.atomic import atomic_write
 from .matrix import CATEGORIES, run_category
 
 __all__ = ["run_stress", "write_report"]
@@ -29,15 +28,6 @@ def run_stress(categories=None, load: bool = True, progress=print) -> dict:
 
 def _load_ok(r: dict) -> bool:
     return r["exit"] == 0 and r["rows"] == r["distinct_points"] == r["done"] == r["points"]
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.chmod(tmp, 0o644)        # mkstemp makes it private; a report is for everyone
-    os.replace(tmp, path)
 
 
 def _mib(b: int) -> str:
@@ -107,5 +97,5 @@ def markdown(res: dict) -> str:
 
 
 def write_report(res: dict, folder: Path) -> None:
-    _atomic_write(folder / "stress.json", json.dumps(res, indent=1, sort_keys=True) + "\n")
-    _atomic_write(folder / "README.md", markdown(res))
+    atomic_write(folder / "stress.json", json.dumps(res, indent=1, sort_keys=True) + "\n")
+    atomic_write(folder / "README.md", markdown(res))

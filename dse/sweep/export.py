@@ -14,11 +14,10 @@ from __future__ import annotations
 import csv
 import importlib.util
 import json
-import os
-import tempfile
 from pathlib import Path
 
 from ..errors import InputError
+from ..io.atomic import atomic_path
 from .store import FIXED_COLUMNS, Store
 
 __all__ = ["export_columns", "export_csv", "export_parquet", "HEAD", "TAIL"]
@@ -36,33 +35,24 @@ def export_columns(store: Store) -> list[str]:
     return [*HEAD, *values, *rest, *TAIL]
 
 
-def _atomic_target(path: Path):
-    path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
+def _check_folder(path: Path) -> None:
+    folder = Path(path).parent if str(Path(path).parent) else Path(".")
     if not folder.is_dir():
         raise InputError("folder does not exist", source=str(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    os.close(fd)
-    return Path(tmp)
 
 
 def export_csv(store: Store, path: Path) -> int:
     """Write every row to ``path`` as CSV; returns the number of rows."""
     cols = export_columns(store)
-    tmp = _atomic_target(path)
+    _check_folder(path)
     n = 0
-    try:
-        with open(tmp, "w", newline="", encoding="utf-8") as fh:
-            w = csv.writer(fh)
-            w.writerow(cols)
-            for row in store.rows(cols):
-                w.writerow("" if v is None else repr(v) if isinstance(v, float) else v
-                           for v in row)
-                n += 1
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(cols)
+        for row in store.rows(cols):
+            w.writerow("" if v is None else repr(v) if isinstance(v, float) else v
+                       for v in row)
+            n += 1
     return n
 
 
@@ -79,13 +69,9 @@ def export_parquet(store: Store, path: Path) -> int:
         for c, v in zip(cols, row):
             data[c].append(v)
     table = pa.table({c: _column(v) for c, v in data.items()})
-    tmp = _atomic_target(path)
-    try:
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    _check_folder(path)
+    with atomic_path(path) as tmp:
+        pq.write_table(table, str(tmp))
     return table.num_rows
 
 
