@@ -37,6 +37,9 @@ def _atomic_write(buf, path: Path, fmt) -> None:
     if not folder.is_dir():
         raise InputError("the output folder does not exist", source="command line",
                          value=str(path))
+    # OpenImageIO stamps the write time into the file unless DateTime is set (to empty):
+    # the same image must give the same bytes.
+    buf.specmod().attribute("DateTime", "")
     with atomic_path(path, suffix=path.suffix) as tmp:
         if not buf.write(str(tmp), fmt):
             raise InputError(f"cannot write the image: {buf.geterror() or oiio.geterror()}",
