@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["pixel_ray", "slab", "pixel_rays_kernel", "slab_kernel", "mask_kernel",
+__all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "pixel_rays_kernel", "slab_kernel", "mask_kernel",
            "setup_kernel", "mask_kernel_serial", "setup_kernel_serial"]
 
 
@@ -77,6 +77,32 @@ def slab_kernel(origins, dirs, hi, t_near, t_far):
         t_far[k] = tf
 
 
+@njit(cache=True, inline="always")
+def ray_dispatched(o, d, hi):
+    """Whether the RDP dispatches the ray o + t d: it meets the closed box [0, hi] in front
+    of the eye (t_far > 0 and t_far >= max(t_near, 0)).  Returns (dispatched, t_near, t_far)."""
+    tn, tf = slab(o, d, hi)
+    return tf > 0.0 and tf >= (tn if tn > 0.0 else 0.0), tn, tf
+
+
+@njit(cache=True, inline="always")
+def ray_params(o, d):
+    """What the RDP tells a ray's VMU nodes: (axis, sign, entry_b, entry_c, step_b, step_c,
+    delta_d).  Principal axis: largest |d_a|, ties to the lower axis; (b, c) are the other
+    two axes in increasing order; entry is the ray's in-plane position on plane 0."""
+    a = 0
+    if abs(d[1]) > abs(d[a]):
+        a = 1
+    if abs(d[2]) > abs(d[a]):
+        a = 2
+    b = 1 if a == 0 else 0
+    cc = 1 if a == 2 else 2
+    t0 = (0.0 - o[a]) / d[a]
+    sg = 1 if d[a] > 0.0 else -1
+    dd = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / abs(d[a])
+    return (a, sg, o[b] + t0 * d[b], o[cc] + t0 * d[cc], d[b] / d[a], d[cc] / d[a], dd)
+
+
 def _mask(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, keep):
     """keep[k] for every pixel k of rows q0 ... q1-1: does its ray meet the closed box?"""
     for qi in prange(q1 - q0):
@@ -84,8 +110,7 @@ def _mask(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, ke
         d = np.empty(3)
         for c in range(width):
             pixel_ray(c, q0 + qi, width, height, eye, f, r, u, tan_half, parallel, scale, o, d)
-            tn, tf = slab(o, d, hi)
-            keep[qi * width + c] = tf > 0.0 and tf >= (tn if tn > 0.0 else 0.0)
+            keep[qi * width + c] = ray_dispatched(o, d, hi)[0]
 
 
 def _setup(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, slot,
@@ -102,26 +127,19 @@ def _setup(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, s
                 continue
             pixel_ray(c, q0 + qi, width, height, eye, f, r, u, tan_half, parallel, scale, o, d)
             tn, tf = slab(o, d, hi)
-            a = 0
-            if abs(d[1]) > abs(d[a]):
-                a = 1
-            if abs(d[2]) > abs(d[a]):
-                a = 2
-            b = 1 if a == 0 else 0
-            cc = 1 if a == 2 else 2
-            t0 = (0.0 - o[a]) / d[a]
+            a, sg, eb, ec, sb, sc, dd = ray_params(o, d)
             for m in range(3):
                 origin[j, m] = o[m]
                 direction[j, m] = d[m]
             t_near[j] = tn
             t_far[j] = tf
             axis[j] = a
-            sign[j] = 1 if d[a] > 0.0 else -1
-            entry[j, 0] = o[b] + t0 * d[b]
-            entry[j, 1] = o[cc] + t0 * d[cc]
-            step[j, 0] = d[b] / d[a]
-            step[j, 1] = d[cc] / d[a]
-            delta_d[j] = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / abs(d[a])
+            sign[j] = sg
+            entry[j, 0] = eb
+            entry[j, 1] = ec
+            step[j, 0] = sb
+            step[j, 1] = sc
+            delta_d[j] = dd
 
 
 # The set-up is compiled twice from the same source: threaded for a whole screen, and

@@ -28,8 +28,7 @@ import numpy as np
 from .camera import Camera
 
 __all__ = ["RaySetup", "principal_axis", "dispatch_mask", "screen_mask", "count_dispatched",
-           "setup_rays",
-           "IN_PLANE_AXES"]
+           "setup_rays", "camera_args", "IN_PLANE_AXES"]
 
 #: In-plane axes (b, c) for each principal axis a.
 IN_PLANE_AXES = ((1, 2), (0, 2), (0, 1))
@@ -40,7 +39,9 @@ def principal_axis(dirs: np.ndarray) -> np.ndarray:
     return np.argmax(np.abs(dirs), axis=-1).astype(np.int8)
 
 
-def _cam_args(camera: Camera):
+def camera_args(camera: Camera) -> tuple:
+    """The camera as the set-up kernels take it: (eye, f, r, u, tan_half_fov, parallel,
+    parallel_scale)."""
     return (camera.eye, camera.f, camera.r, camera.u, camera.tan_half_fov, camera.parallel,
             camera.parallel_scale)
 
@@ -64,7 +65,7 @@ def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool =
     if culling:
         hi = np.asarray(dims, dtype=np.float64) - 1.0
         kernel = mask_kernel if _threaded(rows, keep.size) else mask_kernel_serial
-        kernel(width, height, q0, q1, *_cam_args(camera), hi, keep)
+        kernel(width, height, q0, q1, *camera_args(camera), hi, keep)
     return keep.reshape(max(q1 - q0, 0), width)
 
 
@@ -154,7 +155,7 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
     entry, step = np.empty((r, 2)), np.empty((r, 2))
     hi = np.asarray(dims, dtype=np.float64) - 1.0
     kernel = setup_kernel if _threaded(rows, keep.size) else setup_kernel_serial
-    kernel(width, height, q0, q1, *_cam_args(camera), hi, slot, origin, direction,
+    kernel(width, height, q0, q1, *camera_args(camera), hi, slot, origin, direction,
                  t_near, t_far, axis, sign, entry, step, delta_d)
     return RaySetup(width=width, height=height, pixel=idx + q0 * width, origin=origin,
                     direction=direction, axis=axis, sign=sign, entry=entry, step=step,

@@ -30,7 +30,7 @@ import numpy as np
 from ..config.machine import MachineConfig
 from ..config.scene import SceneConfig
 from ..geometry.camera import Camera, camera_from_config
-from ..geometry.raysetup import setup_rays
+from ..geometry.raysetup import camera_args, setup_rays
 from ..machine.timing import vcp_depth
 from ..scenes import check_volume_fits
 from .fixedpoint import quantize, word_scale
@@ -132,8 +132,8 @@ class MachineEmulator:
         self.c_ok = np.ones(256, dtype=bool) if not t.premultiplied else t.zero_color.copy()
         self.null_v = t.null_alpha & self.c_ok
         self._levels = self._level_tables(t)
-        # The level tables' K as (levels, channel, value), for the fast kernel's lookups.
-        self._lev_k = np.ascontiguousarray(self._levels[3].transpose(0, 2, 1))
+        # Colour as (channel, value), for the fused kernel.
+        self._color_t = np.ascontiguousarray(t.color.T)
         # Fine grid of Delta-d for the exact mode's fast path (see kernels.machine_rays).
         self.fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
         self.fine_a = np.ascontiguousarray(t.transparency[None, :] ** self.fine_dd[:, None])
@@ -180,7 +180,7 @@ class MachineEmulator:
 
     def _prepare(self, cam: Camera, rows: slice, tree: bool):
         """The RDP set-up of one band of screen rows, as the kernel's arguments."""
-        from .kernels import machine_rays, machine_rays_fast
+        from .kernels import machine_rays
 
         cfg, t = self.cfg, self.tables
         w, h = cfg.screen.width, cfg.screen.height
@@ -215,21 +215,14 @@ class MachineEmulator:
         dims = np.asarray(self.volume.dims, dtype=np.int64)
         rays = (*rays[1:], level)
         interp = INTERP_CODES[cfg.vmu.interpolation]
-        if self._fast(tree):
-            args = (self.banks[0], self.banks[1], self.banks[2], self.skips[0], self.skips[1],
-                    self.skips[2], dims, n, *rays, interp, t.premultiplied, t.color,
-                    self.null_v, t.zero_is_null, self._lev_k, lev_aq, self.fine_dd,
-                    self.fine_a, self.log_t0, *out)
-            kernel = machine_rays_fast
-        else:
-            args = (self.banks[0], self.banks[1], self.banks[2], dims, n, *rays, interp,
-                    t.difference, t.premultiplied, t.color, self.log_t, t.null_alpha,
-                    self.c_ok, t.zero_is_null, lev_dd, lev_a, lev_kq, lev_aq,
-                    word_scale(cfg.lut.output_bits), word_scale(cfg.vcp.datapath_bits),
-                    arity, arity ** depth, pow_a, tree,
-                    (1.0 - ert) if ert is not None else -1.0,
-                    float(ess) if ess is not None else 0.0, *out)
-            kernel = machine_rays
+        args = (self.banks[0], self.banks[1], self.banks[2], dims, n, *rays, interp,
+                t.difference, t.premultiplied, t.color, self.log_t, t.null_alpha,
+                self.c_ok, t.zero_is_null, lev_dd, lev_a, lev_kq, lev_aq,
+                word_scale(cfg.lut.output_bits), word_scale(cfg.vcp.datapath_bits),
+                arity, arity ** depth, pow_a, tree,
+                (1.0 - ert) if ert is not None else -1.0,
+                float(ess) if ess is not None else 0.0, *out)
+        kernel = machine_rays
         return pixel, kernel, args, out, time.perf_counter() - t0
 
     @staticmethod
@@ -239,10 +232,40 @@ class MachineEmulator:
         kernel(*args)
         return pixel, out[0], out[1], int(out[2].sum()), setup_s
 
+    def _fast_band(self, cam: Camera, rows: slice, out) -> int:
+        """RDP set-up and datapath of one band of rows by the fused float64 kernel, written
+        into the whole-screen outputs ``out``; returns the rays dispatched (releases the GIL)."""
+        from .kernels import machine_band_fast
+
+        cfg, t = self.cfg, self.tables
+        n_levels = self._levels[0]
+        return machine_band_fast(
+            cfg.screen.width, cfg.screen.height, rows.start, rows.stop, *camera_args(cam),
+            np.asarray(self.volume.dims, dtype=np.float64) - 1.0, cfg.rdp.culling,
+            *self.banks, *self.skips, np.asarray(self.volume.dims, dtype=np.int64),
+            cfg.volume.n, INTERP_CODES[cfg.vmu.interpolation], t.premultiplied, self._color_t,
+            self.null_v, t.zero_is_null, 0 if n_levels is None else n_levels, self._levels[1],
+            self._levels[4], self.fine_dd, self.fine_a, self.log_t0, *out)
+
     def warm_up(self) -> None:
         """Load (or compile) the kernel this machine uses, so that a timed frame does not."""
         cam = camera_from_config(self.scene.camera)
-        self._run(self._prepare(cam, slice(0, 1), self.tree_order()))
+        tree = self.tree_order()
+        if self._fast(tree):
+            w, h = self.cfg.screen.width, self.cfg.screen.height
+            self._fast_band(cam, slice(0, 1), _frame_outputs(w * h))
+        else:
+            self._run(self._prepare(cam, slice(0, 1), tree))
+
+    def _bands(self, task, h: int, rows: int) -> list:
+        """``task(band)`` for every band of ``rows`` screen rows, spread over the threads."""
+        bands = [slice(q, min(q + rows, h)) for q in range(0, h, rows)]
+        if self.threads > 1 and len(bands) > 1:
+            # Each task sets up its band and runs its datapath (both kernels release the
+            # GIL), so every core stays busy; the pool hands out bands as cores free up.
+            with ThreadPoolExecutor(max_workers=self.threads) as pool:
+                return list(pool.map(task, bands))
+        return [task(b) for b in bands]
 
     def render(self, camera: Camera | None = None) -> RenderImage:
         """The machine's image of the scene (or of ``camera``, for the same volume)."""
@@ -253,37 +276,40 @@ class MachineEmulator:
         cam = camera if camera is not None else camera_from_config(self.scene.camera)
         w, h = cfg.screen.width, cfg.screen.height
         tree = self.tree_order()
-        bands = [slice(q, min(q + BAND_ROWS, h)) for q in range(0, h, BAND_ROWS)]
-        if self.threads > 1 and len(bands) > 1:
-            # Each task sets up its band (the serial set-up kernels release the GIL) and
-            # runs its datapath (so do the datapath kernels), so both cores stay busy.
-            with ThreadPoolExecutor(max_workers=self.threads) as pool:
-                futures = [pool.submit(lambda b=b: self._run(self._prepare(cam, b, tree)))
-                           for b in bands]
-                parts = [f.result() for f in futures]
+        if self._fast(tree):
+            out = _frame_outputs(w * h)
+            n_rays = sum(self._bands(lambda b: self._fast_band(cam, b, out), h, BAND_ROWS))
+            rgb, z = out[0], out[1]
+            samples = int(out[2].sum())
         else:
-            parts = [self._run(self._prepare(cam, b, tree)) for b in bands]
-        rgb = np.zeros((h * w, 3))
-        z = np.full(h * w, np.inf)
-        for pixel, out_rgb, out_z, _, _ in parts:
-            rgb[pixel] = out_rgb
-            z[pixel] = out_z
+            parts = self._bands(lambda b: self._run(self._prepare(cam, b, tree)), h, BAND_ROWS)
+            rgb = np.zeros((h * w, 3))
+            z = np.full(h * w, np.inf)
+            for pixel, out_rgb, out_z, _, _ in parts:
+                rgb[pixel] = out_rgb
+                z[pixel] = out_z
+            n_rays = sum(len(p[0]) for p in parts)
+            samples = sum(p[3] for p in parts)
         rgb = rgb.reshape(h, w, 3)
         z = z.reshape(h, w)
         rgb = apply_screen_filters(rgb, z, cam, self.scene.sp)
         wall = time.perf_counter() - t_start
-        n_rays = sum(len(p[0]) for p in parts)
         depth = vcp_depth(cfg.volume.n, cfg.vcp.arity)
         return RenderImage(
             rgb=rgb, z=z, renderer="machine", rays_dispatched=n_rays,
-            samples=sum(p[3] for p in parts), wall_s=wall,
+            samples=samples, wall_s=wall,
             info={"machine_samples": n_rays * cfg.volume.n,
-                  "setup_cpu_s": sum(p[4] for p in parts),
                   "interpolation": cfg.vmu.interpolation,
                   "delta_d_levels": cfg.lut.delta_d_levels, "lut_bits": cfg.lut.output_bits,
                   "vcp_bits": cfg.vcp.datapath_bits, "threads": self.threads,
+                  "kernel": "fused float64" if self._fast(tree) else "general",
                   "compositing": (f"tree (arity {cfg.vcp.arity}, {depth} levels)" if tree
                                   else "sequential near to far")})
+
+
+def _frame_outputs(pixels: int):
+    """Whole-screen outputs of the fused kernel: RGB (P, 3), Z (P,), samples (P,)."""
+    return np.empty((pixels, 3)), np.empty(pixels), np.empty(pixels, dtype=np.int64)
 
 
 def render_machine(cfg: MachineConfig, scene: SceneConfig, volume: Volume,

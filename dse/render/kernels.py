@@ -22,10 +22,14 @@ import math
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["machine_rays", "machine_rays_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
+from ..geometry.kernels import pixel_ray, ray_dispatched, ray_params
+
+__all__ = ["machine_rays", "machine_band_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
            "SKIP_SHIFT", "SKIP_BLOCK"]
 
 BLOCK_RAYS = 32
+#: Columns per tile of the fused machine kernel's pixel order.
+TILE = 8
 N_CHUNKS = 64
 STACK = 72
 #: Empty-space leaping works on blocks of SKIP_BLOCK^3 voxels (SKIP_BLOCK = 2^SKIP_SHIFT).
@@ -36,6 +40,8 @@ TABLE_MIN = 48
 # Taylor coefficients of exp: 1/3!, 1/4!.
 C3 = 1.0 / 6.0
 C4 = 1.0 / 24.0
+
+SQRT3 = math.sqrt(3.0)
 
 INTERP_DISCRETE = 0
 INTERP_CONTINUOUS = 1
@@ -230,208 +236,282 @@ def _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na, n_planes, interp, diff, zero
     return count, i_first, k_lo, k_hi
 
 
+@njit(cache=True, inline="always")
+def _level_of(dd, levels):
+    """The Delta-d table a ray selects: bins of equal width over [1, sqrt 3] (the formula of
+    ``dse.render.transfer.delta_d_level_index``, for one ray)."""
+    u = math.floor((dd - 1.0) / (SQRT3 - 1.0) * levels)
+    if u < 0.0:
+        return 0
+    if u > levels - 1:
+        return levels - 1
+    return int(u)
+
+
+@njit(cache=True, inline="always")
+def _exact_alpha(ta, fine_a, jr, eps, log_t0, v_lo, v_hi):
+    """alpha' = alpha^dd of every value in v_lo ... v_hi into ``ta``, dd = fine_dd[jr] + eps:
+    alpha^fine_dd[jr] (row jr of ``fine_a``) times the series of exp(eps log alpha) to the
+    4th power, over contiguous views so that the loop is vectorised."""
+    src = fine_a[jr, v_lo:v_hi + 1]
+    lg = log_t0[v_lo:v_hi + 1]
+    dst = ta[v_lo:v_hi + 1]
+    for i in range(v_hi + 1 - v_lo):
+        e = eps * lg[i]
+        dst[i] = src[i] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+
+
+@njit(cache=True)
+def _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
+    """n discrete samples from plane ii on (step sg), all inside the volume, appended to
+    ``buf`` (packed i * 256 + v; m advances only for kept values); returns m.
+
+    A function of its own so that its few live values stay in registers."""
+    u8 = np.uint64(8)
+    for _ in range(n):
+        fi = float(ii)
+        ui = np.uint64(ii)
+        uv = np.uint64(flat[np.uint64(eb + fi * sb + 0.5) * s0
+                            + np.uint64(ec + fi * sc + 0.5) * s1 + ui])  # floor(c + 0.5)
+        buf[np.uint64(m)] = (ui << u8) | uv
+        m += keep[uv]
+        ii += sg
+    return m
+
+
+@njit(cache=True)
+def _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
+    """As :func:`_run_discrete`, with the bilinear value of the 4 voxels around each sample."""
+    u8 = np.uint64(8)
+    for _ in range(n):
+        fi = float(ii)
+        ui = np.uint64(ii)
+        y = eb + fi * sb
+        z = ec + fi * sc
+        fy = math.floor(y)
+        fz = math.floor(z)
+        x = y - fy
+        w = z - fz
+        base = np.uint64(fy) * s0 + np.uint64(fz) * s1 + ui
+        v0 = float(flat[base])
+        v1 = float(flat[base + s0])
+        v2 = float(flat[base + s1])
+        v3 = float(flat[base + s0 + s1])
+        p = v0 + x * (v1 - v0)
+        q = v2 + x * (v3 - v2)
+        # A convex combination of 0 ... 255: nearest integer, no clamp.
+        uv = np.uint64(p + w * (q - p) + 0.5)
+        buf[np.uint64(m)] = (ui << u8) | uv
+        m += keep[uv]
+        ii += sg
+    return m
+
+
 @njit(cache=True, nogil=True)
-def machine_rays_fast(bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes, axis, sign,
-                      o_a, d_a, entry, step, delta_d, level, interp, premult, color, null_v,
-                      zero_null, lev_k, lev_a, fine_dd, fine_a, log_t0, out_rgb, out_z,
-                      out_samples):
-    """The float64 datapath of the value model, near to far (discrete or continuous).
+def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel, scale, hi,
+                      culling, bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes,
+                      interp, premult, color_t, null_v, zero_null, n_levels, lev_dd, lev_a,
+                      fine_dd, fine_a, log_t0, out_rgb, out_z, out_samples):
+    """The float64 datapath of the value model, near to far (discrete or continuous), for
+    screen rows q0 ... q1-1, RDP set-up included; returns the number of rays dispatched.
 
+    Writes pixel p = q * width + c of the whole-screen outputs ``out_rgb`` (P, 3),
+    ``out_z`` and ``out_samples`` (background, inf and 0 where no ray is dispatched).
     Same results as :func:`machine_rays` with float64 words and sequential order; kept
-    apart so its loops stay small.  Per ray, in three passes:
+    apart so its loop stays small.  Per pixel, in one pass:
 
-    1. the VMU samples of every plane, leaping over exactly transparent space inside
-       the volume (``skip*``, exact: see dse/render/leap.py), keeping the values that
-       are not exactly transparent (and their plane) in order;
-    2. the LUT of the ray's Delta-d: in table mode the level's rows (``lev_k`` (L, 3,
-       256) K, ``lev_a`` (L, 256) alpha'); in exact mode alpha^dd from ``fine_a[j]`` =
-       alpha^fine_dd[j] (a fine grid of Delta-d) times the series of exp(eps log alpha)
-       to the 4th power (``log_t0``: log alpha, 0 where alpha = 0; |eps| <= 3.6e-4, so
-       the first term left out is below 1e-16 relative for alpha >= 0.01 and far below
-       the value itself for smaller alpha), for the kept samples one by one, or, for a
-       ray with many of them, for all 256 entries at once (a loop the compiler
-       vectorises);
+    0. the RDP: the pixel's ray, culling (``ray_dispatched``) and the set-up
+       (``ray_params``), the very functions ``dse.geometry.setup_rays`` runs;
+    1. the VMU sample of every plane, leaping over exactly transparent space inside the
+       volume (``skip*``, exact: see dse/render/leap.py); a sample whose LUT entry is
+       exactly transparent (``null_v``) adds nothing and is passed over;
+    2. the LUT entry of the ray's Delta-d: with ``n_levels`` > 0 the selected level's
+       row (``lev_a`` (L, 256) alpha', ``lev_dd`` its Delta-d); in exact mode, at the
+       ray's first kept sample, the alpha' = alpha^dd of every value that can be kept
+       (``_exact_alpha``: ``fine_a[j]`` = alpha^fine_dd[j] on a fine grid of Delta-d,
+       times the series of exp(eps log alpha) to the 4th power; ``log_t0`` is log
+       alpha, 0 where alpha = 0; |eps| <= 3.6e-4, so the first term left out is below
+       1e-16 relative for alpha >= 0.01 and far below the value itself for smaller
+       alpha); K = c (1 - alpha') (translucent) or c Delta-d (premultiplied);
     3. compositing, near to far.
     """
-    n_rays = axis.shape[0]
     fine_scale = (fine_dd.shape[0] - 1) / (fine_dd[fine_dd.shape[0] - 1] - fine_dd[0])
-    fine_flat = fine_a.reshape(-1)
-    c0 = np.ascontiguousarray(color[:, 0])
-    c1 = np.ascontiguousarray(color[:, 1])
-    c2 = np.ascontiguousarray(color[:, 2])
-    vals = np.zeros(n_planes + 1, dtype=np.int64)
-    ks = np.zeros(n_planes + 1, dtype=np.int64)
-    tk0 = np.zeros(256)
-    tk1 = np.zeros(256)
-    tk2 = np.zeros(256)
+    c0 = color_t[0]
+    c1 = color_t[1]
+    c2 = color_t[2]
+    # Kept samples, packed as plane * 256 + value; unsigned, as are the look-up indices
+    # (their arithmetic then needs no negative-index handling).
+    buf = np.zeros(n_planes + 1, dtype=np.uint64)
+    u8 = np.uint64(8)
+    u255 = np.uint64(255)
     ta = np.ones(256)
     keep = np.zeros(256, dtype=np.int64)
+    v_lo = 256
+    v_hi = -1
     for v in range(256):
-        keep[v] = 0 if null_v[v] else 1
+        if not null_v[v]:
+            keep[v] = 1
+            v_lo = min(v_lo, v)
+            v_hi = max(v_hi, v)
     flat0 = bank0.reshape(-1)
     flat1 = bank1.reshape(-1)
     flat2 = bank2.reshape(-1)
     gsk0 = skip0.reshape(-1)
     gsk1 = skip1.reshape(-1)
     gsk2 = skip2.reshape(-1)
-    for r in range(n_rays):
-        a_id = axis[r]
-        if a_id == 0:
-            bank = bank0
-            flat = flat0
-            gsk = gsk0
-            skip = skip0
-            nb, nc, na = dims[1], dims[2], dims[0]
-        elif a_id == 1:
-            bank = bank1
-            flat = flat1
-            gsk = gsk1
-            skip = skip1
-            nb, nc, na = dims[0], dims[2], dims[1]
-        else:
-            bank = bank2
-            flat = flat2
-            gsk = gsk2
-            skip = skip2
-            nb, nc, na = dims[0], dims[1], dims[2]
-        sg = np.int64(sign[r])
-        oa = o_a[r]
-        da = d_a[r]
-        eb = entry[r, 0]
-        ec = entry[r, 1]
-        sb = step[r, 0]
-        sc = step[r, 1]
-        dd = delta_d[r]
-        lvl = level[r]
-        count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
-                                                 n_planes, interp, False, zero_null)
-        out_samples[r] = count
-        out_rgb[r, 0] = 0.0
-        out_rgb[r, 1] = 0.0
-        out_rgb[r, 2] = 0.0
-        out_z[r] = np.inf
-        s0 = np.uint64(nc * na)
-        s1 = np.uint64(na)
-        t0 = np.uint64(skip.shape[1] * skip.shape[2])
-        t1 = np.uint64(skip.shape[2])
-        usg = np.uint64(sg) if sg > 0 else np.uint64(0) - np.uint64(1)   # wraps like -1
-        sgf = float(sg)
-        fi0 = float(i_first)
-        # 1. Samples; kept ones are appended without a branch (m advances by 0 or 1).
-        m = 0
-        k = 0
-        while k < count:
-            fi = fi0 + k * sgf
-            if k == k_lo:
-                ui = np.uint64(i_first + k * sg)
-                look_at = k
-                while k <= k_hi:
-                    if interp == INTERP_DISCRETE:
-                        ub = np.uint64(eb + fi * sb + 0.5)    # floor(c + 0.5), c + 0.5 >= 0
-                        uc = np.uint64(ec + fi * sc + 0.5)
-                    else:
-                        y = eb + fi * sb
-                        z = ec + fi * sc
-                        fy = math.floor(y)
-                        fz = math.floor(z)
-                        ub = np.uint64(fy)
-                        uc = np.uint64(fz)
-                    if k >= look_at:
-                        # Every SKIP_BLOCK planes: may the ray leap from here?
-                        jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
-                                            + (ui >> SKIP_SHIFT)])
-                        if jump > 1:
-                            jump = min(jump, k_hi + 1 - k)
-                            k += jump
-                            fi += jump * sgf
-                            ui += np.uint64(jump) * usg
-                            continue
-                        look_at = k + SKIP_BLOCK
-                    if interp == INTERP_DISCRETE:
-                        v = np.int64(flat[ub * s0 + uc * s1 + ui])
-                    else:
-                        x = y - fy
-                        w = z - fz
-                        base = ub * s0 + uc * s1 + ui
-                        v0 = float(flat[base])
-                        v1 = float(flat[base + s0])
-                        v2 = float(flat[base + s1])
-                        v3 = float(flat[base + s0 + s1])
-                        p = v0 + x * (v1 - v0)
-                        q = v2 + x * (v3 - v2)
-                        # A convex combination of 0 ... 255: nearest integer, no clamp.
-                        v = np.int64(p + w * (q - p) + 0.5)
-                    vals[m] = v
-                    ks[m] = k
-                    m += keep[v]
-                    k += 1
-                    fi += sgf
-                    ui += usg
+    o = np.empty(3)
+    d = np.empty(3)
+    n_disp = 0
+    # Pixels in tiles of TILE columns by the band's rows: neighbouring rays read the
+    # same voxels, so a tile's rays share the cache.
+    for pix in range((q1 - q0) * width):
+        # Tile t covers columns t*TILE ... (t+1)*TILE-1 of every row of the band.
+        c_first = (pix // ((q1 - q0) * TILE)) * TILE
+        tw = min(TILE, width - c_first)
+        rem = pix - c_first * (q1 - q0)
+        q = q0 + rem // tw
+        col = c_first + rem % tw
+        if True:
+            px = q * width + col
+            out_rgb[px, 0] = 0.0
+            out_rgb[px, 1] = 0.0
+            out_rgb[px, 2] = 0.0
+            out_z[px] = np.inf
+            out_samples[px] = 0
+            pixel_ray(col, q, width, height, eye, fw, rt, up, tan_half, parallel, scale, o, d)
+            if culling and not ray_dispatched(o, d, hi)[0]:
                 continue
-            v = _sample(bank, nb, nc, na, interp, eb + fi * sb, ec + fi * sc, i_first + k * sg)
-            vals[m] = v
-            ks[m] = k
-            m += keep[v]
-            k += 1
-        if m == 0:
-            continue
-        # 2. and 3.: the LUT stage and compositing.
-        pk0 = 0.0
-        pk1 = 0.0
-        pk2 = 0.0
-        tr = 1.0
-        zk = -1
-        if lvl >= 0 or m >= TABLE_MIN:
-            if lvl >= 0:
-                tk0x = lev_k[lvl, 0]
-                tk1x = lev_k[lvl, 1]
-                tk2x = lev_k[lvl, 2]
-                tax = lev_a[lvl]
+            n_disp += 1
+            a_id, sg, eb, ec, sb, sc, dd = ray_params(o, d)
+            oa = o[a_id]
+            da = d[a_id]
+            if a_id == 0:
+                bank = bank0
+                flat = flat0
+                gsk = gsk0
+                skip = skip0
+                nb, nc, na = dims[1], dims[2], dims[0]
+            elif a_id == 1:
+                bank = bank1
+                flat = flat1
+                gsk = gsk1
+                skip = skip1
+                nb, nc, na = dims[0], dims[2], dims[1]
             else:
+                bank = bank2
+                flat = flat2
+                gsk = gsk2
+                skip = skip2
+                nb, nc, na = dims[0], dims[1], dims[2]
+            count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
+                                                     n_planes, interp, False, zero_null)
+            out_samples[px] = count
+            if count == 0:
+                continue
+            s0 = np.uint64(nc * na)
+            s1 = np.uint64(na)
+            t0 = np.uint64(skip.shape[1] * skip.shape[2])
+            t1 = np.uint64(skip.shape[2])
+            # 1. Samples; kept ones are appended (packed with their plane i as i * 256 + v)
+            # without a branch (m advances by 0 or 1).  Planes before k_lo and after k_hi
+            # are read with bounds tests (_sample); the run between is read without, in
+            # blocks, each block starting with a look at the skip grid: may the ray leap?
+            m = 0
+            k_in = k_lo if k_lo < count else count
+            for k in range(k_in):
+                ii = i_first + k * sg
+                v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
+                            ii)
+                uv = np.uint64(v)
+                buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
+                m += keep[uv]
+            k = k_lo
+            gap = SKIP_BLOCK
+            while k <= k_hi:
+                ii = i_first + k * sg
+                fi = float(ii)
+                if interp == INTERP_DISCRETE:
+                    ub = np.uint64(eb + fi * sb + 0.5)      # floor(c + 0.5), c + 0.5 >= 0
+                    uc = np.uint64(ec + fi * sc + 0.5)
+                else:
+                    ub = np.uint64(math.floor(eb + fi * sb))
+                    uc = np.uint64(math.floor(ec + fi * sc))
+                jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
+                                    + (np.uint64(ii) >> SKIP_SHIFT)])
+                if jump > 1:
+                    k += min(jump, k_hi + 1 - k)
+                    gap = SKIP_BLOCK
+                    continue
+                # No leap: look again SKIP_BLOCK planes on, then ever less often while the
+                # looks fail (up to every 8 blocks); a leap resets the gap.
+                end = min(k + gap, k_hi + 1)
+                gap = min(2 * gap, 8 * SKIP_BLOCK)
+                if interp == INTERP_DISCRETE:
+                    m = _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, end - k)
+                else:
+                    m = _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg,
+                                        end - k)
+                k = end
+            for k in range(max(k_hi + 1, k_in), count):
+                ii = i_first + k * sg
+                v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
+                            ii)
+                uv = np.uint64(v)
+                buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
+                m += keep[uv]
+            if m == 0:
+                continue
+            # 2. and 3.: the LUT stage and compositing.
+            pk0 = 0.0
+            pk1 = 0.0
+            pk2 = 0.0
+            tr = 1.0
+            zk = -1
+            kept = buf[:m]
+            if n_levels > 0 or m >= TABLE_MIN:
+                if n_levels > 0:
+                    lvl = _level_of(dd, n_levels)
+                    tab = lev_a[lvl]
+                    fdd = lev_dd[lvl]
+                else:
+                    jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
+                    _exact_alpha(ta, fine_a, jr, dd - fine_dd[jr], log_t0, v_lo, v_hi)
+                    tab = ta
+                    fdd = dd
+                for j in range(m):
+                    x = kept[np.uint64(j)]
+                    v = x & u255
+                    al = tab[v]
+                    f = fdd if premult else 1.0 - al
+                    if zk < 0 and al < 1.0:
+                        zk = np.int64(x >> u8)
+                    pk0 += tr * (c0[v] * f)
+                    pk1 += tr * (c1[v] * f)
+                    pk2 += tr * (c2[v] * f)
+                    tr *= al
+            else:
+                # Few kept samples: alpha' of each as it comes (the same formula).
                 jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
                 eps = dd - fine_dd[jr]
-                row = jr * 256
-                for v in range(256):
+                row = fine_a[jr]
+                for j in range(m):
+                    x = kept[np.uint64(j)]
+                    v = x & u255
                     e = eps * log_t0[v]
-                    al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+                    al = row[v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
                     f = dd if premult else 1.0 - al
-                    ta[v] = al
-                    tk0[v] = c0[v] * f
-                    tk1[v] = c1[v] * f
-                    tk2[v] = c2[v] * f
-                tk0x = tk0
-                tk1x = tk1
-                tk2x = tk2
-                tax = ta
-            for j in range(m):
-                v = vals[j]
-                al = tax[v]
-                if zk < 0 and al < 1.0:
-                    zk = ks[j]
-                pk0 += tr * tk0x[v]
-                pk1 += tr * tk1x[v]
-                pk2 += tr * tk2x[v]
-                tr *= al
-        else:
-            jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
-            eps = dd - fine_dd[jr]
-            row = jr * 256
-            for j in range(m):
-                v = vals[j]
-                e = eps * log_t0[v]
-                al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
-                f = dd if premult else 1.0 - al
-                if zk < 0 and al < 1.0:
-                    zk = ks[j]
-                pk0 += tr * (c0[v] * f)
-                pk1 += tr * (c1[v] * f)
-                pk2 += tr * (c2[v] * f)
-                tr *= al
-        out_rgb[r, 0] = pk0
-        out_rgb[r, 1] = pk1
-        out_rgb[r, 2] = pk2
-        if zk >= 0:
-            out_z[r] = (fi0 + zk * sgf - oa) / da
+                    if zk < 0 and al < 1.0:
+                        zk = np.int64(x >> u8)
+                    pk0 += tr * (c0[v] * f)
+                    pk1 += tr * (c1[v] * f)
+                    pk2 += tr * (c2[v] * f)
+                    tr *= al
+            out_rgb[px, 0] = pk0
+            out_rgb[px, 1] = pk1
+            out_rgb[px, 2] = pk2
+            if zk >= 0:
+                out_z[px] = (float(zk) - oa) / da
+    return n_disp
 
 
 @njit(cache=True, nogil=True)
