@@ -294,3 +294,68 @@ def test_approximations_are_off_by_default_and_measurably_close():
         approx = render_machine(_cfg(), _scene(EYES[0], render=opts), vol).rgb
         err = np.max(np.abs(approx - exact))
         assert 0 < err < 0.02, opts
+
+
+def _boxed_volume(seed=5):
+    """Content in the middle of a larger, exactly transparent volume (the content box and
+    the skip grid both leap)."""
+    rng = np.random.default_rng(seed)
+    data = np.zeros((20, 18, 16), dtype=np.uint8)
+    core = rng.integers(0, 256, (9, 8, 7)).astype(np.uint8)
+    core[rng.random(core.shape) < 0.3] = 0
+    data[6:15, 5:13, 4:11] = core
+    data[1:3, 5:13, 4:11] = 255        # apart from the core: bilinear blends of it and 0
+    return Volume(data=data)
+
+
+@pytest.mark.parametrize("eye", [(45.0, -20.0, 27.0), (-25.0, 30.0, -12.0), (9.5, 8.5, 60.0),
+                                 (12.0, 3.0, 9.0)])
+@pytest.mark.parametrize("over", [{}, {"lut__delta_d_levels": 8},
+                                  {"vmu__interpolation": "continuous"},
+                                  {"vmu__interpolation": "continuous", "rdp__culling": False}])
+@pytest.mark.parametrize("opacity", [[[0, 0.0], [40, 0.0], [200, 0.3], [255, 0.6]],
+                                     # a band: blends of invisible values can be visible
+                                     [[0, 0.0], [100, 0.0], [128, 0.5], [150, 0.0]]])
+def test_fused_kernel_equals_the_general_kernel(eye, over, opacity):
+    # The fused float64 kernel (set-up inline, tiles of columns, content box, leaps)
+    # against the general kernel on the same rays; screens not a multiple of the tile.
+    vol = _boxed_volume()
+    scene = SceneConfig.model_validate({
+        "camera": {"eye": list(eye), "look_at": [9.5, 8.5, 7.5], "up": [0, 1, 0] if eye[2] == 60.0
+                   else [0, 0, 1], "fov_deg": 24.0},
+        "volume": {"dims": [20, 18, 16]},
+        "transfer": {"color": [[0, 0, 0, 0], [90, 0.2, 0.6, 1.0], [255, 1.0, 0.8, 0.2]],
+                     "opacity": opacity}}, strict=False)
+    cfg = _cfg(n=20, w=37, h=29, **over)
+    fused = MachineEmulator(cfg, scene, vol, threads=2).render()
+    general = MachineEmulator(cfg, scene, vol, kernel="general").render()
+    assert fused.info["kernel"] == "fused float64" and general.info["kernel"] == "general"
+    assert fused.rays_dispatched == general.rays_dispatched
+    assert fused.samples == general.samples
+    tol = 0.0 if "lut__delta_d_levels" in over else 1e-13   # exact mode: series vs exp
+    assert np.max(np.abs(fused.rgb - general.rgb)) <= tol
+    seen = np.isfinite(general.z)
+    assert np.array_equal(np.isfinite(fused.z), seen) and seen.sum() > 50
+    assert np.array_equal(fused.z[seen], general.z[seen])
+    assert np.count_nonzero(general.rgb) > 50
+    one = MachineEmulator(cfg, scene, vol, threads=1).render()
+    assert np.array_equal(one.rgb, fused.rgb) and np.array_equal(one.z, fused.z)
+
+
+@pytest.mark.parametrize("model", ["discrete", "continuous"])
+def test_rays_with_a_vanishing_in_plane_step_are_sampled(model):
+    # The centre column of an odd screen looks along x with d_y ~ 1e-302: its plane
+    # range once overflowed an int and came out empty (a black column).
+    vol = _volume()
+    scene = SceneConfig.model_validate({
+        "camera": {"eye": [-30.0, 1e-300, 4.0], "look_at": [5.5, 0.0, 4.0], "up": [0, 0, 1],
+                   "fov_deg": 40.0},
+        "volume": {"dims": list(DIMS)},
+        "transfer": {"color": [[0, 1, 1, 1], [255, 1, 1, 1]],
+                     "opacity": [[0, 0.0], [1, 0.2], [255, 0.2]]}}, strict=False)
+    cfg = _cfg(w=21, h=15, vmu__interpolation=model)
+    want = reference_machine(cfg, scene, vol)
+    assert np.count_nonzero(want[:, 10]) > 5                 # the centre column shows
+    for kernel in ("auto", "general"):
+        got = MachineEmulator(cfg, scene, vol, kernel=kernel).render().rgb
+        assert np.max(np.abs(got - want)) < 1e-12

@@ -226,3 +226,33 @@ def test_leaping_over_empty_space_is_exact():
         fast = em.render().rgb
         tree = MachineEmulator(cfg, scene, Volume(data=data), composite="tree").render().rgb
         assert np.max(np.abs(fast - tree)) < 1e-12 and fast.max() > 0.1
+
+
+def test_content_box_bounds_the_voxels_that_are_not_transparent():
+    from dse.render.leap import content_box
+    null_v = np.zeros(256, dtype=bool)
+    null_v[:10] = True                                   # values 0 ... 9 are transparent
+    data = np.zeros((7, 6, 5), dtype=np.uint8)
+    data[1, 2, 3] = 200
+    data[4, 5, 1] = 10
+    data[6, 0, 0] = 9                                    # transparent: outside the box
+    assert content_box(data, "discrete", null_v, True).tolist() == [1, 2, 1, 4, 5, 3]
+    empty = content_box(np.full((3, 3, 3), 5, np.uint8), "discrete", null_v, True)
+    assert empty[0] > empty[3]                           # nothing to sample
+    # Value 0 visible: samples outside the volume read it, so nothing may be clipped.
+    assert content_box(data, "discrete", np.zeros(256, dtype=bool), False)[0] == -np.inf
+    assert content_box(data, "bilinear_literal", null_v, True)[0] == -np.inf
+
+
+def test_content_box_of_the_bilinear_model_holds_visible_blends_of_invisible_values():
+    # Opacity only in a band (values 100 ... 150): voxels 0 and 255 are both invisible,
+    # but the bilinear value between them crosses the band.
+    from dse.render.leap import content_box
+    null_v = np.ones(256, dtype=bool)
+    null_v[100:151] = False
+    data = np.zeros((6, 6, 6), dtype=np.uint8)
+    data[3, 2, 4] = 255
+    none = content_box(data, "discrete", null_v, True)
+    assert none[0] > none[3]                                       # nothing visible ...
+    box = content_box(data, "continuous", null_v, True)            # ... but blends are:
+    assert box.tolist() == [2, 1, 3, 4, 3, 5]       # the voxels of the cells around it

@@ -11,11 +11,11 @@ models/akashi92.yaml), and vtkFixedPointVolumeRayCastMapper at sample distance 1
 VTK's tables built) the four renderers take turns, one frame each for ``--repeat``
 rounds, so that load from other work falls on all of them alike; each figure is
 the best of its frames.  A frame of the emulator includes the RDP set-up of every
-ray (``cache_setup=False``); one more row shows the discrete emulator when the set-up
-of the same view is reused (as a sweep or the image study does), i.e. its datapath.  Samples per second: the
-emulator's plane samples (planes each dispatched ray crosses inside the volume,
-leapt-over ones included); VTK's are estimated from the geometry as the
-number of unit steps along each ray's path through the box.  Prints a table; the
+pixel (its float64 kernel runs the set-up and the datapath of each band in one pass,
+so there is no set-up to reuse).  Samples per second: the emulator's plane samples
+(planes each dispatched ray crosses inside the volume, leapt-over ones included);
+VTK's are estimated from the geometry as the number of unit steps along each ray's
+path through the box.  Prints a table; the
 numbers depend on the machine and its load, so they are printed, never asserted.
 """
 
@@ -81,12 +81,12 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
     vol = synthetic_volume(scene.volume)
     cam = camera_from_config(scene.camera)
     frames, info, closers = {}, {}, []
-    for interp, reuse in (("discrete", False), ("continuous", False), ("discrete", True)):
+    for interp in ("discrete", "continuous"):
         cfg = load_machine(None, [("volume.n", size), ("screen.width", screen),
                                   ("screen.height", screen), ("vmu.interpolation", interp)])
         t0 = time.perf_counter()
-        em = MachineEmulator(cfg, scene, vol, cache_setup=reuse)
-        name = f"emulator {interp}" + (", set-up reused" if reuse else "")
+        em = MachineEmulator(cfg, scene, vol, cache_setup=False)
+        name = f"emulator {interp}"
         info[name] = {"load_s": time.perf_counter() - t0}
 
         def frame(em=em, name=name):

@@ -14,8 +14,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "pixel_rays_kernel", "slab_kernel", "mask_kernel",
-           "setup_kernel", "mask_kernel_serial", "setup_kernel_serial"]
+__all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "pixel_rays_kernel",
+           "slab_kernel", "mask_kernel", "setup_kernel", "mask_kernel_serial",
+           "setup_kernel_serial"]
 
 
 @njit(cache=True, inline="always")

@@ -12,9 +12,11 @@ here.  ``rdp.culling`` changes the image only when the LUT entry of value 0 is n
 exactly transparent: a dispatched ray that misses the volume then composites
 n samples of value 0 (as the hardware would), a culled ray is background.
 
-The screen is processed in bands of rows: the calling thread sets up one band after
-another while a thread pool runs the datapath of the bands already set up (the
-kernels release the GIL).
+The screen is processed in bands of rows, handed to a thread pool as cores free up (the
+kernels release the GIL).  The float64 value model runs the fused kernel
+(``kernels.machine_band_fast``: the RDP set-up of each pixel and the datapath in one
+pass); everything else (fixed point, tree order, the difference model, the literal
+formula, the approximations) runs the general kernel on the band's set-up arrays.
 """
 
 from __future__ import annotations
@@ -106,15 +108,22 @@ class MachineEmulator:
     ``composite``: ``"auto"`` (the VCP tree whenever its rounding can matter, i.e. in
     fixed point; near-to-far sequential in float64, where the two agree to rounding),
     ``"tree"`` or ``"sequential"`` (to compare the two).  ``cache_setup``: reuse the RDP
-    set-up of a view rendered just before (by any machine); False times it every frame.
+    set-up of a view rendered just before (by any machine; the fused float64 kernel sets
+    up its own rays and needs none); False times it every frame.  ``kernel``: ``"auto"``
+    (the fused float64 kernel wherever it applies, else the general one) or
+    ``"general"`` (always the general kernel, to cross-check the fused one).
     """
 
     def __init__(self, cfg: MachineConfig, scene: SceneConfig, volume: Volume,
                  source: str = "(scene)", composite: str = "auto",
-                 threads: int | None = None, cache_setup: bool = True) -> None:
+                 threads: int | None = None, cache_setup: bool = True,
+                 kernel: str = "auto") -> None:
         check_fits(volume.dims, cfg, source)
         if composite not in ("auto", "tree", "sequential"):
             raise ValueError(f"composite must be auto, tree or sequential, not {composite!r}")
+        if kernel not in ("auto", "general"):
+            raise ValueError(f"kernel must be auto or general, not {kernel!r}")
+        self.kernel = kernel
         self.cfg = cfg
         self.scene = scene
         self.volume = volume
@@ -145,6 +154,9 @@ class MachineEmulator:
         else:
             from .leap import bank_skip_grids
             self.skips = bank_skip_grids(self.data, cfg.vmu.interpolation, self.null_v)
+        from .leap import content_box
+        self._box = content_box(self.data, cfg.vmu.interpolation, self.null_v,
+                                t.zero_is_null)
 
     def _level_tables(self, t: TransferTables):
         lut = self.cfg.lut
@@ -171,11 +183,11 @@ class MachineEmulator:
         return self.composite == "tree" or self.cfg.vcp.datapath_bits is not None
 
     def _fast(self, tree: bool) -> bool:
-        """Whether the lean float64 kernel applies (value model, near to far, no rounding)."""
+        """Whether the fused float64 kernel applies (value model, near to far, no rounding)."""
         cfg, opts = self.cfg, self.scene.render
-        return (not tree and not self.tables.difference and cfg.lut.output_bits is None
-                and cfg.vcp.datapath_bits is None and opts.early_ray_termination is None
-                and opts.empty_space_skipping is None
+        return (self.kernel == "auto" and not tree and not self.tables.difference
+                and cfg.lut.output_bits is None and cfg.vcp.datapath_bits is None
+                and opts.early_ray_termination is None and opts.empty_space_skipping is None
                 and cfg.vmu.interpolation != "bilinear_literal")
 
     def _prepare(self, cam: Camera, rows: slice, tree: bool):
@@ -244,7 +256,8 @@ class MachineEmulator:
             np.asarray(self.volume.dims, dtype=np.float64) - 1.0, cfg.rdp.culling,
             *self.banks, *self.skips, np.asarray(self.volume.dims, dtype=np.int64),
             cfg.volume.n, INTERP_CODES[cfg.vmu.interpolation], t.premultiplied, self._color_t,
-            self.null_v, t.zero_is_null, 0 if n_levels is None else n_levels, self._levels[1],
+            self.null_v, t.zero_is_null, self._box, 0 if n_levels is None else n_levels,
+            self._levels[1],
             self._levels[4], self.fine_dd, self.fine_a, self.log_t0, *out)
 
     def warm_up(self) -> None:

@@ -25,7 +25,7 @@ from numba import njit, prange
 from ..geometry.kernels import pixel_ray, ray_dispatched, ray_params
 
 __all__ = ["machine_rays", "machine_band_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
-           "SKIP_SHIFT", "SKIP_BLOCK"]
+           "SKIP_SHIFT", "SKIP_BLOCK", "TILE"]
 
 BLOCK_RAYS = 32
 #: Columns per tile of the fused machine kernel's pixel order.
@@ -179,6 +179,10 @@ def _plane_range(e, s, lo, hi, i0, i1):
     v = (hi - e) / s
     if u > v:
         u, v = v, u
+    # A step of 1e-17 puts the ends near +-1e19 planes, past what an int holds; planes are
+    # counted in far fewer than 1e15, so clamping there changes no range.
+    u = min(max(u, -1e15), 1e15)
+    v = min(max(v, -1e15), 1e15)
     a = int(math.floor(u)) - 1
     b = int(math.ceil(v)) + 1
     return max(a, i0), min(b, i1)
@@ -261,6 +265,33 @@ def _exact_alpha(ta, fine_a, jr, eps, log_t0, v_lo, v_hi):
         dst[i] = src[i] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
 
 
+@njit(cache=True, inline="always")
+def _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc, interp):
+    """The run k_a ... k_b of a ray's planes that can read a voxel of the content box
+    ``box`` ([lo_x, lo_y, lo_z, hi_x, hi_y, hi_z], inclusive voxel indices of the voxels
+    that are not exactly transparent; lo > hi: none; lo_x = -inf: every plane, for when
+    value 0, which samples outside the volume read, is not transparent).  Every other
+    sample reads a transparent voxel or a 0 that is transparent, so it may be passed
+    over exactly.  A sample touches voxels within half a voxel (discrete) or
+    one voxel (bilinear) of its position; _plane_range adds a plane of margin."""
+    if box[0] == -np.inf:
+        return 0, count - 1
+    if box[0] > box[3]:
+        return 0, -1
+    ib = 1 if a_id == 0 else 0
+    ic = 1 if a_id == 2 else 2
+    mg = 0.5 if interp == INTERP_DISCRETE else 1.0
+    lo = max(int(box[a_id]), 0)
+    hi = int(box[3 + a_id])
+    lo, hi = _plane_range(eb, sb, box[ib] - mg, box[3 + ib] + mg, lo, hi)
+    lo, hi = _plane_range(ec, sc, box[ic] - mg, box[3 + ic] + mg, lo, hi)
+    if lo > hi:
+        return 0, -1
+    if sg > 0:
+        return max(lo - i_first, 0), min(hi - i_first, count - 1)
+    return max(i_first - hi, 0), min(i_first - lo, count - 1)
+
+
 @njit(cache=True)
 def _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
     """n discrete samples from plane ii on (step sg), all inside the volume, appended to
@@ -310,8 +341,8 @@ def _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
 @njit(cache=True, nogil=True)
 def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel, scale, hi,
                       culling, bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes,
-                      interp, premult, color_t, null_v, zero_null, n_levels, lev_dd, lev_a,
-                      fine_dd, fine_a, log_t0, out_rgb, out_z, out_samples):
+                      interp, premult, color_t, null_v, zero_null, box, n_levels, lev_dd,
+                      lev_a, fine_dd, fine_a, log_t0, out_rgb, out_z, out_samples):
     """The float64 datapath of the value model, near to far (discrete or continuous), for
     screen rows q0 ... q1-1, RDP set-up included; returns the number of rays dispatched.
 
@@ -364,153 +395,153 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
     n_disp = 0
     # Pixels in tiles of TILE columns by the band's rows: neighbouring rays read the
     # same voxels, so a tile's rays share the cache.
-    for pix in range((q1 - q0) * width):
-        # Tile t covers columns t*TILE ... (t+1)*TILE-1 of every row of the band.
-        c_first = (pix // ((q1 - q0) * TILE)) * TILE
-        tw = min(TILE, width - c_first)
-        rem = pix - c_first * (q1 - q0)
-        q = q0 + rem // tw
-        col = c_first + rem % tw
-        if True:
-            px = q * width + col
-            out_rgb[px, 0] = 0.0
-            out_rgb[px, 1] = 0.0
-            out_rgb[px, 2] = 0.0
-            out_z[px] = np.inf
-            out_samples[px] = 0
-            pixel_ray(col, q, width, height, eye, fw, rt, up, tan_half, parallel, scale, o, d)
-            if culling and not ray_dispatched(o, d, hi)[0]:
-                continue
-            n_disp += 1
-            a_id, sg, eb, ec, sb, sc, dd = ray_params(o, d)
-            oa = o[a_id]
-            da = d[a_id]
-            if a_id == 0:
-                bank = bank0
-                flat = flat0
-                gsk = gsk0
-                skip = skip0
-                nb, nc, na = dims[1], dims[2], dims[0]
-            elif a_id == 1:
-                bank = bank1
-                flat = flat1
-                gsk = gsk1
-                skip = skip1
-                nb, nc, na = dims[0], dims[2], dims[1]
-            else:
-                bank = bank2
-                flat = flat2
-                gsk = gsk2
-                skip = skip2
-                nb, nc, na = dims[0], dims[1], dims[2]
-            count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
-                                                     n_planes, interp, False, zero_null)
-            out_samples[px] = count
-            if count == 0:
-                continue
-            s0 = np.uint64(nc * na)
-            s1 = np.uint64(na)
-            t0 = np.uint64(skip.shape[1] * skip.shape[2])
-            t1 = np.uint64(skip.shape[2])
-            # 1. Samples; kept ones are appended (packed with their plane i as i * 256 + v)
-            # without a branch (m advances by 0 or 1).  Planes before k_lo and after k_hi
-            # are read with bounds tests (_sample); the run between is read without, in
-            # blocks, each block starting with a look at the skip grid: may the ray leap?
-            m = 0
-            k_in = k_lo if k_lo < count else count
-            for k in range(k_in):
-                ii = i_first + k * sg
-                v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
-                            ii)
-                uv = np.uint64(v)
-                buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
-                m += keep[uv]
-            k = k_lo
-            gap = SKIP_BLOCK
-            while k <= k_hi:
-                ii = i_first + k * sg
-                fi = float(ii)
-                if interp == INTERP_DISCRETE:
-                    ub = np.uint64(eb + fi * sb + 0.5)      # floor(c + 0.5), c + 0.5 >= 0
-                    uc = np.uint64(ec + fi * sc + 0.5)
-                else:
-                    ub = np.uint64(math.floor(eb + fi * sb))
-                    uc = np.uint64(math.floor(ec + fi * sc))
-                jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
-                                    + (np.uint64(ii) >> SKIP_SHIFT)])
-                if jump > 1:
-                    k += min(jump, k_hi + 1 - k)
-                    gap = SKIP_BLOCK
+    for c_first in range(0, width, TILE):
+        for q in range(q0, q1):
+            for col in range(c_first, min(c_first + TILE, width)):
+                px = q * width + col
+                out_rgb[px, 0] = 0.0
+                out_rgb[px, 1] = 0.0
+                out_rgb[px, 2] = 0.0
+                out_z[px] = np.inf
+                out_samples[px] = 0
+                pixel_ray(col, q, width, height, eye, fw, rt, up, tan_half, parallel, scale, o, d)
+                if culling and not ray_dispatched(o, d, hi)[0]:
                     continue
-                # No leap: look again SKIP_BLOCK planes on, then ever less often while the
-                # looks fail (up to every 8 blocks); a leap resets the gap.
-                end = min(k + gap, k_hi + 1)
-                gap = min(2 * gap, 8 * SKIP_BLOCK)
-                if interp == INTERP_DISCRETE:
-                    m = _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, end - k)
+                n_disp += 1
+                a_id, sg, eb, ec, sb, sc, dd = ray_params(o, d)
+                oa = o[a_id]
+                da = d[a_id]
+                if a_id == 0:
+                    bank = bank0
+                    flat = flat0
+                    gsk = gsk0
+                    skip = skip0
+                    nb, nc, na = dims[1], dims[2], dims[0]
+                elif a_id == 1:
+                    bank = bank1
+                    flat = flat1
+                    gsk = gsk1
+                    skip = skip1
+                    nb, nc, na = dims[0], dims[2], dims[1]
                 else:
-                    m = _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg,
-                                        end - k)
-                k = end
-            for k in range(max(k_hi + 1, k_in), count):
-                ii = i_first + k * sg
-                v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
-                            ii)
-                uv = np.uint64(v)
-                buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
-                m += keep[uv]
-            if m == 0:
-                continue
-            # 2. and 3.: the LUT stage and compositing.
-            pk0 = 0.0
-            pk1 = 0.0
-            pk2 = 0.0
-            tr = 1.0
-            zk = -1
-            kept = buf[:m]
-            if n_levels > 0 or m >= TABLE_MIN:
-                if n_levels > 0:
-                    lvl = _level_of(dd, n_levels)
-                    tab = lev_a[lvl]
-                    fdd = lev_dd[lvl]
+                    bank = bank2
+                    flat = flat2
+                    gsk = gsk2
+                    skip = skip2
+                    nb, nc, na = dims[0], dims[1], dims[2]
+                count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
+                                                         n_planes, interp, False, zero_null)
+                out_samples[px] = count
+                if count == 0:
+                    continue
+                s0 = np.uint64(nc * na)
+                s1 = np.uint64(na)
+                t0 = np.uint64(skip.shape[1] * skip.shape[2])
+                t1 = np.uint64(skip.shape[2])
+                # 1. Samples; kept ones are appended (packed with their plane i as i * 256 + v)
+                # without a branch (m advances by 0 or 1).  Planes before k_lo and after k_hi
+                # are read with bounds tests (_sample); the run between is read without, in
+                # blocks, each block starting with a look at the skip grid: may the ray leap?
+                # Only planes that can read a voxel of the content box can add anything.
+                kc_lo, kc_hi = _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc,
+                                               interp)
+                m = 0
+                k_in = k_lo if k_lo < count else count
+                for k in range(kc_lo, min(k_in, kc_hi + 1)):
+                    ii = i_first + k * sg
+                    v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
+                                ii)
+                    uv = np.uint64(v)
+                    buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
+                    m += keep[uv]
+                k = max(k_lo, kc_lo)
+                k_end = min(k_hi, kc_hi)
+                gap = SKIP_BLOCK
+                while k <= k_end:
+                    ii = i_first + k * sg
+                    fi = float(ii)
+                    if interp == INTERP_DISCRETE:
+                        ub = np.uint64(eb + fi * sb + 0.5)      # floor(c + 0.5), c + 0.5 >= 0
+                        uc = np.uint64(ec + fi * sc + 0.5)
+                    else:
+                        ub = np.uint64(math.floor(eb + fi * sb))
+                        uc = np.uint64(math.floor(ec + fi * sc))
+                    jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
+                                        + (np.uint64(ii) >> SKIP_SHIFT)])
+                    if jump > 1:
+                        k += min(jump, k_end + 1 - k)
+                        gap = SKIP_BLOCK
+                        continue
+                    # No leap: look again SKIP_BLOCK planes on, then ever less often while the
+                    # looks fail (up to every 8 blocks); a leap resets the gap.
+                    end = min(k + gap, k_end + 1)
+                    gap = min(2 * gap, 8 * SKIP_BLOCK)
+                    if interp == INTERP_DISCRETE:
+                        m = _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg,
+                                          end - k)
+                    else:
+                        m = _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii,
+                                            sg, end - k)
+                    k = end
+                for k in range(max(k_hi + 1, k_in, kc_lo), min(count, kc_hi + 1)):
+                    ii = i_first + k * sg
+                    v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
+                                ii)
+                    uv = np.uint64(v)
+                    buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
+                    m += keep[uv]
+                if m == 0:
+                    continue
+                # 2. and 3.: the LUT stage and compositing.
+                pk0 = 0.0
+                pk1 = 0.0
+                pk2 = 0.0
+                tr = 1.0
+                zk = -1
+                kept = buf[:m]
+                if n_levels > 0 or m >= TABLE_MIN:
+                    if n_levels > 0:
+                        lvl = _level_of(dd, n_levels)
+                        tab = lev_a[lvl]
+                        fdd = lev_dd[lvl]
+                    else:
+                        jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
+                        _exact_alpha(ta, fine_a, jr, dd - fine_dd[jr], log_t0, v_lo, v_hi)
+                        tab = ta
+                        fdd = dd
+                    for j in range(m):
+                        x = kept[np.uint64(j)]
+                        v = x & u255
+                        al = tab[v]
+                        f = fdd if premult else 1.0 - al
+                        if zk < 0 and al < 1.0:
+                            zk = np.int64(x >> u8)
+                        pk0 += tr * (c0[v] * f)
+                        pk1 += tr * (c1[v] * f)
+                        pk2 += tr * (c2[v] * f)
+                        tr *= al
                 else:
+                    # Few kept samples: alpha' of each as it comes (the same formula).
                     jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
-                    _exact_alpha(ta, fine_a, jr, dd - fine_dd[jr], log_t0, v_lo, v_hi)
-                    tab = ta
-                    fdd = dd
-                for j in range(m):
-                    x = kept[np.uint64(j)]
-                    v = x & u255
-                    al = tab[v]
-                    f = fdd if premult else 1.0 - al
-                    if zk < 0 and al < 1.0:
-                        zk = np.int64(x >> u8)
-                    pk0 += tr * (c0[v] * f)
-                    pk1 += tr * (c1[v] * f)
-                    pk2 += tr * (c2[v] * f)
-                    tr *= al
-            else:
-                # Few kept samples: alpha' of each as it comes (the same formula).
-                jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
-                eps = dd - fine_dd[jr]
-                row = fine_a[jr]
-                for j in range(m):
-                    x = kept[np.uint64(j)]
-                    v = x & u255
-                    e = eps * log_t0[v]
-                    al = row[v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
-                    f = dd if premult else 1.0 - al
-                    if zk < 0 and al < 1.0:
-                        zk = np.int64(x >> u8)
-                    pk0 += tr * (c0[v] * f)
-                    pk1 += tr * (c1[v] * f)
-                    pk2 += tr * (c2[v] * f)
-                    tr *= al
-            out_rgb[px, 0] = pk0
-            out_rgb[px, 1] = pk1
-            out_rgb[px, 2] = pk2
-            if zk >= 0:
-                out_z[px] = (float(zk) - oa) / da
+                    eps = dd - fine_dd[jr]
+                    row = fine_a[jr]
+                    for j in range(m):
+                        x = kept[np.uint64(j)]
+                        v = x & u255
+                        e = eps * log_t0[v]
+                        al = row[v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+                        f = dd if premult else 1.0 - al
+                        if zk < 0 and al < 1.0:
+                            zk = np.int64(x >> u8)
+                        pk0 += tr * (c0[v] * f)
+                        pk1 += tr * (c1[v] * f)
+                        pk2 += tr * (c2[v] * f)
+                        tr *= al
+                out_rgb[px, 0] = pk0
+                out_rgb[px, 1] = pk1
+                out_rgb[px, 2] = pk2
+                if zk >= 0:
+                    out_z[px] = (float(zk) - oa) / da
     return n_disp
 
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["skip_grid", "bank_skip_grids"]
+__all__ = ["skip_grid", "bank_skip_grids", "content_box"]
 
 
 def _block_reduce(a: np.ndarray, block: int, fn, fill) -> np.ndarray:
@@ -70,3 +70,35 @@ def bank_skip_grids(data: np.ndarray, interpolation: str, null_v: np.ndarray):
     g = skip_grid(data, interpolation, null_v)
     return (np.ascontiguousarray(g.transpose(1, 2, 0)), np.ascontiguousarray(g.transpose(0, 2, 1)),
             np.ascontiguousarray(g))
+
+
+def content_box(data: np.ndarray, interpolation: str, null_v: np.ndarray,
+                zero_null: bool) -> np.ndarray:
+    """The inclusive index bounds [lo_x, lo_y, lo_z, hi_x, hi_y, hi_z] of the voxels a
+    sample must read to see anything (float64; lo > hi when there is none).  A ray may
+    pass over every plane where its sample cannot touch them.
+
+    Discrete: the voxels whose LUT entry is not exactly transparent.  Bilinear: a blend
+    of transparent values can be visible (an opacity band), so it is the voxels of every
+    2x2x2 cell whose value range holds a value that is not exactly transparent.  The
+    literal formula's value is not bounded by its voxels, and when value 0 is not
+    transparent samples outside the volume (which read 0) count too: the box is then
+    unbounded (lo_x = -inf)."""
+    if not zero_null or interpolation not in ("discrete", "continuous"):
+        return np.array([-np.inf, -np.inf, -np.inf, np.inf, np.inf, np.inf])
+    if interpolation == "discrete":
+        live = ~null_v[data]
+        reach = 0
+    else:
+        lo = _cells(data, np.minimum).astype(np.int64)
+        hi = _cells(data, np.maximum).astype(np.int64)
+        cum = np.concatenate([[0], np.cumsum(null_v.astype(np.int64))])
+        live = (cum[hi + 1] - cum[lo]) < (hi - lo + 1)    # some value in [lo, hi] is visible
+        reach = 1                                         # a cell reaches one voxel on
+    box = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+    for a in range(3):
+        hit = np.flatnonzero(live.any(axis=tuple(b for b in range(3) if b != a)))
+        if hit.size == 0:
+            return box
+        box[a], box[3 + a] = hit[0], min(hit[-1] + reach, data.shape[a] - 1)
+    return box
