@@ -1,6 +1,7 @@
 """Speed of the machine emulator against VTK's fixed-point CPU ray caster, side by side.
 
     python -m dse.bench.render [--size 256] [--screen 512] [--repeat 3] [--volume blobs]
+                               [--scene models/scenes/frog.yaml]
 
 Same volume (a synthetic 256^3 uint8 volume), same transfer function, same camera
 (the standard oblique view) and the same 512 x 512 screen for every renderer, in
@@ -61,10 +62,12 @@ def _vtk_samples(camera, width: int, height: int, dims) -> int:
 
 
 def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
-                  repeat: int = 3, progress=None) -> dict:
+                  repeat: int = 3, progress=None, scene_path: str | None = None) -> dict:
     """Frame times and sample rates of the emulator and of VTK on one scene (a dict).
 
-    The renderers' frames are interleaved (one frame of each in turn, ``repeat``
+    ``scene_path``: a scene file instead of a synthetic benchmark volume (its volume,
+    transfer function and camera; the machine's ``volume.n`` is the volume's largest
+    edge).  The renderers' frames are interleaved (one frame of each in turn, ``repeat``
     rounds) so that load from other work on the machine falls on all of them alike;
     each figure is the best of its frames.
     """
@@ -76,9 +79,19 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
     from ..render.vtkref import VtkVolumeRender
 
     say = progress or (lambda msg: None)
-    scene = _scene(volume, size)
-    say(f"building the {size}^3 {volume} volume")
-    vol = synthetic_volume(scene.volume)
+    if scene_path is not None:
+        from pathlib import Path
+        from ..config import load_scene
+        from ..io.volume import read_scene_volume
+        path = Path(scene_path)
+        scene = load_scene(path)
+        say(f"reading the volume of {path}")
+        vol = read_scene_volume(scene, str(path), path.parent)
+        volume, size = scene.name or path.stem, max(vol.dims)
+    else:
+        scene = _scene(volume, size)
+        say(f"building the {size}^3 {volume} volume")
+        vol = synthetic_volume(scene.volume)
     cam = camera_from_config(scene.camera)
     frames, info, closers = {}, {}, []
     for interp in ("discrete", "continuous"):
@@ -119,7 +132,9 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
                    "samples_per_s": info[name]["samples"] / best[name]} for name in frames}
     disc = rows["emulator discrete"]["frame_s"]
     cont = rows["emulator continuous"]["frame_s"]
-    return {"volume": volume, "size": size, "screen": screen, "repeat": repeat,
+    return {"volume": volume, "size": size, "dims": list(vol.dims), "screen": screen,
+            "repeat": repeat,
+            "view": "the scene's camera" if scene_path is not None else "standard oblique view",
             "rows": rows,
             "speedup_discrete_vs_vtk_nearest": rows["vtk fixed-point nearest"]["frame_s"] / disc,
             "speedup_continuous_vs_vtk_trilinear":
@@ -129,8 +144,9 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
 
 def format_table(res: dict) -> str:
     """The benchmark as a small text table."""
-    lines = [f"{res['size']}^3 {res['volume']} -> {res['screen']}x{res['screen']}, best of "
-             f"{res['repeat']} interleaved frames (standard oblique view)",
+    dims = "x".join(str(d) for d in res.get("dims", [res["size"]] * 3))
+    lines = [f"{dims} {res['volume']} -> {res['screen']}x{res['screen']}, best of "
+             f"{res['repeat']} interleaved frames ({res.get('view', 'standard oblique view')})",
              f"{'renderer':30s} {'frame s':>9s} {'samples':>12s} {'M samples/s':>12s}"]
     for name, row in res["rows"].items():
         lines.append(f"{name:30s} {row['frame_s']:9.4f} {row['samples']:12,d} "
@@ -150,11 +166,22 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeat", type=int, default=3, help="timed frames each (default 3)")
     p.add_argument("--volume", choices=sorted(BENCH_TRANSFER), action="append",
                    help="benchmark volume (repeatable; default: blobs and marschner-lobb)")
+    p.add_argument("--scene", action="append", metavar="FILE",
+                   help="a scene file (its volume, transfer function and camera; repeatable; "
+                        "instead of the synthetic volumes unless --volume is given too)")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")
     args = p.parse_args(argv)
     say = lambda msg: print(f"  ... {msg}", file=sys.stderr, flush=True)  # noqa: E731
-    results = [run_benchmark(v, args.size, args.screen, args.repeat, say)
-               for v in (args.volume or ["blobs", "marschner-lobb"])]
+    from ..errors import InputError
+    try:
+        volumes = args.volume or ([] if args.scene else ["blobs", "marschner-lobb"])
+        results = [run_benchmark(v, args.size, args.screen, args.repeat, say)
+                   for v in volumes]
+        results += [run_benchmark(screen=args.screen, repeat=args.repeat, progress=say,
+                                  scene_path=f) for f in (args.scene or [])]
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     if args.json:
         import json
         print(json.dumps(results, indent=1))

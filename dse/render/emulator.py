@@ -95,6 +95,38 @@ def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
     check_volume_fits(dims, cfg.volume.n, source)
 
 
+#: The renderer's thread pools, one per thread count, kept for the process: starting
+#: threads for every frame cost about 2 ms, a tenth of a small frame.
+_POOLS: dict = {}
+_POOLS_LOCK = threading.Lock()
+#: Set in the pools' threads, so that a render from inside one runs serially.
+_IN_POOL = threading.local()
+
+
+def _mark_pool_thread() -> None:
+    _IN_POOL.on = True
+
+
+def _forget_pools_in_child() -> None:
+    """A forked child has none of its parent's threads: it starts pools of its own."""
+    global _POOLS_LOCK
+    _POOLS.clear()
+    _POOLS_LOCK = threading.Lock()
+
+
+os.register_at_fork(after_in_child=_forget_pools_in_child)
+
+
+def _pool(threads: int) -> ThreadPoolExecutor:
+    with _POOLS_LOCK:
+        pool = _POOLS.get(threads)
+        if pool is None:
+            pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="dse-render",
+                                      initializer=_mark_pool_thread)
+            _POOLS[threads] = pool
+        return pool
+
+
 def _threads() -> int:
     return max(1, min(os.cpu_count() or 1, 64))
 
@@ -273,11 +305,10 @@ class MachineEmulator:
     def _bands(self, task, h: int, rows: int) -> list:
         """``task(band)`` for every band of ``rows`` screen rows, spread over the threads."""
         bands = [slice(q, min(q + rows, h)) for q in range(0, h, rows)]
-        if self.threads > 1 and len(bands) > 1:
+        if self.threads > 1 and len(bands) > 1 and not getattr(_IN_POOL, "on", False):
             # Each task sets up its band and runs its datapath (both kernels release the
             # GIL), so every core stays busy; the pool hands out bands as cores free up.
-            with ThreadPoolExecutor(max_workers=self.threads) as pool:
-                return list(pool.map(task, bands))
+            return list(_pool(self.threads).map(task, bands))
         return [task(b) for b in bands]
 
     def render(self, camera: Camera | None = None) -> RenderImage:

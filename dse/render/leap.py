@@ -83,7 +83,8 @@ def content_box(data: np.ndarray, interpolation: str, null_v: np.ndarray,
     2x2x2 cell whose value range holds a value that is not exactly transparent.  The
     literal formula's value is not bounded by its voxels, and when value 0 is not
     transparent samples outside the volume (which read 0) count too: the box is then
-    unbounded (lo_x = -inf)."""
+    unbounded (lo_x = -inf), as it is when it would be the whole volume (the rays are
+    clipped to that anyway)."""
     if not zero_null or interpolation not in ("discrete", "continuous"):
         return np.array([-np.inf, -np.inf, -np.inf, np.inf, np.inf, np.inf])
     if interpolation == "discrete":
@@ -101,4 +102,7 @@ def content_box(data: np.ndarray, interpolation: str, null_v: np.ndarray,
         if hit.size == 0:
             return box
         box[a], box[3 + a] = hit[0], min(hit[-1] + reach, data.shape[a] - 1)
+    if box[:3].min() == 0 and all(box[3 + a] == data.shape[a] - 1 for a in range(3)):
+        # The whole volume: the ray's own clipping to the volume is the same, for less.
+        box[0] = -np.inf
     return box
