@@ -146,3 +146,32 @@ def test_counting_in_chunks_equals_one_pass():
     cam = Camera.look(c.eye, c.look_at, c.up, c.fov_deg)
     one = int(dispatch_mask(cam, 200, 150, (512,) * 3).sum())
     assert count_dispatched(cam, 200, 150, (512,) * 3, chunk_pixels=1000) == one
+
+
+def test_no_pixel_outside_the_screen_rect_is_dispatched():
+    # The fused renderer culls pixels outside screen_rect without their box test: the
+    # rectangle must hold every pixel whose ray meets the box, for any camera.
+    from dse.geometry.raysetup import screen_rect
+    rng = np.random.default_rng(11)
+    skipped = []
+    for _ in range(600):
+        dims = tuple(int(x) for x in rng.integers(2, 40, 3))
+        centre = np.array(dims) / 2
+        parallel = bool(rng.random() < 0.3)
+        eye = centre + rng.uniform(0.1, 4.0) * max(dims) * rng.normal(size=3)
+        look = centre + rng.normal(size=3) * max(dims) * 0.5
+        up = rng.normal(size=3)
+        f = look - eye
+        if np.linalg.norm(np.cross(f, up)) < 1e-6 * np.linalg.norm(f) * np.linalg.norm(up):
+            continue
+        cam = Camera.look(eye, look, tuple(up), float(rng.uniform(5, 120)),
+                          "parallel" if parallel else "perspective",
+                          float(rng.uniform(1, 50)) if parallel else None)
+        w, h = int(rng.integers(1, 60)), int(rng.integers(1, 60))
+        mask = dispatch_mask(cam, w, h, dims, True)
+        c_lo, c_hi, q_lo, q_hi = screen_rect(cam, w, h, dims)
+        inside = np.zeros_like(mask)
+        inside[max(q_lo, 0):q_hi + 1, max(c_lo, 0):c_hi + 1] = True
+        assert not np.any(mask & ~inside)
+        skipped.append(1.0 - inside.mean())
+    assert np.mean(skipped) > 0.3             # and it does leave many pixels out

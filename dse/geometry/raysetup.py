@@ -28,7 +28,7 @@ import numpy as np
 from .camera import Camera
 
 __all__ = ["RaySetup", "principal_axis", "dispatch_mask", "screen_mask", "count_dispatched",
-           "setup_rays", "camera_args", "IN_PLANE_AXES"]
+           "setup_rays", "camera_args", "screen_rect", "IN_PLANE_AXES"]
 
 #: In-plane axes (b, c) for each principal axis a.
 IN_PLANE_AXES = ((1, 2), (0, 2), (0, 1))
@@ -54,6 +54,42 @@ def _threaded(rows: slice | None, pixels: int) -> bool:
     """Threaded kernels for a whole large screen; serial for bands (their caller runs
     bands in parallel) and for small screens."""
     return rows is None and pixels >= THREADED_MIN_PIXELS
+
+
+def screen_rect(camera: Camera, width: int, height: int, dims, margin: int = 2) -> np.ndarray:
+    """Inclusive pixel bounds [c_lo, c_hi, q_lo, q_hi] outside which no ray meets the box
+    [0, n-1]^3: the bounding rectangle of the box corners' projections, widened by
+    ``margin`` pixels (far beyond any rounding of the box test), clipped to the screen
+    (c_lo > c_hi when the box is off screen).  The whole screen when a corner lies on or
+    behind the eye's plane (perspective), where the projection is not bounded.
+    """
+    full = np.array([0, width - 1, 0, height - 1], dtype=np.int64)
+    hi = np.asarray(dims, dtype=np.float64) - 1.0
+    corners = np.array([[x, y, z] for x in (0.0, hi[0]) for y in (0.0, hi[1])
+                        for z in (0.0, hi[2])])
+    v = corners - camera.eye
+    if camera.parallel:
+        sx = v @ camera.r / camera.parallel_scale
+        sy = v @ camera.u / camera.parallel_scale
+    else:
+        z = v @ camera.f
+        if np.any(z <= 1e-6 * np.linalg.norm(v, axis=1) + 1e-9):
+            return full
+        sx = (v @ camera.r) / (z * camera.tan_half_fov)
+        sy = (v @ camera.u) / (z * camera.tan_half_fov)
+    if not (np.all(np.isfinite(sx)) and np.all(np.isfinite(sy))):
+        return full
+    # Inverse of pixel_ray's sx = (2 (c + 0.5) / w - 1) w / h, sy = 1 - 2 (q + 0.5) / h.
+    c = (sx * height / width + 1.0) * width / 2.0 - 0.5
+    q = (1.0 - sy) * height / 2.0 - 0.5
+    lim = 4.0 * (width + height)             # far off screen either way: clip before int
+    rect = np.array([np.floor(np.clip(c.min(), -lim, lim)) - margin,
+                     np.ceil(np.clip(c.max(), -lim, lim)) + margin,
+                     np.floor(np.clip(q.min(), -lim, lim)) - margin,
+                     np.ceil(np.clip(q.max(), -lim, lim)) + margin]).astype(np.int64)
+    rect[0], rect[2] = max(rect[0], 0), max(rect[2], 0)
+    rect[1], rect[3] = min(rect[1], width - 1), min(rect[3], height - 1)
+    return rect
 
 
 def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,

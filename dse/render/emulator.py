@@ -32,7 +32,7 @@ import numpy as np
 from ..config.machine import MachineConfig
 from ..config.scene import SceneConfig
 from ..geometry.camera import Camera, camera_from_config
-from ..geometry.raysetup import camera_args, setup_rays
+from ..geometry.raysetup import camera_args, screen_rect, setup_rays
 from ..machine.timing import vcp_depth
 from ..scenes import check_volume_fits
 from .fixedpoint import quantize, word_scale
@@ -40,7 +40,7 @@ from .image import RenderImage
 from .masks import apply_masks
 from .transfer import (SQRT3, TransferTables, build_transfer, delta_d_level_index,
                        delta_d_level_values)
-from .volumes import Volume, machine_banks
+from .volumes import Volume, machine_banks_flat, stack_flat
 
 __all__ = ["MachineEmulator", "render_machine", "check_fits", "INTERP_CODES"]
 
@@ -163,7 +163,7 @@ class MachineEmulator:
         self.cache_setup = cache_setup
         self.threads = threads if threads is not None else _threads()
         self.data = apply_masks(volume.data, scene.masks)
-        self.banks = machine_banks(self.data)
+        self._bank_flat, self._bank_off, self.banks = machine_banks_flat(self.data)
         t = build_transfer(scene.transfer)
         self.tables = t
         with np.errstate(divide="ignore"):
@@ -186,6 +186,7 @@ class MachineEmulator:
         else:
             from .leap import bank_skip_grids
             self.skips = bank_skip_grids(self.data, cfg.vmu.interpolation, self.null_v)
+        self._skip_flat, self._skip_off = stack_flat(self.skips)[:2]
         from .leap import content_box
         self._box = content_box(self.data, cfg.vmu.interpolation, self.null_v,
                                 t.zero_is_null)
@@ -276,17 +277,21 @@ class MachineEmulator:
         kernel(*args)
         return pixel, out[0], out[1], int(out[2].sum()), setup_s
 
-    def _fast_band(self, cam: Camera, rows: slice, out) -> int:
+    def _fast_band(self, cam: Camera, rows: slice, out, rect=None) -> int:
         """RDP set-up and datapath of one band of rows by the fused float64 kernel, written
         into the whole-screen outputs ``out``; returns the rays dispatched (releases the GIL)."""
         from .kernels import machine_band_fast
 
         cfg, t = self.cfg, self.tables
         n_levels = self._levels[0]
+        w, h = cfg.screen.width, cfg.screen.height
+        if rect is None:
+            rect = screen_rect(cam, w, h, self.volume.dims)
         return machine_band_fast(
-            cfg.screen.width, cfg.screen.height, rows.start, rows.stop, *camera_args(cam),
-            np.asarray(self.volume.dims, dtype=np.float64) - 1.0, cfg.rdp.culling,
-            *self.banks, *self.skips, np.asarray(self.volume.dims, dtype=np.int64),
+            w, h, rows.start, rows.stop, *camera_args(cam),
+            np.asarray(self.volume.dims, dtype=np.float64) - 1.0, cfg.rdp.culling, rect,
+            self._bank_flat, self._bank_off, self._skip_flat, self._skip_off,
+            np.asarray(self.volume.dims, dtype=np.int64),
             cfg.volume.n, INTERP_CODES[cfg.vmu.interpolation], t.premultiplied, self._color_t,
             self.null_v, t.zero_is_null, self._box, 0 if n_levels is None else n_levels,
             self._levels[1],
@@ -322,7 +327,9 @@ class MachineEmulator:
         tree = self.tree_order()
         if self._fast(tree):
             out = _frame_outputs(w * h)
-            n_rays = sum(self._bands(lambda b: self._fast_band(cam, b, out), h, BAND_ROWS))
+            rect = screen_rect(cam, w, h, self.volume.dims)
+            n_rays = sum(self._bands(lambda b: self._fast_band(cam, b, out, rect), h,
+                                     BAND_ROWS))
             rgb, z = out[0], out[1]
             samples = int(out[2].sum())
         else:

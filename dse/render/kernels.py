@@ -62,9 +62,10 @@ def _q(x, s):
 
 
 @njit(cache=True, inline="always")
-def _read(bank, nb, nc, na, ib, ic, i):
-    if i < na and ib >= 0 and ib < nb and ic >= 0 and ic < nc:
-        return bank[ib, ic, i]
+def _read(flat, off, nb, nc, na, ib, ic, i):
+    """Voxel [ib, ic, i] of the bank stored from ``flat[off]`` (shape (nb, nc, na)); 0 outside."""
+    if i >= 0 and i < na and ib >= 0 and ib < nb and ic >= 0 and ic < nc:
+        return flat[np.uint64(off + (ib * nc + ic) * na + i)]
     return np.uint8(0)
 
 
@@ -89,23 +90,23 @@ def _bilinear(v0, v1, v2, v3, x, w, interp):
 
 
 @njit(cache=True, inline="always")
-def _sample(bank, nb, nc, na, interp, y, z, i):
+def _sample(flat, off, nb, nc, na, interp, y, z, i):
     """The voxel value the VMU node of plane i delivers (the LUT address, 0 ... 255).
 
     Discrete: the voxel floor(c + 0.5) on each in-plane axis.  Continuous: bilinear of
     the 4 voxels around the sample on its plane.  Voxels outside the volume read 0.
     """
     if interp == INTERP_DISCRETE:
-        return np.int64(_read(bank, nb, nc, na, int(math.floor(y + 0.5)),
+        return np.int64(_read(flat, off, nb, nc, na, int(math.floor(y + 0.5)),
                               int(math.floor(z + 0.5)), i))
     fy = math.floor(y)
     fz = math.floor(z)
     iy = int(fy)
     iz = int(fz)
-    v0 = float(_read(bank, nb, nc, na, iy, iz, i))
-    v1 = float(_read(bank, nb, nc, na, iy + 1, iz, i))
-    v2 = float(_read(bank, nb, nc, na, iy, iz + 1, i))
-    v3 = float(_read(bank, nb, nc, na, iy + 1, iz + 1, i))
+    v0 = float(_read(flat, off, nb, nc, na, iy, iz, i))
+    v1 = float(_read(flat, off, nb, nc, na, iy + 1, iz, i))
+    v2 = float(_read(flat, off, nb, nc, na, iy, iz + 1, i))
+    v3 = float(_read(flat, off, nb, nc, na, iy + 1, iz + 1, i))
     return _bilinear(v0, v1, v2, v3, y - fy, z - fz, interp)
 
 
@@ -253,16 +254,14 @@ def _level_of(dd, levels):
 
 
 @njit(cache=True, inline="always")
-def _exact_alpha(ta, fine_a, jr, eps, log_t0, v_lo, v_hi):
-    """alpha' = alpha^dd of every value in v_lo ... v_hi into ``ta``, dd = fine_dd[jr] + eps:
-    alpha^fine_dd[jr] (row jr of ``fine_a``) times the series of exp(eps log alpha) to the
-    4th power, over contiguous views so that the loop is vectorised."""
-    src = fine_a[jr, v_lo:v_hi + 1]
-    lg = log_t0[v_lo:v_hi + 1]
-    dst = ta[v_lo:v_hi + 1]
-    for i in range(v_hi + 1 - v_lo):
-        e = eps * lg[i]
-        dst[i] = src[i] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+def _exact_alpha(ta, fine_flat, row, eps, log_t0, v_lo, v_hi):
+    """alpha' = alpha^dd of every value in v_lo ... v_hi into ``ta``, dd = fine_dd[j] + eps:
+    alpha^fine_dd[j] (``fine_flat[row + v]``, row = 256 j) times the series of
+    exp(eps log alpha) to the 4th power.  Unsigned indices, so the loop is vectorised."""
+    urow = np.uint64(row)
+    for v in range(np.uint64(v_lo), np.uint64(v_hi + 1)):
+        e = eps * log_t0[v]
+        ta[v] = fine_flat[urow + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
 
 
 @njit(cache=True, inline="always")
@@ -292,17 +291,16 @@ def _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc, interp):
     return max(i_first - hi, 0), min(i_first - lo, count - 1)
 
 
-@njit(cache=True)
-def _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
-    """n discrete samples from plane ii on (step sg), all inside the volume, appended to
-    ``buf`` (packed i * 256 + v; m advances only for kept values); returns m.
-
-    A function of its own so that its few live values stay in registers."""
+@njit(cache=True, inline="always")
+def _run_discrete(flat, off, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
+    """n discrete samples from plane ii on (step sg), all inside the bank stored from
+    ``flat[off]``, appended to ``buf`` (packed i * 256 + v; m advances only for kept
+    values); returns m."""
     u8 = np.uint64(8)
     for _ in range(n):
         fi = float(ii)
         ui = np.uint64(ii)
-        uv = np.uint64(flat[np.uint64(eb + fi * sb + 0.5) * s0
+        uv = np.uint64(flat[off + np.uint64(eb + fi * sb + 0.5) * s0
                             + np.uint64(ec + fi * sc + 0.5) * s1 + ui])  # floor(c + 0.5)
         buf[np.uint64(m)] = (ui << u8) | uv
         m += keep[uv]
@@ -310,8 +308,8 @@ def _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
     return m
 
 
-@njit(cache=True)
-def _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
+@njit(cache=True, inline="always")
+def _run_continuous(flat, off, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
     """As :func:`_run_discrete`, with the bilinear value of the 4 voxels around each sample."""
     u8 = np.uint64(8)
     for _ in range(n):
@@ -323,7 +321,7 @@ def _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
         fz = math.floor(z)
         x = y - fy
         w = z - fz
-        base = np.uint64(fy) * s0 + np.uint64(fz) * s1 + ui
+        base = off + np.uint64(fy) * s0 + np.uint64(fz) * s1 + ui
         v0 = float(flat[base])
         v1 = float(flat[base + s0])
         v2 = float(flat[base + s1])
@@ -340,36 +338,47 @@ def _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
 
 @njit(cache=True, nogil=True)
 def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel, scale, hi,
-                      culling, bank0, bank1, bank2, skip0, skip1, skip2, dims, n_planes,
-                      interp, premult, color_t, null_v, zero_null, box, n_levels, lev_dd,
-                      lev_a, fine_dd, fine_a, log_t0, out_rgb, out_z, out_samples):
+                      culling, rect, bank_flat, bank_off, skip_flat, skip_off, dims,
+                      n_planes, interp, premult, color_t, null_v, zero_null, box, n_levels,
+                      lev_dd, lev_a, fine_dd, fine_a, log_t0, out_rgb, out_z, out_samples):
     """The float64 datapath of the value model, near to far (discrete or continuous), for
     screen rows q0 ... q1-1, RDP set-up included; returns the number of rays dispatched.
 
     Writes pixel p = q * width + c of the whole-screen outputs ``out_rgb`` (P, 3),
     ``out_z`` and ``out_samples`` (background, inf and 0 where no ray is dispatched).
+    With culling, pixels outside ``rect`` ([c_lo, c_hi, q_lo, q_hi], from
+    ``dse.geometry.raysetup.screen_rect``: no ray there meets the box) are culled
+    without their box test.  The three VMU banks are stored one after another in
+    ``bank_flat`` (bank a from ``bank_off[a]``, indexed [b, c, i]), their skip grids in
+    ``skip_flat`` (from ``skip_off[a]``); per ray only offsets change, never an array
+    reference (references are counted atomically, which the two cores would fight over).
     Same results as :func:`machine_rays` with float64 words and sequential order; kept
-    apart so its loop stays small.  Per pixel, in one pass:
+    apart so its loops stay small.  Per pixel, in two passes:
 
     0. the RDP: the pixel's ray, culling (``ray_dispatched``) and the set-up
        (``ray_params``), the very functions ``dse.geometry.setup_rays`` runs;
-    1. the VMU sample of every plane, leaping over exactly transparent space inside the
-       volume (``skip*``, exact: see dse/render/leap.py); a sample whose LUT entry is
-       exactly transparent (``null_v``) adds nothing and is passed over;
+    1. the VMU sample of every plane that can touch the content box (``box``, see
+       :func:`_content_planes`), leaping over exactly transparent space inside the
+       volume (the skip grids, exact: see dse/render/leap.py); samples whose LUT entry
+       is exactly transparent (``null_v``) add nothing and are dropped without a branch,
+       the kept ones are packed with their plane as i * 256 + v;
     2. the LUT entry of the ray's Delta-d: with ``n_levels`` > 0 the selected level's
-       row (``lev_a`` (L, 256) alpha', ``lev_dd`` its Delta-d); in exact mode, at the
-       ray's first kept sample, the alpha' = alpha^dd of every value that can be kept
-       (``_exact_alpha``: ``fine_a[j]`` = alpha^fine_dd[j] on a fine grid of Delta-d,
-       times the series of exp(eps log alpha) to the 4th power; ``log_t0`` is log
-       alpha, 0 where alpha = 0; |eps| <= 3.6e-4, so the first term left out is below
-       1e-16 relative for alpha >= 0.01 and far below the value itself for smaller
-       alpha); K = c (1 - alpha') (translucent) or c Delta-d (premultiplied);
+       row (``lev_a`` (L, 256) alpha', ``lev_dd`` its Delta-d); in exact mode alpha^dd
+       from ``fine_a[j]`` = alpha^fine_dd[j] (a fine grid of Delta-d) times the series
+       of exp(eps log alpha) to the 4th power (``log_t0``: log alpha, 0 where alpha =
+       0; |eps| <= 3.6e-4, so the first term left out is below 1e-16 relative for
+       alpha >= 0.01 and far below the value itself for smaller alpha): for a ray with
+       TABLE_MIN or more kept samples for every value that can be kept at once (a loop
+       the compiler vectorises), else sample by sample; K = c (1 - alpha')
+       (translucent) or c Delta-d (premultiplied);
     3. compositing, near to far.
     """
     fine_scale = (fine_dd.shape[0] - 1) / (fine_dd[fine_dd.shape[0] - 1] - fine_dd[0])
-    c0 = color_t[0]
-    c1 = color_t[1]
-    c2 = color_t[2]
+    fine_flat = fine_a.reshape(-1)
+    lev_flat = lev_a.reshape(-1)
+    c0 = np.ascontiguousarray(color_t[0])
+    c1 = np.ascontiguousarray(color_t[1])
+    c2 = np.ascontiguousarray(color_t[2])
     # Kept samples, packed as plane * 256 + value; unsigned, as are the look-up indices
     # (their arithmetic then needs no negative-index handling).
     buf = np.zeros(n_planes + 1, dtype=np.uint64)
@@ -384,17 +393,9 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
             keep[v] = 1
             v_lo = min(v_lo, v)
             v_hi = max(v_hi, v)
-    flat0 = bank0.reshape(-1)
-    flat1 = bank1.reshape(-1)
-    flat2 = bank2.reshape(-1)
-    gsk0 = skip0.reshape(-1)
-    gsk1 = skip1.reshape(-1)
-    gsk2 = skip2.reshape(-1)
     o = np.empty(3)
     d = np.empty(3)
     n_disp = 0
-    # Pixels in tiles of TILE columns by the band's rows: neighbouring rays read the
-    # same voxels, so a tile's rays share the cache.
     for c_first in range(0, width, TILE):
         for q in range(q0, q1):
             for col in range(c_first, min(c_first + TILE, width)):
@@ -404,6 +405,8 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                 out_rgb[px, 2] = 0.0
                 out_z[px] = np.inf
                 out_samples[px] = 0
+                if culling and (col < rect[0] or col > rect[1] or q < rect[2] or q > rect[3]):
+                    continue
                 pixel_ray(col, q, width, height, eye, fw, rt, up, tan_half, parallel, scale, o, d)
                 if culling and not ray_dispatched(o, d, hi)[0]:
                     continue
@@ -412,23 +415,13 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                 oa = o[a_id]
                 da = d[a_id]
                 if a_id == 0:
-                    bank = bank0
-                    flat = flat0
-                    gsk = gsk0
-                    skip = skip0
                     nb, nc, na = dims[1], dims[2], dims[0]
                 elif a_id == 1:
-                    bank = bank1
-                    flat = flat1
-                    gsk = gsk1
-                    skip = skip1
                     nb, nc, na = dims[0], dims[2], dims[1]
                 else:
-                    bank = bank2
-                    flat = flat2
-                    gsk = gsk2
-                    skip = skip2
                     nb, nc, na = dims[0], dims[1], dims[2]
+                off = np.uint64(bank_off[a_id])
+                goff = np.uint64(skip_off[a_id])
                 count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
                                                          n_planes, interp, False, zero_null)
                 out_samples[px] = count
@@ -436,21 +429,21 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                     continue
                 s0 = np.uint64(nc * na)
                 s1 = np.uint64(na)
-                t0 = np.uint64(skip.shape[1] * skip.shape[2])
-                t1 = np.uint64(skip.shape[2])
-                # 1. Samples; kept ones are appended (packed with their plane i as i * 256 + v)
-                # without a branch (m advances by 0 or 1).  Planes before k_lo and after k_hi
-                # are read with bounds tests (_sample); the run between is read without, in
-                # blocks, each block starting with a look at the skip grid: may the ray leap?
-                # Only planes that can read a voxel of the content box can add anything.
-                kc_lo, kc_hi = _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc,
-                                               interp)
+                # The skip grid of this bank: ceil(n / SKIP_BLOCK) blocks on each axis.
+                t1 = np.uint64((na + SKIP_BLOCK - 1) >> SKIP_SHIFT)
+                t0 = np.uint64((nc + SKIP_BLOCK - 1) >> SKIP_SHIFT) * t1
+                # 1. Samples.  Planes before k_lo and after k_hi are read with bounds
+                # tests (_sample); the run between is read without, in blocks, each block
+                # starting with a look at the skip grid: may the ray leap from here?  Only
+                # planes that can read a voxel of the content box can add anything.
+                kc_lo, kc_hi = _content_planes(box, a_id, sg, i_first, count, eb, sb, ec,
+                                               sc, interp)
                 m = 0
                 k_in = k_lo if k_lo < count else count
                 for k in range(kc_lo, min(k_in, kc_hi + 1)):
                     ii = i_first + k * sg
-                    v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
-                                ii)
+                    v = _sample(bank_flat, off, nb, nc, na, interp, eb + float(ii) * sb,
+                                ec + float(ii) * sc, ii)
                     uv = np.uint64(v)
                     buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
                     m += keep[uv]
@@ -466,27 +459,28 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                     else:
                         ub = np.uint64(math.floor(eb + fi * sb))
                         uc = np.uint64(math.floor(ec + fi * sc))
-                    jump = np.int64(gsk[(ub >> SKIP_SHIFT) * t0 + (uc >> SKIP_SHIFT) * t1
-                                        + (np.uint64(ii) >> SKIP_SHIFT)])
+                    jump = np.int64(skip_flat[goff + (ub >> SKIP_SHIFT) * t0
+                                              + (uc >> SKIP_SHIFT) * t1
+                                              + (np.uint64(ii) >> SKIP_SHIFT)])
                     if jump > 1:
                         k += min(jump, k_end + 1 - k)
                         gap = SKIP_BLOCK
                         continue
-                    # No leap: look again SKIP_BLOCK planes on, then ever less often while the
-                    # looks fail (up to every 8 blocks); a leap resets the gap.
+                    # No leap: look again SKIP_BLOCK planes on, then ever less often while
+                    # the looks fail (up to every 8 blocks); a leap resets the gap.
                     end = min(k + gap, k_end + 1)
                     gap = min(2 * gap, 8 * SKIP_BLOCK)
                     if interp == INTERP_DISCRETE:
-                        m = _run_discrete(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg,
-                                          end - k)
+                        m = _run_discrete(bank_flat, off, buf, keep, m, eb, ec, sb, sc, s0, s1,
+                                          ii, sg, end - k)
                     else:
-                        m = _run_continuous(flat, buf, keep, m, eb, ec, sb, sc, s0, s1, ii,
-                                            sg, end - k)
+                        m = _run_continuous(bank_flat, off, buf, keep, m, eb, ec, sb, sc, s0,
+                                            s1, ii, sg, end - k)
                     k = end
                 for k in range(max(k_hi + 1, k_in, kc_lo), min(count, kc_hi + 1)):
                     ii = i_first + k * sg
-                    v = _sample(bank, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc,
-                                ii)
+                    v = _sample(bank_flat, off, nb, nc, na, interp, eb + float(ii) * sb,
+                                ec + float(ii) * sc, ii)
                     uv = np.uint64(v)
                     buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
                     m += keep[uv]
@@ -498,21 +492,14 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                 pk2 = 0.0
                 tr = 1.0
                 zk = -1
-                kept = buf[:m]
-                if n_levels > 0 or m >= TABLE_MIN:
-                    if n_levels > 0:
-                        lvl = _level_of(dd, n_levels)
-                        tab = lev_a[lvl]
-                        fdd = lev_dd[lvl]
-                    else:
-                        jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
-                        _exact_alpha(ta, fine_a, jr, dd - fine_dd[jr], log_t0, v_lo, v_hi)
-                        tab = ta
-                        fdd = dd
+                if n_levels > 0:
+                    lvl = _level_of(dd, n_levels)
+                    row = np.uint64(lvl * 256)
+                    fdd = lev_dd[lvl]
                     for j in range(m):
-                        x = kept[np.uint64(j)]
+                        x = buf[np.uint64(j)]
                         v = x & u255
-                        al = tab[v]
+                        al = lev_flat[row + v]
                         f = fdd if premult else 1.0 - al
                         if zk < 0 and al < 1.0:
                             zk = np.int64(x >> u8)
@@ -521,22 +508,38 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                         pk2 += tr * (c2[v] * f)
                         tr *= al
                 else:
-                    # Few kept samples: alpha' of each as it comes (the same formula).
                     jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
                     eps = dd - fine_dd[jr]
-                    row = fine_a[jr]
-                    for j in range(m):
-                        x = kept[np.uint64(j)]
-                        v = x & u255
-                        e = eps * log_t0[v]
-                        al = row[v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
-                        f = dd if premult else 1.0 - al
-                        if zk < 0 and al < 1.0:
-                            zk = np.int64(x >> u8)
-                        pk0 += tr * (c0[v] * f)
-                        pk1 += tr * (c1[v] * f)
-                        pk2 += tr * (c2[v] * f)
-                        tr *= al
+                    row = np.uint64(jr * 256)
+                    if m >= TABLE_MIN:
+                        # alpha' of every value that can be kept, then through the table.
+                        _exact_alpha(ta, fine_flat, row, eps, log_t0, v_lo, v_hi)
+                        for j in range(m):
+                            x = buf[np.uint64(j)]
+                            v = x & u255
+                            al = ta[v]
+                            f = dd if premult else 1.0 - al
+                            if zk < 0 and al < 1.0:
+                                zk = np.int64(x >> u8)
+                            pk0 += tr * (c0[v] * f)
+                            pk1 += tr * (c1[v] * f)
+                            pk2 += tr * (c2[v] * f)
+                            tr *= al
+                    else:
+                        # Few kept samples: alpha' of each as it comes (the same formula).
+                        for j in range(m):
+                            x = buf[np.uint64(j)]
+                            v = x & u255
+                            e = eps * log_t0[v]
+                            al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (
+                                C3 + e * C4))))
+                            f = dd if premult else 1.0 - al
+                            if zk < 0 and al < 1.0:
+                                zk = np.int64(x >> u8)
+                            pk0 += tr * (c0[v] * f)
+                            pk1 += tr * (c1[v] * f)
+                            pk2 += tr * (c2[v] * f)
+                            tr *= al
                 out_rgb[px, 0] = pk0
                 out_rgb[px, 1] = pk1
                 out_rgb[px, 2] = pk2
@@ -579,15 +582,12 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
     for r in range(n_rays):
         a_id = axis[r]
         if a_id == 0:
-            bank = bank0
             flat = flat0
             nb, nc, na = dims[1], dims[2], dims[0]
         elif a_id == 1:
-            bank = bank1
             flat = flat1
             nb, nc, na = dims[0], dims[2], dims[1]
         else:
-            bank = bank2
             flat = flat2
             nb, nc, na = dims[0], dims[1], dims[2]
         sg = np.int64(sign[r])
@@ -629,14 +629,14 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
                                        float(flat[base + s1]), float(flat[base + s0 + s1]),
                                        y - fy, z - fz, interp)
             else:
-                buf[k] = _sample(bank, nb, nc, na, interp, eb + fi * sb, ec + fi * sc,
+                buf[k] = _sample(flat, 0, nb, nc, na, interp, eb + fi * sb, ec + fi * sc,
                                  i_first + k * sg)
         # ... then the LUT stage and the VCP.
         prev = np.int64(0)
         if diff:
             ip = i_first - sg
             if ip >= 0 and ip < n_planes:
-                prev = _sample(bank, nb, nc, na, interp, eb + float(ip) * sb,
+                prev = _sample(flat, 0, nb, nc, na, interp, eb + float(ip) * sb,
                                ec + float(ip) * sc, ip)
         pk0 = 0.0
         pk1 = 0.0

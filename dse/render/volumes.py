@@ -13,7 +13,8 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["Volume", "window_to_uint8", "synthetic_volume", "machine_banks", "MIN_EDGE"]
+__all__ = ["Volume", "window_to_uint8", "synthetic_volume", "machine_banks", "machine_banks_flat",
+           "stack_flat", "MIN_EDGE"]
 
 #: The smallest edge a volume may have (trilinear and bilinear need two voxels).
 MIN_EDGE = 2
@@ -66,7 +67,26 @@ def machine_banks(data: np.ndarray):
     Bank a is indexed ``[b, c, i]`` with (b, c) the in-plane axes of a and i the
     plane: the plane index varies fastest, so one ray's samples on consecutive
     planes are near in memory (the software analogue of the X, Y and Z banks).
+    The three are views of one buffer (:func:`machine_banks_flat` gives it too).
     """
-    return (np.ascontiguousarray(data.transpose(1, 2, 0)),
-            np.ascontiguousarray(data.transpose(0, 2, 1)),
-            np.ascontiguousarray(data))
+    return machine_banks_flat(data)[2]
+
+
+def machine_banks_flat(data: np.ndarray) -> tuple:
+    """(buffer, offsets, banks): the three banks of :func:`machine_banks` stored one after
+    another in one buffer, bank a from ``buffer[offsets[a]]``."""
+    return stack_flat([data.transpose(1, 2, 0), data.transpose(0, 2, 1), data])
+
+
+def stack_flat(arrays) -> tuple:
+    """Arrays stored one after another in one C-ordered buffer: (buffer, offsets (int64),
+    views of the buffer shaped as the arrays)."""
+    sizes = [a.size for a in arrays]
+    offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
+    flat = np.empty(int(sum(sizes)), dtype=np.result_type(*arrays))
+    views = []
+    for a, o in zip(arrays, offsets):
+        v = flat[o:o + a.size].reshape(a.shape)
+        v[...] = a
+        views.append(v)
+    return flat, offsets, tuple(views)
