@@ -14,7 +14,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "pixel_rays_kernel",
+__all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "in_plane_axes", "bank_dims",
+           "pixel_rays_kernel",
            "slab_kernel", "mask_kernel", "setup_kernel", "mask_kernel_serial",
            "setup_kernel_serial"]
 
@@ -87,6 +88,20 @@ def ray_dispatched(o, d, hi):
 
 
 @njit(cache=True, inline="always")
+def in_plane_axes(a):
+    """The in-plane axes (b, c) of principal axis a, in increasing order (``IN_PLANE_AXES``)."""
+    return (1 if a == 0 else 0), (1 if a == 2 else 2)
+
+
+@njit(cache=True, inline="always")
+def bank_dims(a, dims):
+    """(n_b, n_c, n_a): the shape of the VMU bank of principal axis a, indexed [b, c, i]
+    (``dse.render.volumes.machine_banks``), for a volume of ``dims`` [x, y, z]."""
+    b, c = in_plane_axes(a)
+    return dims[b], dims[c], dims[a]
+
+
+@njit(cache=True, inline="always")
 def ray_params(o, d):
     """What the RDP tells a ray's VMU nodes: (axis, sign, entry_b, entry_c, step_b, step_c,
     delta_d).  Principal axis: largest |d_a|, ties to the lower axis; (b, c) are the other
@@ -96,8 +111,7 @@ def ray_params(o, d):
         a = 1
     if abs(d[2]) > abs(d[a]):
         a = 2
-    b = 1 if a == 0 else 0
-    cc = 1 if a == 2 else 2
+    b, cc = in_plane_axes(a)
     t0 = (0.0 - o[a]) / d[a]
     sg = 1 if d[a] > 0.0 else -1
     dd = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / abs(d[a])

@@ -31,6 +31,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ..geometry.kernels import bank_dims
+
 __all__ = ["skewed_ray_cycles", "setup_cycles", "module_of", "beam_cycles"]
 
 _DISCRETE, _CONTINUOUS = 0, 1
@@ -80,12 +82,7 @@ def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, f
         mod[k] = k % modules
     for r in range(axis.shape[0]):
         a = axis[r]
-        if a == 0:
-            nb, nc, na = dims[1], dims[2], dims[0]
-        elif a == 1:
-            nb, nc, na = dims[0], dims[2], dims[1]
-        else:
-            nb, nc, na = dims[0], dims[1], dims[2]
+        nb, nc, na = bank_dims(a, dims)
         if front_only:
             lo, hi = _plane_range(sign[r], o_a[r], n_planes, na)
         else:

@@ -21,6 +21,7 @@ formula, the approximations) runs the general kernel on the band's set-up arrays
 
 from __future__ import annotations
 
+import functools
 import os
 import threading
 import time
@@ -173,23 +174,39 @@ class MachineEmulator:
         self.c_ok = np.ones(256, dtype=bool) if not t.premultiplied else t.zero_color.copy()
         self.null_v = t.null_alpha & self.c_ok
         self._levels = self._level_tables(t)
-        # Colour as (channel, value), for the fused kernel.
-        self._color_t = np.ascontiguousarray(t.color.T)
-        # Fine grid of Delta-d for the exact mode's fast path (see kernels.machine_rays).
-        self.fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
-        self.fine_a = np.ascontiguousarray(t.transparency[None, :] ** self.fine_dd[:, None])
-        self.log_t0 = np.where(t.transparency > 0, self.log_t, 0.0)
-        if t.difference:
-            from .kernels import SKIP_BLOCK
-            ones = [np.ones([-(-d // SKIP_BLOCK) for d in b.shape], np.uint8) for b in self.banks]
-            self.skips = tuple(ones)
-        else:
-            from .leap import bank_skip_grids
-            self.skips = bank_skip_grids(self.data, cfg.vmu.interpolation, self.null_v)
-        self._skip_flat, self._skip_off = stack_flat(self.skips)[:2]
-        from .leap import content_box
-        self._box = content_box(self.data, cfg.vmu.interpolation, self.null_v,
-                                t.zero_is_null)
+
+    @functools.cached_property
+    def _fused_args(self) -> tuple:
+        """The fused kernel's arguments that depend on the machine and scene only (from
+        the banks to the exact-mode tables), built at the first fused frame: a machine
+        that only runs the general kernel never computes its skip grids, content box or
+        fine Delta-d grid."""
+        from .leap import bank_skip_grids, content_box, sample_bounds
+
+        cfg, t = self.cfg, self.tables
+        interp = cfg.vmu.interpolation
+        bounds = sample_bounds(self.data, interp)        # shared by both, computed once
+        skip_flat, skip_off, self._skips = stack_flat(
+            bank_skip_grids(self.data, interp, self.null_v, bounds))
+        # Fine grid of Delta-d for the exact mode (see kernels.machine_band_fast).
+        fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
+        fine_a = np.ascontiguousarray(t.transparency[None, :] ** fine_dd[:, None])
+        log_t0 = np.where(t.transparency > 0, self.log_t, 0.0)
+        n_levels = self._levels[0]
+        return (self._bank_flat, self._bank_off, skip_flat, skip_off,
+                np.asarray(self.volume.dims, dtype=np.int64), cfg.volume.n,
+                INTERP_CODES[cfg.vmu.interpolation], t.premultiplied,
+                np.ascontiguousarray(t.color.T), self.null_v, t.zero_is_null,
+                content_box(self.data, interp, self.null_v, t.zero_is_null, bounds),
+                0 if n_levels is None else n_levels, self._levels[1], self._levels[4],
+                fine_dd, fine_a, log_t0)
+
+    @property
+    def skips(self) -> tuple:
+        """The skip grids of the fused kernel's exact leaps, one per bank
+        (``leap.bank_skip_grids``)."""
+        self._fused_args                      # builds them
+        return self._skips
 
     def _level_tables(self, t: TransferTables):
         lut = self.cfg.lut
@@ -282,20 +299,13 @@ class MachineEmulator:
         into the whole-screen outputs ``out``; returns the rays dispatched (releases the GIL)."""
         from .kernels import machine_band_fast
 
-        cfg, t = self.cfg, self.tables
-        n_levels = self._levels[0]
-        w, h = cfg.screen.width, cfg.screen.height
+        w, h = self.cfg.screen.width, self.cfg.screen.height
         if rect is None:
             rect = screen_rect(cam, w, h, self.volume.dims)
         return machine_band_fast(
             w, h, rows.start, rows.stop, *camera_args(cam),
-            np.asarray(self.volume.dims, dtype=np.float64) - 1.0, cfg.rdp.culling, rect,
-            self._bank_flat, self._bank_off, self._skip_flat, self._skip_off,
-            np.asarray(self.volume.dims, dtype=np.int64),
-            cfg.volume.n, INTERP_CODES[cfg.vmu.interpolation], t.premultiplied, self._color_t,
-            self.null_v, t.zero_is_null, self._box, 0 if n_levels is None else n_levels,
-            self._levels[1],
-            self._levels[4], self.fine_dd, self.fine_a, self.log_t0, *out)
+            np.asarray(self.volume.dims, dtype=np.float64) - 1.0, self.cfg.rdp.culling, rect,
+            *self._fused_args, *out)
 
     def warm_up(self) -> None:
         """Load (or compile) the kernel this machine uses, so that a timed frame does not."""
@@ -325,7 +335,9 @@ class MachineEmulator:
         cam = camera if camera is not None else camera_from_config(self.scene.camera)
         w, h = cfg.screen.width, cfg.screen.height
         tree = self.tree_order()
-        if self._fast(tree):
+        fused = self._fast(tree)
+        if fused:
+            self._fused_args                  # built here, before the threads start
             out = _frame_outputs(w * h)
             rect = screen_rect(cam, w, h, self.volume.dims)
             n_rays = sum(self._bands(lambda b: self._fast_band(cam, b, out, rect), h,
@@ -353,7 +365,7 @@ class MachineEmulator:
                   "interpolation": cfg.vmu.interpolation,
                   "delta_d_levels": cfg.lut.delta_d_levels, "lut_bits": cfg.lut.output_bits,
                   "vcp_bits": cfg.vcp.datapath_bits, "threads": self.threads,
-                  "kernel": "fused float64" if self._fast(tree) else "general",
+                  "kernel": "fused float64" if fused else "general",
                   "compositing": (f"tree (arity {cfg.vcp.arity}, {depth} levels)" if tree
                                   else "sequential near to far")})
 

@@ -22,7 +22,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..geometry.kernels import pixel_ray, ray_dispatched, ray_params
+from ..geometry.kernels import bank_dims, in_plane_axes, pixel_ray, ray_dispatched, ray_params
+from .transfer import SQRT3
 
 __all__ = ["machine_rays", "machine_band_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
            "SKIP_SHIFT", "SKIP_BLOCK", "TILE"]
@@ -40,8 +41,6 @@ TABLE_MIN = 48
 # Taylor coefficients of exp: 1/3!, 1/4!.
 C3 = 1.0 / 6.0
 C4 = 1.0 / 24.0
-
-SQRT3 = math.sqrt(3.0)
 
 INTERP_DISCRETE = 0
 INTERP_CONTINUOUS = 1
@@ -254,14 +253,28 @@ def _level_of(dd, levels):
 
 
 @njit(cache=True, inline="always")
-def _exact_alpha(ta, fine_flat, row, eps, log_t0, v_lo, v_hi):
-    """alpha' = alpha^dd of every value in v_lo ... v_hi into ``ta``, dd = fine_dd[j] + eps:
-    alpha^fine_dd[j] (``fine_flat[row + v]``, row = 256 j) times the series of
-    exp(eps log alpha) to the 4th power.  Unsigned indices, so the loop is vectorised."""
+def _exact_alpha(tab, row, fine_flat, fine_row, eps, log_t0, v_lo, v_hi):
+    """alpha' = alpha^dd of every value v in v_lo ... v_hi into ``tab[row + v]``, dd =
+    fine_dd[j] + eps: alpha^fine_dd[j] (``fine_flat[fine_row + v]``, fine_row = 256 j)
+    times the series of exp(eps log alpha) to the 4th power.  Unsigned indices, so the
+    loop is vectorised."""
     urow = np.uint64(row)
+    ufine = np.uint64(fine_row)
     for v in range(np.uint64(v_lo), np.uint64(v_hi + 1)):
         e = eps * log_t0[v]
-        ta[v] = fine_flat[urow + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+        tab[urow + v] = fine_flat[ufine + v] * (1.0 + e * (1.0 + e * (0.5 + e * (C3 + e * C4))))
+
+
+@njit(cache=True, inline="always")
+def _blend(x, v, al, fdd, premult, c0, c1, c2, pk0, pk1, pk2, tr, zk):
+    """Composite kept sample x (packed plane * 256 + value v, alpha' ``al``) behind the
+    ray so far, near to far: K = c (1 - alpha') (translucent) or c fdd (premultiplied);
+    zk, the plane of the first sample with alpha' < 1, is set once."""
+    f = fdd if premult else 1.0 - al
+    if zk < 0 and al < 1.0:
+        zk = np.int64(x >> np.uint64(8))
+    return (pk0 + tr * (c0[v] * f), pk1 + tr * (c1[v] * f), pk2 + tr * (c2[v] * f),
+            tr * al, zk)
 
 
 @njit(cache=True, inline="always")
@@ -277,8 +290,7 @@ def _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc, interp):
         return 0, count - 1
     if box[0] > box[3]:
         return 0, -1
-    ib = 1 if a_id == 0 else 0
-    ic = 1 if a_id == 2 else 2
+    ib, ic = in_plane_axes(a_id)
     mg = 0.5 if interp == INTERP_DISCRETE else 1.0
     lo = max(int(box[a_id]), 0)
     hi = int(box[3 + a_id])
@@ -375,7 +387,11 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
     """
     fine_scale = (fine_dd.shape[0] - 1) / (fine_dd[fine_dd.shape[0] - 1] - fine_dd[0])
     fine_flat = fine_a.reshape(-1)
-    lev_flat = lev_a.reshape(-1)
+    # The LUT rows a ray can select: the levels' alpha' rows, then one row the exact mode
+    # fills for each ray that composites through a table.
+    exact_row = lev_a.shape[0] * 256
+    tabs = np.ones(exact_row + 256)
+    tabs[:exact_row] = lev_a.reshape(-1)
     c0 = np.ascontiguousarray(color_t[0])
     c1 = np.ascontiguousarray(color_t[1])
     c2 = np.ascontiguousarray(color_t[2])
@@ -384,7 +400,6 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
     buf = np.zeros(n_planes + 1, dtype=np.uint64)
     u8 = np.uint64(8)
     u255 = np.uint64(255)
-    ta = np.ones(256)
     keep = np.zeros(256, dtype=np.int64)
     v_lo = 256
     v_hi = -1
@@ -414,12 +429,7 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                 a_id, sg, eb, ec, sb, sc, dd = ray_params(o, d)
                 oa = o[a_id]
                 da = d[a_id]
-                if a_id == 0:
-                    nb, nc, na = dims[1], dims[2], dims[0]
-                elif a_id == 1:
-                    nb, nc, na = dims[0], dims[2], dims[1]
-                else:
-                    nb, nc, na = dims[0], dims[1], dims[2]
+                nb, nc, na = bank_dims(a_id, dims)
                 off = np.uint64(bank_off[a_id])
                 goff = np.uint64(skip_off[a_id])
                 count, i_first, k_lo, k_hi = _ray_planes(sg, oa, eb, sb, ec, sc, nb, nc, na,
@@ -492,54 +502,38 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                 pk2 = 0.0
                 tr = 1.0
                 zk = -1
-                if n_levels > 0:
-                    lvl = _level_of(dd, n_levels)
-                    row = np.uint64(lvl * 256)
-                    fdd = lev_dd[lvl]
+                if n_levels > 0 or m >= TABLE_MIN:
+                    if n_levels > 0:
+                        lvl = _level_of(dd, n_levels)
+                        row = np.uint64(lvl * 256)
+                        fdd = lev_dd[lvl]
+                    else:
+                        # alpha' of every value that can be kept, then through the table.
+                        jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0),
+                                 fine_dd.shape[0] - 1)
+                        _exact_alpha(tabs, exact_row, fine_flat, jr * 256, dd - fine_dd[jr],
+                                     log_t0, v_lo, v_hi)
+                        row = np.uint64(exact_row)
+                        fdd = dd
                     for j in range(m):
                         x = buf[np.uint64(j)]
                         v = x & u255
-                        al = lev_flat[row + v]
-                        f = fdd if premult else 1.0 - al
-                        if zk < 0 and al < 1.0:
-                            zk = np.int64(x >> u8)
-                        pk0 += tr * (c0[v] * f)
-                        pk1 += tr * (c1[v] * f)
-                        pk2 += tr * (c2[v] * f)
-                        tr *= al
+                        pk0, pk1, pk2, tr, zk = _blend(x, v, tabs[row + v], fdd, premult, c0,
+                                                       c1, c2, pk0, pk1, pk2, tr, zk)
                 else:
+                    # Exact mode, few kept samples: alpha' of each as it comes (the same
+                    # formula).
                     jr = min(max(int((dd - 1.0) * fine_scale + 0.5), 0), fine_dd.shape[0] - 1)
                     eps = dd - fine_dd[jr]
                     row = np.uint64(jr * 256)
-                    if m >= TABLE_MIN:
-                        # alpha' of every value that can be kept, then through the table.
-                        _exact_alpha(ta, fine_flat, row, eps, log_t0, v_lo, v_hi)
-                        for j in range(m):
-                            x = buf[np.uint64(j)]
-                            v = x & u255
-                            al = ta[v]
-                            f = dd if premult else 1.0 - al
-                            if zk < 0 and al < 1.0:
-                                zk = np.int64(x >> u8)
-                            pk0 += tr * (c0[v] * f)
-                            pk1 += tr * (c1[v] * f)
-                            pk2 += tr * (c2[v] * f)
-                            tr *= al
-                    else:
-                        # Few kept samples: alpha' of each as it comes (the same formula).
-                        for j in range(m):
-                            x = buf[np.uint64(j)]
-                            v = x & u255
-                            e = eps * log_t0[v]
-                            al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (
-                                C3 + e * C4))))
-                            f = dd if premult else 1.0 - al
-                            if zk < 0 and al < 1.0:
-                                zk = np.int64(x >> u8)
-                            pk0 += tr * (c0[v] * f)
-                            pk1 += tr * (c1[v] * f)
-                            pk2 += tr * (c2[v] * f)
-                            tr *= al
+                    for j in range(m):
+                        x = buf[np.uint64(j)]
+                        v = x & u255
+                        e = eps * log_t0[v]
+                        al = fine_flat[row + v] * (1.0 + e * (1.0 + e * (0.5 + e * (
+                            C3 + e * C4))))
+                        pk0, pk1, pk2, tr, zk = _blend(x, v, al, dd, premult, c0, c1, c2,
+                                                       pk0, pk1, pk2, tr, zk)
                 out_rgb[px, 0] = pk0
                 out_rgb[px, 1] = pk1
                 out_rgb[px, 2] = pk2
@@ -581,15 +575,8 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
     flat2 = bank2.reshape(-1)
     for r in range(n_rays):
         a_id = axis[r]
-        if a_id == 0:
-            flat = flat0
-            nb, nc, na = dims[1], dims[2], dims[0]
-        elif a_id == 1:
-            flat = flat1
-            nb, nc, na = dims[0], dims[2], dims[1]
-        else:
-            flat = flat2
-            nb, nc, na = dims[0], dims[1], dims[2]
+        flat = flat0 if a_id == 0 else (flat1 if a_id == 1 else flat2)
+        nb, nc, na = bank_dims(a_id, dims)
         sg = np.int64(sign[r])
         oa = o_a[r]
         da = d_a[r]

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["skip_grid", "bank_skip_grids", "content_box"]
+__all__ = ["skip_grid", "bank_skip_grids", "content_box", "sample_bounds"]
 
 
 def _block_reduce(a: np.ndarray, block: int, fn, fill) -> np.ndarray:
@@ -39,23 +39,41 @@ def _cells(data: np.ndarray, fn) -> np.ndarray:
     return fn(m[:, :, :-1], m[:, :, 1:])
 
 
-def skip_grid(data: np.ndarray, interpolation: str, null_v: np.ndarray) -> np.ndarray:
-    """Planes a ray may leap from a transparent sample, per block of ``data`` ([x, y, z])."""
+def sample_bounds(data: np.ndarray, interpolation: str):
+    """(lo, hi): the least and greatest value a sample whose footprint starts at each voxel
+    can read (discrete: the voxel; continuous: its 2x2x2 cell, voxels past the volume
+    reading 0), or None for the literal formula, whose value is not bounded by its voxels.
+    Shared by the skip grid and the content box, which the emulator builds together."""
+    if interpolation == "discrete":
+        return data, data
+    if interpolation == "continuous":
+        return _cells(data, np.minimum), _cells(data, np.maximum)
+    return None
+
+
+def _all_null(lo: np.ndarray, hi: np.ndarray, null_v: np.ndarray) -> np.ndarray:
+    """Whether every value in [lo, hi] (elementwise) is exactly transparent."""
+    cum = np.concatenate([[0], np.cumsum(null_v.astype(np.int64))])
+    lo = lo.astype(np.int64)
+    hi = hi.astype(np.int64)
+    return (cum[hi + 1] - cum[lo]) == (hi - lo + 1)
+
+
+def skip_grid(data: np.ndarray, interpolation: str, null_v: np.ndarray,
+              bounds=None) -> np.ndarray:
+    """Planes a ray may leap from a transparent sample, per block of ``data`` ([x, y, z]).
+    ``bounds``: ``sample_bounds(data, interpolation)`` when already computed."""
     from scipy.ndimage import distance_transform_cdt
     from .kernels import SKIP_BLOCK
 
-    if interpolation == "discrete":
-        lo = _block_reduce(data, SKIP_BLOCK, np.min, 0).astype(np.int64)
-        hi = _block_reduce(data, SKIP_BLOCK, np.max, 0).astype(np.int64)
-    elif interpolation == "continuous":
-        lo = _block_reduce(_cells(data, np.minimum), SKIP_BLOCK, np.min, 0).astype(np.int64)
-        hi = _block_reduce(_cells(data, np.maximum), SKIP_BLOCK, np.max, 0).astype(np.int64)
-    else:
+    bounds = sample_bounds(data, interpolation) if bounds is None else bounds
+    if bounds is None:
         # The literal formula's value is not bounded by its voxels: never leap.
         g = [-(-d // SKIP_BLOCK) for d in data.shape]
         return np.ones(g, dtype=np.uint8)
-    cum = np.concatenate([[0], np.cumsum(null_v.astype(np.int64))])
-    empty = (cum[hi + 1] - cum[lo]) == (hi - lo + 1)
+    lo = _block_reduce(bounds[0], SKIP_BLOCK, np.min, 0)
+    hi = _block_reduce(bounds[1], SKIP_BLOCK, np.max, 0)
+    empty = _all_null(lo, hi, null_v)
     if not empty.any():
         return np.ones(empty.shape, dtype=np.uint8)
     dist = distance_transform_cdt(empty, metric="chessboard").astype(np.int64)
@@ -65,15 +83,15 @@ def skip_grid(data: np.ndarray, interpolation: str, null_v: np.ndarray) -> np.nd
     return leap.astype(np.uint8)
 
 
-def bank_skip_grids(data: np.ndarray, interpolation: str, null_v: np.ndarray):
+def bank_skip_grids(data: np.ndarray, interpolation: str, null_v: np.ndarray, bounds=None):
     """The skip grid in each VMU bank's layout ([b, c, i] blocks, as ``machine_banks``)."""
-    g = skip_grid(data, interpolation, null_v)
+    g = skip_grid(data, interpolation, null_v, bounds)
     return (np.ascontiguousarray(g.transpose(1, 2, 0)), np.ascontiguousarray(g.transpose(0, 2, 1)),
             np.ascontiguousarray(g))
 
 
 def content_box(data: np.ndarray, interpolation: str, null_v: np.ndarray,
-                zero_null: bool) -> np.ndarray:
+                zero_null: bool, bounds=None) -> np.ndarray:
     """The inclusive index bounds [lo_x, lo_y, lo_z, hi_x, hi_y, hi_z] of the voxels a
     sample must read to see anything (float64; lo > hi when there is none).  A ray may
     pass over every plane where its sample cannot touch them.
@@ -84,18 +102,14 @@ def content_box(data: np.ndarray, interpolation: str, null_v: np.ndarray,
     literal formula's value is not bounded by its voxels, and when value 0 is not
     transparent samples outside the volume (which read 0) count too: the box is then
     unbounded (lo_x = -inf), as it is when it would be the whole volume (the rays are
-    clipped to that anyway)."""
+    clipped to that anyway).  ``bounds``: ``sample_bounds(data, interpolation)`` when
+    already computed."""
+    unbounded = np.array([-np.inf, -np.inf, -np.inf, np.inf, np.inf, np.inf])
     if not zero_null or interpolation not in ("discrete", "continuous"):
-        return np.array([-np.inf, -np.inf, -np.inf, np.inf, np.inf, np.inf])
-    if interpolation == "discrete":
-        live = ~null_v[data]
-        reach = 0
-    else:
-        lo = _cells(data, np.minimum).astype(np.int64)
-        hi = _cells(data, np.maximum).astype(np.int64)
-        cum = np.concatenate([[0], np.cumsum(null_v.astype(np.int64))])
-        live = (cum[hi + 1] - cum[lo]) < (hi - lo + 1)    # some value in [lo, hi] is visible
-        reach = 1                                         # a cell reaches one voxel on
+        return unbounded
+    lo, hi = sample_bounds(data, interpolation) if bounds is None else bounds
+    live = ~_all_null(lo, hi, null_v)
+    reach = 0 if interpolation == "discrete" else 1       # a cell reaches one voxel on
     box = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
     for a in range(3):
         hit = np.flatnonzero(live.any(axis=tuple(b for b in range(3) if b != a)))

@@ -7,8 +7,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from .figures import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, reference_lines,
-                      set_scale, unit_label)
+from .figures import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, numeric_xaxis,
+                      reference_lines, set_scale, unit_label)
 from .pareto import pareto_front
 from .results import Axis, SweepResults
 from .sensitivity import Sensitivity
@@ -67,11 +67,7 @@ def utilisation_figure(results: SweepResults, axis: Optional[Axis], name: str, c
                 ax.set_xticks(range(len(axis.values)))
                 ax.set_xticklabels(axis.labels)
             else:
-                set_scale(ax, "x", [float(v) for v in axis.values])
-                if not axis.continuous and len(axis.values) <= 12:
-                    ax.set_xticks([float(v) for v in axis.values])
-                    ax.set_xticklabels(axis.labels)
-                    ax.minorticks_off()
+                numeric_xaxis(ax, axis)
             ax.set_xlabel(axis_label(axis.key))
             ax.set_ylabel("utilisation (%)")
             ax.set_ylim(0, 105)

@@ -17,7 +17,7 @@ from typing import Iterable, Optional, Sequence
 from .doc import Figure
 
 __all__ = ["RC", "UNIT_COLORS", "UNIT_ORDER", "REFERENCE_LINES_MS", "figure", "finish",
-           "axis_label", "unit_label", "reference_lines", "set_scale", "fmt_num",
+           "axis_label", "unit_label", "reference_lines", "set_scale", "numeric_xaxis", "fmt_num",
            "FORMATS"]
 
 FORMATS = ("png", "svg")
@@ -120,6 +120,16 @@ def finish(fig, name: str, caption: str, fmt: str = "png", alt: str = "") -> Fig
             FigureCanvasAgg(fig)
             fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     return Figure(name=f"{name}.{fmt}", data=buf.getvalue(), caption=caption, alt=alt)
+
+
+def numeric_xaxis(ax, axis) -> None:
+    """The x axis of a numeric sweep axis: linear or log (``set_scale``), and the axis'
+    own values as the ticks when it has few discrete ones."""
+    set_scale(ax, "x", [float(v) for v in axis.values])
+    if not axis.continuous and len(axis.values) <= 12:
+        ax.set_xticks([float(v) for v in axis.values])
+        ax.set_xticklabels(axis.labels)
+        ax.minorticks_off()
 
 
 def set_scale(ax, axis: str, values: Iterable[float]) -> str:

@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 from typing import Optional, Sequence
 
-from .figures import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, reference_lines,
-                      set_scale, unit_label)
+from .figures import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, numeric_xaxis,
+                      reference_lines, set_scale, unit_label)
 from .results import Axis, SweepResults
 
 __all__ = ["response_figure", "response_values", "SCENE_COLORS", "MAX_PANELS"]
@@ -97,11 +97,7 @@ def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[flo
         ax.set_xticklabels(axis.labels, rotation=rot, ha="right" if rot else "center")
         ax.set_xlim(-0.5, len(axis.values) - 0.5)
     else:
-        set_scale(ax, "x", [float(v) for v in axis.values])
-        if not axis.continuous and len(axis.values) <= 12:
-            ax.set_xticks([float(v) for v in axis.values])
-            ax.set_xticklabels(axis.labels)
-            ax.minorticks_off()
+        numeric_xaxis(ax, axis)
     ax.set_xlabel(axis_label(axis.key))
 
 

@@ -35,6 +35,16 @@ _streams: "OrderedDict[tuple, RayStream]" = OrderedDict()
 _stats = {"geometry": 0, "counts": 0, "streams": 0}
 
 
+def _keep_small(table: dict, stat: str, key, value):
+    """Store a computed ``value`` in one of the small tables (dropped whole when full)."""
+    with _lock:
+        _stats[stat] += 1
+        if len(table) >= _SMALL_KEPT:
+            table.clear()
+        table[key] = value
+    return value
+
+
 def geometry_key(scene_entry, cfg: MachineConfig) -> tuple:
     """The key of everything a frame's rays depend on."""
     from ..api import stream_key   # () unless the rays' costs vary (skewed memory, beams)
@@ -51,13 +61,8 @@ def geometry(scene_entry, cfg: MachineConfig) -> SceneGeometry:
     if hit is not None:
         return hit
     base = Path(scene_entry.base_dir) if scene_entry.base_dir else None
-    geom = resolve_geometry(cfg, scene_entry.config, scene_entry.source, base)
-    with _lock:
-        _stats["geometry"] += 1
-        if len(_geometry) >= _SMALL_KEPT:
-            _geometry.clear()
-        _geometry[key] = geom
-    return geom
+    return _keep_small(_geometry, "geometry", key,
+                       resolve_geometry(cfg, scene_entry.config, scene_entry.source, base))
 
 
 def counts(scene_entry, cfg: MachineConfig) -> tuple[int, int]:
@@ -73,13 +78,8 @@ def counts(scene_entry, cfg: MachineConfig) -> tuple[int, int]:
         return hit
     geom = geometry(scene_entry, cfg)
     w, h = cfg.screen.width, cfg.screen.height
-    value = (w * h, count_dispatched(geom.camera, w, h, geom.dims, cfg.rdp.culling))
-    with _lock:
-        _stats["counts"] += 1
-        if len(_counts) >= _SMALL_KEPT:
-            _counts.clear()
-        _counts[key] = value
-    return value
+    return _keep_small(_counts, "counts", key,
+                       (w * h, count_dispatched(geom.camera, w, h, geom.dims, cfg.rdp.culling)))
 
 
 def stream(scene_entry, cfg: MachineConfig) -> RayStream:
