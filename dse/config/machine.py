@@ -92,6 +92,9 @@ class RdpCfg(Node):
                                  description="time to test one pixel's ray against the box")
     ray_setup_ns: float = Field(50.0, ge=0, le=1e9,
                                 description="time to set up and send one dispatched ray")
+    setup_bits: Optional[int] = Field(
+        None, ge=4, le=24, description="fraction bits of the fixed-point ray set-up "
+                                       "(dse/geometry/rdpfixed.py, docs/rtl.md); null = float64")
 
 
 class PvmCfg(Node):

@@ -38,6 +38,8 @@ def stream_key(cfg: MachineConfig) -> tuple:
     key: tuple = ()
     if cfg.rdp.dispatch != "pixels":
         key += (("dispatch", cfg.rdp.dispatch),)
+    if cfg.rdp.setup_bits is not None:
+        key += (("setup_bits", cfg.rdp.setup_bits),)
     if cfg.memory.organisation == "skewed":
         interp = "discrete" if cfg.rdp.dispatch == "beams" else (
             "discrete" if cfg.vmu.interpolation == "discrete" else "continuous")
@@ -86,4 +88,8 @@ def build_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
     w, h = cfg.screen.width, cfg.screen.height
     if not cfg.rdp.culling:
         return full_stream(w * h)
+    if cfg.rdp.setup_bits is not None:
+        # The fixed-point RDP's box test (dse.geometry.rdpfixed): the rays the RTL sends.
+        from ..geometry.rdpfixed import fixed_mask
+        return stream_from_mask(fixed_mask(camera, w, h, dims, cfg.rdp.setup_bits))
     return stream_from_mask(screen_mask(camera, w, h, dims, True))

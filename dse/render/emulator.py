@@ -236,6 +236,7 @@ class MachineEmulator:
         """Whether the fused float64 kernel applies (value model, near to far, no rounding)."""
         cfg, opts = self.cfg, self.scene.render
         return (self.kernel == "auto" and not tree and not self.tables.difference
+                and cfg.rdp.setup_bits is None
                 and cfg.lut.output_bits is None and cfg.vcp.datapath_bits is None
                 and opts.early_ray_termination is None and opts.empty_space_skipping is None
                 and cfg.vmu.interpolation != "bilinear_literal")
@@ -249,9 +250,12 @@ class MachineEmulator:
         t0 = time.perf_counter()
         key = (cam.eye.tobytes(), cam.f.tobytes(), cam.r.tobytes(), cam.u.tobytes(),
                cam.tan_half_fov, cam.parallel, cam.parallel_scale, w, h, self.volume.dims,
-               cfg.rdp.culling, rows.start, rows.stop)
+               cfg.rdp.culling, rows.start, rows.stop, cfg.rdp.setup_bits)
         rays = _SETUPS.get(key) if self.cache_setup else None
-        if rays is None:
+        fixed_levels = None
+        if cfg.rdp.setup_bits is not None:
+            rays, fixed_levels = _fixed_rays(cam, w, h, self.volume.dims, cfg, rows)
+        elif rays is None:
             rs = setup_rays(cam, w, h, self.volume.dims, cfg.rdp.culling, rows)
             idx = np.arange(len(rs))
             ax = rs.axis.astype(np.intp)
@@ -266,6 +270,7 @@ class MachineEmulator:
         n_rays = len(pixel)
         n_levels, lev_dd, lev_a, lev_kq, lev_aq = self._levels
         level = (np.full(n_rays, -1, dtype=np.int64) if n_levels is None
+                 else fixed_levels if fixed_levels is not None
                  else delta_d_level_index(rays[7], n_levels))
         n = cfg.volume.n
         arity = cfg.vcp.arity
@@ -368,6 +373,31 @@ class MachineEmulator:
                   "kernel": "fused float64" if fused else "general",
                   "compositing": (f"tree (arity {cfg.vcp.arity}, {depth} levels)" if tree
                                   else "sequential near to far")})
+
+
+def _fixed_rays(cam: Camera, w: int, h: int, dims, cfg: MachineConfig, rows: slice):
+    """The fixed-point RDP's rays of a band (``rdp.setup_bits``), as the general kernel's
+    set-up arrays: every entry and step is a multiple of 2^-F, which the kernel's float64
+    sampling (entry + i step, floor(c + 0.5), the bilinear lerps) handles exactly.  Also
+    the rays' Delta-d tables from the integer comparison (or None in exact mode)."""
+    from ..geometry.rdpfixed import fixed_camera, fixed_setup
+
+    fr = fixed_setup(fixed_camera(cam, w, h, cfg.rdp.setup_bits), dims, rows,
+                     cfg.rdp.culling)
+    k = np.flatnonzero(fr.hit)
+    scale = float(1 << fr.bits)
+    ax = fr.axis[k]
+    d = fr.d[k].astype(np.float64)
+    d_a = d[np.arange(k.size), ax] / np.linalg.norm(d, axis=1)   # unit direction (Z only)
+    dd = np.sqrt(fr.dd2[k].astype(np.float64)) / scale
+    rays = (fr.pixel[k], np.ascontiguousarray(ax.astype(np.int8)),
+            np.ascontiguousarray(fr.sign[k].astype(np.int8)),
+            np.ascontiguousarray(fr.o[k, ax] / scale), np.ascontiguousarray(d_a),
+            np.ascontiguousarray(fr.entry[k] / scale), np.ascontiguousarray(fr.step[k] / scale),
+            np.ascontiguousarray(dd))
+    lv = cfg.lut.delta_d_levels
+    levels = None if lv == "exact" else fr.level(int(lv))[k]
+    return rays, levels
 
 
 def _frame_outputs(pixels: int):

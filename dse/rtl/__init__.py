@@ -1,0 +1,28 @@
+"""The register-transfer twin of the machine, in Amaranth HDL (``docs/rtl.md``).
+
+One module per unit, mirroring ``dse/machine/``: ``rdp`` (fixed-point ray set-up and box
+test), ``pvm`` (VMU nodes with X/Y/Z plane banks), ``lut`` (c/alpha tables with Delta-d
+banks), ``vcp`` (the binary compositing tree), ``sp`` (the screen memory), joined by
+valid/ready streams through ``fifo`` on one clock in ``top``.  ``params`` turns a machine
+config, scene and volume into the integers the hardware holds; ``sim`` runs one frame in
+Amaranth's simulator; ``model`` runs the event model with the RTL's unit times;
+``synth`` runs Yosys and nextpnr.  Amaranth is an optional extra: ``pip install -e
+'.[rtl]'``; :func:`require_amaranth` says so when it is missing.
+"""
+
+from __future__ import annotations
+
+__all__ = ["require_amaranth", "INSTALL_HINT"]
+
+INSTALL_HINT = "pip install -e '.[rtl]'"
+
+
+def require_amaranth() -> None:
+    """Raise InputError (exit 2) naming the install command when Amaranth is missing."""
+    from ..errors import InputError
+    try:
+        import amaranth  # noqa: F401
+        from amaranth.back import verilog  # noqa: F401
+    except ImportError as e:
+        raise InputError(f"needs Amaranth HDL ({e})", source="dse rtl",
+                         fix=f"install the extra: {INSTALL_HINT}") from None

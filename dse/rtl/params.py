@@ -1,0 +1,182 @@
+"""The integers the twin's hardware holds, from a machine config, scene and volume.
+
+Pure computation: the fixed-point camera (``dse.geometry.rdpfixed``), the VMU banks of
+every node, the c/alpha tables (as VCP words, exactly the emulator's), word widths and
+the unit structure.  Refuses what the twin does not build (InputError, before anything is
+elaborated).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+from ..geometry.rdpfixed import COORD_LIMIT_BITS, FixedCamera, fixed_camera, level_thresholds
+from ..machine.timing import vcp_depth
+
+__all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_PIXELS", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
+           "round_div"]
+
+#: Largest machine the twin builds (volume.n), and screen (pixels, and edge).
+MAX_N = 32
+MAX_SCREEN_EDGE = 64
+MAX_PIXELS = 64 * 64
+#: Widest K / alpha word (the node's division by 2^b - 1 is checked exhaustively up to it).
+MAX_WORD_BITS = 12
+
+
+def round_div(p: int, bits: int) -> int:
+    """round(p / (2^b - 1)) for 0 <= p <= (2^b - 1)^2, as the VCP node computes it:
+    t = p + 2^(b-1); (t + (t >> b)) >> b  (no divider)."""
+    t = p + (1 << (bits - 1))
+    return (t + (t >> bits)) >> bits
+
+
+@dataclass(frozen=True)
+class RtlParams:
+    """Everything elaboration needs (all integers)."""
+    n: int
+    nodes: int
+    passes: int                 # planes per node, ceil(n / nodes)
+    levels: int                 # VCP tree levels
+    dims: tuple                 # volume (nx, ny, nz)
+    frac_bits: int              # F of the fixed-point set-up
+    word_bits: int              # signed coordinate words of the RDP
+    width: int
+    height: int
+    cam: FixedCamera
+    culling: bool
+    delta_levels: int           # Delta-d tables
+    thresholds: tuple           # squared bin edges (2F fraction bits)
+    bits: int                   # K / alpha word (VCP word)
+    lut: np.ndarray             # (levels, 256, 4) int: K0, K1, K2, alpha as VCP words
+    banks: tuple                # banks[k][a]: node k's bank of axis a (list of ints)
+    fifo_depths: tuple          # rdp->pvm, pvm->lut, lut->vcp, vcp->sp
+    vcp_stages: int             # register stages per VCP level
+
+    @property
+    def scale(self) -> int:
+        return (1 << self.bits) - 1
+
+    @property
+    def leaves(self) -> int:
+        return 1 << self.levels
+
+    def bank_shape(self, a: int) -> tuple:
+        """(n_b, n_c) of axis a's planes."""
+        b, c = ((1, 2), (0, 2), (0, 1))[a]
+        return self.dims[b], self.dims[c]
+
+
+def _refuse(key: str, value, rule: str, fix: str | None = None):
+    raise InputError(rule, source="dse rtl", key=key, value=value, fix=fix)
+
+
+def check_size(cfg) -> None:
+    """Refuse machines and screens larger than the twin builds (before anything else)."""
+    n, w, h = cfg.volume.n, cfg.screen.width, cfg.screen.height
+    if n > MAX_N or n < 2:
+        _refuse("volume.n", n, f"must be in 2 ... {MAX_N} for the register-transfer twin "
+                "(its simulation and synthesis grow as n^3)")
+    if w > MAX_SCREEN_EDGE or h > MAX_SCREEN_EDGE:
+        _refuse("screen.width" if w > MAX_SCREEN_EDGE else "screen.height",
+                w if w > MAX_SCREEN_EDGE else h,
+                f"must be at most {MAX_SCREEN_EDGE} pixels for the register-transfer twin")
+
+
+def check_supported(cfg, scene) -> None:
+    """Refuse the configurations the twin does not build (each names its key)."""
+    check_size(cfg)
+    if cfg.rdp.setup_bits is None:
+        _refuse("rdp.setup_bits", None, "must be set: the twin's RDP works in fixed point",
+                "--set rdp.setup_bits=16")
+    for key, v in (("lut.output_bits", cfg.lut.output_bits),
+                   ("vcp.datapath_bits", cfg.vcp.datapath_bits)):
+        if v is None or v > MAX_WORD_BITS:
+            _refuse(key, v, f"must be an integer in 2 ... {MAX_WORD_BITS} for the twin "
+                    "(its LUT and VCP words)", f"--set {key}=8")
+    if cfg.lut.delta_d_levels == "exact":
+        _refuse("lut.delta_d_levels", "exact", "must be an integer for the twin (one table "
+                "per Delta-d bin)", "--set lut.delta_d_levels=4")
+    if cfg.lut.delta_d_levels > 16:
+        _refuse("lut.delta_d_levels", cfg.lut.delta_d_levels, "must be at most 16 for the twin")
+    if cfg.vmu.interpolation != "discrete":
+        _refuse("vmu.interpolation", cfg.vmu.interpolation, "must be discrete: the twin "
+                "builds the discrete model only (docs/rtl.md)")
+    checks = (("memory.organisation", cfg.memory.organisation, "triplicated"),
+              ("vcp.arity", cfg.vcp.arity, 2), ("pvm.count", cfg.pvm.count, 1),
+              ("rdp.count", cfg.rdp.count, 1), ("rdp.dispatch", cfg.rdp.dispatch, "pixels"),
+              ("run.frames", cfg.run.frames, 1), ("memory.copies", cfg.memory.copies, 3))
+    for key, v, want in checks:
+        if v != want:
+            _refuse(key, v, f"must be {want!r} for the twin (the only one it builds)")
+    if scene.transfer.model != "value":
+        _refuse("transfer.model", scene.transfer.model, "must be value for the twin")
+    opts = scene.render
+    if opts.early_ray_termination is not None or opts.empty_space_skipping is not None:
+        _refuse("render.early_ray_termination", opts.early_ray_termination,
+                "must be off (with render.empty_space_skipping) for the twin")
+    sp = scene.sp
+    for key in ("depth_shading", "histogram_equalization"):
+        if getattr(sp, key):
+            _refuse(f"sp.{key}", True, "must be off for the twin (its SP stores pixels only)")
+
+
+def _node_banks(data: np.ndarray, n: int, nodes: int, passes: int) -> tuple:
+    """banks[k][a]: flat list, address m * (n_b n_c) + ib * n_c + ic holds plane
+    i = k + m * nodes of axis a (0 past the volume)."""
+    views = (data.transpose(1, 2, 0), data.transpose(0, 2, 1), data)    # [b, c, i]
+    out = []
+    for k in range(nodes):
+        per_axis = []
+        for a in range(3):
+            v = views[a]
+            nb, nc, na = v.shape
+            words = np.zeros((passes, nb, nc), dtype=np.int64)
+            for m in range(passes):
+                i = k + m * nodes
+                if i < na:
+                    words[m] = v[:, :, i]
+            per_axis.append(words.reshape(-1).tolist())
+        out.append(tuple(per_axis))
+    return tuple(out)
+
+
+def lut_words(emulator, bits: int) -> np.ndarray:
+    """(levels, 256, 4) VCP words of the emulator's tables (its LUT words, then the VCP
+    word each becomes on entering the tree: the same float64 rounding as the kernel)."""
+    n_levels, _dd, _la, lev_kq, lev_aq = emulator._levels
+    s = float((1 << bits) - 1)
+    vals = np.concatenate([lev_kq, lev_aq[:, :, None]], axis=2)
+    words = np.floor(np.clip(vals, 0.0, 1.0) * s + 0.5)
+    # _q saturates the value at 1 after rounding; a word above s cannot occur once clipped.
+    return np.clip(words, 0, s).astype(np.int64)
+
+
+def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
+    """The twin's parameters for ``cfg`` rendering ``scene`` (``emulator``: the machine
+    emulator loaded with the scene's volume, for its masked voxels and tables)."""
+    check_supported(cfg, scene)
+    n = cfg.volume.n
+    nodes = cfg.vmu_nodes
+    passes = math.ceil(n / nodes)
+    F = cfg.rdp.setup_bits
+    w, h = cfg.screen.width, cfg.screen.height
+    cam = fixed_camera(camera, w, h, F)
+    dims = tuple(int(x) for x in emulator.volume.dims)
+    if any(d < 2 for d in dims):
+        _refuse("volume", list(dims), "every edge must be at least 2 voxels for the twin")
+    bits = int(cfg.vcp.datapath_bits)
+    L = int(cfg.lut.delta_d_levels)
+    f = cfg.fifo
+    return RtlParams(
+        n=n, nodes=nodes, passes=passes, levels=vcp_depth(n, 2), dims=dims, frac_bits=F,
+        word_bits=COORD_LIMIT_BITS + F + 2, width=w, height=h, cam=cam,
+        culling=bool(cfg.rdp.culling), delta_levels=L, thresholds=tuple(level_thresholds(L, F)),
+        bits=bits, lut=lut_words(emulator, bits),
+        banks=_node_banks(np.asarray(emulator.data), n, nodes, passes),
+        fifo_depths=(f.rdp_pvm, f.pvm_lut, f.lut_vcp, f.vcp_sp),
+        vcp_stages=int(cfg.vcp.node_pipeline_stages))
