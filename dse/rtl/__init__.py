@@ -12,7 +12,12 @@ Amaranth's simulator; ``model`` runs the event model with the RTL's unit times;
 
 from __future__ import annotations
 
-__all__ = ["require_amaranth", "INSTALL_HINT"]
+from pathlib import Path
+
+__all__ = ["require_amaranth", "INSTALL_HINT", "SCENES_DIR"]
+
+#: The scenes shipped with the project (the twin's default: rtl-blobs.yaml).
+SCENES_DIR = Path(__file__).resolve().parents[2] / "models" / "scenes"
 
 INSTALL_HINT = "pip install -e '.[rtl]'"
 

@@ -1,0 +1,73 @@
+"""``dse rtl``: the machine as register-transfer logic, simulated for one frame and held
+against the event model and the emulator (docs/rtl.md)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from .common import add_model_args
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "rtl", help="build the machine as RTL (Amaranth), simulate a frame, check the model",
+        description="Elaborate the machine's register-transfer twin for this config (n <= 32, "
+                    "screens up to 64x64), write DIR/machine.v, simulate one frame, write "
+                    "DIR/frame.exr, DIR/frame.png and DIR/rtl.json: the RTL's cycles against "
+                    "the event model run with the RTL's unit times (model_cycles), and the "
+                    "image against the machine emulator in the same fixed-point "
+                    "configuration. Unset fixed-point keys get the twin's defaults "
+                    "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, "
+                    "lut.delta_d_levels 4). Needs the extra: pip install -e '.[rtl]'.")
+    add_model_args(p)
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for the results "
+                   "(created if missing)")
+    p.add_argument("--json", action="store_true", help="print rtl.json")
+    p.add_argument("--synth", action="store_true",
+                   help="also synthesise (yosys synth_ecp5: LUTs, FFs, BRAMs, DSPs per unit) "
+                        "and place and route (nextpnr-ecp5: Fmax); minutes at n = 32")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..config import load_machine, load_scene, parse_overrides
+    from ..errors import InputError
+    from ..rtl import require_amaranth
+    from ..rtl.params import check_size
+    overrides = parse_overrides(args.overrides)
+    cfg = load_machine(args.model, overrides)
+    check_size(cfg)                         # refused before anything is built
+    require_amaranth()
+    from ..io.volume import read_scene_volume
+    from ..render.emulator import check_fits
+    from ..rtl import SCENES_DIR
+    from ..rtl.run import run_twin, twin_defaults
+    scene_path = args.scene or str(SCENES_DIR / "rtl-blobs.yaml")
+    scene = load_scene(scene_path)
+    if scene.volume.synthetic is None and scene.volume.path is None:
+        raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
+                         source=scene_path, key="volume")
+    cfg, applied = twin_defaults(cfg, {k for k, _ in overrides})
+    base = Path(scene_path).resolve().parent
+    volume = read_scene_volume(scene, scene_path, base)
+    check_fits(volume.dims, cfg, scene_path)
+    out_dir = Path(args.out)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError("must be a folder", source="--out", value=args.out)
+    progress = None if args.json else (lambda m: print(f"dse rtl: {m}", file=sys.stderr))
+    res = run_twin(cfg, scene, volume, scene_path, base, out_dir, synth=args.synth,
+                   applied=applied, progress=progress)
+    if args.json:
+        print(json.dumps(res, indent=2, sort_keys=True))
+    else:
+        print(f"cycles {res['cycles']}  model_cycles {res['model_cycles']:g}  "
+              f"({'equal' if res['cycles_match'] else 'DIFFERENT'})  "
+              f"image_max_abs_diff {res['image_max_abs_diff']:g}  rays {res['rays_dispatched']}")
+        if "synth" in res:
+            t = res["synth"]["total"]
+            print(f"synth: {t['luts']} LUTs, {t['ffs']} FFs, {t['brams']} BRAMs, "
+                  f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz")
+        print(f"wrote {out_dir}/machine.v, frame.exr, frame.png, rtl.json")
+    return 0

@@ -1,0 +1,112 @@
+"""``dse rtl`` as a library call: elaborate, write Verilog, simulate one frame, compare
+with the emulator and the event model, optionally synthesise; write the results."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS"]
+
+#: Fixed-point settings the twin needs, used where the model leaves them unset.
+RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
+                ("lut.delta_d_levels", 4))
+
+
+def twin_defaults(cfg, user_keys) -> tuple:
+    """(cfg with the twin's fixed-point defaults where unset, the defaults applied)."""
+    from ..config.load import machine_from_dict
+    unset = {"rdp.setup_bits": cfg.rdp.setup_bits is None,
+             "lut.output_bits": cfg.lut.output_bits is None,
+             "vcp.datapath_bits": cfg.vcp.datapath_bits is None,
+             "lut.delta_d_levels": cfg.lut.delta_d_levels == "exact"}
+    applied = [(k, v) for k, v in RTL_DEFAULTS if unset[k] and k not in user_keys]
+    if not applied:
+        return cfg, ()
+    return machine_from_dict(cfg.model_dump(mode="json"), "(dse rtl defaults)", applied), \
+        tuple(applied)
+
+
+def _atomic_json(path: Path, obj) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
+    with os.fdopen(fd, "w") as fh:
+        json.dump(obj, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    os.replace(tmp, path)
+
+
+def _atomic_text(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
+             applied=(), progress=None) -> dict:
+    """Everything ``dse rtl`` does; returns the rtl.json object (also written)."""
+    from ..geometry.camera import camera_from_config
+    from ..io.images import write_exr, write_png
+    from ..render.emulator import MachineEmulator
+    from .model import model_cycles
+    from .params import rtl_params
+    from .sim import simulate_frame, structural_unit_cycles, verilog
+    say = progress or (lambda msg: None)
+    emu = MachineEmulator(cfg, scene, volume, source)
+    cam = camera_from_config(scene.camera)
+    p = rtl_params(cfg, scene, emu, cam)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    say("elaborating and writing machine.v")
+    vtext = verilog(p)
+    _atomic_text(out_dir / "machine.v", vtext)
+    say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes)")
+    frame = simulate_frame(p)
+    image = emu.render(cam)
+    rgb = frame.image_words / float(p.scale)
+    diff = float(np.max(np.abs(rgb - image.rgb))) if rgb.size else 0.0
+    write_exr(out_dir / "frame.exr", rgb)
+    write_png(out_dir / "frame.png", rgb)
+    design = structural_unit_cycles(p)
+    measured = frame.unit_cycles
+    # The model takes each unit's time from the RTL: measured where the frame shows it
+    # (the design's own count otherwise, which the measurement must equal).
+    unit = json.loads(json.dumps(design))
+    for u, vals in measured.items():
+        for k, v in vals.items():
+            if v is not None:
+                unit[u][k] = v
+                if u in ("pvm",) and k == "latency":
+                    unit[u]["interval"] = v
+    say("running the event model with the RTL's unit times")
+    mc, res = model_cycles(cfg, scene, unit, source, base_dir)
+    out = {
+        "cycles": frame.cycles, "model_cycles": mc, "cycles_match": mc == frame.cycles,
+        "unit_cycles": unit, "unit_cycles_measured": measured, "unit_cycles_design": design,
+        "image_max_abs_diff": diff, "rays_dispatched": frame.rays,
+        "model_rays_dispatched": res.rays_dispatched, "emulator_rays": image.rays_dispatched,
+        "pixels": p.width * p.height, "n": p.n, "nodes": p.nodes, "passes": p.passes,
+        "vcp_levels": p.levels, "screen": [p.width, p.height], "volume_dims": list(p.dims),
+        "scene": source, "fixed_point": {"rdp.setup_bits": p.frac_bits,
+                                         "lut.output_bits": cfg.lut.output_bits,
+                                         "vcp.datapath_bits": p.bits,
+                                         "lut.delta_d_levels": p.delta_levels},
+        "defaults_applied": {k: v for k, v in applied},
+        "fifo_depths": list(p.fifo_depths), "vcp_stages_per_level": p.vcp_stages,
+        "sim_wall_s": round(frame.wall_s, 3),
+        "sim_clocks_per_s": round(frame.sim_cycles / frame.wall_s, 1) if frame.wall_s else None,
+        "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
+    }
+    if synth:
+        from .synth import synthesize
+        say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
+        t0 = time.perf_counter()
+        s = synthesize(vtext, out_dir / "synth")
+        s["wall_s"] = round(time.perf_counter() - t0, 1)
+        out["synth"] = s
+    _atomic_json(out_dir / "rtl.json", out)
+    return out

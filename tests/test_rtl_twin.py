@@ -1,0 +1,114 @@
+"""The register-transfer twin (dse/rtl): its image against the emulator bit for bit, its
+cycles against the event model run with its unit times, and hand-worked figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dse.config import load_machine, load_scene
+from dse.geometry.camera import Camera, camera_from_config
+from dse.geometry.rdpfixed import fixed_camera, fixed_mask, fixed_setup
+from dse.geometry.raysetup import screen_mask
+from dse.io.volume import read_scene_volume
+from dse.render.emulator import MachineEmulator
+from dse.rtl.model import model_cycles
+from dse.rtl.params import round_div, rtl_params
+from dse.rtl.sim import simulate_frame, structural_unit_cycles
+
+from conftest import MODELS, SCENES
+
+FIXED = [("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
+         ("lut.delta_d_levels", 4)]
+
+
+def _twin(scene_name: str, over: list):
+    path = SCENES / f"{scene_name}.yaml"
+    scene = load_scene(path)
+    vol = read_scene_volume(scene, str(path), path.parent)
+    cfg = load_machine(MODELS / "akashi92.yaml", FIXED + over)
+    emu = MachineEmulator(cfg, scene, vol)
+    p = rtl_params(cfg, scene, emu, camera_from_config(scene.camera))
+    return cfg, scene, path, emu, p
+
+
+def test_round_div_is_exact_rounding_for_every_product_of_two_words():
+    for b in range(2, 13):
+        s = (1 << b) - 1
+        x = np.arange(s * s + 1, dtype=np.int64)
+        t = x + (1 << (b - 1))
+        assert np.array_equal((t + (t >> b)) >> b, (2 * x + s) // (2 * s)), b
+    assert round_div(127 * 255, 8) == 127 and round_div(128, 8) == 1 and round_div(127, 8) == 0
+
+
+def test_fixed_setup_by_hand_axis_parallel_view():
+    # Parallel view along -x from x = 10 through the middle of a 4^3 volume: every ray has
+    # principal axis x, sign -1, zero steps; with F = 4 the 2 x 2 screen's pixel (0, 0)
+    # is half a pixel (scale 2: one voxel) off the middle on each in-plane axis.
+    cam = Camera.look(np.array([10.0, 1.5, 1.5]), np.array([1.5, 1.5, 1.5]), (0, 0, 1), 30.0,
+                      "parallel", 2.0)
+    fc = fixed_camera(cam, 2, 2, 4)
+    fr = fixed_setup(fc, (4, 4, 4))
+    assert fr.axis.tolist() == [0, 0, 0, 0] and fr.sign.tolist() == [-1] * 4
+    assert fr.step.tolist() == [[0, 0]] * 4
+    # r = f x up = (0, 1, 0), u = z.  Pixel (0, 0): sx = -1/2, sy = +1/2, so
+    # y = 1.5 - 0.5 * 2 = 0.5 (8 sixteenths) and z = 1.5 + 0.5 * 2 = 2.5 (40); pixel (1, 1)
+    # the other way round.
+    assert fr.entry[0].tolist() == [8, 40] and fr.entry[3].tolist() == [40, 8]
+    assert fr.hit.all()
+    assert fr.level(4).tolist() == [0, 0, 0, 0]       # Delta-d = 1: the first table
+
+
+def test_fixed_mask_agrees_with_the_float_box_test_but_for_grazing_rays():
+    cam = Camera.look(np.array([60.0, -40.0, 30.0]), np.array([15.5, 15.5, 15.5]),
+                      (0, 0, 1), 30.0)
+    a = screen_mask(cam, 48, 40, (32, 32, 32))
+    b = fixed_mask(cam, 48, 40, (32, 32, 32), 16)
+    assert a.sum() > 500 and (a != b).sum() <= 2
+
+
+def _check(scene_name, over):
+    cfg, scene, path, emu, p = _twin(scene_name, over)
+    frame = simulate_frame(p)
+    image = emu.render()
+    assert frame.rays == image.rays_dispatched > 0
+    # Bit for bit: the RTL's words are the emulator's values times 2^b - 1.
+    assert np.array_equal(frame.image_words, np.rint(image.rgb * p.scale).astype(np.int64))
+    assert np.array_equal(frame.image_words / p.scale, image.rgb)
+    design = structural_unit_cycles(p)
+    for unit, vals in frame.unit_cycles.items():
+        for key, v in vals.items():
+            if v is not None:
+                assert v == design[unit][key], (unit, key)
+    mc, res = model_cycles(cfg, scene, design, str(path), path.parent)
+    assert res.rays_dispatched == frame.rays
+    return frame, mc
+
+
+@pytest.mark.parametrize("scene_name, over", [
+    ("rtl-parallel", [("volume.n", 4), ("screen.width", 12), ("screen.height", 10)]),
+    ("rtl-blobs", [("volume.n", 8), ("screen.width", 16), ("screen.height", 14)]),
+    ("rtl-blobs", [("volume.n", 8), ("screen.width", 12), ("screen.height", 12),
+                   ("vcp.node_pipeline_stages", 3), ("fifo.vcp_sp", 1), ("fifo.lut_vcp", 2)]),
+    ("rtl-parallel", [("volume.n", 8), ("screen.width", 10), ("screen.height", 10),
+                      ("lut.delta_d_levels", 2), ("vcp.datapath_bits", 10),
+                      ("lut.output_bits", 6), ("fifo.rdp_pvm", 1)]),
+])
+def test_twin_image_is_the_emulators_and_cycles_are_the_models(scene_name, over):
+    frame, mc = _check(scene_name, over)
+    assert frame.cycles == mc
+
+
+def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling():
+    # Every pixel is dispatched: the RDP takes 9 + 1 clocks a ray (F = 16: 5 division
+    # clocks), so the 4th ray enters the FIFO at 40; then PVM 1 + LUT 1 + VCP 2 levels
+    # + SP 1 = 45 clocks.
+    cfg, scene, path, emu, p = _twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2),
+                                                      ("screen.height", 2),
+                                                      ("rdp.culling", False)])
+    frame = simulate_frame(p)
+    assert frame.rays == 4 and frame.cycles == 45
+    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
+    assert mc == 45
