@@ -35,7 +35,7 @@ def run(args) -> int:
     from ..config import load_machine, load_scene, parse_overrides
     from ..errors import InputError
     from ..rtl import require_amaranth
-    from ..rtl.params import check_size
+    from ..rtl.params import check_size, check_supported
     overrides = parse_overrides(args.overrides)
     cfg = load_machine(args.model, overrides)
     check_size(cfg)                         # refused before anything is built
@@ -50,6 +50,7 @@ def run(args) -> int:
         raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
                          source=scene_path, key="volume")
     cfg, applied = twin_defaults(cfg, {k for k, _ in overrides})
+    check_supported(cfg, scene)
     base = Path(scene_path).resolve().parent
     volume = read_scene_volume(scene, scene_path, base)
     check_fits(volume.dims, cfg, scene_path)

@@ -24,8 +24,8 @@ __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_PIXELS", "MAX_SCREEN_EDGE", 
 MAX_N = 32
 MAX_SCREEN_EDGE = 64
 MAX_PIXELS = 64 * 64
-#: Widest K / alpha word (the node's division by 2^b - 1 is checked exhaustively up to it).
-MAX_WORD_BITS = 12
+#: Widest K / alpha word (the node's division by 2^b - 1 is checked exhaustively up to it in tests).
+MAX_WORD_BITS = 10
 
 
 def round_div(p: int, bits: int) -> int:

@@ -9,7 +9,7 @@ composites its left (near) child over its right (far) one:
 
 on b-bit words k / (2^b - 1), each product rounded to the nearest word by
 round(x / (2^b - 1)) = (t + (t >> b)) >> b, t = x + 2^(b-1) (exact for every product of
-two words: ``params.round_div``, checked exhaustively up to 12 bits).  Each level has
+two words: ``params.round_div``, checked exhaustively up to 10 bits, the widest word the twin builds).  Each level has
 ``vcp.node_pipeline_stages`` register stages; the stages are elastic (a stage loads when
 it is empty or its ray moves on), so a ray takes levels x stages clocks and the tree
 takes a ray a clock: the model's pipelined VCP (interval 1 clock, latency levels x stages,
