@@ -5,7 +5,8 @@ emulator's tables give (``params.lut_words``).  The LUT is a synchronous memory 
 address table * 256 + value, taken in the clock the address is presented, so a ray spends
 one clock here and the next may be taken as this one leaves (one register: the model's
 LUT with latency = interval = 1 clock).  A sample behind the eye becomes the identity
-leaf (K = 0, alpha = 1), as the emulator skips it.
+leaf (K = 0, alpha = 1), as the emulator skips it.  The tables start filled (the
+simulation) and have a write port for the SCU (``load_*``).
 """
 
 from __future__ import annotations
@@ -27,7 +28,11 @@ class Lut(wiring.Component):
     def __init__(self, p) -> None:
         self.p = p
         super().__init__({"i": In(stream.Signature(samples_layout(p))),
-                          "o": Out(stream.Signature(leaves_layout(p)))})
+                          "o": Out(stream.Signature(leaves_layout(p))),
+                          # The SCU's write port: table load_sel.
+                          "load_en": In(1), "load_sel": In(range(max(p.n, 2))),
+                          "load_addr": In(range(256 * p.delta_levels)),
+                          "load_data": In(4 * p.bits)})
 
     def elaborate(self, platform):
         p = self.p
@@ -52,6 +57,9 @@ class Lut(wiring.Component):
             mem = memory.Memory(shape=unsigned(4 * b), depth=len(init), init=init)
             m.submodules[f"table{j}"] = mem
             rp = mem.read_port()
+            wp = mem.write_port()
+            m.d.comb += [wp.addr.eq(self.load_addr), wp.data.eq(self.load_data),
+                         wp.en.eq(self.load_en & (self.load_sel == j))]
             addr = inp.payload.v[j] if p.delta_levels == 1 else \
                 inp.payload.level * 256 + inp.payload.v[j]
             m.d.comb += [rp.addr.eq(addr), rp.en.eq(accept)]

@@ -7,6 +7,10 @@ axis (``rdpfixed``: entry and step are multiples of 2^-F), and all nodes read in
 same clock; a folded node reads its planes in turn, one a clock.  A sample outside the
 volume reads 0; a plane behind the eye is flagged (the LUT makes it an identity leaf).
 
+The banks start with the scene's volume (the simulation's initial contents) and have a
+write port for the SCU (``load_*``, one bank at a time), so synthesis keeps them as RAMs
+whatever the volume.
+
 Timing: the ray is taken in the clock the first plane's address goes to the banks
 (synchronous read), so a ray takes P clocks (the model's ceil(n / nodes) memory cycles
 of one clock) and the PVM holds one ray (blocking after service: the next ray is taken in
@@ -27,8 +31,12 @@ __all__ = ["Pvm"]
 class Pvm(wiring.Component):
     def __init__(self, p) -> None:
         self.p = p
+        depth = max(len(b) for node in p.banks for b in node)
         super().__init__({"i": In(stream.Signature(ray_layout(p))),
-                          "o": Out(stream.Signature(samples_layout(p)))})
+                          "o": Out(stream.Signature(samples_layout(p))),
+                          # The SCU's write port: bank load_sel = 3 node + axis.
+                          "load_en": In(1), "load_sel": In(range(3 * p.nodes)),
+                          "load_addr": In(range(max(depth, 2))), "load_data": In(8)})
 
     def elaborate(self, platform):
         p = self.p
@@ -88,7 +96,10 @@ class Pvm(wiring.Component):
                                     init=p.banks[k][a])
                 m.submodules[f"bank{k}_{'xyz'[a]}"] = mem
                 rp = mem.read_port()
-                m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue)]
+                wp = mem.write_port()
+                m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue), wp.addr.eq(self.load_addr),
+                             wp.data.eq(self.load_data),
+                             wp.en.eq(self.load_en & (self.load_sel == 3 * k + a))]
                 datas.append(rp.data)
             v = Mux(inb_r, Array(datas)[axis_r], 0)
             v_now.append(v)

@@ -1,5 +1,7 @@
 """The machine: RDP -> [fifo] -> PVM -> [fifo] -> LUT -> [fifo] -> VCP -> [fifo] -> SP,
-on one clock, with the configured FIFO depths (``fifo.*``)."""
+on one clock, with the configured FIFO depths (``fifo.*``).  Ports: the host's read port
+of the screen (``rd_*``), the SCU's write ports of the volume banks (``vol_load_*``) and
+the tables (``tab_load_*``), and ``scan_end``."""
 
 from __future__ import annotations
 
@@ -24,9 +26,13 @@ class Machine(wiring.Component):
     def __init__(self, p) -> None:
         self.p = p
         pixels = p.width * p.height
-        super().__init__({"scan_end": Out(1), "rd_addr": In(range(max(pixels, 2))),
-                          "rd_data": Out(3 * p.bits)})
         self.rdp, self.pvm, self.lut, self.vcp, self.sp = Rdp(p), Pvm(p), Lut(p), Vcp(p), Sp(p)
+        ports = {"scan_end": Out(1), "rd_addr": In(range(max(pixels, 2))),
+                 "rd_data": Out(3 * p.bits)}
+        for unit, pre in ((self.pvm, "vol"), (self.lut, "tab")):
+            for nm in ("load_en", "load_sel", "load_addr", "load_data"):
+                ports[f"{pre}_{nm}"] = In(len(getattr(unit, nm)))
+        super().__init__(ports)
         shapes = (ray_layout(p), samples_layout(p), leaves_layout(p), pixel_layout(p))
         self.fifos = [Fifo(s, d) for s, d in zip(shapes, p.fifo_depths)]
 
@@ -41,4 +47,7 @@ class Machine(wiring.Component):
             wiring.connect(m, f.o, b.i)
         m.d.comb += [self.scan_end.eq(self.rdp.scan_end), self.sp.rd_addr.eq(self.rd_addr),
                      self.rd_data.eq(self.sp.rd_data)]
+        for unit, pre in ((self.pvm, "vol"), (self.lut, "tab")):
+            for nm in ("load_en", "load_sel", "load_addr", "load_data"):
+                m.d.comb += getattr(unit, nm).eq(getattr(self, f"{pre}_{nm}"))
         return m
