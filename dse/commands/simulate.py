@@ -44,7 +44,13 @@ def run(args) -> int:
     result = simulate(cfg, scene, fidelity=args.fidelity, source=source, base_dir=base,
                       allow=allow, seed=args.seed)
     if args.json:
-        print(json.dumps(result.to_json(), sort_keys=True))
+        j = result.to_json()
+        from ..rtl.fit import fpga_fields
+        fpga = fpga_fields(cfg)               # the twin's fitted FPGA resources (docs/rtl.md)
+        if fpga is not None and "cost" in j:
+            j["cost"].update(fpga[0])
+            j["cost_fpga_fit"] = fpga[1]
+        print(json.dumps(j, sort_keys=True))
     else:
         from ..report.text import fmt_time, timing_summary
         print(timing_summary(cfg, result))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Optional
 
+from .against_rtl import against_rtl, load_rtl_results
 from .charts import bench_figure, cost_figure
 from .cost import COST_MEASURES, machine_cost, point_cost
 from .doc import Document
@@ -404,5 +405,6 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
     _interpolation(doc, r, fmt)
     _sweep(doc, r, fmt)
     _bench(doc, bench or [], bench_files or [], fmt)
+    against_rtl(doc, r["rtl"] if "rtl" in r else load_rtl_results())
     _claims(doc, r)
     return doc

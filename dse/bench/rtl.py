@@ -1,0 +1,88 @@
+"""The register-transfer twin at n = 4, 8, 16 and 32: simulation (cycles against the
+model, image against the emulator), full synthesis and place-and-route, and the resource
+fit.  Writes reports/rtl/n<N>.json (each ``dse rtl --synth`` result) and
+reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minutes).
+
+    python -m dse.bench.rtl                 # n = 4 8 16 32
+    python -m dse.bench.rtl --n 16 32       # some of them
+    python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from ..config import load_machine, load_scene, parse_overrides
+from ..io.volume import read_scene_volume
+from ..rtl import SCENES_DIR
+from ..rtl.fit import fit_resources
+from ..rtl.run import run_twin, twin_defaults
+
+ROOT = Path(__file__).resolve().parents[2]
+OUT = ROOT / "reports" / "rtl"
+MODEL = ROOT / "models" / "akashi92.yaml"
+#: Scene per n: a volume that fills the machine where one is shipped (the sphere at 32).
+SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs.yaml",
+          32: "rtl-sphere.yaml"}
+SCREEN = 32
+
+
+def run_one(n: int, screen: int, synth: bool, work: Path) -> dict:
+    over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
+                            f"screen.height={screen}"])
+    cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
+    path = SCENES_DIR / SCENES[n]
+    scene = load_scene(path)
+    vol = read_scene_volume(scene, str(path), path.parent)
+    t0 = time.perf_counter()
+    res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, work / f"n{n}",
+                   synth=synth, applied=applied,
+                   progress=lambda m: print(f"  n={n}: {m}", file=sys.stderr, flush=True))
+    res["wall_s"] = round(time.perf_counter() - t0, 1)
+    res["command"] = (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
+                      f"--set volume.n={n} --set screen.width={screen} "
+                      f"--set screen.height={screen} --out DIR{' --synth' if synth else ''}")
+    return res
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
+    ap.add_argument("--screen", type=int, default=SCREEN)
+    ap.add_argument("--no-synth", action="store_true")
+    ap.add_argument("--fit-only", action="store_true")
+    ap.add_argument("--work", default="/tmp/dse-bench-rtl")
+    a = ap.parse_args(argv)
+    OUT.mkdir(parents=True, exist_ok=True)
+    if not a.fit_only:
+        for n in a.n:
+            res = run_one(n, a.screen, not a.no_synth, Path(a.work))
+            (OUT / f"n{n}.json").write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
+            s = res.get("synth", {})
+            t = s.get("total", {})
+            print(f"n={n:3d} cycles {res['cycles']:7d} model {res['model_cycles']:9.0f} "
+                  f"diff {res['image_max_abs_diff']:g} sim {res['sim_wall_s']:.1f} s "
+                  f"({res['sim_clocks_per_s']} clk/s) luts {t.get('luts')} ffs {t.get('ffs')} "
+                  f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
+                  f"synth {s.get('wall_s')} s", flush=True)
+    points = {}
+    for f in sorted(OUT.glob("n*.json")):
+        r = json.loads(f.read_text())
+        if "synth" in r:
+            points[r["n"]] = r["synth"]
+    if len(points) >= 2:
+        fit = fit_resources(points)
+        (OUT / "fit.json").write_text(json.dumps(fit, indent=2, sort_keys=True) + "\n")
+        for unit, f in fit["units"].items():
+            print(f"{unit:5s} ({f['law']}): " + "  ".join(
+                f"{r} {f[r]['a']:.1f} + {f[r]['b']:.2f}x (err {f[r]['max_rel_error']:.1%})"
+                for r in ("luts", "ffs", "brams", "dsps")))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

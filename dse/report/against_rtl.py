@@ -1,0 +1,74 @@
+"""The reproduction report's section "Against RTL": the register-transfer twin's committed
+results (``reports/rtl/n<N>.json`` and ``fit.json``, written by ``python -m dse.bench.rtl``)
+beside the event model.  No simulation or synthesis here: ``dse reproduce`` stays fast."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .doc import Document
+
+__all__ = ["against_rtl", "load_rtl_results", "RTL_DIR"]
+
+RTL_DIR = Path(__file__).resolve().parents[2] / "reports" / "rtl"
+
+
+def load_rtl_results(folder: Path = RTL_DIR) -> dict:
+    """{"runs": [rtl.json, ...] by n, "fit": fit.json or None} from the committed files."""
+    runs = []
+    for f in sorted(Path(folder).glob("n*.json")):
+        try:
+            runs.append(json.loads(f.read_text()))
+        except (OSError, ValueError):
+            continue
+    runs.sort(key=lambda r: r.get("n", 0))
+    fit = None
+    try:
+        fit = json.loads((Path(folder) / "fit.json").read_text())
+    except (OSError, ValueError):
+        pass
+    return {"runs": runs, "fit": fit}
+
+
+def _num(x, fmt="{:,}"):
+    return "–" if x is None else fmt.format(x)
+
+
+def against_rtl(doc: Document, res: dict) -> None:
+    """Append the section (from ``load_rtl_results``'s dict)."""
+    doc.h2("Against RTL")
+    runs = res.get("runs") or []
+    if not runs:
+        doc.p("No register-transfer results were found (`python -m dse.bench.rtl` writes "
+              "them to `reports/rtl/`; docs/rtl.md).")
+        return
+    doc.p("The machine built as register-transfer logic (Amaranth, `dse/rtl/`), one frame "
+          "simulated per n with the fixed-point settings of docs/rtl.md, beside the event "
+          "model run with the RTL's own unit times (one clock per time unit); the image "
+          "against the emulator in the same fixed-point configuration; resources from Yosys "
+          "`synth_ecp5` and Fmax from nextpnr-ecp5 (LFE5U-85F). From the committed "
+          "`reports/rtl/n<N>.json`.")
+    rows = []
+    for r in runs:
+        s = r.get("synth") or {}
+        t = s.get("total") or {}
+        fmax = s.get("fmax_mhz")
+        frame_ms = (r["cycles"] / fmax / 1000.0) if fmax else None
+        rows.append((str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
+                     _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
+                     "yes" if r["cycles"] == r["model_cycles"] else "NO",
+                     f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
+                     _num(t.get("brams")), _num(t.get("dsps")), _num(fmax, "{:.1f}"),
+                     _num(frame_ms, "{:.3f}")))
+    doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
+               "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
+               "frame at Fmax (ms)"), rows)
+    fit = res.get("fit")
+    if fit:
+        worst = max(f[k]["max_rel_error"] for f in fit["units"].values()
+                    for k in ("luts", "ffs", "brams", "dsps"))
+        doc.p(f"Resources fitted per unit to the part-count laws over n = "
+              f"{', '.join(str(n) for n in fit['n'])} (largest relative residual "
+              f"{worst:.1%}); `dse simulate --json` reports the fit as `cost.fpga_luts`, "
+              "`fpga_ffs`, `fpga_brams`, `fpga_dsps` (docs/rtl.md says how far it extrapolates).")

@@ -1,0 +1,108 @@
+"""Resources of the twin fitted to the cost measures' laws, and the FPGA cost of a config.
+
+Each unit's resource r (LUT4s, flip-flops, 18-kbit BRAMs, DSP blocks) measured at several
+n is fitted by least squares to r(n) = a + b x(n), x the unit's part count law:
+RDP and SP 1 (a constant), PVM 3n (banks), LUT n (tables), VCP n - 1 (nodes), FIFOs n
+(their width grows with the n samples they carry).  The fit's error is the largest
+relative residual over the measured points.  ``fit_resources`` is pure; the committed fit
+(``reports/rtl/fit.json``) is read by :func:`load_fit`.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["LAWS", "fit_resources", "fpga_cost", "load_fit", "FIT_PATH", "RESOURCES",
+           "fpga_fields"]
+
+RESOURCES = ("luts", "ffs", "brams", "dsps")
+#: The part count each unit's resources scale with (the cost measures' laws).
+LAWS = {"rdp": ("1", lambda n: 1.0), "pvm": ("3n banks", lambda n: 3.0 * n),
+        "lut": ("n tables", lambda n: float(n)), "vcp": ("n - 1 nodes", lambda n: n - 1.0),
+        "sp": ("1", lambda n: 1.0), "fifo": ("n samples wide", lambda n: float(n))}
+FIT_PATH = Path(__file__).resolve().parents[2] / "reports" / "rtl" / "fit.json"
+#: Bytes of one 18-kbit ECP5 block RAM (DP16KD) at 8-bit width: 2048 x 9 bits.
+BRAM_BYTES = 2048
+
+
+def pvm_bram_law(n: int) -> float:
+    """Block RAMs of the banks: 3n banks of n^2 bytes (n^3 bytes per axis), each in
+    ceil(n^2 / 2048) blocks: 3n up to n = 45, then the memory's 3n^3 / 2048."""
+    return 3.0 * n * -(-n * n // BRAM_BYTES)
+
+
+def _law(unit: str, res: str):
+    if unit == "pvm" and res == "brams":
+        return "3n ceil(n^2 / 2048) blocks", pvm_bram_law
+    return LAWS[unit]
+
+
+def fit_resources(points: dict) -> dict:
+    """``points``: {n: synth dict with "units"}; returns per unit and resource the fitted
+    (a, b), the law, and the largest relative residual."""
+    ns = sorted(int(n) for n in points)
+    out = {}
+    for unit in LAWS:
+        per = {}
+        for res in RESOURCES:
+            law, fx = _law(unit, res)
+            y = np.array([points[n]["units"][unit][res] for n in ns], dtype=np.float64)
+            x = np.array([fx(n) for n in ns])
+            if np.ptp(x) == 0:                     # a constant law: the mean
+                a, b = float(y.mean()), 0.0
+            else:
+                b, a = np.polyfit(x, y, 1)
+            pred = a + b * x
+            err = float(np.max(np.abs(pred - y) / np.maximum(y, 1.0)))
+            per[res] = {"a": float(a), "b": float(b), "max_rel_error": err, "law": law}
+        out[unit] = {"law": LAWS[unit][0], **per}
+    return {"n": ns, "units": out}
+
+
+def fpga_cost(n: int, fit: dict) -> dict:
+    """Fitted fpga_luts, fpga_ffs, fpga_brams, fpga_dsps of a machine of n planes (rounded
+    up), with the fit's error (largest relative residual of any unit) and how far n lies
+    beyond the measured ones."""
+    out = {}
+    errs = {}
+    for res in RESOURCES:
+        total, worst = 0.0, 0.0
+        for unit in LAWS:
+            fx = _law(unit, res)[1]
+            f = fit["units"][unit][res]
+            total += max(0.0, f["a"] + f["b"] * fx(n))
+            worst = max(worst, f["max_rel_error"])
+        out[f"fpga_{res}"] = int(np.ceil(total))
+        errs[f"fpga_{res}"] = round(worst, 4)
+    out["fit_max_rel_error"] = errs
+    out["fit_n"] = fit["n"]
+    out["extrapolated"] = n > max(fit["n"])
+    return out
+
+
+def load_fit(path: Path = FIT_PATH) -> dict | None:
+    """The committed fit, or None when there is none."""
+    try:
+        return json.loads(Path(path).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def fpga_fields(cfg, path: Path = FIT_PATH):
+    """(the four fpga_* counts, the fit's error and range) for ``dse simulate --json``, from
+    the committed fit; None without one.  Per pipeline, times ``pvm.count``."""
+    fit = load_fit(path)
+    if fit is None:
+        return None
+    c = fpga_cost(cfg.volume.n, fit)
+    k = cfg.pvm.count
+    counts = {key: c[key] * k for key in ("fpga_luts", "fpga_ffs", "fpga_brams", "fpga_dsps")}
+    info = {"max_rel_error": c["fit_max_rel_error"], "measured_n": c["fit_n"],
+            "extrapolated": c["extrapolated"], "source": "reports/rtl/fit.json",
+            "device": fit.get("device"), "note": "Lattice ECP5 resources of the "
+            "register-transfer twin fitted to the part-count laws at the measured n "
+            "(docs/rtl.md: BRAMs do not extrapolate past n = 32, the memory does)"}
+    return counts, info
