@@ -19,8 +19,9 @@ def timing_overrides(unit_cycles: dict) -> list[tuple[str, object]]:
     return [("rdp.pixel_test_ns", u["rdp"]["pixel_test"]),
             ("rdp.ray_setup_ns", u["rdp"]["ray_setup"]),
             ("memory.cycle_ns", 1), ("memory.refresh_ns", 0), ("memory.refresh_interval_ns", 0),
-            ("lut.latency_ns", u["lut"]["latency"]),
-            ("lut.pipeline_stages", u["lut"]["latency"] // u["lut"]["interval"]),
+            # Per pass (folded nodes pay per pass in the LUT and VCP: docs/machine-model.md).
+            ("lut.latency_ns", u["lut"]["latency"] - (u["lut"]["interval"] - 1)),
+            ("lut.pipeline_stages", 1),
             ("vcp.node_latency_ns", stages), ("vcp.node_pipeline_stages", stages),
             ("sp.pixel_ns", u["sp"]["interval"]), ("sp.frame_filter_ns", 0),
             ("host.load_volume", False), ("host.reload_per_frame", False)]

@@ -30,12 +30,13 @@ class RtlFrame:
 def structural_unit_cycles(p) -> dict:
     """The units' cycle counts by construction (what the measurement must find)."""
     from .rdp import RAY_SETUP_CYCLES, pixel_test_cycles
-    from .vcp import vcp_latency_cycles
+    from .vcp import tree_levels, vcp_interval_cycles, vcp_latency_cycles
     return {"rdp": {"pixel_test": pixel_test_cycles(p), "ray_setup": RAY_SETUP_CYCLES},
             "pvm": {"interval": p.passes, "latency": p.passes},
-            "lut": {"interval": 1, "latency": 1},
-            "vcp": {"interval": 1, "latency": vcp_latency_cycles(p),
-                    "stages_per_level": p.vcp_stages, "levels": p.levels},
+            "lut": {"interval": p.passes, "latency": p.passes},
+            "vcp": {"interval": vcp_interval_cycles(p), "latency": vcp_latency_cycles(p),
+                    "stages_per_level": p.vcp_stages, "levels": tree_levels(p),
+                    "passes": p.passes},
             "sp": {"interval": 1, "latency": 1}}
 
 

@@ -14,6 +14,15 @@ two words: ``params.round_div``, checked exhaustively up to 10 bits, the widest 
 it is empty or its ray moves on), so a ray takes levels x stages clocks and the tree
 takes a ray a clock: the model's pipelined VCP (interval 1 clock, latency levels x stages,
 capacity levels x stages).
+
+With folded nodes (m = vmu.nodes < n, P = ceil(n / m) passes) the tree has one leaf per
+node (levels = ceil(log2 m)) and takes the ray's passes one a clock, nearest first (pass 0
+first going up, pass P - 1 first going down; pass k holds planes k m ... k m + m - 1);
+behind the root a pass accumulator (one more node) composites the passes near to far,
+(K, A) <- (K + A K_k, A A_k) from (0, 1), rounding each step, the order of the emulator's
+folded tree (docs/machine-model.md, "Folded nodes").  The accumulator's recurrence is one
+clock; its remaining stages - 1 are delay registers, so a ray's latency is
+(P - 1) + (levels + 1) x stages and its interval P: the model's folded VCP.
 """
 
 from __future__ import annotations
@@ -27,8 +36,24 @@ from .layouts import leaf_layout, leaves_layout, pixel_layout
 __all__ = ["Vcp", "vcp_latency_cycles"]
 
 
+def tree_leaves(p) -> int:
+    """Leaves of the tree: one per node when folded, one per plane otherwise."""
+    return p.nodes if p.passes > 1 else p.n
+
+
+def tree_levels(p) -> int:
+    from ..machine.timing import vcp_depth
+    return vcp_depth(tree_leaves(p), 2)
+
+
 def vcp_latency_cycles(p) -> int:
+    if p.passes > 1:
+        return (p.passes - 1) + (tree_levels(p) + 1) * p.vcp_stages
     return p.levels * p.vcp_stages
+
+
+def vcp_interval_cycles(p) -> int:
+    return p.passes
 
 
 class Vcp(wiring.Component):
@@ -53,6 +78,8 @@ class Vcp(wiring.Component):
         return ks + [rnd(left.a * right.a)[:b]]
 
     def elaborate(self, platform):
+        if self.p.passes > 1:
+            return self._folded()
         p = self.p
         m = Module()
         inp, out = self.i, self.o
@@ -102,4 +129,130 @@ class Vcp(wiring.Component):
         m.d.comb += [out.valid.eq(valid_in), out.payload.pixel.eq(pix),
                      out.payload.k0.eq(root.k0), out.payload.k1.eq(root.k1),
                      out.payload.k2.eq(root.k2)]
+        return m
+
+    def _tree(self, m, cur, tag, valid_in, ready_out, S):
+        """An elastic pipelined tree over ``cur`` (leaf views); ``tag``: a value that
+        travels with each item.  Returns (root view, tag, valid, ready_in)."""
+        ll = leaf_layout(self.p)
+        stages = []
+        width = len(cur)
+        lv = 0
+        while width > 1:
+            width //= 2
+            for st in range(S):
+                if st == 0:
+                    nodes = [tuple(self._node(cur[2 * j], cur[2 * j + 1])) for j in range(width)]
+                else:
+                    nodes = [(c.k0, c.k1, c.k2, c.a) for c in cur]
+                regs = [Signal(ll, name=f"t{lv}s{st}n{j}") for j in range(width)]
+                tag_r = Signal(len(tag), name=f"tag_t{lv}s{st}")
+                valid = Signal(name=f"v_t{lv}s{st}")
+                stages.append((valid, regs, nodes, tag_r, tag, valid_in))
+                cur, tag, valid_in = regs, tag_r, valid
+            lv += 1
+        ready_next = ready_out
+        readies = []
+        for valid, *_ in reversed(stages):
+            r = ~valid | ready_next
+            readies.append(r)
+            ready_next = r
+        readies.reverse()
+        for (valid, regs, nodes, tag_r, tag_src, valid_src), r in zip(stages, readies):
+            with m.If(r):
+                m.d.sync += [valid.eq(valid_src), tag_r.eq(tag_src)]
+                for reg, (k0, k1, k2, a) in zip(regs, nodes):
+                    m.d.sync += [reg.k0.eq(k0), reg.k1.eq(k1), reg.k2.eq(k2), reg.a.eq(a)]
+        return cur[0], tag, valid_in, (readies[0] if stages else ready_out)
+
+    def _folded(self):
+        from amaranth import Cat
+        p = self.p
+        m = Module()
+        inp, out = self.i, self.o
+        P, K, S = p.passes, p.nodes, p.vcp_stages
+        N = 1 << tree_levels(p)
+        ll = leaf_layout(p)
+        ident = ll.const({"k0": 0, "k1": 0, "k2": 0, "a": p.scale}).as_value()
+        # The feeder: holds the ray, issues one pass a clock, nearest first.
+        busy = Signal()
+        ph = Signal(range(P))                 # passes issued so far (of the held ray)
+        held = Signal(leaves_layout(p))
+        tree_ready = Signal()
+        last_issue = busy & (ph == P - 1) & tree_ready
+        take = inp.valid & (~busy | last_issue)
+        m.d.comb += inp.ready.eq(~busy | last_issue)
+        src = leaves_layout(p)(Mux(take, inp.payload.as_value(), held.as_value()))
+        k_issue = Mux(take, 0, ph)            # index of the pass issued this clock (in order)
+        sign = src.sign
+        pass_idx = Mux(sign, k_issue, P - 1 - k_issue)
+        with m.If(take):
+            m.d.sync += [held.eq(inp.payload), busy.eq(1), ph.eq(1)]
+            if P == 1:
+                m.d.sync += busy.eq(0)
+        with m.Elif(busy & tree_ready):
+            with m.If(ph == P - 1):
+                m.d.sync += busy.eq(0)
+            with m.Else():
+                m.d.sync += ph.eq(ph + 1)
+        issue_valid = take | busy
+        leaves_flat = src.leaf.as_value()
+        lw = len(ident)
+
+        def plane(i):
+            return leaves_flat.word_select(i, lw) if i is not None and i < p.n else ident
+
+        cur = []
+        for q in range(N):
+            opts = []
+            for kp in range(P):
+                up = kp * K + q if q < K else None        # going up: leaf q is node q
+                dn = kp * K + (N - 1 - q) if N - 1 - q < K else None
+                opts.append(Mux(sign, plane(up), plane(dn)))
+            sel = opts[0]
+            for kp in range(1, P):
+                sel = Mux(pass_idx == kp, opts[kp], sel)
+            cur.append(ll(sel))
+        first = k_issue == 0
+        lastp = Mux(take, P == 1, ph == P - 1)
+        tag = Cat(src.pixel, first, lastp)
+        acc_ready = Signal()
+        root, tag_o, valid_o, ready_in = self._tree(m, cur, tag, issue_valid, acc_ready, S)
+        pw = len(src.pixel)
+        pix_o, first_o, last_o = tag_o[:pw], tag_o[pw], tag_o[pw + 1]
+        # The pass accumulator: (K, A) <- (K + A K_k, A A_k); a ray's result leaves through
+        # stages - 1 delay registers.
+        acc = Signal(ll)
+        accv = ll(Mux(first_o, ident, acc.as_value()))
+        k0, k1, k2, a = self._node(accv, root)
+        # Output pipeline (elastic): the finished ray, then stages - 1 delays.
+        v_prev = valid_o & last_o
+        d_prev = Cat(pix_o, k0, k1, k2)
+        regs = []
+        for st in range(S):
+            v = Signal(name=f"acc_v{st}")
+            d = Signal(len(d_prev), name=f"acc_d{st}")
+            regs.append((v, d, v_prev, d_prev))
+            v_prev, d_prev = v, d
+        ready_next = out.ready
+        readies = []
+        for v, *_ in reversed(regs):
+            r = ~v | ready_next
+            readies.append(r)
+            ready_next = r
+        readies.reverse()
+        for (v, d, vs, ds), r in zip(regs, readies):
+            with m.If(r):
+                m.d.sync += [v.eq(vs), d.eq(ds)]
+        # The tree's root moves on when the accumulator can take it: always, unless it is a
+        # ray's last pass and the output stage is full.
+        root_ready = ~last_o | readies[0]
+        m.d.comb += [tree_ready.eq(ready_in), acc_ready.eq(root_ready)]
+        with m.If(valid_o & root_ready):
+            m.d.sync += [acc.k0.eq(k0), acc.k1.eq(k1), acc.k2.eq(k2), acc.a.eq(a)]
+        b = p.bits
+        v_last, d_last = regs[-1][0], regs[-1][1]
+        m.d.comb += [out.valid.eq(v_last), out.payload.pixel.eq(d_last[:pw]),
+                     out.payload.k0.eq(d_last[pw:pw + b]), out.payload.k1.eq(d_last[pw + b:pw + 2 * b]),
+                     out.payload.k2.eq(d_last[pw + 2 * b:pw + 3 * b])]
         return m
