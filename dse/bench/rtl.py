@@ -31,7 +31,7 @@ SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs.yaml",
 SCREEN = 32
 
 
-def run_one(n: int, screen: int, synth: bool, work: Path) -> dict:
+def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
                             f"screen.height={screen}"])
     cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
@@ -40,7 +40,7 @@ def run_one(n: int, screen: int, synth: bool, work: Path) -> dict:
     vol = read_scene_volume(scene, str(path), path.parent)
     t0 = time.perf_counter()
     res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, work / f"n{n}",
-                   synth=synth, applied=applied,
+                   synth=synth, applied=applied, place_and_route=pnr,
                    progress=lambda m: print(f"  n={n}: {m}", file=sys.stderr, flush=True))
     res["wall_s"] = round(time.perf_counter() - t0, 1)
     res["command"] = (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
@@ -54,13 +54,30 @@ def main(argv=None) -> int:
     ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
     ap.add_argument("--screen", type=int, default=SCREEN)
     ap.add_argument("--no-synth", action="store_true")
+    ap.add_argument("--pnr-n", type=int, nargs="*", default=None,
+                    help="place and route (Fmax) only these n (default: all)")
     ap.add_argument("--fit-only", action="store_true")
+    ap.add_argument("--restat", metavar="WORK", nargs="+",
+                    help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
+                         "into reports/rtl/n<N>.json (after a change of the parser)")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     a = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    if not a.fit_only:
+    if a.restat:
+        from ..rtl.synth import parse_stat
+        for work in a.restat:
+            for stat in sorted(Path(work).glob("n*/synth/stat.json")):
+                n = int(stat.parent.parent.name[1:])
+                f = OUT / f"n{n}.json"
+                if f.exists():
+                    r = json.loads(f.read_text())
+                    r["synth"].update(parse_stat(json.loads(stat.read_text())))
+                    f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                    print(f"n={n}: re-read {stat}")
+    elif not a.fit_only:
         for n in a.n:
-            res = run_one(n, a.screen, not a.no_synth, Path(a.work))
+            pnr = a.pnr_n is None or n in a.pnr_n
+            res = run_one(n, a.screen, not a.no_synth, Path(a.work), pnr)
             (OUT / f"n{n}.json").write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
             s = res.get("synth", {})
             t = s.get("total", {})

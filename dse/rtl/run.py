@@ -48,7 +48,7 @@ def _atomic_text(path: Path, text: str) -> None:
 
 
 def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
-             applied=(), progress=None) -> dict:
+             applied=(), progress=None, place_and_route: bool = True) -> dict:
     """Everything ``dse rtl`` does; returns the rtl.json object (also written)."""
     from ..geometry.camera import camera_from_config
     from ..io.images import write_exr, write_png
@@ -105,7 +105,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         from .synth import synthesize
         say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
         t0 = time.perf_counter()
-        s = synthesize(vtext, out_dir / "synth")
+        s = synthesize(vtext, out_dir / "synth", place_and_route=place_and_route)
         s["wall_s"] = round(time.perf_counter() - t0, 1)
         out["synth"] = s
     _atomic_json(out_dir / "rtl.json", out)

@@ -31,7 +31,7 @@ def _tool(name: str) -> list[str]:
 
 
 def _unit(module: str) -> str | None:
-    parts = module.lstrip("\\").split(".")
+    parts = module.split(".")
     if len(parts) < 2:
         return None
     head = parts[1]
@@ -55,10 +55,10 @@ def _cells(mod: dict) -> dict:
 def parse_stat(stat: dict) -> dict:
     """Per unit and total resources from Yosys ``stat -json`` of a hierarchical design:
     each module's own cells times its instances under the top."""
-    mods = stat["modules"]
+    mods = {k.lstrip("\\"): v for k, v in stat["modules"].items()}
     # Instances of each module under the top: walk the hierarchy from the top module.
     counts: dict[str, int] = {}
-    tops = [m for m in mods if "." not in m.lstrip("\\")]
+    tops = [m for m in mods if "." not in m]
     def walk(name, k):
         counts[name] = counts.get(name, 0) + k
         for child, c in mods[name].get("num_cells_by_type", {}).items():
@@ -80,12 +80,13 @@ def parse_stat(stat: dict) -> dict:
 
 
 def synthesize(verilog_text: str, folder: Path, place_and_route: bool = True,
-               seed: int = 1) -> dict:
-    """Resources (per unit and total) and, with ``place_and_route``, Fmax in MHz."""
+               seed: int = 1, top: str = "machine") -> dict:
+    """Resources (per unit and total) and, with ``place_and_route``, Fmax in MHz.
+    ``top``: the Verilog module to synthesise (a single unit for a quick run)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "machine.v").write_text(verilog_text)
-    script = ("read_verilog machine.v; synth_ecp5 -top machine -noflatten; "
+    script = (f"read_verilog machine.v; synth_ecp5 -top {top} -noflatten; "
               "tee -q -o stat.json stat -json; flatten; opt_clean; write_json machine.json")
     log = folder / "yosys.log"
     with open(log, "w") as fh:

@@ -1,0 +1,26 @@
+"""One small synthesis: the VCP tree of a 4-plane twin through Yosys synth_ecp5 (CI's
+budget allows one; the whole machine at n = 4 ... 32 is in ``python -m dse.bench.rtl``)."""
+
+from __future__ import annotations
+
+from amaranth.back import verilog
+
+from dse.rtl.synth import synthesize
+from dse.rtl.vcp import Vcp
+
+from test_rtl_twin import _twin
+
+
+def test_vcp_of_four_planes_synthesises_with_its_registers(tmp_path):
+    *_, p = _twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
+                                   ("screen.height", 4)])
+    text = verilog.convert(Vcp(p), name="vcp")
+    r = synthesize(text, tmp_path, place_and_route=False, top="vcp")
+    t = r["total"]
+    # Registers by hand: level 1 holds 2 nodes x 4 words x 8 bits + 4 pixel bits + valid
+    # (69), the root 3 words (K; its alpha is unused) + 4 + 1 (29): 98 flip-flops, give or
+    # take what Yosys merges.
+    assert 90 <= t["ffs"] <= 110, t
+    # 3 nodes x 4 products (8 x 8 bits): DSP blocks or LUT multipliers.
+    assert t["dsps"] + t["luts"] // 50 >= 12, t
+    assert t["brams"] == 0 and t["luts"] > 100
