@@ -62,3 +62,25 @@ def test_rtl_without_amaranth_names_the_install_command(tmp_path, capsys, monkey
                              "--set", "screen.width=8", "--set", "screen.height=8",
                              "--out", tmp_path / "x")
     assert code == 2 and "pip install -e '.[rtl]'" in err
+
+
+def test_resource_fit_recovers_exact_laws_and_extrapolates_the_memory():
+    from dse.rtl.fit import fit_resources, fpga_cost, pvm_bram_law
+    units = ("rdp", "pvm", "lut", "vcp", "sp", "fifo")
+    law = {"rdp": lambda n: 1, "pvm": lambda n: 3 * n, "lut": lambda n: n,
+           "vcp": lambda n: n - 1, "sp": lambda n: 1, "fifo": lambda n: n}
+    pts = {n: {"units": {u: {"luts": 100 + 7 * law[u](n), "ffs": 50 + 2 * law[u](n),
+                             "brams": (3 * n if u == "pvm" else (n if u == "lut" else 1)),
+                             "dsps": 4 * law[u](n) if u == "vcp" else 0} for u in units}}
+           for n in (4, 8, 16, 32)}
+    fit = fit_resources(pts)
+    assert fit["units"]["vcp"]["dsps"]["b"] == pytest.approx(4.0)
+    assert all(fit["units"][u][r]["max_rel_error"] < 1e-9 for u in units
+               for r in ("luts", "ffs", "dsps"))
+    c = fpga_cost(512, fit)
+    # VCP DSPs: 4 per node, 511 nodes; LUT4s: 6 x 100 + 7 (1 + 3n + n + n - 1 + 1 + n).
+    assert c["fpga_dsps"] == 4 * 511
+    assert c["fpga_luts"] == 600 + 7 * (1 + 3 * 512 + 512 + 511 + 1 + 512)
+    # Banks of 512^2 bytes need 128 blocks each: 3 x 512 x 128, plus the tables and SP.
+    assert pvm_bram_law(512) == 3 * 512 * 128 and c["fpga_brams"] == 3 * 512 * 128 + 512 + 4
+    assert c["extrapolated"] and not fpga_cost(16, fit)["extrapolated"]

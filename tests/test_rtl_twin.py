@@ -15,7 +15,7 @@ from dse.geometry.raysetup import screen_mask
 from dse.io.volume import read_scene_volume
 from dse.render.emulator import MachineEmulator
 from dse.rtl.model import model_cycles
-from dse.rtl.params import round_div, rtl_params
+from dse.rtl.params import MAX_WORD_BITS, round_div, rtl_params
 from dse.rtl.sim import simulate_frame, structural_unit_cycles
 
 from conftest import MODELS, SCENES
@@ -35,7 +35,7 @@ def _twin(scene_name: str, over: list):
 
 
 def test_round_div_is_exact_rounding_for_every_product_of_two_words():
-    for b in range(2, 13):
+    for b in range(2, MAX_WORD_BITS + 1):
         s = (1 << b) - 1
         x = np.arange(s * s + 1, dtype=np.int64)
         t = x + (1 << (b - 1))

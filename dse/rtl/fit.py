@@ -75,7 +75,7 @@ def fpga_cost(n: int, fit: dict) -> dict:
             f = fit["units"][unit][res]
             total += max(0.0, f["a"] + f["b"] * fx(n))
             worst = max(worst, f["max_rel_error"])
-        out[f"fpga_{res}"] = int(np.ceil(total))
+        out[f"fpga_{res}"] = int(np.ceil(total - 1e-6))   # (float sums of whole counts)
         errs[f"fpga_{res}"] = round(worst, 4)
     out["fit_max_rel_error"] = errs
     out["fit_n"] = fit["n"]
