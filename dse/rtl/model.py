@@ -28,10 +28,15 @@ def timing_overrides(unit_cycles: dict) -> list[tuple[str, object]]:
 
 
 def model_config(cfg, unit_cycles: dict):
-    """``cfg`` with the RTL's unit times."""
+    """``cfg`` with the RTL's unit times (and the RDP's way of culling: a test per pixel in
+    scanline order, where the model has other ways)."""
     from ..config.load import machine_from_dict
-    return machine_from_dict(cfg.model_dump(mode="json"), "(rtl unit times)",
-                             timing_overrides(unit_cycles))
+    over = timing_overrides(unit_cycles)
+    fields = type(cfg.rdp).model_fields
+    for key, value in (("cull_mode", "pixels"), ("order", "scanline")):
+        if key in fields:
+            over.append((f"rdp.{key}", value))
+    return machine_from_dict(cfg.model_dump(mode="json"), "(rtl unit times)", over)
 
 
 def model_cycles(cfg, scene, unit_cycles: dict, source: str = "(scene)", base_dir=None):
