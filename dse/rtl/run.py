@@ -102,6 +102,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
     }
     if synth:
+        _atomic_json(out_dir / "rtl.json", out)     # the simulation's results first
         from .synth import synthesize
         say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
         t0 = time.perf_counter()
