@@ -43,10 +43,15 @@ def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> d
                    synth=synth, applied=applied, place_and_route=pnr,
                    progress=lambda m: print(f"  n={n}: {m}", file=sys.stderr, flush=True))
     res["wall_s"] = round(time.perf_counter() - t0, 1)
-    res["command"] = (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
-                      f"--set volume.n={n} --set screen.width={screen} "
-                      f"--set screen.height={screen} --out DIR{' --synth' if synth else ''}")
+    res["command"] = command(n, screen, synth)
     return res
+
+
+def command(n: int, screen: int, synth: bool) -> str:
+    """The ``dse rtl`` command that gives the same result."""
+    return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
+            f"--set volume.n={n} --set screen.width={screen} "
+            f"--set screen.height={screen} --out DIR{' --synth' if synth else ''}")
 
 
 def main(argv=None) -> int:
@@ -57,13 +62,30 @@ def main(argv=None) -> int:
     ap.add_argument("--pnr-n", type=int, nargs="*", default=None,
                     help="place and route (Fmax) only these n (default: all)")
     ap.add_argument("--fit-only", action="store_true")
+    ap.add_argument("--collect", metavar="WORK", nargs="+",
+                    help="copy WORK/n<N>/rtl.json (and its Yosys statistics) into reports/rtl/")
     ap.add_argument("--restat", metavar="WORK", nargs="+",
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
                          "into reports/rtl/n<N>.json (after a change of the parser)")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     a = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    if a.restat:
+    if a.collect:
+        # Runs whose synthesis was still going: their simulation's rtl.json (and the Yosys
+        # statistics when they are there) into reports/rtl/.
+        from ..rtl.synth import parse_stat
+        for work in a.collect:
+            for f in sorted(Path(work).glob("n*/rtl.json")):
+                n = int(f.parent.name[1:])
+                r = json.loads(f.read_text())
+                stat = f.parent / "synth" / "stat.json"
+                if "synth" not in r and stat.exists():
+                    r["synth"] = parse_stat(json.loads(stat.read_text()))
+                    r["synth"]["note"] = "resources only: place and route not run"
+                r["command"] = command(n, r["screen"][0], "synth" in r)
+                (OUT / f"n{n}.json").write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                print(f"n={n}: collected {f}")
+    elif a.restat:
         from ..rtl.synth import parse_stat
         for work in a.restat:
             for stat in sorted(Path(work).glob("n*/synth/stat.json")):
