@@ -3,7 +3,6 @@ cycles against the event model run with its unit times, and hand-worked figures.
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -19,7 +19,7 @@ the clock the samples leave).
 
 from __future__ import annotations
 
-from amaranth import Array, C, Module, Mux, Signal, signed, unsigned
+from amaranth import Array, C, Cat, Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
@@ -117,7 +117,6 @@ class Pvm(wiring.Component):
             vi, fi = (v_now[k], f_now[k]) if j == P - 1 else (coll_v[k][j], coll_f[k][j])
             m.d.comb += out.payload.v[i].eq(vi)
             fronts.append(fi)
-        from amaranth import Cat
         m.d.comb += [out.payload.front.eq(Cat(*fronts)), out.payload.pixel.eq(ray.pixel),
                      out.payload.sign.eq(ray.sign), out.payload.level.eq(ray.level)]
         return m

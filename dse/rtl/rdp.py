@@ -18,7 +18,7 @@ pixel's first clock, ``scan_end`` once the last pixel is done.
 
 from __future__ import annotations
 
-from amaranth import Array, C, Cat, Const, Module, Mux, Signal, signed, unsigned
+from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
 from amaranth.lib import stream, wiring
 from amaranth.lib.wiring import Out
 

@@ -27,8 +27,8 @@ clock; its remaining stages - 1 are delay registers, so a ray's latency is
 
 from __future__ import annotations
 
-from amaranth import Module, Mux, Signal, unsigned
-from amaranth.lib import data, stream, wiring
+from amaranth import Module, Mux, Signal
+from amaranth.lib import stream, wiring
 from amaranth.lib.wiring import In, Out
 
 from .layouts import leaf_layout, leaves_layout, pixel_layout
