@@ -54,12 +54,15 @@ def against_rtl(doc: Document, res: dict) -> None:
         s = r.get("synth") or {}
         t = s.get("total") or {}
         fmax = s.get("fmax_mhz")
-        frame_ms = (r["cycles"] / fmax / 1000.0) if fmax else None
+        est = s.get("fmax_mhz_after_placement")
+        f = fmax or est
+        frame_ms = (r["cycles"] / f / 1000.0) if f else None
         rows.append((str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
                      _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
                      "yes" if r["cycles"] == r["model_cycles"] else "NO",
                      f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
-                     _num(t.get("brams")), _num(t.get("dsps")), _num(fmax, "{:.1f}"),
+                     _num(t.get("brams")), _num(t.get("dsps")),
+                     _num(fmax, "{:.1f}") if fmax or not est else f"{est:.1f} (after placement)",
                      _num(frame_ms, "{:.3f}")))
     doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
                "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
