@@ -1,0 +1,67 @@
+"""``dse optimize``: a multi-objective search over a design space (resumable)."""
+
+from __future__ import annotations
+
+import json
+
+
+def register(sub) -> None:
+    p = sub.add_parser("optimize", help="multi-objective search over a design space "
+                                        "(resumable)",
+                       description="Search the design space of a search file for the "
+                                   "non-dominated designs of each workload (Optuna's "
+                                   "multi-objective TPE). Points go to DIR/results.sqlite "
+                                   "(the sweep store: a point stored by a sweep or an earlier "
+                                   "search is not evaluated again); the fronts to "
+                                   "DIR/front.json and the hypervolume after each evaluation "
+                                   "to DIR/history.json. Rerunning resumes. See "
+                                   "docs/optimize.md.")
+    p.add_argument("file", help="search YAML file (e.g. sweeps/search-paper.yaml)")
+    p.add_argument("--out", metavar="DIR", required=True, help="results folder")
+    p.add_argument("--jobs", type=int, default=None, metavar="K",
+                   help="local worker processes (default: one per core; 1 runs in this "
+                        "process); results do not depend on it")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="evaluate on a dask.distributed scheduler, e.g. tcp://10.0.0.5:8786")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--json", action="store_true", help="print one JSON object (the fronts)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..optimize import run_search
+    from ..optimize.outputs import front_of
+    s = run_search(args.file, args.out, jobs=args.jobs, scheduler=args.scheduler,
+                   progress=not args.quiet)
+    if args.json:
+        from pathlib import Path
+        print(json.dumps(json.loads((Path(args.out) / "front.json").read_text()),
+                         sort_keys=True))
+        return 0
+    print(f"search {s.name}: {s.evaluated_now} points evaluated now ({s.failed_now} failed), "
+          f"{s.reused} reused from the store; {s.wall_s:.2f} s on {s.executor}")
+    from ..optimize.spec import load_search
+    spec = load_search(args.file)
+    for w in s.workloads:
+        front = front_of(w, spec.objectives)
+        print(f"  workload {w.label}: {len(w.evaluations)} evaluations, {len(front)} on the "
+              f"front ({w.proposals} proposals: {w.repeats} repeats, {w.dropped} dropped by "
+              f"constraints, {w.invalid} not valid machines)")
+        if w.first_invalid:
+            print(f"    first invalid proposal: {w.first_invalid}")
+        for e in front[:5]:
+            objs = ", ".join(f"{k} {v:.6g}" for k, v in e.objectives.items())
+            pars = ", ".join(f"{k}={_fmt(v)}" for k, v in e.parameters.items())
+            print(f"    point {e.point_index}: {objs}  ({pars})")
+        if len(front) > 5:
+            print(f"    ... {len(front) - 5} more in {args.out}/front.json")
+    print(f"  -> {args.out}/front.json, {args.out}/history.json; dse report {args.out}")
+    return 0
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)

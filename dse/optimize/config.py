@@ -1,0 +1,119 @@
+"""The search file (``sweeps/search-*.yaml``) as typed, frozen objects.
+
+A search names a base model, its workloads (``scenes``), the design space
+(``parameters``), derived keys and constraints as in sweeps, the objectives,
+and how many evaluations each workload may spend (``budget``).  Only the
+file's shape is checked here; :mod:`dse.optimize.spec` checks the names in
+expressions and objectives, and resolves the model and the scenes.
+``docs/optimize.md`` documents every key.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal, Optional, Union
+
+from pydantic import Field, model_validator
+
+from ..config.base import Node, Rule
+from ..config.keys import leaf_kind, machine_leaf, unknown_key_rule
+
+__all__ = ["SearchConfig", "Parameter", "SEARCH_SCHEMA_VERSION", "ALGORITHMS", "MAX_BUDGET",
+           "DEFAULT_BATCH"]
+
+SEARCH_SCHEMA_VERSION = 1
+#: ``auto`` is Optuna's multi-objective TPE; ``random`` its random sampler (a baseline).
+ALGORITHMS = ("auto", "tpe", "random")
+MAX_BUDGET = 100_000
+#: Proposals per round (the same whatever the executor, so results never depend on it).
+DEFAULT_BATCH = 8
+
+Scalar = Union[bool, int, float, str]
+
+
+class Parameter(Node):
+    """One design parameter: ``{low, high[, integer, log]}`` or ``{choices: [...]}``."""
+    low: Optional[float] = None
+    high: Optional[float] = None
+    integer: bool = False
+    log: bool = False
+    choices: Optional[list[Scalar]] = Field(None, min_length=1)
+
+    @model_validator(mode="after")
+    def _check(self) -> "Parameter":
+        if self.choices is not None:
+            for k in ("low", "high"):
+                if getattr(self, k) is not None:
+                    raise Rule(k, getattr(self, k), "goes with low/high ranges, not with "
+                               "choices (a parameter is a range or a list of choices)")
+            if self.integer or self.log:
+                raise Rule("integer" if self.integer else "log", True,
+                           "goes with low/high ranges, not with choices")
+            if len({repr(c) for c in self.choices}) != len(self.choices):
+                raise Rule("choices", list(self.choices), "lists a value twice")
+            return self
+        if self.low is None or self.high is None:
+            raise Rule("low" if self.low is None else "high", None,
+                       "is required (a parameter is {low: A, high: B} or {choices: [...]})")
+        if not self.low < self.high:
+            raise Rule("high", self.high, f"must be > low = {self.low:g}")
+        if self.log and self.low <= 0:
+            raise Rule("low", self.low, "must be > 0 with log: true")
+        if self.integer and not (float(self.low).is_integer() and float(self.high).is_integer()):
+            raise Rule("low", self.low, "low and high must be whole numbers with integer: true")
+        return self
+
+
+class SearchConfig(Node):
+    """A whole search file."""
+    schema_version: int = Field(SEARCH_SCHEMA_VERSION, ge=1, le=SEARCH_SCHEMA_VERSION)
+    name: str = "search"
+    description: str = ""
+    model: Optional[str] = None
+    scenes: list[str] = Field(default_factory=lambda: ["standard"], min_length=1)
+    parameters: dict[str, Parameter] = Field(min_length=1)
+    derived: dict[str, Union[bool, int, float, str]] = Field(default_factory=dict)
+    constraints: list[str] = Field(default_factory=list)
+    objectives: dict[str, Literal["min", "max"]] = Field(min_length=1)
+    budget: int = Field(ge=1, le=MAX_BUDGET)
+    algorithm: Literal["auto", "tpe", "random"] = "auto"
+    seed: int = Field(0, ge=0, le=2**31 - 1)
+    fidelity: str = "auto"
+    batch: int = Field(DEFAULT_BATCH, ge=1, le=1024)
+    executor: Optional[str] = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shapes(cls, data: Any) -> Any:
+        params = data.get("parameters") if isinstance(data, dict) else None
+        for key, value in (params.items() if isinstance(params, dict) else ()):
+            if not isinstance(value, dict):
+                raise Rule(f"parameters.{key}", value, "must be a mapping: {low: A, high: B} "
+                           "(add integer: true or log: true) or {choices: [...]}")
+        return data
+
+    @model_validator(mode="after")
+    def _check(self) -> "SearchConfig":
+        for key, p in self.parameters.items():
+            ann = machine_leaf(key)
+            if ann is None:
+                raise Rule(f"parameters.{key}", None, unknown_key_rule(key))
+            kind = leaf_kind(ann)
+            if p.choices is None and kind not in ("int", "float"):
+                raise Rule(f"parameters.{key}", None, f"is a {kind} key, so it takes "
+                           "{choices: [...]}, not a numeric range")
+            if p.choices is None and kind == "int" and not p.integer:
+                raise Rule(f"parameters.{key}.integer", False, "must be true: the key takes "
+                           "whole numbers")
+        for key in self.derived:
+            if machine_leaf(key) is None:
+                raise Rule(f"derived.{key}", None, unknown_key_rule(key))
+            if key in self.parameters:
+                raise Rule(f"derived.{key}", None, "is also a parameter; a key is either "
+                           "searched or derived, not both")
+        if self.executor is not None and self.executor not in ("local", "serial") \
+                and "://" not in self.executor:
+            raise Rule("executor", self.executor, "must be local, serial or a dask scheduler "
+                       "address such as tcp://127.0.0.1:8786")
+        if len(set(self.scenes)) != len(self.scenes):
+            raise Rule("scenes", list(self.scenes), "lists a workload twice")
+        return self

@@ -1,0 +1,379 @@
+"""The search loop: propose a round of designs, evaluate the new ones, tell the sampler.
+
+Per workload, an Optuna study (in memory) is rebuilt from this search's trial
+log (:mod:`dse.optimize.log`), then rounds of ``batch`` proposals run until
+``budget`` distinct design points have been evaluated for it:
+
+1. the sampler (re-seeded every round from the search's seed, the workload
+   and the round number, so a resumed search proposes what an uninterrupted
+   one would) proposes ``batch`` designs;
+2. each is resolved as a sweep point (derived keys, parameter constraints,
+   validation) and hashed; a point this search met before, or that the store
+   already holds (from a sweep or another search), is not evaluated again;
+3. the others go to the executor (local processes or Dask) as sweep chunks,
+   and every outcome is committed to ``points`` on its own;
+4. objectives and constraint violations are computed from the stored rows and
+   told to the sampler; the round's trial log is committed.
+
+A design that is not a valid machine, or that a parameter constraint drops,
+is told as failed and costs nothing of the budget; proposals stop at
+``MAX_PROPOSALS_PER_BUDGET`` x budget (a small design space may hold fewer
+points than the budget).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Optional
+
+import numpy as np
+
+from ..errors import InputError
+from ..sweep.executors import make_executor
+from ..sweep.point import ChunkContext, evaluate_chunk
+from ..sweep.run import _row, _storage_errors
+from ..sweep.spec import resolve_point
+from ..sweep.store import DB_NAME, Store
+from . import log
+from .fields import objective_value, violation
+from .spec import SearchSpec, load_search
+
+__all__ = ["run_search", "SearchSummary", "WorkloadResult", "Evaluation",
+           "MAX_PROPOSALS_PER_BUDGET"]
+
+MAX_PROPOSALS_PER_BUDGET = 20
+PROGRESS_EVERY_S = 5.0
+
+
+@dataclass
+class Evaluation:
+    """One counted evaluation of a workload, in the order the search made them."""
+    point_index: int
+    config_hash: str
+    parameters: dict
+    objectives: Optional[dict]          # None: the point failed
+    violation: float                    # 0: every result constraint holds
+    reused: bool                        # found in the store, not run by this search
+
+
+@dataclass
+class WorkloadResult:
+    index: int
+    label: str
+    scene: str
+    evaluations: list = field(default_factory=list)     # of Evaluation
+    proposals: int = 0
+    repeats: int = 0
+    invalid: int = 0
+    dropped: int = 0
+    first_invalid: str = ""
+
+
+@dataclass
+class SearchSummary:
+    name: str
+    db_path: Path
+    executor: str = "none (nothing to evaluate)"
+    workloads: list = field(default_factory=list)       # of WorkloadResult
+    evaluated_now: int = 0
+    reused: int = 0
+    failed_now: int = 0
+    wall_s: float = 0.0
+
+
+def _distributions(spec: SearchSpec) -> dict:
+    import optuna.distributions as d
+    out = {}
+    for key, p in spec.config.parameters.items():
+        if p.choices is not None:
+            out[key] = d.CategoricalDistribution(tuple(p.choices))
+        elif p.integer:
+            out[key] = d.IntDistribution(int(p.low), int(p.high), log=p.log)
+        else:
+            out[key] = d.FloatDistribution(float(p.low), float(p.high), log=p.log)
+    return out
+
+
+def _round_seed(seed: int, workload: int, round_no: int) -> int:
+    return int(np.random.SeedSequence([seed, workload, round_no]).generate_state(1)[0])
+
+
+def _sampler(spec: SearchSpec, seed: int):
+    import optuna
+    algo = spec.config.algorithm
+    if algo == "random":
+        return optuna.samplers.RandomSampler(seed=seed)
+    # Constraint violations reach TPE through Trial.set_constraint (Optuna >= 5).
+    return optuna.samplers.TPESampler(seed=seed, multivariate=True,
+                                      n_startup_trials=max(10, spec.config.budget // 10))
+
+
+def _typed(spec: SearchSpec, params: dict) -> dict:
+    """Parameter values as their config keys want them (a float key gets a float)."""
+    from ..config.keys import leaf_kind, machine_leaf
+    out = {}
+    for k, v in params.items():
+        kind = leaf_kind(machine_leaf(k))
+        if kind == "float" and isinstance(v, int) and not isinstance(v, bool):
+            v = float(v)
+        out[k] = v
+    return out
+
+
+class _Search:
+    def __init__(self, spec: SearchSpec, store: Store, summary: SearchSummary,
+                 executor_factory: Callable, progress: bool) -> None:
+        self.spec, self.store, self.summary = spec, store, summary
+        self._make_executor = executor_factory
+        self.executor = None
+        self.progress = progress
+        self.ctx = ChunkContext(spec.sweep.fidelity, spec.sweep.outputs, spec.sweep.scenes)
+        self.dists = _distributions(spec)
+        self._last_say = time.monotonic()
+
+    # -- values of a stored row ---------------------------------------------------------
+    def _judge(self, row: dict) -> tuple[Optional[list], list]:
+        """(objective values or None for a failed point, constraint violations)."""
+        if row["status"] != "done":
+            return None, [1.0]
+        try:
+            vals = [objective_value(row, o.name, o.sense, self.spec.leaves)
+                    for o in self.spec.objectives]
+            cons = [violation(e, row, self.spec.leaves) for _, e in self.spec.result_constraints]
+        except KeyError as exc:
+            raise InputError(f"the result of point {row['point_index']} has no field "
+                             f"{exc.args[0]} (it is not produced by the "
+                             f"{row.get('tier') or row.get('fidelity')} tier)",
+                             source=self.spec.source, key="objectives") from None
+        except Exception as exc:   # an expression that cannot be evaluated on this result
+            raise InputError(f"cannot be evaluated on point {row['point_index']}: {exc}",
+                             source=self.spec.source, key="constraints") from None
+        return vals, cons or [0.0]
+
+    def _constraint_dict(self, cons: list) -> Optional[dict]:
+        if not self.spec.result_constraints:
+            return None
+        return {f"c{k}": float(v) for k, v in enumerate(cons)}
+
+    def _rows(self, hashes: list[str]) -> dict:
+        return log.lookup(self.store.conn, self.store.columns(), hashes)
+
+    # -- one workload -------------------------------------------------------------------
+    def run_workload(self, w) -> WorkloadResult:
+        import optuna
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        spec, cfg = self.spec, self.spec.config
+        res = WorkloadResult(w.index, w.label, w.name)
+        study = optuna.create_study(directions=["minimize"] * len(spec.objectives))
+        seen: dict[str, tuple] = {}          # config_hash -> (values, cons) within this search
+        counted_hashes: set[str] = set()
+        past = log.trials(self.store.conn, spec.identity, w.index)
+        rows = self._rows(sorted({h for *_x, h, _s, _c, _n in
+                                  ((t[0], t[1], t[2], t[3], t[4], t[5], t[6]) for t in past)
+                                  if h}))
+        round_no = 0
+        for trial, rnd, params, h, state, counted, note in past:
+            round_no = max(round_no, rnd + 1)
+            self._replay(study, params, h, state, rows, seen)
+            self._account(res, params, h, state, counted, rows, counted_hashes, note,
+                          reused=None)
+        cap = MAX_PROPOSALS_PER_BUDGET * cfg.budget
+        while len(counted_hashes) < cfg.budget and res.proposals < cap:
+            self._round(study, w, round_no, res, seen, counted_hashes)
+            round_no += 1
+            self._say(res, force=False)
+        return res
+
+    def _replay(self, study, params, h, state, rows, seen) -> None:
+        from optuna.trial import TrialState, create_trial
+        if state == "complete" and h in rows:
+            vals, cons = self._judge(rows[h])
+            seen[h] = (vals, cons)
+            if vals is not None:
+                study.add_trial(create_trial(
+                    params=params, distributions=self.dists, values=vals,
+                    constraints=self._constraint_dict(cons)))
+                return
+        study.add_trial(create_trial(state=TrialState.FAIL, params=params,
+                                     distributions=self.dists))
+
+    def _account(self, res, params, h, state, counted, rows, counted_hashes, note,
+                 reused) -> None:
+        res.proposals += 1
+        if state == "invalid":
+            res.invalid += 1
+            res.first_invalid = res.first_invalid or (note or "")
+            return
+        if state == "dropped":
+            res.dropped += 1
+            return
+        if not counted:
+            res.repeats += 1
+            return
+        row = rows.get(h)
+        if row is None:
+            return
+        counted_hashes.add(h)
+        vals, cons = self._judge(row)
+        objs = None if vals is None else {
+            o.name: (-v if o.sense == "max" else v) for o, v in zip(self.spec.objectives, vals)}
+        res.evaluations.append(Evaluation(
+            row["point_index"], h, {k: row.get(k) for k in self.spec.parameter_keys},
+            objs, 0.0 if vals is None else max(cons), bool(reused) if reused is not None
+            else (note == "reused")))
+
+    def _round(self, study, w, round_no, res, seen, counted_hashes) -> None:
+        from optuna.trial import TrialState
+        spec, cfg = self.spec, self.spec.config
+        study.sampler = _sampler(spec, _round_seed(cfg.seed, w.index, round_no))
+        want = min(cfg.batch, cfg.budget - len(counted_hashes))
+        asked = []
+        for _ in range(want):
+            trial = study.ask(self.dists)
+            params = {k: trial.params[k] for k in self.dists}
+            asked.append((trial, params))
+        planned = []        # (trial, params, PlannedPoint | None, state, note)
+        base = log.next_index(self.store.conn)
+        for k, (trial, params) in enumerate(asked):
+            try:
+                p = resolve_point(spec.sweep, base + k, _typed(spec, params), w)
+            except InputError as exc:
+                planned.append((trial, params, None, "invalid", str(exc)))
+                continue
+            planned.append((trial, params, p, "dropped" if p is None else "complete", None))
+        hashes = [p.config_hash for _t, _pa, p, _s, _n in planned if p is not None]
+        stored = self._rows(hashes)
+        new, new_hashes = [], set()
+        for _t, _pa, p, _s, _n in planned:
+            if p is not None and p.config_hash not in stored and p.config_hash not in seen \
+                    and p.config_hash not in new_hashes:
+                new.append(p)
+                new_hashes.add(p.config_hash)
+        if new:
+            self._evaluate(new)
+            stored.update(self._rows([p.config_hash for p in new]))
+        log_rows = []
+        for (trial, params, p, state, note) in planned:
+            if p is None:
+                study.tell(trial, state=TrialState.FAIL)
+                log_rows.append((trial.number, round_no, params, None, state, False,
+                                 (note or "")[:500] if state == "invalid" else None))
+                self._account(res, params, None, state, False, {}, counted_hashes, note, None)
+                continue
+            h = p.config_hash
+            counted = h not in seen and h not in counted_hashes
+            reused = h not in new_hashes
+            row = stored[h]
+            vals, cons = self._judge(row)
+            seen[h] = (vals, cons)
+            if vals is None:
+                study.tell(trial, state=TrialState.FAIL)
+            else:
+                for key, v in (self._constraint_dict(cons) or {}).items():
+                    trial.set_constraint(key, v)
+                study.tell(trial, vals)
+            note = "reused" if (counted and reused) else None
+            log_rows.append((trial.number, round_no, params, h, "complete", counted, note))
+            self._account(res, params, h, "complete", counted, stored, counted_hashes, note,
+                          reused)
+            if counted and reused:
+                self.summary.reused += 1
+        log.add_round(self.store.conn, spec.identity, w.index, log_rows)
+
+    def _evaluate(self, points) -> None:
+        if self.executor is None:
+            self.executor = self._make_executor()
+            self.summary.executor = self.executor.describe()
+        ex = self.executor
+        per = max(1, -(-len(points) // max(1, ex.capacity)))
+        chunks = [points[k:k + per] for k in range(0, len(points), per)]
+        futs = {ex.submit(evaluate_chunk, self.ctx,
+                          [(p.index, p.config_hash, p.scene_index, p.seed, p.config_json)
+                           for p in c]): c for c in chunks}
+        pending = set(futs)
+        while pending:
+            done, pending = ex.wait(pending)
+            for fut in sorted(done, key=lambda f: futs[f][0].index):
+                for p, outcome in zip(futs[fut], ex.result(fut)):
+                    plan_row = (p.index, p.config_hash, p.scene_index, p.seed, p.config_json,
+                                json.dumps(p.values, allow_nan=False))
+                    self.store.add_point(_row(self.spec.sweep, plan_row, outcome))
+                    self.summary.evaluated_now += 1
+                    if outcome.status == "failed":
+                        self.summary.failed_now += 1
+
+    def _say(self, res: WorkloadResult, force: bool) -> None:
+        now = time.monotonic()
+        if not self.progress or (not force and now - self._last_say < PROGRESS_EVERY_S):
+            return
+        self._last_say = now
+        print(f"search {self.spec.config.name}: workload {res.label}: "
+              f"{len(res.evaluations)}/{self.spec.config.budget} evaluations "
+              f"({self.summary.evaluated_now} run now, {self.summary.reused} reused), "
+              f"{res.proposals} proposals", file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        if self.executor is not None:
+            self.executor.close()
+
+
+def _meta(store: Store, spec: SearchSpec) -> None:
+    from .. import __version__
+    from ..provenance import git_revision
+    meta = store.meta()
+    cols = json.loads(meta.get("value_columns", "[]"))
+    for k in spec.sweep.value_keys:
+        if k not in cols:
+            cols.append(k)
+    info = {"search_file": spec.source, "search_identity": spec.identity,
+            "search_name": spec.config.name, "value_columns": json.dumps(cols)}
+    for k, v in (("name", spec.config.name), ("fidelity", spec.sweep.fidelity),
+                 ("outputs", ",".join(spec.sweep.outputs)), ("tool_version", __version__),
+                 ("git_revision", git_revision() or "unknown"),
+                 ("planned_points", spec.config.budget * len(spec.workloads)),
+                 ("sweep_file", spec.source)):
+        if k not in meta:
+            info[k] = v
+    store.set_meta(info)
+
+
+def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional[str] = None,
+               progress: bool = True, spec: Optional[SearchSpec] = None) -> SearchSummary:
+    """Run (or resume) the search in ``path``; points go to ``out_dir/results.sqlite``,
+    the fronts to ``front.json`` and the hypervolume history to ``history.json``."""
+    from .outputs import write_outputs
+    t0 = time.perf_counter()
+    spec = spec or load_search(path)
+    out = Path(out_dir)
+    if jobs is not None and jobs < 1:
+        raise InputError("must be >= 1", source="--jobs", value=jobs)
+    if scheduler:
+        kind, source = scheduler, "--scheduler"
+    elif jobs is not None:
+        kind, source = "local", "--jobs"
+    else:
+        kind, source = spec.config.executor or "local", f"{spec.source}: executor"
+    summary = SearchSummary(spec.config.name, out / DB_NAME)
+    with _storage_errors(out / DB_NAME):
+        store = Store.open(out)
+        try:
+            log.ensure(store.conn)
+            _meta(store, spec)
+            search = _Search(spec, store, summary, lambda: make_executor(kind, jobs, source),
+                             progress)
+            try:
+                for w in spec.workloads:
+                    res = search.run_workload(w)
+                    search._say(res, force=True)
+                    summary.workloads.append(res)
+            finally:
+                search.close()
+        finally:
+            store.close()
+        write_outputs(spec, summary, out)
+    summary.wall_s = time.perf_counter() - t0
+    return summary

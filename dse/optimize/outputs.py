@@ -1,0 +1,107 @@
+"""``DIR/front.json`` and ``DIR/history.json`` of a search (pure data, then one write each).
+
+front.json::
+
+    {"search": NAME, "objectives": {NAME: "min" | "max"}, "constraints": [...],
+     "workloads": [{"workload": LABEL, "scene": NAME, "evaluations": N, "feasible": M,
+                    "front": [{"point_index", "config_hash", "parameters": {...},
+                               "objectives": {...}}, ...]}]}
+
+The front is the non-dominated set of the workload's feasible evaluations
+(every result constraint holds), ordered by the first objective.
+
+history.json::
+
+    {"search": NAME, "reference": 1.1, "workloads": [{"workload": LABEL,
+      "ideal": {...}, "nadir": {...}, "hypervolume": [h1, h2, ...]}]}
+
+``hypervolume[k]`` is the normalised hypervolume (:mod:`dse.optimize.hypervolume`)
+of the feasible points among the first k + 1 evaluations, each objective
+mapped onto [0, 1] between the best and worst feasible value the search found
+for that workload.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from .hypervolume import REFERENCE, non_dominated, normalised_hypervolume
+
+__all__ = ["front_data", "history_data", "write_outputs", "FRONT_NAME", "HISTORY_NAME"]
+
+FRONT_NAME = "front.json"
+HISTORY_NAME = "history.json"
+
+
+def _minimised(e, objectives) -> list[float]:
+    return [(-e.objectives[o.name] if o.sense == "max" else e.objectives[o.name])
+            for o in objectives]
+
+
+def _feasible(res) -> list:
+    return [e for e in res.evaluations if e.objectives is not None and e.violation == 0]
+
+
+def front_of(res, objectives) -> list:
+    feas = _feasible(res)
+    idx = non_dominated([_minimised(e, objectives) for e in feas])
+    front = [feas[i] for i in idx]
+    front.sort(key=lambda e: (_minimised(e, objectives), e.point_index))
+    return front
+
+
+def front_data(spec, summary) -> dict:
+    out = []
+    for res in summary.workloads:
+        out.append({"workload": res.label, "scene": res.scene,
+                    "evaluations": len(res.evaluations), "feasible": len(_feasible(res)),
+                    "front": [{"point_index": e.point_index, "config_hash": e.config_hash,
+                               "parameters": e.parameters, "objectives": e.objectives}
+                              for e in front_of(res, spec.objectives)]})
+    return {"search": spec.config.name, "objectives": {o.name: o.sense
+                                                         for o in spec.objectives},
+            "constraints": list(spec.config.constraints), "workloads": out}
+
+
+def hypervolume_history(res, objectives) -> tuple[list, list, list]:
+    feas = _feasible(res)
+    if not feas:
+        return [], [], [0.0] * len(res.evaluations)
+    vecs = [_minimised(e, objectives) for e in feas]
+    ideal = [min(v[k] for v in vecs) for k in range(len(objectives))]
+    nadir = [max(v[k] for v in vecs) for k in range(len(objectives))]
+    hist, pts = [], []
+    for e in res.evaluations:
+        if e.objectives is not None and e.violation == 0:
+            pts.append(_minimised(e, objectives))
+            pts = [pts[i] for i in non_dominated(pts)]
+        hist.append(normalised_hypervolume(pts, ideal, nadir) if pts else 0.0)
+    return ideal, nadir, hist
+
+
+def history_data(spec, summary) -> dict:
+    out = []
+    for res in summary.workloads:
+        ideal, nadir, hist = hypervolume_history(res, spec.objectives)
+        names = [o.name for o in spec.objectives]
+        sign = {o.name: (-1 if o.sense == "max" else 1) for o in spec.objectives}
+        out.append({"workload": res.label, "scene": res.scene,
+                    "ideal": {n: sign[n] * v for n, v in zip(names, ideal)},
+                    "nadir": {n: sign[n] * v for n, v in zip(names, nadir)},
+                    "hypervolume": hist})
+    return {"search": spec.config.name, "reference": REFERENCE, "workloads": out}
+
+
+def _write(path: Path, data: dict) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1, sort_keys=True, allow_nan=False) + "\n")
+    os.replace(tmp, path)
+
+
+def write_outputs(spec, summary, out: Path) -> list[Path]:
+    paths = [out / FRONT_NAME, out / HISTORY_NAME]
+    _write(paths[0], front_data(spec, summary))
+    _write(paths[1], history_data(spec, summary))
+    return paths

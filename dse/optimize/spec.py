@@ -1,0 +1,149 @@
+"""From a search file to what the search needs: the design space, workloads, names checked.
+
+The workloads, the base model, derived keys, parameter constraints and the
+tier are resolved exactly as a sweep's (:mod:`dse.sweep.spec`), so a design
+point of a search has the same identity (``config_hash``) as the same point
+of a sweep: one store serves both, and no point is evaluated twice.  The
+points are hashed with the evaluation seed 0, as in a sweep without a seed;
+the search's ``seed`` steers the proposals only.
+
+Constraints are split: one that reads only machine keys and scene variables
+is checked before a point is evaluated (a point failing it is not run); one
+that reads a result field is checked on the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Optional
+
+from ..config.base import dump, validate
+from ..config.keys import leaf_kind, machine_leaf, machine_leaves
+from ..config.load import read_yaml_file
+from ..errors import InputError
+from ..sweep.expr import Expr, ExprError
+from ..sweep.identity import canonical_json, sha256_hex
+from ..sweep.spec import SCENE_NAMES, SweepSpec, sweep_from_data
+from .config import SearchConfig
+from .fields import IMAGE_FIELDS, close_to, result_fields
+
+__all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]
+
+
+@dataclass(frozen=True)
+class Objective:
+    name: str
+    sense: str           # min | max
+
+
+@dataclass
+class SearchSpec:
+    """A loaded search."""
+    source: str
+    config: SearchConfig
+    sweep: SweepSpec                     # workloads, model, derived, parameter constraints
+    objectives: tuple[Objective, ...]
+    result_constraints: tuple[tuple[int, Expr], ...]   # (index in the file, expression)
+    param_constraint_index: tuple[int, ...]            # file index of each sweep constraint
+    leaves: frozenset
+    identity: str
+    outputs: tuple[str, ...]
+
+    @property
+    def parameter_keys(self) -> list[str]:
+        return list(self.config.parameters)
+
+    @property
+    def workloads(self):
+        return self.sweep.scenes
+
+
+def _parse(text: str, source: str, key: str) -> Expr:
+    try:
+        return Expr(text)
+    except ExprError as exc:
+        raise InputError(str(exc), source=source, key=key, value=text) from None
+
+
+def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> SearchSpec:
+    cfg = validate(SearchConfig, data, source)
+    leaves = frozenset(machine_leaves())
+    from ..config.machine import MachineConfig
+    from ..machine.timing import machine_timing
+    fields = result_fields(machine_timing(MachineConfig()).cost_dict)
+    known = sorted(leaves) + fields
+    objectives = []
+    for name, sense in cfg.objectives.items():
+        if name not in leaves and name not in fields:
+            raise InputError(f"is not a result field of dse simulate --json, psnr_db or a "
+                             f"machine config key{close_to(name, known)}", source=source,
+                             key=f"objectives.{name}", value=sense)
+        objectives.append(Objective(name, sense))
+    param_texts, param_index, result_cons = [], [], []
+    uses_image = any(o.name in IMAGE_FIELDS for o in objectives)
+    for i, text in enumerate(cfg.constraints):
+        expr = _parse(text, source, f"constraints[{i}]")
+        unknown = [n for n in sorted(expr.names)
+                   if n not in leaves and n not in fields and n not in SCENE_NAMES]
+        if unknown:
+            raise InputError(f"refers to {unknown[0]}, which is not a result field, psnr_db, "
+                             f"a machine config key or a scene variable "
+                             f"({', '.join(SCENE_NAMES)}){close_to(unknown[0], known)}",
+                             source=source, key=f"constraints[{i}]", value=text)
+        if any(n in fields for n in expr.names):
+            result_cons.append((i, expr))
+            uses_image |= any(n in IMAGE_FIELDS for n in expr.names)
+        else:
+            param_texts.append(text)
+            param_index.append(i)
+    outputs = ["timing", "image_error"] if uses_image else ["timing"]
+    axes = {}
+    for key, p in cfg.parameters.items():
+        if p.choices is not None:
+            axes[key] = list(p.choices)
+        else:
+            axes[key] = {"from": p.low, "to": p.high, "scale": "log" if p.log else "linear"}
+    sweep_data = {"schema_version": 1, "name": cfg.name, "model": cfg.model,
+                  "scenes": list(cfg.scenes), "design": "random", "samples": 1, "seed": 0,
+                  "axes": axes, "derived": dict(cfg.derived), "constraints": param_texts,
+                  "fidelity": cfg.fidelity, "outputs": outputs}
+    try:
+        sweep = sweep_from_data(sweep_data, source, path)
+    except InputError as exc:
+        key = exc.key
+        if key.startswith("constraints["):
+            k = int(key[len("constraints["):].split("]")[0])
+            key = f"constraints[{param_index[k]}]" + key.split("]", 1)[1]
+        elif key.startswith("axes."):
+            key = "parameters." + key[len("axes."):]
+        if key != exc.key:
+            kwargs = {} if exc.value is InputError._MISSING else {"value": exc.value}
+            raise InputError(exc.rule, source=exc.source, key=key, fix=exc.fix,
+                             **kwargs) from None
+        raise
+    for key, p in cfg.parameters.items():
+        kind = leaf_kind(machine_leaf(key))
+        for j, c in enumerate(p.choices or ()):
+            bad = (kind in ("int", "float") and (isinstance(c, bool) or
+                                                 not isinstance(c, (int, float)))) \
+                or (kind == "int" and isinstance(c, float) and not c.is_integer()) \
+                or (kind == "bool" and not isinstance(c, bool))
+            if bad:
+                raise InputError(f"must be a {'whole number' if kind == 'int' else kind} "
+                                 f"for {key}", source=source,
+                                 key=f"parameters.{key}.choices[{j}]", value=c)
+    spec_dump = dump(cfg)
+    for k in ("name", "description", "executor", "model", "scenes"):
+        spec_dump.pop(k, None)
+    identity = sha256_hex(canonical_json({"search": spec_dump, "model": sweep.base_data,
+                                          "scenes": [s.scene_json for s in sweep.scenes]}))
+    return SearchSpec(source=source, config=cfg, sweep=sweep, objectives=tuple(objectives),
+                      result_constraints=tuple(result_cons),
+                      param_constraint_index=tuple(param_index), leaves=leaves,
+                      identity=identity, outputs=tuple(outputs))
+
+
+def load_search(path: str | Path) -> SearchSpec:
+    p = Path(path)
+    return search_from_data(read_yaml_file(p), str(path), p)
