@@ -95,7 +95,18 @@ def test_report_of_a_real_sweep_has_every_section_and_is_byte_identical(tmp_path
     page = first["index.html"].decode()
     assert page.count('src="data:image/png;base64,') == len(links)
     assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page
-    assert "<script" not in page
+    # The only scripts: the interactive front's data and its inline code (nothing loaded).
+    scripts = re.findall(r"<script[^>]*>", page)
+    assert scripts == ['<script type="application/json" class="iv-data">', "<script>"]
+    assert len(page.encode()) < 2 * 2 ** 20
+    # Workloads apart: the standard view follows volume.n, so three workloads, each with
+    # its own sections; nothing is compared across them.
+    assert "## Workloads" in md and "`volume.n` changes the workload" in md
+    for w in ("standard view, n = 128 (128³ volume)", "standard view, n = 256 (256³ volume)",
+              "close-oblique"):
+        assert f"## Workload: {w}" in md and f"### Frame time — {w}" in md
+        assert f"### Cost against speed — {w}" in md
+    assert md.count("### Pipeline timeline") == 1
 
 
 def test_the_timeline_traces_the_chosen_point(tmp_path, capsys):
@@ -104,7 +115,9 @@ def test_the_timeline_traces_the_chosen_point(tmp_path, capsys):
                            "--point", "2")
     assert code == 0, err
     md = (tmp_path / "r" / "report.md").read_text()
-    assert "re-run on point 2 (volume.n = 128, memory.cycle_ns = 190, scene standard)" in md
+    # Inside its workload's section (the standard view at n = 128), which names n.
+    timeline = md.split("### Pipeline timeline — standard view, n = 128 (128³ volume)")[1]
+    assert "re-run on point 2 (memory.cycle_ns = 190, scene standard)" in timeline
     # at 190 ns the PVM limits: every unit takes a new ray every 190 ns in the steady state
     assert "| PVM | 190 | 190 | 190 |" in md
     code, _, _ = _report(capsys, str(tmp_path / "sweep"), "--out", str(tmp_path / "n"),
@@ -150,6 +163,37 @@ def test_failed_points_and_categorical_axes(tmp_path, capsys):
     assert "vmu.interpolation = continuous, rdp.culling = false" in md
     assert "| continuous, discrete |" in md and "| false, true |" in md
     assert "failed" in md.split("## Frame time")[1].split("## What limits")[0]
+    # Booleans as written (the store holds 1/0), everywhere: the per-point table too.
+    every = md.split("## Every point")[1]
+    assert "| discrete | true |" in every and "| continuous | false |" in every
+    assert "| 1 |" not in every.replace("| 1 | standard", "")
+    # The two categorical axes are summarised level by level, never as one median.
+    ft = md.split("## Frame time")[1].split("## What limits")[0]
+    assert "| vmu.interpolation = discrete, rdp.culling = true | 1 | 15 | 15 | 15 | PVM |" in ft
+    assert "| vmu.interpolation = continuous, rdp.culling = true | 1 | 60 | 60 | 60 | PVM |" in ft
+
+
+def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsys):
+    from dse.report import maps
+    rows = []
+    for culling in (True, False):
+        for c in (50.0, 100.0, 150.0):
+            for lat in (40.0, 80.0):
+                rows.append({"config": {"rdp.culling": culling, "memory.cycle_ns": c,
+                                        "vcp.node_latency_ns": lat},
+                             "frame_time_s": c * 1e-4 * (1 if culling else 2) + lat * 1e-6,
+                             "bottleneck": "pvm"})
+    make_store(tmp_path / "s", rows, ["rdp.culling", "memory.cycle_ns", "vcp.node_latency_ns"])
+    code, _, err = _report(capsys, str(tmp_path / "s"), "--out", str(tmp_path / "r"),
+                           "--no-timeline")
+    assert code == 0, err
+    md = (tmp_path / "r" / "report.md").read_text()
+    # One map per level of rdp.culling, over the two numeric axes.
+    assert "over pairs of axes at rdp.culling = false" in md
+    assert "over pairs of axes at rdp.culling = true" in md
+    assert (tmp_path / "r" / "figures" / "frame-time-maps-1.png").exists()
+    assert (tmp_path / "r" / "figures" / "frame-time-maps-2.png").exists()
+    assert maps.CELL_FONT_PT >= 9 and maps.SMALL_CELL_FONT_PT >= 8
 
 
 def test_a_single_point_sweep_still_reports(tmp_path, capsys):

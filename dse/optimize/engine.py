@@ -222,7 +222,7 @@ class _Search:
         objs = None if vals is None else {
             o.name: (-v if o.sense == "max" else v) for o, v in zip(self.spec.objectives, vals)}
         res.evaluations.append(Evaluation(
-            row["point_index"], h, {k: row.get(k) for k in self.spec.parameter_keys},
+            row["point_index"], h, dict(params),
             objs, 0.0 if vals is None else max(cons), bool(reused) if reused is not None
             else (note == "reused")))
 

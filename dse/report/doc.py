@@ -5,7 +5,8 @@ carry the same text and the same numbers (a test compares them).  Inline
 markup inside text is a small subset: ``code`` in backticks and **bold**.
 
 Blocks: :class:`Heading`, :class:`Para`, :class:`Bullets`, :class:`Table`,
-:class:`Figure`, :class:`Code`.  A :class:`Document` is a title plus blocks.
+:class:`Figure`, :class:`Code`, :class:`Interactive` (a view that exists in the
+HTML page only; the Markdown carries its note).  A :class:`Document` is a title plus blocks.
 """
 
 from __future__ import annotations
@@ -14,8 +15,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Optional, Sequence, Union
 
-__all__ = ["Heading", "Para", "Bullets", "Table", "Figure", "Code", "Block", "Document",
-           "slug", "INLINE"]
+__all__ = ["Heading", "Para", "Bullets", "Table", "Figure", "Code", "Interactive", "Block",
+           "Document", "slug", "INLINE"]
 
 #: Inline markup: `code` or **bold** (nothing else is interpreted).
 INLINE = re.compile(r"`([^`]+)`|\*\*([^*]+)\*\*")
@@ -86,7 +87,20 @@ class Code:
     text: str
 
 
-Block = Union[Heading, Para, Bullets, Table, Figure, Code]
+@dataclass(frozen=True)
+class Interactive:
+    """An interactive view of the HTML page (inline SVG drawn by a small inline script).
+
+    ``kind`` names the view (``front``), ``data_json`` is what it draws (canonical
+    JSON), ``note`` the sentence the Markdown shows in its place.
+    """
+    name: str
+    kind: str
+    data_json: str
+    note: str
+
+
+Block = Union[Heading, Para, Bullets, Table, Figure, Code, Interactive]
 
 
 @dataclass

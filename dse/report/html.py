@@ -1,7 +1,10 @@
 """A :class:`~dse.report.doc.Document` as one self-contained HTML page.
 
-Figures are embedded as base64 ``data:`` URIs, the style sheet is inline and
-there is no script: the page needs no network and no other file.
+Figures are embedded as base64 ``data:`` URIs and the style sheet is inline.
+A page with an :class:`~dse.report.doc.Interactive` view also carries its data
+(JSON in a ``<script type="application/json">``) and one small inline script
+(:mod:`dse.report.front_script`) that draws it as SVG: the page needs no
+network and no other file.
 """
 
 from __future__ import annotations
@@ -9,7 +12,7 @@ from __future__ import annotations
 import base64
 import html
 
-from .doc import INLINE, Bullets, Code, Document, Figure, Heading, Para, Table, slug
+from .doc import INLINE, Bullets, Code, Document, Figure, Heading, Interactive, Para, Table, slug
 
 __all__ = ["to_html", "STYLE"]
 
@@ -103,13 +106,25 @@ def to_html(doc: Document, contents: bool = True) -> str:
         elif isinstance(b, Code):
             parts.append(f"<pre><code>{html.escape(b.text.rstrip(chr(10)), quote=False)}"
                          "</code></pre>")
+        elif isinstance(b, Interactive):
+            # "</" cannot end the data early: JSON allows "<\/" for "</".
+            data = b.data_json.replace("</", "<\\/")
+            parts.append(f'<div class="iv iv-{html.escape(b.kind)}" id="{html.escape(b.name)}">'
+                         f'<script type="application/json" class="iv-data">{data}</script>'
+                         f'<noscript><p>{_inline(b.note)}</p></noscript></div>')
         else:
             raise TypeError(f"unknown block {type(b).__name__}")
     title = html.escape(doc.title)
     body = "\n".join(parts)
+    views = [b for b in doc.blocks if isinstance(b, Interactive)]
+    style = STYLE
+    if views:
+        from .front_script import FRONT_CSS, FRONT_JS
+        style += FRONT_CSS
+        body += f"\n<script>{FRONT_JS}</script>"
     return ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             # An empty icon: the browser asks for no favicon file.
             "<link rel=\"icon\" href=\"data:,\">\n"
-            f"<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<main>\n"
+            f"<title>{title}</title>\n<style>{style}</style>\n</head>\n<body>\n<main>\n"
             f"<h1>{_inline(doc.title)}</h1>\n{body}\n</main>\n</body>\n</html>\n")

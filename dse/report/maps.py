@@ -20,9 +20,14 @@ from .results import Axis, SweepResults
 from .sensitivity import bins_of
 
 __all__ = ["Grid", "cell_grid", "heatmap_figure", "bottleneck_figure", "bottleneck_of",
-           "MAX_BINS"]
+           "MAX_BINS", "CELL_FONT_PT", "SMALL_CELL_FONT_PT"]
 
 MAX_BINS = 8
+#: Cell labels: the body text's size (9 pt at the report's 110 dpi) up to 8 columns,
+#: 8 pt up to 14; rows are tall enough (ROW_IN) for a line of that size with margins.
+CELL_FONT_PT = 9.0
+SMALL_CELL_FONT_PT = 8.0
+ROW_IN = 0.42
 
 
 @dataclass(frozen=True)
@@ -99,7 +104,7 @@ def _missing(ax, grid: Grid, annotate: bool) -> None:
             if (i, j) not in grid.cells:
                 ax.add_patch(_hatched(i, j))
                 if annotate and (i, j) in grid.failed:
-                    ax.text(i, j, "failed", ha="center", va="center", fontsize=7,
+                    ax.text(i, j, "failed", ha="center", va="center", fontsize=SMALL_CELL_FONT_PT,
                             color="#b00020")
 
 
@@ -128,7 +133,7 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
     cols = 1 if len(grids) == 1 else 2
     nrows = -(-len(grids) // cols)
     width = 7.0 if cols == 1 else 11.0
-    heights = [max(2.6, 0.34 * len(g.b_labels) + 1.6) for _, _, g in grids]
+    heights = [max(2.6, ROW_IN * len(g.b_labels) + 1.6) for _, _, g in grids]
     with figure(width, sum(heights[::cols]) + 0.4) as fig:
         axs = fig.subplots(nrows, cols, squeeze=False)
         for k, (a, b, g) in enumerate(grids):
@@ -157,7 +162,8 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
                     if np.isfinite(v):
                         bright = norm(v) > 0.6
                         ax.text(i, j, fmt_num(float(v), 3), ha="center", va="center",
-                                fontsize=7 if len(g.a_labels) <= 8 else 6,
+                                fontsize=CELL_FONT_PT if len(g.a_labels) <= 8
+                                else SMALL_CELL_FONT_PT,
                                 color="black" if bright else "white")
             _decorate(ax, g, a, b)
             cb = fig.colorbar(im, ax=ax, fraction=0.05, pad=0.02)
@@ -189,7 +195,7 @@ def bottleneck_figure(results: SweepResults, a: Axis, b: Optional[Axis], name: s
         m[j, i] = codes[u]
         text[(i, j)] = unit_label(u) + ("" if share >= 0.999 else f"\n{share:.0%}")
     cmap = ListedColormap([UNIT_COLORS[u] for u in codes])
-    h = max(1.8, 0.34 * len(g.b_labels) + 1.5)
+    h = max(1.8, ROW_IN * len(g.b_labels) + 1.5)
     with figure(7.5, h + 0.5) as fig:
         ax = fig.subplots()
         ax.imshow(np.ma.masked_invalid(m), origin="lower", aspect="auto", cmap=cmap,
@@ -198,7 +204,8 @@ def bottleneck_figure(results: SweepResults, a: Axis, b: Optional[Axis], name: s
         _missing(ax, g, small)
         if small:
             for (i, j), t in text.items():
-                ax.text(i, j, t, ha="center", va="center", fontsize=7, color="white",
+                ax.text(i, j, t, ha="center", va="center", fontsize=SMALL_CELL_FONT_PT,
+                        color="white",
                         fontweight="bold")
         _decorate(ax, g, a, b)
         if b is None:

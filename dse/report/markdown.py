@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .doc import Bullets, Code, Document, Figure, Heading, Para, Table, slug
+from .doc import Bullets, Code, Document, Figure, Heading, Interactive, Para, Table, slug
 
 __all__ = ["to_markdown", "FIGURE_DIR"]
 
@@ -46,6 +46,8 @@ def to_markdown(doc: Document, contents: bool = True) -> str:
                     f"Figure {number}. {b.caption}", ""]
         elif isinstance(b, Code):
             out += ["```", b.text.rstrip("\n"), "```", ""]
+        elif isinstance(b, Interactive):
+            out += [b.note, ""]
         else:   # a new block type must be rendered here and in html.py
             raise TypeError(f"unknown block {type(b).__name__}")
     while out and out[-1] == "":

@@ -2,7 +2,8 @@
 
 Every done point is a dot, coloured by the unit that limits it.  Where an
 axis has few levels, a line joins the median over the other axes at each
-level (one line per scene when there are several) and a light band spans
+level (one line per scene, and per level of the categorical axes, when there
+are several: two populations are never pooled) and a light band spans
 their minimum to maximum.  A sampled answer's interval is drawn on each dot
 (and as a band along a line that has one point per level).  Frame time is in
 ms with the paper's 25 ms and the 30 and 60 frames/s lines.
@@ -45,8 +46,17 @@ def _median(vals: list[float]) -> float:
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
+def _group(r: dict, axis: Axis, scene_axis: Optional[Axis], split: Sequence[Axis]) -> str:
+    """Which median line a point belongs to: its scene, and its levels of the categorical
+    axes other than the panel's own (two populations are never pooled into one median)."""
+    parts = [r["scene"]] if (scene_axis is not None and axis.key != "scene") else []
+    parts += [f"{a.key} = {a.label_of(r[a.key])}" for a in split
+              if a.key != axis.key and r.get(a.key) in a.values]
+    return ", ".join(parts)
+
+
 def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[float],
-           metric: str, scene_axis: Optional[Axis]) -> None:
+           metric: str, scene_axis: Optional[Axis], split: Sequence[Axis] = ()) -> None:
     xs = [_x(axis, r) for r in rows]
     frame = metric == "frame_time_s"
     units = [r.get("bottleneck") or "none" for r in rows]
@@ -64,7 +74,7 @@ def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[flo
     if not axis.continuous:
         groups: dict = {}
         for r, x, y in zip(rows, xs, ys):
-            g = r["scene"] if (scene_axis is not None and axis.key != "scene") else ""
+            g = _group(r, axis, scene_axis, split)
             groups.setdefault(g, {}).setdefault(x, []).append((y, r))
         for gi, (g, by_x) in enumerate(groups.items()):
             lx = sorted(by_x)
@@ -110,6 +120,10 @@ def response_figure(results: SweepResults, metric: str, axes: Sequence[Axis], na
         return None
     frame = metric == "frame_time_s"
     scene_axis = next((a for a in results.axes if a.key == "scene"), None)
+    from .workloads import MAX_STRATA, split_axes
+    split = split_axes(results.axes)
+    if math.prod(len(a.values) for a in split) > MAX_STRATA:
+        split = []
     cols = 1 if len(axes) == 1 else (2 if len(axes) <= 4 else 3)
     nrows = -(-len(axes) // cols)
     width = 6.8 if cols == 1 else 10.0
@@ -118,7 +132,7 @@ def response_figure(results: SweepResults, metric: str, axes: Sequence[Axis], na
         note = None
         for i, axis in enumerate(axes):
             ax = grid[i // cols][i % cols]
-            _panel(ax, results, axis, rows, ys, metric, scene_axis)
+            _panel(ax, results, axis, rows, ys, metric, scene_axis, split)
             if frame:
                 set_scale(ax, "y", ys)
                 note = reference_lines(ax, ys) or note

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
-__all__ = ["Axis", "SweepResults", "load_results", "results_from_rows", "find_axes",
+__all__ = ["Axis", "SweepResults", "load_results", "results_from_rows", "find_axes", "as_written",
            "TIMING_PREFIXES", "CONTINUOUS_LEVELS"]
 
 #: Above this many distinct values a numeric axis is treated as continuous (binned in maps).
@@ -246,6 +246,20 @@ def find_axes(rows: list[dict], value_columns: list[str], meta: dict
     return axes, constants, derived
 
 
+def as_written(rows: list[dict], value_columns: list[str]) -> None:
+    """Boolean config values as ``true``/``false`` again (SQLite stores them as 1/0).
+
+    In place: a value column of a boolean config key (``rdp.culling``) holding 0 or 1
+    gets False or True, so every table, label and tooltip shows what the file said.
+    """
+    bools = [c for c in value_columns if _kind(c) == "bool"]
+    for r in rows:
+        for c in bools:
+            v = r.get(c)
+            if isinstance(v, int) and not isinstance(v, bool) and v in (0, 1):
+                r[c] = bool(v)
+
+
 def results_from_rows(source: str, meta: dict, rows: list[dict]) -> SweepResults:
     """SweepResults of rows already read (tests build them directly)."""
     try:
@@ -255,6 +269,7 @@ def results_from_rows(source: str, meta: dict, rows: list[dict]) -> SweepResults
     if not value_columns and rows:
         from ..sweep.store import FIXED_COLUMNS
         value_columns = [c for c in rows[0] if "." in c and c not in FIXED_COLUMNS]
+    as_written(rows, value_columns)
     basis = [r for r in rows if r["status"] == "done"] or rows
     axes, constants, derived = find_axes(basis, value_columns, meta)
     return SweepResults(source=source, meta=meta, rows=rows, value_columns=value_columns,

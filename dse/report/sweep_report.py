@@ -27,6 +27,7 @@ from .replay import Replay, describe
 from .response import response_figure
 from .results import Axis, SweepResults
 from .sensitivity import sensitivities
+from .workloads import FOLLOWS_N, Workload, split_axes, split_workloads, strata
 
 __all__ = ["ReportInputs", "sweep_document", "MAX_TABLE_ROWS", "MAX_PAIRS", "ms"]
 
@@ -133,6 +134,17 @@ def _frame_time(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportI
           f"{ms(slow['frame_time_s'])} ms at the slowest ({describe(slow, res)}). "
           f"{meets[0]:,} points meet the paper's 25 ms, {meets[1]:,} reach 30 frames/s "
           f"(33.333 ms) and {meets[2]:,} reach 60 frames/s (16.667 ms).")
+    groups = strata(res, done)
+    if len(groups) > 1:
+        rows = []
+        for g in groups:
+            t = sorted(r["frame_time_s"] for r in g.rows)
+            rows.append((g.label, f"{len(t):,}", ms(t[0]), ms(t[len(t) // 2]), ms(t[-1]),
+                         unit_label(bottleneck_of(g.rows)[0])))
+        doc.table(("levels", "points", "fastest (ms)", "median (ms)", "slowest (ms)",
+                   "limited by"), rows, align=("l", "r", "r", "r", "r", "l"),
+                  caption="Frame time at each combination of the categorical axes' levels "
+                          "(each a population of its own: no median is taken across them).")
     if res.has_interval:
         half = [((r["ci_high_s"] - r["ci_low_s"]) / 2 / r["frame_time_s"])
                 for r in done if r.get("ci_low_s") is not None and r["frame_time_s"]]
@@ -151,10 +163,34 @@ def _frame_time(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportI
                                "median over the other axes; bands: their range. Horizontal "
                                "lines: the paper's 25 ms, 30 and 60 frames/s.", inp.fmt))
     _level_table(doc, res, axes)
-    pairs = _pairs(axes, MAX_PAIRS)
+    _maps(doc, res, axes, "frame_time_s", "frame-time-maps", "Frame time (ms)", MAX_PAIRS,
+          inp)
+
+
+def _maps(doc: Document, res: SweepResults, axes: list[Axis], metric: str, name: str,
+          what: str, limit: int, inp: ReportInputs) -> None:
+    """Heat maps over pairs of axes; one figure per level combination of the categorical
+    axes when there are few (their points are never pooled into one median)."""
+    groups = strata(res, res.rows)
+    if len(groups) > 1:
+        split = {a.key for a in split_axes(res.axes)}
+        numeric = [a for a in axes if a.key not in split]
+        pairs = _pairs(numeric, limit)
+        if not pairs:
+            return
+        for k, g in enumerate(groups):
+            sub = SweepResults(res.source, res.meta, list(g.rows), res.value_columns,
+                               res.axes, res.constants, res.derived)
+            doc.figure(heatmap_figure(sub, pairs, metric, f"{name}-{k + 1}",
+                                      f"{what} over pairs of axes at {g.label}; each cell is "
+                                      "the median over its points (which differ in the other "
+                                      "numeric axes only). Grey hatched cells have no "
+                                      "finished point.", inp.fmt))
+        return
+    pairs = _pairs(axes, limit)
     if pairs:
-        doc.figure(heatmap_figure(res, pairs, "frame_time_s", "frame-time-maps",
-                                  "Frame time (ms) over pairs of axes; each cell is the median "
+        doc.figure(heatmap_figure(res, pairs, metric, name,
+                                  f"{what} over pairs of axes; each cell is the median "
                                   "over its points. Grey hatched cells have no finished "
                                   "point.", inp.fmt))
 
@@ -170,7 +206,9 @@ def _level_table(doc: Document, res: SweepResults, axes: list[Axis]) -> None:
     if not axes:
         return
     a = axes[0]
-    b = next((x for x in axes[1:] if not x.continuous and len(x.values) <= 8), None)
+    small = [x for x in axes[1:] if not x.continuous and len(x.values) <= 8]
+    # A categorical axis as the columns: its levels are shown apart, never pooled.
+    b = next((x for x in small if x.kind == "categorical"), small[0] if small else None)
     if a.continuous:
         return
     g = cell_grid(res, a, b)
@@ -211,7 +249,8 @@ def _level_table(doc: Document, res: SweepResults, axes: list[Axis]) -> None:
            else "") + "."))
 
 
-def _limits(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs) -> None:
+def _limits(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs,
+            timeline: bool = True) -> None:
     done = res.done
     doc.h2("What limits each point")
     if not done:
@@ -248,7 +287,8 @@ def _limits(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInput
         doc.figure(utilisation_figure(res, axes[0] if axes else None, "utilisation",
                                       "Utilisation of each unit over all points, and its "
                                       "median along the most influential axis.", inp.fmt))
-    _timeline(doc, res, inp)
+    if timeline:
+        _timeline(doc, res, inp)
 
 
 def _timeline(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
@@ -385,11 +425,7 @@ def _images(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInput
         safe = m.replace("_", "-")
         doc.figure(response_figure(res, m, axes, f"image-{safe}",
                                    f"{axis_label(m)} against each swept axis.", inp.fmt))
-        pairs = _pairs(axes, 2)
-        if pairs:
-            doc.figure(heatmap_figure(res, pairs, m, f"image-{safe}-maps",
-                                      f"{axis_label(m)} over pairs of axes (median per cell).",
-                                      inp.fmt))
+        _maps(doc, res, axes, m, f"image-{safe}-maps", axis_label(m), 2, inp)
 
 
 def _bench(doc: Document, inp: ReportInputs) -> None:
@@ -487,18 +523,81 @@ def _all_points(doc: Document, res: SweepResults) -> None:
     doc.table(head, rows, caption=caption)
 
 
+class _Scoped:
+    """A Document seen by one workload's sections: their headings become level 3 and
+    name the workload, their figure files carry its number."""
+
+    def __init__(self, doc: Document, label: str, number: int) -> None:
+        self.doc, self.label, self.number = doc, label, number
+
+    def h2(self, text: str):
+        return self.doc.h3(f"{text} — {self.label}")
+
+    def h3(self, text: str):
+        return self.doc.h3(f"{text} — {self.label}")
+
+    def figure(self, fig):
+        if fig is None:
+            return self.doc
+        import dataclasses
+        stem, dot, ext = fig.name.rpartition(".")
+        return self.doc.figure(dataclasses.replace(fig, name=f"{stem}-w{self.number}{dot}{ext}"))
+
+    def __getattr__(self, name):
+        return getattr(self.doc, name)
+
+
+def _workloads_section(doc: Document, res: SweepResults, workloads: list[Workload],
+                       follows: bool) -> None:
+    doc.h2("Workloads")
+    doc.p(f"This sweep's points answer {len(workloads)} different rendering questions "
+          "(workloads). A smaller volume is both cheaper and faster to render, so points of "
+          "different workloads are never compared: every summary, map, sensitivity and "
+          "Pareto front below is given per workload.")
+    if follows:
+        doc.p(f"`{FOLLOWS_N}` changes the workload: the built-in standard view renders the "
+              f"whole n³ volume, so its points are grouped by `{FOLLOWS_N}` (for a scene file "
+              f"the volume is fixed and `{FOLLOWS_N}` is the machine's capacity, a design "
+              "parameter).")
+    rows = []
+    for w in workloads:
+        done = w.results.done
+        t = sorted(r["frame_time_s"] for r in done)
+        rows.append((w.label, f"{len(w.results.rows):,}", f"{len(done):,}",
+                     ms(t[0]) if t else "—", ms(t[-1]) if t else "—"))
+    doc.table(("workload", "points", "done", "fastest (ms)", "slowest (ms)"), rows,
+              align=("l", "r", "r", "r", "r"))
+
+
+def _design_sections(doc, res: SweepResults, inp: ReportInputs, timeline: bool) -> None:
+    sens = sensitivities(res.axes, res.done)
+    axes = _ranked_axes(res, sens)
+    _frame_time(doc, res, axes, inp)
+    _limits(doc, res, axes, inp, timeline=timeline)
+    _cost(doc, res, inp)
+    _sensitivity(doc, res, sens, inp)
+    _images(doc, res, axes, inp)
+
+
 def sweep_document(res: SweepResults, inp: Optional[ReportInputs] = None) -> Document:
     """The whole report of a sweep."""
     inp = inp or ReportInputs()
     doc = Document(f"Sweep report: {res.name}")
-    sens = sensitivities(res.axes, res.done)
-    axes = _ranked_axes(res, sens)
     _question(doc, res)
-    _frame_time(doc, res, axes, inp)
-    _limits(doc, res, axes, inp)
-    _cost(doc, res, inp)
-    _sensitivity(doc, res, sens, inp)
-    _images(doc, res, axes, inp)
+    workloads, follows = split_workloads(res)
+    if len(workloads) <= 1:
+        _design_sections(doc, res, inp, True)
+    else:
+        _workloads_section(doc, res, workloads, follows)
+        traced = inp.replay.row["point_index"] if inp.replay is not None else None
+        for w in workloads:
+            doc.h2(f"Workload: {w.label}")
+            here = traced is not None and any(r["point_index"] == traced
+                                              for r in w.results.rows)
+            _design_sections(_Scoped(doc, w.label, w.index + 1), w.results, inp,
+                             here or (traced is None and w.index == 0))
+    from .front_view import front_section
+    front_section(doc, workloads if len(workloads) > 1 else None, res)
     _bench(doc, inp)
     _calibration(doc, inp)
     _failed(doc, res)
