@@ -134,6 +134,13 @@ class _Search:
         self.ctx = ChunkContext(spec.sweep.fidelity, spec.sweep.outputs, spec.sweep.scenes)
         self.dists = _distributions(spec)
         self._last_say = time.monotonic()
+        key = f"search_base_index:{spec.identity}"
+        meta = store.meta()
+        if key not in meta:
+            store.set_meta({key: log.next_index(store.conn)})
+            meta = store.meta()
+        self.base = int(meta[key])
+        self.offset = 0             # proposals of the workloads before this one
 
     # -- values of a stored row ---------------------------------------------------------
     def _judge(self, row: dict) -> tuple[Optional[list], list]:
@@ -237,10 +244,13 @@ class _Search:
             params = {k: trial.params[k] for k in self.dists}
             asked.append((trial, params))
         planned = []        # (trial, params, PlannedPoint | None, state, note)
-        base = log.next_index(self.store.conn)
-        for k, (trial, params) in enumerate(asked):
+        for trial, params in asked:
+            # A point's number: the search's first free number in the store (fixed when
+            # the search first ran), then its proposals in order, so a resumed search
+            # numbers its points as an uninterrupted one.
+            index = self.base + self.offset + trial.number
             try:
-                p = resolve_point(spec.sweep, base + k, _typed(spec, params), w)
+                p = resolve_point(spec.sweep, index, _typed(spec, params), w)
             except InputError as exc:
                 planned.append((trial, params, None, "invalid", str(exc)))
                 continue
@@ -369,6 +379,7 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
                 for w in spec.workloads:
                     res = search.run_workload(w)
                     search._say(res, force=True)
+                    search.offset += res.proposals
                     summary.workloads.append(res)
             finally:
                 search.close()

@@ -2,7 +2,8 @@
 
 front.json::
 
-    {"search": NAME, "objectives": {NAME: "min" | "max"}, "constraints": [...],
+    {"search": NAME, "objectives": {NAME: "min" | "max"}, "objective_order": [NAME, ...],
+     "constraints": [...],
      "workloads": [{"workload": LABEL, "scene": NAME, "evaluations": N, "feasible": M,
                     "front": [{"point_index", "config_hash", "parameters": {...},
                                "objectives": {...}}, ...]}]}
@@ -13,12 +14,17 @@ The front is the non-dominated set of the workload's feasible evaluations
 history.json::
 
     {"search": NAME, "reference": 1.1, "workloads": [{"workload": LABEL,
-      "ideal": {...}, "nadir": {...}, "hypervolume": [h1, h2, ...]}]}
+      "ideal": {...}, "nadir": {...}, "hypervolume": [h1, h2, ...],
+      "evaluations": [{"point_index", "config_hash", "parameters", "objectives",
+                       "feasible"}, ...]}]}
 
 ``hypervolume[k]`` is the normalised hypervolume (:mod:`dse.optimize.hypervolume`)
 of the feasible points among the first k + 1 evaluations, each objective
 mapped onto [0, 1] between the best and worst feasible value the search found
-for that workload.
+for that workload; ``evaluations[k]`` is that evaluation (``objectives`` null
+for a point whose evaluation failed).  Both files depend only on the search
+file and its seed, not on what the store held before (a point found there is
+the same point) nor on the executor.
 """
 
 from __future__ import annotations
@@ -62,6 +68,7 @@ def front_data(spec, summary) -> dict:
                               for e in front_of(res, spec.objectives)]})
     return {"search": spec.config.name, "objectives": {o.name: o.sense
                                                          for o in spec.objectives},
+            "objective_order": [o.name for o in spec.objectives],
             "constraints": list(spec.config.constraints), "workloads": out}
 
 
@@ -90,7 +97,12 @@ def history_data(spec, summary) -> dict:
         out.append({"workload": res.label, "scene": res.scene,
                     "ideal": {n: sign[n] * v for n, v in zip(names, ideal)},
                     "nadir": {n: sign[n] * v for n, v in zip(names, nadir)},
-                    "hypervolume": hist})
+                    "hypervolume": hist,
+                    "evaluations": [{"point_index": e.point_index,
+                                     "config_hash": e.config_hash,
+                                     "parameters": e.parameters, "objectives": e.objectives,
+                                     "feasible": e.objectives is not None and e.violation == 0}
+                                    for e in res.evaluations]})
     return {"search": spec.config.name, "reference": REFERENCE, "workloads": out}
 
 

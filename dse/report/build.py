@@ -83,6 +83,8 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
                              source="--calibration", value=str(c))
         if doc is not None:
             inp.predictive.append(doc)
+    from .search_report import read_search
+    inp.search = read_search(folder)
     say("drawing ...")
     doc = sweep_document(res, inp)
     return write_report(doc, out, "report.md")

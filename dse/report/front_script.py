@@ -12,8 +12,8 @@ measures, the non-dominated points among those passing the filter (the
 front) in red joined by a step line, a tooltip with a point's parameters and
 measures on hover, and a table of the front whose rows and dots select each
 other on click.  The filter is a constraint ``measure <= value`` (or
-``>=`` for a measure to maximise), plus "feasible only" when the data marks
-points infeasible.  The status line under the chart says how many points pass
+``>=`` for a measure to maximise), plus "meeting the search's constraints only" (on at first) when the data
+marks points infeasible.  The status line under the chart says how many points pass
 and how many are on the front.
 """
 
@@ -43,7 +43,7 @@ FRONT_JS = r"""
 (function () {
   "use strict";
   var NS = "http://www.w3.org/2000/svg";
-  var W = 660, H = 380, L = 70, R = 16, T = 14, B = 44;
+  var W = 660, H = 380, L = 84, R = 16, T = 14, B = 44;
   function el(tag, attrs, parent, ns) {
     var e = ns ? document.createElementNS(NS, tag) : document.createElement(tag);
     for (var k in attrs) { if (attrs.hasOwnProperty(k)) e.setAttribute(k, attrs[k]); }
@@ -55,6 +55,11 @@ FRONT_JS = r"""
     if (v === 0 || !isFinite(v)) return String(v);
     if (Math.abs(v) >= 1e4 || Math.abs(v) < 1e-3) return v.toPrecision(4);
     return String(Number(v.toPrecision(5)));
+  }
+  function tick(v) {
+    if (v === 0 || !isFinite(v)) return String(v);
+    if (Math.abs(v) >= 1e5 || Math.abs(v) < 1e-3) return v.toPrecision(2);
+    return String(Number(v.toPrecision(3)));
   }
   function scale(vals, lo, hi) {
     var mn = Math.min.apply(null, vals), mx = Math.max.apply(null, vals);
@@ -145,6 +150,7 @@ FRONT_JS = r"""
     if (anyInfeasible) {
       var clab = el("label", {}, controls);
       var cb = el("input", { type: "checkbox", "class": "ivfeasible" }, clab);
+      cb.checked = true; state.feasible = true;
       clab.appendChild(document.createTextNode(" meeting the search's constraints only"));
       cb.addEventListener("change", function () { state.feasible = cb.checked; draw(); });
     }
@@ -199,13 +205,13 @@ FRONT_JS = r"""
         var x = sx.at(t);
         el("line", { x1: x, y1: H - B, x2: x, y2: H - B + 4, "class": "axis" }, svg, true);
         var tx = el("text", { x: x, y: H - B + 16, "text-anchor": "middle" }, svg, true);
-        tx.textContent = fmt(t);
+        tx.textContent = tick(t);
       });
       sy.ticks().forEach(function (t) {
         var y = sy.at(t);
         el("line", { x1: L - 4, y1: y, x2: L, y2: y, "class": "axis" }, svg, true);
         var ty = el("text", { x: L - 6, y: y + 4, "text-anchor": "end" }, svg, true);
-        ty.textContent = fmt(t);
+        ty.textContent = tick(t);
       });
       var xl = el("text", { x: (L + W - R) / 2, y: H - 8, "text-anchor": "middle" }, svg, true);
       xl.textContent = mx.label + (sx.log ? " (log)" : "");

@@ -116,8 +116,10 @@ def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
     """A search's interactive front: every evaluated point of each workload, its objectives
     (and frame time), feasibility from the search's constraints."""
     objectives = front.get("objectives") or {}
-    measures = [{"key": k, "label": axis_label(k) if "." in k else k, "sense": s}
-                for k, s in objectives.items()]
+    order = [k for k in front.get("objective_order") or [] if k in objectives]
+    order += [k for k in objectives if k not in order]
+    measures = [{"key": k, "label": axis_label(k) if "." in k else k, "sense": objectives[k]}
+                for k in order]
     if "frame_time_s" not in objectives:
         measures.append({"key": "frame_time_s", "label": "frame_time_s", "sense": "min"})
     params: list[str] = []

@@ -47,6 +47,7 @@ class ReportInputs:
     bench: list = field(default_factory=list)
     bench_files: list = field(default_factory=list)
     predictive: list = field(default_factory=list)     # parsed predictive.json documents
+    search: Optional[dict] = None     # front.json and history.json of a dse optimize folder
 
 
 def ms(seconds: Optional[float]) -> str:
@@ -582,8 +583,11 @@ def _design_sections(doc, res: SweepResults, inp: ReportInputs, timeline: bool) 
 def sweep_document(res: SweepResults, inp: Optional[ReportInputs] = None) -> Document:
     """The whole report of a sweep."""
     inp = inp or ReportInputs()
-    doc = Document(f"Sweep report: {res.name}")
+    doc = Document(f"{'Search' if inp.search is not None else 'Sweep'} report: {res.name}")
     _question(doc, res)
+    if inp.search is not None:
+        from .search_report import search_section
+        search_section(doc, inp.search, {r["config_hash"]: r for r in res.rows}, inp.fmt)
     workloads, follows = split_workloads(res)
     if len(workloads) <= 1:
         _design_sections(doc, res, inp, True)

@@ -1,0 +1,138 @@
+"""The interactive front in headless Chromium: hover, click and filter respond, no errors.
+
+Driven over the DevTools protocol as in ``test_browser_report``: the page is a
+real ``dse report`` of a real ``dse optimize`` folder (a search on a sweep's
+store), so both views are on it: the search's front and the sweep's.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+
+from dse.optimize import run_search
+from dse.report.build import report_sweep
+
+from test_browser_report import TIMEOUT_S, Browser
+from test_optimize_search import SEARCH, _write
+
+#: What the page does, step by step, as one JavaScript function returning a record.
+STEPS = r"""
+(() => {
+  const out = {};
+  const views = Array.from(document.querySelectorAll("div.iv-front"));
+  out.views = views.length;
+  const v = views[0];
+  const dots = Array.from(v.querySelectorAll("svg circle.dot"));
+  const front = Array.from(v.querySelectorAll("svg circle.dot.front"));
+  out.dots = dots.length; out.front = front.length;
+  out.rows = v.querySelectorAll("tbody tr").length;
+  const tip = v.querySelector(".ivtip");
+  const dot = front[0];
+  dot.dispatchEvent(new MouseEvent("mouseenter", {bubbles: false}));
+  out.tipShown = getComputedStyle(tip).display;
+  out.tipText = tip.textContent;
+  dot.dispatchEvent(new MouseEvent("mouseleave", {bubbles: false}));
+  out.tipHidden = getComputedStyle(tip).display;
+  dot.dispatchEvent(new MouseEvent("click", {bubbles: true}));
+  const i = dot.getAttribute("data-i");
+  const sel = v.querySelector("tbody tr.sel");
+  out.selectedRow = sel ? sel.getAttribute("data-i") : null;
+  out.selectedDot = i;
+  // Clicking a row that is not selected selects its dot (and only it).
+  const row = Array.from(v.querySelectorAll("tbody tr")).find(r => !r.classList.contains("sel"));
+  if (row) { row.dispatchEvent(new MouseEvent("click", {bubbles: true}));
+             const sd = v.querySelectorAll("svg circle.dot.sel");
+             out.rowClickDot = sd.length;
+             out.rowClickSame = sd.length === 1 && sd[0].getAttribute("data-i") ===
+                                row.getAttribute("data-i"); }
+  out.statusBefore = v.querySelector(".ivstatus").textContent;
+  const limit = v.querySelector("input.ivlimit");
+  limit.value = "0.01";
+  limit.dispatchEvent(new Event("input"));
+  out.statusAfter = v.querySelector(".ivstatus").textContent;
+  const cb = v.querySelector("input.ivfeasible");
+  out.hasFeasible = !!cb;
+  out.feasibleAtFirst = cb ? cb.checked : null;
+  if (cb) { cb.checked = false; cb.dispatchEvent(new Event("change")); }
+  out.statusAll = v.querySelector(".ivstatus").textContent;
+  return out;
+})()
+"""
+
+
+async def _drive(ws_url: str, page_url: str) -> dict:
+    from tornado.websocket import websocket_connect
+    conn = await websocket_connect(ws_url, max_message_size=256 * 2 ** 20)
+    events: list[dict] = []
+    counter = [0]
+
+    async def call(method: str, **params) -> dict:
+        counter[0] += 1
+        my_id = counter[0]
+        await conn.write_message(json.dumps({"id": my_id, "method": method, "params": params}))
+        while True:
+            raw = await asyncio.wait_for(conn.read_message(), TIMEOUT_S)
+            if raw is None:
+                raise RuntimeError("the DevTools connection closed")
+            msg = json.loads(raw)
+            if msg.get("id") == my_id:
+                if "error" in msg:
+                    raise RuntimeError(f"{method}: {msg['error']}")
+                return msg.get("result", {})
+            events.append(msg)
+
+    for domain in ("Runtime", "Log", "Network", "Page"):
+        await call(f"{domain}.enable")
+    await call("Page.navigate", url=page_url)
+    while not any(e.get("method") == "Page.loadEventFired" for e in events):
+        raw = await asyncio.wait_for(conn.read_message(), TIMEOUT_S)
+        if raw is None:
+            raise RuntimeError("the DevTools connection closed")
+        events.append(json.loads(raw))
+    res = await call("Runtime.evaluate", expression=STEPS, returnByValue=True)
+    if "exceptionDetails" in res:
+        raise AssertionError(res["exceptionDetails"])
+    conn.close()
+    try:
+        while await asyncio.wait_for(conn.read_message(), 10.0) is not None:
+            pass
+    except asyncio.TimeoutError:
+        pass
+    errors = [e for e in events if e.get("method") == "Runtime.exceptionThrown"
+              or (e.get("method") == "Runtime.consoleAPICalled"
+                  and e["params"].get("type") in ("error", "assert"))
+              or (e.get("method") == "Log.entryAdded"
+                  and e["params"]["entry"].get("level") == "error")]
+    requests = [e["params"]["request"]["url"] for e in events
+                if e.get("method") == "Network.requestWillBeSent"]
+    return {"steps": res["result"]["value"], "errors": errors, "requests": requests}
+
+
+def test_the_interactive_front_responds_to_hover_click_and_filter(tmp_path):
+    path = _write(tmp_path, SEARCH)
+    run_search(path, tmp_path / "s", jobs=1, progress=False)
+    report_sweep(tmp_path / "s", tmp_path / "r", timeline=False)
+    page = tmp_path / "r" / "index.html"
+    assert page.stat().st_size < 2 * 2 ** 20
+    browser = Browser()
+    try:
+        got = asyncio.run(_drive(browser.page_socket(), page.resolve().as_uri()))
+    finally:
+        browser.close()
+    assert got["errors"] == []
+    assert all(u.split(":", 1)[0] in ("file", "data") for u in got["requests"])
+    s = got["steps"]
+    assert s["views"] == 2                      # the search's front and the sweep's
+    assert s["dots"] == 12 and s["front"] >= 2 and s["rows"] == s["front"]
+    assert s["tipShown"] == "block" and s["tipHidden"] == "none"
+    assert s["tipText"].startswith("point ") and "vmu.nodes = " in s["tipText"]
+    assert s["selectedRow"] == s["selectedDot"]
+    # Limiting the first measure (the search's first objective) leaves fewer points.
+    before = int(s["statusBefore"].split(" of ")[0])
+    after = int(s["statusAfter"].split(" of ")[0])
+    # At first only the designs meeting the search's constraint (10 of 12) pass.
+    assert s["hasFeasible"] and s["feasibleAtFirst"] is True
+    assert before == 10 and after < before
+    assert int(s["statusAll"].split(" of ")[0]) >= after
+    assert s["rowClickDot"] == 1 and s["rowClickSame"]
