@@ -1,0 +1,65 @@
+"""``dse need --vary``: several knobs at once, answered by the search, checked exhaustively."""
+
+from __future__ import annotations
+
+import json
+
+from dse.api import simulate
+from dse.cli import main
+from dse.config import load_machine
+
+from conftest import MODELS
+
+MODEL = str(MODELS / "akashi92.yaml")
+SETS = ["volume.n=16", "screen.width=32", "screen.height=32"]
+CYCLES = (25.0, 50.0, 100.0, 200.0)
+NODES = (2, 4, 8, 16)
+
+
+def _args(*extra):
+    out = ["need", MODEL, "--fps", "FPS"]
+    for s in SETS:
+        out += ["--set", s]
+    return out + list(extra)
+
+
+def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys):
+    # Every design of the 16, timed by the public API (exact tier), beside the search.
+    times = {}
+    for c in CYCLES:
+        for k in NODES:
+            cfg = load_machine(MODEL, [("volume.n", 16), ("screen.width", 32),
+                                       ("screen.height", 32), ("memory.cycle_ns", c),
+                                       ("vmu.nodes", k)])
+            times[(c, k)] = simulate(cfg, None, fidelity="auto").frame_time_s
+    target = sorted(times.values())[len(times) // 2]     # about half the designs meet it
+    fps = 1 / target * (1 - 1e-9)
+    meeting = sorted((k - 1, t, c, k) for (c, k), t in times.items() if t <= 1 / fps)
+    argv = [a if a != "FPS" else repr(fps) for a in _args(
+        "--vary", "memory.cycle_ns=" + ",".join(map(str, CYCLES)),
+        "--vary", "vmu.nodes=" + ",".join(map(str, NODES)),
+        "--cost", "cost.vcp_nodes", "--budget", "16", "--jobs", "1", "--json",
+        "--out", str(tmp_path / "need"))]
+    assert main(argv) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert got["evaluated"] == 16 and got["meeting"] == len(meeting)
+    cheapest = [(d["cost.vcp_nodes"], d["frame_time_s"], d["parameters"]["memory.cycle_ns"],
+                 d["parameters"]["vmu.nodes"]) for d in got["cheapest"]]
+    assert cheapest == [(float(c), t, cy, k) for c, t, cy, k in meeting[:5]]
+    # The store is kept with --out: a report can be drawn from it, a rerun evaluates nothing.
+    assert (tmp_path / "need" / "front.json").is_file()
+
+
+def test_one_knob_or_knob_with_vary_is_refused(capsys):
+    one = [a if a != "FPS" else "30" for a in _args("--vary", "memory.cycle_ns=20:200")]
+    assert main(one) == 2
+    assert "for one knob use --knob KEY" in capsys.readouterr().err
+    both = [a if a != "FPS" else "30" for a in _args(
+        "--vary", "memory.cycle_ns=20:200", "--vary", "vmu.nodes=4,8",
+        "--knob", "memory.cycle_ns")]
+    assert main(both) == 2
+    assert "give one or the other" in capsys.readouterr().err
+    bad = [a if a != "FPS" else "30" for a in _args(
+        "--vary", "memory.cycle_ns=20:x", "--vary", "vmu.nodes=4,8")]
+    assert main(bad) == 2
+    assert "--vary: memory.cycle_ns" in capsys.readouterr().err
