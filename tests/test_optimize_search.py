@@ -100,8 +100,14 @@ def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key
 def test_a_result_constraint_on_psnr_asks_for_images_and_a_parameter_one_does_not(tmp_path):
     plain = load_search(_write(tmp_path, SEARCH))
     assert plain.outputs == ("timing",) and len(plain.result_constraints) == 1
-    mixed = _write(tmp_path, _replace(SEARCH, '["frame_time_s <= 0.05"]',
-                                      '["vmu.nodes >= 8", "psnr_db >= 30"]'), "m.yaml")
+    text = _replace(SEARCH, '["frame_time_s <= 0.05"]', '["vmu.nodes >= 8", "psnr_db >= 30"]')
+    # The standard view has no voxels: an image cannot be rendered of it.
+    with pytest.raises(InputError) as info:
+        load_search(_write(tmp_path, text, "std.yaml"))
+    assert info.value.key == "constraints[1]" and "no voxels to render" in str(info.value)
+    mixed = _write(tmp_path, _replace(text, "scenes: [standard]",
+                                      f"scenes: [{MODELS / 'scenes' / 'sphere.yaml'}]"),
+                   "m.yaml")
     spec = load_search(mixed)
     assert spec.outputs == ("timing", "image_error")
     assert [i for i, _ in spec.result_constraints] == [1]
@@ -192,3 +198,14 @@ def test_a_rerun_resumes_without_evaluating_anything(tmp_path, capsys):
     printed = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert printed == json.loads(first)
     assert (out / "front.json").read_bytes() == first
+
+
+def test_the_example_search_files_are_valid():
+    from conftest import ROOT
+    files = sorted((ROOT / "sweeps").glob("search-*.yaml"))
+    assert len(files) >= 2
+    for f in files:
+        spec = load_search(f)
+        assert spec.config.budget >= 1 and spec.objectives
+    two = load_search(ROOT / "sweeps" / "search-two-workloads.yaml")
+    assert [w.name for w in two.workloads] == ["standard", "close-oblique"]

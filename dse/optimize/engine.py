@@ -174,7 +174,9 @@ class _Search:
         import optuna
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         spec, cfg = self.spec, self.spec.config
-        res = WorkloadResult(w.index, w.label, w.name)
+        names = [x.name for x in spec.workloads]
+        label = w.name if names.count(w.name) == 1 else w.label
+        res = WorkloadResult(w.index, label, w.name)
         study = optuna.create_study(directions=["minimize"] * len(spec.objectives))
         seen: dict[str, tuple] = {}          # config_hash -> (values, cons) within this search
         counted_hashes: set[str] = set()

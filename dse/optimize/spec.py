@@ -133,6 +133,18 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
                 raise InputError(f"must be a {'whole number' if kind == 'int' else kind} "
                                  f"for {key}", source=source,
                                  key=f"parameters.{key}.choices[{j}]", value=c)
+    if uses_image:
+        for i, scene in enumerate(sweep.scenes):
+            if scene.config is None or (scene.config.volume.path is None
+                                        and scene.config.volume.synthetic is None):
+                where = next((f"objectives.{o.name}" for o in objectives
+                              if o.name in IMAGE_FIELDS), None) or \
+                    f"constraints[{next(i for i, e in result_cons if e.names & set(IMAGE_FIELDS))}]"
+                raise InputError(f"needs an image of each workload, but scenes[{i}] = "
+                                 f"{scene.label} has no voxels to render (the standard view "
+                                 "is timing only)", source=source, key=where,
+                                 fix="give scene files with volume.path or volume.synthetic, "
+                                     "e.g. models/scenes/sphere.yaml")
     spec_dump = dump(cfg)
     for k in ("name", "description", "executor", "model", "scenes"):
         spec_dump.pop(k, None)
