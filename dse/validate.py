@@ -30,9 +30,14 @@ def _calibration(data, source: str, path: Path) -> None:
     build_problem(calibration_from_data(data, source, path), evaluate=False)
 
 
+def _search(data, source: str, path: Path) -> None:
+    from .optimize.spec import search_from_data   # the file, its model, scenes and names
+    search_from_data(data, source, path)
+
+
 #: kind -> validator(data, source, path); later issues register sweeps and calibrations.
 VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
-              "calibration": _calibration}
+              "calibration": _calibration, "search": _search}
 
 
 def validate_file(path: str | Path) -> str:

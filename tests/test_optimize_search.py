@@ -209,3 +209,11 @@ def test_the_example_search_files_are_valid():
         assert spec.config.budget >= 1 and spec.objectives
     two = load_search(ROOT / "sweeps" / "search-two-workloads.yaml")
     assert [w.name for w in two.workloads] == ["standard", "close-oblique"]
+
+
+def test_dse_validate_recognises_a_search_file(tmp_path, capsys):
+    assert main(["validate", str(_write(tmp_path, SEARCH))]) == 0
+    assert "search" in capsys.readouterr().out
+    bad = _write(tmp_path, _replace(SEARCH, "cost.vcp_nodes: min", "cost.vcp_node: min"), "b.yaml")
+    assert main(["validate", str(bad)]) == 2
+    assert "objectives.cost.vcp_node" in capsys.readouterr().err

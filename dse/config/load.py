@@ -120,7 +120,8 @@ def load_scene(path: str | Path) -> SceneConfig:
 
 
 def detect_kind(data: Any) -> str:
-    """Guess what a config file is from its top-level keys: machine, scene, sweep, calibration."""
+    """Guess what a config file is from its top-level keys: machine, scene, sweep, search
+    (``dse optimize``), calibration."""
     if not isinstance(data, dict):
         return "unknown"
     keys = set(data)
@@ -128,6 +129,8 @@ def detect_kind(data: Any) -> str:
         return "scene"
     if "axes" in keys or "design" in keys:
         return "sweep"
+    if "objectives" in keys:
+        return "search"
     if "observations" in keys or "parameters" in keys:
         return "calibration"
     return "machine"
