@@ -188,11 +188,30 @@ def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsy
                            "--no-timeline")
     assert code == 0, err
     md = (tmp_path / "r" / "report.md").read_text()
-    # One map per level of rdp.culling, over the two numeric axes.
-    assert "over pairs of axes at rdp.culling = false" in md
-    assert "over pairs of axes at rdp.culling = true" in md
-    assert (tmp_path / "r" / "figures" / "frame-time-maps-1.png").exists()
-    assert (tmp_path / "r" / "figures" / "frame-time-maps-2.png").exists()
+    # One map per level of rdp.culling (panels of one figure), over the two numeric axes.
+    assert "one map per combination of the categorical axes' levels (rdp.culling" in md
+    assert (tmp_path / "r" / "figures" / "frame-time-maps.png").exists()
+    from dse.report.results import load_results
+    from dse.report.sweep_report import _maps, ReportInputs
+    from dse.report.doc import Document
+    res = load_results(tmp_path / "s")
+    doc = Document("t")
+    seen = []
+    orig = maps.heatmap_figure
+
+    def spy(results, pairs, *a, **k):
+        seen.append([(p[0].key, p[1].key, p[3], len(p[2].rows)) for p in pairs])
+        return orig(results, pairs, *a, **k)
+    import dse.report.sweep_report as sr
+    sr.heatmap_figure, saved = spy, sr.heatmap_figure
+    try:
+        _maps(doc, res, res.axes, "frame_time_s", "m", "Frame time (ms)", 6, ReportInputs())
+    finally:
+        sr.heatmap_figure = saved
+    assert sorted(seen[0]) == [("memory.cycle_ns", "vcp.node_latency_ns",
+                                "rdp.culling = false", 6),
+                               ("memory.cycle_ns", "vcp.node_latency_ns",
+                                "rdp.culling = true", 6)]
     assert maps.CELL_FONT_PT >= 9 and maps.SMALL_CELL_FONT_PT >= 8
 
 

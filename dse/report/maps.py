@@ -129,14 +129,16 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
     from matplotlib.colors import LogNorm, Normalize
     scale = 1e3 if metric == "frame_time_s" else 1.0
     unit = "frame time (ms)" if metric == "frame_time_s" else axis_label(metric)
-    grids = [(a, b, cell_grid(results, a, b)) for a, b in pairs]
+    # A pair may carry its own points and title: (a, b, results, title), one panel each.
+    grids = [(p[0], p[1], cell_grid(p[2] if len(p) > 2 else results, p[0], p[1]),
+              p[3] if len(p) > 3 else None) for p in pairs]
     cols = 1 if len(grids) == 1 else 2
     nrows = -(-len(grids) // cols)
     width = 7.0 if cols == 1 else 11.0
-    heights = [max(2.6, ROW_IN * len(g.b_labels) + 1.6) for _, _, g in grids]
+    heights = [max(2.6, ROW_IN * len(g.b_labels) + 1.6) for _, _, g, _ in grids]
     with figure(width, sum(heights[::cols]) + 0.4) as fig:
         axs = fig.subplots(nrows, cols, squeeze=False)
-        for k, (a, b, g) in enumerate(grids):
+        for k, (a, b, g, title) in enumerate(grids):
             ax = axs[k // cols][k % cols]
             m = np.full((len(g.b_labels), len(g.a_labels)), np.nan)
             for (i, j), rows in g.cells.items():
@@ -173,8 +175,9 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
                 cb.ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
             _plain_ticks(cb.ax.yaxis)
             others = len(results.axes) > 2
-            ax.set_title(f"{unit.split(' (')[0]}"
-                         + (" (median over the other axes)" if others else ""), loc="left")
+            ax.set_title(title or (f"{unit.split(' (')[0]}"
+                                   + (" (median over the other axes)" if others else "")),
+                         loc="left", fontsize=CELL_FONT_PT if title else None)
         for k in range(len(grids), nrows * cols):
             axs[k // cols][k % cols].set_visible(False)
         fig.tight_layout()

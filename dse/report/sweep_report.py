@@ -176,17 +176,19 @@ def _maps(doc: Document, res: SweepResults, axes: list[Axis], metric: str, name:
     if len(groups) > 1:
         split = {a.key for a in split_axes(res.axes)}
         numeric = [a for a in axes if a.key not in split]
-        pairs = _pairs(numeric, limit)
-        if not pairs:
+        if len(numeric) < 2:
             return
-        for k, g in enumerate(groups):
-            sub = SweepResults(res.source, res.meta, list(g.rows), res.value_columns,
-                               res.axes, res.constants, res.derived)
-            doc.figure(heatmap_figure(sub, pairs, metric, f"{name}-{k + 1}",
-                                      f"{what} over pairs of axes at {g.label}; each cell is "
-                                      "the median over its points (which differ in the other "
-                                      "numeric axes only). Grey hatched cells have no "
-                                      "finished point.", inp.fmt))
+        a, b = numeric[0], numeric[1]
+        panels = [(a, b, SweepResults(res.source, res.meta, list(g.rows), res.value_columns,
+                                      res.axes, res.constants, res.derived), g.label)
+                  for g in groups]
+        doc.figure(heatmap_figure(res, panels, metric, name,
+                                  f"{what} over the two most influential numeric axes, one "
+                                  "map per combination of the categorical axes' levels "
+                                  f"({', '.join(sorted(split))}: never pooled); each cell is "
+                                  "the median over its points, which differ in the other "
+                                  "numeric axes only. Grey hatched cells have no finished "
+                                  "point.", inp.fmt))
         return
     pairs = _pairs(axes, limit)
     if pairs:
@@ -526,7 +528,8 @@ def _all_points(doc: Document, res: SweepResults) -> None:
 
 class _Scoped:
     """A Document seen by one workload's sections: their headings become level 3 and
-    name the workload, their figure files carry its number."""
+    name the workload, their figure files carry its number (PNGs with a palette: the page
+    holds every workload's figures)."""
 
     def __init__(self, doc: Document, label: str, number: int) -> None:
         self.doc, self.label, self.number = doc, label, number
@@ -542,7 +545,12 @@ class _Scoped:
             return self.doc
         import dataclasses
         stem, dot, ext = fig.name.rpartition(".")
-        return self.doc.figure(dataclasses.replace(fig, name=f"{stem}-w{self.number}{dot}{ext}"))
+        data = fig.data
+        if fig.mime == "image/png":
+            from .compact import palette_png
+            data = palette_png(data)
+        return self.doc.figure(dataclasses.replace(fig, name=f"{stem}-w{self.number}{dot}{ext}",
+                                                   data=data))
 
     def __getattr__(self, name):
         return getattr(self.doc, name)
