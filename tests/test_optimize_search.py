@@ -217,3 +217,14 @@ def test_dse_validate_recognises_a_search_file(tmp_path, capsys):
     bad = _write(tmp_path, _replace(SEARCH, "cost.vcp_nodes: min", "cost.vcp_node: min"), "b.yaml")
     assert main(["validate", str(bad)]) == 2
     assert "objectives.cost.vcp_node" in capsys.readouterr().err
+
+
+def test_a_space_of_no_valid_machine_is_one_clear_error(tmp_path, capsys):
+    # vmu.nodes above volume.n = 32 is never a machine.
+    text = _replace(SEARCH, "{choices: [4, 8, 16, 32]}", "{choices: [64, 128]}")
+    path = _write(tmp_path, text)
+    assert main(["optimize", str(path), "--out", str(tmp_path / "o"), "--quiet",
+                 "--jobs", "1"]) == 2
+    err = capsys.readouterr().err
+    assert "is a valid machine" in err and "vmu.nodes" in err and "Traceback" not in err
+    assert not (tmp_path / "o").exists()          # nothing ran: nothing left behind

@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from ..sweep.executors import make_executor
 from ..sweep.point import ChunkContext, evaluate_chunk
-from ..sweep.run import _row, _storage_errors
+from ..sweep.run import _discard, _row, _storage_errors
 from ..sweep.spec import resolve_point
 from ..sweep.store import DB_NAME, Store
 from . import log
@@ -181,9 +181,7 @@ class _Search:
         seen: dict[str, tuple] = {}          # config_hash -> (values, cons) within this search
         counted_hashes: set[str] = set()
         past = log.trials(self.store.conn, spec.identity, w.index)
-        rows = self._rows(sorted({h for *_x, h, _s, _c, _n in
-                                  ((t[0], t[1], t[2], t[3], t[4], t[5], t[6]) for t in past)
-                                  if h}))
+        rows = self._rows(sorted({t[3] for t in past if t[3]}))
         round_no = 0
         for trial, rnd, params, h, state, counted, note in past:
             round_no = max(round_no, rnd + 1)
@@ -195,6 +193,12 @@ class _Search:
             self._round(study, w, round_no, res, seen, counted_hashes)
             round_no += 1
             self._say(res, force=False)
+            if res.invalid == res.proposals >= max(2 * cfg.batch, 16):
+                # Nothing the space proposes is a machine: a problem of the file itself.
+                raise InputError(f"none of the first {res.proposals} designs proposed for "
+                                 f"workload {res.label} is a valid machine; the first: "
+                                 f"{res.first_invalid}", source=spec.source,
+                                 key="parameters")
         return res
 
     def _replay(self, study, params, h, state, rows, seen) -> None:
@@ -371,6 +375,7 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
         kind, source = spec.config.executor or "local", f"{spec.source}: executor"
     summary = SearchSummary(spec.config.name, out / DB_NAME)
     with _storage_errors(out / DB_NAME):
+        dir_existed = out.exists()
         store = Store.open(out)
         try:
             log.ensure(store.conn)
@@ -385,6 +390,10 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
                     summary.workloads.append(res)
             finally:
                 search.close()
+        except InputError:
+            if store.created and not sum(store.status_counts().values()):
+                _discard(store, out, dir_existed)    # nothing ran: leave nothing behind
+            raise
         finally:
             store.close()
         write_outputs(spec, summary, out)
