@@ -80,6 +80,7 @@ def _replace(text, old, new):
     ("{low: 1, high: 2, integer: true}", "[1, 2]", "parameters.vcp.node_pipeline_stages",
      "must be a mapping"),
     ("algorithm", "algorithm", "", ""),
+    ("  volume.n: 32", "  volume.n: vmu.nodes", "derived.volume.n", "whose workload follows it"),
 ])
 def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key, rule):
     text = SEARCH + ("algorithm: annealing\n" if old == "algorithm" else "")

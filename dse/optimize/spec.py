@@ -97,6 +97,17 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
         else:
             param_texts.append(text)
             param_index.append(i)
+    if "standard" in cfg.scenes:
+        # The standard view renders the whole n^3 volume: a search moving n would compare
+        # different workloads on one front (smaller volumes are cheaper and faster).
+        moving = "parameters.volume.n" if "volume.n" in cfg.parameters else (
+            "derived.volume.n" if isinstance(cfg.derived.get("volume.n"), str) else None)
+        if moving:
+            raise InputError("moves volume.n on the standard view, whose workload follows it "
+                             "(it renders the whole n³ volume): one front would compare "
+                             "different workloads", source=source, key=moving,
+                             fix="fix volume.n (derived: {volume.n: 256}), or give scene "
+                                 "files, for which volume.n is the machine's capacity")
     outputs = ["timing", "image_error"] if uses_image else ["timing"]
     axes = {}
     for key, p in cfg.parameters.items():
