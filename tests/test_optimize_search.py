@@ -81,6 +81,7 @@ def _replace(text, old, new):
      "must be a mapping"),
     ("algorithm", "algorithm", "", ""),
     ("  volume.n: 32", "  volume.n: vmu.nodes", "derived.volume.n", "whose workload follows it"),
+    ("cost.vcp_nodes: min", "bottleneck: min", "objectives.bottleneck", "must be a number"),
 ])
 def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key, rule):
     text = SEARCH + ("algorithm: annealing\n" if old == "algorithm" else "")
@@ -210,6 +211,19 @@ def test_the_example_search_files_are_valid():
         assert spec.config.budget >= 1 and spec.objectives
     two = load_search(ROOT / "sweeps" / "search-two-workloads.yaml")
     assert [w.name for w in two.workloads] == ["standard", "close-oblique"]
+
+
+def test_a_constraint_on_the_bottleneck_keeps_only_those_points(tmp_path):
+    text = _replace(SEARCH, '["frame_time_s <= 0.05"]', "['bottleneck != \"pvm\"']")
+    text = _replace(text, "budget: 12", "budget: 24")
+    s = run_search(_write(tmp_path, text), tmp_path / "o", jobs=1, progress=False)
+    import sqlite3
+    conn = sqlite3.connect(s.db_path)
+    limited = dict(conn.execute("SELECT config_hash, bottleneck FROM points"))
+    conn.close()
+    feasible = {e.config_hash for e in s.workloads[0].evaluations if e.violation == 0}
+    assert feasible == {h for h, b in limited.items() if b != "pvm"}
+    assert 0 < len(feasible) < 24
 
 
 def test_dse_validate_recognises_a_search_file(tmp_path, capsys):

@@ -8,7 +8,9 @@ A name is one of:
   the sampled tier's ``ci_s``;
 * ``psnr_db``: the machine's image against the reference renderer, on the
   workload's volume (asking for it makes every point render);
-* a machine config key (``memory.cycle_ns``), whose value is the point's.
+* a machine config key (``memory.cycle_ns``), whose value is the point's;
+* in constraints only, the text fields ``bottleneck`` and ``frame_bottleneck``
+  (``bottleneck != "vcp"``).
 
 The store keeps results flat (``cost.vcp_nodes`` is the column
 ``cost_vcp_nodes``, see :mod:`dse.sweep.metrics`); :func:`column_of` maps a
@@ -26,7 +28,7 @@ from ..sweep.expr import Expr, ExprError
 from ..sweep.metrics import column_name
 from ..sweep.store import FIXED_COLUMNS
 
-__all__ = ["IMAGE_FIELDS", "result_fields", "column_of", "value_of", "violation",
+__all__ = ["IMAGE_FIELDS", "TEXT_FIELDS", "result_fields", "column_of", "value_of", "violation",
            "is_result_name"]
 
 #: Image fields: a point renders when one of these is asked for.
@@ -35,6 +37,8 @@ _TOP = ("frame_time_s", "frames_per_s", "rays_total", "rays_dispatched", "rays_c
         "latency_s", "initiation_interval_s", "load_s", "ray_latency_mean_s",
         "ray_latency_max_s", "events", "error_bound_s", "ci_low_s", "ci_high_s", "frames",
         "run_s", "memory_bytes", "refresh_stall_s", "filter_busy_s", "rays_simulated")
+#: Text fields: usable in constraints (``bottleneck != "vcp"``), not as objectives.
+TEXT_FIELDS = ("bottleneck", "frame_bottleneck")
 _UNITS = ("rdp", "pvm", "lut", "vcp", "sp")
 _UNIT_FIELDS = ("busy_s", "blocked_s", "rays", "interval_s", "latency_s", "instances")
 
@@ -44,7 +48,7 @@ def result_fields(cost_keys) -> list[str]:
     out = list(_TOP) + [f"cost.{k}" for k in cost_keys]
     out += [f"utilization.{u}" for u in _UNITS]
     out += [f"units.{u}.{f}" for u in _UNITS for f in _UNIT_FIELDS]
-    return out + list(IMAGE_FIELDS)
+    return out + list(IMAGE_FIELDS) + list(TEXT_FIELDS)
 
 
 def is_result_name(name: str, fields: list[str]) -> bool:

@@ -26,7 +26,7 @@ from ..sweep.expr import Expr, ExprError
 from ..sweep.identity import canonical_json, sha256_hex
 from ..sweep.spec import SCENE_NAMES, SweepSpec, sweep_from_data
 from .config import SearchConfig
-from .fields import IMAGE_FIELDS, close_to, result_fields
+from .fields import IMAGE_FIELDS, TEXT_FIELDS, close_to, result_fields
 
 __all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]
 
@@ -79,6 +79,10 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
             raise InputError(f"is not a result field of dse simulate --json, psnr_db or a "
                              f"machine config key{close_to(name, known)}", source=source,
                              key=f"objectives.{name}", value=sense)
+        if name in TEXT_FIELDS:
+            raise InputError("is text (the limiting unit's name): an objective must be a "
+                             "number; use it in a constraint, e.g. bottleneck != \"vcp\"",
+                             source=source, key=f"objectives.{name}", value=sense)
         objectives.append(Objective(name, sense))
     param_texts, param_index, result_cons = [], [], []
     uses_image = any(o.name in IMAGE_FIELDS for o in objectives)
