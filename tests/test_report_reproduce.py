@@ -29,6 +29,8 @@ def numbers_of_markdown(md: str) -> list[str]:
 def numbers_of_html(page: str) -> list[str]:
     """Every number of the page's visible text in order (no tags, styles or data)."""
     body = page.split("<body>", 1)[1]
+    # Scripts are not visible text: the interactive front's data and code.
+    body = re.sub(r"<script[^>]*>.*?</script>", " ", body, flags=re.S)
     body = re.sub(r"<[^>]*>", " ", body)             # tags, with their attributes and data
     return NUMBER.findall(html.unescape(body))
 

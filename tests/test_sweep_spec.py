@@ -289,7 +289,10 @@ def test_dse_validate_checks_every_committed_sweep(capsys):
     assert len(files) >= 3
     assert main(["validate", *files]) == 0
     out = capsys.readouterr().out
-    assert out.count("ok (sweep)") == len(files)
+    # sweeps/ also holds the example searches (dse optimize), which validate as searches.
+    searches = [f for f in files if f.rsplit("/", 1)[-1].startswith("search-")]
+    assert out.count("ok (sweep)") == len(files) - len(searches)
+    assert out.count("ok (search)") == len(searches)
 
 
 def test_dse_validate_expands_points_and_reports_a_bad_one(tmp_path, capsys):
