@@ -209,6 +209,8 @@ def test_the_example_search_files_are_valid():
     for f in files:
         spec = load_search(f)
         assert spec.config.budget >= 1 and spec.objectives
+    small = load_search(ROOT / "tests" / "data" / "search-small.yaml")   # the docs' quick one
+    assert small.config.budget == 12 and small.sweep.fidelity == "analytic"
     two = load_search(ROOT / "sweeps" / "search-two-workloads.yaml")
     assert [w.name for w in two.workloads] == ["standard", "close-oblique"]
 
