@@ -83,3 +83,37 @@ def test_resource_fit_recovers_exact_laws_and_extrapolates_the_memory():
     # Banks of 512^2 bytes need 128 blocks each: 3 x 512 x 128, plus the tables and SP.
     assert pvm_bram_law(512) == 3 * 512 * 128 and c["fpga_brams"] == 3 * 512 * 128 + 512 + 4
     assert c["extrapolated"] and not fpga_cost(16, fit)["extrapolated"]
+
+
+def test_simulate_json_cost_gains_the_fitted_fpga_resources(tmp_path):
+    from dse.config import load_machine
+    from dse.rtl.fit import fit_resources, fpga_fields
+    units = ("rdp", "pvm", "lut", "vcp", "sp", "fifo")
+    pts = {n: {"units": {u: {"luts": 10 * n, "ffs": n, "brams": 1, "dsps": 0} for u in units}}
+           for n in (4, 8)}
+    path = tmp_path / "fit.json"
+    path.write_text(json.dumps(fit_resources(pts)))
+    cfg = load_machine(MODELS / "akashi92.yaml", [("volume.n", 8), ("pvm.count", 2)])
+    counts, info = fpga_fields(cfg, path)
+    # At n = 8 the four units with an n-law give 80 LUT4s each; the RDP and SP (a constant
+    # law) the mean of 40 and 80; two pipelines.
+    assert counts["fpga_luts"] == 2 * (4 * 80 + 2 * 60) and counts["fpga_brams"] == 2 * 6
+    assert info["measured_n"] == [4, 8] and not info["extrapolated"]
+    assert fpga_fields(cfg, tmp_path / "none.json") is None
+
+
+def test_against_rtl_section_reads_the_committed_results():
+    from dse.report.against_rtl import against_rtl, load_rtl_results
+    from dse.report.doc import Document
+    from dse.report.markdown import to_markdown
+    res = load_rtl_results()
+    assert {r["n"] for r in res["runs"]} >= {4, 8, 16, 32}
+    assert all(r["cycles"] == r["model_cycles"] and r["image_max_abs_diff"] == 0
+               for r in res["runs"])
+    doc = Document("t")
+    against_rtl(doc, res)
+    md = to_markdown(doc, contents=False)
+    assert "## Against RTL" in md and md.count("| yes |") == len(res["runs"])
+    empty = Document("t")
+    against_rtl(empty, {"runs": [], "fit": None})
+    assert "No register-transfer results" in to_markdown(empty, contents=False)
