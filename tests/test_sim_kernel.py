@@ -104,7 +104,7 @@ def test_run_until_event_returns_value_and_errors():
     assert env.run(until=done) == "ok" and env.now == 3
     assert env.run(until=done) == "ok"  # already processed
     never = env.event()
-    with pytest.raises(RuntimeError, match="no scheduled events left"):
+    with pytest.raises(RuntimeError, match="No scheduled events left"):
         env.run(until=never)
 
 

@@ -76,6 +76,12 @@ class StopSimulation(Exception):
 class Interrupt(Exception):
     """Thrown into a process by :meth:`Process.interrupt`."""
 
+    def __init__(self, cause: Any = None) -> None:
+        super().__init__(cause)
+
+    def __str__(self) -> str:
+        return f"{self.__class__.__name__}({self.cause!r})"  # as SimPy
+
     @property
     def cause(self) -> Any:
         """The value given to :meth:`Process.interrupt`."""
@@ -96,7 +102,8 @@ def _check_delay(delay: Any, what: str = "delay") -> int:
         raise ValueError(f"{what} must be a non-negative int, got {delay!r} "
                          f"({type(delay).__name__})") from None
     if delay < 0:
-        raise ValueError(f"{what} must be a non-negative int, got {delay}")
+        raise ValueError(f"Negative delay {delay}: {what} must be a non-negative "
+                         f"int, got {delay}")
     return delay
 
 
@@ -110,8 +117,11 @@ class Event:
     they can be cancelled, and used in ``with`` (a Request is released then).
     """
 
+    # ``__dict__`` lets models set their own attributes, as on SimPy's
+    # events; the kernel's fields stay slots.  ``proc`` is the process that
+    # made a store/resource request (SimPy's ``Put.proc``/``Get.proc``).
     __slots__ = ("env", "_cbs", "_value", "_ok", "_defused", "_kind",
-                 "resource", "item", "usage_since")
+                 "resource", "item", "usage_since", "proc", "__dict__")
 
     def __init__(self, env: "Environment") -> None:
         self.env = env
@@ -280,7 +290,7 @@ class _Interruption(Event):
     def __init__(self, process: "Process", cause: Any) -> None:
         env = process.env
         if process._value is not PENDING:
-            raise RuntimeError(f"{process!r} has terminated and cannot be interrupted")
+            raise RuntimeError(f"{process!r} has terminated and cannot be interrupted.")
         if process is env._active_proc:
             raise RuntimeError("a process is not allowed to interrupt itself")
         Event.__init__(self, env)
@@ -395,9 +405,23 @@ def _bad_yield(proc: Process, obj: Any) -> str:
     """Message for a process that yielded something that is not an event."""
     frame = getattr(proc._generator, "gi_frame", None)
     where = f" at {frame.f_code.co_filename}:{frame.f_lineno}" if frame else ""
-    return (f"process {proc.name!r} yielded {obj!r} (type {type(obj).__name__})"
+    return (f'Invalid yield value "{obj}": process {proc.name!r} yielded {obj!r} '
+            f"(type {type(obj).__name__})"
             f"{where}; a process may only yield events (env.timeout(), "
             f"store.get()/put(), resource.request(), processes, env.event())")
+
+
+def _process_again(carrier: Event) -> None:
+    """Callback of the carrier of an event whose callbacks a StopSimulation
+    interrupted: run the remaining ones on that event, then the failure check
+    that processing it would have done (see Environment._run_callbacks)."""
+    ev = carrier._value
+    cbs = ev._cbs
+    ev._cbs = None
+    if cbs:
+        ev.env._run_callbacks(ev, cbs)
+    if not ev._ok and not ev._defused:
+        raise ev._value
 
 
 def _run_trigger(ev: Event) -> None:
@@ -556,7 +580,7 @@ class Environment:
     """
 
     __slots__ = ("_now", "_queue", "_urgent", "_normal", "_seq", "_hot",
-                 "_active_proc", "_processed")
+                 "_active_proc", "_processed", "__dict__")  # __dict__: models' own attributes
 
     def __init__(self, initial_time: int = 0) -> None:
         if initial_time.__class__ is not int:
@@ -683,11 +707,21 @@ class Environment:
             for cb in cbs:
                 cb(ev)
         except StopSimulation:
-            # Keep the callbacks not run yet; they run first when resumed.
+            # SimPy keeps the callbacks not run yet and reschedules the event
+            # (priority -1, so it is processed first when the run resumes).
+            # Rescheduled as itself, a request would run its resource trigger
+            # (from its kind) a second time; so a carrier event is scheduled
+            # that runs only the remaining callbacks on *ev*.
             ev._cbs = cbs[cbs.index(cb) + 1:]
+            carrier = _Event()
+            carrier.env = self
+            carrier._kind = K_EVENT
+            carrier._ok = True
+            carrier._value = ev
+            carrier._cbs = _process_again
             self._hot = True
             self._seq = seq = self._seq + 1
-            heappush(self._queue, (self._now, -1, seq, ev))
+            heappush(self._queue, (self._now, -1, seq, carrier))
             raise
 
     def run(self, until: Any = None) -> Any:
@@ -698,8 +732,9 @@ class Environment:
             if not isinstance(until, Event):
                 at = until if until.__class__ is int else _check_delay(until, "run(until=...)")
                 if at <= self._now:
-                    raise ValueError(f"run(until={at}) must be later than the "
-                                     f"current time now={self._now}")
+                    raise ValueError(f"until ({at}) must be greater than the current "
+                                     f"simulation time: run(until={at}) must be "
+                                     f"later than now={self._now}")
                 until = self.event()
                 until._ok = True
                 until._value = None
@@ -713,7 +748,7 @@ class Environment:
         except StopSimulation as stop:
             return stop.args[0]
         if until is not None:
-            raise RuntimeError(f'no scheduled events left but "until" event '
+            raise RuntimeError(f'No scheduled events left but "until" event '
                                f'was not triggered: {until!r}')
         return None
 
@@ -790,8 +825,12 @@ class Environment:
                     elif res.put_queue:
                         res._trigger_put()
                 if proc.__class__ is not Process:
-                    if proc is not _NOCB:
+                    if proc.__class__ is list:
                         self._run_callbacks(ev, proc)  # general list, rare
+                    elif proc is not _NOCB:
+                        # A subclass of Process (resumed the generic way), or
+                        # a carrier's callback (see _run_callbacks).
+                        proc(ev)
                     if not ev._ok and not ev._defused:
                         raise ev._value
                     continue
@@ -844,6 +883,7 @@ class Environment:
                         # trigger code is repeated: a call would cost more).
                         n += 1
                         ev._cbs = None
+                        proc._target = ev  # what resuming would have set
                         kind = ev._kind
                         if kind >= K_PUT:
                             res = ev.resource

@@ -67,7 +67,8 @@ class Store:
     full, a get while it is empty; waiting requests are served in FIFO order.
     """
 
-    __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue", "_sched")
+    __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue", "_sched",
+                 "__dict__")  # __dict__: models' own attributes, as on SimPy's
 
     def __init__(self, env: Environment, capacity: Any = Infinity) -> None:
         if capacity <= 0:
@@ -87,7 +88,8 @@ class Store:
     def put(self, item: Any) -> Event:
         """Request to put *item*; the event triggers once it is stored."""
         ev = _Event()
-        ev.env = self._env
+        ev.env = env = self._env
+        ev.proc = env._active_proc
         ev._cbs = _NOCB
         ev._kind = K_PUT
         ev.resource = self
@@ -110,7 +112,8 @@ class Store:
     def get(self) -> Event:
         """Request the oldest item; the event's value is the item."""
         ev = _Event()
-        ev.env = self._env
+        ev.env = env = self._env
+        ev.proc = env._active_proc
         ev._cbs = _NOCB
         ev._kind = K_GET
         ev.resource = self
@@ -154,7 +157,8 @@ class Resource:
     ``with res.request() as req: yield req`` holds a slot for the block.
     """
 
-    __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue", "_sched")
+    __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue", "_sched",
+                 "__dict__")
 
     def __init__(self, env: Environment, capacity: int = 1) -> None:
         if capacity <= 0:
@@ -184,7 +188,8 @@ class Resource:
     def request(self) -> Event:
         """Ask for a slot; the event triggers when it is granted."""
         ev = _Event()
-        ev.env = self._env
+        ev.env = env = self._env
+        ev.proc = env._active_proc
         ev._cbs = _NOCB
         ev._value = PENDING
         ev._kind = K_REQUEST
@@ -197,7 +202,8 @@ class Resource:
     def release(self, request: Event) -> Event:
         """Give back *request*'s slot (a no-op if it holds none)."""
         ev = _Event()
-        ev.env = self._env
+        ev.env = env = self._env
+        ev.proc = env._active_proc
         ev._cbs = _NOCB
         ev._value = PENDING
         ev._kind = K_RELEASE
