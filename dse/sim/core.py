@@ -130,7 +130,7 @@ class Event:
         self._kind = K_EVENT
 
     def __repr__(self) -> str:
-        return f"<{_KIND_NAMES[self._kind]} object at {id(self):#x}>"
+        return f"<{_KIND_NAMES[self._kind]}() object at {id(self):#x}>"
 
     @property
     def callbacks(self) -> Optional[list]:
