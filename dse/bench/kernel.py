@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import platform
+import statistics
 import time
 from typing import Any
 
@@ -108,23 +109,185 @@ def compare_kernels(n_jobs: int = 20000, stages: int = 5, repeats: int = 3) -> d
     }
 
 
+# ------------------------------------------------------------ more models
+
+def _median(xs: list) -> float:
+    return statistics.median(xs)
+
+
+def _alternate(run_simpy, run_dse, repeats: int) -> tuple:
+    """Run the two kernels back to back *repeats* times, alternating which
+    goes first; return (simpy results, dse.sim results), each a list of
+    (seconds, outcome)."""
+    a, b = [], []
+    for r in range(max(1, repeats)):
+        if r % 2 == 0:
+            a.append(run_simpy()); b.append(run_dse())
+        else:
+            b.append(run_dse()); a.append(run_simpy())
+    return a, b
+
+
+def _row(name: str, a: list, b: list, check: str) -> dict:
+    outs = {repr(o) for _, o in a} | {repr(o) for _, o in b}
+    if len(outs) != 1:
+        raise RuntimeError(f"{name}: the kernels (or runs) disagree on {check}")
+    ta, tb = _median([t for t, _ in a]), _median([t for t, _ in b])
+    return {"model": name, "simpy_s": ta, "dse_sim_s": tb, "ratio": ta / tb,
+            "runs": len(a), "same": check}
+
+
+def bench_tandem(repeats: int, n_jobs: int = 20000, stages: int = 5) -> dict:
+    """The tandem pipeline: medians of alternating runs; same events/end/order."""
+    import simpy
+
+    from dse import sim
+
+    def once(m):
+        r = _run_once(m, n_jobs, stages)
+        return r["seconds"], (r["events"], r["end_time"], r["_order"][:50])
+
+    a, b = _alternate(lambda: once(simpy), lambda: once(sim), repeats)
+    return _row(f"tandem pipeline ({n_jobs} jobs)", a, b, "events, end time and sink order")
+
+
+def bench_examples(repeats: int, sdist_dir: str | None = None) -> list:
+    """SimPy's own examples (integer versions, made bigger; ``print`` only
+    collects its arguments) on both kernels; what they print must be
+    identical."""
+    import tempfile
+    from pathlib import Path
+
+    import simpy
+
+    from . import simpy_examples as se
+
+    root = Path(sdist_dir) if sdist_dir else None
+    if root is None:
+        cache = Path(tempfile.gettempdir()) / f"dse-simpy-{simpy.__version__}"
+        root = cache / f"simpy-{simpy.__version__}"
+        if not (root / "docs" / "examples" / "code").is_dir():
+            root = se.fetch_sdist(simpy.__version__, cache)
+    rows = []
+    for name, scale in se.EXAMPLES.items():
+        over, times = se.BENCH[name]
+        code = se.integer_version(se.example_source(root, name), scale, over,
+                                  filename=f"{name}.py")
+
+        def once(kernel, code=code, scale=scale, times=times):
+            printed: list = []
+            t0 = time.perf_counter()
+            for _ in range(times):
+                se.run_example(code, kernel, scale, printed)
+            dt = time.perf_counter() - t0
+            return dt, (len(printed), hash(repr(printed)))
+
+        a, b = _alternate(lambda: once("simpy"), lambda: once("dse.sim"), repeats)
+        what = ", ".join([f"time x{scale}"] * (scale > 1) + [f"{k}={v}" for k, v in over.items()]
+                         + [f"{times} runs"] * (times > 1))
+        rows.append(_row(f"{name} ({what})", a, b, "printed output"))
+    return rows
+
+
+def _machine_inputs(width: int):
+    from dse.api import ray_stream, resolve_geometry
+    from dse.config import load_machine
+    from dse.machine import machine_timing
+    from pathlib import Path
+
+    model = Path(__file__).resolve().parents[2] / "models" / "akashi92.yaml"
+    cfg = load_machine(model, [("screen.width", width), ("screen.height", width)])
+    return machine_timing(cfg), ray_stream(cfg, resolve_geometry(cfg, None))
+
+
+def bench_machine(repeats: int, width: int = 128) -> dict:
+    """The machine model (models/akashi92.yaml, standard view, width^2
+    pixels), event tier, on both kernels: ``run_event`` timed; the frame
+    time, unit statistics and FIFO occupancies must be identical."""
+    import simpy
+
+    from dse import sim
+    from dse.machine import simulate_event
+
+    timing, stream = _machine_inputs(width)
+
+    def once(m):
+        t0 = time.perf_counter()
+        r = simulate_event(timing, stream, kernel=m)
+        dt = time.perf_counter() - t0
+        return dt, (r.frame_time_ps, repr(r.units), repr(r.fifo_max_occupancy))
+
+    a, b = _alternate(lambda: once(simpy), lambda: once(sim), repeats)
+    return _row(f"machine model {width}x{width}", a, b, "frame time and unit statistics")
+
+
+def bench_frame(repeats: int, width: int = 512) -> dict:
+    """A standard-view frame of the event tier on dse.sim: median seconds of
+    ``simulate_event`` in-process, and of the whole command
+    ``python -m dse simulate models/akashi92.yaml --fidelity event --json``."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from dse.machine import simulate_event
+
+    timing, stream = _machine_inputs(width)
+    inproc = []
+    for _ in range(max(1, repeats)):
+        t0 = time.perf_counter()
+        r = simulate_event(timing, stream)
+        inproc.append(time.perf_counter() - t0)
+    root = Path(__file__).resolve().parents[2]
+    cli = []
+    if width == 512:
+        cmd = [sys.executable, "-m", "dse", "simulate", str(root / "models" / "akashi92.yaml"),
+               "--fidelity", "event", "--json"]
+        for _ in range(max(1, repeats)):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=True, capture_output=True, cwd=root)
+            cli.append(time.perf_counter() - t0)
+    return {"width": width, "events": r.events, "simulate_event_s": _median(inproc),
+            "cli_s": _median(cli) if cli else None, "runs": len(inproc)}
+
+
 def main(argv: list | None = None) -> None:
-    """Print a small table of the comparison."""
+    """Print the comparison tables."""
     ap = argparse.ArgumentParser(prog="python -m dse.bench.kernel", description=__doc__.split("\n")[0])
     ap.add_argument("--jobs", type=int, default=20000, help="jobs through the pipeline (default 20000)")
     ap.add_argument("--stages", type=int, default=5, help="pipeline stages (default 5)")
-    ap.add_argument("--repeats", type=int, default=3, help="runs per kernel; the best counts (default 3)")
+    ap.add_argument("--repeats", type=int, default=5,
+                    help="alternating runs per kernel and model; the median counts (default 5)")
+    ap.add_argument("--only", default="tandem,examples,machine,frame",
+                    help="comma-separated parts to run: tandem, examples, machine, frame "
+                         "(default all)")
+    ap.add_argument("--machine-width", type=int, default=128,
+                    help="screen width = height of the machine model run on both kernels (default 128)")
+    ap.add_argument("--frame-width", type=int, default=512,
+                    help="screen width = height of the dse.sim frame timing (default 512)")
+    ap.add_argument("--simpy-sdist", default=None,
+                    help="an unpacked SimPy sdist folder (default: pip download it into the temp folder)")
     args = ap.parse_args(argv)
-    r = compare_kernels(args.jobs, args.stages, args.repeats)
-    m = r["model"]
-    print(f"tandem pipeline: {m['n_jobs']} jobs, {m['stages']} stores of capacity "
-          f"{m['capacity']}, service {m['service']}; {r['python']}, best of {args.repeats}")
-    print(f"{'kernel':<14}{'events':>10}{'seconds':>10}{'events/s':>12}")
-    for name in ("simpy", "dse.sim"):
-        k = r[name]
-        label = f"simpy {k['version']}" if name == "simpy" else name
-        print(f"{label:<14}{k['events']:>10}{k['seconds']:>10.3f}{k['events_per_s']:>12,.0f}")
-    print(f"ratio (dse.sim / simpy events/s): {r['ratio']:.2f}x")
+    parts = set(args.only.split(","))
+    import simpy
+    print(f"dse.sim vs simpy {simpy.__version__}; {platform.python_implementation()} "
+          f"{platform.python_version()}; medians of {args.repeats} alternating runs "
+          f"(seconds of the model run; ratio = simpy / dse.sim)")
+    rows = []
+    if "tandem" in parts:
+        rows.append(bench_tandem(args.repeats, args.jobs, args.stages))
+    if "examples" in parts:
+        rows.extend(bench_examples(args.repeats, args.simpy_sdist))
+    if "machine" in parts:
+        rows.append(bench_machine(args.repeats, args.machine_width))
+    if rows:
+        print(f"{'model':<58}{'simpy s':>9}{'dse.sim s':>10}{'ratio':>7}")
+        for r in rows:
+            print(f"{r['model']:<58}{r['simpy_s']:>9.3f}{r['dse_sim_s']:>10.3f}{r['ratio']:>6.2f}x")
+    if "frame" in parts:
+        f = bench_frame(args.repeats, args.frame_width)
+        cli = f" ; whole CLI command {f['cli_s']:.2f} s" if f["cli_s"] is not None else ""
+        print(f"event tier, standard view {f['width']}x{f['width']} on dse.sim: "
+              f"{f['events']} events, simulate_event {f['simulate_event_s']:.2f} s{cli}")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,8 @@ the SimPy source distribution with pip (``pip download simpy==X
 rewrites an example's syntax tree so that it runs on integer time, the same
 way for both kernels: the first argument of every ``*.timeout(...)`` call and
 the ``until`` of every ``*.run(...)`` call become ``_tick(x) = round(x *
-scale)``.  Printed times are then in units of ``1/scale`` of the example's
+scale)`` (with ``scale`` 1, for examples that draw integers already, the
+calls are left as they are).  Printed times are then in units of ``1/scale`` of the example's
 unit, on both kernels alike.  Module-level constants can be overridden (the
 benchmark makes the examples bigger).  :func:`run_example` executes the code
 with ``import simpy`` giving either the real SimPy or dse.sim (through the
@@ -41,13 +42,16 @@ OUTSIDE_SUBSET = {
     "machine_shop": "uses simpy.PreemptiveResource",
 }
 
-# Bigger versions for the benchmark (module-level constants overridden).
-BENCH_OVERRIDES = {
-    "bank_renege": {"NEW_CUSTOMERS": 20000},
-    "carwash": {"SIM_TIME": 100000},
-    "latency": {"SIM_DURATION": 1000000},
-    "movie_renege": {"TICKETS": 20000, "SIM_TIME": 20000},
-    "process_communication": {"SIM_TIME": 200000},
+# Bigger versions for the benchmark: module-level constants overridden where
+# the example is stationary (its queues stay short however long it runs), and
+# the example repeated as it is where it is not (movie_renege sells out: a
+# longer run only grows the counter's queue).  (overrides, repetitions):
+BENCH = {
+    "bank_renege": ({"NEW_CUSTOMERS": 20000}, 1),
+    "carwash": ({"SIM_TIME": 100000}, 1),
+    "latency": ({"SIM_DURATION": 1000000}, 1),
+    "movie_renege": ({}, 300),
+    "process_communication": ({"SIM_TIME": 200000}, 1),
 }
 
 
@@ -73,7 +77,8 @@ class _Integerise(ast.NodeTransformer):
     """timeout(x, ...) -> timeout(_tick(x), ...); run(until=x) -> run(until=_tick(x));
     module-level ``NAME = ...`` -> ``NAME = override`` for the given names."""
 
-    def __init__(self, overrides: dict) -> None:
+    def __init__(self, scale: int, overrides: dict) -> None:
+        self.scale = scale
         self.overrides = overrides
 
     @staticmethod
@@ -82,6 +87,8 @@ class _Integerise(ast.NodeTransformer):
 
     def visit_Call(self, node: ast.Call) -> Any:
         self.generic_visit(node)
+        if self.scale == 1:
+            return node  # integer delays already: the code stays as it is
         name = node.func.attr if isinstance(node.func, ast.Attribute) else None
         if name == "timeout" and node.args:
             node.args[0] = self._tick(node.args[0])
@@ -108,35 +115,41 @@ def integer_version(source: str, scale: int, overrides: dict | None = None,
     """Compile *source* with its delays and run limits scaled to integers
     (``round(x * scale)``) and *overrides* of module-level constants."""
     tree = ast.parse(source, filename)
-    tree = _Integerise(dict(overrides or {})).visit(tree)
+    tree = _Integerise(scale, dict(overrides or {})).visit(tree)
     ast.fix_missing_locations(tree)
     return compile(tree, filename, "exec")
 
 
 def _tick_for(scale: int):
     def _tick(x):
-        return x * scale if isinstance(x, int) else round(x * scale)
+        return round(x * scale)  # an int for int and float x alike
     return _tick
 
 
-def run_example(code: Any, kernel: str, scale: int, stdout: Any = None) -> str:
+def run_example(code: Any, kernel: str, scale: int, printed: list | None = None) -> str:
     """Execute compiled example *code* with ``import simpy`` giving *kernel*
-    (``"simpy"`` or ``"dse.sim"``); return its printed output (or write it to
-    *stdout* if given, returning "")."""
+    (``"simpy"`` or ``"dse.sim"``); return its printed output.  With a list
+    *printed*, ``print`` is replaced by appending its arguments there (for
+    the benchmark: formatting the same text costs both kernels the same, and
+    writing it out would only dilute the comparison); then "" is returned."""
     from dse.sim import simpy_compat
 
-    out = io.StringIO() if stdout is None else stdout
+    out = io.StringIO()
     old = simpy_compat.install() if kernel == "dse.sim" else None
     try:
         if kernel == "simpy":
             import simpy  # noqa: F401  (the real one, for the example's import)
         glb = {"__name__": "__main__", "_tick": _tick_for(scale)}
-        with contextlib.redirect_stdout(out):
+        if printed is not None:
+            glb["print"] = lambda *args, **kw: printed.append(args)
             exec(code, glb)
+        else:
+            with contextlib.redirect_stdout(out):
+                exec(code, glb)
     finally:
         if old is not None:
             simpy_compat.uninstall(old)
-    return out.getvalue() if stdout is None else ""
+    return out.getvalue()
 
 
 def example_source(root: Path, name: str) -> str:

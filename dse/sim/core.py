@@ -53,9 +53,9 @@ _NOCB: Any = ()
 # non-empty; even kinds >= 4 are get-like: ``resource._trigger_put()`` if
 # ``resource.put_queue`` is non-empty.  SimPy keeps that trigger as the
 # request's first callback; running it first is the same order.
-K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE = range(7)
+K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE, K_COND = range(8)
 _KIND_NAMES = ("Event", "Timeout", "Initialize", "StorePut", "StoreGet",
-               "Request", "Release")
+               "Request", "Release", "Condition")
 
 
 class EmptySchedule(Exception):
@@ -223,7 +223,8 @@ class Event:
         return self
 
     def __exit__(self, exc_type, exc, tb) -> None:
-        self.cancel()
+        if self._value is PENDING:
+            self.cancel()
         # A Request is released, as in SimPy, except on generator clean-up.
         if self._kind == K_REQUEST and exc_type is not GeneratorExit:
             self.resource.release(self)
@@ -411,6 +412,9 @@ def _bad_yield(proc: Process, obj: Any) -> str:
             f"store.get()/put(), resource.request(), processes, env.event())")
 
 
+_new = object.__new__
+
+
 def _process_again(carrier: Event) -> None:
     """Callback of the carrier of an event whose callbacks a StopSimulation
     interrupted: run the remaining ones on that event, then the failure check
@@ -427,7 +431,9 @@ def _process_again(carrier: Event) -> None:
 def _run_trigger(ev: Event) -> None:
     """Run the resource trigger of a processed request (see the kinds)."""
     kind = ev._kind
-    if kind >= K_PUT:
+    if kind == K_COND:
+        ev._build_value(ev)
+    elif kind >= K_PUT:
         res = ev.resource
         if kind & 1:
             if res.get_queue:
@@ -487,60 +493,91 @@ class ConditionValue:
 
 class Condition(Event):
     """Triggers once ``evaluate(events, processed_count)`` is true; fails as
-    soon as one of *events* fails.  SimPy's algorithm."""
+    soon as one of *events* fails.  SimPy's algorithm.
 
-    __slots__ = ("_evaluate", "_events", "_count", "_check_cb")
+    Two shortcuts, neither changing the order: the condition itself is the
+    callback it puts on its events (``__call__`` is SimPy's ``_check``),
+    stored like a single waiting process when it is an event's only one; and
+    SimPy's ``_build_value``, always the condition's first callback, is run by
+    the loop from the event's kind (K_COND), so that a process waiting on the
+    condition stays a single waiter (resumed inline, fast path and all).
+    """
+
+    __slots__ = ("_evaluate", "_events", "_count", "_need")
 
     def __init__(self, env: "Environment", evaluate, events: Iterable[Event]) -> None:
-        Event.__init__(self, env)
+        self.env = env
+        self._cbs = _NOCB
+        self._value = PENDING
+        self._kind = K_COND
         self._evaluate = evaluate
-        self._events = tuple(events)
+        self._events = events = tuple(events)
         self._count = 0
-        self._check_cb = self._check  # one bound method, removable by identity
-        if not self._events:
+        # Events that must be processed for success (None: ask evaluate).
+        self._need = (len(events) if evaluate is Condition.all_events else
+                      1 if evaluate is Condition.any_events else None)
+        if not events:
             self.succeed(ConditionValue())
             return
-        for ev in self._events:
+        for ev in events:
             if ev.env is not env:
                 raise ValueError("it is not allowed to mix events from different environments")
-        for ev in self._events:
-            if ev._cbs is None:
-                self._check(ev)
+        for ev in events:
+            cbs = ev._cbs
+            if cbs is None:
+                self(ev)
+            elif cbs is _NOCB:
+                ev._cbs = self
+            elif cbs.__class__ is list:
+                cbs.append(self)
             else:
-                ev.callbacks.append(self._check_cb)
-        self.callbacks.append(self._build_value)
+                ev._cbs = [cbs, self]
 
-    def _populate_value(self, value: ConditionValue) -> None:
+    def _populate_value(self, value: "ConditionValue") -> None:
+        out = value.events
         for ev in self._events:
-            if isinstance(ev, Condition):
+            if ev._kind == K_COND and isinstance(ev, Condition):
                 ev._populate_value(value)
             elif ev._cbs is None:
-                value.events.append(ev)
+                out.append(ev)
 
     def _build_value(self, event: Event) -> None:
+        """SimPy's first callback of a condition (run from the kind)."""
         self._remove_check_callbacks()
         if event._ok:
-            self._value = ConditionValue()
-            self._populate_value(self._value)
+            self._value = value = ConditionValue()
+            self._populate_value(value)
 
     def _remove_check_callbacks(self) -> None:
         # Break the reference cycle with events that are still pending.
         for ev in self._events:
             cbs = ev._cbs
-            if cbs.__class__ is list and self._check_cb in cbs:
-                cbs.remove(self._check_cb)
-            if isinstance(ev, Condition):
+            if cbs is self:
+                ev._cbs = _NOCB
+            elif cbs.__class__ is list and self in cbs:
+                cbs.remove(self)
+            if ev._kind == K_COND and isinstance(ev, Condition):
                 ev._remove_check_callbacks()
 
-    def _check(self, event: Event) -> None:
+    def __call__(self, event: Event) -> None:
+        """SimPy's ``_check``: count *event*; fail or succeed if due."""
         if self._value is not PENDING:
             return
-        self._count += 1
+        self._count = count = self._count + 1
         if not event._ok:
             event._defused = True
             self.fail(event._value)
-        elif self._evaluate(self._events, self._count):
-            self.succeed()
+            return
+        need = self._need
+        if count >= need if need is not None else self._evaluate(self._events, count):
+            self._ok = True
+            self._value = None
+            self.env._normal.append(self)  # == succeed()
+
+    _check = __call__
+
+    def __repr__(self) -> str:
+        return f"<Condition({self._evaluate.__name__}, {self._events!r}) object at {id(self):#x}>"
 
     @staticmethod
     def all_events(events: tuple, count: int) -> bool:
@@ -612,7 +649,28 @@ class Environment:
 
     def process(self, generator: Generator) -> Process:
         """Start a :class:`Process` running *generator*, now (URGENT)."""
-        return Process(self, generator)
+        # Process.__init__ and Initialize inlined (three calls fewer).
+        try:
+            send = generator.send
+            generator.throw
+        except AttributeError:
+            raise ValueError(f"{generator!r} is not a generator") from None
+        p = _new(Process)
+        p.env = self
+        p._cbs = _NOCB
+        p._value = PENDING
+        p._kind = K_EVENT
+        p._generator = generator
+        p._send = send
+        ev = _Event()
+        ev.env = self
+        ev._cbs = p
+        ev._value = None
+        ev._ok = True
+        ev._kind = K_INIT
+        self._urgent.append(ev)  # == schedule(ev, URGENT, 0)
+        p._target = ev
+        return p
 
     def timeout(self, delay: int = 0, value: Any = None) -> Timeout:
         """An event processed *delay* (an int >= 0) units from now."""
@@ -707,22 +765,28 @@ class Environment:
             for cb in cbs:
                 cb(ev)
         except StopSimulation:
-            # SimPy keeps the callbacks not run yet and reschedules the event
-            # (priority -1, so it is processed first when the run resumes).
-            # Rescheduled as itself, a request would run its resource trigger
-            # (from its kind) a second time; so a carrier event is scheduled
-            # that runs only the remaining callbacks on *ev*.
-            ev._cbs = cbs[cbs.index(cb) + 1:]
-            carrier = _Event()
-            carrier.env = self
-            carrier._kind = K_EVENT
-            carrier._ok = True
-            carrier._value = ev
-            carrier._cbs = _process_again
-            self._hot = True
-            self._seq = seq = self._seq + 1
-            heappush(self._queue, (self._now, -1, seq, carrier))
+            self._stopped_in_callbacks(ev, cbs, cb)
             raise
+
+    def _stopped_in_callbacks(self, ev: Event, cbs: list, cb: Any) -> None:
+        """Callback *cb* of *ev* raised StopSimulation: keep the rest for later.
+
+        SimPy keeps the callbacks not run yet and reschedules the event
+        (priority -1, so it is processed first when the run resumes).
+        Rescheduled as itself, a request would run its resource trigger (from
+        its kind) a second time; so a carrier event is scheduled that runs
+        only the remaining callbacks on *ev*.
+        """
+        ev._cbs = cbs[cbs.index(cb) + 1:]
+        carrier = _Event()
+        carrier.env = self
+        carrier._kind = K_EVENT
+        carrier._ok = True
+        carrier._value = ev
+        carrier._cbs = _process_again
+        self._hot = True
+        self._seq = seq = self._seq + 1
+        heappush(self._queue, (self._now, -1, seq, carrier))
 
     def run(self, until: Any = None) -> Any:
         """Process events until none is left, or until time *until* (events
@@ -805,28 +869,36 @@ class Environment:
                 # is inlined, being the hot case (Store._trigger_get/_put).
                 kind = ev._kind
                 if kind >= K_PUT:
-                    res = ev.resource
                     if kind == K_PUT:
+                        res = ev.resource
                         if res.get_queue and res.items:
                             g = res.get_queue.popleft()
                             g._ok = True
                             g._value = res.items.popleft()
                             nappend(g)
                     elif kind == K_GET:
+                        res = ev.resource
                         if res.put_queue and len(res.items) < res._capacity:
                             g = res.put_queue.popleft()
                             res.items.append(g.item)
                             g._ok = True
                             g._value = None
                             nappend(g)
-                    elif kind & 1:
-                        if res.get_queue:
-                            res._trigger_get()
-                    elif res.put_queue:
-                        res._trigger_put()
+                    elif kind == K_COND:
+                        ev._build_value(ev)
+                    elif kind == K_REQUEST:
+                        if ev.resource.get_queue:
+                            ev.resource._trigger_get()
+                    elif ev.resource.put_queue:
+                        ev.resource._trigger_put()
                 if proc.__class__ is not Process:
                     if proc.__class__ is list:
-                        self._run_callbacks(ev, proc)  # general list, rare
+                        try:  # _run_callbacks(ev, proc) inlined
+                            for cb in proc:
+                                cb(ev)
+                        except StopSimulation:
+                            self._stopped_in_callbacks(ev, proc, cb)
+                            raise
                     elif proc is not _NOCB:
                         # A subclass of Process (resumed the generic way), or
                         # a carrier's callback (see _run_callbacks).
@@ -886,25 +958,28 @@ class Environment:
                         proc._target = ev  # what resuming would have set
                         kind = ev._kind
                         if kind >= K_PUT:
-                            res = ev.resource
                             if kind == K_PUT:
+                                res = ev.resource
                                 if res.get_queue and res.items:
                                     g = res.get_queue.popleft()
                                     g._ok = True
                                     g._value = res.items.popleft()
                                     nappend(g)
                             elif kind == K_GET:
+                                res = ev.resource
                                 if res.put_queue and len(res.items) < res._capacity:
                                     g = res.put_queue.popleft()
                                     res.items.append(g.item)
                                     g._ok = True
                                     g._value = None
                                     nappend(g)
-                            elif kind & 1:
-                                if res.get_queue:
-                                    res._trigger_get()
-                            elif res.put_queue:
-                                res._trigger_put()
+                            elif kind == K_COND:
+                                ev._build_value(ev)
+                            elif kind == K_REQUEST:
+                                if ev.resource.get_queue:
+                                    ev.resource._trigger_get()
+                            elif ev.resource.put_queue:
+                                ev.resource._trigger_put()
                         continue
                     if cbs is None:
                         continue  # already processed: go on at once, like SimPy

@@ -194,9 +194,18 @@ class Resource:
         ev._value = PENDING
         ev._kind = K_REQUEST
         ev.resource = self
-        ev.usage_since = None
-        self.put_queue.append(ev)
-        self._trigger_put()
+        pq = self.put_queue
+        if not pq and len(self.users) < self._capacity:
+            # Joining the empty queue and being granted as its head, inlined.
+            self.users.append(ev)
+            ev.usage_since = env._now
+            ev._ok = True
+            ev._value = None
+            self._sched(ev)
+        else:
+            ev.usage_since = None
+            pq.append(ev)
+            self._trigger_put()
         return ev
 
     def release(self, request: Event) -> Event:
@@ -209,8 +218,17 @@ class Resource:
         ev._kind = K_RELEASE
         ev.resource = self
         ev.item = request
-        self.get_queue.append(ev)
-        self._trigger_get()
+        if self.get_queue:
+            self.get_queue.append(ev)
+            self._trigger_get()
+        else:  # joining the empty queue and done as its head, inlined
+            try:
+                self.users.remove(request)
+            except ValueError:
+                pass  # releasing twice, or a request never granted: allowed
+            ev._ok = True
+            ev._value = None
+            self._sched(ev)
         return ev
 
     def _trigger_put(self) -> None:
