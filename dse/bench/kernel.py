@@ -30,6 +30,10 @@ import time
 from typing import Any
 
 SERVICE = (3, 5, 4, 7, 2)
+# The clock of the kernel comparisons: CPU time of this process, which other
+# jobs on a shared machine disturb far less than wall time (they take turns
+# on the cores; the wall clock counts their turns, the CPU clock does not).
+CLOCK = time.process_time
 CAPACITY = 2
 
 
@@ -63,9 +67,9 @@ def _events(m: Any, env: Any) -> int:
 
 def _run_once(m: Any, n_jobs: int, stages: int) -> dict:
     env, sink = pipeline(m, n_jobs, stages)
-    t0 = time.perf_counter()
+    t0 = CLOCK()
     env.run()
-    dt = time.perf_counter() - t0
+    dt = CLOCK() - t0
     return {"events": _events(m, env), "seconds": dt, "end_time": env.now,
             "_order": list(sink.items)}
 
@@ -176,10 +180,10 @@ def bench_examples(repeats: int, sdist_dir: str | None = None) -> list:
 
         def once(kernel, code=code, scale=scale, times=times):
             printed: list = []
-            t0 = time.perf_counter()
+            t0 = CLOCK()
             for _ in range(times):
                 se.run_example(code, kernel, scale, printed)
-            dt = time.perf_counter() - t0
+            dt = CLOCK() - t0
             return dt, (len(printed), hash(repr(printed)))
 
         a, b = _alternate(lambda: once("simpy"), lambda: once("dse.sim"), repeats)
@@ -212,9 +216,9 @@ def bench_machine(repeats: int, width: int = 128) -> dict:
     timing, stream = _machine_inputs(width)
 
     def once(m):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         r = simulate_event(timing, stream, kernel=m)
-        dt = time.perf_counter() - t0
+        dt = CLOCK() - t0
         return dt, (r.frame_time_ps, repr(r.units), repr(r.fifo_max_occupancy))
 
     a, b = _alternate(lambda: once(simpy), lambda: once(sim), repeats)
@@ -232,22 +236,32 @@ def bench_frame(repeats: int, width: int = 512) -> dict:
     from dse.machine import simulate_event
 
     timing, stream = _machine_inputs(width)
-    inproc = []
+    inproc, inproc_cpu = [], []
     for _ in range(max(1, repeats)):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), CLOCK()
         r = simulate_event(timing, stream)
         inproc.append(time.perf_counter() - t0)
+        inproc_cpu.append(CLOCK() - c0)
     root = Path(__file__).resolve().parents[2]
-    cli = []
+    cli, cli_cpu = [], []
     if width == 512:
         cmd = [sys.executable, "-m", "dse", "simulate", str(root / "models" / "akashi92.yaml"),
                "--fidelity", "event", "--json"]
         for _ in range(max(1, repeats)):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), _children_cpu()
             subprocess.run(cmd, check=True, capture_output=True, cwd=root)
             cli.append(time.perf_counter() - t0)
+            cli_cpu.append(_children_cpu() - c0)
     return {"width": width, "events": r.events, "simulate_event_s": _median(inproc),
-            "cli_s": _median(cli) if cli else None, "runs": len(inproc)}
+            "simulate_event_cpu_s": _median(inproc_cpu),
+            "cli_s": _median(cli) if cli else None,
+            "cli_cpu_s": _median(cli_cpu) if cli else None, "runs": len(inproc)}
+
+
+def _children_cpu() -> float:
+    import resource
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
 
 
 def main(argv: list | None = None) -> None:
@@ -271,7 +285,7 @@ def main(argv: list | None = None) -> None:
     import simpy
     print(f"dse.sim vs simpy {simpy.__version__}; {platform.python_implementation()} "
           f"{platform.python_version()}; medians of {args.repeats} alternating runs "
-          f"(seconds of the model run; ratio = simpy / dse.sim)")
+          f"(CPU seconds of the model run; ratio = simpy / dse.sim)")
     rows = []
     if "tandem" in parts:
         rows.append(bench_tandem(args.repeats, args.jobs, args.stages))
@@ -285,9 +299,12 @@ def main(argv: list | None = None) -> None:
             print(f"{r['model']:<58}{r['simpy_s']:>9.3f}{r['dse_sim_s']:>10.3f}{r['ratio']:>6.2f}x")
     if "frame" in parts:
         f = bench_frame(args.repeats, args.frame_width)
-        cli = f" ; whole CLI command {f['cli_s']:.2f} s" if f["cli_s"] is not None else ""
-        print(f"event tier, standard view {f['width']}x{f['width']} on dse.sim: "
-              f"{f['events']} events, simulate_event {f['simulate_event_s']:.2f} s{cli}")
+        print(f"event tier, standard view {f['width']}x{f['width']} on dse.sim, {f['events']} "
+              f"events: simulate_event {f['simulate_event_s']:.2f} s wall, "
+              f"{f['simulate_event_cpu_s']:.2f} s CPU")
+        if f["cli_s"] is not None:
+            print(f"  python -m dse simulate models/akashi92.yaml --fidelity event --json: "
+                  f"{f['cli_s']:.2f} s wall, {f['cli_cpu_s']:.2f} s CPU (imports included)")
 
 
 if __name__ == "__main__":
