@@ -49,9 +49,9 @@ OUTSIDE_SUBSET = {
 BENCH = {
     "bank_renege": ({"NEW_CUSTOMERS": 20000}, 1),
     "carwash": ({"SIM_TIME": 100000}, 1),
-    "latency": ({"SIM_DURATION": 1000000}, 1),
+    "latency": ({"SIM_DURATION": 300000}, 1),
     "movie_renege": ({}, 300),
-    "process_communication": ({"SIM_TIME": 200000}, 1),
+    "process_communication": ({"SIM_TIME": 100000}, 1),
 }
 
 

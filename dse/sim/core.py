@@ -230,10 +230,10 @@ class Event:
             self.resource.release(self)
 
     def __and__(self, other: "Event") -> "Condition":
-        return Condition(self.env, Condition.all_events, [self, other])
+        return Condition(self.env, Condition.all_events, (self, other))
 
     def __or__(self, other: "Event") -> "Condition":
-        return Condition(self.env, Condition.any_events, [self, other])
+        return Condition(self.env, Condition.any_events, (self, other))
 
 
 class _Event(Event):
@@ -511,7 +511,7 @@ class Condition(Event):
         self._value = PENDING
         self._kind = K_COND
         self._evaluate = evaluate
-        self._events = events = tuple(events)
+        self._events = events = events if events.__class__ is tuple else tuple(events)
         self._count = 0
         # Events that must be processed for success (None: ask evaluate).
         self._need = (len(events) if evaluate is Condition.all_events else
