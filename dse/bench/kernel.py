@@ -181,8 +181,7 @@ def bench_examples(repeats: int, sdist_dir: str | None = None) -> list:
         def once(kernel, code=code, scale=scale, times=times):
             printed: list = []
             t0 = CLOCK()
-            for _ in range(times):
-                se.run_example(code, kernel, scale, printed)
+            se.run_example(code, kernel, scale, printed, times)
             dt = CLOCK() - t0
             return dt, (len(printed), hash(repr(printed)))
 

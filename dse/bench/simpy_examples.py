@@ -126,11 +126,13 @@ def _tick_for(scale: int):
     return _tick
 
 
-def run_example(code: Any, kernel: str, scale: int, printed: list | None = None) -> str:
-    """Execute compiled example *code* with ``import simpy`` giving *kernel*
-    (``"simpy"`` or ``"dse.sim"``); return its printed output.  With a list
-    *printed*, ``print`` is replaced by appending its arguments there (for
-    the benchmark: formatting the same text costs both kernels the same, and
+def run_example(code: Any, kernel: str, scale: int, printed: list | None = None,
+                times: int = 1) -> str:
+    """Execute compiled example *code* (*times* times, each with fresh
+    globals) with ``import simpy`` giving *kernel* (``"simpy"`` or
+    ``"dse.sim"``); return its printed output.  With a list *printed*,
+    ``print`` is replaced by appending its arguments there (for the
+    benchmark: formatting the same text costs both kernels the same, and
     writing it out would only dilute the comparison); then "" is returned."""
     from dse.sim import simpy_compat
 
@@ -139,13 +141,14 @@ def run_example(code: Any, kernel: str, scale: int, printed: list | None = None)
     try:
         if kernel == "simpy":
             import simpy  # noqa: F401  (the real one, for the example's import)
-        glb = {"__name__": "__main__", "_tick": _tick_for(scale)}
-        if printed is not None:
-            glb["print"] = lambda *args, **kw: printed.append(args)
-            exec(code, glb)
-        else:
-            with contextlib.redirect_stdout(out):
+        for _ in range(times):
+            glb = {"__name__": "__main__", "_tick": _tick_for(scale)}
+            if printed is not None:
+                glb["print"] = lambda *args, **kw: printed.append(args)
                 exec(code, glb)
+            else:
+                with contextlib.redirect_stdout(out):
+                    exec(code, glb)
     finally:
         if old is not None:
             simpy_compat.uninstall(old)
