@@ -503,7 +503,7 @@ class Condition(Event):
     condition stays a single waiter (resumed inline, fast path and all).
     """
 
-    __slots__ = ("_evaluate", "_events", "_count", "_need")
+    __slots__ = ("_evaluate", "_events", "_count", "_need", "_nested")
 
     def __init__(self, env: "Environment", evaluate, events: Iterable[Event]) -> None:
         self.env = env
@@ -516,12 +516,15 @@ class Condition(Event):
         # Events that must be processed for success (None: ask evaluate).
         self._need = (len(events) if evaluate is Condition.all_events else
                       1 if evaluate is Condition.any_events else None)
+        self._nested = False
         if not events:
             self.succeed(ConditionValue())
             return
         for ev in events:
             if ev.env is not env:
                 raise ValueError("it is not allowed to mix events from different environments")
+            if ev._kind == K_COND and isinstance(ev, Condition):
+                self._nested = True
         for ev in events:
             cbs = ev._cbs
             if cbs is None:
@@ -543,10 +546,25 @@ class Condition(Event):
 
     def _build_value(self, event: Event) -> None:
         """SimPy's first callback of a condition (run from the kind)."""
-        self._remove_check_callbacks()
-        if event._ok:
-            self._value = value = ConditionValue()
-            self._populate_value(value)
+        if self._nested:
+            self._remove_check_callbacks()
+            if event._ok:
+                self._value = value = ConditionValue()
+                self._populate_value(value)
+            return
+        # No nested condition: both loops in one.
+        value = ConditionValue() if event._ok else None
+        for ev in self._events:
+            cbs = ev._cbs
+            if cbs is None:
+                if value is not None:
+                    value.events.append(ev)
+            elif cbs is self:
+                ev._cbs = _NOCB
+            elif cbs.__class__ is list and self in cbs:
+                cbs.remove(self)
+        if value is not None:
+            self._value = value
 
     def _remove_check_callbacks(self) -> None:
         # Break the reference cycle with events that are still pending.
