@@ -12,8 +12,9 @@ the speed-ups and why each keeps SimPy's order:
   that the process yields and that is certainly the next one at once (the
   fast path, see :meth:`Environment._loop`);
 * one waiting process is kept in the event itself instead of in a callback
-  list; the trigger of a store/resource request (SimPy's first callback) is
-  run by the loop from the event's kind;
+  list; the trigger of a store/resource request and the value builder of a
+  condition (SimPy's first callbacks) are run by the loop from the event's
+  kind;
 * every event the kernel makes is an instance of one class, ``_Event``:
   CPython 3.11 specialises attribute access per type, so an event loop that
   sees five event classes runs its attribute accesses unspecialised, about
@@ -45,14 +46,17 @@ Infinity = float("inf")
 
 # ``Event._cbs`` holds the callbacks compactly: _NOCB (none yet), a Process
 # (the single waiter, by far the common case: no list to build, append to or
-# iterate), a list of callables, or None once processed.
+# iterate), another single callable (a Condition waiting on the event, a
+# carrier's function), a list of callables, or None once processed.
 _NOCB: Any = ()
 
 # Event kinds (``Event._kind``).  Odd kinds >= 3 are put-like requests: when
 # processed, ``resource._trigger_get()`` is due if ``resource.get_queue`` is
 # non-empty; even kinds >= 4 are get-like: ``resource._trigger_put()`` if
 # ``resource.put_queue`` is non-empty.  SimPy keeps that trigger as the
-# request's first callback; running it first is the same order.
+# request's first callback; running it first is the same order.  K_COND: a
+# Condition, whose value is built first when it is processed (SimPy's
+# ``_build_value``, its first callback).
 K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE, K_COND = range(8)
 _KIND_NAMES = ("Event", "Timeout", "Initialize", "StorePut", "StoreGet",
                "Request", "Release", "Condition")
