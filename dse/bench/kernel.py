@@ -1,6 +1,6 @@
-"""Benchmark: dse.sim against SimPy on the same tandem-pipeline model.
+"""Benchmark: dse.sim against SimPy on the same models.
 
-The model: a source process puts *n_jobs* jobs into the first of *stages*
+The tandem model: a source process puts *n_jobs* jobs into the first of *stages*
 bounded stores (capacity 2); each store is served by one process that gets a
 job, waits a service time (3, 5, 4, 7, 2 units, cycled) and puts the job into
 the next store (the last one unbounded).  It is written once against the API
@@ -16,9 +16,17 @@ path handled it.  The two counts must be equal (the kernels process the same
 events in the same order); ``compare_kernels`` checks that, and that both
 runs end at the same time with the same sink order.
 
-Wall time is ``time.perf_counter()`` around ``env.run()``, best of *repeats*
-(the kernels take turns, so that a shared machine's load hits both alike).
-Run ``python -m dse.bench.kernel`` for a table.
+``compare_kernels`` times ``env.run()`` with :data:`CLOCK` (the process's
+CPU time), best of *repeats* (the kernels take turns, so that a shared
+machine's load hits both alike).
+
+``python -m dse.bench.kernel`` prints a table: the tandem pipeline, SimPy's
+own examples (integer versions, ``dse.bench.simpy_examples``) and the
+machine model, each on both kernels back to back, medians of several
+alternating runs, each checked for identical results on both kernels; and
+the event tier's 512 x 512 standard-view frame on dse.sim (in-process, and
+the whole ``python -m dse simulate`` command).  docs/event-kernel.md,
+"Measured speed", has the figures.
 """
 
 from __future__ import annotations
