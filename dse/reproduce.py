@@ -32,20 +32,15 @@ from .config.load import load_machine, load_scene
 from .config.machine import MachineConfig
 from .errors import InputError
 from .machine.timing import machine_timing, vcp_depth
+from .paper import CYCLES_NS, FINE_CYCLES_NS, PAPER_FRAME_S, PAPER_PIXELS, SIZES_N  # noqa: F401
 from .sweep.identity import canonical_json, sha256_hex
 from .sweep.metrics import flatten_metrics
 from .tiers.analytic import analytic_exact
 
 __all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
-           "CYCLES_NS", "SIZES_N", "FINE_CYCLES_NS", "PAPER_FRAME_S", "PAPER_PIXELS",
+           "STEPS", "CYCLES_NS", "SIZES_N", "FINE_CYCLES_NS", "PAPER_FRAME_S", "PAPER_PIXELS",
            "SCENES_DIR"]
 
-CYCLES_NS = (25, 50, 100, 150, 190)
-SIZES_N = (64, 128, 256, 512)
-#: The figures' memory cycles: every 5 ns from 25 to 190.
-FINE_CYCLES_NS = tuple(range(25, 191, 5))
-PAPER_FRAME_S = 25e-3
-PAPER_PIXELS = 250_000     # the paper's 1/4 Mpixel, read as 250,000
 #: The committed scenes (their files with a size known without reading a volume).
 SCENES_DIR = Path(__file__).resolve().parents[1] / "models" / "scenes"
 
@@ -237,6 +232,15 @@ def _study(say) -> dict:
     return {"status": "done", "data": data, "markdown": md, "figures": figs}
 
 
+#: Further computations of the reproduction, run after the built-in ones, in
+#: order: ``(key, step)`` with ``step(base, variant, say) -> data``, where
+#: ``base`` is the machine, ``variant(**{"section__key": value})`` a variant
+#: of it and ``say`` the progress callback.  ``data`` lands in the result under
+#: ``key`` (in results.json too, unless the key starts with ``_``); a section in
+#: :data:`dse.report.reproduction.SECTIONS` reports it.
+STEPS: list[tuple[str, Callable]] = []
+
+
 def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | None = None,
                          study: bool = True) -> dict:
     """All figures of the reproduction (see the module docstring for the tiers).
@@ -257,8 +261,9 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
     windows = _trace(variant, say)
     st = _study(say) if study else {"status": "absent", "why": "not asked for"}
     frames = _frames(variant, say) if study else {"status": "absent", "why": "not asked for"}
+    extra = {key: step(base, variant, say) for key, step in STEPS}
     say(f"done in {time.perf_counter() - t0:.1f} s")
-    return {"tool_version": __version__, "machine": data, "full_screen": full,
+    return {**extra, "tool_version": __version__, "machine": data, "full_screen": full,
             "culled_standard_view": culled, "sweep": table, "event_checks": checks,
             "fine_grid": fine, "scenes": scenes, "scenes_skipped": skipped,
             "interpolation": interp,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Optional
 
+from ..paper import PAPER_FRAME_S, PAPER_PIXELS
 from .charts import bench_figure, cost_figure
 from .cost import COST_MEASURES, machine_cost, point_cost
 from .doc import Document
@@ -22,7 +23,7 @@ from .sensitivity import sensitivities
 from .study_figures import frames_figure, study_figures
 from .text import fmt_time
 
-__all__ = ["reproduction_document", "MAP_CYCLES_NS"]
+__all__ = ["reproduction_document", "MAP_CYCLES_NS", "SECTIONS"]
 
 #: Memory cycles of the maps (every 15 ns, like sweeps/n-by-cycle.yaml).
 MAP_CYCLES_NS = tuple(range(25, 191, 15))
@@ -72,7 +73,6 @@ def _headline(doc: Document, r: dict, fmt: str) -> None:
     ce = r["culled_standard_view"]["event"]
     cycle_s = m["memory"]["cycle_ns"] * 1e-9
     pixels = m["screen"]["width"] * m["screen"]["height"]
-    from ..reproduce import PAPER_FRAME_S, PAPER_PIXELS
     doc.h2("The headline")
     doc.p(f"The paper: {m['screen']['width']} x {m['screen']['height']} = 1/4 Mpixel, one pixel "
           f"per {m['memory']['cycle_ns']:g} ns memory cycle, so 25 ms per frame.")
@@ -231,13 +231,14 @@ def _study_figure(f, k: int):
 
 
 def _sweep(doc: Document, r: dict, fmt: str) -> None:
-    from ..reproduce import CYCLES_NS, SIZES_N
     doc.h2("Frame time over memory cycle and n (standard view, culling on)")
     by = {(p["n"], p["cycle_ns"]): p["vector"] for p in r["sweep"]}
-    doc.table(["n"] + [f"{c} ns" for c in CYCLES_NS],
+    sizes_n = sorted({n for n, _ in by})        # the table's axes, as computed
+    cycles_ns = sorted({c for _, c in by})
+    doc.table(["n"] + [f"{c} ns" for c in cycles_ns],
               [[str(n)] + [f"{by[(n, c)]['frame_time_s'] * 1e3:.3f} ms "
-                           f"({by[(n, c)]['bottleneck']})" for c in CYCLES_NS]
-               for n in SIZES_N])
+                           f"({by[(n, c)]['bottleneck']})" for c in cycles_ns]
+               for n in sizes_n])
     worst = max(p["rel_diff"] for p in r["sweep"])
     checks = r.get("event_checks") or []
     agree = all(c["equal"] for c in checks)
@@ -260,7 +261,7 @@ def _sweep(doc: Document, r: dict, fmt: str) -> None:
     steps = {b - a for a, b in zip(cycles, cycles[1:])}
     every = (f"every {steps.pop():g} ns" if len(steps) == 1 else
              f"at {len(cycles)} memory cycles")
-    doc.figure(cycle_lines_figure(fine, SIZES_N, "sweep-lines",
+    doc.figure(cycle_lines_figure(fine, sizes_n, "sweep-lines",
                                   f"Frame time against memory cycle for each n, {every} "
                                   f"({', '.join(tiers)} tier: exact here). "
                                   + _pace_sentence(fine), fmt))
@@ -399,10 +400,23 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
           f"{r.get('model_source', 'the built-in defaults')}: {m['volume']['n']}^3 voxels, "
           f"a {m['screen']['width']} x {m['screen']['height']} screen and a "
           f"{m['memory']['cycle_ns']:g} ns memory cycle, unless a section says otherwise.")
-    _headline(doc, r, fmt)
-    _culling(doc, r, fmt)
-    _interpolation(doc, r, fmt)
-    _sweep(doc, r, fmt)
-    _bench(doc, bench or [], bench_files or [], fmt)
-    _claims(doc, r)
+    r = dict(r, _bench=bench or [], _bench_files=bench_files or [])
+    for section in SECTIONS:
+        section(doc, r, fmt)
     return doc
+
+
+def _bench_section(doc: Document, r: dict, fmt: str) -> None:
+    _bench(doc, r["_bench"], r["_bench_files"], fmt)
+
+
+def _claims_section(doc: Document, r: dict, fmt: str) -> None:
+    _claims(doc, r)
+
+
+#: The report's sections, in order.  Each is ``section(doc, r, fmt)``: it adds
+#: its blocks to ``doc`` from the result dict ``r`` of
+#: :func:`dse.reproduce.compute_reproduction` only.  To add a section, write
+#: such a function and insert it here; compute its data with a step in
+#: :data:`dse.reproduce.STEPS` (the result's key is the step's key).
+SECTIONS = [_headline, _culling, _interpolation, _sweep, _bench_section, _claims_section]

@@ -1,0 +1,20 @@
+"""The paper's published figures and the reproduction's grid (plain constants).
+
+The lowest layer of the reproduction: :mod:`dse.reproduce` (the computation)
+and :mod:`dse.report.reproduction` (the report) both read these, so neither
+needs the other's module.  Akashi et al. give 1/4 Mpixel at one pixel per
+100 ns memory cycle, 25 ms per frame.
+"""
+
+from __future__ import annotations
+
+__all__ = ["CYCLES_NS", "SIZES_N", "FINE_CYCLES_NS", "PAPER_FRAME_S", "PAPER_PIXELS"]
+
+#: The n x memory-cycle table's memory cycles (ns) and volume sizes.
+CYCLES_NS = (25, 50, 100, 150, 190)
+SIZES_N = (64, 128, 256, 512)
+#: The figures' memory cycles: every 5 ns from 25 to 190.
+FINE_CYCLES_NS = tuple(range(25, 191, 5))
+#: The paper's frame time (s) and its pixel count (1/4 Mpixel, read as 250,000).
+PAPER_FRAME_S = 25e-3
+PAPER_PIXELS = 250_000

@@ -1,0 +1,65 @@
+"""The reproduction's layers: the report reads the result dict, never the computation."""
+
+import ast
+import json
+from pathlib import Path
+
+import dse.report.reproduction as report
+import dse.reproduce as rep
+
+ROOT = Path(__file__).resolve().parents[1] / "dse"
+
+
+def _imports(path: Path) -> set[str]:
+    """Every module a file imports, resolved to dotted names below ``dse``."""
+    pkg = ".".join(path.relative_to(ROOT.parent).with_suffix("").parts[:-1])
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = pkg.split(".")[:len(pkg.split(".")) - (node.level - 1)] if node.level else []
+            mod = ".".join(base + ([node.module] if node.module else []))
+            out.add(mod)
+            out.update(f"{mod}.{a.name}" for a in node.names)
+    return out
+
+
+def test_no_report_module_imports_the_reproduce_computation():
+    for path in sorted((ROOT / "report").glob("*.py")):
+        assert "dse.reproduce" not in _imports(path), path.name
+
+
+def test_the_paper_constants_live_below_both():
+    assert "dse.paper" in _imports(ROOT / "report" / "reproduction.py")
+    assert "dse.paper" in _imports(ROOT / "reproduce.py")
+    assert rep.PAPER_FRAME_S == 25e-3 and rep.CYCLES_NS[2] == 100
+
+
+def test_a_step_and_a_section_added_through_the_hooks_reach_the_report(monkeypatch):
+    from dse.config.load import load_machine
+    from dse.report.markdown import to_markdown
+    seen = {}
+
+    def step(base, variant, say):
+        seen["n"] = variant(volume__n=64).volume.n
+        return {"answer": base.volume.n}
+
+    def section(doc, r, fmt):
+        doc.h2("Hooked section")
+        doc.p(f"answer {r['hooked']['answer']}")
+
+    monkeypatch.setattr(rep, "STEPS", [("hooked", step)])
+    # the built-in parts are tested elsewhere (tests/test_report_reproduce.py): skip them
+    monkeypatch.setattr(rep, "_both", lambda cfg: {})
+    monkeypatch.setattr(rep, "_grid", lambda variant, say: ([], [], [], []))
+    monkeypatch.setattr(rep, "_scenes", lambda variant, say: ([], []))
+    monkeypatch.setattr(rep, "_interpolation", lambda variant, say: [])
+    monkeypatch.setattr(rep, "_trace", lambda variant, say: None)
+    monkeypatch.setattr(report, "SECTIONS", [section])
+    r = rep.compute_reproduction(load_machine(None), study=False)
+    assert seen["n"] == 64 and r["hooked"] == {"answer": 512}
+    assert json.loads(json.dumps({k: v for k, v in r.items() if not k.startswith("_")}))[
+        "hooked"] == {"answer": 512}
+    md = to_markdown(report.reproduction_document(r))
+    assert "## Hooked section" in md and "answer 512" in md
