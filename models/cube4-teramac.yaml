@@ -1,10 +1,11 @@
 # Peer: the Cube-4 prototype on HP's Teramac custom computing machine (Kanus, Meissner,
 # Strasser, Pfister, Kaufman et al., 1996-97), modelled in this framework.
-# Published (peers.md): 128^3 volume at a 0.96 MHz clock, 0.65 s per frame (about 3.36 voxels
+# Published (Kanus et al., "Implementations of Cube-4 on the Teramac Custom
+# Computing Machine", Computers & Graphics 21(2), 1997, pp. 199-208; abstract p. 199): 128^3 volume at a 0.96 MHz clock, 0.65 s per frame (about 3.36 voxels
 # per clock, derived).
 # Modelled as: Cube-4's slice-parallel beam order (rdp.dispatch: beams) from a skewed memory
 # of p modules, one per pipeline: each 128-voxel beam takes ceil(128 / p) clocks, and the
-# frame is 128^2 beams. The pipeline count is not in peers.md; assumption: p = 4 (the
+# frame is 128^2 beams. The pipeline count is not in that abstract; assumption: p = 4 (the
 # derived 3.36 voxels per clock is just under 4). Every other unit keeps up (one clock per
 # beam). Nothing is fitted: the difference from the published 0.65 s is the model's error
 # (docs/variants.md). Use it with models/scenes/parallel-128.yaml.
@@ -13,11 +14,11 @@ name: cube4-teramac
 description: Cube-4 on Teramac - 128^3, 0.96 MHz, 4 pipelines, skewed memory, beam order
 
 volume:
-  n: 128                 # voxels per edge (peers.md: 128^3, seen)
+  n: 128                 # voxels per edge (Kanus et al. 1997: 128^3, seen)
   voxel_bytes: 1         # bytes per voxel (assumption: 8-bit data sets)
 memory:
-  cycle_ns: 1041.667     # ns; one voxel per module per clock at 0.96 MHz (peers.md, seen)
-  organisation: skewed   # Cube's skewed memory: (x + y + z) mod p (peers.md, seen)
+  cycle_ns: 1041.667     # ns; one voxel per module per clock at 0.96 MHz (Kanus et al. 1997, seen)
+  organisation: skewed   # Cube's skewed memory: (x + y + z) mod p (Kanus et al. 1997, seen)
   copies: 1              # the volume is stored once
 vmu:
   nodes: 4               # memory modules = rendering pipelines (assumption: 4)

@@ -1,8 +1,9 @@
 # Technology: the paper's machine on late-1980s DRAM in random access (150-260 ns cycle,
-# /work/shared/reference/peers.md "Memory technology of the era"): 190 ns per memory cycle.
+# typical 1 Mbit DRAM data-sheet figures of the late 1980s: 80-150 ns access,
+# 150-260 ns random cycle; an assumption, no single part cited): 190 ns per memory cycle.
 schema_version: 1
 name: tech-dram190
 description: akashi92 on late-1980s random-access DRAM (190 ns cycle)
 
 memory:
-  cycle_ns: 190          # ns; late-1980s 1 Mbit DRAM random cycle 150-260 ns (peers.md)
+  cycle_ns: 190          # ns; late-1980s 1 Mbit DRAM random cycle 150-260 ns (assumption, see above)

@@ -6,4 +6,4 @@ name: tech-sram10
 description: akashi92 on 10 ns SRAM (the other units as in the base model)
 
 memory:
-  cycle_ns: 10           # ns; fast SRAM (peers.md: SRAM of the era 12-35 ns; about 10 ns later)
+  cycle_ns: 10           # ns; fast SRAM (assumption: SRAM of the era 12-35 ns; about 10 ns later)

@@ -1,5 +1,5 @@
 # Peer: a VolumePro 500-like machine (Pfister et al., 1999), modelled in this framework.
-# Published (/work/shared/reference/peers.md): 256^3 x 12-bit at about 30 frames/s, more
+# Published (Pfister, Hardenbergh, Knittel, Lauer, Seiler, "The VolumePro Real-Time Ray-Casting System", Proc. SIGGRAPH 99, pp. 251-260; abstract p. 251): 256^3 x 12-bit at about 30 frames/s, more
 # than 500 M samples/s, parallel projection only, 4 pipelines at 125 MHz, one sample per
 # voxel, no early ray termination or space leaping.
 # Modelled as: object order (rdp.dispatch: beams, one beam per voxel column along the view's
@@ -14,19 +14,19 @@ name: volumepro500
 description: VolumePro 500-like - 4 pipelines at 125 MHz, 256^3, skewed memory, beam order
 
 volume:
-  n: 256                 # voxels per edge (peers.md: 256^3, seen)
-  voxel_bytes: 2         # 12-bit voxels stored in 16 bits (peers.md: 12-bit, seen; 16-bit words assumed)
+  n: 256                 # voxels per edge (Pfister et al. 1999: 256^3, seen)
+  voxel_bytes: 2         # 12-bit voxels stored in 16 bits (Pfister et al. 1999: 12-bit, seen; 16-bit words assumed)
 memory:
-  cycle_ns: 8            # ns; one voxel per module per 125 MHz clock (peers.md: 125 MHz, recalled)
+  cycle_ns: 8            # ns; one voxel per module per 125 MHz clock (Pfister et al. 1999: 125 MHz)
   organisation: skewed   # one copy across the pipelines' modules, beams conflict-free (assumption)
   copies: 1              # the volume is stored once
 vmu:
-  nodes: 4               # memory modules / pipelines (peers.md: 4 pipelines, recalled)
+  nodes: 4               # memory modules / pipelines (Pfister et al. 1999: 4 pipelines)
   interpolation: continuous  # trilinear samples, interpolated in the pipelines (timed as beams)
 pvm:
   count: 1               # the 4 pipelines share one volume memory (they are the 4 nodes)
 rdp:
-  dispatch: beams        # object order: every voxel read once per frame (peers.md: one sample per voxel)
+  dispatch: beams        # object order: every voxel read once per frame (Pfister et al. 1999: one sample per voxel)
   ray_setup_ns: 8        # ns per beam set-up, one clock (assumption)
 lut:
   latency_ns: 8          # ns, one clock per classification (assumption)

@@ -10,7 +10,7 @@ model: ../models/akashi92.yaml
 scenes: [standard]
 design: grid
 axes:
-  memory.cycle_ns: [2, 10, 25, 50, 100, 150, 190]   # modern on-chip, SRAM ... 1980s DRAM (peers.md)
+  memory.cycle_ns: [2, 10, 25, 50, 100, 150, 190]   # modern on-chip, SRAM ... 1980s DRAM (typical data-sheet ranges; assumption)
   pvm.count: [1, 2, 4]
   rdp.count: [1, 2, 4]
 constraints:

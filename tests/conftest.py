@@ -11,7 +11,8 @@ ROOT = Path(__file__).resolve().parents[1]
 MODELS = ROOT / "models"
 SCENES = MODELS / "scenes"
 GOLDEN = Path(__file__).resolve().parent / "golden"
-SHARED = ROOT.parent / "shared"
+#: Test data kept in the repository (a clone needs nothing beside it).
+DATA = Path(__file__).resolve().parent / "data"
 
 
 def pytest_addoption(parser):

@@ -38,8 +38,11 @@ def chromium_path() -> str:
     path = shutil.which("chromium") or ("/usr/bin/chromium" if os.path.exists(
         "/usr/bin/chromium") else None)
     if path is None:
-        pytest.fail("Chromium is not installed (apt-get install chromium); the browser test "
-                    "of the HTML report needs it")
+        pytest.fail("Chromium is not installed, and the browser test of the HTML report "
+                    "needs it. Install it with `sudo apt-get install chromium` (Debian, "
+                    "Ubuntu: `chromium-browser`), `brew install --cask chromium` (macOS) or "
+                    "`sudo dnf install chromium` (Fedora), so that `chromium` is on PATH; "
+                    "`.ci/run` installs it on Debian")
     return path
 
 

@@ -11,7 +11,7 @@ from dse.config import MachineConfig, load_machine, load_scene, parse_overrides
 from dse.config.yamlsafe import parse_yaml
 from dse.errors import InputError
 
-from conftest import MODELS, SCENES, SHARED
+from conftest import MODELS, SCENES, DATA
 
 
 def test_paper_model_has_the_papers_values():
@@ -132,7 +132,7 @@ def test_schema_version_from_the_future_is_refused():
 def test_scene_files_load(tmp_path):
     for f in SCENES.glob("*.yaml"):
         load_scene(f)
-    load_scene(SHARED / "vectors" / "vector1.yaml")
+    load_scene(DATA / "vectors" / "vector1.yaml")
 
 
 @pytest.mark.parametrize("camera, key, rule", [

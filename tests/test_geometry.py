@@ -13,7 +13,7 @@ from dse.config import load_scene
 from dse.geometry import (Camera, count_dispatched, dispatch_mask, meets_box, pixel_rays,
                           principal_axis, setup_rays)
 
-from conftest import SCENES, SHARED
+from conftest import SCENES, DATA
 
 
 def _meets_exact(o, d, dims) -> bool:
@@ -35,7 +35,7 @@ def _meets_exact(o, d, dims) -> bool:
 
 
 def test_vector1_ray_count_matches_the_shared_test_vector():
-    vec = SHARED / "vectors"
+    vec = DATA / "vectors"
     expected = json.loads((vec / "vector1-expected.json").read_text())
     scene = load_scene(vec / "vector1.yaml")
     cam = Camera.look(scene.camera.eye, scene.camera.look_at, scene.camera.up,

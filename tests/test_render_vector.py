@@ -1,4 +1,4 @@
-"""The machine emulator against the shared test vector (an independent implementation)."""
+"""The machine emulator against the test vector of an independent implementation."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from dse.io.images import read_image
 from dse.io.volume import read_scene_volume
 from dse.render.emulator import render_machine
 
-VECTORS = Path(__file__).resolve().parents[2] / "shared" / "vectors"
+VECTORS = Path(__file__).resolve().parent / "data" / "vectors"
 
 
 def _expected():

@@ -235,5 +235,5 @@ def test_timing_never_reads_voxels(tmp_path, monkeypatch):
 
 def test_vector1_header_dims_are_read_without_voxels():
     from dse.io.volume_header import volume_dims_from_header
-    from conftest import SHARED
-    assert volume_dims_from_header(SHARED / "vectors" / "vector1.vti", "x") == (32, 32, 32)
+    from conftest import DATA
+    assert volume_dims_from_header(DATA / "vectors" / "vector1.vti", "x") == (32, 32, 32)

@@ -1,7 +1,7 @@
 """VTK renderings of a scene: the GPU ray caster (to validate the reference) and the
 fixed-point CPU ray caster (the speed benchmark's opponent).
 
-Settings follow ``shared/reference/vtk-matching.md``: unit voxel spacing with the
+Settings that make VTK comparable (found by trying VTK 9 and pyvista): unit voxel spacing with the
 first voxel at the origin, colour and opacity functions set on the volume property
 directly (linear RGB, opacity unit distance 1, trilinear or nearest, no shading),
 composite blending, a fixed sample distance, one ray per pixel, no jittering, the

@@ -1,7 +1,7 @@
 # A published machine's unknown per-unit time from some of its published figures, and
 # predictions of the others beside them: the pipeline-scaling series of Ogata, Pfister et
 # al. (2000), 30 frames/s for 256^3 / 512^3 / 1024^3 volumes with 4 / 32 / 256 pipelines
-# (../shared/reference/peers.md; "seen").
+# (as cited in docs/variants.md, source [ogata]; "seen").
 #
 # How the current model expresses it (no new keys needed): a VolumePro-style pipeline takes
 # one sample per clock, so p pipelines sample a ray of n voxels in n/p clocks. In this
