@@ -32,6 +32,7 @@ from .config.load import load_machine, load_scene
 from .config.machine import MachineConfig
 from .errors import InputError
 from .machine.timing import machine_timing, vcp_depth
+from .resources import models_dir
 from .paper import CYCLES_NS, FINE_CYCLES_NS, PAPER_FRAME_S, PAPER_PIXELS, SIZES_N  # noqa: F401
 from .sweep.identity import canonical_json, sha256_hex
 from .sweep.metrics import flatten_metrics
@@ -42,7 +43,7 @@ __all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
            "SCENES_DIR"]
 
 #: The committed scenes (their files with a size known without reading a volume).
-SCENES_DIR = Path(__file__).resolve().parents[1] / "models" / "scenes"
+SCENES_DIR = models_dir() / "scenes"
 
 
 def _both(cfg: MachineConfig) -> dict:

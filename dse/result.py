@@ -92,6 +92,8 @@ class TimingResult:
             "rays_dispatched": self.rays_dispatched,
             "rays_culled": self.rays_total - self.rays_dispatched,
             "latency_s": self.latency_ps * PS,
+            # the same figure under a name that says what it is (latency_s is kept)
+            "empty_pipeline_latency_s": self.latency_ps * PS,
             "initiation_interval_s": self.initiation_interval_ps * PS,
             "bottleneck": self.bottleneck,
             "frame_bottleneck": self.frame_bottleneck,
@@ -105,6 +107,7 @@ class TimingResult:
             "wall_s": self.wall_s,
         }
         if self.ray_latency_mean_ps is not None:
+            # dispatch to stored pixel, averaged over the frame's rays, queueing included
             out["ray_latency_mean_s"] = self.ray_latency_mean_ps * PS
             out["ray_latency_max_s"] = self.ray_latency_max_ps * PS
         if self.fifo_mean_occupancy:

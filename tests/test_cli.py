@@ -96,3 +96,16 @@ def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
     data = json.loads((tmp_path / "results.json").read_text())
     assert data["full_screen"]["event"]["rays_dispatched"] == 262144
     assert data["full_screen"]["rel_diff"] < 1e-9
+    # the answer is printed at the end: the paper's 25 ms beside the model and why
+    tail = out.strip().splitlines()[-5:]
+    assert tail[0].startswith("paper:") and "25.000000 ms" in tail[0]
+    assert "26.215255 ms" in tail[1] and "262,144 x 100 ns = 26.214400 ms" in tail[2]
+    assert "4.86 %" in tail[2] and "with culling" in tail[3]
+    assert tail[4].startswith("report:") and str(tmp_path / "index.html") in tail[4]
+    # --json: one object with the same headline (the files are already written)
+    paths = sorted(tmp_path.rglob("*"))
+    monkeypatch.setattr(rep, "run_reproduce", lambda **kw: paths)
+    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--json")
+    j = json.loads(out)
+    assert code == 0 and j["headline"]["full_screen_frame_s"] == pytest.approx(0.026215255)
+    assert j["headline"]["paper_frame_s"] == 0.025 and j["report"].endswith("index.html")

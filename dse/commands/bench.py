@@ -7,8 +7,9 @@ from pathlib import Path
 
 #: The committed design points, in the project's sweeps/bench/ (found from this file, so
 #: the command works from any folder of a source checkout).
-_ROOT = Path(__file__).resolve().parents[2]
-SWEEPS = {False: _ROOT / "sweeps/bench/tiers.yaml", True: _ROOT / "sweeps/bench/quick.yaml"}
+from ..resources import sweeps_dir
+
+SWEEPS = {False: sweeps_dir() / "bench/tiers.yaml", True: sweeps_dir() / "bench/quick.yaml"}
 
 
 def register(sub) -> None:

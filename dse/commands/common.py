@@ -22,5 +22,6 @@ def load_model_and_scene(args):
     from ..config import load_machine, load_scene, parse_overrides
     cfg = load_machine(args.model, parse_overrides(args.overrides))
     scene = load_scene(args.scene) if args.scene else None
-    base = Path(args.scene).resolve().parent if args.scene else None
+    from ..resources import shipped_path
+    base = shipped_path(args.scene).resolve().parent if args.scene else None
     return cfg, scene, (args.scene or "(standard view)"), base

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -11,10 +12,12 @@ def register(sub) -> None:
                        description="Derive the paper's 25 ms/frame and its other claims with "
                                    "the model (event model for the headline, exact tiers for "
                                    "the grids) and write reproduce.md, index.html, figures/ "
-                                   "and results.json under --out. Deterministic: the same "
-                                   "model gives the same files.")
+                                   "and results.json under --out, then print the headline. "
+                                   "Deterministic: the same model gives the same files. "
+                                   "--out is relative to the current folder, in a checkout "
+                                   "or not.")
     p.add_argument("--out", default="reports/reproduce",
-                   help="output folder (default: reports/reproduce)")
+                   help="output folder (default: reports/reproduce under the current folder)")
     p.add_argument("--model", default=None,
                    help="machine model (default: the built-in defaults, which equal "
                         "models/akashi92.yaml)")
@@ -25,6 +28,9 @@ def register(sub) -> None:
     p.add_argument("--no-images", action="store_true",
                    help="leave out the rendered frames and the renderer's image study")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.add_argument("--json", action="store_true",
+                   help="print one JSON object (the headline, the files written) instead "
+                        "of text")
     p.set_defaults(func=run)
 
 
@@ -37,7 +43,18 @@ def run(args) -> int:
     paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress,
                           fmt=args.format, bench=Path(args.bench) if args.bench else None,
                           study=not args.no_images)
+    from ..report.reproduction import headline, headline_text
+    out = Path(args.out)
+    data = json.loads((out / "results.json").read_text())
+    page = out / "index.html"
+    if args.json:
+        print(json.dumps({"headline": headline(data), "report": str(page),
+                          "files": [str(p) for p in paths]}, sort_keys=True))
+        return 0
     for p in paths:
         if p.parent.name != "figures":
             print(p)
+    print()
+    print(headline_text(data))
+    print(f"report:         {page} (and {out / 'reproduce.md'})")
     return 0

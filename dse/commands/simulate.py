@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 
 from .common import add_model_args, load_model_and_scene
 
@@ -29,6 +30,20 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+#: An event-model run longer than this (wall seconds) gets a note on stderr that an
+#: exact cheaper tier exists (the vector tier is exact for every configuration).
+LONG_EVENT_RUN_S = 2.0
+
+
+def _cheaper_tier_note(result) -> str | None:
+    if result.fidelity != "event" or result.wall_s < LONG_EVENT_RUN_S:
+        return None
+    return (f"note: this event-model run took {result.wall_s:.1f} s. The vector tier is exact "
+            "for every configuration (docs/tiers.md) and gives the same frame time, "
+            "latency and bottleneck in milliseconds: --fidelity auto picks the cheapest "
+            "exact tier. Keep --fidelity event for the FIFO occupancies and event counts.")
+
+
 def run(args) -> int:
     from ..api import simulate
     from ..errors import InputError
@@ -43,6 +58,9 @@ def run(args) -> int:
         raise InputError("must be >= 0", source="--seed", value=args.seed)
     result = simulate(cfg, scene, fidelity=args.fidelity, source=source, base_dir=base,
                       allow=allow, seed=args.seed)
+    note = _cheaper_tier_note(result)
+    if note:
+        print(note, file=sys.stderr)
     if args.json:
         print(json.dumps(result.to_json(), sort_keys=True))
     else:

@@ -22,8 +22,12 @@ MAX_CONFIG_BYTES = 16 << 20
 
 
 def read_yaml_file(path: str | Path) -> Any:
-    """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError."""
-    p = Path(path)
+    """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError.
+
+    A missing ``models/...`` or ``sweeps/...`` path is read from the shipped copy
+    (:func:`dse.resources.shipped_path`)."""
+    from ..resources import shipped_path
+    p = shipped_path(path)
     src = str(path)
     if not p.exists():
         raise InputError("file not found", source=src)

@@ -23,7 +23,7 @@ from .sensitivity import sensitivities
 from .study_figures import frames_figure, study_figures
 from .text import fmt_time
 
-__all__ = ["reproduction_document", "MAP_CYCLES_NS", "SECTIONS"]
+__all__ = ["reproduction_document", "MAP_CYCLES_NS", "SECTIONS", "headline", "headline_text"]
 
 #: Memory cycles of the maps (every 15 ns, like sweeps/n-by-cycle.yaml).
 MAP_CYCLES_NS = tuple(range(25, 191, 15))
@@ -420,3 +420,38 @@ def _claims_section(doc: Document, r: dict, fmt: str) -> None:
 #: such a function and insert it here; compute its data with a step in
 #: :data:`dse.reproduce.STEPS` (the result's key is the step's key).
 SECTIONS = [_headline, _culling, _interpolation, _sweep, _bench_section, _claims_section]
+
+
+def headline(r: dict) -> dict:
+    """The answer in a few numbers, from results.json's data (``dse reproduce`` prints it)."""
+    m = r["machine"]
+    fe = r["full_screen"]["event"]
+    ce = r["culled_standard_view"]["event"]
+    pixels = m["screen"]["width"] * m["screen"]["height"]
+    cycle_s = m["memory"]["cycle_ns"] * 1e-9
+    return {"paper_frame_s": PAPER_FRAME_S, "paper_pixels": PAPER_PIXELS,
+            "pixels": pixels, "pixels_times_cycle_s": pixels * cycle_s,
+            "full_screen_frame_s": fe["frame_time_s"],
+            "empty_pipeline_latency_s": fe["latency_s"],
+            "full_screen_bottleneck": fe["bottleneck"],
+            "culled_frame_s": ce["frame_time_s"], "culled_rays_dispatched":
+                ce["rays_dispatched"], "rays_total": ce["rays_total"],
+            "culled_bottleneck": ce["bottleneck"],
+            "culling_speedup": fe["frame_time_s"] / ce["frame_time_s"]}
+
+
+def headline_text(r: dict) -> str:
+    """The headline as a few lines of text."""
+    h = headline(r)
+    return "\n".join([
+        f"paper:          {_ms(h['paper_frame_s'])} per frame (1/4 Mpixel read as "
+        f"{h['paper_pixels']:,} pixels x 100 ns)",
+        f"model:          {_ms(h['full_screen_frame_s'])} per full {h['pixels']:,}-pixel frame "
+        f"(event model, bottleneck {h['full_screen_bottleneck']})",
+        f"why they differ: {h['pixels']:,} x 100 ns = {_ms(h['pixels_times_cycle_s'])}, "
+        f"{(h['pixels'] / h['paper_pixels'] - 1) * 100:.2f} % above the paper's 250,000; plus "
+        f"{fmt_time(h['empty_pipeline_latency_s'])} for one ray through the empty pipeline",
+        f"standard view:  {_ms(h['culled_frame_s'])} with culling "
+        f"({h['culled_rays_dispatched']:,} of {h['rays_total']:,} rays dispatched, "
+        f"{h['culling_speedup']:.3f}x faster, bottleneck {h['culled_bottleneck']})",
+    ])

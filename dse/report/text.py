@@ -33,7 +33,11 @@ def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:
         + (f"  ({fps:.4g} frames/s)" if fps else ""),
         f"rays:                {r.rays_dispatched:,} dispatched of {r.rays_total:,} pixels "
         f"({r.rays_total - r.rays_dispatched:,} culled)",
-        f"latency per ray:     {fmt_time(j['latency_s'])}",
+        f"latency per ray:     {fmt_time(j['latency_s'])} through the empty pipeline "
+        "(one ray alone, RDP to SP)"
+        + (f"; mean under load {fmt_time(j['ray_latency_mean_s'])}, "
+           f"max {fmt_time(j['ray_latency_max_s'])} (queueing included)"
+           if j.get("ray_latency_mean_s") is not None else ""),
         f"initiation interval: {fmt_time(j['initiation_interval_s'])}",
         f"bottleneck:          {r.bottleneck}",
         "utilisation:         " + ", ".join(f"{k} {v:.1%}" for k, v in j["utilization"].items()),

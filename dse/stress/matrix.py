@@ -21,8 +21,10 @@ from ..errors import InputError
 
 __all__ = ["CATEGORIES", "run_category"]
 
+from ..resources import models_dir
+
 ROOT = Path(__file__).resolve().parents[2]
-MODEL = ROOT / "models" / "akashi92.yaml"
+MODEL = models_dir() / "akashi92.yaml"
 
 
 class _Tally:

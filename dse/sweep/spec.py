@@ -281,7 +281,8 @@ def _identity(cfg: SweepConfig, base_data: dict, scenes: tuple[SceneEntry, ...])
 
 def load_sweep(path: str | Path) -> SweepSpec:
     """Read and validate a sweep file (its points are checked by :func:`plan_points`)."""
-    p = Path(path)
+    from ..resources import shipped_path
+    p = shipped_path(path)
     return sweep_from_data(read_yaml_file(p), str(path), p)
 
 
