@@ -35,8 +35,9 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        # a sweep's interrupt says how many points are stored (dse.sweep.run)
+        print(str(exc) if str(exc) else "interrupted", file=sys.stderr)
         return 130
 
 

@@ -250,19 +250,30 @@ class _Tty(io.StringIO):
         return True
 
 
-def test_progress_shows_rate_and_eta_on_a_terminal_only():
+def test_progress_shows_rate_and_eta_on_a_terminal_and_plain_lines_in_a_log():
     now = [0.0]
     bar = Progress(200, stream=_Tty(), clock=lambda: now[0])
     now[0] = 2.0
     bar.update(50, failed=3)
     text = bar.stream.getvalue()
-    assert "50/200 points  25.0%" in text and "25/s" in text and "ETA 6.0s" in text
+    assert "50/200 points  25.0%" in text and "25.0/s" in text and "ETA 6.0s" in text
     assert "3 failed" in text and text.startswith("\r[######")
     plain = io.StringIO()
-    quiet = Progress(200, stream=plain, clock=lambda: now[0])
-    quiet.update(50)
-    quiet.close()
+    log = Progress(200, stream=plain, clock=lambda: now[0])
+    log.update(50)                  # started at 2 s, so 0 s in: too soon for a log line
     assert plain.getvalue() == ""
+    now[0] = 8.0
+    log.update(60)                  # 6 s in: 60 done at 10/s, 140 left, ETA 14 s
+    now[0] = 9.0
+    log.update(61)                  # 1 s after the last line: nothing
+    log.close()
+    lines = plain.getvalue().splitlines()
+    assert lines == ["progress: 60/200 points  30.0%  10.0/s  ETA 14.0s  (elapsed 6.0s)"]
+    assert "\r" not in plain.getvalue() and "\x1b" not in plain.getvalue()
+    slow = Progress(400, stream=_Tty(), clock=lambda: now[0])
+    now[0] += 10.0
+    slow.update(3)                  # 0.3 points/s is shown as such, not as 0/s
+    assert "0.3/s" in slow.stream.getvalue()
     off = Progress(200, stream=_Tty(), enabled=False)
     off.update(10)
     assert off.stream.getvalue() == ""

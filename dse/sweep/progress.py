@@ -1,4 +1,10 @@
-"""A one-line progress bar with rate and ETA, on stderr, only when stderr is a terminal."""
+"""Progress of long work on stderr: a redrawn bar on a terminal, plain lines in a log.
+
+On a terminal: one line redrawn in place (bar, done/total, rate, ETA).  When
+stderr is not a terminal (a log file, a pipe, CI): a plain line every
+``LOG_INTERVAL_S`` seconds with the same figures and no control characters,
+so long work is never silent.
+"""
 
 from __future__ import annotations
 
@@ -6,10 +12,21 @@ import sys
 import time
 from typing import Optional, TextIO
 
-__all__ = ["Progress", "format_duration"]
+__all__ = ["Progress", "format_duration", "format_rate", "LOG_INTERVAL_S"]
 
 _WIDTH = 24
 _INTERVAL_S = 0.1   # redraw at most ten times a second: drawing must not slow the sweep
+#: Seconds between plain progress lines when stderr is not a terminal.
+LOG_INTERVAL_S = 5.0
+
+
+def format_rate(per_s: float) -> str:
+    """``1,234/s``, ``12.3/s`` or ``0.31/s``: never ``0/s`` for a slow but moving rate."""
+    if per_s >= 100:
+        return f"{per_s:,.0f}/s"
+    if per_s >= 10:
+        return f"{per_s:.1f}/s"
+    return f"{per_s:.2g}/s"
 
 
 def format_duration(seconds: float) -> str:
@@ -25,15 +42,17 @@ def format_duration(seconds: float) -> str:
 class Progress:
     """``update(done, failed)`` redraws; ``close()`` clears the line.
 
-    Disabled (every call a no-op) when ``enabled`` is false or the stream is
-    not a terminal, so logs and pipes never see control characters.
+    Disabled (every call a no-op) when ``enabled`` is false.  On a stream that
+    is not a terminal it writes a plain line (no control characters) at most
+    every ``LOG_INTERVAL_S`` seconds instead of redrawing.
     """
 
     def __init__(self, total: int, *, enabled: bool = True, stream: Optional[TextIO] = None,
                  clock=time.monotonic, what: str = "points") -> None:
         self.stream = stream if stream is not None else sys.stderr
         isatty = getattr(self.stream, "isatty", lambda: False)
-        self.enabled = bool(enabled and total > 0 and isatty())
+        self.tty = bool(isatty())
+        self.enabled = bool(enabled and total > 0)
         self.total = total
         self.what = what
         self.clock = clock
@@ -49,7 +68,8 @@ class Progress:
         rate = done / elapsed
         eta = (self.total - done) / rate if rate > 0 else None
         bar = "#" * filled + "-" * (_WIDTH - filled)
-        text = (f"[{bar}] {done}/{self.total} {self.what} {100 * frac:5.1f}%  {rate:,.0f}/s  "
+        text = (f"[{bar}] {done}/{self.total} {self.what} {100 * frac:5.1f}%  "
+                f"{format_rate(rate)}  "
                 f"ETA {format_duration(eta) if eta is not None else '?'}")
         if failed:
             text += f"  {failed} failed"
@@ -59,6 +79,16 @@ class Progress:
         if not self.enabled:
             return
         now = self.clock()
+        if not self.tty:
+            last = self.t0 if self._last < 0 else self._last
+            if now - last < LOG_INTERVAL_S and not (force and self._shown):
+                return
+            self._last = now
+            text = self.line(done, failed, now).split("] ", 1)[1]
+            self.stream.write(f"progress: {text}  (elapsed {format_duration(now - self.t0)})\n")
+            self.stream.flush()
+            self._shown = True
+            return
         if not force and now - self._last < _INTERVAL_S:
             return
         self._last = now
@@ -67,6 +97,6 @@ class Progress:
         self._shown = True
 
     def close(self) -> None:
-        if self.enabled and self._shown:
+        if self.enabled and self._shown and self.tty:
             self.stream.write("\r\x1b[K")
             self.stream.flush()

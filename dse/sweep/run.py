@@ -39,10 +39,14 @@ from .progress import Progress
 from .spec import SweepSpec, load_sweep, plan_points
 from .store import DB_NAME, FIXED_COLUMNS, Store
 
-__all__ = ["run_sweep", "SweepSummary", "default_out_dir", "CHUNK_TARGET_S", "MAX_CHUNK"]
+__all__ = ["run_sweep", "SweepSummary", "SweepInterrupted", "default_out_dir", "CHUNK_TARGET_S", "MAX_CHUNK"]
 
 CHUNK_TARGET_S = 0.1
 MAX_CHUNK = 256
+
+
+class SweepInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a sweep; its message says how many points are stored."""
 
 
 @dataclass
@@ -283,6 +287,13 @@ def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed,
             bar = Progress(pending, enabled=progress)
             try:
                 _Runner(spec, store, executor, bar, summary).run()
+            except KeyboardInterrupt:
+                bar.close()
+                counts = store.status_counts()
+                raise SweepInterrupted(
+                    f"interrupted: {counts['done'] + counts['failed']} of {summary.planned} "
+                    f"points are stored ({counts['done']} done, {counts['failed']} failed) "
+                    f"in {summary.db_path}; rerun the same command to resume") from None
             finally:
                 bar.close()
                 executor.close()
