@@ -8,6 +8,7 @@ from pathlib import Path
 #: The committed design points, in the project's sweeps/bench/ (found from this file, so
 #: the command works from any folder of a source checkout).
 from ..resources import sweeps_dir
+from .common import add_json_arg, print_json
 
 SWEEPS = {False: sweeps_dir() / "bench/tiers.yaml", True: sweeps_dir() / "bench/quick.yaml"}
 
@@ -27,6 +28,10 @@ def register(sub) -> None:
                         "with --quick)")
     p.add_argument("--out", default="reports/bench", help="output folder (default: reports/bench)")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    p.add_argument("--strict", action="store_true",
+                   help="exit 1 when a target of the benchmark is missed (the targets are "
+                        "in summary.md); by default a missed target is reported, exit 0")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -44,9 +49,14 @@ def run(args) -> int:
         pass
     say = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     result = run_bench(sweep, quick=args.quick, progress=say)
-    for path in write_report(Path(args.out), result):
-        print(path)
+    paths = write_report(Path(args.out), result)
     missed = [k for k, c in result["checks"].items() if c["met"] is False]
-    if missed and not args.quiet:
+    if args.json:
+        print_json({"files": [str(p) for p in paths], "checks": result["checks"],
+                    "targets_missed": missed})
+    else:
+        for path in paths:
+            print(path)
+    if missed and (not args.quiet or args.strict):
         print("targets missed: " + ", ".join(missed), file=sys.stderr)
-    return 0
+    return 1 if missed and args.strict else 0

@@ -5,6 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from .common import add_json_arg, print_json
+
 #: Exit status of a run whose chain did not converge (no posterior is reported).
 EXIT_NOT_CONVERGED = 3
 
@@ -27,6 +29,7 @@ def register(sub) -> None:
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="evaluate on a Dask scheduler (tcp://HOST:PORT) instead")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -42,11 +45,19 @@ def run(args) -> int:
     with executor_map(args.jobs, args.scheduler) as map_fn:
         outcome = calibrate(cal, map_fn=map_fn, progress=progress)
     paths = write_calibration(outcome, out)
+    if args.json:
+        print_json({"converged": bool(outcome.converged),
+                    "error": None if outcome.converged else refusal_message(outcome),
+                    "parameters": ({k: outcome.summary[k] for k in outcome.problem.keys}
+                                   if outcome.converged else None),
+                    "files": [str(p) for p in paths]})
     if not outcome.converged:
         print(f"error: {refusal_message(outcome)}", file=sys.stderr)
         print(f"(diagnostics and the chain are in {out}; no summary was written)",
               file=sys.stderr)
         return EXIT_NOT_CONVERGED
+    if args.json:
+        return 0
     width = max(len(k) for k in outcome.problem.keys)
     print(f"{'parameter':<{width}}  {'median':>12}  90 % interval")
     for key in outcome.problem.keys:

@@ -25,3 +25,18 @@ def load_model_and_scene(args):
     from ..resources import shipped_path
     base = shipped_path(args.scene).resolve().parent if args.scene else None
     return cfg, scene, (args.scene or "(standard view)"), base
+
+
+def add_json_arg(p: argparse.ArgumentParser) -> None:
+    """``--json``: the result as one JSON object on stdout (messages stay on stderr)."""
+    p.add_argument("--json", action="store_true",
+                   help="print the result as one JSON object on stdout")
+
+
+def print_json(obj) -> None:
+    """One JSON object on one line of stdout (paths and other objects as strings)."""
+    import json
+
+    def plain(o):
+        return o.item() if hasattr(o, "item") and not isinstance(o, (list, dict)) else str(o)
+    print(json.dumps(obj, sort_keys=True, default=plain))

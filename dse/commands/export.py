@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .common import add_json_arg, print_json
+
 
 def register(sub) -> None:
     p = sub.add_parser("export", help="export sweep results to CSV or Parquet",
@@ -10,6 +12,7 @@ def register(sub) -> None:
     p.add_argument("dir", metavar="DIR", help="a sweep's results folder (or its results.sqlite)")
     p.add_argument("--csv", metavar="FILE", help="write CSV here")
     p.add_argument("--parquet", metavar="FILE", help="write Parquet here (needs pyarrow)")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -29,13 +32,19 @@ def run(args) -> int:
                              source="--parquet", value=args.parquet,
                              fix="pip install pyarrow, or use --csv")
     store = Store.open_existing(Path(args.dir))
+    written = []
     try:
         if args.csv:
-            n = export_csv(store, Path(args.csv))
-            print(f"{args.csv}: {n} rows")
+            written.append({"file": args.csv, "format": "csv",
+                            "rows": export_csv(store, Path(args.csv))})
         if args.parquet:
-            n = export_parquet(store, Path(args.parquet))
-            print(f"{args.parquet}: {n} rows")
+            written.append({"file": args.parquet, "format": "parquet",
+                            "rows": export_parquet(store, Path(args.parquet))})
     finally:
         store.close()
+    if args.json:
+        print_json({"files": written})
+    else:
+        for w in written:
+            print(f"{w['file']}: {w['rows']} rows")
     return 0

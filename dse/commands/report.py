@@ -5,6 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from .common import add_json_arg
+
 
 def register(sub) -> None:
     p = sub.add_parser("report", help="write a report (HTML and Markdown) of a sweep's results",
@@ -31,6 +33,7 @@ def register(sub) -> None:
                    help="the sweep file, to rebuild a scene file's geometry for the "
                         "timeline (default: the path the store records)")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -44,6 +47,11 @@ def run(args) -> int:
                          sweep_file=Path(args.sweep_file) if args.sweep_file else None,
                          progress=progress)
     out = paths[-1].parent
+    if args.json:
+        from .common import print_json
+        print_json({"report": str(out / "index.html"), "markdown": str(out / "report.md"),
+                    "files": [str(p) for p in paths]})
+        return 0
     print(f"{out / 'index.html'}")
     print(f"{out / 'report.md'} ({sum(1 for p in paths if p.parent.name == 'figures')} figures)")
     return 0

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
+
+from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
@@ -20,6 +23,7 @@ def register(sub) -> None:
                    help="run only this category (repeatable)")
     p.add_argument("--no-load", action="store_true", help="skip the 100,000-point sweep")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -30,8 +34,15 @@ def run(args) -> int:
     if out.exists() and not out.is_dir():
         raise InputError("is not a folder", source="--out", value=str(out))
     res = run_stress(args.only, load=not args.no_load,
-                     progress=(lambda m: None) if args.quiet else print)
+                     progress=(lambda m: None) if args.quiet else
+                     (lambda m: print(m, file=sys.stderr if args.json else sys.stdout)))
     write_report(res, out)
+    if args.json:
+        print_json({"cases": sum(c["tried"] for c in res["categories"]),
+                    "broken": res["broken"], "files": [str(out / "README.md"),
+                                                      str(out / "stress.json")],
+                    "result": res})
+        return 1 if res["broken"] else 0
     print(f"stress: {sum(c['tried'] for c in res['categories'])} cases, {res['broken']} broken "
           f"-> {out / 'README.md'}")
     return 1 if res["broken"] else 0

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+from .common import add_json_arg, print_json
+
 #: Exit statuses (also in docs/sweeps.md): 0 every point done, 1 some points failed
 #: (their errors are in the table), 2 bad input (nothing ran), 130 interrupted.
 EXIT_OK, EXIT_FAILED_POINTS, EXIT_BAD_INPUT = 0, 1, 2
@@ -30,6 +32,7 @@ def register(sub) -> None:
                    help="evaluate again the points stored as failed (by default a rerun keeps "
                         "them, so the table stays the same)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
@@ -52,7 +55,11 @@ def run(args) -> int:
     from ..sweep.run import run_sweep
     summary = run_sweep(args.file, args.out, jobs=args.jobs, scheduler=args.scheduler,
                         progress=not args.quiet, retry_failed=args.retry_failed)
-    print(_report(summary))
+    if args.json:
+        import dataclasses
+        print_json({**dataclasses.asdict(summary), "complete": summary.complete})
+    else:
+        print(_report(summary))
     if summary.stored_failed:
         print(f"error: {summary.stored_failed} of {summary.planned} points failed",
               file=sys.stderr)

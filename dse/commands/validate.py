@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import InputError
+from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
@@ -13,17 +14,24 @@ def register(sub) -> None:
                                    "later commands add); prints what is wrong and exits 2 if "
                                    "any file is bad.")
     p.add_argument("files", nargs="+", help="YAML files")
+    add_json_arg(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from ..validate import validate_file
     problems = 0
+    files = []
     for path in args.files:
         try:
             kind = validate_file(path)
-            print(f"{path}: ok ({kind})")
+            files.append({"file": path, "ok": True, "kind": kind})
+            if not args.json:
+                print(f"{path}: ok ({kind})")
         except InputError as exc:
+            files.append({"file": path, "ok": False, "error": str(exc)})
             print(f"error: {exc}", file=sys.stderr)
             problems += 1
+    if args.json:
+        print_json({"ok": not problems, "files": files})
     return 2 if problems else 0
