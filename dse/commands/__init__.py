@@ -4,4 +4,4 @@
 prints only; it calls library functions for the work.
 """
 
-COMMANDS = ["simulate", "validate", "reproduce", "sweep", "export", "calibrate", "render", "bench", "report", "need", "stress"]
+COMMANDS = ["simulate", "validate", "reproduce", "sweep", "export", "calibrate", "render", "bench", "report", "need", "stress", "check", "diff"]
