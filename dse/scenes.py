@@ -63,6 +63,13 @@ def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
     return dims
 
 
+def scene_dims(scene: SceneConfig, source: str = "(scene)",
+               base_dir: Path | None = None) -> tuple[int, int, int]:
+    """The scene volume's size as every timing tier reads it (a volume file's header is
+    read and checked; ``dse validate`` calls this too)."""
+    return _dims_of(scene, source, base_dir)
+
+
 def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
     """A scene volume larger than the machine's volume memory (``volume.n``) is an input error."""
     if max(dims) > n:

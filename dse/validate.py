@@ -11,12 +11,19 @@ from .config.scene import SceneConfig
 __all__ = ["validate_file", "VALIDATORS"]
 
 
-def _machine(data, source: str, path: Path) -> None:
-    machine_from_dict(data, source)
+def _machine(data, source: str, path: Path) -> list[str]:
+    from .notes import machine_warnings
+    return machine_warnings(machine_from_dict(data, source), source)
 
 
 def _scene(data, source: str, path: Path) -> None:
-    validate(SceneConfig, data, source)
+    """The scene as ``simulate`` reads it: its camera, and its volume file's header (a
+    missing or corrupt volume file is an error here too)."""
+    from .geometry.camera import camera_from_config
+    from .scenes import scene_dims
+    scene = validate(SceneConfig, data, source)
+    camera_from_config(scene.camera)
+    scene_dims(scene, source, path.resolve().parent)
 
 
 def _sweep(data, source: str, path: Path) -> None:
@@ -35,8 +42,9 @@ VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
               "calibration": _calibration}
 
 
-def validate_file(path: str | Path) -> str:
-    """Validate one file; returns its kind, raises InputError on the first problem."""
+def validate_file(path: str | Path, warnings: list | None = None) -> str:
+    """Validate one file; returns its kind, raises InputError on the first problem.
+    Warnings (valid but strange input, :mod:`dse.notes`) are appended to ``warnings``."""
     from .errors import InputError
     data = read_yaml_file(path)
     kind = detect_kind(data)
@@ -44,5 +52,7 @@ def validate_file(path: str | Path) -> str:
     if check is None:
         raise InputError(f"looks like a {kind} file, which this version cannot check yet",
                          source=str(path))
-    check(data, str(path), Path(path))
+    found = check(data, str(path), Path(path))
+    if warnings is not None and found:
+        warnings.extend(found)
     return kind

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dse.cli import main
-from dse.io.images import read_image
+from dse.io.images import BAR_PX, read_image
 
 from conftest import MODELS, SCENES
 
@@ -37,7 +37,8 @@ def test_render_compare_writes_images_and_reports_the_error(tmp_path, capsys):
     assert machine.shape == (40, 48, 3) and machine.max() > 0.1
     assert np.allclose(read_image(r["error_image"]), np.abs(machine - ref), atol=1e-6)
     assert read_image(tmp_path / "s.png").shape == (40, 48, 3)
-    assert read_image(r["error_png"]).shape == (40, 48, 3)
+    # the error PNG is scaled to its maximum, with a colour bar beside it
+    assert read_image(r["error_png"]).shape == (40, 48 + 2 + BAR_PX, 3)
     z = read_image(tmp_path / "z.exr")[..., 0]
     assert np.all(z[machine.sum(axis=-1) == 0] == 0) and z.max() > 100   # 0 where no sample
 
@@ -96,7 +97,7 @@ def _vti(tmp_path, name="v.vti", shape=(16, 16, 16), arrays=("density",)):
     ("opacity_range", "colour and opacity values must be in 0 ... 1"),
     ("dims_only", "rendering needs voxels"),
     ("no_scene", "--scene: is required"),
-    ("bad_suffix", "-o = 'out.png': must end in .exr"),
+    ("bad_suffix", "-o = 'out.jpg': must end in .exr or .png or .tif or .tiff"),
     ("no_folder", "the output folder does not exist"),
     ("bad_generator", "volume.params.radius = -1: must be > 0"),
     ("bad_levels", "lut.delta_d_levels = 'some': must be an integer in 1 ... 4096 or \"exact\""),
@@ -146,7 +147,7 @@ def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, monkeypatch, ca
     if case != "no_scene":
         argv += ["--scene", scene]
     if case == "bad_suffix":
-        argv[3] = "out.png"
+        argv[3] = "out.jpg"
     if case == "no_folder":
         argv[3] = tmp_path / "missing" / "out.exr"
     code, stdout, err = _run(capsys, *argv, *extra)

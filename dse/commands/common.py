@@ -21,10 +21,20 @@ def load_model_and_scene(args):
     """(machine config, scene config or None, scene source name, scene folder or None)."""
     from ..config import load_machine, load_scene, parse_overrides
     cfg = load_machine(args.model, parse_overrides(args.overrides))
+    print_warnings(cfg)
     scene = load_scene(args.scene) if args.scene else None
     from ..resources import shipped_path
     base = shipped_path(args.scene).resolve().parent if args.scene else None
     return cfg, scene, (args.scene or "(standard view)"), base
+
+
+def print_warnings(cfg, source: str = "") -> None:
+    """Valid but strange input (dse.notes): one ``warning:`` line each on stderr."""
+    import sys
+
+    from ..notes import machine_warnings
+    for w in machine_warnings(cfg, source):
+        print(f"warning: {w}", file=sys.stderr)
 
 
 def add_json_arg(p: argparse.ArgumentParser) -> None:

@@ -32,7 +32,7 @@ def register(sub) -> None:
 
 #: An event-model run longer than this (wall seconds) gets a note on stderr that an
 #: exact cheaper tier exists (the vector tier is exact for every configuration).
-LONG_EVENT_RUN_S = 2.0
+LONG_EVENT_RUN_S = 5.0
 
 
 def _cheaper_tier_note(result) -> str | None:

@@ -24,8 +24,11 @@ def run(args) -> int:
     files = []
     for path in args.files:
         try:
-            kind = validate_file(path)
-            files.append({"file": path, "ok": True, "kind": kind})
+            warnings: list = []
+            kind = validate_file(path, warnings)
+            for w in warnings:
+                print(f"warning: {w}", file=sys.stderr)
+            files.append({"file": path, "ok": True, "kind": kind, "warnings": warnings})
             if not args.json:
                 print(f"{path}: ok ({kind})")
         except InputError as exc:

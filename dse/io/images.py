@@ -3,6 +3,10 @@
 * EXR: float32 linear RGB (lossless for the renderer's values to float32 rounding).
 * PNG: 8 bits per channel holding the *linear* values, round(255 x) clipped to
   [0, 1] (no sRGB curve, so the PNG is the EXR to within 0.5/255).
+* TIFF (``.tif``, ``.tiff``): 16 bits per channel, round(65535 x) of the linear
+  values clipped to [0, 1].
+* An error map for looking at (:func:`error_display`): the per-pixel error
+  magnitude scaled to its maximum, in false colour, with a colour bar.
 * Writing is atomic: a temporary file in the target folder, then a rename, so a
   failed run never leaves a half-written image.
 * Error: RMS, PSNR = 20 log10(1 / RMS) (peak 1, linear RGB, alpha never compared),
@@ -21,8 +25,11 @@ import numpy as np
 from ..errors import InputError
 from .atomic import atomic_path
 
-__all__ = ["write_exr", "write_png", "read_image", "compare_images", "ImageError",
-           "error_map", "write_image"]
+__all__ = ["write_exr", "write_png", "write_tiff", "read_image", "compare_images",
+           "ImageError", "error_map", "write_image", "IMAGE_SUFFIXES", "error_display"]
+
+#: Output formats by file suffix.
+IMAGE_SUFFIXES = (".exr", ".png", ".tif", ".tiff")
 
 
 def _oiio():
@@ -69,15 +76,50 @@ def write_png(path, rgb: np.ndarray) -> None:
     _atomic_write(oiio.ImageBuf(arr), Path(path), oiio.UINT8)
 
 
+def write_tiff(path, rgb: np.ndarray) -> None:
+    """Write a 16-bit TIFF of the linear values (round(65535 x), clipped)."""
+    oiio = _oiio()
+    q = np.floor(np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0) * 65535.0 + 0.5)
+    arr = np.ascontiguousarray(q.astype(np.uint16))
+    if arr.ndim == 2:
+        arr = arr[:, :, None]
+    _atomic_write(oiio.ImageBuf(arr), Path(path), oiio.UINT16)
+
+
 def write_image(path, rgb: np.ndarray) -> None:
-    """EXR or PNG by the file's suffix."""
+    """EXR, PNG or TIFF by the file's suffix."""
     suffix = Path(path).suffix.lower()
     if suffix == ".exr":
         write_exr(path, rgb)
     elif suffix == ".png":
         write_png(path, rgb)
+    elif suffix in (".tif", ".tiff"):
+        write_tiff(path, rgb)
     else:
-        raise InputError("must end in .exr or .png", source="command line", value=str(path))
+        raise InputError(f"must end in {', '.join(IMAGE_SUFFIXES)}", source="command line",
+                         value=str(path))
+
+
+#: Width in pixels of the colour bar beside a displayed error map.
+BAR_PX = 12
+
+
+def error_display(errors: np.ndarray) -> tuple[np.ndarray, float]:
+    """(image, scale): the error magnitude (largest channel) divided by its maximum
+    ``scale``, in false colour (matplotlib's magma: black 0 to pale yellow = scale), with a
+    colour bar BAR_PX wide on the right (bottom 0, top = scale) after a 2-pixel gap.
+    An all-zero error gives a black map and scale 0."""
+    from matplotlib import colormaps
+    mag = np.nan_to_num(np.max(np.asarray(errors, np.float64)[..., :3], axis=-1), nan=0.0)
+    scale = float(mag.max()) if mag.size else 0.0
+    unit = mag / scale if scale > 0 else np.zeros_like(mag)
+    cmap = colormaps["magma"]
+    img = cmap(unit)[..., :3]
+    h = img.shape[0]
+    ramp = np.linspace(1.0, 0.0, h)[:, None] * np.ones((1, BAR_PX))
+    bar = cmap(ramp)[..., :3]
+    gap = np.ones((h, 2, 3))
+    return np.concatenate([img, gap, bar], axis=1), scale
 
 
 def read_image(path) -> np.ndarray:

@@ -73,7 +73,8 @@ def _read_dataset(path: Path, source: str, shown: str):
     return mesh
 
 
-def _pick_array(mesh, name: str | None, source: str, shown: str) -> np.ndarray:
+def _pick_array(mesh, name: str | None, source: str, shown: str,
+                kind: str = "point") -> np.ndarray:
     names = list(mesh.point_data.keys())
     if name is None:
         if len(names) == 1:
@@ -84,7 +85,7 @@ def _pick_array(mesh, name: str | None, source: str, shown: str) -> np.ndarray:
             raise InputError(f"the file has no point-data array{extra}; the file may be "
                              "truncated or empty", source=source, key=KEY, value=shown)
         else:
-            raise InputError(f"the file has {len(names)} point arrays; choose one with "
+            raise InputError(f"the file has {len(names)} {kind} arrays; choose one with "
                              f"volume.array: one of {names}", source=source, key="volume.array")
     elif name not in names:
         raise InputError(f"no point array of that name in {shown}; the file has {names}",
@@ -172,7 +173,23 @@ def read_volume_file(path: Path, array: str | None = None, window=None,
         raise InputError(f"is {dims[0]}x{dims[1]}x{dims[2]} points: a volume needs at least "
                          f"{MIN_EDGE} voxels along every axis (a 2-D image is not a volume)",
                          source=source, key=KEY, value=shown)
-    arr = _pick_array(mesh, array, source, shown)
+    note = None
+    cells = list(mesh.cell_data.keys())
+    points = list(mesh.point_data.keys())
+    if cells and (not points if array is None else array in cells and array not in points):
+        # Values per cell (between the grid points): the renderer samples point values, so
+        # each point takes the mean of the cells around it (pyvista/VTK's
+        # cell_data_to_point_data); the volume keeps the grid's point dimensions.
+        dtypes = {k: np.asarray(mesh.cell_data[k]).dtype for k in cells}
+        mesh = mesh.cell_data_to_point_data()
+        note = (f"{shown} holds cell data ({', '.join(cells)}) and no point data: rendered "
+                "from point values interpolated from the cells (each point the mean of the "
+                "cells that touch it, VTK's cell_data_to_point_data)")
+    arr = _pick_array(mesh, array, source, shown, "cell" if note else "point")
+    if note:
+        orig = dtypes[array if array is not None else cells[0]]
+        if np.issubdtype(orig, np.integer):     # means of integers, rounded back
+            arr = np.floor(np.asarray(arr, np.float64) + 0.5).astype(orig)
     if arr.shape[0] != dims[0] * dims[1] * dims[2]:
         raise InputError(f"the array has {arr.shape[0]} values for {dims[0]}x{dims[1]}x"
                          f"{dims[2]} points: the file is truncated or corrupt",
@@ -182,7 +199,8 @@ def read_volume_file(path: Path, array: str | None = None, window=None,
     data = np.ascontiguousarray(vox.reshape(dims[::-1]).transpose(2, 1, 0))
     return Volume(data=data, name=Path(path).stem, source=shown,
                   spacing=tuple(float(s) for s in mesh.spacing), window=used,
-                  info={"array": array, "file_dims": list(dims)})
+                  info={"array": array, "file_dims": list(dims),
+                        **({"note": note, "cell_data": cells} if note else {})})
 
 
 def read_scene_volume(scene: SceneConfig, source: str = "(scene)",
