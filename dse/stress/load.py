@@ -18,12 +18,14 @@ from pathlib import Path
 
 __all__ = ["SWEEP_100K", "load_sweep_check"]
 
+from ..resources import models_dir
+
 ROOT = Path(__file__).resolve().parents[2]
 
 #: 100 x 100 x 10 = 100,000 analytic points on small screens.
 SWEEP_100K = f"""schema_version: 1
 name: stress-100k
-model: {ROOT / 'models' / 'akashi92.yaml'}
+model: {models_dir() / 'akashi92.yaml'}
 axes:
   memory.cycle_ns: {{from: 25, to: 190, steps: 100}}
   vcp.node_latency_ns: {{from: 20, to: 320, steps: 100, scale: log}}
@@ -61,7 +63,8 @@ def load_sweep_check(jobs: int = 2) -> dict:
         out = tmp / "out"
         t0 = time.perf_counter()
         proc = subprocess.Popen([sys.executable, "-m", "dse", "sweep", str(f), "--out", str(out),
-                                 "--quiet", "--jobs", str(jobs)], cwd=ROOT,
+                                 "--quiet", "--jobs", str(jobs)],
+                                cwd=ROOT if (ROOT / "dse").is_dir() else tmp,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         samples = []
         while proc.poll() is None:
