@@ -37,9 +37,22 @@ def _calibration(data, source: str, path: Path) -> None:
     build_problem(calibration_from_data(data, source, path), evaluate=False)
 
 
+def _expectations(data, source: str, path: Path) -> None:
+    """An expectations file of ``dse check``: its keys, tolerances and files (no run)."""
+    from .config import load_machine, load_scene
+    from .expect.run import in_case
+    from .expect.spec import load_expectations
+    spec = load_expectations(path)            # JSON read as JSON
+    for case in spec.cases:
+        with in_case(case, spec.source):
+            load_machine(case.model, list(case.overrides))
+            if case.scene is not None:
+                load_scene(case.scene)
+
+
 #: kind -> validator(data, source, path); later issues register sweeps and calibrations.
 VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
-              "calibration": _calibration}
+              "calibration": _calibration, "expectations": _expectations}
 
 
 def validate_file(path: str | Path, warnings: list | None = None) -> str:

@@ -131,3 +131,16 @@ def test_diff_shows_two_models_with_the_change_and_its_unit(capsys):
                           MODELS / "tech-sram10.yaml", "--set", "screen.width=8",
                           "--set", "screen.height=8", "--field", "latency_s")
     assert "latency_s" in out and "-9e-08" in out and "1 of 1 fields differ" in out
+
+
+def test_validate_knows_an_expectations_file(tmp_path, capsys):
+    from conftest import GOLDEN
+    code, out, err = _run(capsys, "validate", GOLDEN / "timing.json")
+    assert code == 0 and out.strip().endswith("ok (expectations)")
+    path = _file(tmp_path, {"frame_time_s": FRAME_S})
+    data = yaml.safe_load(path.read_text())
+    data["cases"]["small-full-screen"]["set"]["vcp.latency"] = 3
+    path.write_text(yaml.safe_dump(data))
+    code, out, err = _run(capsys, "validate", path)
+    assert code == 2 and f"{path}: cases.small-full-screen:" in err
+    assert "vcp.latency = 3: unknown key" in err

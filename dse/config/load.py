@@ -134,4 +134,6 @@ def detect_kind(data: Any) -> str:
         return "sweep"
     if "observations" in keys or "parameters" in keys:
         return "calibration"
+    if "cases" in keys:
+        return "expectations"          # dse check (docs/check.md)
     return "machine"

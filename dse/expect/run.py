@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Sequence
@@ -10,7 +11,7 @@ from typing import Optional, Sequence
 from .compare import Row, compare_value, field_value
 from .spec import Case, Expectations, load_expectations
 
-__all__ = ["CheckReport", "run_check", "evaluate_case", "diff_models", "DIFF_FIELDS",
+__all__ = ["in_case", "CheckReport", "run_check", "evaluate_case", "diff_models", "DIFF_FIELDS",
            "write_updated"]
 
 #: What ``dse diff`` compares unless told otherwise.
@@ -38,6 +39,16 @@ class CheckReport:
                 "rows": [r.to_json() for r in self.rows]}
 
 
+@contextmanager
+def in_case(case: Case, source: str):
+    """An InputError inside a case names the expectations file and the case first."""
+    from ..errors import InputError
+    try:
+        yield
+    except InputError as exc:
+        raise InputError(str(exc), source=f"{source}: cases.{case.name}") from None
+
+
 def evaluate_case(case: Case, fidelity: Optional[str] = None) -> dict:
     """The case's result object (``dse simulate --json``'s) for its model and scene."""
     from ..api import simulate
@@ -59,7 +70,8 @@ def run_check(path: str | Path | Expectations, fidelity: Optional[str] = None,
     report = CheckReport(spec.path)
     actuals = {}
     for case in spec.cases:
-        result = evaluate_case(case, fidelity)
+        with in_case(case, spec.source):
+            result = evaluate_case(case, fidelity)
         got = {}
         for fname, expected in case.expect.items():
             actual = field_value(result, fname, spec.source, f"cases.{case.name}.expect.{fname}")
