@@ -65,7 +65,8 @@ def validate_file(path: str | Path, warnings: list | None = None) -> str:
     if check is None:
         raise InputError(f"looks like a {kind} file, which this version cannot check yet",
                          source=str(path))
-    found = check(data, str(path), Path(path))
+    from .resources import shipped_path
+    found = check(data, str(path), shipped_path(path))   # relative paths from the real file
     if warnings is not None and found:
         warnings.extend(found)
     return kind
