@@ -5,8 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-#: The committed design points, in the project's sweeps/bench/ (found from this file, so
-#: the command works from any folder of a source checkout).
+#: The committed design points, in sweeps/bench/ (dse.resources: a checkout's folder or the
+#: installed wheel's copy, so the command works from any folder).
 from ..resources import sweeps_dir
 from .common import add_json_arg, print_json
 
