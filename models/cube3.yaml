@@ -5,6 +5,9 @@
 # beam conflict-free, one cycle), 127 ns per beam. The figure is derived from the same
 # arithmetic, so this checks the mechanism (one cycle per beam), not an independent
 # measurement.
+# Inputs: 512^3 voxels, one 512-voxel beam per 127 ns (itself derived from the 30 frames/s
+# target). Predicts: 30 frames/s, determined by the inputs (a consistency check); no
+# out-of-sample figure (docs/variants.md).
 schema_version: 1
 name: cube3
 description: Cube-3 design target - 512^3 x 16 bit, 512 skewed modules, a beam per 127 ns

@@ -4,6 +4,8 @@
 # Modelled as: beam order from a skewed memory of 8 modules at 125 MHz (assumption: 8 x 125 M
 # = 10^9 samples/s; the part count is not in that source), so the check is of the mechanism at
 # that rate.
+# Inputs: 10^9 samples/s (as 8 x 125 MHz, assumed), 512^3 voxels. Predicts: 7.45 frames/s,
+# determined by the inputs (a consistency check); no out-of-sample figure (docs/variants.md).
 schema_version: 1
 name: volumepro1000
 description: VolumePro 1000-like - 10^9 samples/s as 8 modules at 125 MHz, 512^3, beam order

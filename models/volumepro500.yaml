@@ -9,6 +9,9 @@
 # at one 125 MHz clock per beam or less. The frame rate follows from the mechanism; nothing
 # here is fitted to the published figure. Use it with a parallel scene
 # (models/scenes/parallel-256.yaml).
+# Inputs (published figures the model takes): 256^3 voxels, 4 pipelines, 125 MHz. Predicts:
+# 30 frames/s and 500 M samples/s, both already determined by the inputs (256^3 / (4 x 125 MHz)
+# = 33.6 ms), so they are consistency checks; no out-of-sample figure (docs/variants.md).
 schema_version: 1
 name: volumepro500
 description: VolumePro 500-like - 4 pipelines at 125 MHz, 256^3, skewed memory, beam order
