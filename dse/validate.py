@@ -11,12 +11,19 @@ from .config.scene import SceneConfig
 __all__ = ["validate_file", "VALIDATORS"]
 
 
-def _machine(data, source: str, path: Path) -> None:
-    machine_from_dict(data, source)
+def _machine(data, source: str, path: Path) -> list[str]:
+    from .notes import machine_warnings
+    return machine_warnings(machine_from_dict(data, source), source)
 
 
 def _scene(data, source: str, path: Path) -> None:
-    validate(SceneConfig, data, source)
+    """The scene as ``simulate`` reads it: its camera, and its volume file's header (a
+    missing or corrupt volume file is an error here too)."""
+    from .geometry.camera import camera_from_config
+    from .scenes import scene_dims
+    scene = validate(SceneConfig, data, source)
+    camera_from_config(scene.camera)
+    scene_dims(scene, source, path.resolve().parent)
 
 
 def _sweep(data, source: str, path: Path) -> None:
@@ -35,13 +42,28 @@ def _search(data, source: str, path: Path) -> None:
     search_from_data(data, source, path)
 
 
+def _expectations(data, source: str, path: Path) -> None:
+    """An expectations file of ``dse check``: its keys, tolerances and files (no run)."""
+    from .config import load_machine, load_scene
+    from .expect.run import in_case
+    from .expect.spec import load_expectations
+    spec = load_expectations(path)            # JSON read as JSON
+    for case in spec.cases:
+        with in_case(case, spec.source):
+            load_machine(case.model, list(case.overrides))
+            if case.scene is not None:
+                load_scene(case.scene)
+
+
 #: kind -> validator(data, source, path); later issues register sweeps and calibrations.
 VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
-              "calibration": _calibration, "search": _search}
+              "calibration": _calibration, "search": _search,
+              "expectations": _expectations}
 
 
-def validate_file(path: str | Path) -> str:
-    """Validate one file; returns its kind, raises InputError on the first problem."""
+def validate_file(path: str | Path, warnings: list | None = None) -> str:
+    """Validate one file; returns its kind, raises InputError on the first problem.
+    Warnings (valid but strange input, :mod:`dse.notes`) are appended to ``warnings``."""
     from .errors import InputError
     data = read_yaml_file(path)
     kind = detect_kind(data)
@@ -49,5 +71,8 @@ def validate_file(path: str | Path) -> str:
     if check is None:
         raise InputError(f"looks like a {kind} file, which this version cannot check yet",
                          source=str(path))
-    check(data, str(path), Path(path))
+    from .resources import shipped_path
+    found = check(data, str(path), shipped_path(path))   # relative paths from the real file
+    if warnings is not None and found:
+        warnings.extend(found)
     return kind
