@@ -21,6 +21,32 @@ def load_model_and_scene(args):
     """(machine config, scene config or None, scene source name, scene folder or None)."""
     from ..config import load_machine, load_scene, parse_overrides
     cfg = load_machine(args.model, parse_overrides(args.overrides))
+    print_warnings(cfg)
     scene = load_scene(args.scene) if args.scene else None
-    base = Path(args.scene).resolve().parent if args.scene else None
+    from ..resources import shipped_path
+    base = shipped_path(args.scene).resolve().parent if args.scene else None
     return cfg, scene, (args.scene or "(standard view)"), base
+
+
+def print_warnings(cfg, source: str = "") -> None:
+    """Valid but strange input (dse.notes): one ``warning:`` line each on stderr."""
+    import sys
+
+    from ..notes import machine_warnings
+    for w in machine_warnings(cfg, source):
+        print(f"warning: {w}", file=sys.stderr)
+
+
+def add_json_arg(p: argparse.ArgumentParser) -> None:
+    """``--json``: the result as one JSON object on stdout (messages stay on stderr)."""
+    p.add_argument("--json", action="store_true",
+                   help="print the result as one JSON object on stdout")
+
+
+def print_json(obj) -> None:
+    """One JSON object on one line of stdout (paths and other objects as strings)."""
+    import json
+
+    def plain(o):
+        return o.item() if hasattr(o, "item") and not isinstance(o, (list, dict)) else str(o)
+    print(json.dumps(obj, sort_keys=True, default=plain))

@@ -22,8 +22,12 @@ MAX_CONFIG_BYTES = 16 << 20
 
 
 def read_yaml_file(path: str | Path) -> Any:
-    """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError."""
-    p = Path(path)
+    """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError.
+
+    A missing ``models/...`` or ``sweeps/...`` path is read from the shipped copy
+    (:func:`dse.resources.shipped_path`)."""
+    from ..resources import shipped_path
+    p = shipped_path(path)
     src = str(path)
     if not p.exists():
         raise InputError("file not found", source=src)
@@ -120,7 +124,8 @@ def load_scene(path: str | Path) -> SceneConfig:
 
 
 def detect_kind(data: Any) -> str:
-    """Guess what a config file is from its top-level keys: machine, scene, sweep, calibration."""
+    """Guess what a config file is from its top-level keys: machine, scene, sweep, search
+    (``dse optimize``), calibration."""
     if not isinstance(data, dict):
         return "unknown"
     keys = set(data)
@@ -128,6 +133,10 @@ def detect_kind(data: Any) -> str:
         return "scene"
     if "axes" in keys or "design" in keys:
         return "sweep"
+    if "objectives" in keys:
+        return "search"
     if "observations" in keys or "parameters" in keys:
         return "calibration"
+    if "cases" in keys:
+        return "expectations"          # dse check (docs/check.md)
     return "machine"
