@@ -12,8 +12,9 @@ the speed-ups and why each keeps SimPy's order:
   that the process yields and that is certainly the next one at once (the
   fast path, see :meth:`Environment._loop`);
 * one waiting process is kept in the event itself instead of in a callback
-  list; the trigger of a store/resource request (SimPy's first callback) is
-  run by the loop from the event's kind;
+  list; the trigger of a store/resource request and the value builder of a
+  condition (SimPy's first callbacks) are run by the loop from the event's
+  kind;
 * every event the kernel makes is an instance of one class, ``_Event``:
   CPython 3.11 specialises attribute access per type, so an event loop that
   sees five event classes runs its attribute accesses unspecialised, about
@@ -45,17 +46,20 @@ Infinity = float("inf")
 
 # ``Event._cbs`` holds the callbacks compactly: _NOCB (none yet), a Process
 # (the single waiter, by far the common case: no list to build, append to or
-# iterate), a list of callables, or None once processed.
+# iterate), another single callable (a Condition waiting on the event, a
+# carrier's function), a list of callables, or None once processed.
 _NOCB: Any = ()
 
 # Event kinds (``Event._kind``).  Odd kinds >= 3 are put-like requests: when
 # processed, ``resource._trigger_get()`` is due if ``resource.get_queue`` is
 # non-empty; even kinds >= 4 are get-like: ``resource._trigger_put()`` if
 # ``resource.put_queue`` is non-empty.  SimPy keeps that trigger as the
-# request's first callback; running it first is the same order.
-K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE = range(7)
+# request's first callback; running it first is the same order.  K_COND: a
+# Condition, whose value is built first when it is processed (SimPy's
+# ``_build_value``, its first callback).
+K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE, K_COND = range(8)
 _KIND_NAMES = ("Event", "Timeout", "Initialize", "StorePut", "StoreGet",
-               "Request", "Release")
+               "Request", "Release", "Condition")
 
 
 class EmptySchedule(Exception):
@@ -75,6 +79,12 @@ class StopSimulation(Exception):
 
 class Interrupt(Exception):
     """Thrown into a process by :meth:`Process.interrupt`."""
+
+    def __init__(self, cause: Any = None) -> None:
+        super().__init__(cause)
+
+    def __str__(self) -> str:
+        return f"{self.__class__.__name__}({self.cause!r})"  # as SimPy
 
     @property
     def cause(self) -> Any:
@@ -96,7 +106,8 @@ def _check_delay(delay: Any, what: str = "delay") -> int:
         raise ValueError(f"{what} must be a non-negative int, got {delay!r} "
                          f"({type(delay).__name__})") from None
     if delay < 0:
-        raise ValueError(f"{what} must be a non-negative int, got {delay}")
+        raise ValueError(f"Negative delay {delay}: {what} must be a non-negative "
+                         f"int, got {delay}")
     return delay
 
 
@@ -110,8 +121,11 @@ class Event:
     they can be cancelled, and used in ``with`` (a Request is released then).
     """
 
+    # ``__dict__`` lets models set their own attributes, as on SimPy's
+    # events; the kernel's fields stay slots.  ``proc`` is the process that
+    # made a store/resource request (SimPy's ``Put.proc``/``Get.proc``).
     __slots__ = ("env", "_cbs", "_value", "_ok", "_defused", "_kind",
-                 "resource", "item", "usage_since")
+                 "resource", "item", "usage_since", "proc", "__dict__")
 
     def __init__(self, env: "Environment") -> None:
         self.env = env
@@ -120,7 +134,7 @@ class Event:
         self._kind = K_EVENT
 
     def __repr__(self) -> str:
-        return f"<{_KIND_NAMES[self._kind]} object at {id(self):#x}>"
+        return f"<{_KIND_NAMES[self._kind]}() object at {id(self):#x}>"
 
     @property
     def callbacks(self) -> Optional[list]:
@@ -213,16 +227,17 @@ class Event:
         return self
 
     def __exit__(self, exc_type, exc, tb) -> None:
-        self.cancel()
+        if self._value is PENDING:
+            self.cancel()
         # A Request is released, as in SimPy, except on generator clean-up.
         if self._kind == K_REQUEST and exc_type is not GeneratorExit:
             self.resource.release(self)
 
     def __and__(self, other: "Event") -> "Condition":
-        return Condition(self.env, Condition.all_events, [self, other])
+        return Condition(self.env, Condition.all_events, (self, other))
 
     def __or__(self, other: "Event") -> "Condition":
-        return Condition(self.env, Condition.any_events, [self, other])
+        return Condition(self.env, Condition.any_events, (self, other))
 
 
 class _Event(Event):
@@ -280,7 +295,7 @@ class _Interruption(Event):
     def __init__(self, process: "Process", cause: Any) -> None:
         env = process.env
         if process._value is not PENDING:
-            raise RuntimeError(f"{process!r} has terminated and cannot be interrupted")
+            raise RuntimeError(f"{process!r} has terminated and cannot be interrupted.")
         if process is env._active_proc:
             raise RuntimeError("a process is not allowed to interrupt itself")
         Event.__init__(self, env)
@@ -395,15 +410,34 @@ def _bad_yield(proc: Process, obj: Any) -> str:
     """Message for a process that yielded something that is not an event."""
     frame = getattr(proc._generator, "gi_frame", None)
     where = f" at {frame.f_code.co_filename}:{frame.f_lineno}" if frame else ""
-    return (f"process {proc.name!r} yielded {obj!r} (type {type(obj).__name__})"
+    return (f'Invalid yield value "{obj}": process {proc.name!r} yielded {obj!r} '
+            f"(type {type(obj).__name__})"
             f"{where}; a process may only yield events (env.timeout(), "
             f"store.get()/put(), resource.request(), processes, env.event())")
+
+
+_new = object.__new__
+
+
+def _process_again(carrier: Event) -> None:
+    """Callback of the carrier of an event whose callbacks a StopSimulation
+    interrupted: run the remaining ones on that event, then the failure check
+    that processing it would have done (see Environment._run_callbacks)."""
+    ev = carrier._value
+    cbs = ev._cbs
+    ev._cbs = None
+    if cbs:
+        ev.env._run_callbacks(ev, cbs)
+    if not ev._ok and not ev._defused:
+        raise ev._value
 
 
 def _run_trigger(ev: Event) -> None:
     """Run the resource trigger of a processed request (see the kinds)."""
     kind = ev._kind
-    if kind >= K_PUT:
+    if kind == K_COND:
+        ev._build_value(ev)
+    elif kind >= K_PUT:
         res = ev.resource
         if kind & 1:
             if res.get_queue:
@@ -463,60 +497,109 @@ class ConditionValue:
 
 class Condition(Event):
     """Triggers once ``evaluate(events, processed_count)`` is true; fails as
-    soon as one of *events* fails.  SimPy's algorithm."""
+    soon as one of *events* fails.  SimPy's algorithm.
 
-    __slots__ = ("_evaluate", "_events", "_count", "_check_cb")
+    Two shortcuts, neither changing the order: the condition itself is the
+    callback it puts on its events (``__call__`` is SimPy's ``_check``),
+    stored like a single waiting process when it is an event's only one; and
+    SimPy's ``_build_value``, always the condition's first callback, is run by
+    the loop from the event's kind (K_COND), so that a process waiting on the
+    condition stays a single waiter (resumed inline, fast path and all).
+    """
+
+    __slots__ = ("_evaluate", "_events", "_count", "_need", "_nested")
 
     def __init__(self, env: "Environment", evaluate, events: Iterable[Event]) -> None:
-        Event.__init__(self, env)
+        self.env = env
+        self._cbs = _NOCB
+        self._value = PENDING
+        self._kind = K_COND
         self._evaluate = evaluate
-        self._events = tuple(events)
+        self._events = events = events if events.__class__ is tuple else tuple(events)
         self._count = 0
-        self._check_cb = self._check  # one bound method, removable by identity
-        if not self._events:
+        # Events that must be processed for success (None: ask evaluate).
+        self._need = (len(events) if evaluate is Condition.all_events else
+                      1 if evaluate is Condition.any_events else None)
+        self._nested = False
+        if not events:
             self.succeed(ConditionValue())
             return
-        for ev in self._events:
+        for ev in events:
             if ev.env is not env:
                 raise ValueError("it is not allowed to mix events from different environments")
-        for ev in self._events:
-            if ev._cbs is None:
-                self._check(ev)
+            if ev._kind == K_COND and isinstance(ev, Condition):
+                self._nested = True
+        for ev in events:
+            cbs = ev._cbs
+            if cbs is None:
+                self(ev)
+            elif cbs is _NOCB:
+                ev._cbs = self
+            elif cbs.__class__ is list:
+                cbs.append(self)
             else:
-                ev.callbacks.append(self._check_cb)
-        self.callbacks.append(self._build_value)
+                ev._cbs = [cbs, self]
 
-    def _populate_value(self, value: ConditionValue) -> None:
+    def _populate_value(self, value: "ConditionValue") -> None:
+        out = value.events
         for ev in self._events:
-            if isinstance(ev, Condition):
+            if ev._kind == K_COND and isinstance(ev, Condition):
                 ev._populate_value(value)
             elif ev._cbs is None:
-                value.events.append(ev)
+                out.append(ev)
 
     def _build_value(self, event: Event) -> None:
-        self._remove_check_callbacks()
-        if event._ok:
-            self._value = ConditionValue()
-            self._populate_value(self._value)
+        """SimPy's first callback of a condition (run from the kind)."""
+        if self._nested:
+            self._remove_check_callbacks()
+            if event._ok:
+                self._value = value = ConditionValue()
+                self._populate_value(value)
+            return
+        # No nested condition: both loops in one.
+        value = ConditionValue() if event._ok else None
+        for ev in self._events:
+            cbs = ev._cbs
+            if cbs is None:
+                if value is not None:
+                    value.events.append(ev)
+            elif cbs is self:
+                ev._cbs = _NOCB
+            elif cbs.__class__ is list and self in cbs:
+                cbs.remove(self)
+        if value is not None:
+            self._value = value
 
     def _remove_check_callbacks(self) -> None:
         # Break the reference cycle with events that are still pending.
         for ev in self._events:
             cbs = ev._cbs
-            if cbs.__class__ is list and self._check_cb in cbs:
-                cbs.remove(self._check_cb)
-            if isinstance(ev, Condition):
+            if cbs is self:
+                ev._cbs = _NOCB
+            elif cbs.__class__ is list and self in cbs:
+                cbs.remove(self)
+            if ev._kind == K_COND and isinstance(ev, Condition):
                 ev._remove_check_callbacks()
 
-    def _check(self, event: Event) -> None:
+    def __call__(self, event: Event) -> None:
+        """SimPy's ``_check``: count *event*; fail or succeed if due."""
         if self._value is not PENDING:
             return
-        self._count += 1
+        self._count = count = self._count + 1
         if not event._ok:
             event._defused = True
             self.fail(event._value)
-        elif self._evaluate(self._events, self._count):
-            self.succeed()
+            return
+        need = self._need
+        if count >= need if need is not None else self._evaluate(self._events, count):
+            self._ok = True
+            self._value = None
+            self.env._normal.append(self)  # == succeed()
+
+    _check = __call__
+
+    def __repr__(self) -> str:
+        return f"<Condition({self._evaluate.__name__}, {self._events!r}) object at {id(self):#x}>"
 
     @staticmethod
     def all_events(events: tuple, count: int) -> bool:
@@ -556,7 +639,7 @@ class Environment:
     """
 
     __slots__ = ("_now", "_queue", "_urgent", "_normal", "_seq", "_hot",
-                 "_active_proc", "_processed")
+                 "_active_proc", "_processed", "__dict__")  # __dict__: models' own attributes
 
     def __init__(self, initial_time: int = 0) -> None:
         if initial_time.__class__ is not int:
@@ -588,7 +671,28 @@ class Environment:
 
     def process(self, generator: Generator) -> Process:
         """Start a :class:`Process` running *generator*, now (URGENT)."""
-        return Process(self, generator)
+        # Process.__init__ and Initialize inlined (three calls fewer).
+        try:
+            send = generator.send
+            generator.throw
+        except AttributeError:
+            raise ValueError(f"{generator!r} is not a generator") from None
+        p = _new(Process)
+        p.env = self
+        p._cbs = _NOCB
+        p._value = PENDING
+        p._kind = K_EVENT
+        p._generator = generator
+        p._send = send
+        ev = _Event()
+        ev.env = self
+        ev._cbs = p
+        ev._value = None
+        ev._ok = True
+        ev._kind = K_INIT
+        self._urgent.append(ev)  # == schedule(ev, URGENT, 0)
+        p._target = ev
+        return p
 
     def timeout(self, delay: int = 0, value: Any = None) -> Timeout:
         """An event processed *delay* (an int >= 0) units from now."""
@@ -683,12 +787,28 @@ class Environment:
             for cb in cbs:
                 cb(ev)
         except StopSimulation:
-            # Keep the callbacks not run yet; they run first when resumed.
-            ev._cbs = cbs[cbs.index(cb) + 1:]
-            self._hot = True
-            self._seq = seq = self._seq + 1
-            heappush(self._queue, (self._now, -1, seq, ev))
+            self._stopped_in_callbacks(ev, cbs, cb)
             raise
+
+    def _stopped_in_callbacks(self, ev: Event, cbs: list, cb: Any) -> None:
+        """Callback *cb* of *ev* raised StopSimulation: keep the rest for later.
+
+        SimPy keeps the callbacks not run yet and reschedules the event
+        (priority -1, so it is processed first when the run resumes).
+        Rescheduled as itself, a request would run its resource trigger (from
+        its kind) a second time; so a carrier event is scheduled that runs
+        only the remaining callbacks on *ev*.
+        """
+        ev._cbs = cbs[cbs.index(cb) + 1:]
+        carrier = _Event()
+        carrier.env = self
+        carrier._kind = K_EVENT
+        carrier._ok = True
+        carrier._value = ev
+        carrier._cbs = _process_again
+        self._hot = True
+        self._seq = seq = self._seq + 1
+        heappush(self._queue, (self._now, -1, seq, carrier))
 
     def run(self, until: Any = None) -> Any:
         """Process events until none is left, or until time *until* (events
@@ -698,8 +818,9 @@ class Environment:
             if not isinstance(until, Event):
                 at = until if until.__class__ is int else _check_delay(until, "run(until=...)")
                 if at <= self._now:
-                    raise ValueError(f"run(until={at}) must be later than the "
-                                     f"current time now={self._now}")
+                    raise ValueError(f"until ({at}) must be greater than the current "
+                                     f"simulation time: run(until={at}) must be "
+                                     f"later than now={self._now}")
                 until = self.event()
                 until._ok = True
                 until._value = None
@@ -713,7 +834,7 @@ class Environment:
         except StopSimulation as stop:
             return stop.args[0]
         if until is not None:
-            raise RuntimeError(f'no scheduled events left but "until" event '
+            raise RuntimeError(f'No scheduled events left but "until" event '
                                f'was not triggered: {until!r}')
         return None
 
@@ -770,28 +891,40 @@ class Environment:
                 # is inlined, being the hot case (Store._trigger_get/_put).
                 kind = ev._kind
                 if kind >= K_PUT:
-                    res = ev.resource
                     if kind == K_PUT:
+                        res = ev.resource
                         if res.get_queue and res.items:
                             g = res.get_queue.popleft()
                             g._ok = True
                             g._value = res.items.popleft()
                             nappend(g)
                     elif kind == K_GET:
+                        res = ev.resource
                         if res.put_queue and len(res.items) < res._capacity:
                             g = res.put_queue.popleft()
                             res.items.append(g.item)
                             g._ok = True
                             g._value = None
                             nappend(g)
-                    elif kind & 1:
-                        if res.get_queue:
-                            res._trigger_get()
-                    elif res.put_queue:
-                        res._trigger_put()
+                    elif kind == K_COND:
+                        ev._build_value(ev)
+                    elif kind == K_REQUEST:
+                        if ev.resource.get_queue:
+                            ev.resource._trigger_get()
+                    elif ev.resource.put_queue:
+                        ev.resource._trigger_put()
                 if proc.__class__ is not Process:
-                    if proc is not _NOCB:
-                        self._run_callbacks(ev, proc)  # general list, rare
+                    if proc.__class__ is list:
+                        try:  # _run_callbacks(ev, proc) inlined
+                            for cb in proc:
+                                cb(ev)
+                        except StopSimulation:
+                            self._stopped_in_callbacks(ev, proc, cb)
+                            raise
+                    elif proc is not _NOCB:
+                        # A subclass of Process (resumed the generic way), or
+                        # a carrier's callback (see _run_callbacks).
+                        proc(ev)
                     if not ev._ok and not ev._defused:
                         raise ev._value
                     continue
@@ -844,27 +977,31 @@ class Environment:
                         # trigger code is repeated: a call would cost more).
                         n += 1
                         ev._cbs = None
+                        proc._target = ev  # what resuming would have set
                         kind = ev._kind
                         if kind >= K_PUT:
-                            res = ev.resource
                             if kind == K_PUT:
+                                res = ev.resource
                                 if res.get_queue and res.items:
                                     g = res.get_queue.popleft()
                                     g._ok = True
                                     g._value = res.items.popleft()
                                     nappend(g)
                             elif kind == K_GET:
+                                res = ev.resource
                                 if res.put_queue and len(res.items) < res._capacity:
                                     g = res.put_queue.popleft()
                                     res.items.append(g.item)
                                     g._ok = True
                                     g._value = None
                                     nappend(g)
-                            elif kind & 1:
-                                if res.get_queue:
-                                    res._trigger_get()
-                            elif res.put_queue:
-                                res._trigger_put()
+                            elif kind == K_COND:
+                                ev._build_value(ev)
+                            elif kind == K_REQUEST:
+                                if ev.resource.get_queue:
+                                    ev.resource._trigger_get()
+                            elif ev.resource.put_queue:
+                                ev.resource._trigger_put()
                         continue
                     if cbs is None:
                         continue  # already processed: go on at once, like SimPy
