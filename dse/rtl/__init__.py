@@ -16,8 +16,13 @@ from pathlib import Path
 
 __all__ = ["require_amaranth", "INSTALL_HINT", "SCENES_DIR"]
 
+def _scenes_dir() -> Path:
+    from ..resources import models_dir
+    return models_dir() / "scenes"
+
+
 #: The scenes shipped with the project (the twin's default: rtl-blobs.yaml).
-SCENES_DIR = Path(__file__).resolve().parents[2] / "models" / "scenes"
+SCENES_DIR = _scenes_dir()
 
 INSTALL_HINT = "pip install -e '.[rtl]'"
 
