@@ -83,7 +83,9 @@ def reference_machine(cfg, scene, vol):
     lb, vb = cfg.lut.output_bits, cfg.vcp.datapath_bits
     levels = cfg.lut.delta_d_levels
     arity = cfg.vcp.arity
-    n_leaves = arity ** vcp_depth(n, arity)
+    nodes = cfg.vmu_nodes
+    n_leaves = arity ** vcp_depth(nodes, arity)
+    n_pass = -(-n // nodes)
     img = np.zeros((h * w, 3))
     for r in range(len(rs)):
         a, sg = int(rs.axis[r]), int(rs.sign[r])
@@ -93,7 +95,8 @@ def reference_machine(cfg, scene, vol):
             dd = delta_d_level_values(levels)[delta_d_level_index(np.array([dd]), levels)[0]]
         vals = [_value(vol.data, cfg.vmu.interpolation, a, i, rs.entry[r, 0] + i * rs.step[r, 0],
                        rs.entry[r, 1] + i * rs.step[r, 1]) for i in range(n)]
-        leaves = [((0.0, 0.0, 0.0), 1.0)] * n_leaves          # transparent padding
+        # One list of leaves per pass: pass k holds planes k nodes ... (k + 1) nodes - 1.
+        leaves = [((0.0, 0.0, 0.0), 1.0)] * (n_leaves * n_pass)   # transparent padding
         for i in range(n):
             if not (i - o_a) / d_a > 0:
                 continue                                     # behind the eye
@@ -107,7 +110,9 @@ def reference_machine(cfg, scene, vol):
             f = dd if t.premultiplied else 1.0 - alpha
             k_lut = [_q(float(t.color[v, k]) * f, lb) for k in range(3)]
             # The LUT's words enter the VCP as VCP words.
-            leaves[i] = (tuple(_q(k, vb) for k in k_lut), _q(_q(alpha, lb), vb))
+            kp, leaf = divmod(i, nodes)
+            leaves[kp * n_leaves + leaf] = (tuple(_q(k, vb) for k in k_lut),
+                                            _q(_q(alpha, lb), vb))
 
         def node(lo, size):
             if size == 1:
@@ -121,7 +126,15 @@ def reference_machine(cfg, scene, vol):
                 k = tuple(_q(k[c] + al * k2[c], vb) for c in range(3))
                 al = _q(al * al2, vb)
             return k, al
-        img[rs.pixel[r]] = node(0, n_leaves)[0]
+        # The pass accumulator: the passes' roots near to far (one pass: the root itself).
+        roots = [node(kp * n_leaves, n_leaves) for kp in range(n_pass)]
+        if sg < 0:
+            roots = roots[::-1]
+        k, al = roots[0]
+        for k2, al2 in roots[1:]:
+            k = tuple(_q(k[c] + al * k2[c], vb) for c in range(3))
+            al = _q(al * al2, vb)
+        img[rs.pixel[r]] = k
     return img.reshape(h, w, 3)
 
 
@@ -174,6 +187,43 @@ def test_opacity_models_k_modes_and_a_visible_value_zero(transfer, model):
         got = render_machine(cfg, scene, vol).rgb
         want = reference_machine(cfg, scene, vol)
         assert np.max(np.abs(got - want)) < 1e-12
+
+
+@pytest.mark.parametrize("nodes,arity", [(4, 2), (5, 2), (3, 3), (1, 2)])
+@pytest.mark.parametrize("eye", EYES[:3])
+def test_a_folded_vmu_composites_pass_by_pass_then_the_passes(eye, nodes, arity):
+    # n = 12 planes on `nodes` nodes: 3, 3, 4 and 12 passes (5 nodes: the last pass has
+    # planes 10 and 11 only, the rest transparent padding).  In 8-bit words the order of
+    # the compositing shows; the plain-Python datapath above composites each pass in a
+    # tree and then the passes near to far.
+    cfg = _cfg(n=12, vmu__nodes=nodes, vcp__arity=arity, vcp__datapath_bits=8)
+    scene, vol = _scene(eye), _volume()
+    img = render_machine(cfg, scene, vol)
+    want = reference_machine(cfg, scene, vol)
+    lsb = 1.0 / 255
+    assert np.max(np.abs(img.rgb - want)) <= 2 * lsb + 1e-12
+    assert np.mean(np.abs(img.rgb - want) < 1e-12) > 0.98
+    assert "passes accumulated" in img.info["compositing"]
+
+
+def test_in_fixed_point_the_folded_order_changes_some_pixels():
+    # 5 nodes group the planes 0-4, 5-9, 10-11; the unfolded tree groups them in 8s:
+    # rounding differs in a few pixels (measured: 7 to 13 of 320 per view), by one word.
+    for eye in EYES[:3]:
+        scene, vol = _scene(eye), _volume()
+        folded = render_machine(_cfg(n=12, vmu__nodes=5, vcp__datapath_bits=8), scene, vol)
+        flat = render_machine(_cfg(n=12, vcp__datapath_bits=8), scene, vol)
+        diff = np.abs(folded.rgb - flat.rgb).max(axis=-1)
+        assert 0 < np.count_nonzero(diff) < 0.1 * diff.size
+        assert diff.max() <= 2 / 255 + 1e-12
+
+
+def test_a_folded_vmu_changes_nothing_in_float64():
+    for eye in EYES[:2]:
+        scene, vol = _scene(eye), _volume()
+        folded = MachineEmulator(_cfg(n=12, vmu__nodes=5), scene, vol, composite="tree")
+        seq = MachineEmulator(_cfg(n=12), scene, vol, composite="sequential")
+        assert np.max(np.abs(folded.render().rgb - seq.render().rgb)) <= 1e-12
 
 
 def test_tree_and_sequential_orders_agree_in_float64():

@@ -36,8 +36,11 @@ def test_timing_only_keys_leave_culling_in_the_image_key():
     keys = dse.render.TIMING_ONLY_KEYS
     a = {"memory": {"cycle_ns": 50.0}, "vmu": {"interpolation": "discrete", "nodes": 4},
          "rdp": {"culling": True}}
-    b = {"memory": {"cycle_ns": 90.0}, "vmu": {"interpolation": "discrete", "nodes": 8},
+    b = {"memory": {"cycle_ns": 90.0}, "vmu": {"interpolation": "discrete", "nodes": 4},
          "rdp": {"culling": True}}
     c = dict(b, rdp={"culling": False})
     assert image_key(a, "s", keys) == image_key(b, "s", keys)
     assert image_key(b, "s", keys) != image_key(c, "s", keys)
+    # A folded VMU composites pass by pass, which fixed point can see.
+    d = dict(b, vmu={"interpolation": "discrete", "nodes": 8})
+    assert image_key(b, "s", keys) != image_key(d, "s", keys)

@@ -64,13 +64,18 @@ def test_split_banks_with_fewer_nodes_still_take_one_cycle_per_plane():
     assert t.pvm_cycles_per_ray == 8
 
 
-@pytest.mark.parametrize("nodes,arity,levels", [(512, 2, 9), (512, 4, 5), (512, 8, 3),
-                                                (100, 4, 4), (64, 4, 3), (1, 2, 0)])
-def test_vcp_depth_and_latency(nodes, arity, levels):
+# Latency of the VCP (80 ns nodes, unpipelined): levels x 80 with one pass; a folded VMU
+# (p = ceil(512 / nodes) passes) adds the pass accumulator and the later passes:
+# (p - 1) x 80 + (levels + 1) x 80.  100 nodes: p = 6, 5 x 80 + 5 x 80 = 800;
+# 64 nodes of arity 4: p = 8, 7 x 80 + 4 x 80 = 880; one node: p = 512, 511 x 80 + 80.
+@pytest.mark.parametrize("nodes,arity,levels,latency_ns", [
+    (512, 2, 9, 720), (512, 4, 5, 400), (512, 8, 3, 240), (100, 4, 4, 800), (64, 4, 3, 880),
+    (1, 2, 0, 40960)])
+def test_vcp_depth_and_latency(nodes, arity, levels, latency_ns):
     cfg = machine(volume__n=512, vmu__nodes=nodes, vcp__arity=arity)
     t = machine_timing(cfg)
     assert t.vcp_levels == levels == vcp_depth(nodes, arity)
-    assert t.unit("vcp").latency_ps == levels * 80 * NS
+    assert t.unit("vcp").latency_ps == latency_ns * NS
 
 
 def test_pipelined_vcp_nodes_accept_rays_faster_with_the_same_latency():

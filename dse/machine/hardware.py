@@ -13,7 +13,8 @@ the others in ``TimingResult.cost``:
 * ``memory_banks``: independently addressed banks (memory.copies per node: the X, Y
   and Z banks when triplicated, one module when skewed; x 4 with split banks);
 * ``luts``: c/alpha tables, one per voxel stream (per VMU node);
-* ``vcp_nodes``: nodes of each VCP tree (ceil(leaves / arity) per level up to the root);
+* ``vcp_nodes``: nodes of each VCP tree (ceil(leaves / arity) per level up to the root),
+  plus the pass accumulator of a folded VMU (vmu.nodes < n: one more node after the root);
 * ``vcp_levels``: depth of a tree;
 * ``rdps``, ``pipelines``: the units themselves (there is always one SP);
 * ``shifter_ports``: a skewed memory needs a barrel shifter between its modules and the
@@ -23,17 +24,9 @@ the others in ``TimingResult.cost``:
 from __future__ import annotations
 
 from ..config.machine import MachineConfig
+from .tree import passes, vcp_depth, vcp_tree_nodes
 
 __all__ = ["memory_bytes", "hardware_cost", "vcp_tree_nodes"]
-
-
-def vcp_tree_nodes(leaves: int, arity: int = 2) -> int:
-    """Nodes of a tree with ``arity`` children per node over ``leaves`` inputs."""
-    total, width = 0, leaves
-    while width > 1:
-        width = -(-width // arity)
-        total += width
-    return total
 
 
 def memory_bytes(cfg: MachineConfig) -> int:
@@ -46,7 +39,6 @@ def memory_bytes(cfg: MachineConfig) -> int:
 def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
     """Part counts of ``cfg`` (see the module docstring; ``memory_bytes`` is reported
     beside them, not among them); JSON-safe ints."""
-    from .timing import vcp_depth
     k = cfg.pvm.count
     nodes = cfg.vmu_nodes
     split = 4 if cfg.vmu.split_banks else 1
@@ -56,7 +48,8 @@ def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
         "vmu_nodes": k * nodes,
         "memory_banks": k * nodes * banks_per_node,
         "luts": k * nodes,
-        "vcp_nodes": k * vcp_tree_nodes(nodes, cfg.vcp.arity),
+        "vcp_nodes": k * (vcp_tree_nodes(nodes, cfg.vcp.arity)
+                          + (1 if passes(cfg.volume.n, nodes) > 1 else 0)),
         "vcp_levels": vcp_depth(nodes, cfg.vcp.arity),
         "rdps": cfg.rdp.count,
         "pipelines": k,

@@ -11,10 +11,11 @@ entering it to the ray leaving it).  For an unpipelined unit they are equal.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from ..config.machine import MachineConfig
+from .hardware import hardware_cost, memory_bytes
+from .tree import passes, vcp_depth
 
 __all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
            "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane"]
@@ -27,20 +28,6 @@ UNIT_ORDER = ("rdp", "pvm", "lut", "vcp", "sp")
 def ns_to_ps(ns: float) -> int:
     """Nanoseconds (config) to integer picoseconds (model time base), rounded to nearest."""
     return int(round(ns * PS_PER_NS))
-
-
-def vcp_depth(leaves: int, arity: int = 2) -> int:
-    """Levels of a VCP tree over ``leaves`` inputs: ceil(log_arity(leaves)), 0 for one leaf.
-
-    Computed with integers (no floating-point log) so that exact powers never
-    round up.  A leaf count that is not a power of the arity gets the next
-    level up: a tree padded with transparent (alpha = 1, K = 0) leaves.
-    """
-    depth, span = 0, 1
-    while span < leaves:
-        span *= arity
-        depth += 1
-    return depth
 
 
 @dataclass(frozen=True)
@@ -65,7 +52,7 @@ class MachineTiming:
     rdp_setup_ps: int         # per dispatched ray, on top of its test
     pvm_cycles_per_ray: int   # memory cycles per ray in the PVM
     memory_cycle_ps: int
-    vcp_levels: int
+    vcp_levels: int           # levels of one VCP tree (without the pass accumulator)
     units: tuple[UnitTiming, ...]
     fifo_depths: tuple[int, ...]   # between consecutive units of UNIT_ORDER
     load_ps: int              # SCU volume load before the first frame (0 when resident)
@@ -90,6 +77,8 @@ class MachineTiming:
     memory_bytes: int = 0          # volume memory, every copy and buffer (dse.machine.hardware)
     #: Part counts (name, count) of dse.machine.hardware.hardware_cost.
     cost: tuple = ()
+    #: Passes per ray of a folded VMU: ceil(n / vmu.nodes) (1 when every plane has a node).
+    passes: int = 1
 
     @property
     def cost_dict(self) -> dict[str, int]:
@@ -132,22 +121,30 @@ def reads_per_plane(cfg: MachineConfig) -> int:
 
 def machine_timing(cfg: MachineConfig) -> MachineTiming:
     """Derive the per-unit timing of ``cfg`` (see docs/machine-model.md)."""
-    from .hardware import hardware_cost, memory_bytes
     n = cfg.volume.n
     nodes = cfg.vmu_nodes
-    planes_per_node = math.ceil(n / nodes)
-    cycles = planes_per_node * reads_per_plane(cfg)
+    # A folded VMU (nodes < n) reads a ray in `p` passes of `nodes` planes each; every
+    # unit behind the memory pays per pass too (docs/machine-model.md, "Folded nodes").
+    p = passes(n, nodes)
+    cycles = p * reads_per_plane(cfg)
     cycle_ps = ns_to_ps(cfg.memory.cycle_ns)
     test_ps = ns_to_ps(cfg.rdp.pixel_test_ns)
     setup_ps = ns_to_ps(cfg.rdp.ray_setup_ns)
-    lut_lat = ns_to_ps(cfg.lut.latency_ns)
-    lut_ii = ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages)
+    lut_lat1 = ns_to_ps(cfg.lut.latency_ns)
+    lut_ii1 = ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages)
+    # The LUT looks up a pass every lut_ii1: the ray's last pass enters (p - 1) lut_ii1
+    # after its first and leaves one look-up later.
+    lut_ii = p * lut_ii1
+    lut_lat = (p - 1) * lut_ii1 + lut_lat1
     levels = vcp_depth(nodes, cfg.vcp.arity)
     node_ps = ns_to_ps(cfg.vcp.node_latency_ns)
     node_ii = ns_to_ps(cfg.vcp.node_latency_ns / cfg.vcp.node_pipeline_stages)
-    # A tree of zero levels (one node) has nothing to composite: it passes rays through.
-    vcp_ii = node_ii if levels else 0
-    vcp_lat = levels * node_ps
+    # The tree composites each pass; with p > 1 one more node (the pass accumulator,
+    # after the root) composites the passes' results front to back.  A tree of zero
+    # levels (one node) with one pass has nothing to composite: it passes rays through.
+    acc = 1 if p > 1 else 0
+    vcp_ii = p * node_ii if (levels + acc) else 0
+    vcp_lat = ((p - 1) * node_ii + (levels + acc) * node_ps) if (levels + acc) else 0
     sp_ps = ns_to_ps(cfg.sp.pixel_ns)
     units = (
         UnitTiming("rdp", test_ps + setup_ps, test_ps + setup_ps),
@@ -155,7 +152,7 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
         UnitTiming("lut", lut_ii, lut_lat, stage_capacity(lut_ii, lut_lat,
                                                           cfg.lut.pipeline_stages)),
         UnitTiming("vcp", vcp_ii, vcp_lat, stage_capacity(
-            vcp_ii, vcp_lat, levels * cfg.vcp.node_pipeline_stages)),
+            vcp_ii, vcp_lat, (levels + acc) * cfg.vcp.node_pipeline_stages)),
         UnitTiming("sp", sp_ps, sp_ps),
     )
     h = cfg.host
@@ -179,7 +176,8 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
                          overlap=h.overlap, frames=cfg.run.frames,
                          lanes=cfg.pvm.count, rdps=cfg.rdp.count,
                          per_ray_pvm=cfg.memory.organisation == "skewed",
-                         memory_bytes=memory_bytes(cfg), cost=tuple(cost.items()))
+                         memory_bytes=memory_bytes(cfg), cost=tuple(cost.items()),
+                         passes=p)
 
 
 def stage_capacity(interval_ps: int, latency_ps: int, stages: int) -> int:

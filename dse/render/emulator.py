@@ -7,8 +7,11 @@ c/alpha LUT (256 entries; the ray's Delta-d table, or exact) -> VCP tree (binary
 ``vcp.arity``-ary, over n leaves padded to a full tree with transparent leaves,
 children composited near before far) -> SP (optional filters).
 
-Timing-only settings (memory cycle, FIFOs, latencies, VMU node count) never enter
-here.  ``rdp.culling`` changes the image only when the LUT entry of value 0 is not
+Timing-only settings (memory cycle, FIFOs, latencies) never enter here.  The VMU
+node count does, in tree order only: the tree has one leaf per node, and a folded VMU
+(fewer nodes than planes) composites each pass of ``vmu.nodes`` planes in the tree and
+then the passes near to far in the pass accumulator, as the timing model's hardware
+does (docs/machine-model.md, "Folded nodes").  ``rdp.culling`` changes the image only when the LUT entry of value 0 is not
 exactly transparent: a dispatched ray that misses the volume then composites
 n samples of value 0 (as the hardware would), a culled ray is background.
 
@@ -269,7 +272,10 @@ class MachineEmulator:
                  else delta_d_level_index(rays[7], n_levels))
         n = cfg.volume.n
         arity = cfg.vcp.arity
-        depth = vcp_depth(n, arity)
+        # The tree has one leaf per VMU node; a folded VMU (fewer nodes than planes)
+        # composites pass by pass, then accumulates the passes (docs/machine-model.md).
+        nodes = cfg.vmu_nodes
+        depth = vcp_depth(nodes, arity)
         pow_a = np.array([arity ** k for k in range(depth + 2)], dtype=np.int64)
         opts = self.scene.render
         ert, ess = opts.early_ray_termination, opts.empty_space_skipping
@@ -283,7 +289,7 @@ class MachineEmulator:
                 word_scale(cfg.lut.output_bits), word_scale(cfg.vcp.datapath_bits),
                 arity, arity ** depth, pow_a, tree,
                 (1.0 - ert) if ert is not None else -1.0,
-                float(ess) if ess is not None else 0.0, *out)
+                float(ess) if ess is not None else 0.0, *out, nodes if nodes < n else 0)
         kernel = machine_rays
         return pixel, kernel, args, out, time.perf_counter() - t0
 
@@ -357,7 +363,8 @@ class MachineEmulator:
         z = z.reshape(h, w)
         rgb = apply_screen_filters(rgb, z, cam, self.scene.sp)
         wall = time.perf_counter() - t_start
-        depth = vcp_depth(cfg.volume.n, cfg.vcp.arity)
+        depth = vcp_depth(cfg.vmu_nodes, cfg.vcp.arity)
+        folded = cfg.vmu_nodes < cfg.volume.n
         return RenderImage(
             rgb=rgb, z=z, renderer="machine", rays_dispatched=n_rays,
             samples=samples, wall_s=wall,
@@ -366,8 +373,10 @@ class MachineEmulator:
                   "delta_d_levels": cfg.lut.delta_d_levels, "lut_bits": cfg.lut.output_bits,
                   "vcp_bits": cfg.vcp.datapath_bits, "threads": self.threads,
                   "kernel": "fused float64" if fused else "general",
-                  "compositing": (f"tree (arity {cfg.vcp.arity}, {depth} levels)" if tree
-                                  else "sequential near to far")})
+                  "compositing": ((f"tree (arity {cfg.vcp.arity}, {depth} levels)"
+                                   + (f", {-(-cfg.volume.n // cfg.vmu_nodes)} passes "
+                                      "accumulated near to far" if folded else ""))
+                                  if tree else "sequential near to far")})
 
 
 def _frame_outputs(pixels: int):

@@ -546,7 +546,7 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
 def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entry, step,
                  delta_d, level, interp, diff, premult, color, log_t, null_a, c_ok, zero_null,
                  lev_dd, lev_a, lev_kq, lev_aq, ls, vs, arity, n_leaves, pow_a, tree, ert_t,
-                 ess, out_rgb, out_z, out_samples):
+                 ess, out_rgb, out_z, out_samples, fold_nodes=0):
     """Composite rays as the machine would (see docs/renderer.md); releases the GIL.
 
     Per ray r: principal axis ``axis[r]`` and its sign, origin and direction components
@@ -556,7 +556,11 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
     ``log_t`` is log(transparency) per LUT entry (alpha^d = exp(d log alpha)).
     ``ls``/``vs`` are the LUT/VCP word scales (0: float64).  ``tree``: composite in the
     VCP's tree order (arity, n_leaves = arity^levels, pow_a[k] = arity^k); else near to
-    far, stopping once the transparency falls to ``ert_t`` (-1: never).  ``ess`` > 0
+    far, stopping once the transparency falls to ``ert_t`` (-1: never).  ``fold_nodes``
+    > 0 (a folded VMU, fewer nodes than planes): in tree order, the tree (over
+    n_leaves = arity^levels of fold_nodes leaves) composites each pass of fold_nodes
+    planes, and the pass accumulator composites the passes' results near to far
+    (docs/machine-model.md, "Folded nodes").  ``ess`` > 0
     drops samples whose opacity is below it.  Results: out_rgb (R, 3), out_z (R,)
     (depth of the first sample with alpha' < 1, inf if none), out_samples (R,) plane
     samples the ray took.
@@ -631,6 +635,7 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
         tr = 1.0
         zdepth = np.inf
         sp = 0
+        cur_pass = -1
         for k in range(count):
             v = buf[k]
             cur_i = i_first + k * sg
@@ -686,7 +691,25 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
                 k2 = _q(k2, vs)
                 al = _q(al, vs)
             if tree:
-                p = cur_i if sg > 0 else n_leaves - 1 - cur_i
+                if fold_nodes > 0:
+                    kp = cur_i // fold_nodes
+                    if kp != cur_pass:
+                        if cur_pass >= 0:
+                            # The pass is done: its root goes to the pass accumulator.
+                            sp = _tree_flush(n_leaves, pow_a, st_lev, st_par, st_k, st_a, sp,
+                                             arity, vs)
+                            if sp > 0:
+                                an = tr
+                                pk0 = _q(pk0 + an * st_k[0, 0], vs)
+                                pk1 = _q(pk1 + an * st_k[0, 1], vs)
+                                pk2 = _q(pk2 + an * st_k[0, 2], vs)
+                                tr = _q(an * st_a[0], vs)
+                            sp = 0
+                        cur_pass = kp
+                    leaf = cur_i - kp * fold_nodes
+                    p = leaf if sg > 0 else n_leaves - 1 - leaf
+                else:
+                    p = cur_i if sg > 0 else n_leaves - 1 - cur_i
                 sp = _tree_flush(p, pow_a, st_lev, st_par, st_k, st_a, sp, arity, vs)
                 sp = _tree_insert(0, p, k0, k1, k2, al, st_lev, st_par, st_k, st_a, sp,
                                   arity, vs)
@@ -700,9 +723,15 @@ def machine_rays(bank0, bank1, bank2, dims, n_planes, axis, sign, o_a, d_a, entr
         if tree:
             sp = _tree_flush(n_leaves, pow_a, st_lev, st_par, st_k, st_a, sp, arity, vs)
             if sp > 0:
-                pk0 = st_k[0, 0]
-                pk1 = st_k[0, 1]
-                pk2 = st_k[0, 2]
+                if fold_nodes > 0:
+                    an = tr
+                    pk0 = _q(pk0 + an * st_k[0, 0], vs)
+                    pk1 = _q(pk1 + an * st_k[0, 1], vs)
+                    pk2 = _q(pk2 + an * st_k[0, 2], vs)
+                else:
+                    pk0 = st_k[0, 0]
+                    pk1 = st_k[0, 1]
+                    pk2 = st_k[0, 2]
         out_rgb[r, 0] = pk0
         out_rgb[r, 1] = pk1
         out_rgb[r, 2] = pk2
