@@ -101,9 +101,14 @@ def run_tier(fidelity: str, timing, stream: RayStream, *, kernel=None,
              allow: tuple[str, ...] | None = None, seed: int = 0) -> TimingResult:
     """One tier on a machine timing and a ray stream (no geometry, no files)."""
     from dataclasses import replace
-    if timing.per_ray_pvm and stream.pvm_cycles is None and fidelity != "analytic":
-        raise ValueError("a skewed memory's rays cost different memory cycles: build the "
-                         "stream with dse.api.ray_stream (it carries RayStream.pvm_cycles)")
+
+    from .tiers.analytic import for_stream
+    if timing.per_ray_pvm and stream.pvm_cycles is None and stream.pvm_ps is None \
+            and fidelity != "analytic":
+        raise ValueError("a skewed memory's or page-mode DRAM's rays cost different memory "
+                         "times: build the stream with dse.api.ray_stream (it carries "
+                         "RayStream.pvm_cycles or RayStream.pvm_ps)")
+    timing = for_stream(timing, stream)
     if fidelity == "auto":
         from .tiers.analytic import cycle_stats
         from .tiers.choose import choose_tier

@@ -17,6 +17,7 @@ screen:
 
 memory:
   cycle_ns: 100          # ns per memory cycle (paper: 100 ns memory access)
+  access_ns: null        # ns from address to data; null = cycle_ns (paper: one 100 ns figure)
   organisation: triplicated  # triplicated: node i holds the planes x=i, y=i, z=i (paper);
                              # skewed: one copy, voxel (x,y,z) in module (x+y+z) mod nodes (Cube)
   copies: 3              # copies of the volume: X, Y and Z banks (paper: triplicated, 3 n^3 bytes)
@@ -44,8 +45,15 @@ rdp:
   dispatch: pixels       # pixels: one ray per screen pixel (paper: image order);
                          # beams: one beam per voxel column, object order (Cube-4, VolumePro)
   culling: true          # paper: the RDP sends only the rays that meet the volume
-  pixel_test_ns: 0       # ns per tested pixel; assumption: the box test of the next pixel
-                         # overlaps the current ray's set-up, so a culled pixel costs no time
+  cull_mode: spans       # spans: per scanline the first and last pixel that meets the box,
+                         # the rest never visited; pixels: every pixel tested. Paper: silent;
+                         # assumption: spans (docs/machine-model.md defends the choice)
+  pixel_test_ns: 50      # ns per tested pixel (cull_mode: pixels); assumption: one RDP clock
+                         # of 20 MHz, the clock the 50 ns ray set-up assumes
+  span_setup_ns: 100     # ns per scanline segment's span (cull_mode: spans); assumption: two
+                         # RDP clocks (step the silhouette's two edges, round and clip)
+  order: scanline        # scanline: rows top to bottom (paper: image order); tiles: tile_px
+  tile_px: 16            # square tiles row by row, scanline order inside (tiles only)
   ray_setup_ns: 50       # ns to compute and send one ray's (y0, z0, dy, dz, axis);
                          # assumption: half a memory cycle, so the RDP keeps up with the PVM
 

@@ -15,9 +15,18 @@ from conftest import MODELS, golden_compare
 
 SMALL = {"screen.width": 96, "screen.height": 96}
 CASES = {
-    "bursty-rdp": {"rdp.pixel_test_ns": 40},
-    "bursty-shallow-fifo-slow-vcp": {"rdp.pixel_test_ns": 20, "vcp.node_latency_ns": 120,
-                                     "fifo.rdp_pvm": 1},
+    "bursty-rdp": {"rdp.cull_mode": "pixels", "rdp.pixel_test_ns": 40},
+    "bursty-shallow-fifo-slow-vcp": {"rdp.cull_mode": "pixels", "rdp.pixel_test_ns": 20,
+                                     "vcp.node_latency_ns": 120, "fifo.rdp_pvm": 1},
+    "slow-spans-rdp-bound": {"rdp.span_setup_ns": 4000},
+    "spans-in-tiles": {"rdp.order": "tiles", "rdp.tile_px": 8},
+    "access-outlasts-cycle": {"memory.access_ns": 260, "fifo.pvm_lut": 1},
+    "access-inside-cycle": {"memory.access_ns": 60},
+    "page-dram-scanline": {"memory.kind": "page_dram", "memory.cycle_ns": 190,
+                           "memory.page_hit_ns": 55, "memory.access_ns": 100},
+    "page-dram-tiles": {"memory.kind": "page_dram", "memory.cycle_ns": 190,
+                        "memory.page_hit_ns": 55, "memory.access_ns": 100,
+                        "rdp.order": "tiles", "rdp.tile_px": 8},
     "refresh": {"memory.refresh_interval_ns": 2000, "memory.refresh_ns": 200},
     "refresh-continuous": {"vmu.interpolation": "continuous",
                            "memory.refresh_interval_ns": 1500, "memory.refresh_ns": 300},

@@ -18,9 +18,10 @@ from dse.tiers.vector import simulate_vector
 
 NS = 1000  # ps per ns
 
-#: RDP 10 ns per ray, PVM 100 ns per ray, LUT, VCP and SP take no time.
-TINY = {"volume.n": 1, "rdp.ray_setup_ns": 10, "rdp.pixel_test_ns": 0, "memory.cycle_ns": 100,
-        "lut.latency_ns": 0, "sp.pixel_ns": 0}
+#: RDP 10 ns per ray (it tests pixels, at no cost unless a case says so), PVM 100 ns per
+#: ray, LUT, VCP and SP take no time.
+TINY = {"volume.n": 1, "rdp.ray_setup_ns": 10, "rdp.cull_mode": "pixels",
+        "rdp.pixel_test_ns": 0, "memory.cycle_ns": 100, "lut.latency_ns": 0, "sp.pixel_ns": 0}
 
 
 def _both(over: dict, mask):

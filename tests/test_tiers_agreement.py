@@ -17,8 +17,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from dse.api import run_tier
 from dse.config import load_machine
-from dse.machine import machine_timing, simulate_event, stream_from_mask
-from dse.tiers.analytic import analytic_exact, simulate_analytic
+from dse.machine import machine_timing, simulate_event, stream_from_positions
+from dse.tiers.analytic import analytic_exact, for_stream, simulate_analytic
 from dse.tiers.vector import simulate_vector
 
 machines = st.fixed_dictionaries({
@@ -33,6 +33,8 @@ machines = st.fixed_dictionaries({
     "sp.pixel_ns": st.sampled_from([0, 50, 130, 300]),
     "rdp.ray_setup_ns": st.sampled_from([0, 50, 170]),
     "rdp.pixel_test_ns": st.sampled_from([0, 5, 30, 90]),
+    "rdp.cull_mode": st.sampled_from(["pixels", "spans"]),
+    "rdp.span_setup_ns": st.sampled_from([0, 20, 100, 400]),
     "fifo.rdp_pvm": st.integers(1, 5),
     "fifo.pvm_lut": st.integers(1, 5),
     "fifo.lut_vcp": st.integers(1, 5),
@@ -48,6 +50,14 @@ machines = st.fixed_dictionaries({
 })
 refresh = st.one_of(st.none(), st.tuples(st.sampled_from([50, 200, 1000]),
                                          st.sampled_from([1, 1.5, 3, 20, 100])))
+
+
+def stream_from_mask(bits, row=7):
+    """The stream of a 1-D mask, read as rows of ``row`` pixels: a span set-up at every
+    row's first pixel (the timing charges them only with cull_mode spans)."""
+    bits = np.asarray(bits, dtype=bool)
+    return stream_from_positions(np.flatnonzero(bits), bits.size,
+                                 span_starts=np.arange(0, bits.size, row))
 
 
 def _config(over, ref):
@@ -88,7 +98,7 @@ def test_vector_tier_equals_the_event_model_to_the_picosecond(over, ref, bits, p
 def test_analytic_tier_equals_the_event_model_whenever_it_claims_to_be_exact(over, ref, bits):
     timing = machine_timing(_config(over, ref))
     stream = stream_from_mask(np.array(bits))
-    exact, why = analytic_exact(timing, stream.pixels, stream.dispatched)
+    exact, why = analytic_exact(for_stream(timing, stream), stream.pixels, stream.dispatched)
     an = simulate_analytic(timing, stream)
     ev = simulate_event(timing, stream)
     if exact:

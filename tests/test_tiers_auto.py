@@ -15,7 +15,10 @@ from dse.tiers.choose import choose_tier
 
 from conftest import MODELS
 
-SMALL = [("screen.width", 48), ("screen.height", 48)]
+#: A small screen, and an RDP that tests pixels at no cost unless a case says so (the
+#: closed form is exact on it).
+SMALL = [("screen.width", 48), ("screen.height", 48), ("rdp.cull_mode", "pixels"),
+         ("rdp.pixel_test_ns", 0)]
 
 
 def _cfg(*over):
@@ -35,6 +38,7 @@ def test_auto_picks_analytic_where_the_closed_form_is_exact():
 
 @pytest.mark.parametrize("over, reason", [
     (("rdp.pixel_test_ns", 20), "culled pixels"),
+    (("rdp.cull_mode", "spans"), "span set-ups"),
     (("memory.refresh_ns", 200), "refresh"),
 ])
 def test_auto_picks_vector_and_says_why_the_closed_form_is_not_exact(over, reason):

@@ -29,6 +29,7 @@ def _benchmark_set(seed: int, n: int):
             "sp.pixel_ns": float(rng.choice([50, 90, 140])),
             "rdp.ray_setup_ns": float(rng.choice([20, 50, 90])),
             "rdp.pixel_test_ns": float(rng.choice([0, 5, 20, 40])),
+            "rdp.cull_mode": str(rng.choice(["pixels", "spans"])),
             "fifo.rdp_pvm": int(rng.choice([1, 2, 4, 8])),
             "fifo.pvm_lut": int(rng.choice([1, 4])),
             "fifo.lut_vcp": int(rng.choice([1, 4])),
@@ -66,7 +67,8 @@ def test_sampled_interval_covers_the_exact_frame_on_a_seeded_benchmark_set(stand
 
 
 def test_sampled_interval_covers_the_event_model_itself(standard_stream):
-    for i, over in enumerate([{}, {"rdp.pixel_test_ns": 40, "fifo.rdp_pvm": 1},
+    for i, over in enumerate([{}, {"rdp.pixel_test_ns": 40, "fifo.rdp_pvm": 1,
+                                   "rdp.cull_mode": "pixels"},
                               {"memory.refresh_ns": 200, "memory.refresh_interval_ns": 4000,
                                "memory.cycle_ns": 50, "vcp.node_latency_ns": 120}]):
         timing = machine_timing(load_machine(None, list(over.items())))
@@ -78,6 +80,7 @@ def test_sampled_interval_covers_the_event_model_itself(standard_stream):
 
 def test_same_seed_gives_the_same_estimate(standard_stream):
     timing = machine_timing(load_machine(None, [("rdp.pixel_test_ns", 30),
+                                                ("rdp.cull_mode", "pixels"),
                                                 ("memory.refresh_ns", 200),
                                                 ("memory.refresh_interval_ns", 4000)]))
     a = simulate_sampled(timing, standard_stream, np.random.default_rng(7))
@@ -87,7 +90,7 @@ def test_same_seed_gives_the_same_estimate(standard_stream):
 
 def test_a_stream_too_short_to_sample_is_simulated_whole():
     cfg = load_machine(None, [("screen.width", 32), ("screen.height", 32),
-                              ("rdp.pixel_test_ns", 30)])
+                              ("rdp.pixel_test_ns", 30), ("rdp.cull_mode", "pixels")])
     r = simulate(cfg, fidelity="sampled")
     ev = simulate(cfg, fidelity="event")
     assert r.fidelity == "sampled" and r.frame_time_ps == ev.frame_time_ps
@@ -103,6 +106,7 @@ def test_sampled_interval_has_a_floor_even_when_every_draw_agrees(standard_strea
 
 
 def test_empty_stream_gives_the_rdp_scan_time():
-    timing = machine_timing(load_machine(None, [("rdp.pixel_test_ns", 10)]))
+    timing = machine_timing(load_machine(None, [("rdp.pixel_test_ns", 10),
+                                                ("rdp.cull_mode", "pixels")]))
     r = simulate_sampled(timing, stream_from_mask(np.zeros(50, bool)), np.random.default_rng(0))
     assert r.frame_time_ps == 50 * 10_000

@@ -15,6 +15,9 @@ from dse.tiers.analytic import simulate_analytic
 from conftest import MODELS, SCENES, machine
 
 PAPER = MODELS / "akashi92.yaml"
+#: The RDP at no cost beyond its ray set-ups (spans with free span set-ups): what the
+#: tests of the memory-bound formulas below assume.
+FREE = {"rdp__span_setup_ns": 0}
 
 
 def _event_and_analytic(cfg, scene=None):
@@ -32,7 +35,7 @@ def test_full_screen_frame_is_26_2144_ms_plus_latency():
 
 def test_oblique_scene_frame_is_dispatched_rays_times_cycle_plus_latency():
     scene = load_scene(SCENES / "close-oblique.yaml")
-    cfg = machine(screen__width=160, screen__height=120)
+    cfg = machine(screen__width=160, screen__height=120, **FREE)
     r = simulate(cfg, scene, fidelity="event")
     c = scene.camera
     independent = count_dispatched(Camera.look(c.eye, c.look_at, c.up, c.fov_deg), 160, 120,
@@ -58,12 +61,12 @@ def test_halving_the_memory_cycle_halves_the_full_screen_frame():
 
 
 def test_slow_vcp_node_becomes_the_bottleneck_and_pipelining_cures_it():
-    slow = simulate(machine(vcp__node_latency_ns=250, screen__width=64, screen__height=64),
-                    fidelity="event")
+    slow = simulate(machine(vcp__node_latency_ns=250, screen__width=64, screen__height=64,
+                            **FREE), fidelity="event")
     assert slow.bottleneck == "vcp"
     assert slow.initiation_interval_ps == 250_000
     piped = simulate(machine(vcp__node_latency_ns=250, vcp__node_pipeline_stages=3,
-                             screen__width=64, screen__height=64), fidelity="event")
+                             screen__width=64, screen__height=64, **FREE), fidelity="event")
     assert piped.bottleneck == "pvm"
     assert piped.initiation_interval_ps == 100_000
     assert piped.latency_ps == slow.latency_ps       # pipelining keeps the depth's latency
@@ -87,9 +90,13 @@ def test_continuous_model_needs_four_reads_unless_banks_are_split():
 
 def test_one_pixel_screen_frame_equals_one_rays_latency():
     for over in ({}, {"vcp__node_latency_ns": 300}, {"volume__n": 64}):
-        r = simulate(machine(screen__width=1, screen__height=1, **over), fidelity="event")
+        r = simulate(machine(screen__width=1, screen__height=1, **over, **FREE),
+                     fidelity="event")
         assert r.rays_dispatched == 1
         assert r.frame_time_ps == r.latency_ps == machine_timing(machine(**over)).latency_ps
+        # With spans the RDP first sets up the one row's span (100 ns by default).
+        spans = simulate(machine(screen__width=1, screen__height=1, **over), fidelity="event")
+        assert spans.frame_time_ps == r.frame_time_ps + 100_000
 
 
 def test_n512_latency_exceeds_n256_by_exactly_one_vcp_level():
@@ -104,11 +111,13 @@ def test_vcp_depth_is_exact_for_powers_and_pads_others():
 
 
 def test_volume_load_before_the_frame():
-    cfg = machine(host__load_volume=True, volume__n=64, screen__width=8, screen__height=8)
+    cfg = machine(host__load_volume=True, volume__n=64, screen__width=8, screen__height=8,
+                  **FREE)
     r = simulate(cfg, fidelity="event")
     load_ps = 3 * 64 ** 3 * 1_000_000 // 10      # 3 copies at 10 MB/s
     assert r.load_ps == load_ps
-    no_load = simulate(machine(volume__n=64, screen__width=8, screen__height=8), fidelity="event")
+    no_load = simulate(machine(volume__n=64, screen__width=8, screen__height=8, **FREE),
+                       fidelity="event")
     assert r.frame_time_ps == no_load.frame_time_ps + load_ps
     assert simulate(cfg, fidelity="analytic").frame_time_ps == r.frame_time_ps
 
@@ -119,7 +128,11 @@ def test_no_dispatched_ray_gives_an_empty_frame():
         update={"camera": load_scene(SCENES / "axis-front.yaml").camera.model_copy(
             update={"look_at": (255.5, -5000.0, 255.5)})})
     r = simulate(cfg, scene, fidelity="event")
-    assert r.rays_dispatched == 0 and r.frame_time_ps == 0
+    # No ray; the RDP still sets up the 4 rows' (empty) spans: 4 x 100 ns.
+    assert r.rays_dispatched == 0 and r.frame_time_ps == 4 * 100_000
+    pixels = simulate(machine(screen__width=4, screen__height=4, rdp__cull_mode="pixels",
+                              rdp__pixel_test_ns=0), scene, fidelity="event")
+    assert pixels.rays_dispatched == 0 and pixels.frame_time_ps == 0
 
 
 def test_event_statistics_are_consistent():
@@ -147,6 +160,7 @@ configs = st.fixed_dictionaries({
     "sp.pixel_ns": st.sampled_from([0, 50, 130]),
     "rdp.ray_setup_ns": st.sampled_from([0, 50, 170]),
     "rdp.culling": st.booleans(),
+    "rdp.span_setup_ns": st.just(0),
     "fifo.rdp_pvm": st.integers(1, 5),
     "fifo.pvm_lut": st.integers(1, 5),
     "fifo.lut_vcp": st.integers(1, 5),
@@ -180,6 +194,18 @@ def test_culling_never_makes_the_frame_longer(over):
     on = load_machine(None, list({**over, "rdp.culling": True}.items()))
     off = load_machine(None, list({**over, "rdp.culling": False}.items()))
     assert simulate(on, fidelity="event").frame_time_ps <= simulate(off, fidelity="event").frame_time_ps
+
+
+@settings(max_examples=25, deadline=None)
+@given(over=configs, span=st.sampled_from([10, 100, 400]))
+def test_culling_by_spans_costs_at_most_the_span_set_ups(over, span):
+    # Spans may lose to no culling when nothing is culled, by at most one set-up per row.
+    over = {**over, "rdp.span_setup_ns": span}
+    on = load_machine(None, list({**over, "rdp.culling": True}.items()))
+    off = load_machine(None, list({**over, "rdp.culling": False}.items()))
+    rows = over["screen.height"]
+    assert simulate(on, fidelity="event").frame_time_ps \
+        <= simulate(off, fidelity="event").frame_time_ps + rows * span * 1000
 
 
 @settings(max_examples=25, deadline=None)

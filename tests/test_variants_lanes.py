@@ -102,6 +102,7 @@ lanes_cfg = st.fixed_dictionaries({
     "rdp.shared": st.booleans(),
     "memory.cycle_ns": st.sampled_from([25, 100, 150]),
     "rdp.pixel_test_ns": st.sampled_from([0, 10, 40]),
+    "rdp.cull_mode": st.sampled_from(["pixels", "spans"]),
     "rdp.ray_setup_ns": st.sampled_from([0, 50, 170]),
     "sp.pixel_ns": st.sampled_from([20, 50, 130]),
     "vcp.node_pipeline_stages": st.integers(1, 3),

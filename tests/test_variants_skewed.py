@@ -133,7 +133,7 @@ def test_skewed_memory_costs_a_third_of_the_bytes_and_more_time():
 
 def test_every_tier_handles_per_ray_costs():
     cfg = machine(volume__n=64, screen__width=40, screen__height=40,
-                  memory__organisation="skewed", memory__copies=1)
+                  memory__organisation="skewed", memory__copies=1, rdp__span_setup_ns=0)
     stream = ray_stream(cfg, resolve_geometry(cfg, None))
     t = machine_timing(cfg)
     ev = simulate_event(t, stream)

@@ -34,7 +34,21 @@ class ScreenCfg(Node):
 
 class MemoryCfg(Node):
     """The VMU banks' memory technology and organisation."""
-    cycle_ns: float = Field(100.0, gt=0, le=1e9, description="one random-access memory cycle")
+    cycle_ns: float = Field(100.0, gt=0, le=1e9,
+                            description="time between two accesses of one bank (with "
+                                        "kind: page_dram, the random (row-miss) cycle)")
+    access_ns: Optional[float] = Field(
+        None, gt=0, le=1e9, description="address to data of one access; null = cycle_ns")
+    kind: Literal["sram", "page_dram"] = Field(
+        "sram", description="sram: every access one cycle_ns; page_dram: fast-page-mode "
+                            "DRAM, an access in the bank's open row takes page_hit_ns, "
+                            "another cycle_ns (the random cycle)")
+    row_voxels: int = Field(512, ge=1, le=1 << 30,
+                            description="page_dram: voxels per DRAM row of a node's bank, "
+                                        "in the bank's address order")
+    page_hit_ns: float = Field(55.0, gt=0, le=1e9,
+                               description="page_dram: fast-page-mode cycle (an access in "
+                                           "the open row)")
     organisation: Literal["triplicated", "skewed"] = Field(
         "triplicated", description="triplicated: node i holds the planes x=i, y=i, z=i "
                                    "(conflict-free for every ray); skewed: one copy, voxel "
@@ -49,6 +63,13 @@ class MemoryCfg(Node):
 
     @model_validator(mode="after")
     def _refresh(self) -> "MemoryCfg":
+        if self.kind == "page_dram" and self.organisation == "skewed":
+            raise Rule("kind", self.kind, "page_dram is modelled for the triplicated memory "
+                       "only; set memory.organisation: triplicated")
+        if self.kind == "page_dram" and self.page_hit_ns > self.cycle_ns:
+            raise Rule("page_hit_ns", self.page_hit_ns,
+                       f"must be <= cycle_ns = {self.cycle_ns:g} (a page hit is never slower "
+                       "than a row miss)")
         if self.organisation == "skewed" and self.copies != 1:
             raise Rule("copies", self.copies, "must be 1 with memory.organisation: skewed "
                        "(the skewed memory stores the volume once); set memory.copies: 1")
@@ -88,10 +109,24 @@ class RdpCfg(Node):
                               "view's principal axis, every voxel read once (object order, "
                               "Cube-4 and VolumePro)")
     culling: bool = True
-    pixel_test_ns: float = Field(0.0, ge=0, le=1e9,
-                                 description="time to test one pixel's ray against the box")
+    cull_mode: Literal["spans", "pixels"] = Field(
+        "spans", description="spans: per scanline segment, the first and last pixel whose "
+                             "ray meets the box (span_setup_ns), the rest never visited; "
+                             "pixels: every pixel's ray tested (pixel_test_ns)")
+    pixel_test_ns: float = Field(50.0, ge=0, le=1e9,
+                                 description="cull_mode pixels: time to test one pixel's "
+                                             "ray against the box")
+    span_setup_ns: float = Field(100.0, ge=0, le=1e9,
+                                 description="cull_mode spans: time to find one scanline "
+                                             "segment's first and last dispatched pixel")
     ray_setup_ns: float = Field(50.0, ge=0, le=1e9,
                                 description="time to set up and send one dispatched ray")
+    order: Literal["scanline", "tiles"] = Field(
+        "scanline", description="scan order: scanline (rows top to bottom, each left to "
+                                "right) or tiles (tile_px square tiles row by row, scanline "
+                                "order inside a tile)")
+    tile_px: int = Field(16, ge=1, le=1_000_000, description="tile edge in pixels "
+                                                             "(order: tiles)")
 
 
 class PvmCfg(Node):
@@ -193,11 +228,22 @@ class MachineConfig(Node):
             raise Rule("vmu.nodes", self.vmu.nodes,
                        f"must be <= volume.n = {self.volume.n} (a VMU node serves at "
                        "least one plane)")
+        if self.memory.kind == "page_dram" and (self.rdp.dispatch != "pixels"
+                                                or self.vmu.split_banks):
+            raise Rule("memory.kind", self.memory.kind,
+                       "page_dram is modelled for pixel dispatch on single-ported banks; "
+                       "set rdp.dispatch: pixels and vmu.split_banks: false")
         if self.rdp.count not in (1, self.pvm.count):
             raise Rule("rdp.count", self.rdp.count,
                        f"must be 1 or pvm.count = {self.pvm.count} (one RDP for all the "
                        "pipelines, or one per pipeline)")
         return self
+
+    @property
+    def access_ns(self) -> float:
+        """Memory access time, resolved (``memory.access_ns`` or ``memory.cycle_ns``)."""
+        m = self.memory
+        return m.access_ns if m.access_ns is not None else m.cycle_ns
 
     @property
     def vmu_nodes(self) -> int:

@@ -27,6 +27,7 @@ from .frames import FrameSignals
 from .lanes import lane_plan
 from .lut import Lut
 from .pvm import Pvm
+from .raycost import pvm_slots, rdp_extra_by_rdp
 from .raystream import RayStream
 from .rdp import RayLog, Rdp, rdp_frames
 from .scu import Scu
@@ -104,9 +105,9 @@ class EventRun:
 
 
 def _frame_cycles(stream: RayStream, timing: MachineTiming, idx: np.ndarray) -> list:
-    if stream.pvm_cycles is None:
-        return [timing.pvm_cycles_per_ray] * int(idx.size)
-    return stream.pvm_cycles[idx].tolist()
+    """(cycles, slot ps) of each of the rays ``idx`` of ``stream`` (dse.machine.raycost)."""
+    cycles, slot = pvm_slots(timing, stream)
+    return list(zip(cycles[idx].tolist(), slot[idx].tolist()))
 
 
 def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
@@ -131,7 +132,9 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
     scu = Scu(env, timing, signals)
     empty = tuple(d == 0 for d in rays)
     rdps = [Rdp(env, timing.unit("rdp"), timing, fr, signals, log, empty, R)
-            for fr in rdp_frames(plans, offsets, R)]
+            for fr in rdp_frames(plans, offsets, R,
+                                 [rdp_extra_by_rdp(timing, s, pl.rdp, R)
+                                  for s, pl in zip(streams, plans)])]
     needs_read_done = timing.reload_ps > 0 and timing.frames > 1
     lane_idx = [[pl.lane_rays(p) for pl in plans] for p in range(K)]
     reading = tuple(sum(1 for p in range(K) if lane_idx[p][f].size) for f in range(len(plans)))

@@ -4,12 +4,24 @@ All nodes work on the same ray at once, so the PVM's time per ray is the
 memory cycles one node needs for it: ceil(n / nodes) planes, times 4 reads per
 plane for the continuous model on single-ported banks (1 with split banks or
 the discrete model); with a skewed memory, the accesses of the ray's busiest
-module (``RayStream.pvm_cycles``, from ``dse.machine.skew``).  The PVM holds
-one ray: it takes a ray, reads its voxels, waits for room in the FIFO to the
-LUT, then takes the next (blocking after service).  With DRAM refresh on, the
-reads also wait for refreshes (``refresh.Banks``); in a multi-frame run the
-PVM signals when it has read the last ray of each frame, which frees that
-frame's volume buffer.  With several pipelines each has its own PVM and banks.
+module (``RayStream.pvm_cycles``, from ``dse.machine.skew``); with page-mode
+DRAM, the slowest node's burst of row hits and misses (``RayStream.pvm_ps``).
+With DRAM refresh on, the reads also wait for refreshes (``refresh.Banks``); in a
+multi-frame run the PVM signals when it has read the last ray of each frame,
+which frees that frame's volume buffer.  With several pipelines each has its own
+PVM and banks.
+
+Access time apart from the cycle (``memory.access_ns``): ray j's data is out
+``access - cycle`` after its reads' last cycle slot ends (e_j).  The PVM takes
+ray j once the banks are free (e_{j-1}) and it holds fewer than C rays (C =
+``UnitTiming.capacity``: 1, or more when the access outlasts the cycle and the
+addresses of the next ray go out while the last data is on its way):
+
+    take_j  = max(ray j in the input FIFO, e_{j-1}, leave_{j-C})
+    e_j     = take_j + the ray's reads (refresh-aware)
+    leave_j = max(e_j + access - cycle, room in the FIFO to the LUT)
+
+With access = cycle (the default) this is blocking after service, as before.
 """
 
 from __future__ import annotations
@@ -29,13 +41,17 @@ class Pvm(Unit):
                  signals=None, lanes_reading: tuple[int, ...] = ()) -> None:
         super().__init__(env, timing)
         self.cycle_ps = machine.memory_cycle_ps
+        self.offset_ps = machine.pvm_offset_ps
         self.banks = (Banks(machine.memory_cycle_ps, machine.refresh_interval_ps,
                             machine.refresh_ps, machine.refresh_phase_ps)
                       if machine.refresh_on else None)
-        self.frame_cycles = frame_cycles   # per frame: memory cycles of each of its rays
+        # per frame: (memory cycles, slot ps) of each of its rays (dse.machine.raycost)
+        self.frame_cycles = frame_cycles
         self.signals = signals   # FrameSignals when someone waits for read_done
         self.lanes_reading = lanes_reading  # per frame: pipelines with rays in it
         self.last_read_ps = 0    # when the last ray's reads ended
+        self.inside = 0          # rays taken and not yet in the output FIFO
+        self._room = None
 
     def run(self):
         self._check_connected(True, True)
@@ -43,24 +59,67 @@ class Pvm(Unit):
         inp, out = self.inp, self.out
         get, put = inp.store.get, out.store.put
         timeout = env.timeout
-        banks, c = self.banks, self.cycle_ps
+        banks = self.banks
+        off = self.offset_ps
+        cap = self.timing.capacity
         signals = self.signals
         for f, cycles in enumerate(self.frame_cycles):
             d = len(cycles)
-            for j, cyc in enumerate(cycles):
+            for j, (cyc, slot) in enumerate(cycles):
+                if self.inside >= cap:
+                    self._room = env.event()
+                    yield self._room
                 ray = yield get()
                 now = env.now
                 inp.get_sum += now
                 if self.first_in_ps is None:
                     self.first_in_ps = now
-                work = cyc * c if banks is None else banks.serve(now, cyc) - now
-                if work:
-                    yield timeout(work)
+                end = now + cyc * slot if banks is None else banks.serve(now, cyc, slot)
+                work = end - now
                 self.busy_ps += work
                 self.rays += 1
-                self.last_read_ps = env.now
-                if signals is not None and j == d - 1:
-                    signals.count_down("read_done", f, self.lanes_reading[f])
-                t0 = env.now
-                yield put(ray)
-                self._stored(t0)
+                self.inside += 1
+                if off >= 0:
+                    if work:
+                        yield timeout(work)
+                    self._read_done(f, j, d)
+                    if off:
+                        # The data is on its way: the banks take the next ray meanwhile.
+                        timeout(off, ray).callbacks.append(self._ready)
+                    else:
+                        t0 = env.now
+                        yield put(ray)
+                        self._left(t0)
+                else:
+                    # The data is out before the cycle ends (the bank still precharges).
+                    lead = max(0, work + off)
+                    if lead:
+                        yield timeout(lead)
+                    t0 = env.now
+                    yield put(ray)
+                    self._left(t0)
+                    if env.now < end:
+                        yield timeout(end - env.now)
+                    self._read_done(f, j, d)
+
+    def _read_done(self, f: int, j: int, d: int) -> None:
+        self.last_read_ps = self.env.now
+        if self.signals is not None and j == d - 1:
+            self.signals.count_down("read_done", f, self.lanes_reading[f])
+
+    def _ready(self, event) -> None:
+        """A ray's data is out: offer it to the FIFO to the LUT."""
+        t0 = self.env.now
+        p = self.out.store.put(event.value)
+        if p.triggered:
+            self._left(t0)
+        else:
+            p.callbacks.append(lambda _e, t0=t0: self._left(t0))
+
+    def _left(self, t0: int) -> None:
+        self._stored(t0)
+        self.inside -= 1
+        room = self._room
+        if room is not None:
+            self._room = None
+            room.succeed()

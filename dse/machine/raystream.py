@@ -35,11 +35,30 @@ class RayStream:
     trailing: int
     pvm_cycles: Optional[np.ndarray] = None
     first_pixel: int = 0
+    #: Scan positions (increasing) where the RDP sets up a scanline segment's span
+    #: (cull_mode spans); None: no span set-ups.
+    span_starts: Optional[np.ndarray] = None
+    #: Per ray: its PVM time in ps when the memory's cost depends on the rays and is not
+    #: a count of equal cycles (page-mode DRAM); one burst, never split by a refresh.
+    pvm_ps: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         if self.pvm_cycles is not None and self.pvm_cycles.shape[0] != self.gaps.shape[0]:
             raise ValueError(f"{self.pvm_cycles.shape[0]} pvm_cycles for "
                              f"{self.gaps.shape[0]} rays")
+        if self.pvm_ps is not None and self.pvm_ps.shape[0] != self.gaps.shape[0]:
+            raise ValueError(f"{self.pvm_ps.shape[0]} pvm_ps for {self.gaps.shape[0]} rays")
+
+    def span_leads(self) -> tuple[Optional[np.ndarray], int]:
+        """(per ray: span set-ups the RDP does after the previous ray and before this one;
+        set-ups after the last ray), or (None, 0) without span set-ups."""
+        if self.span_starts is None:
+            return None, 0
+        starts = np.asarray(self.span_starts, dtype=np.int64)
+        upto = np.searchsorted(starts, self.positions, side="right")   # starts <= q_j
+        leads = np.diff(upto, prepend=0).astype(np.int64)
+        done = int(upto[-1]) if upto.size else 0
+        return leads, int(starts.size - done)
 
     @property
     def dispatched(self) -> int:
@@ -53,18 +72,22 @@ class RayStream:
 
 def stream_from_positions(pos: np.ndarray, pixels: int,
                           pvm_cycles: Optional[np.ndarray] = None,
-                          first_pixel: int = 0) -> RayStream:
+                          first_pixel: int = 0, span_starts: Optional[np.ndarray] = None,
+                          pvm_ps: Optional[np.ndarray] = None) -> RayStream:
     """Ray stream of the dispatched scan positions ``pos`` (increasing) out of ``pixels``."""
     pos = np.asarray(pos, dtype=np.int64)
+    spans = None if span_starts is None else np.ascontiguousarray(span_starts, dtype=np.int64)
     if pos.size == 0:
         return RayStream(pixels=int(pixels), gaps=np.zeros(0, dtype=np.int64),
                          trailing=int(pixels),
                          pvm_cycles=None if pvm_cycles is None else np.zeros(0, np.int64),
-                         first_pixel=first_pixel)
+                         first_pixel=first_pixel, span_starts=spans,
+                         pvm_ps=None if pvm_ps is None else np.zeros(0, np.int64))
     gaps = np.diff(pos, prepend=-1).astype(np.int64)
     cyc = None if pvm_cycles is None else np.ascontiguousarray(pvm_cycles, dtype=np.int64)
+    pps = None if pvm_ps is None else np.ascontiguousarray(pvm_ps, dtype=np.int64)
     return RayStream(pixels=int(pixels), gaps=gaps, trailing=int(pixels - 1 - pos[-1]),
-                     pvm_cycles=cyc, first_pixel=first_pixel)
+                     pvm_cycles=cyc, first_pixel=first_pixel, span_starts=spans, pvm_ps=pps)
 
 
 def stream_from_mask(mask: np.ndarray) -> RayStream:
@@ -79,23 +102,32 @@ def full_stream(pixels: int, pvm_cycles: Optional[np.ndarray] = None) -> RayStre
                      pvm_cycles=pvm_cycles)
 
 
-def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: int = 0
+def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: int = 0,
+             spans: Optional[np.ndarray] = None, pvm_ps: Optional[np.ndarray] = None
              ) -> RayStream:
     """The pixel ranges ``pieces`` [(a, b), ...] of a frame, joined as one stream.
 
     ``q``: the frame's dispatched scan positions; ``cycles``: their PVM cycles (or
-    None).  The joined stream's first pixel is the first piece's ``a`` (plus
-    ``first_pixel``).
+    None); ``spans``: the frame's span set-up positions (or None); ``pvm_ps``: the rays'
+    PVM times (or None).  The joined stream's first pixel is the first piece's ``a``
+    (plus ``first_pixel``).
     """
-    parts, cyc, base = [], [], 0
+    parts, cyc, sp, pp, base = [], [], [], [], 0
     for a, b in pieces:
         lo, hi = np.searchsorted(q, [a, b])
         parts.append(q[lo:hi] - a + base)
         if cycles is not None:
             cyc.append(cycles[lo:hi])
+        if pvm_ps is not None:
+            pp.append(pvm_ps[lo:hi])
+        if spans is not None:
+            s0, s1 = np.searchsorted(spans, [a, b])
+            sp.append(spans[s0:s1] - a + base)
         base += b - a
-    pos = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
-    c = (np.concatenate(cyc) if cyc else np.zeros(0, dtype=np.int64)) if cycles is not None \
-        else None
+    empty = np.zeros(0, dtype=np.int64)
+    pos = np.concatenate(parts) if parts else empty
+    c = (np.concatenate(cyc) if cyc else empty) if cycles is not None else None
+    s = (np.concatenate(sp) if sp else empty) if spans is not None else None
+    t = (np.concatenate(pp) if pp else empty) if pvm_ps is not None else None
     first = first_pixel + (int(pieces[0][0]) if pieces else 0)
-    return stream_from_positions(pos, base, c, first)
+    return stream_from_positions(pos, base, c, first, s, t)

@@ -29,11 +29,14 @@ __all__ = ["Rdp", "RdpFrame", "RayLog"]
 @dataclass(frozen=True)
 class RdpFrame:
     """What one RDP does in one frame: its rays' gaps, the output (lane) of each, the
-    pixels it tests after its last ray, and each ray's index in the run."""
+    pixels it tests after its last ray, each ray's index in the run, and the span set-ups
+    (ps) before each ray and after the last."""
     gaps: list
     outs: list
     trailing: int
     index: list
+    extra: list = None        # per ray: span set-up ps just before it (dse.machine.raycost)
+    trailing_ps: int = 0      # span set-ups after the last ray
 
 
 class RayLog:
@@ -94,16 +97,19 @@ class Rdp(Unit):
             if self.empty[f]:
                 # No ray of this frame will read the volume.
                 sig.count_down("read_done", f, self.n_rdps)
-            for gap, o, g in zip(fr.gaps, fr.outs, fr.index):
-                # Culled pixels before this ray: their tests, then this ray's own test and set-up.
-                if gap > 1 and test:
-                    yield timeout((gap - 1) * test)
+            extra = fr.extra if fr.extra is not None else [0] * len(fr.gaps)
+            for gap, o, g, ex in zip(fr.gaps, fr.outs, fr.index, extra):
+                # Culled pixels before this ray: their tests (or the span set-ups since
+                # the last ray), then this ray's own test and set-up.
+                lead = (gap - 1) * test + ex
+                if lead:
+                    yield timeout(lead)
                 t_start = env.now
                 starts[g] = t_start
                 work = test + setup
                 if work:
                     yield timeout(work)
-                self.busy_ps += (gap - 1) * test + work
+                self.busy_ps += lead + work
                 self.rays += 1
                 t0 = env.now
                 yield puts[o](t_start)
@@ -115,25 +121,30 @@ class Rdp(Unit):
                 n = len(out.store.items)
                 if n > out.max_len:
                     out.max_len = n
-            if fr.trailing and test:
-                yield timeout(fr.trailing * test)
-                self.busy_ps += fr.trailing * test
+            tail = fr.trailing * test + fr.trailing_ps
+            if tail:
+                yield timeout(tail)
+                self.busy_ps += tail
             sig.count_down("scan_end", f, self.n_rdps)
         self.done_ps = env.now
 
 
-def rdp_frames(plans, offsets, rdps: int) -> list[tuple[RdpFrame, ...]]:
-    """Per RDP, its RdpFrame of every frame (from each frame's LanePlan)."""
+def rdp_frames(plans, offsets, rdps: int, extras=None) -> list[tuple[RdpFrame, ...]]:
+    """Per RDP, its RdpFrame of every frame (from each frame's LanePlan; ``extras``: per
+    frame, dse.machine.raycost.rdp_extra_by_rdp of its stream)."""
     out = []
     for r in range(rdps):
         frames = []
-        for plan, off in zip(plans, offsets):
+        for f, (plan, off) in enumerate(zip(plans, offsets)):
+            ex, tail = (None, 0)
             idx = plan.rdp_rays(r) if rdps > 1 else np.arange(plan.lane.shape[0])
+            if extras:
+                ex, tail = extras[f][0][idx].tolist(), int(extras[f][1][r])
             lanes = plan.lane[idx]
             # One RDP feeds every lane (output = lane); an RDP per lane has one output.
             outs = lanes.tolist() if rdps == 1 else [0] * idx.size
             frames.append(RdpFrame(gaps=plan.gaps[idx].tolist(), outs=outs,
                                    trailing=int(plan.trailing[r]),
-                                   index=(idx + off).tolist()))
+                                   index=(idx + off).tolist(), extra=ex, trailing_ps=tail))
         out.append(tuple(frames))
     return out

@@ -41,9 +41,12 @@ class Banks:
         self.refreshes = 0       # refreshes started so far
         self.stall_ps = 0        # time rays waited for a refresh
 
-    def serve(self, start_ps: int, cycles: int) -> int:
-        """End of ``cycles`` memory cycles asked for at ``start_ps`` (the PVM took a ray)."""
-        c, P, R, ph = self.cycle_ps, self.interval_ps, self.refresh_ps, self.phase_ps
+    def serve(self, start_ps: int, cycles: int, slot_ps: int | None = None) -> int:
+        """End of ``cycles`` memory cycles asked for at ``start_ps`` (the PVM took a ray);
+        ``slot_ps``: the length of each (default the memory cycle; page-mode DRAM: one
+        slot holding the ray's whole burst)."""
+        c = self.cycle_ps if slot_ps is None else slot_ps
+        P, R, ph = self.interval_ps, self.refresh_ps, self.phase_ps
         if not cycles or not c:
             return start_ps        # no memory access: refresh is not in the way
         t = start_ps if start_ps > self.free_ps else self.free_ps

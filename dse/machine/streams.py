@@ -6,24 +6,31 @@ Three cases (docs/variants.md):
   volume, every ray the same cost (``RayStream.pvm_cycles`` is None);
 * pixels, skewed memory: the same rays, each with the memory cycles of its busiest
   module (``dse.machine.skew``), from the RDP's own set-up of every ray;
+* pixels, page-mode DRAM (``memory.kind: page_dram``): the same rays, each with its
+  time in ps (``RayStream.pvm_ps``, ``dse.machine.pagedram``), costed in scan order;
 * beams (``rdp.dispatch: beams``, object order as in Cube-4 and VolumePro): one beam
   per voxel column of the scene's volume along the principal axis of the view
   direction (ties to the lower axis), in row-major order over the base plane (the
   second in-plane axis slowest); every beam is dispatched, and on a skewed memory
   each costs its busiest module's voxels (ceil(extent / modules) for a whole beam).
 
+The rays come in the RDP's scan order (``rdp.order``, ``dse.machine.scanorder``), with
+the scan positions of its scanline segments (``RayStream.span_starts``) when it culls.
 Nothing here reads a voxel.  The skewed memory's costs take one compiled pass
 over the rays' samples (about 0.4 s for a 512 x 512 frame of 512-plane rays).
 """
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from ..config.machine import MachineConfig
 from ..geometry.camera import Camera
 from ..geometry.raysetup import IN_PLANE_AXES, principal_axis, screen_mask, setup_rays
-from .raystream import RayStream, full_stream, stream_from_mask, stream_from_positions
+from .raystream import RayStream, full_stream, stream_from_positions
+from .scanorder import scan_positions, segment_starts
 from .skew import beam_cycles, setup_cycles
 
 __all__ = ["build_stream", "stream_key", "beam_axis", "CHUNK_PIXELS"]
@@ -43,6 +50,12 @@ def stream_key(cfg: MachineConfig) -> tuple:
             "discrete" if cfg.vmu.interpolation == "discrete" else "continuous")
         key += (("skewed", cfg.vmu_nodes, interp,
                  bool(cfg.vmu.split_banks) and interp != "discrete"),)
+    if cfg.rdp.order != "scanline":
+        key += (("order", cfg.rdp.order, cfg.rdp.tile_px),)
+    m = cfg.memory
+    if m.kind == "page_dram":
+        key += (("page_dram", cfg.vmu_nodes, cfg.vmu.interpolation != "discrete",
+                 m.row_voxels, m.page_hit_ns, m.cycle_ns),)
     return key
 
 
@@ -64,7 +77,8 @@ def _beam_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
     return full_stream(count, cycles)
 
 
-def _skewed_pixel_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
+def _skewed_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:
+    """(row-major pixel of each dispatched ray, its skewed-memory cycles)."""
     w, h = cfg.screen.width, cfg.screen.height
     rows = max(1, CHUNK_PIXELS // max(w, 1))
     pos, cyc = [], []
@@ -74,16 +88,48 @@ def _skewed_pixel_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
         pos.append(rs.pixel)
         cyc.append(setup_cycles(rs, dims, cfg.volume.n, cfg.vmu_nodes, cfg.vmu.interpolation,
                                 cfg.vmu.split_banks))
-    return stream_from_positions(np.concatenate(pos), w * h, np.concatenate(cyc))
+    return np.concatenate(pos), np.concatenate(cyc)
+
+
+def _page_dram_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:
+    """(scan position of each dispatched ray, in scan order; its page-mode DRAM time)."""
+    from .pagedram import page_dram_ray_ps
+    from .timing import ns_to_ps
+    w, h = cfg.screen.width, cfg.screen.height
+    rs = setup_rays(camera, w, h, dims, cfg.rdp.culling)
+    scan = scan_positions(rs.pixel, w, h, cfg.rdp.order, cfg.rdp.tile_px)
+    order = np.argsort(scan, kind="stable")
+    rs = dataclasses.replace(rs, **{f: getattr(rs, f)[order] for f in _SETUP_ARRAYS})
+    m = cfg.memory
+    ps = page_dram_ray_ps(rs, dims, cfg.volume.n, cfg.vmu_nodes, cfg.vmu.interpolation,
+                          m.row_voxels, ns_to_ps(m.page_hit_ns), ns_to_ps(m.cycle_ns))
+    return scan[order], ps
+
+
+_SETUP_ARRAYS = ("pixel", "origin", "direction", "axis", "sign", "entry", "step", "delta_d",
+                 "t_near", "t_far")
 
 
 def build_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
     """The ray stream of machine ``cfg`` viewing a volume of ``dims`` with ``camera``."""
     if cfg.rdp.dispatch == "beams":
         return _beam_stream(cfg, camera, dims)
-    if cfg.memory.organisation == "skewed":
-        return _skewed_pixel_stream(cfg, camera, dims)
     w, h = cfg.screen.width, cfg.screen.height
-    if not cfg.rdp.culling:
-        return full_stream(w * h)
-    return stream_from_mask(screen_mask(camera, w, h, dims, True))
+    r = cfg.rdp
+    spans = segment_starts(w, h, r.order, r.tile_px) if r.culling else None
+    cyc = pps = None
+    if cfg.memory.kind == "page_dram":
+        pos, pps = _page_dram_rays(cfg, camera, dims)
+        return stream_from_positions(pos, w * h, None, 0, spans, pps)
+    if cfg.memory.organisation == "skewed":
+        pix, cyc = _skewed_rays(cfg, camera, dims)
+    elif not r.culling:
+        pix = np.arange(w * h, dtype=np.int64)
+    else:
+        pix = np.flatnonzero(screen_mask(camera, w, h, dims, True).reshape(-1))
+    pos = scan_positions(pix, w, h, r.order, r.tile_px)
+    if r.order != "scanline":
+        order = np.argsort(pos, kind="stable")
+        pos = pos[order]
+        cyc = None if cyc is None else cyc[order]
+    return stream_from_positions(pos, w * h, cyc, 0, spans)

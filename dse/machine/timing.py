@@ -18,7 +18,8 @@ from .hardware import hardware_cost, memory_bytes
 from .tree import passes, vcp_depth
 
 __all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
-           "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane"]
+           "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane", "span_segments",
+           "pvm_capacity"]
 
 PS_PER_NS = 1000
 #: The ray pipeline, upstream first.  Ties for the bottleneck go to the earlier unit.
@@ -48,7 +49,7 @@ class UnitTiming:
 @dataclass(frozen=True)
 class MachineTiming:
     """Everything the timing tiers need to know about a machine (no geometry, no voxels)."""
-    rdp_test_ps: int          # per tested pixel (every pixel, dispatched or culled)
+    rdp_test_ps: int          # per tested pixel (cull_mode pixels with culling; else 0)
     rdp_setup_ps: int         # per dispatched ray, on top of its test
     pvm_cycles_per_ray: int   # memory cycles per ray in the PVM
     memory_cycle_ps: int
@@ -79,6 +80,21 @@ class MachineTiming:
     cost: tuple = ()
     #: Passes per ray of a folded VMU: ceil(n / vmu.nodes) (1 when every plane has a node).
     passes: int = 1
+    #: RDP time per scanline segment (cull_mode spans with culling; 0 otherwise).  The
+    #: segments come with the ray stream (``RayStream.span_starts``).
+    rdp_span_ps: int = 0
+    #: Scanline segments per frame the RDP sets up (spans with culling; 0 otherwise):
+    #: screen.height in scanline order, height x ceil(width / tile_px) in tiles.
+    span_segments: int = 0
+    #: Memory address-to-data time (memory.access_ns; = memory_cycle_ps by default).
+    #: A ray leaves the PVM access - cycle after its last read's cycle slot ends.
+    memory_access_ps: int | None = None
+
+    @property
+    def pvm_offset_ps(self) -> int:
+        """access - cycle: when a ray's data is out, relative to the end of its reads."""
+        a = self.memory_cycle_ps if self.memory_access_ps is None else self.memory_access_ps
+        return a - self.memory_cycle_ps
 
     @property
     def cost_dict(self) -> dict[str, int]:
@@ -128,8 +144,16 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     p = passes(n, nodes)
     cycles = p * reads_per_plane(cfg)
     cycle_ps = ns_to_ps(cfg.memory.cycle_ns)
-    test_ps = ns_to_ps(cfg.rdp.pixel_test_ns)
-    setup_ps = ns_to_ps(cfg.rdp.ray_setup_ns)
+    r = cfg.rdp
+    # Without culling nothing is tested; with it, a pixel test per pixel (pixels) or a
+    # span set-up per scanline segment (spans) (docs/machine-model.md, "The RDP's culling").
+    test_ps = ns_to_ps(r.pixel_test_ns) if (r.culling and r.cull_mode == "pixels") else 0
+    span_ps = ns_to_ps(r.span_setup_ns) if (r.culling and r.cull_mode == "spans") else 0
+    setup_ps = ns_to_ps(r.ray_setup_ns)
+    access_ps = ns_to_ps(cfg.access_ns)
+    # The data of a ray's last read arrives access - cycle after its cycle slot ends.
+    pvm_ii = cycles * cycle_ps
+    pvm_lat = max(0, pvm_ii + access_ps - cycle_ps)
     lut_lat1 = ns_to_ps(cfg.lut.latency_ns)
     lut_ii1 = ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages)
     # The LUT looks up a pass every lut_ii1: the ray's last pass enters (p - 1) lut_ii1
@@ -148,7 +172,7 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     sp_ps = ns_to_ps(cfg.sp.pixel_ns)
     units = (
         UnitTiming("rdp", test_ps + setup_ps, test_ps + setup_ps),
-        UnitTiming("pvm", cycles * cycle_ps, cycles * cycle_ps),
+        UnitTiming("pvm", pvm_ii, pvm_lat, pvm_capacity(pvm_ii, pvm_lat)),
         UnitTiming("lut", lut_ii, lut_lat, stage_capacity(lut_ii, lut_lat,
                                                           cfg.lut.pipeline_stages)),
         UnitTiming("vcp", vcp_ii, vcp_lat, stage_capacity(
@@ -175,9 +199,27 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
                          reload_ps=volume_ps if h.reload_per_frame else 0,
                          overlap=h.overlap, frames=cfg.run.frames,
                          lanes=cfg.pvm.count, rdps=cfg.rdp.count,
-                         per_ray_pvm=cfg.memory.organisation == "skewed",
+                         per_ray_pvm=(cfg.memory.organisation == "skewed"
+                                      or cfg.memory.kind == "page_dram"),
                          memory_bytes=memory_bytes(cfg), cost=tuple(cost.items()),
-                         passes=p)
+                         passes=p, rdp_span_ps=span_ps, memory_access_ps=access_ps,
+                         span_segments=span_segments(cfg) if span_ps else 0)
+
+
+def span_segments(cfg: MachineConfig) -> int:
+    """Scanline segments per frame: a row per tile column it crosses (docs/machine-model.md)."""
+    w, h = cfg.screen.width, cfg.screen.height
+    if cfg.rdp.order == "tiles":
+        return h * -(-w // cfg.rdp.tile_px)
+    return h
+
+
+def pvm_capacity(interval_ps: int, latency_ps: int) -> int:
+    """Rays the PVM holds: 1, plus those whose data is still on its way when the access
+    time exceeds the cycle (the banks take the next ray's addresses meanwhile)."""
+    if latency_ps <= interval_ps or interval_ps == 0:
+        return 1
+    return -(-latency_ps // interval_ps)
 
 
 def stage_capacity(interval_ps: int, latency_ps: int, stages: int) -> int:

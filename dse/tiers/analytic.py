@@ -27,11 +27,11 @@ import numpy as np
 
 from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
-from ..machine.timing import MachineTiming, UnitTiming
+from ..machine.timing import MachineTiming, UnitTiming, pvm_capacity
 from ..result import TimingResult, UnitStats, hardware_fields
 
 __all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
-           "cycle_stats", "with_pvm_cycles"]
+           "cycle_stats", "with_pvm_cycles", "rdp_work_ps", "for_stream"]
 
 
 @dataclass(frozen=True)
@@ -47,17 +47,21 @@ class CycleStats:
 
 
 def cycle_stats(stream: RayStream | None) -> CycleStats | None:
-    """CycleStats of a stream's per-ray PVM cycles (None when it carries none)."""
-    if stream is None or stream.pvm_cycles is None or stream.dispatched == 0:
+    """CycleStats of a stream's per-ray PVM cycles, or of its per-ray PVM times in ps
+    (page-mode DRAM; see :func:`for_stream`); None when it carries neither."""
+    if stream is None or stream.dispatched == 0:
         return None
-    c = stream.pvm_cycles
+    c = stream.pvm_ps if stream.pvm_ps is not None else stream.pvm_cycles
+    if c is None:
+        return None
     return CycleStats(int(c.min()), int(c.max()), int(np.sum(c, dtype=np.int64)))
 
 
 def with_pvm_cycles(timing: MachineTiming, cycles: int) -> MachineTiming:
     """``timing`` with every ray taking ``cycles`` memory cycles in the PVM."""
     ps = cycles * timing.memory_cycle_ps
-    units = tuple(UnitTiming("pvm", ps, ps, u.capacity) if u.name == "pvm" else u
+    lat = max(0, ps + timing.pvm_offset_ps)
+    units = tuple(UnitTiming("pvm", ps, lat, pvm_capacity(ps, lat)) if u.name == "pvm" else u
                   for u in timing.units)
     return replace(timing, units=units, pvm_cycles_per_ray=cycles)
 
@@ -74,6 +78,9 @@ def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
     if timing.rdp_test_ps and dispatched < pixels:
         reasons.append("the RDP's time per ray depends on the culled pixels before it "
                        "(rdp.pixel_test_ns > 0 with culled pixels)")
+    if timing.rdp_span_ps and timing.span_segments:
+        reasons.append("the RDP's span set-ups come between rays (rdp.cull_mode: spans, "
+                       "rdp.span_setup_ns > 0)")
     for u in timing.units:
         if u.latency_ps > u.interval_ps and u.capacity * u.interval_ps < u.latency_ps:
             reasons.append(f"{u.name} holds fewer rays than its latency needs")
@@ -84,13 +91,35 @@ def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
                        "counts (every ray taken as conflict-free: a lower bound)")
     if cycles is not None and cycles.varies:
         reasons.append(f"the PVM's memory cycles vary from ray to ray ({cycles.least} ... "
-                       f"{cycles.most}, bank conflicts)")
+                       f"{cycles.most}: bank conflicts or DRAM row misses)")
     if timing.lanes > 1 or timing.rdps > 1:
         reasons.append(f"the rays are dealt among {timing.lanes} pipelines "
                        f"({timing.rdps} RDP{'s' if timing.rdps > 1 else ''})")
     if reasons:
         return False, "; ".join(reasons)
     return True, "every ray costs the same in every unit"
+
+
+def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming:
+    """``timing`` with the span set-ups the stream really has (a stream built by hand
+    has none), and, for page-mode DRAM (``RayStream.pvm_ps``), memory times counted in
+    ps (one "cycle" = 1 ps, so per-ray cycle statistics are times)."""
+    if stream is None:
+        return timing
+    segs = 0 if (stream.span_starts is None or not timing.rdp_span_ps) \
+        else int(stream.span_starts.shape[0])
+    if segs != timing.span_segments:
+        timing = replace(timing, span_segments=segs)
+    return timing
+
+
+def rdp_work_ps(timing: MachineTiming, pixels: int, dispatched: int) -> int:
+    """All the RDPs' work in a frame: pixel tests of the culled pixels, each ray's test
+    and set-up, and the span set-ups."""
+    # With several RDPs each sets up every segment for its own pixels of it.
+    return ((pixels - dispatched) * timing.rdp_test_ps
+            + dispatched * timing.unit("rdp").interval_ps
+            + timing.rdps * timing.span_segments * timing.rdp_span_ps)
 
 
 def _stretched_interval(timing: MachineTiming, cycles: CycleStats | None = None,
@@ -119,7 +148,7 @@ def _render(timing: MachineTiming, pixels: int, d: int, cycles: CycleStats | Non
     busy = {name: per[name] * d for name in per}
     # Each RDP tests its share of the pixels (exactly when there is one).
     R = timing.rdps
-    rdp_frame = (pixels - d) * timing.rdp_test_ps + d * timing.unit("rdp").interval_ps
+    rdp_frame = rdp_work_ps(timing, pixels, d)
     if R > 1:
         rdp_frame = Fraction(rdp_frame, R)
     busy["rdp"] = rdp_frame
@@ -144,7 +173,7 @@ def _render(timing: MachineTiming, pixels: int, d: int, cycles: CycleStats | Non
         if timing.refresh_on:
             P, Rr = timing.refresh_interval_ps, timing.refresh_ps
             work = work * Fraction(P, P - Rr)
-        after = sum(u.latency_ps for u in timing.units[2:])
+        after = sum(u.latency_ps for u in timing.units[2:]) + timing.pvm_offset_ps
         render = max(render, timing.unit("rdp").latency_ps + work + after)
     return max(render, rdp_frame), rdp_frame, interval, busy
 
@@ -192,7 +221,12 @@ def simulate_analytic(timing: MachineTiming, stream: RayStream | None = None, *,
     bounds from their least, greatest and total (see the module docstring).
     """
     t_wall = time.perf_counter()
+    timing = for_stream(timing, stream)
     cycles = cycle_stats(stream)
+    if stream is not None and stream.pvm_ps is not None:
+        # Page-mode DRAM: per-ray times in ps; count them as cycles of 1 ps.
+        timing = replace(timing, memory_cycle_ps=1,
+                         memory_access_ps=1 + timing.pvm_offset_ps)
     if stream is not None:
         pixels, dispatched = stream.pixels, stream.dispatched
     if pixels is None or dispatched is None:
@@ -226,7 +260,8 @@ def simulate_analytic(timing: MachineTiming, stream: RayStream | None = None, *,
         if u.name == "pvm" and cycles is not None:
             busy = cycles.total * timing.memory_cycle_ps
         if u.name == "rdp":
-            busy += culled * timing.rdp_test_ps
+            busy += culled * timing.rdp_test_ps \
+                + timing.rdps * timing.span_segments * timing.rdp_span_ps
         stats[u.name] = UnitStats(busy_ps=busy * K, rays=dispatched * K,
                                   interval_ps=u.interval_ps, latency_ps=u.latency_ps,
                                   instances=timing.instances(u.name))

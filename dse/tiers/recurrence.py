@@ -72,14 +72,18 @@ def _refresh_serve(start, cycles, c, P, R, ph, state):
 
 @njit(cache=True, nogil=True)
 def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, latency,
-                   capacity, depth, cycles, cycle_ps, refresh_P, refresh_R, refresh_phase,
-                   load0, reload, overlap, filter_ps, double_buffer, lanes, rdps):
+                   capacity, depth, cycles, slot_ps, refresh_P, refresh_R, refresh_phase,
+                   load0, reload, overlap, filter_ps, double_buffer, lanes, rdps,
+                   extra, trail_extra, pvm_off):
     """One pass over the run; returns (ints per OUT_FIELDS, frame ends, frame starts).
 
     Per ray j of a frame: ``gaps[j]`` pixels its RDP ``rdp_of[j]`` tests up to it,
-    ``lane[j]`` its pipeline, ``cycles[j]`` its memory cycles; ``trailing[r]``: pixels
-    RDP r tests after its last ray (``dse.machine.lanes.LanePlan``).  Lags inside a
-    pipeline count that pipeline's own rays.
+    ``lane[j]`` its pipeline, ``cycles[j]`` its memory slots of ``slot_ps[j]`` each,
+    ``extra[j]`` the RDP's span set-ups (ps) before it; ``trailing[r]``: pixels RDP r
+    tests after its last ray, ``trail_extra[r]`` its span set-ups after it
+    (``dse.machine.lanes.LanePlan``, ``dse.machine.raycost``).  ``pvm_off``: access -
+    cycle, when a ray's data is out after its reads end.  Lags inside a pipeline count
+    that pipeline's own rays.
     """
     d = gaps.shape[0]
     lag = 1
@@ -104,14 +108,14 @@ def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, 
     stored = np.zeros(frames, dtype=np.int64)
     occ_ptr = np.zeros((lanes, 4), dtype=np.int64)  # per FIFO: rays already taken downstream
     count = np.zeros(lanes, dtype=np.int64)         # rays each pipeline has had so far
-    prev_x1 = np.zeros(lanes, dtype=np.int64)
+    prev_e1 = np.zeros(lanes, dtype=np.int64)    # when each PVM's banks are free again
     state = np.zeros((lanes, 3), dtype=np.int64)
     for p in range(lanes):
         state[p, 0] = 1
     refresh = refresh_R > 0 and refresh_P > 0
     I2, I3, I4 = interval[2], interval[3], interval[4]
     L2, L3 = latency[2], latency[3]
-    C2, C3 = capacity[2], capacity[3]
+    C1, C2, C3 = capacity[1], capacity[2], capacity[3]
     F0, F1, F2, F3 = depth[0], depth[1], depth[2], depth[3]
     rdp_free = np.zeros(rdps, dtype=np.int64)   # each RDP has finished everything before this
     sp_free = 0           # the SP may take its next ray (or pass a frame)
@@ -153,7 +157,7 @@ def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, 
             count[p] = mm + 1
             m = mm & mask
             # RDP
-            disp = rdp_free[rr] + (gaps[j] - 1) * test
+            disp = rdp_free[rr] + (gaps[j] - 1) * test + extra[j]
             r = disp + test + setup
             x0 = r
             if mm >= F0:
@@ -161,26 +165,33 @@ def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, 
                 if v > x0:
                     x0 = v
             out[5] += x0 - r
-            out[0] += gaps[j] * test + setup
+            out[0] += gaps[j] * test + setup + extra[j]
             rdp_free[rr] = x0
             x[p, 0, m] = x0
-            # PVM: one place, refresh-aware reads
-            s1 = x0 if x0 > prev_x1[p] else prev_x1[p]
+            # PVM: banks free, fewer than C1 rays inside, refresh-aware reads
+            s1 = x0 if x0 > prev_e1[p] else prev_e1[p]
+            if mm >= C1:
+                v = x[p, 1, (mm - C1) & mask]
+                if v > s1:
+                    s1 = v
             if refresh:
-                e1 = _refresh_serve(s1, cycles[j], cycle_ps, refresh_P, refresh_R,
+                e1 = _refresh_serve(s1, cycles[j], slot_ps[j], refresh_P, refresh_R,
                                     refresh_phase, state[p])
             else:
-                e1 = s1 + cycles[j] * cycle_ps
-            x1 = e1
+                e1 = s1 + cycles[j] * slot_ps[j]
+            o1 = e1 + pvm_off
+            if o1 < s1:
+                o1 = s1
+            x1 = o1
             if mm >= F1:
                 v = s[p, 2, (mm - F1) & mask]
                 if v > x1:
                     x1 = v
             out[1] += e1 - s1
-            out[6] += x1 - e1
+            out[6] += x1 - o1
             s[p, 1, m] = s1
             x[p, 1, m] = x1
-            prev_x1[p] = x1
+            prev_e1[p] = e1
             if e1 > last_read:
                 last_read = e1
             # LUT
@@ -255,8 +266,8 @@ def run_recurrence(gaps, lane, rdp_of, trailing, frames, test, setup, interval, 
         # RDPs: the pixels after the frame's last ray
         scan_end = 0
         for r in range(rdps):
-            rdp_free[r] += trailing[r] * test
-            out[0] += trailing[r] * test
+            rdp_free[r] += trailing[r] * test + trail_extra[r]
+            out[0] += trailing[r] * test + trail_extra[r]
             if rdp_free[r] > scan_end:
                 scan_end = rdp_free[r]
         stored[f] = prev_x4 if d > 0 else sp_free

@@ -37,10 +37,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..machine.assemble import pick_bottleneck, run_event
+from ..machine.raycost import pvm_slots
 from ..machine.raystream import RayStream, piece_of
 from ..machine.timing import MachineTiming
 from ..result import TimingResult, UnitStats, hardware_fields
-from .analytic import _stretched_interval, cycle_stats
+from .analytic import _stretched_interval, cycle_stats, for_stream, rdp_work_ps
 from .proxy import proxy_d
 
 __all__ = ["SampleDesign", "simulate_sampled", "SampledEstimate", "estimate_frame"]
@@ -94,9 +95,13 @@ class _Runner:
     """Event runs on pieces of the scan, and D at pixel boundaries inside them."""
 
     def __init__(self, timing: MachineTiming, q: np.ndarray, kernel, rng,
-                 cycles: np.ndarray | None = None) -> None:
+                 cycles: np.ndarray | None = None, spans: np.ndarray | None = None,
+                 pvm_ps: np.ndarray | None = None) -> None:
         self.q = q
         self.cycles = cycles     # per-ray PVM cycles of the frame (None: the machine's)
+        self.spans = spans       # the frame's span set-up positions (None: none)
+        self.pvm_ps = pvm_ps     # per-ray PVM bursts of a page-mode DRAM (None: none)
+        self.span_ps = timing.rdp_span_ps
         self.kernel = kernel
         self.rng = rng
         self.test = timing.rdp_test_ps
@@ -118,8 +123,9 @@ class _Runner:
         (``MachineTiming.refresh_phase_ps``), or a random one when None.
         """
         q = self.q
-        stream = piece_of(q, self.cycles, pieces)
+        stream = self.piece(pieces)
         pos = stream.positions
+        spans = stream.span_starts
         timing = self.bare
         if real_start:
             timing = replace(timing, load_ps=self.load_ps)
@@ -134,12 +140,24 @@ class _Runner:
         out = []
         for p in points:
             m = int(np.searchsorted(pos, p))          # rays before position p
+            last = int(pos[m - 1]) if m else -1
+            rdp = (p - 1 - last) * self.test + self.span_ps * self._spans(spans, last, p - 1)
             if m:
-                out.append(max(sent[m - 1] + (p - 1 - int(pos[m - 1])) * self.test,
-                               done[m - 1]))
+                out.append(max(sent[m - 1] + rdp, done[m - 1]))
             else:
-                out.append(start + p * self.test)
+                out.append(start + rdp)
         return out, run.last_read_ps
+
+    @staticmethod
+    def _spans(spans, a: int, b: int) -> int:
+        """Span set-ups at scan positions in (a, b]."""
+        if spans is None or b <= a:
+            return 0
+        return int(np.searchsorted(spans, b, side="right") - np.searchsorted(spans, a, "right"))
+
+    def piece(self, pieces, first_pixel: int = 0):
+        """The stream of the frame's pixel ranges ``pieces``, joined."""
+        return piece_of(self.q, self.cycles, pieces, first_pixel, self.spans, self.pvm_ps)
 
     def joint(self, t0: int, hb: int) -> int:
         """Time from the end of one frame's pixels to the end of the next frame's first hb.
@@ -159,8 +177,7 @@ class _Runner:
                 self.rng.integers(0, joint.refresh_interval_ps)))
         q, pixels = self.q, self.pixels
         run = run_event(joint, None, self.kernel,
-                        frame_streams=(piece_of(q, self.cycles, [(t0, pixels)]),
-                                       piece_of(q, self.cycles, [(0, hb)])))
+                        frame_streams=(self.piece([(t0, pixels)]), self.piece([(0, hb)])))
         self.rays += int(np.searchsorted(q, pixels) - np.searchsorted(q, t0)
                          + np.searchsorted(q, hb))
         times = run.signals.times
@@ -175,7 +192,10 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
     pixels, d = stream.pixels, stream.dispatched
     q = np.cumsum(stream.gaps) - 1 if d else np.zeros(0, dtype=np.int64)
     cyc = stream.pvm_cycles
-    runner = _Runner(timing, q, kernel, rng, cyc)
+    spans = stream.span_starts if timing.rdp_span_ps else None
+    pps = stream.pvm_ps
+    runner = _Runner(timing, q, kernel, rng, cyc, spans, pps)
+    full_cycles, full_slot = pvm_slots(timing, stream)
     runner.pixels = pixels
     warm = design.warmup_rays or 2 * _pipeline_rays(timing) + 16
     per_sample = warm + design.rays_per_window
@@ -186,7 +206,8 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
     bounds = np.unique(np.append(np.arange(0, pixels, w_pix), pixels))
     W = bounds.size - 1
     # The control variate: D at every window boundary in the cheap model (real start time).
-    d_proxy = proxy_d(timing, stream.gaps, bounds, timing.load_ps, cycles=cyc) - timing.load_ps
+    d_proxy = proxy_d(timing, stream.gaps, bounds, timing.load_ps, cycles=full_cycles,
+                      slot=full_slot, spans=spans) - timing.load_ps
     proxy = np.diff(d_proxy)
     # Head: windows up to the one holding ray number `warm`, so later warm-ups fit the frame.
     c = int(np.searchsorted(bounds, q[min(warm, d - 1)], side="right"))
@@ -208,15 +229,21 @@ def estimate_frame(timing: MachineTiming, stream: RayStream, rng: np.random.Gene
         lo, hi = np.searchsorted(q, [a0, b])
         sub = q[lo:hi] - a0
         gaps = np.diff(sub, prepend=-1)
-        sub_cyc = None if cyc is None else cyc[lo:hi]
+        sub_cyc, sub_slot = full_cycles[lo:hi], full_slot[lo:hi]
+        sub_spans = None
+        if spans is not None:
+            s0, s1 = np.searchsorted(spans, [a0, b])
+            sub_spans = spans[s0:s1] - a0
         cut = np.array([a - a0, b - a0])
         phase = 0
         if timing.refresh_on:
             # Put the run's refreshes where the cheap model puts them in the frame: the
             # window starts at d_proxy[i] (+ load) there, and at `here` in the run.
-            here = proxy_d(runner.bare, gaps, cut[:1], cycles=sub_cyc)[0]
+            here = proxy_d(runner.bare, gaps, cut[:1], cycles=sub_cyc, slot=sub_slot,
+                           spans=sub_spans)[0]
             phase = int((d_proxy[i] + timing.load_ps - here) % timing.refresh_interval_ps)
-        pa, pb = proxy_d(runner.bare, gaps, cut, 0, phase, cycles=sub_cyc)
+        pa, pb = proxy_d(runner.bare, gaps, cut, 0, phase, cycles=sub_cyc, slot=sub_slot,
+                         spans=sub_spans)
         (da, db), last = runner.run([(a0, b)], [a - a0, b - a0], phase=phase)
         return (db - da) - (pb - pa), db - last
 
@@ -279,9 +306,12 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
         why += ("; the cycles of a double-buffered filter or an overlapped reload are "
                 "combined in closed form, outside the interval")
     d = stream.dispatched
-    interval, per = _stretched_interval(timing, cycle_stats(stream), d)
+    st = for_stream(timing, stream)
+    if stream.pvm_ps is not None:
+        st = replace(st, memory_cycle_ps=1, memory_access_ps=1 + st.pvm_offset_ps)
+    interval, per = _stretched_interval(st, cycle_stats(stream), d)
     busy = {name: per[name] * d for name in per}          # per unit instance
-    rdp_total = (stream.pixels - d) * timing.rdp_test_ps + d * timing.unit("rdp").interval_ps
+    rdp_total = rdp_work_ps(st, stream.pixels, d)
     busy["rdp"] = Fraction(rdp_total, timing.rdps)
     stats = {u.name: UnitStats(busy_ps=int(round(busy[u.name] * timing.instances(u.name))) * K,
                                rays=d * K, interval_ps=u.interval_ps, latency_ps=u.latency_ps,

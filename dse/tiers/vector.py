@@ -21,6 +21,7 @@ from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
 from ..machine.timing import UNIT_ORDER, MachineTiming
 from ..machine.lanes import lane_plan
+from ..machine.raycost import pvm_slots, rdp_extra_by_rdp
 from ..result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .recurrence import OUT_FIELDS, run_recurrence
 
@@ -33,9 +34,8 @@ def recurrence_args(timing: MachineTiming, stream: RayStream) -> tuple:
     """The arguments of ``run_recurrence`` for this machine and stream."""
     u = timing.units
     plan = lane_plan(stream, timing.lanes, timing.rdps)
-    cycles = (np.full(stream.dispatched, timing.pvm_cycles_per_ray, dtype=np.int64)
-              if stream.pvm_cycles is None
-              else np.ascontiguousarray(stream.pvm_cycles, dtype=np.int64))
+    cycles, slot = pvm_slots(timing, stream)
+    extra, trail_extra = rdp_extra_by_rdp(timing, stream, plan.rdp, timing.rdps)
     return (np.ascontiguousarray(plan.gaps, dtype=np.int64),
             np.ascontiguousarray(plan.lane, dtype=np.int64),
             np.ascontiguousarray(plan.rdp, dtype=np.int64),
@@ -45,11 +45,12 @@ def recurrence_args(timing: MachineTiming, stream: RayStream) -> tuple:
             np.array([x.latency_ps for x in u], dtype=np.int64),
             np.array([x.capacity for x in u], dtype=np.int64),
             np.array(timing.fifo_depths, dtype=np.int64),
-            cycles, timing.memory_cycle_ps,
+            cycles, slot,
             timing.refresh_interval_ps if timing.refresh_on else 0,
             timing.refresh_ps if timing.refresh_on else 0, timing.refresh_phase_ps,
             timing.load_ps, timing.reload_ps, timing.overlap,
-            timing.filter_ps, timing.double_buffer, timing.lanes, timing.rdps)
+            timing.filter_ps, timing.double_buffer, timing.lanes, timing.rdps,
+            extra, trail_extra, timing.pvm_offset_ps)
 
 
 def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
