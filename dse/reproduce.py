@@ -34,6 +34,7 @@ from .errors import InputError
 from .machine.timing import machine_timing, vcp_depth
 from .sweep.identity import canonical_json, sha256_hex
 from .sweep.metrics import flatten_metrics
+from .report.repro_assumptions import compute_assumptions
 from .tiers.analytic import analytic_exact
 
 __all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
@@ -257,6 +258,7 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
     windows = _trace(variant, say)
     st = _study(say) if study else {"status": "absent", "why": "not asked for"}
     frames = _frames(variant, say) if study else {"status": "absent", "why": "not asked for"}
+    assumptions = compute_assumptions(variant, say)
     say(f"done in {time.perf_counter() - t0:.1f} s")
     return {"tool_version": __version__, "machine": data, "full_screen": full,
             "culled_standard_view": culled, "sweep": table, "event_checks": checks,
@@ -265,6 +267,7 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
             "image_study": {k: v for k, v in st.items() if k in ("status", "why")},
             "vcp_levels": vcp_depth(base.vmu_nodes, base.vcp.arity),
             "frames": {k: v for k, v in frames.items() if not k.startswith("_")},
+            "assumptions": assumptions,
             "_windows": windows, "_grid_rows": rows, "_study": st, "_frames": frames}
 
 

@@ -16,6 +16,7 @@ from .gantt import gantt_figure
 from .maps import bottleneck_figure, heatmap_figure
 from .mdparse import blocks_from_markdown
 from .pareto import pareto_front
+from .repro_assumptions import assumptions_section
 from .repro_figures import bars_figure, cycle_lines_figure, headline_figure
 from .results import SweepResults, results_from_rows
 from .sensitivity import sensitivities
@@ -401,6 +402,7 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
           f"{m['memory']['cycle_ns']:g} ns memory cycle, unless a section says otherwise.")
     _headline(doc, r, fmt)
     _culling(doc, r, fmt)
+    assumptions_section(doc, r, fmt)
     _interpolation(doc, r, fmt)
     _sweep(doc, r, fmt)
     _bench(doc, bench or [], bench_files or [], fmt)
