@@ -110,3 +110,17 @@ def test_empty_stream_gives_the_rdp_scan_time():
                                                 ("rdp.cull_mode", "pixels")]))
     r = simulate_sampled(timing, stream_from_mask(np.zeros(50, bool)), np.random.default_rng(0))
     assert r.frame_time_ps == 50 * 10_000
+
+
+def test_a_sampled_result_names_its_closed_form_fields(standard_stream):
+    from dse.tiers.sampled import CLOSED_FORM_FIELDS
+    timing = machine_timing(load_machine(None, []))
+    j = simulate_sampled(timing, standard_stream, np.random.default_rng(0)).to_json()
+    assert j["closed_form_fields"] == list(CLOSED_FORM_FIELDS)
+    assert "closed form, not from the sample: bottleneck" in j["why"]
+    for name in CLOSED_FORM_FIELDS:
+        assert name.split(".")[0] in j
+    # A stream simulated whole has every field from the event model: none is named.
+    short = simulate_sampled(timing, stream_from_mask(np.ones(40, bool)),
+                             np.random.default_rng(0)).to_json()
+    assert "closed_form_fields" not in short

@@ -44,7 +44,16 @@ from ..result import TimingResult, UnitStats, hardware_fields
 from .analytic import _stretched_interval, cycle_stats, for_stream, rdp_work_ps
 from .proxy import proxy_d
 
-__all__ = ["SampleDesign", "simulate_sampled", "SampledEstimate", "estimate_frame"]
+__all__ = ["SampleDesign", "simulate_sampled", "SampledEstimate", "estimate_frame",
+           "CLOSED_FORM_FIELDS"]
+
+
+#: The result's fields that the sampled tier does not take from its sample but works out
+#: from the unit costs and the ray counts (each unit's busy time and so its utilisation,
+#: the busiest unit, the interval, the latency of an empty pipeline; with every ray
+#: costing the same they are the event model's exactly, otherwise averages).
+CLOSED_FORM_FIELDS = ("bottleneck", "frame_bottleneck", "units.busy_s", "utilization",
+                      "initiation_interval_s", "latency_s")
 
 
 @dataclass(frozen=True)
@@ -300,7 +309,8 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
     # FIFO filling) may all escape the draw: never claim less than this.
     half = max(half, design.floor_fraction * frame)
     why = (f"{est.drawn} of {est.windows} windows drawn, {est.rays_simulated:,} of "
-           f"{stream.dispatched * K:,} rays simulated; {design.confidence:.0%} interval")
+           f"{stream.dispatched * K:,} rays simulated; {design.confidence:.0%} interval; "
+           f"closed form, not from the sample: {', '.join(CLOSED_FORM_FIELDS)}")
     if K > 1 and ((timing.filter_ps and timing.double_buffer)
                   or (timing.reload_ps and timing.overlap)):
         why += ("; the cycles of a double-buffered filter or an overlapped reload are "
@@ -327,7 +337,8 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
         why=why, wall_s=time.perf_counter() - t_wall, frames=K,
         run_ps=ends[-1] if ends else None, frame_ends_ps=ends,
         extra={"rays_simulated": est.rays_simulated, "windows_drawn": est.drawn,
-               "windows": est.windows}, **hardware_fields(timing))
+               "windows": est.windows, "closed_form_fields": list(CLOSED_FORM_FIELDS)},
+        **hardware_fields(timing))
 
 
 def _period(timing: MachineTiming, est: SampledEstimate) -> float:
