@@ -22,6 +22,7 @@ fidelity: event
 axes:
   screen.width: [24, 32]
   screen.height: [24, 32]
+  rdp.cull_mode: [pixels, pixels]
   rdp.pixel_test_ns: [0.0, 30.0]
   run.frames: [1, 2]
 """
@@ -44,7 +45,7 @@ def test_bench_runs_every_tier_on_every_point_and_writes_the_report(tmp_path, ca
     r = json.loads((out / "summary.json").read_text())
     assert [p["index"] for p in r["points"]] == [0, 1]
     assert r["points"][1]["label"] == "screen.width=32, screen.height=32, " \
-                                      "rdp.pixel_test_ns=30, run.frames=2"
+                                      "rdp.cull_mode=pixels, rdp.pixel_test_ns=30, run.frames=2"
     for p in r["points"]:
         assert p["vector"]["rel_error"] == 0.0 and p["auto"]["rel_error"] == 0.0
         assert p["sampled"]["coverage"] == 1.0

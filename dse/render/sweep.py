@@ -19,7 +19,8 @@ __all__ = ["image_metrics", "TIMING_ONLY_KEYS"]
 #: keys).  ``rdp.culling`` is not among them: a dispatched ray that misses the box can
 #: still read a border voxel or a visible value 0 (see docs/renderer.md).  ``vmu.nodes``
 #: is not among them either: in tree order a folded VMU composites pass by pass.
-TIMING_ONLY_KEYS = ("memory", "vmu.split_banks", "rdp.pixel_test_ns",
+TIMING_ONLY_KEYS = ("memory", "vmu.split_banks", "rdp.pixel_test_ns", "rdp.cull_mode",
+                    "rdp.span_setup_ns", "rdp.order", "rdp.tile_px",
                     "rdp.ray_setup_ns", "lut.latency_ns", "lut.pipeline_stages",
                     "vcp.node_latency_ns", "vcp.node_pipeline_stages", "sp.pixel_ns",
                     "sp.frame_filter_ns", "sp.double_buffer", "fifo", "host", "run", "name",

@@ -31,7 +31,10 @@ __all__ = ["ENTRY_POINT", "TIMING_ONLY_KEYS", "renderer_problem", "image_metrics
 
 ENTRY_POINT = "image_metrics"
 #: Config keys that change timing but never the image (dotted; a section name covers it all).
-TIMING_ONLY_KEYS = ("memory.cycle_ns", "memory.copies", "vmu.split_banks", "rdp.culling", "rdp.pixel_test_ns", "rdp.ray_setup_ns",
+TIMING_ONLY_KEYS = ("memory.cycle_ns", "memory.copies", "memory.access_ns", "memory.kind",
+                    "memory.row_voxels", "memory.page_hit_ns", "vmu.split_banks", "rdp.culling",
+                    "rdp.pixel_test_ns", "rdp.ray_setup_ns", "rdp.cull_mode",
+                    "rdp.span_setup_ns", "rdp.order", "rdp.tile_px",
                     "lut.latency_ns", "lut.pipeline_stages", "vcp.node_latency_ns",
                     "vcp.node_pipeline_stages", "sp.pixel_ns", "fifo", "host", "name",
                     "description")

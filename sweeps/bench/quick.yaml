@@ -9,7 +9,8 @@
 #    3  contention: slow SP, one-ray FIFOs
 #    4  3 frames, 5 ms filter, one screen memory
 #    5  3 frames, broadcast reload overlapped, 10 GB/s
-# Keys not listed keep the values of models/akashi92.yaml.
+# The points with a pixel test cull by testing pixels (rdp.cull_mode: pixels); the others
+# by spans, the default.  Keys not listed keep the values of models/akashi92.yaml.
 schema_version: 1
 name: quick
 description: fidelity tiers against the event model, 6 points
@@ -19,7 +20,8 @@ design: zip
 fidelity: event
 outputs: [timing]
 axes:
-  rdp.pixel_test_ns:          [0.0, 40.0, 0.0, 5.0, 0.0, 0.0]
+  rdp.cull_mode:              [spans, pixels, spans, pixels, spans, spans]
+  rdp.pixel_test_ns:          [50.0, 40.0, 50.0, 5.0, 50.0, 50.0]
   fifo.rdp_pvm:               [4, 4, 4, 1, 4, 4]
   fifo.pvm_lut:               [4, 4, 4, 1, 4, 4]
   fifo.lut_vcp:               [4, 4, 4, 1, 4, 4]

@@ -17,7 +17,8 @@
 #   11  3 frames, broadcast reload overlapped, 10 GB/s
 #   12  3 frames, 3-copy reload after each frame, 100 GB/s
 #   13  2 frames: bursty RDP, refresh and a 1 ms filter
-# Keys not listed keep the values of models/akashi92.yaml.
+# The points with a pixel test cull by testing pixels (rdp.cull_mode: pixels); the others
+# by spans, the default.  Keys not listed keep the values of models/akashi92.yaml.
 schema_version: 1
 name: tiers
 description: fidelity tiers against the event model, 14 points
@@ -28,7 +29,8 @@ fidelity: event
 outputs: [timing]
 axes:
   rdp.culling:                [true, false, true, true, true, true, true, true, true, true, true, true, true, true]
-  rdp.pixel_test_ns:          [0.0, 0.0, 40.0, 20.0, 0.0, 0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 20.0]
+  rdp.cull_mode:              [spans, spans, pixels, pixels, spans, spans, spans, pixels, spans, spans, spans, spans, spans, pixels]
+  rdp.pixel_test_ns:          [50.0, 50.0, 40.0, 20.0, 50.0, 50.0, 50.0, 5.0, 50.0, 50.0, 50.0, 50.0, 50.0, 20.0]
   vcp.node_latency_ns:        [80.0, 80.0, 80.0, 120.0, 80.0, 120.0, 80.0, 80.0, 250.0, 80.0, 80.0, 80.0, 80.0, 80.0]
   vcp.node_pipeline_stages:   [1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1]
   fifo.rdp_pvm:               [4, 4, 4, 1, 4, 4, 4, 1, 4, 4, 4, 4, 4, 4]
