@@ -16,14 +16,15 @@ def _cfg(**over):
 
 
 def test_a_billion_rays_at_picosecond_cycles_keep_exact_integer_time():
+    # No span set-ups: the RDP costs its 1 ps set-up per ray only.
     cfg = _cfg(memory__cycle_ns=0.001, rdp__ray_setup_ns=0.001, lut__latency_ns=0.001,
-               vcp__node_latency_ns=0.001, sp__pixel_ns=0.001)
+               vcp__node_latency_ns=0.001, sp__pixel_ns=0.001, rdp__span_setup_ns=0)
     t = machine_timing(cfg)
     assert t.unit("pvm").interval_ps == 1
     r = simulate_analytic(t, pixels=10**9, dispatched=10**9)
     assert isinstance(r.frame_time_ps, int)
     assert r.frame_time_ps == (10**9 - 1) * 1 + t.latency_ps
-    slow = machine_timing(_cfg(memory__cycle_ns=1e6))   # 1 ms per cycle: 10^9 rays = 11.6 days
+    slow = machine_timing(_cfg(memory__cycle_ns=1e6, rdp__span_setup_ns=0))   # 10^9 rays = 11.6 days
     big = simulate_analytic(slow, pixels=10**9, dispatched=10**9)
     assert big.frame_time_ps == (10**9 - 1) * 10**9 + slow.latency_ps
     assert big.to_json()["frame_time_s"] == pytest.approx(1e6, rel=1e-9)
