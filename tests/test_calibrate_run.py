@@ -22,7 +22,9 @@ from dse.config.load import machine_from_dict
 
 from conftest import MODELS, ROOT
 
-SMALL = {"volume.n": 32, "screen.width": 32, "screen.height": 32}
+#: A small machine whose closed form is exact (free span set-ups), so the analytic surrogate
+#: of the calibration and the event model that made the data agree.
+SMALL = {"volume.n": 32, "screen.width": 32, "screen.height": 32, "rdp.span_setup_ns": 0}
 
 
 def _truth_value(overrides: dict, truth: dict, quantity="frame_time_s", unit=None,

@@ -24,7 +24,10 @@ description: >-
 model: ../../models/akashi92.yaml
 scene: standard
 fidelity: analytic
-set: {rdp.culling: false, rdp.ray_setup_ns: 8, lut.latency_ns: 8, vcp.node_latency_ns: 8,
+# The LUT and the VCP pay per pass of a folded VMU (docs/machine-model.md, "Folded nodes"):
+# in these machines they take a sample per pipeline clock, as the memory does, so they are
+# set well below the fitted clock (1 ns a pass) and the memory stays the limit.
+set: {rdp.culling: false, rdp.ray_setup_ns: 8, lut.latency_ns: 1, vcp.node_latency_ns: 1,
       sp.pixel_ns: 8}
 
 parameters:
