@@ -36,6 +36,7 @@ from .resources import models_dir
 from .paper import CYCLES_NS, FINE_CYCLES_NS, PAPER_FRAME_S, PAPER_PIXELS, SIZES_N  # noqa: F401
 from .sweep.identity import canonical_json, sha256_hex
 from .sweep.metrics import flatten_metrics
+from .report.repro_assumptions import compute_assumptions
 from .tiers.analytic import analytic_exact
 
 __all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
@@ -239,7 +240,9 @@ def _study(say) -> dict:
 #: of it and ``say`` the progress callback.  ``data`` lands in the result under
 #: ``key`` (in results.json too, unless the key starts with ``_``); a section in
 #: :data:`dse.report.reproduction.SECTIONS` reports it.
-STEPS: list[tuple[str, Callable]] = []
+STEPS: list[tuple[str, Callable]] = [
+    ("assumptions", lambda base, variant, say: compute_assumptions(variant, say)),
+]
 
 
 def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | None = None,

@@ -21,6 +21,17 @@ def test_event_model_matches_golden_values(update_golden):
     assert report.rows and (update_golden or report.ok), rows_table(report.moved)
 
 
-def test_closed_form_matches_the_same_golden_values():
-    report = run_check(FILE, fidelity="analytic")
+def test_vector_tier_matches_the_same_golden_values():
+    report = run_check(FILE, fidelity="vector")
     assert report.ok, rows_table(report.moved)
+
+
+def test_closed_form_matches_where_exact_and_bounds_the_frame_elsewhere():
+    # The RDP's span set-ups (rdp.cull_mode: spans, the default) make the closed form a
+    # lower bound on culled views: there only the frame time may move, and only down.
+    report = run_check(FILE, fidelity="analytic")
+    assert any(r.ok for r in report.rows)
+    for r in report.moved:
+        assert r.field == "frame_time_s" and r.actual < r.expected, r
+        assert r.case != "paper-full-screen"          # no culling: exact
+    assert {r.case for r in report.moved} >= {"paper-standard-view"}

@@ -56,7 +56,11 @@ def test_the_cube4_prediction_is_the_hand_worked_mechanism_and_reported_as_such(
     fig = next(f for f in PEERS if f.peer.startswith("Cube-4"))
     c = compare(fig, ROOT)
     assert fig.role == "prediction" and fig.tolerance is None
-    assert c.modelled == pytest.approx(128 ** 2 * 32 * 1041.667e-9, rel=1e-4)
+    # Exactly: (128^2 - 1) beams x 32 clocks, plus one beam's way through the empty
+    # pipeline: RDP 1 + PVM 32 + LUT 32 (one look-up per pass of the 4 nodes' 32 passes)
+    # + VCP 31 + 3 (the last pass through 2 levels and the pass accumulator) + SP 1 = 100
+    # clocks (docs/machine-model.md, "Folded nodes").
+    assert c.modelled == pytest.approx(((128 ** 2 - 1) * 32 + 100) * 1041.667e-9, rel=1e-9)
     assert c.rel_error == pytest.approx(0.5461 / 0.65 - 1, abs=1e-3)
     text = predictions_table([c, compare(PEERS[2], ROOT)])
     assert "| VolumePro 500 | no out-of-sample figure |" in text

@@ -18,6 +18,7 @@ from .gantt import gantt_figure
 from .maps import bottleneck_figure, heatmap_figure
 from .mdparse import blocks_from_markdown
 from .pareto import pareto_front
+from .repro_assumptions import assumptions_section
 from .repro_figures import bars_figure, cycle_lines_figure, headline_figure
 from .results import SweepResults, results_from_rows
 from .sensitivity import sensitivities
@@ -425,7 +426,8 @@ def _against_rtl_section(doc: Document, r: dict, fmt: str) -> None:
 #: :func:`dse.reproduce.compute_reproduction` only.  To add a section, write
 #: such a function and insert it here; compute its data with a step in
 #: :data:`dse.reproduce.STEPS` (the result's key is the step's key).
-SECTIONS = [_headline, _culling, _interpolation, _sweep, _bench_section, _against_rtl_section,
+SECTIONS = [_headline, _culling, assumptions_section, _interpolation, _sweep, _bench_section,
+            _against_rtl_section,
             _claims_section]
 
 
