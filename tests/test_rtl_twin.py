@@ -111,3 +111,28 @@ def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling():
     assert frame.rays == 4 and frame.cycles == 45
     mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
     assert mc == 45
+
+
+@pytest.mark.parametrize("over", [
+    [("volume.n", 8), ("vmu.nodes", 3), ("screen.width", 12), ("screen.height", 12)],
+    [("volume.n", 8), ("vmu.nodes", 2), ("vcp.node_pipeline_stages", 2), ("rdp.culling", False),
+     ("screen.width", 8), ("screen.height", 8)],
+])
+def test_folded_nodes_pay_per_pass_in_the_twin_as_in_the_model(over):
+    # Folded nodes (docs/machine-model.md, "Folded nodes"): the PVM, the LUT and the VCP
+    # take P = ceil(8 / nodes) clocks a ray; the tree has one leaf per node and a pass
+    # accumulator.  Image and cycles as the emulator's and the model's.
+    frame, mc = _check("rtl-blobs", over)
+    assert frame.cycles == mc
+
+
+def test_twin_backpressure_from_a_slow_memory_matches_the_model():
+    # 16 planes on one node: the PVM needs 16 clocks a ray, more than the RDP's 10, so the
+    # one-ray FIFO fills and the RDP waits with its ray (the model's blocking put).
+    frame, mc = _check("rtl-parallel", [("volume.n", 16), ("vmu.nodes", 1),
+                                        ("screen.width", 8), ("screen.height", 8),
+                                        ("rdp.culling", False), ("fifo.rdp_pvm", 1)])
+    # 64 rays, the PVM busy 16 clocks each from the first ray's arrival at 10: 10 + 64 x 16
+    # then the LUT's last pass-group (16), the VCP (15 more passes, 1 accumulator) and the
+    # SP... computed by the model; here the hand figure is the memory-bound part.
+    assert frame.cycles == mc and frame.cycles >= 10 + 64 * 16

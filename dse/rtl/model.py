@@ -32,6 +32,11 @@ def model_config(cfg, unit_cycles: dict):
     scanline order, where the model has other ways)."""
     from ..config.load import machine_from_dict
     over = timing_overrides(unit_cycles)
+    if not cfg.rdp.culling:
+        # The model tests no pixel without culling; the RTL's RDP still computes every
+        # ray's set-up (the same clocks): they are the ray's set-up then.
+        u = unit_cycles["rdp"]
+        over.append(("rdp.ray_setup_ns", u["pixel_test"] + u["ray_setup"]))
     fields = type(cfg.rdp).model_fields
     for key, value in (("cull_mode", "pixels"), ("order", "scanline")):
         if key in fields:
