@@ -8,12 +8,11 @@ store), so both views are on it: the search's front and the sweep's.
 from __future__ import annotations
 
 import asyncio
-import json
 
 from dse.optimize import run_search
 from dse.report.build import report_sweep
 
-from test_browser_report import TIMEOUT_S, Browser
+from test_browser_report import Browser, close_page, open_page
 from test_optimize_search import SEARCH, _write
 
 #: What the page does, step by step, as one JavaScript function returning a record.
@@ -62,43 +61,11 @@ STEPS = r"""
 
 
 async def _drive(ws_url: str, page_url: str) -> dict:
-    from tornado.websocket import websocket_connect
-    conn = await websocket_connect(ws_url, max_message_size=256 * 2 ** 20)
-    events: list[dict] = []
-    counter = [0]
-
-    async def call(method: str, **params) -> dict:
-        counter[0] += 1
-        my_id = counter[0]
-        await conn.write_message(json.dumps({"id": my_id, "method": method, "params": params}))
-        while True:
-            raw = await asyncio.wait_for(conn.read_message(), TIMEOUT_S)
-            if raw is None:
-                raise RuntimeError("the DevTools connection closed")
-            msg = json.loads(raw)
-            if msg.get("id") == my_id:
-                if "error" in msg:
-                    raise RuntimeError(f"{method}: {msg['error']}")
-                return msg.get("result", {})
-            events.append(msg)
-
-    for domain in ("Runtime", "Log", "Network", "Page"):
-        await call(f"{domain}.enable")
-    await call("Page.navigate", url=page_url)
-    while not any(e.get("method") == "Page.loadEventFired" for e in events):
-        raw = await asyncio.wait_for(conn.read_message(), TIMEOUT_S)
-        if raw is None:
-            raise RuntimeError("the DevTools connection closed")
-        events.append(json.loads(raw))
+    conn, call, events = await open_page(ws_url, page_url)
     res = await call("Runtime.evaluate", expression=STEPS, returnByValue=True)
     if "exceptionDetails" in res:
         raise AssertionError(res["exceptionDetails"])
-    conn.close()
-    try:
-        while await asyncio.wait_for(conn.read_message(), 10.0) is not None:
-            pass
-    except asyncio.TimeoutError:
-        pass
+    await close_page(conn)
     errors = [e for e in events if e.get("method") == "Runtime.exceptionThrown"
               or (e.get("method") == "Runtime.consoleAPICalled"
                   and e["params"].get("type") in ("error", "assert"))

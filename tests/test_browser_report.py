@@ -80,8 +80,12 @@ class Browser:
         shutil.rmtree(self.profile, ignore_errors=True)
 
 
-async def _inspect(ws_url: str, page_url: str) -> dict:
-    """Load the page; collect errors, requests, image sizes and a full-page screenshot."""
+async def open_page(ws_url: str, page_url: str):
+    """Connect to a page target over the DevTools protocol, enable the domains whose
+    events the checks read, load ``page_url`` and wait for its load event.
+
+    Returns ``(conn, call, events)``: ``call(method, **params)`` sends one command and
+    returns its result; every event received so far is appended to ``events``."""
     from tornado.websocket import websocket_connect
     conn = await websocket_connect(ws_url, max_message_size=256 * 2 ** 20)
     events: list[dict] = []
@@ -111,6 +115,23 @@ async def _inspect(ws_url: str, page_url: str) -> dict:
         if raw is None:
             raise RuntimeError("the DevTools connection closed")
         events.append(json.loads(raw))
+    return conn, call, events
+
+
+async def close_page(conn) -> None:
+    """Close the connection and wait for the close handshake, so no socket outlives
+    the event loop."""
+    conn.close()
+    try:
+        while await asyncio.wait_for(conn.read_message(), 10.0) is not None:
+            pass
+    except asyncio.TimeoutError:
+        pass
+
+
+async def _inspect(ws_url: str, page_url: str) -> dict:
+    """Load the page; collect errors, requests, image sizes and a full-page screenshot."""
+    conn, call, events = await open_page(ws_url, page_url)
     images = await call("Runtime.evaluate", returnByValue=True, awaitPromise=True, expression=(
         "Promise.all(Array.from(document.images).map(i => i.decode().catch(() => null)))"
         ".then(() => Array.from(document.images).map(i => ({src: i.src.slice(0, 40), "
@@ -120,13 +141,7 @@ async def _inspect(ws_url: str, page_url: str) -> dict:
     shot = await call("Page.captureScreenshot", format="png", captureBeyondViewport=True,
                       clip={"x": 0, "y": 0, "width": size["width"],
                             "height": min(size["height"], 16000), "scale": 1})
-    conn.close()
-    # Wait for the close handshake, so no socket outlives the event loop.
-    try:
-        while await asyncio.wait_for(conn.read_message(), 10.0) is not None:
-            pass
-    except asyncio.TimeoutError:
-        pass
+    await close_page(conn)
     errors = []
     for e in events:
         m, p = e.get("method"), e.get("params", {})
