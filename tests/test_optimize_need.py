@@ -34,7 +34,10 @@ def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys
             times[(c, k)] = simulate(cfg, None, fidelity="auto").frame_time_s
     target = sorted(times.values())[len(times) // 2]     # about half the designs meet it
     fps = 1 / target * (1 - 1e-9)
-    meeting = sorted((k - 1, t, c, k) for (c, k), t in times.items() if t <= 1 / fps)
+    # VCP nodes by hand: a tree over k leaves has k - 1 nodes; a folded machine (k < n = 16)
+    # has one more, the pass accumulator (docs/machine-model.md, "Folded nodes").
+    meeting = sorted((k - 1 + (k < 16), t, c, k) for (c, k), t in times.items()
+                     if t <= 1 / fps)
     argv = [a if a != "FPS" else repr(fps) for a in _args(
         "--vary", "memory.cycle_ns=" + ",".join(map(str, CYCLES)),
         "--vary", "vmu.nodes=" + ",".join(map(str, NODES)),

@@ -50,3 +50,13 @@ def print_json(obj) -> None:
     def plain(o):
         return o.item() if hasattr(o, "item") and not isinstance(o, (list, dict)) else str(o)
     print(json.dumps(obj, sort_keys=True, default=plain))
+
+
+def format_value(v) -> str:
+    """A parameter or objective value as a person reads it: booleans as written in
+    YAML (true/false), floats to 6 significant digits."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)

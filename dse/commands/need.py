@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from .common import add_model_args, load_model_and_scene
+from .common import add_model_args, format_value, load_model_and_scene
 
 
 def register(sub) -> None:
@@ -69,20 +69,13 @@ def _run_search(args) -> int:
         return 0
     print(f"the cheapest in {rep.cost} that meet it:")
     for e in rep.meeting[:SHOWN]:
-        pars = ", ".join(f"{k}={_fmt(v)}" for k, v in e.parameters.items())
-        print(f"  {rep.cost} {_fmt(e.objectives[rep.cost])}: "
+        pars = ", ".join(f"{k}={format_value(v)}" for k, v in e.parameters.items())
+        print(f"  {rep.cost} {format_value(e.objectives[rep.cost])}: "
               f"{e.objectives['frame_time_s'] * 1e3:.4g} ms  ({pars})")
     if rep.out:
         print(f"  -> {rep.out}/front.json; dse report {rep.out}")
     return 0
 
-
-def _fmt(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return str(v)
 
 
 def run(args) -> int:

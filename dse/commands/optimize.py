@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+from .common import format_value
+
 
 def register(sub) -> None:
     p = sub.add_parser("optimize", help="multi-objective search over a design space "
@@ -51,17 +53,10 @@ def run(args) -> int:
             print(f"    first invalid proposal: {w.first_invalid}")
         for e in front[:5]:
             objs = ", ".join(f"{k} {v:.6g}" for k, v in e.objectives.items())
-            pars = ", ".join(f"{k}={_fmt(v)}" for k, v in e.parameters.items())
+            pars = ", ".join(f"{k}={format_value(v)}" for k, v in e.parameters.items())
             print(f"    point {e.point_index}: {objs}  ({pars})")
         if len(front) > 5:
             print(f"    ... {len(front) - 5} more in {args.out}/front.json")
     print(f"  -> {args.out}/front.json, {args.out}/history.json; dse report {args.out}")
     return 0
 
-
-def _fmt(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return str(v)
