@@ -164,11 +164,13 @@ def test_the_same_seed_gives_the_same_files_and_the_front_is_the_exhaustive_one(
     got = sorted((p["objectives"]["frame_time_s"], p["objectives"]["cost.vcp_nodes"])
                  for p in _front(tmp_path / "full")["workloads"][0]["front"])
     assert got == exhaustive and len(got) >= 3
-    # By hand: the 4-node tree halves the 8-node one's cost; the 32^3 frame is set by the
-    # memory (n/nodes cycles of 25 ns per ray plane), so the front is one point per tree size.
+    # By hand: a tree over k leaves has k - 1 nodes, and a folded machine (k < n = 32) one
+    # more, its pass accumulator: 4, 8, 16 and 31 nodes for k = 4, 8, 16, 32.  The 32^3
+    # frame is set by the memory (n/nodes cycles of 25 ns per ray plane), so the front is
+    # one point per tree size.
     costs = sorted(p["objectives"]["cost.vcp_nodes"]
                    for p in _front(tmp_path / "full")["workloads"][0]["front"])
-    assert costs[0] == 3.0 and all(c + 1 in (4, 8, 16, 32) for c in costs)
+    assert costs[0] == 4.0 and all(c in (4, 8, 16, 31) for c in costs)
 
 
 def _designs(out):
