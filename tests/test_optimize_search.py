@@ -181,11 +181,11 @@ def _designs(out):
 def test_points_of_a_sweep_are_not_evaluated_again_and_give_the_same_front(tmp_path):
     path = _write(tmp_path, SEARCH)
     fresh = run_search(path, tmp_path / "fresh", jobs=1, progress=False)
-    run_sweep(_write(tmp_path, GRID, "grid.yaml"), tmp_path / "shared", jobs=1, progress=False)
-    reused = run_search(path, tmp_path / "shared", jobs=1, progress=False)
+    run_sweep(_write(tmp_path, GRID, "grid.yaml"), tmp_path / "one-store", jobs=1, progress=False)
+    reused = run_search(path, tmp_path / "one-store", jobs=1, progress=False)
     assert reused.evaluated_now == 0 and reused.reused == 12 and fresh.reused == 0
     # The same designs and values (point numbers are the store's: the sweep's here).
-    assert _designs(tmp_path / "shared") == _designs(tmp_path / "fresh")
+    assert _designs(tmp_path / "one-store") == _designs(tmp_path / "fresh")
     # A second search with another seed in the same store reuses what the first evaluated.
     other = _write(tmp_path, _replace(SEARCH, "seed: 3", "seed: 4"), "o.yaml")
     again = run_search(other, tmp_path / "fresh", jobs=1, progress=False)
