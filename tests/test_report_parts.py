@@ -36,7 +36,9 @@ def test_cost_counts_every_copy_of_the_volume():
     assert c == {"memory_bytes": 3 * 512 ** 3, "vmu_nodes": 512, "vcp_nodes": 511, "luts": 512}
     c = machine_cost(machine(volume__n=128, memory__copies=1, volume__voxel_bytes=2,
                              vmu__nodes=32, vcp__arity=4).model_dump(mode="json"))
-    assert c == {"memory_bytes": 128 ** 3 * 2, "vmu_nodes": 32, "vcp_nodes": 8 + 2 + 1,
+    # A 4-ary tree over 32 leaves has 8 + 2 + 1 nodes; 32 nodes under n = 128 fold, so the
+    # pass accumulator adds one (docs/machine-model.md, "Folded nodes").
+    assert c == {"memory_bytes": 128 ** 3 * 2, "vmu_nodes": 32, "vcp_nodes": 8 + 2 + 1 + 1,
                  "luts": 32}
 
 

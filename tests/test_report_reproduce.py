@@ -65,20 +65,24 @@ def test_the_report_tells_the_headline_and_why(small_reproduction, tmp_path):
     assert "| pixels x memory cycle | 262,144 x 100 ns = 26.214400 ms |" in md
     assert "as if 1/4 M were 250,000 (decimal mega): 250,000 x 100 ns = 25 ms, 4.86 % short" \
         in md
-    assert "| culling on | 150,290 | 15.029855 ms | 66.53 | pvm |" in md
+    # By hand: 150,290 rays x 100 ns = 15.029 ms; the fill and drain around the PVM, 855 ns
+    # (the 955 ns empty-pipeline latency less the memory cycle counted already); and the 69
+    # scanlines above the volume's projection, each a 100 ns span set-up of the RDP before
+    # the first ray: 15.029000 + 0.000855 + 0.0069 = 15.036755 ms.
+    assert "| culling on | 150,290 | 15.036755 ms | 66.50 | pvm |" in md
     assert "| full 512 x 512 frame | 25 ms | 26.215255 ms |" in md
     assert "| every voxel stored 3 times (X, Y, Z banks) | 3n³ bytes = 402,653,184 at n = 512 |" \
         in md
     assert "9 levels, 511 nodes" in md
     # discrete against continuous: 4 reads per plane on single-ported banks
-    assert "| continuous | 4 | 60.116855 ms |" in md and "4.000x" in md
-    assert "| continuous, split banks | 1 | 15.029855 ms |" in md
+    assert "| continuous | 4 | 60.123755 ms |" in md and "3.998x" in md
+    assert "| continuous, split banks | 1 | 15.036755 ms |" in md
     # the scenes of models/scenes with a known size, culling on against off
     assert "| close-oblique | `models/scenes/close-oblique.yaml` | 256 x 256 x 128 |" in md
     assert "Left out: `models/scenes/frog.yaml` (its size is in a volume file)." in md
     assert "The image study is not reported: not asked for." in md
     # the n x cycle table from the vector tier, cross-checked by the event model
-    assert "| 512 | 12.024 ms (vcp) | 15.030 ms (pvm) |" in md
+    assert "| 512 | 12.031 ms (vcp) | 15.037 ms (pvm) |" in md
     assert "same frame time to the picosecond at the 4 corners" in md
     for name in ("headline", "timeline", "culling", "interpolation", "sweep-lines",
                  "sweep-map", "sweep-bottleneck", "sweep-cost"):
@@ -95,7 +99,9 @@ def test_results_json_holds_the_numbers_and_no_wall_time(small_reproduction, tmp
     assert all(c["equal"] for c in data["event_checks"]) and len(data["event_checks"]) == 4
     assert {(p["n"], p["cycle_ns"]) for p in data["fine_grid"]} == \
         {(n, c) for n in (64, 512) for c in (25, 70, 100, 190)}
-    assert all(p["tier"] == "analytic" for p in data["fine_grid"])   # exact here
+    # The RDP sets up one span per scanline (rdp.cull_mode: spans), so the closed form is
+    # only a bound on the standard view and auto takes the exact vector tier.
+    assert all(p["tier"] == "vector" for p in data["fine_grid"])
 
 
 def test_the_same_results_give_the_same_files(small_reproduction, tmp_path):
