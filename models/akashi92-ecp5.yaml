@@ -18,6 +18,8 @@ memory:
   cycle_ns: 38.82          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
 
 rdp:
+  cull_mode: pixels        # the twin's RDP tests every pixel in scanline order (docs/rtl.md)
+  order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
   pixel_test_ns: 349.38    # 9 clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
   ray_setup_ns: 38.82      # 1 clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
   setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
