@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from ..sweep.executors import make_executor
 from ..sweep.point import ChunkContext, evaluate_chunk
-from ..sweep.run import _discard, _row, _storage_errors
+from ..sweep.run import _discard, _row, _storage_errors, choose_executor
 from ..sweep.spec import resolve_point
 from ..sweep.store import DB_NAME, Store
 from . import log
@@ -365,14 +365,7 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
     t0 = time.perf_counter()
     spec = spec or load_search(path)
     out = Path(out_dir)
-    if jobs is not None and jobs < 1:
-        raise InputError("must be >= 1", source="--jobs", value=jobs)
-    if scheduler:
-        kind, source = scheduler, "--scheduler"
-    elif jobs is not None:
-        kind, source = "local", "--jobs"
-    else:
-        kind, source = spec.config.executor or "local", f"{spec.source}: executor"
+    kind, source = choose_executor(spec, scheduler, jobs)
     summary = SearchSummary(spec.config.name, out / DB_NAME)
     with _storage_errors(out / DB_NAME):
         dir_existed = out.exists()

@@ -234,14 +234,7 @@ def run_sweep(path: str | Path, out_dir: str | Path | None = None, *,
     t0 = time.perf_counter()
     spec = spec or load_sweep(path)
     out = Path(out_dir) if out_dir is not None else default_out_dir(path)
-    if scheduler:
-        kind, source = scheduler, "--scheduler"
-    elif jobs is not None:
-        kind, source = "local", "--jobs"
-    else:
-        kind, source = spec.config.executor or "local", f"{spec.source}: executor"
-    if jobs is not None and jobs < 1:
-        raise InputError("must be >= 1", source="--jobs", value=jobs)
+    kind, source = choose_executor(spec, scheduler, jobs)
     summary = SweepSummary(name=spec.config.name, db_path=out / DB_NAME, executor=kind)
     with _storage_errors(out / DB_NAME):
         return _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0)
@@ -304,3 +297,14 @@ def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed,
         store.close()
     summary.wall_s = time.perf_counter() - t0
     return summary
+
+def choose_executor(spec, scheduler: str | None, jobs: int | None) -> tuple[str, str]:
+    """The executor a run uses and where that choice came from: ``--scheduler``, then
+    ``--jobs`` (local workers), then the file's ``executor`` key (default local)."""
+    if jobs is not None and jobs < 1:
+        raise InputError("must be >= 1", source="--jobs", value=jobs)
+    if scheduler:
+        return scheduler, "--scheduler"
+    if jobs is not None:
+        return "local", "--jobs"
+    return spec.config.executor or "local", f"{spec.source}: executor"
