@@ -43,7 +43,9 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, capsys):
 @pytest.mark.parametrize("over, key", [
     (["volume.n=64"], "volume.n"),
     (["screen.width=65"], "screen.width"),
-    (["vmu.interpolation=continuous"], "vmu.interpolation"),
+    (["vmu.interpolation=bilinear_literal"], "vmu.interpolation"),
+    (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind"),
+    (["rdp.order=tiles"], "rdp.order"),
     (["vcp.datapath_bits=16"], "vcp.datapath_bits"),
 ])
 def test_rtl_refuses_what_it_does_not_build(tmp_path, capsys, over, key):

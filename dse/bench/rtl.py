@@ -29,15 +29,40 @@ MODEL = ROOT / "models" / "akashi92.yaml"
 SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs.yaml",
           32: "rtl-sphere.yaml"}
 SCREEN = 32
+#: The RDP the committed results are of: a test per pixel, in scanline order (the RDP of
+#: models/akashi92-ecp5.yaml; models/akashi92.yaml's default culls by spans).
+PINNED = ("rdp.cull_mode=pixels", "rdp.order=scanline")
 
 
-def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
+def _inputs(n: int, screen: int):
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
-                            f"screen.height={screen}"])
+                            f"screen.height={screen}", *PINNED])
     cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
     path = SCENES_DIR / SCENES[n]
     scene = load_scene(path)
     vol = read_scene_volume(scene, str(path), path.parent)
+    return cfg, applied, path, scene, vol
+
+
+def synth_one(n: int, screen: int, work: Path, pnr: bool = True) -> dict:
+    """Synthesis (and place and route) of the design ``run_one`` simulates, without the
+    simulation: the ``synth`` part of its rtl.json, with the Verilog's SHA-256."""
+    from ..rtl.run import elaborate, verilog_sha256
+    from ..rtl.synth import synthesize
+    cfg, _applied, path, scene, vol = _inputs(n, screen)
+    t0 = time.perf_counter()
+    _p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    print(f"  n={n}: elaborated in {time.perf_counter() - t0:.0f} s; synthesising",
+          file=sys.stderr, flush=True)
+    t1 = time.perf_counter()
+    s = synthesize(vtext, work / f"n{n}" / "synth", place_and_route=pnr)
+    s["wall_s"] = round(time.perf_counter() - t1, 1)
+    s["verilog_sha256"] = verilog_sha256(vtext)
+    return s
+
+
+def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
+    cfg, applied, path, scene, vol = _inputs(n, screen)
     t0 = time.perf_counter()
     res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, work / f"n{n}",
                    synth=synth, applied=applied, place_and_route=pnr,
@@ -51,7 +76,9 @@ def command(n: int, screen: int, synth: bool) -> str:
     """The ``dse rtl`` command that gives the same result."""
     return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
             f"--set volume.n={n} --set screen.width={screen} "
-            f"--set screen.height={screen} --out DIR{' --synth' if synth else ''}")
+            f"--set screen.height={screen} "
+            + "".join(f"--set {kv} " for kv in PINNED)
+            + f"--out DIR{' --synth' if synth else ''}")
 
 
 def main(argv=None) -> int:
@@ -67,6 +94,9 @@ def main(argv=None) -> int:
     ap.add_argument("--restat", metavar="WORK", nargs="+",
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
                          "into reports/rtl/n<N>.json (after a change of the parser)")
+    ap.add_argument("--synth-only", action="store_true",
+                    help="synthesise (and place and route) without simulating; the result "
+                         "goes into reports/rtl/n<N>.json's synth, beside its simulation")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     a = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -96,10 +126,32 @@ def main(argv=None) -> int:
                     r["synth"].update(parse_stat(json.loads(stat.read_text())))
                     f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                     print(f"n={n}: re-read {stat}")
+    elif a.synth_only:
+        for n in a.n:
+            pnr = a.pnr_n is None or n in a.pnr_n
+            s = synth_one(n, a.screen, Path(a.work), pnr)
+            f = OUT / f"n{n}.json"
+            r = json.loads(f.read_text()) if f.exists() else {"n": n}
+            if r.get("verilog_sha256") not in (None, s["verilog_sha256"]):
+                s["note"] = ("synthesised from another Verilog than the simulation's "
+                             "(the design changed since): run without --synth-only")
+            r["synth"] = s
+            r["command"] = command(n, a.screen, True)
+            f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+            t = s["total"]
+            print(f"n={n:3d} luts {t['luts']} ffs {t['ffs']} brams {t['brams']} dsps {t['dsps']} "
+                  f"fmax {s.get('fmax_mhz')} MHz synth+pnr {s['wall_s']} s", flush=True)
     elif not a.fit_only:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n
             res = run_one(n, a.screen, not a.no_synth, Path(a.work), pnr)
+            f = OUT / f"n{n}.json"
+            if "synth" not in res and f.exists():
+                # A simulation alone keeps the committed synthesis of the same Verilog.
+                old = json.loads(f.read_text()).get("synth")
+                if old and old.get("verilog_sha256") == res["verilog_sha256"]:
+                    res["synth"] = old
+                    res["command"] = command(n, a.screen, True)
             (OUT / f"n{n}.json").write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
             s = res.get("synth", {})
             t = s.get("total", {})

@@ -20,7 +20,10 @@ def register(sub) -> None:
                     "image against the machine emulator in the same fixed-point "
                     "configuration. Unset fixed-point keys get the twin's defaults "
                     "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, "
-                    "lut.delta_d_levels 4). Needs the extra: pip install -e '.[rtl]'.")
+                    "lut.delta_d_levels 4). It builds the discrete and continuous models "
+                    "(single-ported or split banks), culling per pixel or by spans, in "
+                    "scanline order; what it does not build is refused with the key named "
+                    "(docs/rtl.md). Needs the extra: pip install -e '.[rtl]'.")
     add_model_args(p)
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the results "
                    "(created if missing)")

@@ -28,19 +28,20 @@ def timing_overrides(unit_cycles: dict) -> list[tuple[str, object]]:
 
 
 def model_config(cfg, unit_cycles: dict):
-    """``cfg`` with the RTL's unit times (and the RDP's way of culling: a test per pixel in
-    scanline order, where the model has other ways)."""
+    """``cfg`` with the RTL's unit times.  The RDP culls as ``cfg`` says (the twin builds
+    both ``rdp.cull_mode``s), in scanline order (the only order it builds)."""
     from ..config.load import machine_from_dict
     over = timing_overrides(unit_cycles)
-    if not cfg.rdp.culling:
-        # The model tests no pixel without culling; the RTL's RDP still computes every
-        # ray's set-up (the same clocks): they are the ray's set-up then.
-        u = unit_cycles["rdp"]
+    u = unit_cycles["rdp"]
+    if not cfg.rdp.culling or cfg.rdp.cull_mode == "spans":
+        # The model tests no pixel without culling, nor inside a span; the RTL's RDP still
+        # computes every visited pixel's set-up in the same clocks (its test included):
+        # they are the ray's set-up then.
         over.append(("rdp.ray_setup_ns", u["pixel_test"] + u["ray_setup"]))
-    fields = type(cfg.rdp).model_fields
-    for key, value in (("cull_mode", "pixels"), ("order", "scanline")):
-        if key in fields:
-            over.append((f"rdp.{key}", value))
+    if cfg.rdp.culling and cfg.rdp.cull_mode == "spans":
+        over.append(("rdp.span_setup_ns", u["span_setup"]))
+    # The twin's banks deliver a read in the clock after its address: access = cycle.
+    over.append(("memory.access_ns", 1))
     return machine_from_dict(cfg.model_dump(mode="json"), "(rtl unit times)", over)
 
 

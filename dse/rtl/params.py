@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..geometry.rdpfixed import COORD_LIMIT_BITS, FixedCamera, fixed_camera, level_thresholds
+from ..geometry.rdpfixed import (COORD_LIMIT_BITS, FixedCamera, fixed_camera, fixed_setup,
+                                 level_thresholds)
 from ..machine.timing import vcp_depth
 
 __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_PIXELS", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
@@ -56,6 +57,12 @@ class RtlParams:
     banks: tuple                # banks[k][a]: node k's bank of axis a (list of ints)
     fifo_depths: tuple          # rdp->pvm, pvm->lut, lut->vcp, vcp->sp
     vcp_stages: int             # register stages per VCP level
+    continuous: bool = False    # vmu.interpolation: continuous (bilinear on each plane)
+    reads: int = 1              # bank reads per plane and ray: 4 continuous, 1 discrete
+    split_banks: bool = False   # continuous with vmu.split_banks: 4 parity banks per bank
+    split: tuple = ()           # split[k][a][2 qb + qc]: node k's axis-a bank of parity (qb, qc)
+    spans: bool = False         # rdp.cull_mode: spans (with culling): the RDP visits spans only
+    span_table: tuple = ()      # per row (first, last) column dispatched, or None (none is)
 
     @property
     def scale(self) -> int:
@@ -103,9 +110,15 @@ def check_supported(cfg, scene) -> None:
                 "per Delta-d bin)", "--set lut.delta_d_levels=4")
     if cfg.lut.delta_d_levels > 16:
         _refuse("lut.delta_d_levels", cfg.lut.delta_d_levels, "must be at most 16 for the twin")
-    if cfg.vmu.interpolation != "discrete":
-        _refuse("vmu.interpolation", cfg.vmu.interpolation, "must be discrete: the twin "
-                "builds the discrete model only (docs/rtl.md)")
+    if cfg.vmu.interpolation not in ("discrete", "continuous"):
+        _refuse("vmu.interpolation", cfg.vmu.interpolation, "must be discrete or continuous: "
+                "the twin builds those two models (docs/rtl.md)")
+    if cfg.memory.kind != "sram":
+        _refuse("memory.kind", cfg.memory.kind, "must be sram for the twin (its banks are "
+                "synchronous RAMs that deliver a read in one clock)")
+    if cfg.rdp.order != "scanline":
+        _refuse("rdp.order", cfg.rdp.order, "must be scanline for the twin (its RDP scans "
+                "rows left to right)")
     checks = (("memory.organisation", cfg.memory.organisation, "triplicated"),
               ("vcp.arity", cfg.vcp.arity, 2), ("pvm.count", cfg.pvm.count, 1),
               ("rdp.count", cfg.rdp.count, 1), ("rdp.dispatch", cfg.rdp.dispatch, "pixels"),
@@ -145,6 +158,40 @@ def _node_banks(data: np.ndarray, n: int, nodes: int, passes: int) -> tuple:
     return tuple(out)
 
 
+def split_banks(banks: tuple, shapes: tuple, passes: int) -> tuple:
+    """Each bank in four by the parity of its in-plane voxel (b, c): bank (qb, qc) holds
+    voxel (b, c) of plane pass m at m * (hb hc) + (b // 2) * hc + c // 2, with
+    hb = ceil(n_b / 2), hc = ceil(n_c / 2) (0 where no voxel falls)."""
+    out = []
+    for node in banks:
+        per_axis = []
+        for a, words in enumerate(node):
+            nb, nc = shapes[a]
+            hb, hc = (nb + 1) // 2, (nc + 1) // 2
+            w = np.asarray(words, dtype=np.int64).reshape(passes, nb, nc)
+            quarters = []
+            for qb in (0, 1):
+                for qc in (0, 1):
+                    q = np.zeros((passes, hb, hc), dtype=np.int64)
+                    part = w[:, qb::2, qc::2]
+                    q[:, :part.shape[1], :part.shape[2]] = part
+                    quarters.append(q.reshape(-1).tolist())
+            per_axis.append(tuple(quarters))
+        out.append(tuple(per_axis))
+    return tuple(out)
+
+
+def span_table(hit: np.ndarray) -> tuple:
+    """Per screen row: (x_first, x_last), the first and last column whose ray passes the
+    box test (docs/machine-model.md, "The RDP's culling"), or None for a row with none.
+    ``hit``: (h, w) bool."""
+    out = []
+    for row in np.asarray(hit, dtype=bool):
+        cols = np.flatnonzero(row)
+        out.append((int(cols[0]), int(cols[-1])) if cols.size else None)
+    return tuple(out)
+
+
 def lut_words(emulator, bits: int) -> np.ndarray:
     """(levels, 256, 4) VCP words of the emulator's tables (its LUT words, then the VCP
     word each becomes on entering the tree: the same float64 rounding as the kernel)."""
@@ -172,11 +219,25 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
     bits = int(cfg.vcp.datapath_bits)
     L = int(cfg.lut.delta_d_levels)
     f = cfg.fifo
+    continuous = cfg.vmu.interpolation == "continuous"
+    split = continuous and bool(cfg.vmu.split_banks)
+    banks = _node_banks(np.asarray(emulator.data), n, nodes, passes)
+    spans = bool(cfg.rdp.culling) and cfg.rdp.cull_mode == "spans"
+    table = span_table(fixed_setup(cam, dims).hit.reshape(h, w)) if spans else ()
     return RtlParams(
         n=n, nodes=nodes, passes=passes, levels=vcp_depth(n, 2), dims=dims, frac_bits=F,
         word_bits=COORD_LIMIT_BITS + F + 2, width=w, height=h, cam=cam,
         culling=bool(cfg.rdp.culling), delta_levels=L, thresholds=tuple(level_thresholds(L, F)),
         bits=bits, lut=lut_words(emulator, bits),
-        banks=_node_banks(np.asarray(emulator.data), n, nodes, passes),
+        banks=banks,
         fifo_depths=(f.rdp_pvm, f.pvm_lut, f.lut_vcp, f.vcp_sp),
-        vcp_stages=int(cfg.vcp.node_pipeline_stages))
+        vcp_stages=int(cfg.vcp.node_pipeline_stages),
+        continuous=continuous, reads=4 if continuous and not split else 1,
+        split_banks=split, spans=spans, span_table=table,
+        split=split_banks(banks, tuple(_shape(dims, a) for a in range(3)), passes)
+        if split else ())
+
+
+def _shape(dims, a) -> tuple:
+    b, c = ((1, 2), (0, 2), (0, 1))[a]
+    return dims[b], dims[c]

@@ -11,10 +11,20 @@ The banks start with the scene's volume (the simulation's initial contents) and 
 write port for the SCU (``load_*``, one bank at a time), so synthesis keeps them as RAMs
 whatever the volume.
 
+Continuous model (``vmu.interpolation: continuous``, single-ported banks): a node reads the
+4 voxels around its sample, (fb, fc), (fb + 1, fc), (fb, fc + 1), (fb + 1, fc + 1) with
+fb = floor(position), one a clock from its one bank, and its RALU computes the bilinear
+value exactly in integers: with X, W the positions' F fraction bits,
+P = v0 2^F + X (v1 - v0), Q = v2 2^F + X (v3 - v2), V = P 2^F + W (Q - P) (= the value
+times 2^2F) and the LUT address (V + 2^(2F-1)) >> 2F, the nearest integer, halves up: what
+the emulator's float64 lerps give, which are exact on these multiples of 2^-F.  Each of the
+4 voxels outside the volume reads 0.
+
 Timing: the ray is taken in the clock the first plane's address goes to the banks
-(synchronous read), so a ray takes P clocks (the model's ceil(n / nodes) memory cycles
-of one clock) and the PVM holds one ray (blocking after service: the next ray is taken in
-the clock the samples leave).
+(synchronous read), so a ray takes P · R clocks (the model's ceil(n / nodes) · reads memory
+cycles of one clock; R = 4 reads a plane for the continuous model, 1 for the discrete) and
+the PVM holds one ray (blocking after service: the next ray is taken in the clock the
+samples leave).
 """
 
 from __future__ import annotations
@@ -32,20 +42,25 @@ class Pvm(wiring.Component):
     def __init__(self, p) -> None:
         self.p = p
         depth = max(len(b) for node in p.banks for b in node)
+        if p.split_banks:
+            depth = max(len(q) for node in p.split for axis in node for q in axis)
         super().__init__({"i": In(stream.Signature(ray_layout(p))),
                           "o": Out(stream.Signature(samples_layout(p))),
                           # The SCU's write port: bank load_sel = 3 node + axis.
-                          "load_en": In(1), "load_sel": In(range(3 * p.nodes)),
+                          "load_en": In(1),
+                          "load_sel": In(range((12 if p.split_banks else 3) * p.nodes)),
                           "load_addr": In(range(max(depth, 2))), "load_data": In(8)})
 
     def elaborate(self, platform):
         p = self.p
         m = Module()
         F, P, K, n = p.frac_bits, p.passes, p.nodes, p.n
+        R = p.reads
         inp, out = self.i, self.o
         busy = Signal()
-        ph = Signal(range(max(P, 2)))          # the pass whose data is on the banks' outputs
-        last = ph == P - 1
+        # The step (pass · R + read) whose data is on the banks' outputs.
+        ph = Signal(range(max(P * R, 2)))
+        last = ph == P * R - 1
         in_ready = ~busy | (last & out.ready)
         accept = inp.valid & in_ready
         m.d.comb += [inp.ready.eq(in_ready), out.valid.eq(busy & last)]
@@ -59,7 +74,12 @@ class Pvm(wiring.Component):
         # Address generation from the incoming ray (first pass) or the held one.
         src = Mux(accept, inp.payload.as_value(), ray.as_value())
         src = ray_layout(p)(src)
-        pass_no = Mux(accept, 0, ph + 1)
+        if R == 1:
+            pass_no = Mux(accept, 0, ph + 1)
+        else:
+            step = Mux(accept, 0, ph + 1)
+            pass_no = step >> 2               # R = 4
+            rd_b, rd_c = step[0], step[1]     # read r: voxel (fb + r % 2, fc + r // 2)
         issue = accept | (busy & ~last)
         half = 1 << (F - 1)
         dims = p.dims
@@ -78,8 +98,23 @@ class Pvm(wiring.Component):
             i_f = (i << F).as_signed()
             pos_b = src.eb + i * src.sb
             pos_c = src.ec + i * src.sc
-            ib = (pos_b + half) >> F
-            ic = (pos_c + half) >> F
+            if p.split_banks:
+                front = Mux(src.sign, i_f > src.oa, i_f < src.oa)
+                v, front_r = self._split_node(m, k, i, pos_b, pos_c, front, issue, pass_no,
+                                              src.axis, axis_r, na_s)
+                v_now.append(v)
+                f_now.append(front_r)
+                continue
+            if R == 1:
+                ib = (pos_b + half) >> F
+                ic = (pos_c + half) >> F
+            else:
+                ib = (pos_b >> F) + rd_b
+                ic = (pos_c >> F) + rd_c
+                frac_b = Signal(F, name=f"xb{k}")
+                frac_c = Signal(F, name=f"xc{k}")
+                with m.If(issue):
+                    m.d.sync += [frac_b.eq(pos_b[:F]), frac_c.eq(pos_c[:F])]
             inb = ((ib >= 0) & (ib < nb_s) & (ic >= 0) & (ic < nc_s) & (i < na_s))
             front = Mux(src.sign, i_f > src.oa, i_f < src.oa)
             depth = max(len(p.banks[k][a]) for a in range(3))
@@ -102,13 +137,15 @@ class Pvm(wiring.Component):
                              wp.en.eq(self.load_en & (self.load_sel == 3 * k + a))]
                 datas.append(rp.data)
             v = Mux(inb_r, Array(datas)[axis_r], 0)
+            if R > 1:
+                v = self._bilinear(m, k, v, busy, ph, frac_b, frac_c, F)
             v_now.append(v)
             f_now.append(front_r)
         # Collected passes 0 ... P-2; the last pass comes straight from the banks.
         coll_v = [[Signal(8, name=f"cv{k}_{j}") for j in range(P - 1)] for k in range(K)]
         coll_f = [[Signal(name=f"cf{k}_{j}") for j in range(P - 1)] for k in range(K)]
         for j in range(P - 1):
-            with m.If(busy & (ph == j)):
+            with m.If(busy & (ph == j * R + R - 1)):
                 for k in range(K):
                     m.d.sync += [coll_v[k][j].eq(v_now[k]), coll_f[k][j].eq(f_now[k])]
         fronts = []
@@ -120,3 +157,86 @@ class Pvm(wiring.Component):
         m.d.comb += [out.payload.front.eq(Cat(*fronts)), out.payload.pixel.eq(ray.pixel),
                      out.payload.sign.eq(ray.sign), out.payload.level.eq(ray.level)]
         return m
+
+    def _split_node(self, m, k, i, pos_b, pos_c, front, issue, pass_no, axis, axis_r, na_s):
+        """Node k with split banks: each axis's bank in four by the parity of (b, c), so the
+        4 voxels around a sample are in four banks and are read in one clock.  Returns the
+        node's value on the banks' outputs and its in-front flag (both of the step issued
+        in the clock before)."""
+        p, F = self.p, self.p.frac_bits
+        fb, fc = pos_b >> F, pos_c >> F
+        xb, xc = Signal(F, name=f"xb{k}"), Signal(F, name=f"xc{k}")
+        pb, pc = Signal(name=f"pb{k}"), Signal(name=f"pc{k}")      # parities of fb, fc
+        front_r = Signal(name=f"front{k}")
+        with m.If(issue):
+            m.d.sync += [xb.eq(pos_b[:F]), xc.eq(pos_c[:F]), pb.eq(fb[0]), pc.eq(fc[0]),
+                         front_r.eq(front)]
+        shapes = [p.bank_shape(a) for a in range(3)]
+        half_shape = [((nb + 1) // 2, (nc + 1) // 2) for nb, nc in shapes]
+        nb_s = Array(C(shapes[a][0], 8) for a in range(3))[axis]
+        nc_s = Array(C(shapes[a][1], 8) for a in range(3))[axis]
+        hc_s = Array(C(half_shape[a][1], 8) for a in range(3))[axis]
+        plane_q = Array(C(hb * hc, 16) for hb, hc in half_shape)[axis]
+        got = {}                    # (qb, qc) -> the in-bounds-masked word of that bank
+        for qb in (0, 1):
+            for qc in (0, 1):
+                # The neighbour (fb + db, fc + dc) whose parity is (qb, qc).
+                b = fb + (qb ^ fb[0])
+                c = fc + (qc ^ fc[0])
+                inb = (b >= 0) & (b < nb_s) & (c >= 0) & (c < nc_s) & (i < na_s)
+                depth = max(len(p.split[k][a][2 * qb + qc]) for a in range(3))
+                addr = Signal(range(max(depth, 2)), name=f"addr{k}_{qb}{qc}")
+                m.d.comb += addr.eq(Mux(inb, pass_no * plane_q
+                                        + (b.as_unsigned() >> 1) * hc_s
+                                        + (c.as_unsigned() >> 1), 0))
+                inb_r = Signal(name=f"inb{k}_{qb}{qc}")
+                with m.If(issue):
+                    m.d.sync += inb_r.eq(inb)
+                datas = []
+                for a in range(3):
+                    words = p.split[k][a][2 * qb + qc]
+                    mem = memory.Memory(shape=unsigned(8), depth=max(len(words), 1),
+                                        init=words)
+                    m.submodules[f"bank{k}_{'xyz'[a]}{qb}{qc}"] = mem
+                    rp, wp = mem.read_port(), mem.write_port()
+                    sel = 12 * k + 4 * a + 2 * qb + qc
+                    m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue),
+                                 wp.addr.eq(self.load_addr), wp.data.eq(self.load_data),
+                                 wp.en.eq(self.load_en & (self.load_sel == sel))]
+                    datas.append(rp.data)
+                got[qb, qc] = Mux(inb_r, Array(datas)[axis_r], 0)
+        # Neighbour (db, dc) is in bank (db ^ pb, dc ^ pc).
+        v = []
+        for db, dc in ((0, 0), (1, 0), (0, 1), (1, 1)):
+            sel = Cat(C(dc, 1) ^ pc, C(db, 1) ^ pb)           # index 2 qb + qc
+            v.append(Array(got[q] for q in ((0, 0), (0, 1), (1, 0), (1, 1)))[sel])
+        return self._ralu(m, k, *v, xb, xc, F), front_r
+
+    @staticmethod
+    def _bilinear(m, k, v, busy, ph, xb, xc, F):
+        """Node k's RALU on single-ported banks: the first three reads of a plane into
+        registers, the bilinear value combinational with the fourth (its weights: the
+        registered fraction bits)."""
+        regs = [Signal(8, name=f"vr{k}_{r}") for r in range(3)]
+        for r in range(3):
+            with m.If(busy & (ph[:2] == r)):
+                m.d.sync += regs[r].eq(v)
+        return Pvm._ralu(m, k, *regs, v, xb, xc, F)
+
+    @staticmethod
+    def _ralu(m, k, *args):
+        """The bilinear value of v0 ... v3 (voxels (fb, fc), (fb + 1, fc), (fb, fc + 1),
+        (fb + 1, fc + 1)) with weights xb, xc (F fraction bits), nearest integer."""
+        *vs, xb, xc, F = args
+
+        def sx(x):                     # an unsigned word as a signed one, one bit wider
+            return Cat(x, C(0, 1)).as_signed()
+
+        v0, v1, v2, v3 = (sx(x) for x in vs)
+        wb, wc = sx(xb), sx(xc)
+        lo = (v0 << F) + wb * (v1 - v0)          # the value times 2^F on row fc
+        hi = (v2 << F) + wb * (v3 - v2)          # ... on row fc + 1
+        val = (lo << F) + wc * (hi - lo)         # times 2^2F, 0 <= val <= 255 2^2F
+        out = Signal(8, name=f"ralu{k}")
+        m.d.comb += out.eq((val + (1 << (2 * F - 1))) >> (2 * F))
+        return out

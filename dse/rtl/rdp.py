@@ -14,19 +14,35 @@ One pixel at a time, as the event model's RDP (one set-up register):
 so a pixel costs ``pixel_test_cycles`` = ceil((F+1)/4) + 4 clocks and a dispatched ray
 ``ray_setup_cycles`` = 1 more (plus any wait for room).  ``pixel_start`` is high in a
 pixel's first clock, ``scan_end`` once the last pixel is done.
+
+Culling by spans (``rdp.cull_mode: spans``, with culling on): each row starts with its span
+set-up,
+
+    SPAN    1 clock   the row's entry of the span table is read (synchronous memory)
+    SPAN2   1         (x_first, x_last): o, d and the pixel number of x_first (constant
+                      multiplies); an empty row goes on to the next row's SPAN
+
+so ``SPAN_SETUP_CYCLES`` = 2 a row, and then only the pixels x_first ... x_last are visited,
+each through the same clocks as above (the test is kept: it computes the Delta-d table,
+and a pixel inside the span that failed it would not be sent).  The span table is the
+SCU's, computed per frame as it rounds the camera: for each row the first and last pixel
+whose ray passes the box test (the exact rule of docs/machine-model.md, "The RDP's
+culling"); ``span_start`` is high in a row's SPAN clock.
 """
 
 from __future__ import annotations
 
 from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
-from amaranth.lib import stream, wiring
+from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import Out
 
 from .layouts import ray_layout
 
-__all__ = ["Rdp", "pixel_test_cycles", "RAY_SETUP_CYCLES"]
+__all__ = ["Rdp", "pixel_test_cycles", "RAY_SETUP_CYCLES", "SPAN_SETUP_CYCLES"]
 
 RAY_SETUP_CYCLES = 1
+#: Clocks of a row's span set-up (table read, then the row's first pixel).
+SPAN_SETUP_CYCLES = 2
 #: Quotient bits the divider produces per clock (a chain of that many subtract-compares).
 DIV_BITS_PER_CLOCK = 4
 
@@ -46,8 +62,11 @@ IN_PLANE = ((1, 2), (0, 2), (0, 1))
 class Rdp(wiring.Component):
     def __init__(self, p) -> None:
         self.p = p
-        super().__init__({"o": Out(stream.Signature(ray_layout(p))),
-                          "pixel_start": Out(1), "scan_end": Out(1)})
+        ports = {"o": Out(stream.Signature(ray_layout(p))),
+                 "pixel_start": Out(1), "scan_end": Out(1)}
+        if p.spans:
+            ports["span_start"] = Out(1)
+        super().__init__(ports)
 
     def elaborate(self, platform):
         p = self.p
@@ -179,7 +198,52 @@ class Rdp(wiring.Component):
                     m.d.sync += [o[k].eq(o[k] + cam.oc[k]), d[k].eq(d[k] + cam.dc[k])]
             m.d.sync += pix.eq(pix + 1)
 
-        with m.FSM(init="SETUP"):
+        if p.spans:
+            # The span table: per row valid, x_first, x_last (the SCU's, per frame).
+            cb = max(1, (w - 1).bit_length())
+            init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1]
+                    for e in p.span_table]
+            tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
+            m.submodules.spans = tab
+            trp = tab.read_port()
+            m.d.comb += trp.addr.eq(row)
+            span_last = Signal(range(max(w, 2)))
+            first = trp.data[cb:2 * cb]
+
+            def next_row():
+                with m.If(row == h - 1):
+                    m.next = "DONE"
+                with m.Else():
+                    m.d.sync += row.eq(row + 1)
+                    m.next = "SPAN"
+                    for k in range(3):
+                        m.d.sync += [orow[k].eq(orow[k] + cam.oq[k]),
+                                     drow[k].eq(drow[k] + cam.dq[k])]
+
+            def next_pixel():                       # noqa: F811  (the spans RDP's)
+                with m.If(col == span_last):
+                    next_row()
+                with m.Else():
+                    m.d.sync += [col.eq(col + 1), pix.eq(pix + 1)]
+                    m.next = "SETUP"
+                    for k in range(3):
+                        m.d.sync += [o[k].eq(o[k] + cam.oc[k]), d[k].eq(d[k] + cam.dc[k])]
+
+        with m.FSM(init="SPAN" if p.spans else "SETUP"):
+            if p.spans:
+                with m.State("SPAN"):
+                    m.d.comb += self.span_start.eq(1)
+                    m.next = "SPAN2"
+                with m.State("SPAN2"):
+                    with m.If(trp.data[2 * cb]):
+                        m.d.sync += [col.eq(first), span_last.eq(trp.data[:cb]),
+                                     pix.eq(row * w + first)]
+                        for k in range(3):
+                            m.d.sync += [o[k].eq(orow[k] + first * cam.oc[k]),
+                                         d[k].eq(drow[k] + first * cam.dc[k])]
+                        m.next = "SETUP"
+                    with m.Else():
+                        next_row()
             with m.State("SETUP"):
                 m.d.comb += self.pixel_start.eq(1)
                 m.d.sync += [

@@ -3,15 +3,17 @@ with the emulator and the event model, optionally synthesise; write the results.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
+import re
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS"]
+__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS", "elaborate", "verilog_sha256"]
 
 #: Fixed-point settings the twin needs, used where the model leaves them unset.
 RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
@@ -47,22 +49,34 @@ def _atomic_text(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
-             applied=(), progress=None, place_and_route: bool = True) -> dict:
-    """Everything ``dse rtl`` does; returns the rtl.json object (also written)."""
+def verilog_sha256(text: str) -> str:
+    """The design's identity (ties a synthesis to a simulation): SHA-256 of its Verilog
+    without the source-location attributes, which move when a line of dse/rtl moves."""
+    return hashlib.sha256(re.sub(r'\(\* src = "[^"]*" \*\)', "", text).encode()).hexdigest()
+
+
+def elaborate(cfg, scene, volume, source: str):
+    """(params, emulator, camera, Verilog text) of the twin for ``cfg`` and ``scene``."""
     from ..geometry.camera import camera_from_config
-    from ..io.images import write_exr, write_png
     from ..render.emulator import MachineEmulator
-    from .model import model_cycles
     from .params import rtl_params
-    from .sim import simulate_frame, structural_unit_cycles, verilog
-    say = progress or (lambda msg: None)
+    from .sim import verilog
     emu = MachineEmulator(cfg, scene, volume, source)
     cam = camera_from_config(scene.camera)
     p = rtl_params(cfg, scene, emu, cam)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    return p, emu, cam, verilog(p)
+
+
+def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
+             applied=(), progress=None, place_and_route: bool = True) -> dict:
+    """Everything ``dse rtl`` does; returns the rtl.json object (also written)."""
+    from ..io.images import write_exr, write_png
+    from .model import model_cycles
+    from .sim import simulate_frame, structural_unit_cycles
+    say = progress or (lambda msg: None)
     say("elaborating and writing machine.v")
-    vtext = verilog(p)
+    p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
+    out_dir.mkdir(parents=True, exist_ok=True)
     _atomic_text(out_dir / "machine.v", vtext)
     say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes)")
     frame = simulate_frame(p)
@@ -100,6 +114,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         "sim_wall_s": round(frame.wall_s, 3),
         "sim_clocks_per_s": round(frame.sim_cycles / frame.wall_s, 1) if frame.wall_s else None,
         "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
+        "verilog_sha256": verilog_sha256(vtext),
     }
     if synth:
         _atomic_json(out_dir / "rtl.json", out)     # the simulation's results first
@@ -108,6 +123,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         t0 = time.perf_counter()
         s = synthesize(vtext, out_dir / "synth", place_and_route=place_and_route)
         s["wall_s"] = round(time.perf_counter() - t0, 1)
+        s["verilog_sha256"] = out["verilog_sha256"]
         out["synth"] = s
     _atomic_json(out_dir / "rtl.json", out)
     return out

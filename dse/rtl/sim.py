@@ -29,10 +29,13 @@ class RtlFrame:
 
 def structural_unit_cycles(p) -> dict:
     """The units' cycle counts by construction (what the measurement must find)."""
-    from .rdp import RAY_SETUP_CYCLES, pixel_test_cycles
+    from .rdp import RAY_SETUP_CYCLES, SPAN_SETUP_CYCLES, pixel_test_cycles
     from .vcp import tree_levels, vcp_interval_cycles, vcp_latency_cycles
-    return {"rdp": {"pixel_test": pixel_test_cycles(p), "ray_setup": RAY_SETUP_CYCLES},
-            "pvm": {"interval": p.passes, "latency": p.passes},
+    rdp = {"pixel_test": pixel_test_cycles(p), "ray_setup": RAY_SETUP_CYCLES}
+    if p.spans:
+        rdp["span_setup"] = SPAN_SETUP_CYCLES
+    return {"rdp": rdp,
+            "pvm": {"interval": p.passes * p.reads, "latency": p.passes * p.reads},
             "lut": {"interval": p.passes, "latency": p.passes},
             "vcp": {"interval": vcp_interval_cycles(p), "latency": vcp_latency_cycles(p),
                     "stages_per_level": p.vcp_stages, "levels": tree_levels(p),
@@ -41,11 +44,17 @@ def structural_unit_cycles(p) -> dict:
 
 
 def verilog(p) -> str:
-    """The machine as Verilog (Amaranth's back end, with its built-in Yosys)."""
+    """The machine as Verilog (Amaranth's back end, with its built-in Yosys).  The source
+    locations Amaranth writes (``(* src = "file:line" *)``) are made relative to the
+    project, so the text does not depend on where the project is installed."""
+    from pathlib import Path
+
     from amaranth.back import verilog as back
     from .top import Machine
     top = Machine(p)
-    return back.convert(top, name="machine", ports=None)
+    text = back.convert(top, name="machine", ports=None)
+    root = str(Path(__file__).resolve().parents[2]) + "/"
+    return text.replace(f'(* src = "{root}', '(* src = "')
 
 
 def _min_or_none(xs):
@@ -74,7 +83,15 @@ def _measure(p, tr) -> dict:
         x, y = np.asarray(tr[a]), np.asarray(tr[b])
         return _min_or_none(y - x) if len(x) and len(y) == len(x) else None
 
-    return {"rdp": {"pixel_test": test, "ray_setup": setup},
+    rdp = {"pixel_test": test, "ray_setup": setup}
+    if p.spans:
+        # A row's span set-up: from its SPAN clock to the next row's, when no pixel of the
+        # row is visited (an empty span).
+        spans = np.asarray(tr["span_start"])
+        empty = [b - a for a, b in zip(spans[:-1], spans[1:])
+                 if not np.any((starts >= a) & (starts < b))]
+        rdp["span_setup"] = _min_or_none(empty)
+    return {"rdp": rdp,
             "pvm": {"latency": lat("pvm_in", "pvm_out")},
             "lut": {"latency": lat("lut_in", "lut_out")},
             "vcp": {"latency": lat("vcp_in", "vcp_out")},
@@ -90,10 +107,11 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
     top = Machine(p)
     sim = Simulator(top)
     sim.add_clock(1e-8)
-    limit = max_cycles or (p.width * p.height * (p.frac_bits + 8) + 64 * (p.passes + 8)
+    limit = max_cycles or (p.width * p.height * (p.frac_bits + 8 + p.passes * p.reads)
+                           + 64 * (p.passes * p.reads + 8)
                            + 10 * (p.levels * p.vcp_stages + 16))
-    tr = {k: [] for k in ("pixel_start", "rdp_out", "pvm_in", "pvm_out", "lut_in", "lut_out",
-                          "vcp_in", "vcp_out", "sp_in", "store")}
+    tr = {k: [] for k in ("pixel_start", "span_start", "rdp_out", "pvm_in", "pvm_out",
+                          "lut_in", "lut_out", "vcp_in", "vcp_out", "sp_in", "store")}
     state = {}
     streams = [("rdp_out", top.rdp.o), ("pvm_in", top.pvm.i), ("pvm_out", top.pvm.o),
                ("lut_in", top.lut.i), ("lut_out", top.lut.o), ("vcp_in", top.vcp.i),
@@ -106,6 +124,8 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
         while k < limit:
             if ctx.get(top.rdp.pixel_start):
                 tr["pixel_start"].append(k)
+            if p.spans and ctx.get(top.rdp.span_start):
+                tr["span_start"].append(k)
             for name, s in streams:
                 if ctx.get(s.valid) and ctx.get(s.ready):
                     tr[name].append(k)
