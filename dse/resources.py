@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["models_dir", "sweeps_dir", "shipped_path", "SHIPPED"]
+__all__ = ["models_dir", "sweeps_dir", "rtl_results_dir", "shipped_path", "SHIPPED"]
 
 _PKG = Path(__file__).resolve().parent
 
@@ -35,6 +35,15 @@ def models_dir() -> Path:
 def sweeps_dir() -> Path:
     """The committed sweeps (``n-by-cycle.yaml``, ``bench/`` ...)."""
     return _find("sweeps")
+
+
+def rtl_results_dir() -> Path:
+    """The register-transfer twin's committed results (``reports/rtl/`` in a checkout,
+    ``dse/rtl_results/`` in a wheel): n<N>.json and the resource fit, fit.json."""
+    packaged = _PKG / "rtl_results"
+    if packaged.is_dir():
+        return packaged
+    return _PKG.parent / "reports" / "rtl"
 
 
 #: The top-level folder names with a shipped copy.

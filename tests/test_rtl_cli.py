@@ -35,6 +35,19 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, capsys):
     assert r["unit_cycles"]["rdp"]["pixel_test"] == 9 and r["unit_cycles"]["vcp"]["latency"] == 2
     text = (out / "machine.v").read_text()
     assert "module machine(" in text and "machine.vcp" in text
+    # akashi92.yaml culls by spans: the twin's RDP has its span table (5 rows: valid,
+    # x_first, x_last in 3 bits each) and set-up.
+    assert r["unit_cycles"]["rdp"]["span_setup"] == 2 and "reg [6:0] spans [4:0];" in text
+    # The source locations are the project's own paths, not this checkout's.
+    from pathlib import Path
+    import dse
+    root = str(Path(dse.__file__).resolve().parents[1])
+    assert '(* src = "dse/rtl/' in text and root not in text
+    from dse.rtl.run import verilog_sha256
+    assert r["verilog_sha256"] == verilog_sha256(text)
+    # The hash ignores where the source lines are: a moved line keeps the design's hash.
+    moved = text.replace('(* src = "dse/rtl/pvm.py:', '(* src = "dse/rtl/pvm.py:9')
+    assert moved != text and verilog_sha256(moved) == r["verilog_sha256"]
     img = read_image(out / "frame.exr")
     assert img.shape == (5, 6, 3) and img.max() > 0
     assert read_image(out / "frame.png").shape == (5, 6, 3)

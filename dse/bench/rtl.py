@@ -93,7 +93,8 @@ def main(argv=None) -> int:
                     help="copy WORK/n<N>/rtl.json (and its Yosys statistics) into reports/rtl/")
     ap.add_argument("--restat", metavar="WORK", nargs="+",
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
-                         "into reports/rtl/n<N>.json (after a change of the parser)")
+                         "(and the design hash of its machine.v) into reports/rtl/n<N>.json "
+                         "(after a change of the parser)")
     ap.add_argument("--synth-only", action="store_true",
                     help="synthesise (and place and route) without simulating; the result "
                          "goes into reports/rtl/n<N>.json's synth, beside its simulation")
@@ -112,6 +113,11 @@ def main(argv=None) -> int:
                 if "synth" not in r and stat.exists():
                     r["synth"] = parse_stat(json.loads(stat.read_text()))
                     r["synth"]["note"] = "resources only: place and route not run"
+                old = (json.loads((OUT / f"n{n}.json").read_text()).get("synth")
+                       if (OUT / f"n{n}.json").exists() else None)
+                if ("synth" not in r and old
+                        and old.get("verilog_sha256") == r.get("verilog_sha256")):
+                    r["synth"] = old        # the committed synthesis of the same design
                 r["command"] = command(n, r["screen"][0], "synth" in r)
                 (OUT / f"n{n}.json").write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                 print(f"n={n}: collected {f}")
@@ -124,6 +130,10 @@ def main(argv=None) -> int:
                 if f.exists():
                     r = json.loads(f.read_text())
                     r["synth"].update(parse_stat(json.loads(stat.read_text())))
+                    v = stat.parent / "machine.v"
+                    if v.exists():
+                        from ..rtl.run import verilog_sha256
+                        r["synth"]["verilog_sha256"] = verilog_sha256(v.read_text())
                     f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                     print(f"n={n}: re-read {stat}")
     elif a.synth_only:

@@ -7,11 +7,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from ..resources import rtl_results_dir
 from .doc import Document
 
 __all__ = ["against_rtl", "load_rtl_results", "RTL_DIR"]
 
-RTL_DIR = Path(__file__).resolve().parents[2] / "reports" / "rtl"
+RTL_DIR = rtl_results_dir()
 
 
 def load_rtl_results(folder: Path = RTL_DIR) -> dict:

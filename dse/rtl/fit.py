@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..resources import rtl_results_dir
+
 __all__ = ["LAWS", "fit_resources", "fpga_cost", "load_fit", "FIT_PATH", "RESOURCES",
            "fpga_fields"]
 
@@ -23,7 +25,7 @@ RESOURCES = ("luts", "ffs", "brams", "dsps")
 LAWS = {"rdp": ("1", lambda n: 1.0), "pvm": ("3n banks", lambda n: 3.0 * n),
         "lut": ("n tables", lambda n: float(n)), "vcp": ("n - 1 nodes", lambda n: n - 1.0),
         "sp": ("1", lambda n: 1.0), "fifo": ("n samples wide", lambda n: float(n))}
-FIT_PATH = Path(__file__).resolve().parents[2] / "reports" / "rtl" / "fit.json"
+FIT_PATH = rtl_results_dir() / "fit.json"
 #: Bytes of one 18-kbit ECP5 block RAM (DP16KD) at 8-bit width: 2048 x 9 bits.
 BRAM_BYTES = 2048
 
