@@ -125,10 +125,20 @@ def test_against_rtl_section_reads_the_committed_results():
     assert {r["n"] for r in res["runs"]} >= {4, 8, 16, 32}
     assert all(r["cycles"] == r["model_cycles"] and r["image_max_abs_diff"] == 0
                for r in res["runs"])
+    # The committed variants (continuous, split banks, spans, folded, ...) hold too.
+    names = {v["name"] for v in res["variants"]}
+    assert {"spans", "continuous", "continuous, split banks"} <= names
+    assert {v["n"] for v in res["variants"]} == {8, 16}
+    assert all(v["cycles"] == v["model_cycles"] and v["image_max_abs_diff"] == 0
+               for v in res["variants"])
+    # Every simulation with a synthesis is of the same design (its Verilog's hash).
+    assert all(r["synth"]["verilog_sha256"] == r["verilog_sha256"]
+               for r in res["runs"] if "synth" in r)
     doc = Document("t")
     against_rtl(doc, res)
     md = to_markdown(doc, contents=False)
-    assert "## Against RTL" in md and md.count("| yes |") == len(res["runs"])
+    assert "## Against RTL" in md
+    assert md.count("| yes |") == len(res["runs"]) + len(res["variants"])
     empty = Document("t")
     against_rtl(empty, {"runs": [], "fit": None})
     assert "No register-transfer results" in to_markdown(empty, contents=False)

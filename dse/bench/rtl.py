@@ -34,9 +34,26 @@ SCREEN = 32
 PINNED = ("rdp.cull_mode=pixels", "rdp.order=scanline")
 
 
-def _inputs(n: int, screen: int):
+#: Other configurations simulated (no synthesis) at n = 8 and 16 by ``--variants``, into
+#: reports/rtl/variants.json: (name, the --set values beyond the pinned ones, n -> more).
+VARIANTS = (
+    ("spans", ("rdp.cull_mode=spans",), {}),
+    ("continuous", ("vmu.interpolation=continuous",), {}),
+    ("continuous, split banks", ("vmu.interpolation=continuous", "vmu.split_banks=true"), {}),
+    ("folded (n/4 nodes), 2-stage VCP nodes", ("vcp.node_pipeline_stages=2",),
+     {8: ("vmu.nodes=2",), 16: ("vmu.nodes=4",)}),
+    ("continuous, folded (n/4 nodes), spans, 1-ray FIFOs",
+     ("vmu.interpolation=continuous", "rdp.cull_mode=spans", "fifo.rdp_pvm=1",
+      "fifo.pvm_lut=1", "fifo.lut_vcp=1", "fifo.vcp_sp=1"),
+     {8: ("vmu.nodes=2",), 16: ("vmu.nodes=4",)}),
+)
+VARIANT_N = (8, 16)
+
+
+def _inputs(n: int, screen: int, extra: tuple = ()):
+    # Later --set values win: a variant's rdp.cull_mode replaces the pinned one.
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
-                            f"screen.height={screen}", *PINNED])
+                            f"screen.height={screen}", *PINNED, *extra])
     cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
     path = SCENES_DIR / SCENES[n]
     scene = load_scene(path)
@@ -72,12 +89,87 @@ def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> d
     return res
 
 
-def command(n: int, screen: int, synth: bool) -> str:
+def run_variant(n: int, screen: int, name: str, extra: tuple, work: Path) -> dict:
+    """One of VARIANTS simulated: the summary reports/rtl/variants.json keeps."""
+    cfg, applied, path, scene, vol = _inputs(n, screen, extra)
+    slug = "".join(ch if ch.isalnum() else "-" for ch in name).strip("-")
+    folder = work / "variants" / f"n{n}-{slug}"
+    res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, folder,
+                   applied=applied,
+                   progress=lambda m: print(f"  n={n} {name}: {m}", file=sys.stderr, flush=True))
+    keep = ("cycles", "model_cycles", "cycles_match", "image_max_abs_diff", "rays_dispatched",
+            "n", "nodes", "passes", "screen", "scene", "unit_cycles", "sim_wall_s",
+            "verilog_sha256")
+    out = {k: res[k] for k in keep}
+    out["name"] = name
+    out["command"] = command(n, screen, False, extra)
+    return out
+
+
+ECP5_MODEL = ROOT / "models" / "akashi92-ecp5.yaml"
+
+
+def ecp5_model_text(run: dict, fmax_run: dict) -> str:
+    """models/akashi92-ecp5.yaml: the machine of ``run`` (reports/rtl/n32.json, its
+    ``unit_cycles``) with one clock at the routed Fmax of ``fmax_run`` (the largest n whose
+    place and route finished), every figure with the command that produced it."""
+    u = run["unit_cycles"]
+    fmax = fmax_run["synth"]["fmax_mhz"]
+    clk = round(1000.0 / fmax, 2)
+    ns = lambda k: f"{k * clk:.2f}"          # noqa: E731  clocks -> ns
+    where = (f"the routed Fmax of n = {fmax_run['n']}, {fmax:.2f} MHz "
+             f"(reports/rtl/n{fmax_run['n']}.json, synth.fmax_mhz: python -m dse.bench.rtl "
+             f"--synth-only --n {fmax_run['n']}, i.e. {fmax_run['command']})")
+    return f"""# The machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
+# n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
+# docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
+# RTL's clocks per unit (reports/rtl/n{run['n']}.json, unit_cycles: {run['command']})
+# x one clock at {where}.
+# One clock = {clk:.2f} ns. Keys not set here are the paper's (models/akashi92.yaml).
+# Written by python -m dse.bench.rtl --ecp5-model (do not edit by hand).
+schema_version: 1
+name: akashi92-ecp5
+description: Akashi et al.'s machine as the RTL twin on an ECP5, 32^3, 64x64, unit times from RTL clocks
+
+volume:
+  n: 32                  # voxels per edge: the largest machine dse rtl builds (docs/rtl.md)
+
+screen:
+  width: 64              # pixels: the largest screen dse rtl simulates
+  height: 64             # pixels
+
+memory:
+  cycle_ns: {ns(1)}          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
+
+rdp:
+  cull_mode: pixels        # the twin's RDP tests every pixel (as the committed runs, docs/rtl.md)
+  order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
+  pixel_test_ns: {ns(u['rdp']['pixel_test'])}    # {u['rdp']['pixel_test']} clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
+  ray_setup_ns: {ns(u['rdp']['ray_setup'])}      # {u['rdp']['ray_setup']} clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
+  setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
+
+lut:
+  latency_ns: {ns(u['lut']['latency'])}        # {u['lut']['latency']} clock: one synchronous table read (unit_cycles.lut)
+  pipeline_stages: 1     # one register (unit_cycles.lut: interval = latency)
+  delta_d_levels: 4      # Delta-d tables per LUT (the twin's default)
+  output_bits: 8         # bits of K and alpha' (the twin's default)
+
+vcp:
+  node_latency_ns: {ns(u['vcp']['stages_per_level'])}   # {u['vcp']['stages_per_level']} clock per tree level (unit_cycles.vcp: latency = levels)
+  node_pipeline_stages: {u['vcp']['stages_per_level']}  # register stages per level
+  datapath_bits: 8       # bits of K and alpha in the nodes (the twin's default)
+
+sp:
+  pixel_ns: {ns(u['sp']['interval'])}          # {u['sp']['interval']} clock: the pixel is written the clock after it arrives (unit_cycles.sp)
+"""
+
+
+def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
     """The ``dse rtl`` command that gives the same result."""
     return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
             f"--set volume.n={n} --set screen.width={screen} "
             f"--set screen.height={screen} "
-            + "".join(f"--set {kv} " for kv in PINNED)
+            + "".join(f"--set {kv} " for kv in (*PINNED, *extra))
             + f"--out DIR{' --synth' if synth else ''}")
 
 
@@ -95,6 +187,13 @@ def main(argv=None) -> int:
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
                          "(and the design hash of its machine.v) into reports/rtl/n<N>.json "
                          "(after a change of the parser)")
+    ap.add_argument("--ecp5-model", action="store_true",
+                    help="rewrite models/akashi92-ecp5.yaml from reports/rtl/n32.json's unit "
+                         "cycles and the routed Fmax of the largest n that has one")
+    ap.add_argument("--variants", action="store_true",
+                    help="simulate the other configurations (continuous, split banks, spans, "
+                         "folded, pipelined, 1-ray FIFOs) at n = 8 and 16 into "
+                         "reports/rtl/variants.json (no synthesis)")
     ap.add_argument("--synth-only", action="store_true",
                     help="synthesise (and place and route) without simulating; the result "
                          "goes into reports/rtl/n<N>.json's synth, beside its simulation")
@@ -136,6 +235,25 @@ def main(argv=None) -> int:
                         r["synth"]["verilog_sha256"] = verilog_sha256(v.read_text())
                     f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                     print(f"n={n}: re-read {stat}")
+    elif a.ecp5_model:
+        runs = {r["n"]: r for r in (json.loads(f.read_text()) for f in OUT.glob("n*.json"))}
+        routed = [r for r in runs.values() if (r.get("synth") or {}).get("fmax_mhz")]
+        if 32 not in runs or not routed:
+            print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
+            return 2
+        best = max(routed, key=lambda r: r["n"])
+        ECP5_MODEL.write_text(ecp5_model_text(runs[32], best))
+        print(f"wrote {ECP5_MODEL} (clock from n = {best['n']}: {best['synth']['fmax_mhz']} MHz)")
+    elif a.variants:
+        rows = []
+        for n in VARIANT_N:
+            for name, sets, per_n in VARIANTS:
+                r = run_variant(n, a.screen, name, (*sets, *per_n.get(n, ())), Path(a.work))
+                rows.append(r)
+                print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
+                      f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
+                      f"sim {r['sim_wall_s']:.0f} s", flush=True)
+        (OUT / "variants.json").write_text(json.dumps(rows, indent=2, sort_keys=True) + "\n")
     elif a.synth_only:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n

@@ -29,7 +29,12 @@ def load_rtl_results(folder: Path = RTL_DIR) -> dict:
         fit = json.loads((Path(folder) / "fit.json").read_text())
     except (OSError, ValueError):
         pass
-    return {"runs": runs, "fit": fit}
+    variants = []
+    try:
+        variants = json.loads((Path(folder) / "variants.json").read_text())
+    except (OSError, ValueError):
+        pass
+    return {"runs": runs, "fit": fit, "variants": variants}
 
 
 def _num(x, fmt="{:,}"):
@@ -68,6 +73,17 @@ def against_rtl(doc: Document, res: dict) -> None:
     doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
                "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
                "frame at Fmax (ms)"), rows)
+    variants = res.get("variants") or []
+    if variants:
+        doc.p("Other configurations, simulated only (32 x 32 screens, rtl-blobs; "
+              "`python -m dse.bench.rtl --variants`, `reports/rtl/variants.json`):")
+        doc.table(("n", "configuration", "nodes", "RTL cycles", "model cycles", "equal",
+                   "image max diff", "rays"),
+                  [(str(v["n"]), v["name"], str(v["nodes"]), _num(v["cycles"]),
+                    _num(v["model_cycles"], "{:,.0f}"),
+                    "yes" if v["cycles"] == v["model_cycles"] else "NO",
+                    f"{v['image_max_abs_diff']:g}", _num(v["rays_dispatched"]))
+                   for v in variants])
     fit = res.get("fit")
     if fit:
         worst = max(f[k]["max_rel_error"] for f in fit["units"].values()
