@@ -19,14 +19,14 @@ from pathlib import Path
 from ..config import load_machine, load_scene, parse_overrides
 from ..io.volume import read_scene_volume
 from ..rtl import SCENES_DIR
-from ..rtl.fit import fit_resources
+from ..rtl.fit import fit_resources, fpga_cost
 from ..rtl.run import run_twin, twin_defaults
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "reports" / "rtl"
 MODEL = ROOT / "models" / "akashi92.yaml"
 #: Scene per n: a volume that fills the machine where one is shipped (the sphere at 32).
-SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs.yaml",
+SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs16.yaml",
           32: "rtl-sphere.yaml"}
 SCREEN = 32
 #: The RDP the committed results are of: a test per pixel, in scanline order (the RDP of
@@ -164,6 +164,60 @@ sp:
 """
 
 
+def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
+    """The tables of docs/rtl.md from the committed results."""
+    f = lambda x, spec="{:,}": "–" if x is None else spec.format(x)   # noqa: E731
+    out = ["| n | scene | screen | RTL cycles | model cycles | image max diff | rays "
+           "| simulation (clocks/s) |", "|---:|---|---|---:|---:|---:|---:|---:|"]
+    for r in runs:
+        out.append(f"| {r['n']} | {r['scene'].split('/')[-1][:-5]} | {r['screen'][0]} × "
+                   f"{r['screen'][1]} | {f(r['cycles'])} | {f(r['model_cycles'], '{:,.0f}')} "
+                   f"| {r['image_max_abs_diff']:g} | {r['rays_dispatched']} "
+                   f"| {f(r.get('sim_clocks_per_s'), '{:,.0f}')} |")
+    out += ["", "| n | unit | LUT4s | FFs | BRAMs | DSPs |", "|---:|---|---:|---:|---:|---:|"]
+    for r in runs:
+        s = r.get("synth")
+        if not s:
+            continue
+        for u in ("rdp", "pvm", "lut", "vcp", "sp", "fifo"):
+            v = s["units"][u]
+            out.append(f"| {r['n']} | {u.upper() if u != 'fifo' else 'FIFOs'} | {f(v['luts'])} "
+                       f"| {f(v['ffs'])} | {f(v['brams'])} | {f(v['dsps'])} |")
+        t = s["total"]
+        out.append(f"| {r['n']} | **total** | **{f(t['luts'])}** | **{f(t['ffs'])}** "
+                   f"| **{f(t['brams'])}** | **{f(t['dsps'])}** |")
+    out += ["", "| n | Fmax routed (MHz) | after placement (MHz) | synthesis + place and route (s) "
+            "| note |", "|---:|---:|---:|---:|---|"]
+    for r in runs:
+        s = r.get("synth")
+        if s:
+            out.append(f"| {r['n']} | {f(s.get('fmax_mhz'), '{:.2f}')} "
+                       f"| {f(s.get('fmax_mhz_after_placement'), '{:.2f}')} "
+                       f"| {f(s.get('wall_s'), '{:,.0f}')} | {s.get('pnr_error', '')} |")
+    if variants:
+        out += ["", "| n | configuration | nodes | RTL cycles | model cycles | image max diff "
+                "| rays |", "|---:|---|---:|---:|---:|---:|---:|"]
+        for v in variants:
+            out.append(f"| {v['n']} | {v['name']} | {v['nodes']} | {f(v['cycles'])} "
+                       f"| {f(v['model_cycles'], '{:,.0f}')} | {v['image_max_abs_diff']:g} "
+                       f"| {v['rays_dispatched']} |")
+    if fit and "holdout" in fit:
+        h = fit["holdout"]
+        out += ["", f"| n = {h['n']} | predicted from n = {', '.join(map(str, h['fit_n']))} "
+                "| measured | error |", "|---|---:|---:|---:|"]
+        for r in ("luts", "ffs", "brams", "dsps"):
+            out.append(f"| {r} | {f(h['predicted'][r])} | {f(h['measured'][r])} "
+                       f"| {h['rel_error'][r]:+.1%} |")
+    if fit:
+        out += ["", "| unit | law x | LUT4s a + b x | FFs a + b x | BRAMs a + b x | DSPs a + b x |",
+                "|---|---|---|---|---|---|"]
+        for u, v in fit["units"].items():
+            cells = [f"{v[k]['a']:.1f} + {v[k]['b']:.2f} x ({v[k]['max_rel_error']:.1%})"
+                     for k in ("luts", "ffs", "brams", "dsps")]
+            out.append(f"| {u} | {v['law']} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
 def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
     """The ``dse rtl`` command that gives the same result."""
     return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
@@ -181,6 +235,8 @@ def main(argv=None) -> int:
     ap.add_argument("--pnr-n", type=int, nargs="*", default=None,
                     help="place and route (Fmax) only these n (default: all)")
     ap.add_argument("--fit-only", action="store_true")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print docs/rtl.md's tables from the committed results (with --fit-only)")
     ap.add_argument("--collect", metavar="WORK", nargs="+",
                     help="copy WORK/n<N>/rtl.json (and its Yosys statistics) into reports/rtl/")
     ap.add_argument("--restat", metavar="WORK", nargs="+",
@@ -289,17 +345,32 @@ def main(argv=None) -> int:
                   f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
                   f"synth {s.get('wall_s')} s", flush=True)
     points = {}
-    for f in sorted(OUT.glob("n*.json")):
-        r = json.loads(f.read_text())
+    runs = sorted((json.loads(f.read_text()) for f in OUT.glob("n*.json")), key=lambda r: r["n"])
+    for r in runs:
         if "synth" in r:
             points[r["n"]] = r["synth"]
+    fit = None
     if len(points) >= 2:
         fit = fit_resources(points)
+        fit["device"] = next(iter(points.values())).get("device")
+        if len(points) >= 3:
+            # The extrapolation's error measured: fit without the largest n, predict it.
+            top = max(points)
+            sub = fit_resources({n: v for n, v in points.items() if n != top})
+            pred = fpga_cost(top, sub)
+            fit["holdout"] = {"n": top, "fit_n": sub["n"], "predicted": {
+                r: pred[f"fpga_{r}"] for r in ("luts", "ffs", "brams", "dsps")},
+                "measured": dict(points[top]["total"]),
+                "rel_error": {r: round(pred[f"fpga_{r}"] / max(points[top]["total"][r], 1) - 1, 4)
+                              for r in ("luts", "ffs", "brams", "dsps")}}
         (OUT / "fit.json").write_text(json.dumps(fit, indent=2, sort_keys=True) + "\n")
         for unit, f in fit["units"].items():
             print(f"{unit:5s} ({f['law']}): " + "  ".join(
                 f"{r} {f[r]['a']:.1f} + {f[r]['b']:.2f}x (err {f[r]['max_rel_error']:.1%})"
                 for r in ("luts", "ffs", "brams", "dsps")))
+    if a.markdown:
+        vf = OUT / "variants.json"
+        print(markdown_tables(runs, fit, json.loads(vf.read_text()) if vf.exists() else ()))
     return 0
 
 
