@@ -61,7 +61,7 @@ def _inputs(n: int, screen: int, extra: tuple = ()):
     return cfg, applied, path, scene, vol
 
 
-def synth_one(n: int, screen: int, work: Path, pnr: bool = True) -> dict:
+def synth_one(n: int, screen: int, work: Path, pnr: bool = True, nodsp: bool = False) -> dict:
     """Synthesis (and place and route) of the design ``run_one`` simulates, without the
     simulation: the ``synth`` part of its rtl.json, with the Verilog's SHA-256."""
     from ..rtl.run import elaborate, verilog_sha256
@@ -72,7 +72,8 @@ def synth_one(n: int, screen: int, work: Path, pnr: bool = True) -> dict:
     print(f"  n={n}: elaborated in {time.perf_counter() - t0:.0f} s; synthesising",
           file=sys.stderr, flush=True)
     t1 = time.perf_counter()
-    s = synthesize(vtext, work / f"n{n}" / "synth", place_and_route=pnr)
+    s = synthesize(vtext, work / f"n{n}" / ("synth-nodsp" if nodsp else "synth"),
+                   place_and_route=pnr, nodsp=nodsp)
     s["wall_s"] = round(time.perf_counter() - t1, 1)
     s["verilog_sha256"] = verilog_sha256(vtext)
     return s
@@ -109,17 +110,37 @@ def run_variant(n: int, screen: int, name: str, extra: tuple, work: Path) -> dic
 ECP5_MODEL = ROOT / "models" / "akashi92-ecp5.yaml"
 
 
-def ecp5_model_text(run: dict, fmax_run: dict) -> str:
+def ecp5_clock(runs: dict) -> tuple:
+    """(Fmax in MHz, where it comes from) for models/akashi92-ecp5.yaml: n = 32's routed
+    Fmax; else n = 32's with its multipliers in LUTs (``--nodsp``: the design as built needs
+    more DSP blocks than the device has); else the largest n that was routed."""
+    r32 = runs.get(32, {})
+    for key, how in (("synth", ""), ("synth_nodsp", " --nodsp")):
+        fmax = (r32.get(key) or {}).get("fmax_mhz")
+        if fmax:
+            extra = (" with its multipliers in LUTs (synth_ecp5 -nodsp: as built it needs "
+                     f"{r32['synth']['utilisation']['MULT18X18D'][0]} DSP blocks, the "
+                     "device has 156)") if key == "synth_nodsp" else ""
+            return fmax, (f"the routed Fmax of n = 32{extra}, {fmax:.2f} MHz "
+                          f"(reports/rtl/n32.json, {key}.fmax_mhz: python -m dse.bench.rtl "
+                          f"--synth-only{how} --n 32)")
+    routed = [r for r in runs.values() if (r.get("synth") or {}).get("fmax_mhz")]
+    if not routed:
+        return None, None
+    best = max(routed, key=lambda r: r["n"])
+    fmax = best["synth"]["fmax_mhz"]
+    return fmax, (f"the routed Fmax of n = {best['n']}, {fmax:.2f} MHz (n = 32 was not "
+                  f"routed; reports/rtl/n{best['n']}.json, synth.fmax_mhz: python -m "
+                  f"dse.bench.rtl --synth-only --n {best['n']})")
+
+
+def ecp5_model_text(run: dict, fmax: float, where: str) -> str:
     """models/akashi92-ecp5.yaml: the machine of ``run`` (reports/rtl/n32.json, its
-    ``unit_cycles``) with one clock at the routed Fmax of ``fmax_run`` (the largest n whose
-    place and route finished), every figure with the command that produced it."""
+    ``unit_cycles``) with one clock at ``fmax`` (MHz; ``where``: its source), every figure
+    with the command that produced it."""
     u = run["unit_cycles"]
-    fmax = fmax_run["synth"]["fmax_mhz"]
     clk = round(1000.0 / fmax, 2)
     ns = lambda k: f"{k * clk:.2f}"          # noqa: E731  clocks -> ns
-    where = (f"the routed Fmax of n = {fmax_run['n']}, {fmax:.2f} MHz "
-             f"(reports/rtl/n{fmax_run['n']}.json, synth.fmax_mhz: python -m dse.bench.rtl "
-             f"--synth-only --n {fmax_run['n']}, i.e. {fmax_run['command']})")
     return f"""# The machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
 # n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
 # docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
@@ -189,11 +210,17 @@ def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
     out += ["", "| n | Fmax routed (MHz) | after placement (MHz) | synthesis + place and route (s) "
             "| note |", "|---:|---:|---:|---:|---|"]
     for r in runs:
-        s = r.get("synth")
-        if s:
-            out.append(f"| {r['n']} | {f(s.get('fmax_mhz'), '{:.2f}')} "
-                       f"| {f(s.get('fmax_mhz_after_placement'), '{:.2f}')} "
-                       f"| {f(s.get('wall_s'), '{:,.0f}')} | {s.get('pnr_error', '')} |")
+        for key, label in (("synth", ""), ("synth_nodsp", " (-nodsp)")):
+            s = r.get(key)
+            if s:
+                note = s.get("pnr_error", "")
+                if key == "synth_nodsp":
+                    t = s["total"]
+                    note = (f"multipliers in LUTs: {t['luts']:,} LUT4s, {t['dsps']} DSPs; "
+                            + note)
+                out.append(f"| {r['n']}{label} | {f(s.get('fmax_mhz'), '{:.2f}')} "
+                           f"| {f(s.get('fmax_mhz_after_placement'), '{:.2f}')} "
+                           f"| {f(s.get('wall_s'), '{:,.0f}')} | {note} |")
     if variants:
         out += ["", "| n | configuration | nodes | RTL cycles | model cycles | image max diff "
                 "| rays |", "|---:|---|---:|---:|---:|---:|---:|"]
@@ -253,6 +280,10 @@ def main(argv=None) -> int:
     ap.add_argument("--synth-only", action="store_true",
                     help="synthesise (and place and route) without simulating; the result "
                          "goes into reports/rtl/n<N>.json's synth, beside its simulation")
+    ap.add_argument("--nodsp", action="store_true",
+                    help="with --synth-only: multipliers in LUTs (synth_ecp5 -nodsp), into "
+                         "n<N>.json's synth_nodsp (for a design with more products than the "
+                         "device's 156 DSP blocks)")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     a = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -268,38 +299,40 @@ def main(argv=None) -> int:
                 if "synth" not in r and stat.exists():
                     r["synth"] = parse_stat(json.loads(stat.read_text()))
                     r["synth"]["note"] = "resources only: place and route not run"
-                old = (json.loads((OUT / f"n{n}.json").read_text()).get("synth")
-                       if (OUT / f"n{n}.json").exists() else None)
-                if ("synth" not in r and old
-                        and old.get("verilog_sha256") == r.get("verilog_sha256")):
-                    r["synth"] = old        # the committed synthesis of the same design
+                prev = (json.loads((OUT / f"n{n}.json").read_text())
+                        if (OUT / f"n{n}.json").exists() else {})
+                for key in ("synth", "synth_nodsp"):
+                    old = prev.get(key)
+                    if (key not in r and old
+                            and old.get("verilog_sha256") == r.get("verilog_sha256")):
+                        r[key] = old        # the committed synthesis of the same design
                 r["command"] = command(n, r["screen"][0], "synth" in r)
                 (OUT / f"n{n}.json").write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                 print(f"n={n}: collected {f}")
     elif a.restat:
         from ..rtl.synth import parse_stat
         for work in a.restat:
-            for stat in sorted(Path(work).glob("n*/synth/stat.json")):
+            for stat in sorted(Path(work).glob("n*/synth*/stat.json")):
                 n = int(stat.parent.parent.name[1:])
                 f = OUT / f"n{n}.json"
-                if f.exists():
+                key = "synth_nodsp" if stat.parent.name == "synth-nodsp" else "synth"
+                if f.exists() and key in json.loads(f.read_text()):
                     r = json.loads(f.read_text())
-                    r["synth"].update(parse_stat(json.loads(stat.read_text())))
+                    r[key].update(parse_stat(json.loads(stat.read_text())))
                     v = stat.parent / "machine.v"
                     if v.exists():
                         from ..rtl.run import verilog_sha256
-                        r["synth"]["verilog_sha256"] = verilog_sha256(v.read_text())
+                        r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
                     f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                     print(f"n={n}: re-read {stat}")
     elif a.ecp5_model:
         runs = {r["n"]: r for r in (json.loads(f.read_text()) for f in OUT.glob("n*.json"))}
-        routed = [r for r in runs.values() if (r.get("synth") or {}).get("fmax_mhz")]
-        if 32 not in runs or not routed:
+        fmax, where = ecp5_clock(runs)
+        if 32 not in runs or fmax is None:
             print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
             return 2
-        best = max(routed, key=lambda r: r["n"])
-        ECP5_MODEL.write_text(ecp5_model_text(runs[32], best))
-        print(f"wrote {ECP5_MODEL} (clock from n = {best['n']}: {best['synth']['fmax_mhz']} MHz)")
+        ECP5_MODEL.write_text(ecp5_model_text(runs[32], fmax, where))
+        print(f"wrote {ECP5_MODEL}: one clock at {where}")
     elif a.variants:
         rows = []
         for n in VARIANT_N:
@@ -313,9 +346,15 @@ def main(argv=None) -> int:
     elif a.synth_only:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n
-            s = synth_one(n, a.screen, Path(a.work), pnr)
+            s = synth_one(n, a.screen, Path(a.work), pnr, a.nodsp)
             f = OUT / f"n{n}.json"
             r = json.loads(f.read_text()) if f.exists() else {"n": n}
+            if a.nodsp:
+                r["synth_nodsp"] = s
+                f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                print(f"n={n:3d} -nodsp luts {s['total']['luts']} fmax {s.get('fmax_mhz')} MHz "
+                      f"({s['wall_s']} s)", flush=True)
+                continue
             if r.get("verilog_sha256") not in (None, s["verilog_sha256"]):
                 s["note"] = ("synthesised from another Verilog than the simulation's "
                              "(the design changed since): run without --synth-only")

@@ -61,15 +61,25 @@ def against_rtl(doc: Document, res: dict) -> None:
         t = s.get("total") or {}
         fmax = s.get("fmax_mhz")
         est = s.get("fmax_mhz_after_placement")
-        f = fmax or est
+        nodsp = (r.get("synth_nodsp") or {}).get("fmax_mhz")
+        f = fmax or est or nodsp
         frame_ms = (r["cycles"] / f / 1000.0) if f else None
+        if fmax:
+            fcell = f"{fmax:.1f}"
+        elif s.get("pnr_error"):
+            dsp = (s.get("utilisation") or {}).get("MULT18X18D")
+            why = f"needs {dsp[0]} of {dsp[1]} DSP blocks" if dsp else "does not fit"
+            fcell = f"– ({why})" + (f"; {nodsp:.1f} with multipliers in LUTs" if nodsp else "")
+        elif est:
+            fcell = f"{est:.1f} (after placement)"
+        else:
+            fcell = "–"
         rows.append((str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
                      _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
                      "yes" if r["cycles"] == r["model_cycles"] else "NO",
                      f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
                      _num(t.get("brams")), _num(t.get("dsps")),
-                     _num(fmax, "{:.1f}") if fmax or not est else f"{est:.1f} (after placement)",
-                     _num(frame_ms, "{:.3f}")))
+                     fcell, _num(frame_ms, "{:.3f}")))
     doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
                "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
                "frame at Fmax (ms)"), rows)
@@ -92,3 +102,9 @@ def against_rtl(doc: Document, res: dict) -> None:
               f"{', '.join(str(n) for n in fit['n'])} (largest relative residual "
               f"{worst:.1%}); `dse simulate --json` reports the fit as `cost.fpga_luts`, "
               "`fpga_ffs`, `fpga_brams`, `fpga_dsps` (docs/rtl.md says how far it extrapolates).")
+        h = fit.get("holdout")
+        if h:
+            doc.p(f"The extrapolation measured: fitted on n = {', '.join(map(str, h['fit_n']))} "
+                  f"only, the fit predicts n = {h['n']}'s totals with errors of "
+                  + ", ".join(f"{h['rel_error'][r]:+.1%} ({r})"
+                              for r in ("luts", "ffs", "brams", "dsps")) + ".")

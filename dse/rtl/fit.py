@@ -105,6 +105,11 @@ def fpga_fields(cfg, path: Path = FIT_PATH):
     info = {"max_rel_error": c["fit_max_rel_error"], "measured_n": c["fit_n"],
             "extrapolated": c["extrapolated"], "source": "reports/rtl/fit.json",
             "device": fit.get("device"), "note": "Lattice ECP5 resources of the "
-            "register-transfer twin fitted to the part-count laws at the measured n "
-            "(docs/rtl.md: BRAMs do not extrapolate past n = 32, the memory does)"}
+            "register-transfer twin as python -m dse.bench.rtl builds it (discrete model, a "
+            "test per pixel, the model's FIFO depths) fitted to the part-count laws at the "
+            "measured n; not of this config's interpolation or culling (docs/rtl.md: BRAMs "
+            "do not extrapolate past n = 32, the memory does)"}
+    if "holdout" in fit:
+        info["holdout_rel_error"] = fit["holdout"]["rel_error"]
+        info["holdout_n"] = fit["holdout"]["n"]
     return counts, info
