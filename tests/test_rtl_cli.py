@@ -84,7 +84,9 @@ def test_resource_fit_recovers_exact_laws_and_extrapolates_the_memory():
     law = {"rdp": lambda n: 1, "pvm": lambda n: 3 * n, "lut": lambda n: n,
            "vcp": lambda n: n - 1, "sp": lambda n: 1, "fifo": lambda n: n}
     pts = {n: {"units": {u: {"luts": 100 + 7 * law[u](n), "ffs": 50 + 2 * law[u](n),
-                             "brams": (3 * n if u == "pvm" else (n if u == "lut" else 1)),
+                             # Banks below 256 voxels are distributed RAM: no block.
+                             "brams": ((3 * n if n >= 16 else 0) if u == "pvm"
+                                       else (n if u == "lut" else 1)),
                              "dsps": 4 * law[u](n) if u == "vcp" else 0} for u in units}}
            for n in (4, 8, 16, 32)}
     fit = fit_resources(pts)
@@ -97,6 +99,8 @@ def test_resource_fit_recovers_exact_laws_and_extrapolates_the_memory():
     assert c["fpga_luts"] == 600 + 7 * (1 + 3 * 512 + 512 + 511 + 1 + 512)
     # Banks of 512^2 bytes need 128 blocks each: 3 x 512 x 128, plus the tables and SP.
     assert pvm_bram_law(512) == 3 * 512 * 128 and c["fpga_brams"] == 3 * 512 * 128 + 512 + 4
+    assert pvm_bram_law(8) == 0 and pvm_bram_law(16) == 48 and pvm_bram_law(64) == 3 * 64 * 2
+    assert fit["units"]["pvm"]["brams"]["max_rel_error"] < 1e-9
     assert c["extrapolated"] and not fpga_cost(16, fit)["extrapolated"]
 
 
@@ -142,3 +146,23 @@ def test_against_rtl_section_reads_the_committed_results():
     empty = Document("t")
     against_rtl(empty, {"runs": [], "fit": None})
     assert "No register-transfer results" in to_markdown(empty, contents=False)
+
+
+def test_ecp5_model_runs_on_the_twins_clock_by_hand():
+    # models/akashi92-ecp5.yaml (python -m dse.bench.rtl --ecp5-model): every unit time is
+    # the twin's clocks times one clock.  Its standard 64 x 64 view is RDP-bound: 4,096
+    # pixels tested at 9 clocks and 2,213 rays handed over at 1 clock, 39,077 clocks.
+    from dse.api import simulate
+    from dse.config import load_machine
+    cfg = load_machine(MODELS / "akashi92-ecp5.yaml")
+    clock_ns = cfg.memory.cycle_ns
+    assert cfg.rdp.pixel_test_ns == pytest.approx(9 * clock_ns)
+    assert cfg.rdp.ray_setup_ns == cfg.lut.latency_ns == cfg.sp.pixel_ns == clock_ns
+    r = simulate(cfg, None, fidelity="event")
+    assert r.rays_dispatched == 2213 and r.bottleneck == "rdp"
+    assert r.frame_time_ps == (64 * 64 * 9 + 2213) * round(clock_ns * 1000)
+    # The clock is the routed Fmax the committed results give (reports/rtl/).
+    from dse.bench.rtl import ecp5_clock
+    from dse.report.against_rtl import load_rtl_results
+    fmax, _where = ecp5_clock({r_["n"]: r_ for r_ in load_rtl_results()["runs"]})
+    assert clock_ns == round(1000.0 / fmax, 2)

@@ -214,6 +214,10 @@ def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
             s = r.get(key)
             if s:
                 note = s.get("pnr_error", "")
+                over = [f"{k} {u[0]} of {u[1]}" for k, u in (s.get("utilisation") or {}).items()
+                        if u[0] > u[1]]
+                if note and over:
+                    note = "does not fit the device: " + ", ".join(over)
                 if key == "synth_nodsp":
                     t = s["total"]
                     note = (f"multipliers in LUTs: {t['luts']:,} LUT4s, {t['dsps']} DSPs; "

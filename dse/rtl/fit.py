@@ -30,15 +30,23 @@ FIT_PATH = rtl_results_dir() / "fit.json"
 BRAM_BYTES = 2048
 
 
+#: The smallest bank (voxels) Yosys puts in block RAM: measured, a bank of 8 x 8 = 64 voxels
+#: (n = 8) went to distributed RAM (LUTs) and one of 16 x 16 = 256 (n = 16) to a DP16KD.
+BRAM_MIN_BANK = 256
+
+
 def pvm_bram_law(n: int) -> float:
     """Block RAMs of the banks: 3n banks of n^2 bytes (n^3 bytes per axis), each in
-    ceil(n^2 / 2048) blocks: 3n up to n = 45, then the memory's 3n^3 / 2048."""
+    ceil(n^2 / 2048) blocks: 3n from n = 16 (smaller banks are distributed RAM, 0 blocks)
+    up to n = 45, then the memory's 3n^3 / 2048."""
+    if n * n < BRAM_MIN_BANK:
+        return 0.0
     return 3.0 * n * -(-n * n // BRAM_BYTES)
 
 
 def _law(unit: str, res: str):
     if unit == "pvm" and res == "brams":
-        return "3n ceil(n^2 / 2048) blocks", pvm_bram_law
+        return "3n ceil(n^2 / 2048) blocks from n = 16", pvm_bram_law
     return LAWS[unit]
 
 
