@@ -85,7 +85,7 @@ def against_rtl(doc: Document, res: dict) -> None:
                "frame at Fmax (ms)"), rows)
     variants = res.get("variants") or []
     if variants:
-        doc.p("Other configurations, simulated only (32 x 32 screens, rtl-blobs; "
+        doc.p("Other configurations, simulated only (32 x 32 screens, the scenes above; "
               "`python -m dse.bench.rtl --variants`, `reports/rtl/variants.json`):")
         doc.table(("n", "configuration", "nodes", "RTL cycles", "model cycles", "equal",
                    "image max diff", "rays"),
