@@ -55,6 +55,49 @@ class Pvm(Unit):
 
     def run(self):
         self._check_connected(True, True)
+        if self.offset_ps == 0 and self.banks is None:
+            return self._run_plain()
+        return self._run_general()
+
+    def _run_plain(self):
+        """The common case (access = cycle, no refresh), with the bookkeeping of
+        ``_read_done`` and ``_left`` inlined: the same kernel calls in the same
+        order as ``_run_general``, fewer Python calls per ray."""
+        env = self.env
+        inp, out = self.inp, self.out
+        get, put = inp.store.get, out.store.put
+        items = out.store.items
+        timeout = env.timeout
+        signals = self.signals
+        for f, cycles in enumerate(self.frame_cycles):
+            last = len(cycles) - 1
+            for j, (cyc, slot) in enumerate(cycles):
+                # One place (capacity 1 here): it is free again when the loop comes back.
+                ray = yield get()
+                now = env.now
+                inp.get_sum += now
+                if self.first_in_ps is None:
+                    self.first_in_ps = now
+                work = cyc * slot
+                self.busy_ps += work
+                self.rays += 1
+                if work:
+                    yield timeout(work)
+                    now += work            # the timeout ends exactly then
+                self.last_read_ps = now
+                if signals is not None and j == last:
+                    signals.count_down("read_done", f, self.lanes_reading[f])
+                yield put(ray)
+                t = env.now
+                # _stored(now), inlined
+                self.blocked_ps += t - now
+                out.put_sum += t
+                self.last_out_ps = t
+                n = len(items)
+                if n > out.max_len:
+                    out.max_len = n
+
+    def _run_general(self):
         env = self.env
         inp, out = self.inp, self.out
         get, put = inp.store.get, out.store.put
@@ -62,7 +105,6 @@ class Pvm(Unit):
         banks = self.banks
         off = self.offset_ps
         cap = self.timing.capacity
-        signals = self.signals
         for f, cycles in enumerate(self.frame_cycles):
             d = len(cycles)
             for j, (cyc, slot) in enumerate(cycles):

@@ -98,20 +98,22 @@ class Rdp(Unit):
                 # No ray of this frame will read the volume.
                 sig.count_down("read_done", f, self.n_rdps)
             extra = fr.extra if fr.extra is not None else [0] * len(fr.gaps)
+            work = test + setup
+            now = env.now
             for gap, o, g, ex in zip(fr.gaps, fr.outs, fr.index, extra):
                 # Culled pixels before this ray: their tests (or the span set-ups since
                 # the last ray), then this ray's own test and set-up.
                 lead = (gap - 1) * test + ex
                 if lead:
                     yield timeout(lead)
-                t_start = env.now
+                    now += lead            # (a timeout ends exactly when due)
+                t_start = now
                 starts[g] = t_start
-                work = test + setup
                 if work:
                     yield timeout(work)
                 self.busy_ps += lead + work
                 self.rays += 1
-                t0 = env.now
+                t0 = t_start + work
                 yield puts[o](t_start)
                 now = env.now
                 sent[g] = now

@@ -65,9 +65,9 @@ class Sp(Unit):
                     self.first_in_ps = now
                 if ps:
                     yield timeout(ps)
+                    now += ps              # the timeout ends exactly then
                 self.busy_ps += ps
                 self.rays += 1
-                now = env.now
                 done.append(now)
                 lat = now - start
                 self.latency_sum_ps += lat

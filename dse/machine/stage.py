@@ -34,11 +34,13 @@ class PipelinedStage(Unit):
         env = self.env
         inp, out = self.inp, self.out
         get, put = inp.store.get, out.store.put
+        items = out.store.items
         timeout = env.timeout
         ii = self.timing.interval_ps
         tail = self.timing.latency_ps - ii
         if tail <= 0:
             # One place: take, serve, wait for room downstream, take the next.
+            # (Unit._stored inlined: the time after a timeout of ii is known.)
             while True:
                 ray = yield get()
                 now = env.now
@@ -47,11 +49,17 @@ class PipelinedStage(Unit):
                     self.first_in_ps = now
                 if ii:
                     yield timeout(ii)
+                    now += ii
                 self.busy_ps += ii
                 self.rays += 1
-                t0 = env.now
                 yield put(ray)
-                self._stored(t0)
+                t = env.now
+                self.blocked_ps += t - now
+                out.put_sum += t
+                self.last_out_ps = t
+                n = len(items)
+                if n > out.max_len:
+                    out.max_len = n
         cap = self.timing.capacity
         ready = self._ready
         while True:
