@@ -419,6 +419,11 @@ def _bad_yield(proc: Process, obj: Any) -> str:
 _new = object.__new__
 
 
+def _clock_moved(seen: Any, kept: int) -> str:
+    return (f"env.now was assigned ({seen!r}, the kernel's clock is {kept}): "
+            f"only the kernel may set the simulated time")
+
+
 def _process_again(carrier: Event) -> None:
     """Callback of the carrier of an event whose callbacks a StopSimulation
     interrupted: run the remaining ones on that event, then the failure check
@@ -638,13 +643,16 @@ class Environment:
     for events scheduled at ``now`` with delay 0 (URGENT and NORMAL).
     """
 
-    __slots__ = ("_now", "_queue", "_urgent", "_normal", "_seq", "_hot",
+    __slots__ = ("now", "_queue", "_urgent", "_normal", "_seq", "_hot",
                  "_active_proc", "_processed", "__dict__")  # __dict__: models' own attributes
 
     def __init__(self, initial_time: int = 0) -> None:
         if initial_time.__class__ is not int:
             initial_time = _check_delay(initial_time, "initial_time")
-        self._now = initial_time
+        # The clock: a plain slot, read by models far more often than anything
+        # else of the kernel (a property read costs about 10x more in CPython
+        # 3.11).  Only the kernel writes it; the loop checks that nobody else did.
+        self.now = initial_time
         self._queue: list = []
         self._urgent: deque = deque()
         self._normal: deque = deque()
@@ -653,11 +661,6 @@ class Environment:
         self._hot = False
         self._active_proc: Optional[Process] = None
         self._processed = 0
-
-    @property
-    def now(self) -> int:
-        """The current simulated time."""
-        return self._now
 
     @property
     def active_process(self) -> Optional[Process]:
@@ -704,7 +707,7 @@ class Environment:
         ev._kind = K_TIMEOUT
         if delay.__class__ is int and delay > 0:
             self._seq = seq = self._seq + 1
-            heappush(self._queue, (self._now + delay, NORMAL, seq, ev))
+            heappush(self._queue, (self.now + delay, NORMAL, seq, ev))
         else:
             self.schedule(ev, NORMAL, delay)  # validates the delay
         return ev
@@ -738,12 +741,12 @@ class Environment:
             if delay == 0:
                 self._hot = True
             self._seq = seq = self._seq + 1
-            heappush(self._queue, (self._now + delay, priority, seq, event))
+            heappush(self._queue, (self.now + delay, priority, seq, event))
 
     def peek(self) -> Any:
         """Time of the next scheduled event, or :data:`Infinity`."""
         if self._urgent or self._normal:
-            return self._now
+            return self.now
         return self._queue[0][0] if self._queue else Infinity
 
     def _pop(self) -> Event:
@@ -755,15 +758,15 @@ class Environment:
         # delay > 0) or after an exotic schedule(); ``_hot`` records that.
         queue = self._queue
         if self._urgent:
-            if self._hot and queue and queue[0][0] == self._now and queue[0][1] <= URGENT:
+            if self._hot and queue and queue[0][0] == self.now and queue[0][1] <= URGENT:
                 return heappop(queue)[3]
             return self._urgent.popleft()
         if self._normal:
-            if self._hot and queue and queue[0][0] == self._now and queue[0][1] <= NORMAL:
+            if self._hot and queue and queue[0][0] == self.now and queue[0][1] <= NORMAL:
                 return heappop(queue)[3]
             return self._normal.popleft()
         if queue:
-            self._now, _, _, ev = heappop(queue)
+            self.now, _, _, ev = heappop(queue)
             self._hot = True
             return ev
         raise EmptySchedule()
@@ -808,7 +811,7 @@ class Environment:
         carrier._cbs = _process_again
         self._hot = True
         self._seq = seq = self._seq + 1
-        heappush(self._queue, (self._now, -1, seq, carrier))
+        heappush(self._queue, (self.now, -1, seq, carrier))
 
     def run(self, until: Any = None) -> Any:
         """Process events until none is left, or until time *until* (events
@@ -817,10 +820,10 @@ class Environment:
         if until is not None:
             if not isinstance(until, Event):
                 at = until if until.__class__ is int else _check_delay(until, "run(until=...)")
-                if at <= self._now:
+                if at <= self.now:
                     raise ValueError(f"until ({at}) must be greater than the current "
                                      f"simulation time: run(until={at}) must be "
-                                     f"later than now={self._now}")
+                                     f"later than now={self.now}")
                 until = self.event()
                 until._ok = True
                 until._value = None
@@ -860,7 +863,7 @@ class Environment:
         upop = urgent.popleft
         npop = normal.popleft
         nappend = normal.append
-        now = self._now
+        now = self.now
         n = 0  # events processed here; added to _processed on the way out
         try:
             while True:
@@ -879,8 +882,10 @@ class Environment:
                         self._hot = bool(queue) and queue[0][0] == now
                         ev = npop()
                 elif queue:
+                    if self.now != now:
+                        raise RuntimeError(_clock_moved(self.now, now))
                     now, _, _, ev = heappop(queue)
-                    self._now = now
+                    self.now = now
                     self._hot = True
                 else:
                     return
@@ -967,8 +972,10 @@ class Environment:
                                 break
                             npop()
                         elif queue and queue[0][3] is ev:
+                            if self.now != now:
+                                raise RuntimeError(_clock_moved(self.now, now))
                             now = heappop(queue)[0]
-                            self._now = now
+                            self.now = now
                             self._hot = True
                         else:
                             ev._cbs = proc

@@ -198,7 +198,7 @@ class Resource:
         if not pq and len(self.users) < self._capacity:
             # Joining the empty queue and being granted as its head, inlined.
             self.users.append(ev)
-            ev.usage_since = env._now
+            ev.usage_since = env.now
             ev._ok = True
             ev._value = None
             self._sched(ev)
@@ -237,7 +237,7 @@ class Resource:
         if pq and len(self.users) < self._capacity:
             ev = pq.popleft()
             self.users.append(ev)
-            ev.usage_since = self._env._now
+            ev.usage_since = self._env.now
             ev._ok = True
             ev._value = None
             self._sched(ev)
