@@ -82,12 +82,24 @@ class PipelinedStage(Unit):
 
     def _ready(self, event) -> None:
         """A ray reached the end of the delay line: offer it to the next FIFO."""
-        t0 = self.env.now
-        put = self.out.store.put(event.value)
+        t = self.env.now
+        store = self.out.store
+        put = store.put(event.value)
         if put.triggered:
-            self._left(t0)
+            # _left(t) and Unit._stored(t), inlined: the ray is in at once.
+            out = self.out
+            out.put_sum += t
+            self.last_out_ps = t
+            n = len(store.items)
+            if n > out.max_len:
+                out.max_len = n
+            self.inside -= 1
+            room = self._room
+            if room is not None:
+                self._room = None
+                room.succeed()
         else:
-            put.callbacks.append(lambda _e, t0=t0: self._left(t0))
+            put.callbacks.append(lambda _e, t0=t: self._left(t0))
 
     def _left(self, t0: int) -> None:
         """The ray is in the next FIFO: book it and free its place."""

@@ -920,6 +920,7 @@ class Environment:
                         ev.resource._trigger_put()
                 if proc.__class__ is not Process:
                     if proc.__class__ is list:
+                        self._active_proc = None  # (see the end of a resume)
                         try:  # _run_callbacks(ev, proc) inlined
                             for cb in proc:
                                 cb(ev)
@@ -927,8 +928,9 @@ class Environment:
                             self._stopped_in_callbacks(ev, proc, cb)
                             raise
                     elif proc is not _NOCB:
-                        # A subclass of Process (resumed the generic way), or
-                        # a carrier's callback (see _run_callbacks).
+                        # A subclass of Process (resumed the generic way), a
+                        # Condition, or a carrier's callback (_run_callbacks).
+                        self._active_proc = None
                         proc(ev)
                     if not ev._ok and not ev._defused:
                         raise ev._value
@@ -1018,6 +1020,9 @@ class Environment:
                         ev._cbs = [cbs, proc]
                     break
                 proc._target = ev
-                self._active_proc = None
+                # env.active_process stays ``proc`` until other code runs: the
+                # next resume sets it, callbacks above and the exit reset it
+                # (trigger code in between does not read it).
         finally:
+            self._active_proc = None
             self._processed += n
