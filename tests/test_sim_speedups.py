@@ -101,3 +101,53 @@ def test_a_callback_may_interrupt_the_process_that_ran_last(m):
     me = env.process(victim())
     env.run()
     assert log == [(1, "cb")]
+
+
+# After time advances, the loop notes once whether more heap entries share the new
+# time (instead of re-checking at every FIFO pick): events due at the same time must
+# still precede what the processes woken at that time trigger, as in SimPy.
+
+@KERNELS
+def test_same_time_timeouts_precede_what_the_first_one_triggers(m):
+    env = m.Environment()
+    log = []
+
+    def waiter(name, ev):
+        yield ev
+        log.append((env.now, name))
+
+    def sleeper(name, then):
+        yield env.timeout(5)
+        log.append((env.now, name))
+        if then is not None:
+            then.succeed()                       # a same-time event, scheduled at t=5
+            env.process(waiter(name + "'s waiter", then))
+
+    for name in "ABC":
+        env.process(sleeper(name, env.event() if name != "C" else None))
+    env.process(sleeper("D", None))
+    env.run()
+    assert log == [(5, "A"), (5, "B"), (5, "C"), (5, "D"),
+                   (5, "A's waiter"), (5, "B's waiter")]
+
+
+@KERNELS
+def test_an_exotic_same_time_schedule_still_goes_by_priority(m):
+    env = m.Environment()
+    log = []
+
+    def p():
+        yield env.timeout(3)
+        late, early = env.event(), env.event()
+        late.callbacks.append(lambda e: log.append("priority 5"))
+        early.callbacks.append(lambda e: log.append("normal"))
+        late._ok = early._ok = True              # triggered by hand, as schedule() wants
+        late._value = early._value = None
+        env.schedule(late, 5, 0)                 # heap entry at now, after NORMAL
+        env.schedule(early, 1, 0)
+        yield env.timeout(1)
+        log.append("t=4")
+
+    env.process(p())
+    env.run()
+    assert log == ["normal", "priority 5", "t=4"]

@@ -754,8 +754,9 @@ class Environment:
         # than any heap entry with the same time and priority (those were
         # scheduled at an earlier time), so the heap goes first only if its
         # head is at ``now`` with a priority not above the FIFO's.  Such heap
-        # entries exist only after time advanced to ``now`` (timeouts have
-        # delay > 0) or after an exotic schedule(); ``_hot`` records that.
+        # entries exist only if they were in the heap when time advanced to
+        # ``now`` (timeouts have delay > 0), or after an exotic schedule() or a
+        # carrier; ``_hot`` records that.
         queue = self._queue
         if self._urgent:
             if self._hot and queue and queue[0][0] == self.now and queue[0][1] <= URGENT:
@@ -767,7 +768,7 @@ class Environment:
             return self._normal.popleft()
         if queue:
             self.now, _, _, ev = heappop(queue)
-            self._hot = True
+            self._hot = bool(queue) and queue[0][0] == self.now
             return ev
         raise EmptySchedule()
 
@@ -886,7 +887,9 @@ class Environment:
                         raise RuntimeError(_clock_moved(self.now, now))
                     now, _, _, ev = heappop(queue)
                     self.now = now
-                    self._hot = True
+                    # Entries at ``now`` are those in the heap already: later ones
+                    # come only from schedule(ev, p, 0) or a carrier, which set it.
+                    self._hot = bool(queue) and queue[0][0] == now
                 else:
                     return
                 n += 1
@@ -978,7 +981,7 @@ class Environment:
                                 raise RuntimeError(_clock_moved(self.now, now))
                             now = heappop(queue)[0]
                             self.now = now
-                            self._hot = True
+                            self._hot = bool(queue) and queue[0][0] == now
                         else:
                             ev._cbs = proc
                             break
