@@ -35,6 +35,19 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, capsys):
     assert r["unit_cycles"]["rdp"]["pixel_test"] == 9 and r["unit_cycles"]["vcp"]["latency"] == 2
     text = (out / "machine.v").read_text()
     assert "module machine(" in text and "machine.vcp" in text
+    # akashi92.yaml culls by spans: the twin's RDP has its span table (5 rows: valid,
+    # x_first, x_last in 3 bits each) and set-up.
+    assert r["unit_cycles"]["rdp"]["span_setup"] == 2 and "reg [6:0] spans [4:0];" in text
+    # The source locations are the project's own paths, not this checkout's.
+    from pathlib import Path
+    import dse
+    root = str(Path(dse.__file__).resolve().parents[1])
+    assert '(* src = "dse/rtl/' in text and root not in text
+    from dse.rtl.run import verilog_sha256
+    assert r["verilog_sha256"] == verilog_sha256(text)
+    # The hash ignores where the source lines are: a moved line keeps the design's hash.
+    moved = text.replace('(* src = "dse/rtl/pvm.py:', '(* src = "dse/rtl/pvm.py:9')
+    assert moved != text and verilog_sha256(moved) == r["verilog_sha256"]
     img = read_image(out / "frame.exr")
     assert img.shape == (5, 6, 3) and img.max() > 0
     assert read_image(out / "frame.png").shape == (5, 6, 3)
@@ -43,7 +56,9 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, capsys):
 @pytest.mark.parametrize("over, key", [
     (["volume.n=64"], "volume.n"),
     (["screen.width=65"], "screen.width"),
-    (["vmu.interpolation=continuous"], "vmu.interpolation"),
+    (["vmu.interpolation=bilinear_literal"], "vmu.interpolation"),
+    (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind"),
+    (["rdp.order=tiles"], "rdp.order"),
     (["vcp.datapath_bits=16"], "vcp.datapath_bits"),
 ])
 def test_rtl_refuses_what_it_does_not_build(tmp_path, capsys, over, key):
@@ -110,10 +125,20 @@ def test_against_rtl_section_reads_the_committed_results():
     assert {r["n"] for r in res["runs"]} >= {4, 8, 16, 32}
     assert all(r["cycles"] == r["model_cycles"] and r["image_max_abs_diff"] == 0
                for r in res["runs"])
+    # The committed variants (continuous, split banks, spans, folded, ...) hold too.
+    names = {v["name"] for v in res["variants"]}
+    assert {"spans", "continuous", "continuous, split banks"} <= names
+    assert {v["n"] for v in res["variants"]} == {8, 16}
+    assert all(v["cycles"] == v["model_cycles"] and v["image_max_abs_diff"] == 0
+               for v in res["variants"])
+    # Every simulation with a synthesis is of the same design (its Verilog's hash).
+    assert all(r["synth"]["verilog_sha256"] == r["verilog_sha256"]
+               for r in res["runs"] if "synth" in r)
     doc = Document("t")
     against_rtl(doc, res)
     md = to_markdown(doc, contents=False)
-    assert "## Against RTL" in md and md.count("| yes |") == len(res["runs"])
+    assert "## Against RTL" in md
+    assert md.count("| yes |") == len(res["runs"]) + len(res["variants"])
     empty = Document("t")
     against_rtl(empty, {"runs": [], "fit": None})
     assert "No register-transfer results" in to_markdown(empty, contents=False)

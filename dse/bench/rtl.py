@@ -19,25 +19,67 @@ from pathlib import Path
 from ..config import load_machine, load_scene, parse_overrides
 from ..io.volume import read_scene_volume
 from ..rtl import SCENES_DIR
-from ..rtl.fit import fit_resources
+from ..rtl.fit import fit_resources, fpga_cost
 from ..rtl.run import run_twin, twin_defaults
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "reports" / "rtl"
 MODEL = ROOT / "models" / "akashi92.yaml"
 #: Scene per n: a volume that fills the machine where one is shipped (the sphere at 32).
-SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs.yaml",
+SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs16.yaml",
           32: "rtl-sphere.yaml"}
 SCREEN = 32
+#: The RDP the committed results are of: a test per pixel, in scanline order (the RDP of
+#: models/akashi92-ecp5.yaml; models/akashi92.yaml's default culls by spans).
+PINNED = ("rdp.cull_mode=pixels", "rdp.order=scanline")
 
 
-def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
+#: Other configurations simulated (no synthesis) at n = 8 and 16 by ``--variants``, into
+#: reports/rtl/variants.json: (name, the --set values beyond the pinned ones, n -> more).
+VARIANTS = (
+    ("spans", ("rdp.cull_mode=spans",), {}),
+    ("continuous", ("vmu.interpolation=continuous",), {}),
+    ("continuous, split banks", ("vmu.interpolation=continuous", "vmu.split_banks=true"), {}),
+    ("folded (n/4 nodes), 2-stage VCP nodes", ("vcp.node_pipeline_stages=2",),
+     {8: ("vmu.nodes=2",), 16: ("vmu.nodes=4",)}),
+    ("continuous, folded (n/4 nodes), spans, 1-ray FIFOs",
+     ("vmu.interpolation=continuous", "rdp.cull_mode=spans", "fifo.rdp_pvm=1",
+      "fifo.pvm_lut=1", "fifo.lut_vcp=1", "fifo.vcp_sp=1"),
+     {8: ("vmu.nodes=2",), 16: ("vmu.nodes=4",)}),
+)
+VARIANT_N = (8, 16)
+
+
+def _inputs(n: int, screen: int, extra: tuple = ()):
+    # Later --set values win: a variant's rdp.cull_mode replaces the pinned one.
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
-                            f"screen.height={screen}"])
+                            f"screen.height={screen}", *PINNED, *extra])
     cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
     path = SCENES_DIR / SCENES[n]
     scene = load_scene(path)
     vol = read_scene_volume(scene, str(path), path.parent)
+    return cfg, applied, path, scene, vol
+
+
+def synth_one(n: int, screen: int, work: Path, pnr: bool = True) -> dict:
+    """Synthesis (and place and route) of the design ``run_one`` simulates, without the
+    simulation: the ``synth`` part of its rtl.json, with the Verilog's SHA-256."""
+    from ..rtl.run import elaborate, verilog_sha256
+    from ..rtl.synth import synthesize
+    cfg, _applied, path, scene, vol = _inputs(n, screen)
+    t0 = time.perf_counter()
+    _p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    print(f"  n={n}: elaborated in {time.perf_counter() - t0:.0f} s; synthesising",
+          file=sys.stderr, flush=True)
+    t1 = time.perf_counter()
+    s = synthesize(vtext, work / f"n{n}" / "synth", place_and_route=pnr)
+    s["wall_s"] = round(time.perf_counter() - t1, 1)
+    s["verilog_sha256"] = verilog_sha256(vtext)
+    return s
+
+
+def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
+    cfg, applied, path, scene, vol = _inputs(n, screen)
     t0 = time.perf_counter()
     res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, work / f"n{n}",
                    synth=synth, applied=applied, place_and_route=pnr,
@@ -47,11 +89,142 @@ def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> d
     return res
 
 
-def command(n: int, screen: int, synth: bool) -> str:
+def run_variant(n: int, screen: int, name: str, extra: tuple, work: Path) -> dict:
+    """One of VARIANTS simulated: the summary reports/rtl/variants.json keeps."""
+    cfg, applied, path, scene, vol = _inputs(n, screen, extra)
+    slug = "".join(ch if ch.isalnum() else "-" for ch in name).strip("-")
+    folder = work / "variants" / f"n{n}-{slug}"
+    res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, folder,
+                   applied=applied,
+                   progress=lambda m: print(f"  n={n} {name}: {m}", file=sys.stderr, flush=True))
+    keep = ("cycles", "model_cycles", "cycles_match", "image_max_abs_diff", "rays_dispatched",
+            "n", "nodes", "passes", "screen", "scene", "unit_cycles", "sim_wall_s",
+            "verilog_sha256")
+    out = {k: res[k] for k in keep}
+    out["name"] = name
+    out["command"] = command(n, screen, False, extra)
+    return out
+
+
+ECP5_MODEL = ROOT / "models" / "akashi92-ecp5.yaml"
+
+
+def ecp5_model_text(run: dict, fmax_run: dict) -> str:
+    """models/akashi92-ecp5.yaml: the machine of ``run`` (reports/rtl/n32.json, its
+    ``unit_cycles``) with one clock at the routed Fmax of ``fmax_run`` (the largest n whose
+    place and route finished), every figure with the command that produced it."""
+    u = run["unit_cycles"]
+    fmax = fmax_run["synth"]["fmax_mhz"]
+    clk = round(1000.0 / fmax, 2)
+    ns = lambda k: f"{k * clk:.2f}"          # noqa: E731  clocks -> ns
+    where = (f"the routed Fmax of n = {fmax_run['n']}, {fmax:.2f} MHz "
+             f"(reports/rtl/n{fmax_run['n']}.json, synth.fmax_mhz: python -m dse.bench.rtl "
+             f"--synth-only --n {fmax_run['n']}, i.e. {fmax_run['command']})")
+    return f"""# The machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
+# n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
+# docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
+# RTL's clocks per unit (reports/rtl/n{run['n']}.json, unit_cycles: {run['command']})
+# x one clock at {where}.
+# One clock = {clk:.2f} ns. Keys not set here are the paper's (models/akashi92.yaml).
+# Written by python -m dse.bench.rtl --ecp5-model (do not edit by hand).
+schema_version: 1
+name: akashi92-ecp5
+description: Akashi et al.'s machine as the RTL twin on an ECP5, 32^3, 64x64, unit times from RTL clocks
+
+volume:
+  n: 32                  # voxels per edge: the largest machine dse rtl builds (docs/rtl.md)
+
+screen:
+  width: 64              # pixels: the largest screen dse rtl simulates
+  height: 64             # pixels
+
+memory:
+  cycle_ns: {ns(1)}          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
+
+rdp:
+  cull_mode: pixels        # the twin's RDP tests every pixel (as the committed runs, docs/rtl.md)
+  order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
+  pixel_test_ns: {ns(u['rdp']['pixel_test'])}    # {u['rdp']['pixel_test']} clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
+  ray_setup_ns: {ns(u['rdp']['ray_setup'])}      # {u['rdp']['ray_setup']} clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
+  setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
+
+lut:
+  latency_ns: {ns(u['lut']['latency'])}        # {u['lut']['latency']} clock: one synchronous table read (unit_cycles.lut)
+  pipeline_stages: 1     # one register (unit_cycles.lut: interval = latency)
+  delta_d_levels: 4      # Delta-d tables per LUT (the twin's default)
+  output_bits: 8         # bits of K and alpha' (the twin's default)
+
+vcp:
+  node_latency_ns: {ns(u['vcp']['stages_per_level'])}   # {u['vcp']['stages_per_level']} clock per tree level (unit_cycles.vcp: latency = levels)
+  node_pipeline_stages: {u['vcp']['stages_per_level']}  # register stages per level
+  datapath_bits: 8       # bits of K and alpha in the nodes (the twin's default)
+
+sp:
+  pixel_ns: {ns(u['sp']['interval'])}          # {u['sp']['interval']} clock: the pixel is written the clock after it arrives (unit_cycles.sp)
+"""
+
+
+def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
+    """The tables of docs/rtl.md from the committed results."""
+    f = lambda x, spec="{:,}": "–" if x is None else spec.format(x)   # noqa: E731
+    out = ["| n | scene | screen | RTL cycles | model cycles | image max diff | rays "
+           "| simulation (clocks/s) |", "|---:|---|---|---:|---:|---:|---:|---:|"]
+    for r in runs:
+        out.append(f"| {r['n']} | {r['scene'].split('/')[-1][:-5]} | {r['screen'][0]} × "
+                   f"{r['screen'][1]} | {f(r['cycles'])} | {f(r['model_cycles'], '{:,.0f}')} "
+                   f"| {r['image_max_abs_diff']:g} | {r['rays_dispatched']} "
+                   f"| {f(r.get('sim_clocks_per_s'), '{:,.0f}')} |")
+    out += ["", "| n | unit | LUT4s | FFs | BRAMs | DSPs |", "|---:|---|---:|---:|---:|---:|"]
+    for r in runs:
+        s = r.get("synth")
+        if not s:
+            continue
+        for u in ("rdp", "pvm", "lut", "vcp", "sp", "fifo"):
+            v = s["units"][u]
+            out.append(f"| {r['n']} | {u.upper() if u != 'fifo' else 'FIFOs'} | {f(v['luts'])} "
+                       f"| {f(v['ffs'])} | {f(v['brams'])} | {f(v['dsps'])} |")
+        t = s["total"]
+        out.append(f"| {r['n']} | **total** | **{f(t['luts'])}** | **{f(t['ffs'])}** "
+                   f"| **{f(t['brams'])}** | **{f(t['dsps'])}** |")
+    out += ["", "| n | Fmax routed (MHz) | after placement (MHz) | synthesis + place and route (s) "
+            "| note |", "|---:|---:|---:|---:|---|"]
+    for r in runs:
+        s = r.get("synth")
+        if s:
+            out.append(f"| {r['n']} | {f(s.get('fmax_mhz'), '{:.2f}')} "
+                       f"| {f(s.get('fmax_mhz_after_placement'), '{:.2f}')} "
+                       f"| {f(s.get('wall_s'), '{:,.0f}')} | {s.get('pnr_error', '')} |")
+    if variants:
+        out += ["", "| n | configuration | nodes | RTL cycles | model cycles | image max diff "
+                "| rays |", "|---:|---|---:|---:|---:|---:|---:|"]
+        for v in variants:
+            out.append(f"| {v['n']} | {v['name']} | {v['nodes']} | {f(v['cycles'])} "
+                       f"| {f(v['model_cycles'], '{:,.0f}')} | {v['image_max_abs_diff']:g} "
+                       f"| {v['rays_dispatched']} |")
+    if fit and "holdout" in fit:
+        h = fit["holdout"]
+        out += ["", f"| n = {h['n']} | predicted from n = {', '.join(map(str, h['fit_n']))} "
+                "| measured | error |", "|---|---:|---:|---:|"]
+        for r in ("luts", "ffs", "brams", "dsps"):
+            out.append(f"| {r} | {f(h['predicted'][r])} | {f(h['measured'][r])} "
+                       f"| {h['rel_error'][r]:+.1%} |")
+    if fit:
+        out += ["", "| unit | law x | LUT4s a + b x | FFs a + b x | BRAMs a + b x | DSPs a + b x |",
+                "|---|---|---|---|---|---|"]
+        for u, v in fit["units"].items():
+            cells = [f"{v[k]['a']:.1f} + {v[k]['b']:.2f} x ({v[k]['max_rel_error']:.1%})"
+                     for k in ("luts", "ffs", "brams", "dsps")]
+            out.append(f"| {u} | {v['law']} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
     """The ``dse rtl`` command that gives the same result."""
     return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
             f"--set volume.n={n} --set screen.width={screen} "
-            f"--set screen.height={screen} --out DIR{' --synth' if synth else ''}")
+            f"--set screen.height={screen} "
+            + "".join(f"--set {kv} " for kv in (*PINNED, *extra))
+            + f"--out DIR{' --synth' if synth else ''}")
 
 
 def main(argv=None) -> int:
@@ -62,11 +235,24 @@ def main(argv=None) -> int:
     ap.add_argument("--pnr-n", type=int, nargs="*", default=None,
                     help="place and route (Fmax) only these n (default: all)")
     ap.add_argument("--fit-only", action="store_true")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print docs/rtl.md's tables from the committed results (with --fit-only)")
     ap.add_argument("--collect", metavar="WORK", nargs="+",
                     help="copy WORK/n<N>/rtl.json (and its Yosys statistics) into reports/rtl/")
     ap.add_argument("--restat", metavar="WORK", nargs="+",
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
-                         "into reports/rtl/n<N>.json (after a change of the parser)")
+                         "(and the design hash of its machine.v) into reports/rtl/n<N>.json "
+                         "(after a change of the parser)")
+    ap.add_argument("--ecp5-model", action="store_true",
+                    help="rewrite models/akashi92-ecp5.yaml from reports/rtl/n32.json's unit "
+                         "cycles and the routed Fmax of the largest n that has one")
+    ap.add_argument("--variants", action="store_true",
+                    help="simulate the other configurations (continuous, split banks, spans, "
+                         "folded, pipelined, 1-ray FIFOs) at n = 8 and 16 into "
+                         "reports/rtl/variants.json (no synthesis)")
+    ap.add_argument("--synth-only", action="store_true",
+                    help="synthesise (and place and route) without simulating; the result "
+                         "goes into reports/rtl/n<N>.json's synth, beside its simulation")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     a = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -82,6 +268,11 @@ def main(argv=None) -> int:
                 if "synth" not in r and stat.exists():
                     r["synth"] = parse_stat(json.loads(stat.read_text()))
                     r["synth"]["note"] = "resources only: place and route not run"
+                old = (json.loads((OUT / f"n{n}.json").read_text()).get("synth")
+                       if (OUT / f"n{n}.json").exists() else None)
+                if ("synth" not in r and old
+                        and old.get("verilog_sha256") == r.get("verilog_sha256")):
+                    r["synth"] = old        # the committed synthesis of the same design
                 r["command"] = command(n, r["screen"][0], "synth" in r)
                 (OUT / f"n{n}.json").write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                 print(f"n={n}: collected {f}")
@@ -94,12 +285,57 @@ def main(argv=None) -> int:
                 if f.exists():
                     r = json.loads(f.read_text())
                     r["synth"].update(parse_stat(json.loads(stat.read_text())))
+                    v = stat.parent / "machine.v"
+                    if v.exists():
+                        from ..rtl.run import verilog_sha256
+                        r["synth"]["verilog_sha256"] = verilog_sha256(v.read_text())
                     f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
                     print(f"n={n}: re-read {stat}")
+    elif a.ecp5_model:
+        runs = {r["n"]: r for r in (json.loads(f.read_text()) for f in OUT.glob("n*.json"))}
+        routed = [r for r in runs.values() if (r.get("synth") or {}).get("fmax_mhz")]
+        if 32 not in runs or not routed:
+            print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
+            return 2
+        best = max(routed, key=lambda r: r["n"])
+        ECP5_MODEL.write_text(ecp5_model_text(runs[32], best))
+        print(f"wrote {ECP5_MODEL} (clock from n = {best['n']}: {best['synth']['fmax_mhz']} MHz)")
+    elif a.variants:
+        rows = []
+        for n in VARIANT_N:
+            for name, sets, per_n in VARIANTS:
+                r = run_variant(n, a.screen, name, (*sets, *per_n.get(n, ())), Path(a.work))
+                rows.append(r)
+                print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
+                      f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
+                      f"sim {r['sim_wall_s']:.0f} s", flush=True)
+        (OUT / "variants.json").write_text(json.dumps(rows, indent=2, sort_keys=True) + "\n")
+    elif a.synth_only:
+        for n in a.n:
+            pnr = a.pnr_n is None or n in a.pnr_n
+            s = synth_one(n, a.screen, Path(a.work), pnr)
+            f = OUT / f"n{n}.json"
+            r = json.loads(f.read_text()) if f.exists() else {"n": n}
+            if r.get("verilog_sha256") not in (None, s["verilog_sha256"]):
+                s["note"] = ("synthesised from another Verilog than the simulation's "
+                             "(the design changed since): run without --synth-only")
+            r["synth"] = s
+            r["command"] = command(n, a.screen, True)
+            f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+            t = s["total"]
+            print(f"n={n:3d} luts {t['luts']} ffs {t['ffs']} brams {t['brams']} dsps {t['dsps']} "
+                  f"fmax {s.get('fmax_mhz')} MHz synth+pnr {s['wall_s']} s", flush=True)
     elif not a.fit_only:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n
             res = run_one(n, a.screen, not a.no_synth, Path(a.work), pnr)
+            f = OUT / f"n{n}.json"
+            if "synth" not in res and f.exists():
+                # A simulation alone keeps the committed synthesis of the same Verilog.
+                old = json.loads(f.read_text()).get("synth")
+                if old and old.get("verilog_sha256") == res["verilog_sha256"]:
+                    res["synth"] = old
+                    res["command"] = command(n, a.screen, True)
             (OUT / f"n{n}.json").write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
             s = res.get("synth", {})
             t = s.get("total", {})
@@ -109,17 +345,32 @@ def main(argv=None) -> int:
                   f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
                   f"synth {s.get('wall_s')} s", flush=True)
     points = {}
-    for f in sorted(OUT.glob("n*.json")):
-        r = json.loads(f.read_text())
+    runs = sorted((json.loads(f.read_text()) for f in OUT.glob("n*.json")), key=lambda r: r["n"])
+    for r in runs:
         if "synth" in r:
             points[r["n"]] = r["synth"]
+    fit = None
     if len(points) >= 2:
         fit = fit_resources(points)
+        fit["device"] = next(iter(points.values())).get("device")
+        if len(points) >= 3:
+            # The extrapolation's error measured: fit without the largest n, predict it.
+            top = max(points)
+            sub = fit_resources({n: v for n, v in points.items() if n != top})
+            pred = fpga_cost(top, sub)
+            fit["holdout"] = {"n": top, "fit_n": sub["n"], "predicted": {
+                r: pred[f"fpga_{r}"] for r in ("luts", "ffs", "brams", "dsps")},
+                "measured": dict(points[top]["total"]),
+                "rel_error": {r: round(pred[f"fpga_{r}"] / max(points[top]["total"][r], 1) - 1, 4)
+                              for r in ("luts", "ffs", "brams", "dsps")}}
         (OUT / "fit.json").write_text(json.dumps(fit, indent=2, sort_keys=True) + "\n")
         for unit, f in fit["units"].items():
             print(f"{unit:5s} ({f['law']}): " + "  ".join(
                 f"{r} {f[r]['a']:.1f} + {f[r]['b']:.2f}x (err {f[r]['max_rel_error']:.1%})"
                 for r in ("luts", "ffs", "brams", "dsps")))
+    if a.markdown:
+        vf = OUT / "variants.json"
+        print(markdown_tables(runs, fit, json.loads(vf.read_text()) if vf.exists() else ()))
     return 0
 
 
