@@ -213,7 +213,7 @@ def _machine_inputs(width: int):
 
 def bench_machine(repeats: int, width: int = 128) -> dict:
     """The machine model (models/akashi92.yaml, standard view, width^2
-    pixels), event tier, on both kernels: ``run_event`` timed; the frame
+    pixels), event tier, on both kernels: ``simulate_event`` timed; the frame
     time, unit statistics and FIFO occupancies must be identical."""
     import simpy
 
