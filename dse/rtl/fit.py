@@ -30,15 +30,23 @@ FIT_PATH = rtl_results_dir() / "fit.json"
 BRAM_BYTES = 2048
 
 
+#: The smallest bank (voxels) Yosys puts in block RAM: measured, a bank of 8 x 8 = 64 voxels
+#: (n = 8) went to distributed RAM (LUTs) and one of 16 x 16 = 256 (n = 16) to a DP16KD.
+BRAM_MIN_BANK = 256
+
+
 def pvm_bram_law(n: int) -> float:
     """Block RAMs of the banks: 3n banks of n^2 bytes (n^3 bytes per axis), each in
-    ceil(n^2 / 2048) blocks: 3n up to n = 45, then the memory's 3n^3 / 2048."""
+    ceil(n^2 / 2048) blocks: 3n from n = 16 (smaller banks are distributed RAM, 0 blocks)
+    up to n = 45, then the memory's 3n^3 / 2048."""
+    if n * n < BRAM_MIN_BANK:
+        return 0.0
     return 3.0 * n * -(-n * n // BRAM_BYTES)
 
 
 def _law(unit: str, res: str):
     if unit == "pvm" and res == "brams":
-        return "3n ceil(n^2 / 2048) blocks", pvm_bram_law
+        return "3n ceil(n^2 / 2048) blocks from n = 16", pvm_bram_law
     return LAWS[unit]
 
 
@@ -105,6 +113,11 @@ def fpga_fields(cfg, path: Path = FIT_PATH):
     info = {"max_rel_error": c["fit_max_rel_error"], "measured_n": c["fit_n"],
             "extrapolated": c["extrapolated"], "source": "reports/rtl/fit.json",
             "device": fit.get("device"), "note": "Lattice ECP5 resources of the "
-            "register-transfer twin fitted to the part-count laws at the measured n "
-            "(docs/rtl.md: BRAMs do not extrapolate past n = 32, the memory does)"}
+            "register-transfer twin as python -m dse.bench.rtl builds it (discrete model, a "
+            "test per pixel, the model's FIFO depths) fitted to the part-count laws at the "
+            "measured n; not of this config's interpolation or culling (docs/rtl.md: BRAMs "
+            "do not extrapolate past n = 32, the memory does)"}
+    if "holdout" in fit:
+        info["holdout_rel_error"] = fit["holdout"]["rel_error"]
+        info["holdout_n"] = fit["holdout"]["n"]
     return counts, info
