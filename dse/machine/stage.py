@@ -34,11 +34,13 @@ class PipelinedStage(Unit):
         env = self.env
         inp, out = self.inp, self.out
         get, put = inp.store.get, out.store.put
+        items = out.store.items
         timeout = env.timeout
         ii = self.timing.interval_ps
         tail = self.timing.latency_ps - ii
         if tail <= 0:
             # One place: take, serve, wait for room downstream, take the next.
+            # (Unit._stored inlined: the time after a timeout of ii is known.)
             while True:
                 ray = yield get()
                 now = env.now
@@ -47,11 +49,17 @@ class PipelinedStage(Unit):
                     self.first_in_ps = now
                 if ii:
                     yield timeout(ii)
+                    now += ii
                 self.busy_ps += ii
                 self.rays += 1
-                t0 = env.now
                 yield put(ray)
-                self._stored(t0)
+                t = env.now
+                self.blocked_ps += t - now
+                out.put_sum += t
+                self.last_out_ps = t
+                n = len(items)
+                if n > out.max_len:
+                    out.max_len = n
         cap = self.timing.capacity
         ready = self._ready
         while True:
@@ -74,12 +82,24 @@ class PipelinedStage(Unit):
 
     def _ready(self, event) -> None:
         """A ray reached the end of the delay line: offer it to the next FIFO."""
-        t0 = self.env.now
-        put = self.out.store.put(event.value)
+        t = self.env.now
+        store = self.out.store
+        put = store.put(event.value)
         if put.triggered:
-            self._left(t0)
+            # _left(t) and Unit._stored(t), inlined: the ray is in at once.
+            out = self.out
+            out.put_sum += t
+            self.last_out_ps = t
+            n = len(store.items)
+            if n > out.max_len:
+                out.max_len = n
+            self.inside -= 1
+            room = self._room
+            if room is not None:
+                self._room = None
+                room.succeed()
         else:
-            put.callbacks.append(lambda _e, t0=t0: self._left(t0))
+            put.callbacks.append(lambda _e, t0=t: self._left(t0))
 
     def _left(self, t0: int) -> None:
         """The ray is in the next FIFO: book it and free its place."""
