@@ -19,8 +19,9 @@ from pathlib import Path
 from ..config import load_machine, load_scene, parse_overrides
 from ..io.volume import read_scene_volume
 from ..rtl import SCENES_DIR
-from ..rtl.fit import fit_resources, fpga_cost
-from ..rtl.run import run_twin, twin_defaults
+from ..report.against_rtl import load_rtl_results
+from ..rtl.fit import fit_resources, holdout
+from ..rtl.run import run_twin, twin_defaults, verilog_sha256, write_json
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "reports" / "rtl"
@@ -64,7 +65,7 @@ def _inputs(n: int, screen: int, extra: tuple = ()):
 def synth_one(n: int, screen: int, work: Path, pnr: bool = True, nodsp: bool = False) -> dict:
     """Synthesis (and place and route) of the design ``run_one`` simulates, without the
     simulation: the ``synth`` part of its rtl.json, with the Verilog's SHA-256."""
-    from ..rtl.run import elaborate, verilog_sha256
+    from ..rtl.run import elaborate
     from ..rtl.synth import synthesize
     cfg, _applied, path, scene, vol = _inputs(n, screen)
     t0 = time.perf_counter()
@@ -258,6 +259,28 @@ def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
             + f"--out DIR{' --synth' if synth else ''}")
 
 
+def _write(n: int, r: dict) -> None:
+    write_json(OUT / f"n{n}.json", r)
+
+
+def _read(n: int) -> dict:
+    f = OUT / f"n{n}.json"
+    return json.loads(f.read_text()) if f.exists() else {}
+
+
+def _keep_synthesis(r: dict, prev: dict) -> None:
+    """Give the simulation ``r`` the committed synthesis results of ``prev`` (reports/rtl's
+    n<N>.json) that are of the same design (``verilog_sha256``) and that ``r`` lacks."""
+    for key in ("synth", "synth_nodsp"):
+        old = prev.get(key)
+        if key not in r and old and old.get("verilog_sha256") == r.get("verilog_sha256"):
+            r[key] = old
+
+
+def _runs() -> list:
+    return load_rtl_results(OUT)["runs"]
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
@@ -303,34 +326,26 @@ def main(argv=None) -> int:
                 if "synth" not in r and stat.exists():
                     r["synth"] = parse_stat(json.loads(stat.read_text()))
                     r["synth"]["note"] = "resources only: place and route not run"
-                prev = (json.loads((OUT / f"n{n}.json").read_text())
-                        if (OUT / f"n{n}.json").exists() else {})
-                for key in ("synth", "synth_nodsp"):
-                    old = prev.get(key)
-                    if (key not in r and old
-                            and old.get("verilog_sha256") == r.get("verilog_sha256")):
-                        r[key] = old        # the committed synthesis of the same design
+                _keep_synthesis(r, _read(n))
                 r["command"] = command(n, r["screen"][0], "synth" in r)
-                (OUT / f"n{n}.json").write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                _write(n, r)
                 print(f"n={n}: collected {f}")
     elif a.restat:
         from ..rtl.synth import parse_stat
         for work in a.restat:
             for stat in sorted(Path(work).glob("n*/synth*/stat.json")):
                 n = int(stat.parent.parent.name[1:])
-                f = OUT / f"n{n}.json"
                 key = "synth_nodsp" if stat.parent.name == "synth-nodsp" else "synth"
-                if f.exists() and key in json.loads(f.read_text()):
-                    r = json.loads(f.read_text())
+                r = _read(n)
+                if key in r:
                     r[key].update(parse_stat(json.loads(stat.read_text())))
                     v = stat.parent / "machine.v"
                     if v.exists():
-                        from ..rtl.run import verilog_sha256
                         r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
-                    f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                    _write(n, r)
                     print(f"n={n}: re-read {stat}")
     elif a.ecp5_model:
-        runs = {r["n"]: r for r in (json.loads(f.read_text()) for f in OUT.glob("n*.json"))}
+        runs = {r["n"]: r for r in _runs()}
         fmax, where = ecp5_clock(runs)
         if 32 not in runs or fmax is None:
             print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
@@ -346,16 +361,15 @@ def main(argv=None) -> int:
                 print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
                       f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
                       f"sim {r['sim_wall_s']:.0f} s", flush=True)
-        (OUT / "variants.json").write_text(json.dumps(rows, indent=2, sort_keys=True) + "\n")
+        write_json(OUT / "variants.json", rows)
     elif a.synth_only:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n
             s = synth_one(n, a.screen, Path(a.work), pnr, a.nodsp)
-            f = OUT / f"n{n}.json"
-            r = json.loads(f.read_text()) if f.exists() else {"n": n}
+            r = _read(n) or {"n": n}
             if a.nodsp:
                 r["synth_nodsp"] = s
-                f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+                _write(n, r)
                 print(f"n={n:3d} -nodsp luts {s['total']['luts']} fmax {s.get('fmax_mhz')} MHz "
                       f"({s['wall_s']} s)", flush=True)
                 continue
@@ -364,7 +378,7 @@ def main(argv=None) -> int:
                              "(the design changed since): run without --synth-only")
             r["synth"] = s
             r["command"] = command(n, a.screen, True)
-            f.write_text(json.dumps(r, indent=2, sort_keys=True) + "\n")
+            _write(n, r)
             t = s["total"]
             print(f"n={n:3d} luts {t['luts']} ffs {t['ffs']} brams {t['brams']} dsps {t['dsps']} "
                   f"fmax {s.get('fmax_mhz')} MHz synth+pnr {s['wall_s']} s", flush=True)
@@ -372,14 +386,12 @@ def main(argv=None) -> int:
         for n in a.n:
             pnr = a.pnr_n is None or n in a.pnr_n
             res = run_one(n, a.screen, not a.no_synth, Path(a.work), pnr)
-            f = OUT / f"n{n}.json"
-            if "synth" not in res and f.exists():
+            if "synth" not in res:
                 # A simulation alone keeps the committed synthesis of the same Verilog.
-                old = json.loads(f.read_text()).get("synth")
-                if old and old.get("verilog_sha256") == res["verilog_sha256"]:
-                    res["synth"] = old
+                _keep_synthesis(res, _read(n))
+                if "synth" in res:
                     res["command"] = command(n, a.screen, True)
-            (OUT / f"n{n}.json").write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
+            _write(n, res)
             s = res.get("synth", {})
             t = s.get("total", {})
             print(f"n={n:3d} cycles {res['cycles']:7d} model {res['model_cycles']:9.0f} "
@@ -387,33 +399,22 @@ def main(argv=None) -> int:
                   f"({res['sim_clocks_per_s']} clk/s) luts {t.get('luts')} ffs {t.get('ffs')} "
                   f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
                   f"synth {s.get('wall_s')} s", flush=True)
-    points = {}
-    runs = sorted((json.loads(f.read_text()) for f in OUT.glob("n*.json")), key=lambda r: r["n"])
-    for r in runs:
-        if "synth" in r:
-            points[r["n"]] = r["synth"]
+    committed = load_rtl_results(OUT)
+    runs = committed["runs"]
+    points = {r["n"]: r["synth"] for r in runs if "synth" in r}
     fit = None
     if len(points) >= 2:
         fit = fit_resources(points)
         fit["device"] = next(iter(points.values())).get("device")
         if len(points) >= 3:
-            # The extrapolation's error measured: fit without the largest n, predict it.
-            top = max(points)
-            sub = fit_resources({n: v for n, v in points.items() if n != top})
-            pred = fpga_cost(top, sub)
-            fit["holdout"] = {"n": top, "fit_n": sub["n"], "predicted": {
-                r: pred[f"fpga_{r}"] for r in ("luts", "ffs", "brams", "dsps")},
-                "measured": dict(points[top]["total"]),
-                "rel_error": {r: round(pred[f"fpga_{r}"] / max(points[top]["total"][r], 1) - 1, 4)
-                              for r in ("luts", "ffs", "brams", "dsps")}}
-        (OUT / "fit.json").write_text(json.dumps(fit, indent=2, sort_keys=True) + "\n")
+            fit["holdout"] = holdout(points)
+        write_json(OUT / "fit.json", fit)
         for unit, f in fit["units"].items():
             print(f"{unit:5s} ({f['law']}): " + "  ".join(
                 f"{r} {f[r]['a']:.1f} + {f[r]['b']:.2f}x (err {f[r]['max_rel_error']:.1%})"
                 for r in ("luts", "ffs", "brams", "dsps")))
     if a.markdown:
-        vf = OUT / "variants.json"
-        print(markdown_tables(runs, fit, json.loads(vf.read_text()) if vf.exists() else ()))
+        print(markdown_tables(runs, fit, committed["variants"]))
     return 0
 
 

@@ -27,12 +27,12 @@ With access = cycle (the default) this is blocking after service, as before.
 from __future__ import annotations
 
 from .refresh import Banks
-from .unit import Unit
+from .unit import PlacedUnit
 
 __all__ = ["Pvm"]
 
 
-class Pvm(Unit):
+class Pvm(PlacedUnit):
     """The VMU nodes of one pipeline as one stage on the ray stream."""
 
     name = "pvm"
@@ -50,8 +50,6 @@ class Pvm(Unit):
         self.signals = signals   # FrameSignals when someone waits for read_done
         self.lanes_reading = lanes_reading  # per frame: pipelines with rays in it
         self.last_read_ps = 0    # when the last ray's reads ended
-        self.inside = 0          # rays taken and not yet in the output FIFO
-        self._room = None
 
     def run(self):
         self._check_connected(True, True)
@@ -157,11 +155,3 @@ class Pvm(Unit):
             self._left(t0)
         else:
             p.callbacks.append(lambda _e, t0=t0: self._left(t0))
-
-    def _left(self, t0: int) -> None:
-        self._stored(t0)
-        self.inside -= 1
-        room = self._room
-        if room is not None:
-            self._room = None
-            room.succeed()

@@ -16,18 +16,13 @@ unpipelined unit, L = I) this is blocking after service.
 
 from __future__ import annotations
 
-from .unit import Unit
+from .unit import PlacedUnit
 
 __all__ = ["PipelinedStage"]
 
 
-class PipelinedStage(Unit):
+class PipelinedStage(PlacedUnit):
     """Generic pipelined stage on the ray stream."""
-
-    def __init__(self, env, timing) -> None:
-        super().__init__(env, timing)
-        self.inside = 0          # rays taken and not yet in the output FIFO
-        self._room = None        # event the unit waits on while all places are taken
 
     def run(self):
         self._check_connected(True, True)
@@ -100,12 +95,3 @@ class PipelinedStage(Unit):
                 room.succeed()
         else:
             put.callbacks.append(lambda _e, t0=t: self._left(t0))
-
-    def _left(self, t0: int) -> None:
-        """The ray is in the next FIFO: book it and free its place."""
-        self._stored(t0)
-        self.inside -= 1
-        room = self._room
-        if room is not None:
-            self._room = None
-            room.succeed()

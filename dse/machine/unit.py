@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .timing import UnitTiming
 
-__all__ = ["Unit"]
+__all__ = ["Unit", "PlacedUnit"]
 
 
 class Unit:
@@ -49,3 +49,22 @@ class Unit:
         n = len(out.store.items)
         if n > out.max_len:
             out.max_len = n
+
+
+class PlacedUnit(Unit):
+    """A unit with ``timing.capacity`` places: a ray holds one from being taken until it is
+    in the next FIFO; the unit waits on ``_room`` while all are held."""
+
+    def __init__(self, env, timing: UnitTiming) -> None:
+        super().__init__(env, timing)
+        self.inside = 0          # rays taken and not yet in the output FIFO
+        self._room = None        # event the unit waits on while all places are taken
+
+    def _left(self, t0: int) -> None:
+        """The ray is in the next FIFO: book it and free its place."""
+        self._stored(t0)
+        self.inside -= 1
+        room = self._room
+        if room is not None:
+            self._room = None
+            room.succeed()

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..resources import rtl_results_dir
 
-__all__ = ["LAWS", "fit_resources", "fpga_cost", "load_fit", "FIT_PATH", "RESOURCES",
+__all__ = ["LAWS", "fit_resources", "fpga_cost", "holdout", "load_fit", "FIT_PATH", "RESOURCES",
            "fpga_fields"]
 
 RESOURCES = ("luts", "ffs", "brams", "dsps")
@@ -91,6 +91,18 @@ def fpga_cost(n: int, fit: dict) -> dict:
     out["fit_n"] = fit["n"]
     out["extrapolated"] = n > max(fit["n"])
     return out
+
+
+def holdout(points: dict) -> dict:
+    """The extrapolation's error measured: fit without the largest n, predict its totals."""
+    top = max(points)
+    sub = fit_resources({n: v for n, v in points.items() if n != top})
+    pred = fpga_cost(top, sub)
+    measured = dict(points[top]["total"])
+    return {"n": top, "fit_n": sub["n"],
+            "predicted": {r: pred[f"fpga_{r}"] for r in RESOURCES}, "measured": measured,
+            "rel_error": {r: round(pred[f"fpga_{r}"] / max(measured[r], 1) - 1, 4)
+                          for r in RESOURCES}}
 
 
 def load_fit(path: Path = FIT_PATH) -> dict | None:

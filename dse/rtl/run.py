@@ -5,15 +5,16 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import re
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS", "elaborate", "verilog_sha256"]
+from ..io.atomic import atomic_write
+
+__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS", "elaborate", "verilog_sha256",
+           "write_json"]
 
 #: Fixed-point settings the twin needs, used where the model leaves them unset.
 RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
@@ -34,19 +35,9 @@ def twin_defaults(cfg, user_keys) -> tuple:
         tuple(applied)
 
 
-def _atomic_json(path: Path, obj) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
-    with os.fdopen(fd, "w") as fh:
-        json.dump(obj, fh, indent=2, sort_keys=True)
-        fh.write("\n")
-    os.replace(tmp, path)
-
-
-def _atomic_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
+def write_json(path: Path, obj) -> None:
+    """``obj`` as indented JSON with sorted keys, written whole or not at all."""
+    atomic_write(path, json.dumps(obj, indent=2, sort_keys=True) + "\n")
 
 
 def verilog_sha256(text: str) -> str:
@@ -77,7 +68,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
     say("elaborating and writing machine.v")
     p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
     out_dir.mkdir(parents=True, exist_ok=True)
-    _atomic_text(out_dir / "machine.v", vtext)
+    atomic_write(out_dir / "machine.v", vtext)
     say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes)")
     frame = simulate_frame(p)
     image = emu.render(cam)
@@ -117,7 +108,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         "verilog_sha256": verilog_sha256(vtext),
     }
     if synth:
-        _atomic_json(out_dir / "rtl.json", out)     # the simulation's results first
+        write_json(out_dir / "rtl.json", out)     # the simulation's results first
         from .synth import synthesize
         say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
         t0 = time.perf_counter()
@@ -125,5 +116,5 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         s["wall_s"] = round(time.perf_counter() - t0, 1)
         s["verilog_sha256"] = out["verilog_sha256"]
         out["synth"] = s
-    _atomic_json(out_dir / "rtl.json", out)
+    write_json(out_dir / "rtl.json", out)
     return out
