@@ -112,3 +112,57 @@ def test_beam_order_reads_every_voxel_once_whatever_the_view():
     # Beam order reads one voxel per plane, whatever the interpolation.
     assert machine_timing(machine(rdp__dispatch="beams",
                                   vmu__interpolation="continuous")).pvm_cycles_per_ray == 1
+
+
+@pytest.mark.parametrize("organisation,copies", [("skewed", 1), ("triplicated", 3)])
+def test_beams_of_a_smaller_volume_pay_its_extent_in_every_unit(organisation, copies):
+    """A 64-plane beam machine with 4 nodes on a 32^3 volume: 32 x 32 beams of 32 voxels,
+    8 passes each, in the memory, the LUT and the VCP alike (not the machine's 16).
+    Worked by hand (8 ns everywhere): intervals 8 x 8 = 64 ns; latency RDP 8 + PVM 64 +
+    LUT (7 x 8 + 8) + VCP (7 x 8 + (2 levels + the pass accumulator) x 8) + SP 8 = 224 ns;
+    the memory-bound frame (1024 - 1) x 64 + 224 = 65,696 ns.  (Before, the LUT and the
+    VCP paid 16 passes: a 128 ns interval, twice the memory's, on the skewed memory.)"""
+    cfg = machine(volume__n=64, vmu__nodes=4, memory__organisation=organisation,
+                  memory__copies=copies, rdp__dispatch="beams", memory__cycle_ns=8,
+                  rdp__ray_setup_ns=8, lut__latency_ns=8, vcp__node_latency_ns=8,
+                  sp__pixel_ns=8)
+    geom = resolve_geometry(cfg, load_scene(SCENES / "rtl-sphere.yaml"), base_dir=SCENES)
+    assert tuple(geom.dims) == (32, 32, 32)
+    s = ray_stream(cfg, geom)
+    assert s.dispatched == 32 * 32 and s.passes == 8
+    t = machine_timing(cfg)
+    assert t.passes == 16                      # the machine's own: ceil(64 / 4)
+    ev = simulate_event(t, s)
+    assert {u: ev.units[u].interval_ps for u in ("pvm", "lut", "vcp")} == \
+        {"pvm": 64 * NS, "lut": 64 * NS, "vcp": 64 * NS}
+    assert ev.latency_ps == 224 * NS
+    assert ev.frame_time_ps == 65_696 * NS
+    assert ev.bottleneck == "pvm"
+    from dse.api import run_tier
+    for tier in ("analytic", "vector", "auto"):
+        assert run_tier(tier, t, s).frame_time_ps == ev.frame_time_ps, tier
+
+
+def test_beams_of_a_volume_of_the_machines_size_keep_its_passes():
+    cfg = machine(volume__n=32, vmu__nodes=4, rdp__dispatch="beams")
+    geom = resolve_geometry(cfg, load_scene(SCENES / "rtl-sphere.yaml"), base_dir=SCENES)
+    s = ray_stream(cfg, geom)
+    assert s.passes is None
+    from dse.machine.timing import with_passes
+    t = machine_timing(cfg)
+    assert with_passes(t, t.passes) is t
+    # with_passes is machine_timing's own arithmetic: 8 passes of a 64-plane machine are
+    # the 32-plane machine's 8 passes, unit for unit.
+    t64 = machine_timing(machine(volume__n=64, vmu__nodes=4, rdp__dispatch="beams"))
+    assert with_passes(t64, 8).units == t.units
+
+
+def test_a_sweeps_stream_cache_keeps_beam_streams_of_different_node_counts_apart():
+    """Beams' passes depend on the node count, so the sweep's stream cache (keyed by
+    stream_key) must not hand a 4-node machine's stream to an 8-node one."""
+    from dse.api import stream_key
+    a = machine(volume__n=64, vmu__nodes=4, rdp__dispatch="beams")
+    b = machine(volume__n=64, vmu__nodes=8, rdp__dispatch="beams")
+    assert stream_key(a) != stream_key(b)
+    geom = resolve_geometry(a, load_scene(SCENES / "rtl-sphere.yaml"), base_dir=SCENES)
+    assert (ray_stream(a, geom).passes, ray_stream(b, geom).passes) == (8, 4)

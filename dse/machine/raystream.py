@@ -41,6 +41,10 @@ class RayStream:
     #: Per ray: its PVM time in ps when the memory's cost depends on the rays and is not
     #: a count of equal cycles (page-mode DRAM); one burst, never split by a refresh.
     pvm_ps: Optional[np.ndarray] = None
+    #: Passes every ray makes through the PVM, the LUT and the VCP when the scene, not the
+    #: machine, sets them (beams of a volume shorter than the machine's n:
+    #: ceil(extent / nodes)); None: the machine's ``MachineTiming.passes``.
+    passes: Optional[int] = None
 
     def __post_init__(self) -> None:
         if self.pvm_cycles is not None and self.pvm_cycles.shape[0] != self.gaps.shape[0]:
@@ -96,10 +100,11 @@ def stream_from_mask(mask: np.ndarray) -> RayStream:
     return stream_from_positions(np.flatnonzero(flat), int(flat.size))
 
 
-def full_stream(pixels: int, pvm_cycles: Optional[np.ndarray] = None) -> RayStream:
-    """Every pixel dispatched (culling off)."""
+def full_stream(pixels: int, pvm_cycles: Optional[np.ndarray] = None,
+                passes: Optional[int] = None) -> RayStream:
+    """Every pixel dispatched (culling off); ``passes``: see ``RayStream.passes``."""
     return RayStream(pixels=pixels, gaps=np.ones(pixels, dtype=np.int64), trailing=0,
-                     pvm_cycles=pvm_cycles)
+                     pvm_cycles=pvm_cycles, passes=passes)
 
 
 def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: int = 0,

@@ -32,6 +32,7 @@ from ..geometry.raysetup import IN_PLANE_AXES, principal_axis, screen_mask, setu
 from .raystream import RayStream, full_stream, stream_from_positions
 from .scanorder import scan_positions, segment_starts
 from .skew import beam_cycles, setup_cycles
+from .tree import passes
 
 __all__ = ["build_stream", "stream_key", "beam_axis", "CHUNK_PIXELS"]
 
@@ -44,7 +45,8 @@ def stream_key(cfg: MachineConfig) -> tuple:
     paper's machine, so its streams are shared with every timing-only variant."""
     key: tuple = ()
     if cfg.rdp.dispatch != "pixels":
-        key += (("dispatch", cfg.rdp.dispatch),)
+        # (beams: their passes, ceil(extent / nodes), depend on the node count)
+        key += (("dispatch", cfg.rdp.dispatch, cfg.vmu_nodes),)
     if cfg.rdp.setup_bits is not None:
         key += (("setup_bits", cfg.rdp.setup_bits),)
     if cfg.memory.organisation == "skewed":
@@ -71,12 +73,17 @@ def _beam_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
     b_ax, c_ax = IN_PLANE_AXES[a]
     nb, nc = int(dims[b_ax]), int(dims[c_ax])
     count = nb * nc
+    # Every beam spans the volume's whole extent along the axis (at most the machine's n):
+    # ceil(extent / nodes) passes through the memory, the LUT and the VCP, fewer than the
+    # machine's ceil(n / nodes) when the volume is smaller than the machine.
+    extent = min(int(dims[a]), cfg.volume.n)
+    p = passes(extent, cfg.vmu_nodes)
+    p = None if p == passes(cfg.volume.n, cfg.vmu_nodes) else p
     if cfg.memory.organisation != "skewed":
-        return full_stream(count)
-    # Every beam spans the whole extent along the axis (closed form of the count).
-    cycles = np.full(count, beam_cycles(min(int(dims[a]), cfg.volume.n), cfg.vmu_nodes),
-                     dtype=np.int64)
-    return full_stream(count, cycles)
+        return full_stream(count, passes=p)
+    # On a skewed memory its voxels are spread over the modules (closed form of the count).
+    cycles = np.full(count, beam_cycles(extent, cfg.vmu_nodes), dtype=np.int64)
+    return full_stream(count, cycles, passes=p)
 
 
 def _skewed_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:

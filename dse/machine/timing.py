@@ -17,7 +17,7 @@ from ..config.machine import MachineConfig
 from .hardware import hardware_cost, memory_bytes
 from .tree import passes, vcp_depth
 
-__all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
+__all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing", "with_passes",
            "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane", "span_segments",
            "pvm_capacity"]
 
@@ -89,6 +89,9 @@ class MachineTiming:
     #: Memory address-to-data time (memory.access_ns; = memory_cycle_ps by default).
     #: A ray leaves the PVM access - cycle after its last read's cycle slot ends.
     memory_access_ps: int | None = None
+    #: What one pass costs the LUT and the VCP, for ``with_passes``: (LUT interval, LUT
+    #: latency, LUT stages, VCP node interval, VCP node latency, VCP node stages), ps.
+    pass_params: tuple = ()
 
     @property
     def pvm_offset_ps(self) -> int:
@@ -154,29 +157,18 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     # The data of a ray's last read arrives access - cycle after its cycle slot ends.
     pvm_ii = cycles * cycle_ps
     pvm_lat = max(0, pvm_ii + access_ps - cycle_ps)
-    lut_lat1 = ns_to_ps(cfg.lut.latency_ns)
-    lut_ii1 = ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages)
-    # The LUT looks up a pass every lut_ii1: the ray's last pass enters (p - 1) lut_ii1
-    # after its first and leaves one look-up later.
-    lut_ii = p * lut_ii1
-    lut_lat = (p - 1) * lut_ii1 + lut_lat1
     levels = vcp_depth(nodes, cfg.vcp.arity)
-    node_ps = ns_to_ps(cfg.vcp.node_latency_ns)
-    node_ii = ns_to_ps(cfg.vcp.node_latency_ns / cfg.vcp.node_pipeline_stages)
-    # The tree composites each pass; with p > 1 one more node (the pass accumulator,
-    # after the root) composites the passes' results front to back.  A tree of zero
-    # levels (one node) with one pass has nothing to composite: it passes rays through.
-    acc = 1 if p > 1 else 0
-    vcp_ii = p * node_ii if (levels + acc) else 0
-    vcp_lat = ((p - 1) * node_ii + (levels + acc) * node_ps) if (levels + acc) else 0
+    pass_params = (ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages),
+                   ns_to_ps(cfg.lut.latency_ns), cfg.lut.pipeline_stages,
+                   ns_to_ps(cfg.vcp.node_latency_ns / cfg.vcp.node_pipeline_stages),
+                   ns_to_ps(cfg.vcp.node_latency_ns), cfg.vcp.node_pipeline_stages)
+    lut, vcp = _pass_units(p, levels, pass_params)
     sp_ps = ns_to_ps(cfg.sp.pixel_ns)
     units = (
         UnitTiming("rdp", test_ps + setup_ps, test_ps + setup_ps),
         UnitTiming("pvm", pvm_ii, pvm_lat, pvm_capacity(pvm_ii, pvm_lat)),
-        UnitTiming("lut", lut_ii, lut_lat, stage_capacity(lut_ii, lut_lat,
-                                                          cfg.lut.pipeline_stages)),
-        UnitTiming("vcp", vcp_ii, vcp_lat, stage_capacity(
-            vcp_ii, vcp_lat, (levels + acc) * cfg.vcp.node_pipeline_stages)),
+        lut,
+        vcp,
         UnitTiming("sp", sp_ps, sp_ps),
     )
     h = cfg.host
@@ -203,7 +195,44 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
                                       or cfg.memory.kind == "page_dram"),
                          memory_bytes=memory_bytes(cfg), cost=tuple(cost.items()),
                          passes=p, rdp_span_ps=span_ps, memory_access_ps=access_ps,
-                         span_segments=span_segments(cfg) if span_ps else 0)
+                         span_segments=span_segments(cfg) if span_ps else 0,
+                         pass_params=pass_params)
+
+
+def _pass_units(p: int, levels: int, pass_params: tuple) -> tuple[UnitTiming, UnitTiming]:
+    """The LUT's and the VCP's UnitTiming for rays of ``p`` passes."""
+    lut_ii1, lut_lat1, lut_stages, node_ii, node_ps, node_stages = pass_params
+    # The LUT looks up a pass every lut_ii1: the ray's last pass enters (p - 1) lut_ii1
+    # after its first and leaves one look-up later.
+    lut_ii = p * lut_ii1
+    lut_lat = (p - 1) * lut_ii1 + lut_lat1
+    # The tree composites each pass; with p > 1 one more node (the pass accumulator,
+    # after the root) composites the passes' results front to back.  A tree of zero
+    # levels (one node) with one pass has nothing to composite: it passes rays through.
+    acc = 1 if p > 1 else 0
+    vcp_ii = p * node_ii if (levels + acc) else 0
+    vcp_lat = ((p - 1) * node_ii + (levels + acc) * node_ps) if (levels + acc) else 0
+    return (UnitTiming("lut", lut_ii, lut_lat, stage_capacity(lut_ii, lut_lat, lut_stages)),
+            UnitTiming("vcp", vcp_ii, vcp_lat, stage_capacity(
+                vcp_ii, vcp_lat, (levels + acc) * node_stages)))
+
+
+def with_passes(timing: MachineTiming, p: int) -> MachineTiming:
+    """``timing`` for rays of ``p`` passes instead of the machine's ``timing.passes``: the
+    PVM's cycles (reads per plane kept), the LUT and the VCP.  Beams of a volume shorter
+    than the machine's n make fewer passes (``RayStream.passes``, dse.machine.streams)."""
+    if p == timing.passes or not timing.pass_params:
+        return timing
+    from dataclasses import replace
+    reads = timing.pvm_cycles_per_ray // timing.passes
+    cycles = p * reads
+    pvm_ii = cycles * timing.memory_cycle_ps
+    pvm_lat = max(0, pvm_ii + timing.pvm_offset_ps)
+    lut, vcp = _pass_units(p, timing.vcp_levels, timing.pass_params)
+    new = {"pvm": UnitTiming("pvm", pvm_ii, pvm_lat, pvm_capacity(pvm_ii, pvm_lat)),
+           "lut": lut, "vcp": vcp}
+    return replace(timing, units=tuple(new.get(u.name, u) for u in timing.units),
+                   pvm_cycles_per_ray=cycles, passes=p)
 
 
 def span_segments(cfg: MachineConfig) -> int:

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
-from ..machine.timing import MachineTiming, UnitTiming, pvm_capacity
+from ..machine.timing import MachineTiming, UnitTiming, pvm_capacity, with_passes
 from ..result import TimingResult, UnitStats, hardware_fields
 
 __all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
@@ -102,7 +102,8 @@ def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
 
 def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming:
     """``timing`` with the span set-ups the stream really has (a stream built by hand
-    has none), and, for page-mode DRAM (``RayStream.pvm_ps``), memory times counted in
+    has none), the passes its rays make (``RayStream.passes``: beams of a volume
+    smaller than the machine), and, for page-mode DRAM (``RayStream.pvm_ps``), memory times counted in
     ps (one "cycle" = 1 ps, so per-ray cycle statistics are times)."""
     if stream is None:
         return timing
@@ -110,6 +111,8 @@ def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming
         else int(stream.span_starts.shape[0])
     if segs != timing.span_segments:
         timing = replace(timing, span_segments=segs)
+    if stream.passes is not None:
+        timing = with_passes(timing, stream.passes)
     return timing
 
 
