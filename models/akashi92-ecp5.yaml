@@ -2,8 +2,8 @@
 # n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
 # docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
 # RTL's clocks per unit (reports/rtl/n32.json, unit_cycles: dse rtl models/akashi92.yaml --scene models/scenes/rtl-sphere.yaml --set volume.n=32 --set screen.width=32 --set screen.height=32 --set rdp.cull_mode=pixels --set rdp.order=scanline --out DIR --synth)
-# x one clock at the routed Fmax of n = 16, 21.02 MHz (n = 32 was not routed; reports/rtl/n16.json, synth.fmax_mhz: python -m dse.bench.rtl --synth-only --n 16).
-# One clock = 47.57 ns. Keys not set here are the paper's (models/akashi92.yaml).
+# x one clock at the routed Fmax of n = 32 with its multipliers in LUTs (synth_ecp5 -nodsp: as built it needs 224 DSP blocks, the device has 156), 20.77 MHz (reports/rtl/n32.json, synth_nodsp.fmax_mhz: python -m dse.bench.rtl --synth-only --nodsp --n 32).
+# One clock = 48.15 ns. Keys not set here are the paper's (models/akashi92.yaml).
 # Written by python -m dse.bench.rtl --ecp5-model (do not edit by hand).
 schema_version: 1
 name: akashi92-ecp5
@@ -17,25 +17,25 @@ screen:
   height: 64             # pixels
 
 memory:
-  cycle_ns: 47.57          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
+  cycle_ns: 48.15          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
 
 rdp:
   cull_mode: pixels        # the twin's RDP tests every pixel (as the committed runs, docs/rtl.md)
   order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
-  pixel_test_ns: 428.13    # 9 clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
-  ray_setup_ns: 47.57      # 1 clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
+  pixel_test_ns: 433.35    # 9 clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
+  ray_setup_ns: 48.15      # 1 clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
   setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
 
 lut:
-  latency_ns: 47.57        # 1 clock: one synchronous table read (unit_cycles.lut)
+  latency_ns: 48.15        # 1 clock: one synchronous table read (unit_cycles.lut)
   pipeline_stages: 1     # one register (unit_cycles.lut: interval = latency)
   delta_d_levels: 4      # Delta-d tables per LUT (the twin's default)
   output_bits: 8         # bits of K and alpha' (the twin's default)
 
 vcp:
-  node_latency_ns: 47.57   # 1 clock per tree level (unit_cycles.vcp: latency = levels)
+  node_latency_ns: 48.15   # 1 clock per tree level (unit_cycles.vcp: latency = levels)
   node_pipeline_stages: 1  # register stages per level
   datapath_bits: 8       # bits of K and alpha in the nodes (the twin's default)
 
 sp:
-  pixel_ns: 47.57          # 1 clock: the pixel is written the clock after it arrives (unit_cycles.sp)
+  pixel_ns: 48.15          # 1 clock: the pixel is written the clock after it arrives (unit_cycles.sp)

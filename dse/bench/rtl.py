@@ -221,8 +221,10 @@ def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
                     note = "does not fit the device: " + ", ".join(over)
                 if key == "synth_nodsp":
                     t = s["total"]
-                    note = (f"multipliers in LUTs: {t['luts']:,} LUT4s, {t['dsps']} DSPs; "
-                            + note)
+                    comb = (s.get("utilisation") or {}).get("TRELLIS_COMB")
+                    fill = f" ({comb[0] / comb[1]:.0%} of the logic cells)" if comb else ""
+                    note = "; ".join(x for x in (f"multipliers in LUTs: {t['luts']:,} LUT4s"
+                                                 f"{fill}, {t['dsps']} DSPs", note) if x)
                 out.append(f"| {r['n']}{label} | {f(s.get('fmax_mhz'), '{:.2f}')} "
                            f"| {f(s.get('fmax_mhz_after_placement'), '{:.2f}')} "
                            f"| {f(s.get('wall_s'), '{:,.0f}')} | {note} |")
