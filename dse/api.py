@@ -102,7 +102,7 @@ def run_tier(fidelity: str, timing, stream: RayStream, *, kernel=None,
     """One tier on a machine timing and a ray stream (no geometry, no files)."""
     from dataclasses import replace
 
-    from .tiers.analytic import for_stream
+    from .machine.raycost import for_stream
     if timing.per_ray_pvm and stream.pvm_cycles is None and stream.pvm_ps is None \
             and fidelity != "analytic":
         raise ValueError("a skewed memory's or page-mode DRAM's rays cost different memory "

@@ -279,10 +279,6 @@ def _keep_synthesis(r: dict, prev: dict) -> None:
             r[key] = old
 
 
-def _runs() -> list:
-    return load_rtl_results(OUT)["runs"]
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
@@ -347,7 +343,7 @@ def main(argv=None) -> int:
                     _write(n, r)
                     print(f"n={n}: re-read {stat}")
     elif a.ecp5_model:
-        runs = {r["n"]: r for r in _runs()}
+        runs = {r["n"]: r for r in load_rtl_results(OUT)["runs"]}
         fmax, where = ecp5_clock(runs)
         if 32 not in runs or fmax is None:
             print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)

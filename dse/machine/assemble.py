@@ -27,12 +27,12 @@ from .frames import FrameSignals
 from .lanes import lane_plan
 from .lut import Lut
 from .pvm import Pvm
-from .raycost import pvm_slots, rdp_extra_by_rdp
+from .raycost import for_stream, pvm_slots, rdp_extra_by_rdp
 from .raystream import RayStream
 from .rdp import RayLog, Rdp, rdp_frames
 from .scu import Scu
 from .sp import Sp
-from .timing import UNIT_ORDER, MachineTiming, with_passes
+from .timing import UNIT_ORDER, MachineTiming
 from .vcp import Vcp
 
 __all__ = ["simulate_event", "run_event", "collect", "EventRun", "default_kernel",
@@ -118,8 +118,7 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
     frame (the sampled tier runs pieces of two frames that way).
     """
     kernel = kernel or default_kernel()
-    if stream is not None and stream.passes is not None:
-        timing = with_passes(timing, stream.passes)   # (as dse.tiers.analytic.for_stream)
+    timing = for_stream(timing, stream)       # (None: the pieces of frame_streams, done)
     env = kernel.Environment()
     streams = tuple(frame_streams) if frame_streams is not None else (stream,) * timing.frames
     if len(streams) != timing.frames:

@@ -13,12 +13,14 @@ arrays, so they charge every ray alike:
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from .raystream import RayStream
-from .timing import MachineTiming
+from .timing import MachineTiming, with_passes
 
-__all__ = ["rdp_extra", "rdp_extra_by_rdp", "pvm_slots"]
+__all__ = ["rdp_extra", "rdp_extra_by_rdp", "pvm_slots", "for_stream"]
 
 
 def rdp_extra(timing: MachineTiming, stream: RayStream) -> tuple[np.ndarray, int]:
@@ -65,3 +67,20 @@ def pvm_slots(timing: MachineTiming, stream: RayStream) -> tuple[np.ndarray, np.
     else:
         cycles = np.full(d, timing.pvm_cycles_per_ray, dtype=np.int64)
     return cycles, np.full(d, timing.memory_cycle_ps, dtype=np.int64)
+
+
+def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming:
+    """``timing`` with the span set-ups the stream really has (a stream built by hand
+    has none) and the passes its rays make (``RayStream.passes``: beams of a volume
+    smaller than the machine); every tier starts from it, so all charge a ray alike.
+    (Page-mode DRAM's per-ray times, ``RayStream.pvm_ps``, are one slot each:
+    ``pvm_slots``.)"""
+    if stream is None:
+        return timing
+    segs = 0 if (stream.span_starts is None or not timing.rdp_span_ps) \
+        else int(stream.span_starts.shape[0])
+    if segs != timing.span_segments:
+        timing = replace(timing, span_segments=segs)
+    if stream.passes is not None:
+        timing = with_passes(timing, stream.passes)
+    return timing

@@ -11,14 +11,14 @@ entering it to the ray leaving it).  For an unpipelined unit they are equal.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..config.machine import MachineConfig
 from .hardware import hardware_cost, memory_bytes
 from .tree import passes, vcp_depth
 
-__all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing", "with_passes",
-           "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane", "span_segments",
+__all__ = ["PS_PER_NS", "ns_to_ps", "UnitTiming", "MachineTiming", "machine_timing",
+           "with_passes", "with_pvm_cycles", "pvm_unit", "vcp_depth", "stage_capacity", "UNIT_ORDER", "reads_per_plane", "span_segments",
            "pvm_capacity"]
 
 PS_PER_NS = 1000
@@ -154,9 +154,6 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     span_ps = ns_to_ps(r.span_setup_ns) if (r.culling and r.cull_mode == "spans") else 0
     setup_ps = ns_to_ps(r.ray_setup_ns)
     access_ps = ns_to_ps(cfg.access_ns)
-    # The data of a ray's last read arrives access - cycle after its cycle slot ends.
-    pvm_ii = cycles * cycle_ps
-    pvm_lat = max(0, pvm_ii + access_ps - cycle_ps)
     levels = vcp_depth(nodes, cfg.vcp.arity)
     pass_params = (ns_to_ps(cfg.lut.latency_ns / cfg.lut.pipeline_stages),
                    ns_to_ps(cfg.lut.latency_ns), cfg.lut.pipeline_stages,
@@ -166,7 +163,7 @@ def machine_timing(cfg: MachineConfig) -> MachineTiming:
     sp_ps = ns_to_ps(cfg.sp.pixel_ns)
     units = (
         UnitTiming("rdp", test_ps + setup_ps, test_ps + setup_ps),
-        UnitTiming("pvm", pvm_ii, pvm_lat, pvm_capacity(pvm_ii, pvm_lat)),
+        pvm_unit(cycles, cycle_ps, access_ps - cycle_ps),   # data out access - cycle late
         lut,
         vcp,
         UnitTiming("sp", sp_ps, sp_ps),
@@ -217,22 +214,35 @@ def _pass_units(p: int, levels: int, pass_params: tuple) -> tuple[UnitTiming, Un
                 vcp_ii, vcp_lat, (levels + acc) * node_stages)))
 
 
+def pvm_unit(cycles: int, cycle_ps: int, offset_ps: int) -> UnitTiming:
+    """The PVM's UnitTiming for rays of ``cycles`` memory cycles: the data of a ray's last
+    read arrives ``offset_ps`` (access - cycle) after its cycle slot ends."""
+    ii = cycles * cycle_ps
+    lat = max(0, ii + offset_ps)
+    return UnitTiming("pvm", ii, lat, pvm_capacity(ii, lat))
+
+
+def _with_units(timing: MachineTiming, *new: UnitTiming, **fields) -> MachineTiming:
+    by_name = {u.name: u for u in new}
+    return replace(timing, units=tuple(by_name.get(u.name, u) for u in timing.units),
+                   **fields)
+
+
+def with_pvm_cycles(timing: MachineTiming, cycles: int) -> MachineTiming:
+    """``timing`` with every ray taking ``cycles`` memory cycles in the PVM."""
+    return _with_units(timing, pvm_unit(cycles, timing.memory_cycle_ps, timing.pvm_offset_ps),
+                       pvm_cycles_per_ray=cycles)
+
+
 def with_passes(timing: MachineTiming, p: int) -> MachineTiming:
     """``timing`` for rays of ``p`` passes instead of the machine's ``timing.passes``: the
     PVM's cycles (reads per plane kept), the LUT and the VCP.  Beams of a volume shorter
     than the machine's n make fewer passes (``RayStream.passes``, dse.machine.streams)."""
     if p == timing.passes or not timing.pass_params:
         return timing
-    from dataclasses import replace
     reads = timing.pvm_cycles_per_ray // timing.passes
-    cycles = p * reads
-    pvm_ii = cycles * timing.memory_cycle_ps
-    pvm_lat = max(0, pvm_ii + timing.pvm_offset_ps)
-    lut, vcp = _pass_units(p, timing.vcp_levels, timing.pass_params)
-    new = {"pvm": UnitTiming("pvm", pvm_ii, pvm_lat, pvm_capacity(pvm_ii, pvm_lat)),
-           "lut": lut, "vcp": vcp}
-    return replace(timing, units=tuple(new.get(u.name, u) for u in timing.units),
-                   pvm_cycles_per_ray=cycles, passes=p)
+    return _with_units(with_pvm_cycles(timing, p * reads),
+                       *_pass_units(p, timing.vcp_levels, timing.pass_params), passes=p)
 
 
 def span_segments(cfg: MachineConfig) -> int:

@@ -26,8 +26,9 @@ from fractions import Fraction
 import numpy as np
 
 from ..machine.assemble import pick_bottleneck
+from ..machine.raycost import for_stream
 from ..machine.raystream import RayStream
-from ..machine.timing import MachineTiming, UnitTiming, pvm_capacity, with_passes
+from ..machine.timing import MachineTiming, with_pvm_cycles
 from ..result import TimingResult, UnitStats, hardware_fields
 
 __all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
@@ -48,22 +49,13 @@ class CycleStats:
 
 def cycle_stats(stream: RayStream | None) -> CycleStats | None:
     """CycleStats of a stream's per-ray PVM cycles, or of its per-ray PVM times in ps
-    (page-mode DRAM; see :func:`for_stream`); None when it carries neither."""
+    (page-mode DRAM); None when it carries neither."""
     if stream is None or stream.dispatched == 0:
         return None
     c = stream.pvm_ps if stream.pvm_ps is not None else stream.pvm_cycles
     if c is None:
         return None
     return CycleStats(int(c.min()), int(c.max()), int(np.sum(c, dtype=np.int64)))
-
-
-def with_pvm_cycles(timing: MachineTiming, cycles: int) -> MachineTiming:
-    """``timing`` with every ray taking ``cycles`` memory cycles in the PVM."""
-    ps = cycles * timing.memory_cycle_ps
-    lat = max(0, ps + timing.pvm_offset_ps)
-    units = tuple(UnitTiming("pvm", ps, lat, pvm_capacity(ps, lat)) if u.name == "pvm" else u
-                  for u in timing.units)
-    return replace(timing, units=units, pvm_cycles_per_ray=cycles)
 
 
 def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
@@ -98,22 +90,6 @@ def analytic_exact(timing: MachineTiming, pixels: int, dispatched: int,
     if reasons:
         return False, "; ".join(reasons)
     return True, "every ray costs the same in every unit"
-
-
-def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming:
-    """``timing`` with the span set-ups the stream really has (a stream built by hand
-    has none), the passes its rays make (``RayStream.passes``: beams of a volume
-    smaller than the machine), and, for page-mode DRAM (``RayStream.pvm_ps``), memory times counted in
-    ps (one "cycle" = 1 ps, so per-ray cycle statistics are times)."""
-    if stream is None:
-        return timing
-    segs = 0 if (stream.span_starts is None or not timing.rdp_span_ps) \
-        else int(stream.span_starts.shape[0])
-    if segs != timing.span_segments:
-        timing = replace(timing, span_segments=segs)
-    if stream.passes is not None:
-        timing = with_passes(timing, stream.passes)
-    return timing
 
 
 def rdp_work_ps(timing: MachineTiming, pixels: int, dispatched: int) -> int:

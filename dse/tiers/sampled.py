@@ -37,11 +37,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..machine.assemble import pick_bottleneck, run_event
-from ..machine.raycost import pvm_slots
+from ..machine.raycost import for_stream, pvm_slots
 from ..machine.raystream import RayStream, piece_of
 from ..machine.timing import MachineTiming
 from ..result import TimingResult, UnitStats, hardware_fields
-from .analytic import _stretched_interval, cycle_stats, for_stream, rdp_work_ps
+from .analytic import _stretched_interval, cycle_stats, rdp_work_ps
 from .proxy import proxy_d
 
 __all__ = ["SampleDesign", "simulate_sampled", "SampledEstimate", "estimate_frame",

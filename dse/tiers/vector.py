@@ -19,9 +19,9 @@ import numpy as np
 
 from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
-from ..machine.timing import UNIT_ORDER, MachineTiming, with_passes
+from ..machine.timing import UNIT_ORDER, MachineTiming
 from ..machine.lanes import lane_plan
-from ..machine.raycost import pvm_slots, rdp_extra_by_rdp
+from ..machine.raycost import for_stream, pvm_slots, rdp_extra_by_rdp
 from ..result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .recurrence import OUT_FIELDS, run_recurrence
 
@@ -56,8 +56,7 @@ def recurrence_args(timing: MachineTiming, stream: RayStream) -> tuple:
 def simulate_vector(timing: MachineTiming, stream: RayStream) -> TimingResult:
     """Frame timing by the exact recurrences (same answer as ``simulate_event``)."""
     t_wall = time.perf_counter()
-    if stream.passes is not None:
-        timing = with_passes(timing, stream.passes)   # (as dse.tiers.analytic.for_stream)
+    timing = for_stream(timing, stream)
     ints, ends, _starts = run_recurrence(*recurrence_args(timing, stream))
     o = dict(zip(OUT_FIELDS, (int(v) for v in ints)))
     ends = [int(e) for e in ends]
