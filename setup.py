@@ -2,7 +2,7 @@
 
 The shipped machine models, scenes and sweeps live at the repository's top level
 (``models/``, ``sweeps/``); in the wheel they become package data under
-``dse/models`` and ``dse/sweeps`` (found by :mod:`dse.resources`), and the register-
+``dse/models`` and ``dse/sweeps`` (found by :mod:`dse.io.shipped`), and the register-
 transfer twin's committed results (``reports/rtl``) ``dse/rtl_results``, so an
 installed ``dse`` needs no checkout.
 """

@@ -16,10 +16,10 @@ from .config.scene import SceneConfig
 from .errors import InputError
 from .machine.assemble import simulate_event
 from .machine.raystream import RayStream
-from .machine.streams import build_stream, stream_key
+from .machine.dispatch import build_stream, stream_key
 from .machine.timing import machine_timing
-from .result import TimingResult
-from .scenes import SceneGeometry, scene_geometry, standard_scene
+from .tiers.result import TimingResult
+from .geometry.view import SceneGeometry, scene_geometry, standard_scene
 
 __all__ = ["FIDELITIES", "TIERS", "ray_stream", "resolve_geometry", "simulate", "run_tier",
            "MAX_SCREEN_PIXELS", "stream_key", "needs_stream"]

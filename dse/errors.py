@@ -10,11 +10,12 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["InputError", "format_value"]
+__all__ = ["InputError"]
 
 
-def format_value(value: Any, limit: int = 80) -> str:
-    """A short, single-line rendering of a user value for messages."""
+def _quoted(value: Any, limit: int = 80) -> str:
+    """``value`` as one short line for a message: its repr, whitespace folded, cut at
+    ``limit`` characters with "..."."""
     text = repr(value)
     text = " ".join(text.split())
     if len(text) > limit:
@@ -34,7 +35,7 @@ class InputError(Exception):
     key:
         Dotted key path inside the file (``"vcp.node_latency_ns"``), or ``""``.
     value:
-        The offending value (any object; rendered with :func:`format_value`).
+        The offending value (any object; rendered with its repr, folded to one short line).
     fix:
         Optional hint on how to fix it.
     """
@@ -58,7 +59,7 @@ class InputError(Exception):
             where.append(self.key)
         head = ": ".join(where)
         if self.value is not InputError._MISSING:
-            head = f"{head} = {format_value(self.value)}" if head else format_value(self.value)
+            head = f"{head} = {_quoted(self.value)}" if head else _quoted(self.value)
         msg = f"{head}: {self.rule}" if head else self.rule
         if self.fix:
             msg += f" ({self.fix})"

@@ -32,7 +32,7 @@ from .config.load import load_machine, load_scene
 from .config.machine import MachineConfig
 from .errors import InputError
 from .machine.timing import machine_timing, vcp_depth
-from .resources import models_dir
+from .io.shipped import models_dir
 from .paper import CYCLES_NS, FINE_CYCLES_NS, PAPER_FRAME_S, PAPER_PIXELS, SIZES_N  # noqa: F401
 from .sweep.identity import canonical_json, sha256_hex
 from .sweep.metrics import flatten_metrics

@@ -11,7 +11,7 @@ import pytest
 from dse.api import simulate
 from dse.config import load_machine
 
-from conftest import MODELS, golden_compare
+from conftest import MODELS
 
 SMALL = {"screen.width": 96, "screen.height": 96}
 CASES = {
@@ -54,10 +54,10 @@ def _run(fidelity: str) -> dict:
     return out
 
 
-def test_event_model_matches_golden_behaviours(update_golden):
-    golden_compare("behaviours.json", _run("event"), update_golden)
+def test_event_model_matches_golden_behaviours(golden_compare):
+    golden_compare("behaviours.json", _run("event"))
 
 
 @pytest.mark.parametrize("fidelity", ["vector"])
-def test_vector_tier_matches_the_same_golden_behaviours(fidelity):
+def test_vector_tier_matches_the_same_golden_behaviours(fidelity, golden_compare):
     golden_compare("behaviours.json", _run(fidelity), update=False)

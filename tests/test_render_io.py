@@ -10,7 +10,7 @@ from dse.config.scene import SceneConfig
 from dse.errors import InputError
 from dse.io.images import compare_images, error_map, read_image, write_exr, write_png
 from dse.io.volume import read_scene_volume, read_volume_file, resolve_volume_path
-from dse.scenes import scene_geometry
+from dse.geometry.view import scene_geometry
 from dse.config import load_machine
 
 

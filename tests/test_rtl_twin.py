@@ -140,7 +140,7 @@ def test_twin_backpressure_from_a_slow_memory_matches_the_model():
 
 
 def _float_lerps(v0, v1, v2, v3, x, w):
-    """The emulator's continuous value (dse/render/kernels.py ``_bilinear``), float64."""
+    """The emulator's continuous value (dse/render/compiled.py ``_bilinear``), float64."""
     p = v0 + x * (v1 - v0)
     q = v2 + x * (v3 - v2)
     return np.floor(p + w * (q - p) + 0.5)

@@ -253,7 +253,7 @@ def test_timing_never_reads_voxels(tmp_path, monkeypatch):
     scene = tmp_path / "s.yaml"
     scene.write_text("camera: {eye: [58, -26, 41], look_at: [15.5, 15.5, 15.5]}\n"
                      "volume: {path: does-not-exist.vti}\n")
-    import dse.scenes
+    import dse.geometry.view
     r = simulate(machine(volume__n=32, screen__width=8, screen__height=8), load_scene(scene),
                  fidelity="analytic", base_dir=tmp_path)
     assert calls and r.rays_dispatched > 0

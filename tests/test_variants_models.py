@@ -6,7 +6,7 @@ import re
 
 import pytest
 
-from conftest import MODELS, SCENES, golden_compare
+from conftest import MODELS, SCENES
 from dse.api import simulate
 from dse.config import load_machine, load_scene
 
@@ -50,6 +50,6 @@ def _case(path):
             "scene": j["scene"], "tier": r.fidelity}
 
 
-def test_golden_values_of_every_model_file(update_golden):
+def test_golden_values_of_every_model_file(golden_compare):
     actual = {p.stem: _case(p) for p in MODEL_FILES}
-    golden_compare("models.json", actual, update_golden)
+    golden_compare("models.json", actual)

@@ -42,7 +42,7 @@ BENCH_TRANSFER = {
 
 def _scene(volume: str, size: int):
     from ..config.scene import SceneConfig
-    from ..scenes import standard_scene
+    from ..geometry.view import standard_scene
     std = standard_scene(size)
     return SceneConfig.model_validate({
         "name": f"bench-{volume}-{size}", "camera": std.camera.model_dump(),

@@ -27,7 +27,7 @@ from pydantic import ValidationError
 from ..config.calibration import SceneRef
 from ..config.machine import MachineConfig
 from ..machine.timing import machine_timing
-from ..result import PS
+from ..tiers.result import PS
 from ..tiers.analytic import analytic_frame_ps
 
 __all__ = ["Point", "Forward", "GEOMETRY_KEYS", "ANALYTIC"]

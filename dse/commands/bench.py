@@ -5,9 +5,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-#: The committed design points, in sweeps/bench/ (dse.resources: a checkout's folder or the
+#: The committed design points, in sweeps/bench/ (dse.io.shipped: a checkout's folder or the
 #: installed wheel's copy, so the command works from any folder).
-from ..resources import sweeps_dir
+from ..io.shipped import sweeps_dir
 from .common import add_json_arg, print_json
 
 SWEEPS = {False: sweeps_dir() / "bench/tiers.yaml", True: sweeps_dir() / "bench/quick.yaml"}

@@ -23,16 +23,16 @@ def load_model_and_scene(args):
     cfg = load_machine(args.model, parse_overrides(args.overrides))
     print_warnings(cfg)
     scene = load_scene(args.scene) if args.scene else None
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     base = shipped_path(args.scene).resolve().parent if args.scene else None
     return cfg, scene, (args.scene or "(standard view)"), base
 
 
 def print_warnings(cfg, source: str = "") -> None:
-    """Valid but strange input (dse.notes): one ``warning:`` line each on stderr."""
+    """Valid but strange input (dse.config.notes): one ``warning:`` line each on stderr."""
     import sys
 
-    from ..notes import machine_warnings
+    from ..config.notes import machine_warnings
     for w in machine_warnings(cfg, source):
         print(f"warning: {w}", file=sys.stderr)
 

@@ -8,7 +8,7 @@ from .common import add_model_args, format_value, load_model_and_scene
 
 
 def register(sub) -> None:
-    from ..inverse import DEFAULT_KNOBS, KNOBS
+    from ..optimize.inverse import DEFAULT_KNOBS, KNOBS
     p = sub.add_parser("need", help="what a machine needs for a target frame rate",
                        description="Solve the inverse question: for each knob on its own "
                                    "(the others held), the loosest value that renders the "
@@ -79,7 +79,7 @@ def _run_search(args) -> int:
 
 
 def run(args) -> int:
-    from ..inverse import DEFAULT_KNOBS, requirements
+    from ..optimize.inverse import DEFAULT_KNOBS, requirements
     if args.vary:
         return _run_search(args)
     cfg, scene, source, base = load_model_and_scene(args)

@@ -19,7 +19,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..validate import validate_file
+    from ..config.validate import validate_file
     problems = 0
     files = []
     for path in args.files:

@@ -428,7 +428,7 @@ def _scene_strings(cfg: CalibrationConfig) -> list[tuple[str, str]]:
 
 def load_calibration(path: str | Path) -> CalibrationFile:
     """Read and validate a calibration file, its machine model and its scenes."""
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     from .load import read_yaml_file
     return calibration_from_data(read_yaml_file(path), str(path), shipped_path(path))
 

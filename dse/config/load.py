@@ -25,8 +25,8 @@ def read_yaml_file(path: str | Path) -> Any:
     """Read and parse one YAML file; a missing, unreadable or oversized file is an InputError.
 
     A missing ``models/...`` or ``sweeps/...`` path is read from the shipped copy
-    (:func:`dse.resources.shipped_path`)."""
-    from ..resources import shipped_path
+    (:func:`dse.io.shipped.shipped_path`)."""
+    from ..io.shipped import shipped_path
     p = shipped_path(path)
     src = str(path)
     if not p.exists():

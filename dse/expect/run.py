@@ -108,7 +108,7 @@ def diff_models(model_a: str, model_b: str, scenes: Sequence[Optional[str]] = (N
     """Rows of ``fields`` per scene: A as expected, B as actual (B - A is the change)."""
     from pathlib import Path as P
 
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     rows = []
     for scene in scenes:
         label = scene or "standard view"

@@ -101,7 +101,7 @@ def _path(value: Any, base: Path, source: str, key: str) -> Optional[Path]:
         return None
     if not isinstance(value, str) or not value:
         raise InputError("must be a file path", source=source, key=key, value=value)
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     p = Path(value)
     if p.is_absolute():
         return p
@@ -168,7 +168,7 @@ def load_expectations(path: str | Path) -> Expectations:
     """Read and validate an expectations file (YAML, or JSON by its ``.json`` suffix: JSON
     is read as JSON, so that ``1e-09`` is a number as JSON says)."""
     from ..config.load import read_yaml_file
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     p = shipped_path(path)
     if p.suffix.lower() != ".json":
         return expectations_from_data(read_yaml_file(p), str(path), p)

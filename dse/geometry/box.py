@@ -21,7 +21,7 @@ def slab_interval(origins: np.ndarray, dirs: np.ndarray, hi: np.ndarray):
     Returns ``(t_near, t_far)`` arrays of the rays' leading shape; empty
     intervals have t_near > t_far (possibly +-inf).
     """
-    from .kernels import slab_kernel
+    from .compiled import slab_kernel
     shape = origins.shape[:-1]
     o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
     d = np.ascontiguousarray(dirs, dtype=np.float64).reshape(-1, 3)

@@ -95,7 +95,7 @@ def screen_rect(camera: Camera, width: int, height: int, dims, margin: int = 2) 
 def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
                   rows: slice | None = None) -> np.ndarray:
     """Boolean (rows, width) mask of the pixels whose rays the RDP dispatches."""
-    from .kernels import mask_kernel, mask_kernel_serial
+    from .compiled import mask_kernel, mask_kernel_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = np.ones(max(q1 - q0, 0) * width, dtype=np.bool_)
     if culling:
@@ -178,7 +178,7 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
 
     ``rows`` restricts it to a band of screen rows (pixel indices stay whole-screen ones).
     """
-    from .kernels import setup_kernel, setup_kernel_serial
+    from .compiled import setup_kernel, setup_kernel_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = dispatch_mask(camera, width, height, dims, culling, slice(q0, q1)).reshape(-1)
     idx = np.flatnonzero(keep)

@@ -80,7 +80,7 @@ def fixed_camera(camera: Camera, width: int, height: int, bits: int,
     s = float(1 << bits)
     w, h = width, height
     r, u, f = camera.r, camera.u, camera.f
-    # sx = (2c + 1 - w) / h, sy = (h - 2q - 1) / h (dse.geometry.kernels.pixel_ray).
+    # sx = (2c + 1 - w) / h, sy = (h - 2q - 1) / h (dse.geometry.compiled.pixel_ray).
     base = (1.0 - w) / h * r + (h - 1.0) / h * u
     per_c, per_q = 2.0 / h * r, -2.0 / h * u
     if camera.parallel:

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..result import TimingResult, UnitStats, hardware_fields, per_instance_busy
+from ..tiers.result import TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .fifo import Fifo, LaneFifos
 from .frames import FrameSignals
 from .lanes import lane_plan

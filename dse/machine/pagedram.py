@@ -28,7 +28,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..geometry.kernels import bank_dims
+from ..geometry.compiled import bank_dims
 from .skew import _plane_range
 
 __all__ = ["page_dram_ray_ps"]

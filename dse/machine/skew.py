@@ -31,7 +31,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..geometry.kernels import bank_dims
+from ..geometry.compiled import bank_dims
 
 __all__ = ["skewed_ray_cycles", "setup_cycles", "module_of", "beam_cycles"]
 

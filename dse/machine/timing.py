@@ -237,7 +237,7 @@ def with_pvm_cycles(timing: MachineTiming, cycles: int) -> MachineTiming:
 def with_passes(timing: MachineTiming, p: int) -> MachineTiming:
     """``timing`` for rays of ``p`` passes instead of the machine's ``timing.passes``: the
     PVM's cycles (reads per plane kept), the LUT and the VCP.  Beams of a volume shorter
-    than the machine's n make fewer passes (``RayStream.passes``, dse.machine.streams)."""
+    than the machine's n make fewer passes (``RayStream.passes``, dse.machine.dispatch)."""
     if p == timing.passes or not timing.pass_params:
         return timing
     reads = timing.pvm_cycles_per_ray // timing.passes

@@ -339,7 +339,7 @@ class _Search:
 
 def _meta(store: Store, spec: SearchSpec) -> None:
     from .. import __version__
-    from ..provenance import git_revision
+    from ..io.provenance import git_revision
     meta = store.meta()
     cols = json.loads(meta.get("value_columns", "[]"))
     for k in spec.sweep.value_keys:

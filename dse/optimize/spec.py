@@ -25,7 +25,7 @@ from ..errors import InputError
 from ..sweep.expr import Expr, ExprError
 from ..sweep.identity import canonical_json, sha256_hex
 from ..sweep.spec import SCENE_NAMES, SweepSpec, sweep_from_data
-from .config import SearchConfig
+from ..config.search import SearchConfig
 from .fields import IMAGE_FIELDS, TEXT_FIELDS, close_to, result_fields
 
 __all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]

@@ -38,7 +38,7 @@ from ..config.scene import SceneConfig
 from ..geometry.camera import Camera, camera_from_config
 from ..geometry.raysetup import camera_args, screen_rect, setup_rays
 from ..machine.timing import vcp_depth
-from ..scenes import check_volume_fits
+from ..geometry.view import check_volume_fits
 from .fixedpoint import quantize, word_scale
 from .image import RenderImage
 from .masks import apply_masks
@@ -246,7 +246,7 @@ class MachineEmulator:
 
     def _prepare(self, cam: Camera, rows: slice, tree: bool):
         """The RDP set-up of one band of screen rows, as the kernel's arguments."""
-        from .kernels import machine_rays
+        from .compiled import machine_rays
 
         cfg, t = self.cfg, self.tables
         w, h = cfg.screen.width, cfg.screen.height
@@ -308,7 +308,7 @@ class MachineEmulator:
     def _fast_band(self, cam: Camera, rows: slice, out, rect=None) -> int:
         """RDP set-up and datapath of one band of rows by the fused float64 kernel, written
         into the whole-screen outputs ``out``; returns the rays dispatched (releases the GIL)."""
-        from .kernels import machine_band_fast
+        from .compiled import machine_band_fast
 
         w, h = self.cfg.screen.width, self.cfg.screen.height
         if rect is None:

@@ -64,7 +64,7 @@ def skip_grid(data: np.ndarray, interpolation: str, null_v: np.ndarray,
     """Planes a ray may leap from a transparent sample, per block of ``data`` ([x, y, z]).
     ``bounds``: ``sample_bounds(data, interpolation)`` when already computed."""
     from scipy.ndimage import distance_transform_cdt
-    from .kernels import SKIP_BLOCK
+    from .compiled import SKIP_BLOCK
 
     bounds = sample_bounds(data, interpolation) if bounds is None else bounds
     if bounds is None:

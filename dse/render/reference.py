@@ -30,7 +30,7 @@ __all__ = ["render_reference"]
 def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int,
                      camera: Camera | None = None, step: float | None = None) -> RenderImage:
     """The reference image of ``scene`` on a ``width`` x ``height`` screen."""
-    from .kernels import reference_kernel
+    from .compiled import reference_kernel
     from .budget import check_image_memory
     from .sp import apply_screen_filters
 

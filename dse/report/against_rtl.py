@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ..resources import rtl_results_dir
+from ..io.shipped import rtl_results_dir
 from .doc import Document
 
 __all__ = ["against_rtl", "load_rtl_results", "RTL_DIR"]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..config.machine import MachineConfig
-from ..result import TimingResult
+from ..tiers.result import TimingResult
 
 __all__ = ["timing_summary", "fmt_time"]
 

@@ -17,7 +17,7 @@ from pathlib import Path
 __all__ = ["require_amaranth", "INSTALL_HINT", "SCENES_DIR"]
 
 def _scenes_dir() -> Path:
-    from ..resources import models_dir
+    from ..io.shipped import models_dir
     return models_dir() / "scenes"
 
 

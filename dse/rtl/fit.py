@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..resources import rtl_results_dir
+from ..io.shipped import rtl_results_dir
 
 __all__ = ["LAWS", "fit_resources", "fpga_cost", "holdout", "load_fit", "FIT_PATH", "RESOURCES",
            "fpga_fields"]

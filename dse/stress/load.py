@@ -18,7 +18,7 @@ from pathlib import Path
 
 __all__ = ["SWEEP_100K", "load_sweep_check"]
 
-from ..resources import models_dir
+from ..io.shipped import models_dir
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -21,7 +21,7 @@ from ..errors import InputError
 
 __all__ = ["CATEGORIES", "run_category"]
 
-from ..resources import models_dir
+from ..io.shipped import models_dir
 
 ROOT = Path(__file__).resolve().parents[2]
 MODEL = models_dir() / "akashi92.yaml"

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from ..config.machine import MachineConfig
 from ..machine.raystream import RayStream
-from ..scenes import SceneGeometry
+from ..geometry.view import SceneGeometry
 
 __all__ = ["geometry_key", "counts", "stream", "geometry", "clear", "stats"]
 

@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Optional
 
 from .. import __version__
-from ..provenance import git_revision
+from ..io.provenance import git_revision
 from ..errors import InputError
 from .executors import Executor, WorkerLost, make_executor
 from .point import ChunkContext, Outcome, evaluate_chunk

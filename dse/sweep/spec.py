@@ -118,7 +118,7 @@ def _flatten(data: Any, prefix: str = "") -> dict:
 
 def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneEntry:
     from ..config import scene as scene_module
-    from ..scenes import STANDARD_VIEW, scene_geometry
+    from ..geometry.view import STANDARD_VIEW, scene_geometry
     if label == STANDARD:
         payload = {"builtin": STANDARD, "view": STANDARD_VIEW}
         text = canonical_json(payload)
@@ -281,7 +281,7 @@ def _identity(cfg: SweepConfig, base_data: dict, scenes: tuple[SceneEntry, ...])
 
 def load_sweep(path: str | Path) -> SweepSpec:
     """Read and validate a sweep file (its points are checked by :func:`plan_points`)."""
-    from ..resources import shipped_path
+    from ..io.shipped import shipped_path
     p = shipped_path(path)
     return sweep_from_data(read_yaml_file(p), str(path), p)
 
@@ -369,7 +369,7 @@ def resolve_point(spec: SweepSpec, index: int, values: dict,
 def _check_scene(spec: SweepSpec, cfg: MachineConfig, scene: SceneEntry) -> None:
     """The scene fits the machine, and a ray stream of the screen can be built if needed."""
     if scene.dims is not None and max(scene.dims) > cfg.volume.n:
-        from ..scenes import scene_geometry
+        from ..geometry.view import scene_geometry
         scene_geometry(scene.config, cfg, scene.source,
                        Path(scene.base_dir) if scene.base_dir else None)   # raises the message
     if spec.fidelity not in _COUNT_ONLY_TIERS:

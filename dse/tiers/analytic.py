@@ -29,7 +29,7 @@ from ..machine.assemble import pick_bottleneck
 from ..machine.raycost import for_stream
 from ..machine.raystream import RayStream
 from ..machine.timing import MachineTiming, with_pvm_cycles
-from ..result import TimingResult, UnitStats, hardware_fields
+from .result import TimingResult, UnitStats, hardware_fields
 
 __all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
            "cycle_stats", "with_pvm_cycles", "rdp_work_ps", "for_stream"]

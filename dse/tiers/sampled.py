@@ -40,7 +40,7 @@ from ..machine.assemble import pick_bottleneck, run_event
 from ..machine.raycost import for_stream, pvm_slots
 from ..machine.raystream import RayStream, piece_of
 from ..machine.timing import MachineTiming
-from ..result import TimingResult, UnitStats, hardware_fields
+from .result import TimingResult, UnitStats, hardware_fields
 from .analytic import _stretched_interval, cycle_stats, rdp_work_ps
 from .proxy import proxy_d
 

@@ -22,7 +22,7 @@ from ..machine.raystream import RayStream
 from ..machine.timing import UNIT_ORDER, MachineTiming
 from ..machine.lanes import lane_plan
 from ..machine.raycost import for_stream, pvm_slots, rdp_extra_by_rdp
-from ..result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
+from .result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .recurrence import OUT_FIELDS, run_recurrence
 
 __all__ = ["simulate_vector", "recurrence_args"]

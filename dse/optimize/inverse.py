@@ -25,10 +25,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from .config.load import machine_from_dict
-from .config.machine import MachineConfig
-from .config.scene import SceneConfig
-from .errors import InputError
+from ..config.load import machine_from_dict
+from ..config.machine import MachineConfig
+from ..config.scene import SceneConfig
+from ..errors import InputError
 
 __all__ = ["Requirement", "NeedReport", "requirements", "DEFAULT_KNOBS", "KNOBS", "MAX_COUNT"]
 
@@ -98,8 +98,8 @@ class _Timer:
         self.stream = stream
 
     def result(self, items):
-        from .api import run_tier
-        from .machine.timing import machine_timing
+        from ..api import run_tier
+        from ..machine.timing import machine_timing
         cfg = _with(self.cfg, items)
         return run_tier("auto", machine_timing(cfg), self.stream), cfg
 
@@ -228,8 +228,8 @@ def requirements(cfg: MachineConfig, scene: SceneConfig | None = None, *, fps: f
                  knobs: tuple[str, ...] = DEFAULT_KNOBS, source: str = "(scene)",
                  base_dir: Path | None = None) -> NeedReport:
     """What ``cfg`` needs to render ``scene`` (standard view when None) at ``fps``."""
-    from .api import ray_stream, resolve_geometry, run_tier
-    from .machine.timing import machine_timing
+    from ..api import ray_stream, resolve_geometry, run_tier
+    from ..machine.timing import machine_timing
     if not fps > 0 or fps != fps or fps == float("inf"):
         raise InputError("must be a number > 0 (frames per second)", source="--fps",
                          value=fps)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 __all__ = ["models_dir", "sweeps_dir", "rtl_results_dir", "shipped_path", "SHIPPED"]
 
-_PKG = Path(__file__).resolve().parent
+_PKG = Path(__file__).resolve().parents[1]     # the dse package
 
 
 def _find(name: str) -> Path:

@@ -14,8 +14,8 @@ from typing import Any, Literal, Optional, Union
 
 from pydantic import Field, model_validator
 
-from ..config.base import Node, Rule
-from ..config.keys import leaf_kind, machine_leaf, unknown_key_rule
+from .base import Node, Rule
+from .keys import leaf_kind, machine_leaf, unknown_key_rule
 
 __all__ = ["SearchConfig", "Parameter", "SEARCH_SCHEMA_VERSION", "ALGORITHMS", "MAX_BUDGET",
            "DEFAULT_BATCH"]

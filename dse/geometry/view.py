@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .config.machine import MachineConfig
-from .config.scene import SceneConfig
-from .errors import InputError
-from .geometry.camera import Camera, camera_from_config
+from ..config.machine import MachineConfig
+from ..config.scene import SceneConfig
+from ..errors import InputError
+from .camera import Camera, camera_from_config
 
 __all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "check_volume_fits",
            "STANDARD_VIEW"]
@@ -56,8 +56,8 @@ def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
                              source=source, key="volume.size")
         dims = (size,) * 3 if isinstance(size, int) else tuple(size)
     else:
-        from .io.volume import resolve_volume_path
-        from .io.volume_header import volume_dims_from_header
+        from ..io.volume import resolve_volume_path
+        from ..io.volume_header import volume_dims_from_header
         path = resolve_volume_path(vol.path, base_dir)   # also pyvista-examples:NAME
         dims = volume_dims_from_header(path, source)
     return dims

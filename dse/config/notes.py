@@ -5,7 +5,7 @@ The commands print each on stderr as ``warning: ...``; the run goes on.
 
 from __future__ import annotations
 
-from .config.machine import MachineConfig
+from .machine import MachineConfig
 
 __all__ = ["machine_warnings"]
 
@@ -13,7 +13,7 @@ __all__ = ["machine_warnings"]
 def machine_warnings(cfg: MachineConfig, source: str = "") -> list[str]:
     """What is strange about a valid machine: a one-voxel volume, an n that is not a power
     of two (and the padded VCP tree it brings)."""
-    from .machine.timing import vcp_depth
+    from ..machine.timing import vcp_depth
     where = f"{source}: " if source else ""
     n = cfg.volume.n
     out = []

@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..geometry.kernels import bank_dims, in_plane_axes, pixel_ray, ray_dispatched, ray_params
+from ..geometry.compiled import bank_dims, in_plane_axes, pixel_ray, ray_dispatched, ray_params
 from .transfer import SQRT3
 
 __all__ = ["machine_rays", "machine_band_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
