@@ -27,7 +27,10 @@ from pathlib import Path
 from typing import Callable, Optional
 
 from . import __version__
-from .api import ray_stream, resolve_geometry, run_tier, simulate
+from .api import simulate
+from .geometry.view import resolve_geometry
+from .machine.dispatch import ray_stream
+from .tiers.dispatch import run_tier
 from .config.load import load_machine, load_scene
 from .config.machine import MachineConfig
 from .errors import InputError

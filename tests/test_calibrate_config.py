@@ -136,9 +136,9 @@ def test_bad_calibration_exits_2_with_one_clear_line(tmp_path, capsys, changes, 
     assert not (tmp_path / "out").exists()   # nothing written for bad input
 
 
-def test_fidelity_accepts_whatever_the_api_offers(tmp_path, capsys, monkeypatch):
-    import dse.api
-    monkeypatch.setattr(dse.api, "FIDELITIES", dse.api.FIDELITIES + ("future-tier",))
+def test_fidelity_accepts_whatever_the_tiers_define(tmp_path, capsys, monkeypatch):
+    import dse.tiers.dispatch as dispatch
+    monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))
     code, err = _err_of(tmp_path, capsys, _edit(fidelity="future-tier"))
     assert code == 0, err
 

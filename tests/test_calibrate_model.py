@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from scipy import integrate, stats
 
-from dse.api import FIDELITIES, simulate
+from dse.api import simulate
+from dse.tiers import FIDELITIES
 from dse.calibrate.diagnostics import autocorr_times, check_convergence
 from dse.calibrate.forward import Forward
 from dse.calibrate.priors import Prior

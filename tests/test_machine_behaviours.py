@@ -12,7 +12,8 @@ import pytest
 
 from dse.config import load_machine
 from dse.errors import InputError
-from dse.machine import machine_timing, simulate_event, stream_from_mask
+from dse.machine import machine_timing, stream_from_mask
+from dse.tiers.event import simulate_event
 from dse.tiers.analytic import simulate_analytic
 from dse.tiers.vector import simulate_vector
 

@@ -16,7 +16,8 @@ import pytest
 from dse.api import ray_stream, resolve_geometry
 from dse.config import load_machine
 from dse.machine import machine_timing
-from dse.machine.assemble import collect, run_event
+from dse.machine.assemble import run_event
+from dse.tiers.event import collect
 from dse.machine.pvm import Pvm
 
 MODELS = Path(__file__).resolve().parents[1] / "models"

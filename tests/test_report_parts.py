@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dse.api import ray_stream, resolve_geometry
-from dse.machine.assemble import simulate_event
+from dse.tiers.event import simulate_event
 from dse.machine.timing import machine_timing
 from dse.report.cost import machine_cost, point_cost, vcp_nodes
 from dse.report.doc import Document

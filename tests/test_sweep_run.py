@@ -10,7 +10,8 @@ import sqlite3
 
 import pytest
 
-from dse.api import FIDELITIES, simulate
+from dse.api import simulate
+from dse.tiers import FIDELITIES
 from dse.cli import main
 from dse.config.machine import MachineConfig
 from dse.sweep import cache

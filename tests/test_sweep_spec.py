@@ -267,11 +267,11 @@ def test_image_outputs_are_refused_without_a_renderer(tmp_path, monkeypatch):
         load_sweep(write_sweep(tmp_path, "axes: {}\noutputs: [image_error]\n"))
 
 
-def test_fidelity_names_come_from_the_api_at_run_time(tmp_path, monkeypatch):
-    import dse.api
-    monkeypatch.setattr(dse.api, "FIDELITIES", dse.api.FIDELITIES + ("vector",))
-    spec = load_sweep(write_sweep(tmp_path, "axes: {}\nfidelity: vector\n"))
-    assert spec.fidelity == "vector"
+def test_fidelity_names_come_from_the_tiers_one_definition(tmp_path, monkeypatch):
+    import dse.tiers.dispatch as dispatch
+    monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))
+    spec = load_sweep(write_sweep(tmp_path, "axes: {}\nfidelity: future-tier\n"))
+    assert spec.fidelity == "future-tier"
 
 
 def test_identity_ignores_name_and_executor_but_not_axes(tmp_path):

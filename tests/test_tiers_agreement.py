@@ -17,8 +17,10 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from dse.api import run_tier
 from dse.config import load_machine
-from dse.machine import machine_timing, simulate_event, stream_from_positions
-from dse.tiers.analytic import analytic_exact, for_stream, simulate_analytic
+from dse.machine import machine_timing, stream_from_positions
+from dse.tiers.event import simulate_event
+from dse.machine.raycost import for_stream
+from dse.tiers.analytic import analytic_exact, simulate_analytic
 from dse.tiers.vector import simulate_vector
 
 machines = st.fixed_dictionaries({

@@ -6,7 +6,8 @@ import json
 
 import pytest
 
-from dse.api import FIDELITIES, simulate
+from dse.api import simulate
+from dse.tiers import FIDELITIES
 from dse.cli import main
 from dse.config import load_machine
 from dse.errors import InputError

@@ -12,7 +12,8 @@ import pytest
 
 from dse.api import ray_stream, resolve_geometry, simulate
 from dse.config import load_machine
-from dse.machine import machine_timing, simulate_event, stream_from_mask
+from dse.machine import machine_timing, stream_from_mask
+from dse.tiers.event import simulate_event
 from dse.tiers.sampled import simulate_sampled
 from dse.tiers.vector import simulate_vector
 

@@ -9,7 +9,8 @@ from hypothesis import given, settings, strategies as st
 from dse.api import ray_stream, resolve_geometry, simulate
 from dse.config import load_machine, load_scene
 from dse.geometry import Camera, count_dispatched
-from dse.machine import full_stream, machine_timing, simulate_event, stream_from_mask, vcp_depth
+from dse.machine import full_stream, machine_timing, stream_from_mask, vcp_depth
+from dse.tiers.event import simulate_event
 from dse.tiers.analytic import simulate_analytic
 
 from conftest import MODELS, SCENES, machine

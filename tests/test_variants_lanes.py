@@ -11,7 +11,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from conftest import machine
 from dse.api import simulate
 from dse.errors import InputError
-from dse.machine import machine_timing, simulate_event, stream_from_mask
+from dse.machine import machine_timing, stream_from_mask
+from dse.tiers.event import simulate_event
 from dse.machine.lanes import lane_plan
 from dse.tiers.analytic import simulate_analytic
 from dse.tiers.vector import simulate_vector
@@ -158,6 +159,7 @@ def test_a_fifos_copies_read_as_one_in_scan_order():
 
     from dse.machine.fifo import LaneFifos
     from dse.machine import run_event
+    from dse.machine.raycost import for_stream
     copies = [SimpleNamespace(depth=4, max_len=m, mean_occupancy=lambda h, m=m: m / 10,
                               store=SimpleNamespace(put_ps=list(v), items=()))
               for m, v in ((2, [10, 30]), (3, [20]))]
@@ -168,7 +170,8 @@ def test_a_fifos_copies_read_as_one_in_scan_order():
         view.store.items
     # An event run with several pipelines shows one FIFO per unit boundary.
     cfg = machine(volume__n=16, screen__width=5, screen__height=5, pvm__count=3)
-    run = run_event(machine_timing(cfg), stream_from_mask(np.ones(25, bool)))
+    stream = stream_from_mask(np.ones(25, bool))
+    run = run_event(for_stream(machine_timing(cfg), stream), stream)
     assert [f.name for f in run.fifos] == ["rdp->pvm", "pvm->lut", "lut->vcp", "vcp->sp"]
     assert all(len(v) == 3 for v in run.all_fifos.values())
 

@@ -9,7 +9,8 @@ import pytest
 from conftest import SCENES, machine
 from dse.api import ray_stream, resolve_geometry, simulate
 from dse.config import load_scene
-from dse.machine import machine_timing, simulate_event
+from dse.machine import machine_timing
+from dse.tiers.event import simulate_event
 from dse.machine.timing import vcp_depth
 
 NS = 1000
@@ -160,7 +161,7 @@ def test_beams_of_a_volume_of_the_machines_size_keep_its_passes():
 def test_a_sweeps_stream_cache_keeps_beam_streams_of_different_node_counts_apart():
     """Beams' passes depend on the node count, so the sweep's stream cache (keyed by
     stream_key) must not hand a 4-node machine's stream to an 8-node one."""
-    from dse.api import stream_key
+    from dse.machine.dispatch import stream_key
     a = machine(volume__n=64, vmu__nodes=4, rdp__dispatch="beams")
     b = machine(volume__n=64, vmu__nodes=8, rdp__dispatch="beams")
     assert stream_key(a) != stream_key(b)

@@ -46,7 +46,10 @@ def _case(path):
     j = r.to_json()
     return {"frame_time_s": j["frame_time_s"], "bottleneck": j["bottleneck"],
             "frame_bottleneck": j["frame_bottleneck"], "memory_bytes": j["memory_bytes"],
-            "rays_dispatched": j["rays_dispatched"], "cost": j["cost"],
+            "rays_dispatched": j["rays_dispatched"],
+            # the part counts; the twin's fitted FPGA resources (fpga_*) are pinned by the
+            # RTL tests against the fit's laws
+            "cost": {k: v for k, v in j["cost"].items() if not k.startswith("fpga_")},
             "scene": j["scene"], "tier": r.fidelity}
 
 

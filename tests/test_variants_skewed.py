@@ -13,7 +13,8 @@ from dse.api import ray_stream, resolve_geometry, run_tier, simulate
 from dse.config import load_scene
 from dse.errors import InputError
 from dse.geometry import setup_rays
-from dse.machine import machine_timing, simulate_event
+from dse.machine import machine_timing
+from dse.tiers.event import simulate_event
 from dse.machine.skew import beam_cycles, module_of, setup_cycles, skewed_ray_cycles
 from dse.tiers.analytic import simulate_analytic
 from dse.tiers.vector import simulate_vector

@@ -201,14 +201,17 @@ def bench_examples(repeats: int, sdist_dir: str | None = None) -> list:
 
 
 def _machine_inputs(width: int):
-    from dse.api import ray_stream, resolve_geometry
+    from dse.geometry.view import resolve_geometry
+    from dse.machine.dispatch import ray_stream
     from dse.config import load_machine
     from dse.machine import machine_timing
+    from dse.machine.raycost import for_stream
     from pathlib import Path
 
     model = Path(__file__).resolve().parents[2] / "models" / "akashi92.yaml"
     cfg = load_machine(model, [("screen.width", width), ("screen.height", width)])
-    return machine_timing(cfg), ray_stream(cfg, resolve_geometry(cfg, None))
+    stream = ray_stream(cfg, resolve_geometry(cfg, None))
+    return for_stream(machine_timing(cfg), stream), stream
 
 
 def bench_machine(repeats: int, width: int = 128) -> dict:
@@ -218,7 +221,7 @@ def bench_machine(repeats: int, width: int = 128) -> dict:
     import simpy
 
     from dse import sim
-    from dse.machine import simulate_event
+    from dse.tiers.event import simulate_event
 
     timing, stream = _machine_inputs(width)
 
@@ -240,7 +243,7 @@ def bench_frame(repeats: int, width: int = 512) -> dict:
     import sys
     from pathlib import Path
 
-    from dse.machine import simulate_event
+    from dse.tiers.event import simulate_event
 
     timing, stream = _machine_inputs(width)
     inproc, inproc_cpu = [], []

@@ -135,7 +135,7 @@ def _exhaustive(spec, db: Path, scene_index: int):
 
 def _check_exact(spec, w, samples: int = 4) -> list[str]:
     """``auto`` picks analytic with a zero error bound on sample points of the space."""
-    from ..api import run_tier
+    from ..tiers.dispatch import run_tier
     from ..config.machine import MachineConfig
     from ..machine.timing import machine_timing
     from ..sweep import cache

@@ -93,8 +93,11 @@ def _rel(a: float, ref: float) -> float:
 def bench_point(point: BenchPoint, *, sampled_seeds: int = 3, analytic_min_s: float = 0.1,
                 vector_repeats: int = 3) -> dict:
     """Every tier on one design point: wall times and errors against the event tier."""
-    from ..api import ray_stream, resolve_geometry, run_tier
-    from ..machine.assemble import simulate_event
+    from ..geometry.view import resolve_geometry
+    from ..machine.dispatch import ray_stream
+    from ..tiers.dispatch import run_tier
+    from ..tiers.event import simulate_event
+    from ..machine.raycost import for_stream
     from ..machine.timing import machine_timing
     from ..tiers.analytic import analytic_exact, simulate_analytic
     from ..tiers.sampled import simulate_sampled
@@ -105,7 +108,7 @@ def bench_point(point: BenchPoint, *, sampled_seeds: int = 3, analytic_min_s: fl
     geom = resolve_geometry(cfg, point.scene, point.scene_source, point.base_dir)
     stream = ray_stream(cfg, geom)
     stream_s = time.perf_counter() - t0
-    timing = machine_timing(cfg)
+    timing = for_stream(machine_timing(cfg), stream)
     row: dict[str, Any] = {"index": point.index, "label": point.label,
                            "screen": [cfg.screen.width, cfg.screen.height],
                            "frames": cfg.run.frames, "rays": stream.dispatched,
@@ -198,13 +201,15 @@ def kernel_figures(quick: bool) -> dict:
     except ImportError as exc:
         out["machine"] = {"skipped": str(exc)}
         return out
-    from ..api import ray_stream, resolve_geometry
-    from ..machine.assemble import simulate_event
+    from ..geometry.view import resolve_geometry
+    from ..machine.dispatch import ray_stream
+    from ..tiers.event import simulate_event
+    from ..machine.raycost import for_stream
     from ..machine.timing import machine_timing
     side = 256 if quick else 512
     cfg = MachineConfig.model_validate({"screen": {"width": side, "height": side}})
     stream = ray_stream(cfg, resolve_geometry(cfg, None))
-    timing = machine_timing(cfg)
+    timing = for_stream(machine_timing(cfg), stream)
     t0 = time.perf_counter()
     ours = simulate_event(timing, stream)
     ours_s = time.perf_counter() - t0

@@ -114,7 +114,8 @@ class Forward:
                cfg.volume.n)
         stream = self._streams.get(key)
         if stream is None:
-            from ..api import ray_stream, resolve_geometry
+            from ..geometry.view import resolve_geometry
+            from ..machine.dispatch import ray_stream
             ref = point.scene
             geom = resolve_geometry(cfg, ref.scene, ref.source, ref.base_dir)
             stream = self._streams[key] = ray_stream(cfg, geom)

@@ -49,7 +49,7 @@ class _Counts:
     def get(self, cfg, ref, written: str) -> tuple[int, int]:
         key = (written, cfg.screen.width, cfg.screen.height, cfg.rdp.culling, cfg.volume.n)
         if key not in self._cache:
-            from ..api import resolve_geometry
+            from ..geometry.view import resolve_geometry
             from ..geometry import count_dispatched
             geom = resolve_geometry(cfg, ref.scene, ref.source, ref.base_dir)
             w, h = cfg.screen.width, cfg.screen.height

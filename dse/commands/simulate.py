@@ -9,7 +9,7 @@ from .common import add_model_args, load_model_and_scene
 
 
 def register(sub) -> None:
-    from ..api import FIDELITIES, TIERS
+    from ..tiers.dispatch import FIDELITIES, TIERS
     p = sub.add_parser("simulate", help="frame time of a machine on a scene",
                        description="Frame timing of one machine model on one scene. Times in "
                                    "the JSON are in seconds; the event model runs in integer "
@@ -62,13 +62,7 @@ def run(args) -> int:
     if note:
         print(note, file=sys.stderr)
     if args.json:
-        j = result.to_json()
-        from ..rtl.fit import fpga_fields
-        fpga = fpga_fields(cfg)               # the twin's fitted FPGA resources (docs/rtl.md)
-        if fpga is not None and "cost" in j:
-            j["cost"].update(fpga[0])
-            j["cost_fpga_fit"] = fpga[1]
-        print(json.dumps(j, sort_keys=True))
+        print(json.dumps(result.to_json(), sort_keys=True))
     else:
         from ..report.text import fmt_time, timing_summary
         print(timing_summary(cfg, result))

@@ -289,7 +289,7 @@ class PredictCfg(Node):
 # --- the file -------------------------------------------------------------------------------
 
 def _check_fidelity(value: str) -> None:
-    from ..api import FIDELITIES   # read at run time: other tiers register themselves there
+    from ..tiers.dispatch import FIDELITIES
     if value not in FIDELITIES:
         raise ValueError(f"must be one of {', '.join(FIDELITIES)}")
 

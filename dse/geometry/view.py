@@ -12,8 +12,8 @@ from ..config.scene import SceneConfig
 from ..errors import InputError
 from .camera import Camera, camera_from_config
 
-__all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "check_volume_fits",
-           "STANDARD_VIEW"]
+__all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "resolve_geometry",
+           "check_volume_fits", "scene_dims", "STANDARD_VIEW"]
 
 #: The standard view (used when no scene is given): the whole n^3 volume seen
 #: obliquely from eye = centre + 3.2 n * normalize(1, -0.75, 0.5), z up,
@@ -86,3 +86,13 @@ def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(s
     dims = _dims_of(scene, source, base_dir)
     check_volume_fits(dims, machine.volume.n, source)
     return SceneGeometry(name=scene.name, camera=camera_from_config(scene.camera), dims=dims)
+
+
+def resolve_geometry(cfg: MachineConfig, scene: SceneConfig | None, source: str = "(scene)",
+                     base_dir: Path | None = None) -> SceneGeometry:
+    """The geometry of ``scene`` for machine ``cfg``, or of the standard view of an n^3
+    volume when ``scene`` is None.  ``base_dir``: where a relative volume path is read
+    from (the scene file's folder); only a volume file's header is read."""
+    if scene is None:
+        scene, source = standard_scene(cfg.volume.n), "(standard view)"
+    return scene_geometry(scene, cfg, source, base_dir)

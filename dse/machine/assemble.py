@@ -1,4 +1,4 @@
-"""The assembled machine on the event kernel: build, connect, run, collect.
+"""The assembled machine on the event kernel: build, connect and run its units.
 
     SCU -> RDP -> [fifo] -> PVM -> [fifo] -> LUT -> [fifo] -> VCP -> [fifo] -> SP
 
@@ -10,24 +10,22 @@ Frame f ends when the SP has stored (and filtered) its last pixel and the
 RDP has tested its last pixel; the first frame starts at t = 0, so its end
 includes the SCU's volume load.  The reported frame time is the first
 frame's end for one frame, and the steady-state period (end of the last frame
-minus end of the one before) for more.  This module is the event tier (the
-reference for every other tier).
+minus end of the one before) for more.  :mod:`dse.tiers.event` turns a finished run
+into the event tier's result, the reference for every other tier.
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..tiers.result import TimingResult, UnitStats, hardware_fields, per_instance_busy
 from .fifo import Fifo, LaneFifos
 from .frames import FrameSignals
 from .lanes import lane_plan
 from .lut import Lut
 from .pvm import Pvm
-from .raycost import for_stream, pvm_slots, rdp_extra_by_rdp
+from .raycost import pvm_slots, rdp_extra_by_rdp, require_stream_timing
 from .raystream import RayStream
 from .rdp import RayLog, Rdp, rdp_frames
 from .scu import Scu
@@ -35,25 +33,13 @@ from .sp import Sp
 from .timing import UNIT_ORDER, MachineTiming
 from .vcp import Vcp
 
-__all__ = ["simulate_event", "run_event", "collect", "EventRun", "default_kernel",
-           "pick_bottleneck", "frame_ends"]
+__all__ = ["run_event", "EventRun", "default_kernel", "frame_ends"]
 
 
 def default_kernel():
     """The project's own event kernel (``dse.sim``)."""
     from .. import sim
     return sim
-
-
-def pick_bottleneck(busy: dict[str, float]) -> str:
-    """The unit busiest over the frame (per instance, with several pipelines or RDPs);
-    ties go to the upstream unit (UNIT_ORDER)."""
-    best, best_busy = "none", 0
-    for name in UNIT_ORDER:
-        b = busy.get(name, 0)
-        if b > best_busy:
-            best, best_busy = name, b
-    return best
 
 
 def frame_ends(stored: list[int], scan_end: list[int], filter_ps: int) -> list[int]:
@@ -115,10 +101,13 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
     """Build, connect and run the machine for ``timing.frames`` frames.
 
     Every frame scans ``stream``, unless ``frame_streams`` gives one stream per
-    frame (the sampled tier runs pieces of two frames that way).
+    frame (the sampled tier runs pieces of two frames that way; ``stream`` is then
+    None).  ``timing`` must be the stream's (:func:`dse.machine.raycost.for_stream`);
+    ``kernel`` is the event kernel (default :mod:`dse.sim`).  Returns the finished run,
+    whose units hold their counters (:func:`dse.tiers.event.collect` reads them).
     """
+    require_stream_timing(timing, stream)
     kernel = kernel or default_kernel()
-    timing = for_stream(timing, stream)       # (None: the pieces of frame_streams, done)
     env = kernel.Environment()
     streams = tuple(frame_streams) if frame_streams is not None else (stream,) * timing.frames
     if len(streams) != timing.frames:
@@ -180,57 +169,3 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
                     fifos=seen, scu=scu, signals=signals,
                     events=getattr(env, "events_processed", None), all_units=all_units,
                     all_fifos=fifos, log=log)
-
-
-def simulate_event(timing: MachineTiming, stream: RayStream, kernel=None) -> TimingResult:
-    """Run the event model and collect its statistics."""
-    t_wall = time.perf_counter()
-    run = run_event(timing, stream, kernel)
-    return collect(run, time.perf_counter() - t_wall)
-
-
-def collect(run: EventRun, wall_s: float = 0.0) -> TimingResult:
-    """The TimingResult of a finished event run."""
-    timing, stream = run.timing, run.stream
-    rdp = run.rdp
-    sp = run.units[-1]
-    ends = run.ends_ps
-    K = timing.frames
-    frame_ps = ends[0] if K == 1 else ends[-1] - ends[-2]
-    run_ps = ends[-1]
-    n = len(sp.done_ps)
-    if n >= 2:
-        ii = (sp.done_ps[-1] - sp.done_ps[0]) / (n - 1)
-    else:
-        ii = float(max(u.interval_ps for u in timing.units))
-    first_latency = (sp.done_ps[0] - rdp.dispatch_ps[0]) if n else timing.latency_ps
-    stats = {}
-    for name in UNIT_ORDER:
-        group = run.all_units[name]
-        busy = sum(u.busy_ps for u in group)
-        if name == "sp" and not timing.double_buffer:
-            busy += sp.filter_busy_ps      # one screen memory: the SP itself filters
-        t = timing.unit(name)
-        stats[name] = UnitStats(busy_ps=busy, blocked_ps=sum(u.blocked_ps for u in group),
-                                rays=sum(u.rays for u in group), interval_ps=t.interval_ps,
-                                latency_ps=t.latency_ps, instances=len(group))
-    extra = {}
-    if run.pvm.banks is not None:
-        extra["refresh_stall_s"] = sum(p.banks.stall_ps for p in run.all_units["pvm"]) * 1e-12
-    if timing.filter_ps:
-        extra["filter_busy_s"] = sp.filter_busy_ps * 1e-12
-    fifos = run.all_fifos
-    return TimingResult(
-        fidelity="event", frame_time_ps=frame_ps, rays_total=stream.pixels,
-        rays_dispatched=stream.dispatched, latency_ps=first_latency, initiation_interval_ps=ii,
-        bottleneck=pick_bottleneck(per_instance_busy(stats)),
-        units=stats, load_ps=timing.load_ps,
-        ray_latency_mean_ps=(sp.latency_sum_ps / n) if n else 0.0,
-        ray_latency_max_ps=sp.latency_max_ps,
-        # Several pipelines: rays waiting in all of a FIFO's copies; the fullest copy.
-        fifo_mean_occupancy={nm: sum(f.mean_occupancy(run_ps) for f in fs)
-                             for nm, fs in fifos.items()},
-        fifo_max_occupancy={nm: max(f.max_len for f in fs) for nm, fs in fifos.items()},
-        events=run.events, wall_s=wall_s, frames=K, run_ps=run_ps, frame_ends_ps=tuple(ends),
-        error_bound_ps=0.0, why="reference: the discrete-event model", extra=extra,
-        **hardware_fields(timing))

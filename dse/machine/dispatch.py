@@ -27,17 +27,49 @@ import dataclasses
 import numpy as np
 
 from ..config.machine import MachineConfig
+from ..errors import InputError
 from ..geometry.camera import Camera
 from ..geometry.raysetup import IN_PLANE_AXES, principal_axis, screen_mask, setup_rays
+from ..geometry.view import SceneGeometry
 from .raystream import RayStream, full_stream, stream_from_positions
 from .scanorder import scan_positions, segment_starts
 from .skew import beam_cycles, setup_cycles
 from .tree import passes
 
-__all__ = ["build_stream", "stream_key", "beam_axis", "CHUNK_PIXELS"]
+__all__ = ["ray_stream", "build_stream", "stream_key", "needs_stream", "beam_axis",
+           "MAX_SCREEN_PIXELS", "CHUNK_PIXELS"]
 
 #: Pixels per band of rows when setting up rays for the skewed memory (bounds memory).
 CHUNK_PIXELS = 1 << 18
+#: Largest screen whose ray stream is built in memory (a 1-byte mask and an
+#: 8-byte gap per pixel at most): 2^26 pixels ~ 0.6 GB.
+MAX_SCREEN_PIXELS = 1 << 26
+
+
+def ray_stream(cfg: MachineConfig, geom: SceneGeometry) -> RayStream:
+    """The frame's ray stream of machine ``cfg`` on the scene ``geom``
+    (:func:`dse.geometry.view.resolve_geometry`): which pixels (or beams) the RDP
+    dispatches, in scan order, with each ray's PVM cost when it varies.  A screen or a
+    beam count above MAX_SCREEN_PIXELS is an InputError (the stream would not fit in
+    memory)."""
+    w, h = cfg.screen.width, cfg.screen.height
+    pixels = w * h
+    if cfg.rdp.dispatch == "beams":
+        a = geom.dims
+        beams = max(a[0] * a[1], a[0] * a[2], a[1] * a[2])
+        if beams > MAX_SCREEN_PIXELS:
+            raise InputError(f"a {a[0]}x{a[1]}x{a[2]} volume in beam order has up to "
+                             f"{beams:,} beams, more than the {MAX_SCREEN_PIXELS:,}-beam "
+                             "limit of an in-memory ray stream", source="volume",
+                             key="rdp.dispatch", value="beams",
+                             fix="use a smaller volume, or rdp.dispatch: pixels")
+        pixels = 0
+    if pixels > MAX_SCREEN_PIXELS:
+        raise InputError(f"a {w}x{h} screen has {pixels:,} pixels; building its ray stream "
+                         f"needs about {pixels * 9 / 2**30:.1f} GiB, more than the "
+                         f"{MAX_SCREEN_PIXELS:,}-pixel limit", source="screen",
+                         key="screen.width", value=w)
+    return build_stream(cfg, geom.camera, geom.dims)
 
 
 def stream_key(cfg: MachineConfig) -> tuple:
@@ -61,6 +93,13 @@ def stream_key(cfg: MachineConfig) -> tuple:
         key += (("page_dram", cfg.vmu_nodes, cfg.vmu.interpolation != "discrete",
                  m.row_voxels, m.page_hit_ns, m.cycle_ns),)
     return key
+
+
+def needs_stream(cfg: MachineConfig) -> bool:
+    """True when the ray counts alone do not describe the frame (per-ray PVM costs of
+    the skewed memory or page-mode DRAM, beams, another scan order): even the analytic
+    tier then needs the ray stream."""
+    return bool(stream_key(cfg))
 
 
 def beam_axis(camera: Camera) -> int:
@@ -120,7 +159,8 @@ _SETUP_ARRAYS = ("pixel", "origin", "direction", "axis", "sign", "entry", "step"
 
 
 def build_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
-    """The ray stream of machine ``cfg`` viewing a volume of ``dims`` with ``camera``."""
+    """The ray stream of machine ``cfg`` viewing a volume of ``dims`` with ``camera``
+    (no size check: :func:`ray_stream` is the entry point)."""
     if cfg.rdp.dispatch == "beams":
         return _beam_stream(cfg, camera, dims)
     w, h = cfg.screen.width, cfg.screen.height

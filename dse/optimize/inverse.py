@@ -98,7 +98,7 @@ class _Timer:
         self.stream = stream
 
     def result(self, items):
-        from ..api import run_tier
+        from ..tiers.dispatch import run_tier
         from ..machine.timing import machine_timing
         cfg = _with(self.cfg, items)
         return run_tier("auto", machine_timing(cfg), self.stream), cfg
@@ -228,7 +228,9 @@ def requirements(cfg: MachineConfig, scene: SceneConfig | None = None, *, fps: f
                  knobs: tuple[str, ...] = DEFAULT_KNOBS, source: str = "(scene)",
                  base_dir: Path | None = None) -> NeedReport:
     """What ``cfg`` needs to render ``scene`` (standard view when None) at ``fps``."""
-    from ..api import ray_stream, resolve_geometry, run_tier
+    from ..geometry.view import resolve_geometry
+    from ..machine.dispatch import ray_stream
+    from ..tiers.dispatch import run_tier
     from ..machine.timing import machine_timing
     if not fps > 0 or fps != fps or fps == float("inf"):
         raise InputError("must be a number > 0 (frames per second)", source="--fps",

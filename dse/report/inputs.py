@@ -67,7 +67,7 @@ def bench_records(data: Any, label: str = "") -> list[dict]:
     or is the value of a tier's name in its point (``{"label": ..., "vector":
     {"wall_s": ..., "rel_error": ...}}``, as ``dse bench`` writes).
     """
-    from ..api import FIDELITIES
+    from ..tiers.dispatch import FIDELITIES
     out = []
     for d in _walk(data):
         name = d.get("point") if d.get("point") is not None else d.get("label", label)

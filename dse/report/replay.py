@@ -78,7 +78,8 @@ def resolve_scene(results: SweepResults, row: dict, sweep_file: Optional[Path] =
 def replay_point(row: dict, scene=None, base_dir: Optional[Path] = None,
                  rays: int = GANTT_RAYS) -> Replay:
     """Trace the first rays and a window in the middle of the frame of a stored point."""
-    from ..api import ray_stream, resolve_geometry
+    from ..geometry.view import resolve_geometry
+    from ..machine.dispatch import ray_stream
     from ..config.machine import MachineConfig
     from ..machine.timing import machine_timing
     cfg = MachineConfig.model_validate_json(row["config_json"])

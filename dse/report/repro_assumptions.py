@@ -23,7 +23,7 @@ FACTORS = (0.5, 2.0)
 
 
 def _run(cfg, stream) -> dict:
-    from ..api import run_tier
+    from ..tiers.dispatch import run_tier
     from ..machine.timing import machine_timing
     r = run_tier("vector", machine_timing(cfg), stream).to_json()
     busy = {u: r["units"][u]["busy_s"] for u in ("rdp", "pvm")}
@@ -43,7 +43,8 @@ def compute_assumptions(variant: Callable, say: Callable[[str], None] = lambda m
                         ) -> dict:
     """The culling table and the tornado of the standard view (``variant(**over)`` builds
     a config from the report's machine, as in dse.reproduce)."""
-    from ..api import ray_stream, resolve_geometry
+    from ..geometry.view import resolve_geometry
+    from ..machine.dispatch import ray_stream
     say("culling modes and assumptions (vector tier) ...")
     base_on, base_off = variant(rdp__culling=True), variant(rdp__culling=False)
     s_on = ray_stream(base_on, resolve_geometry(base_on, None))

@@ -47,14 +47,14 @@ def _keep_small(table: dict, stat: str, key, value):
 
 def geometry_key(scene_entry, cfg: MachineConfig) -> tuple:
     """The key of everything a frame's rays depend on."""
-    from ..api import stream_key   # () unless the rays' costs vary (skewed memory, beams)
+    from ..machine.dispatch import stream_key   # () unless the rays' costs vary
     return (scene_entry.key, cfg.screen.width, cfg.screen.height, cfg.rdp.culling,
             cfg.volume.n) + stream_key(cfg)
 
 
 def geometry(scene_entry, cfg: MachineConfig) -> SceneGeometry:
     """The scene's camera and volume box for this machine (cached per scene and n)."""
-    from ..api import resolve_geometry
+    from ..geometry.view import resolve_geometry
     key = (scene_entry.key, cfg.volume.n)
     with _lock:
         hit = _geometry.get(key)
@@ -84,7 +84,7 @@ def counts(scene_entry, cfg: MachineConfig) -> tuple[int, int]:
 
 def stream(scene_entry, cfg: MachineConfig) -> RayStream:
     """The frame's ray stream (which pixels are dispatched, in scan order)."""
-    from ..api import ray_stream
+    from ..machine.dispatch import ray_stream
     key = geometry_key(scene_entry, cfg)
     with _lock:
         hit = _streams.get(key)

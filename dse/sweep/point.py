@@ -8,19 +8,16 @@ bad point never stops the chunk.
 
 How a point reaches its tier:
 
-- ``analytic``: :func:`dse.tiers.analytic.simulate_analytic` from the cached
-  dispatch counts (no ray stream, no voxels);
-- any other tier listed in ``dse.api.FIDELITIES``: ``dse.api.run_tier(name,
-  timing, stream, seed=...)`` on the cached ray stream, with the point's own
-  seed (stochastic tiers draw from it).  Without ``run_tier`` (an older
-  ``dse.api``), ``event`` calls :func:`dse.machine.simulate_event` on the
-  cached stream and other tiers go through ``dse.api.simulate``, which
-  recomputes the geometry for every point.
+- ``analytic`` on a machine whose ray counts describe the frame
+  (:func:`dse.machine.dispatch.needs_stream` false):
+  :func:`dse.tiers.analytic.simulate_analytic` from the cached dispatch counts (no ray
+  stream, no voxels);
+- every other case: :func:`dse.tiers.run_tier` on the cached ray stream, with the
+  point's own seed (the sampled tier draws from it).
 """
 
 from __future__ import annotations
 
-import inspect
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -52,31 +49,15 @@ class Outcome:
     wall_s: float = 0.0
 
 
-def _accepts(fn, name: str) -> bool:
-    try:
-        return name in inspect.signature(fn).parameters
-    except (TypeError, ValueError):
-        return False
-
-
 def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
-    from .. import api
+    from ..machine.dispatch import needs_stream
     from ..machine.timing import machine_timing
-    if fidelity == "analytic" and not getattr(api, "needs_stream", lambda c: False)(cfg):
+    if fidelity == "analytic" and not needs_stream(cfg):
         from ..tiers.analytic import simulate_analytic
         pixels, dispatched = cache.counts(scene_entry, cfg)
         return simulate_analytic(machine_timing(cfg), pixels=pixels, dispatched=dispatched)
-    run_tier = getattr(api, "run_tier", None)
-    if run_tier is not None:
-        kwargs = {"seed": seed} if _accepts(run_tier, "seed") else {}
-        return run_tier(fidelity, machine_timing(cfg), cache.stream(scene_entry, cfg), **kwargs)
-    if fidelity == "event":
-        from ..machine.assemble import simulate_event
-        return simulate_event(machine_timing(cfg), cache.stream(scene_entry, cfg))
-    kwargs = {"seed": seed} if _accepts(api.simulate, "seed") else {}
-    base = Path(scene_entry.base_dir) if scene_entry.base_dir else None
-    return api.simulate(cfg, scene_entry.config, fidelity=fidelity, source=scene_entry.source,
-                        base_dir=base, **kwargs)
+    from ..tiers.dispatch import run_tier
+    return run_tier(fidelity, machine_timing(cfg), cache.stream(scene_entry, cfg), seed=seed)
 
 
 def evaluate_point(ctx: ChunkContext, task: tuple) -> Outcome:

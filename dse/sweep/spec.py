@@ -182,7 +182,7 @@ def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> 
 
 
 def _check_fidelity(fidelity: str, source: str) -> None:
-    from ..api import FIDELITIES
+    from ..tiers.dispatch import FIDELITIES
     if fidelity not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source,
                          key="fidelity", value=fidelity)
@@ -373,7 +373,7 @@ def _check_scene(spec: SweepSpec, cfg: MachineConfig, scene: SceneEntry) -> None
         scene_geometry(scene.config, cfg, scene.source,
                        Path(scene.base_dir) if scene.base_dir else None)   # raises the message
     if spec.fidelity not in _COUNT_ONLY_TIERS:
-        from ..api import MAX_SCREEN_PIXELS
+        from ..machine.dispatch import MAX_SCREEN_PIXELS
         w, h = cfg.screen.width, cfg.screen.height
         if w * h > MAX_SCREEN_PIXELS:
             raise InputError(f"a {w}x{h} screen has {w * h:,} pixels, more than the "

@@ -1,5 +1,15 @@
-"""Timing tiers behind one interface (``dse.api.run_tier``), cross-checked against the
-event model (``dse.machine``): ``analytic`` (closed form), ``vector`` (exact recurrences),
-``sampled`` (the event model on a sample, with a confidence interval) and the ``auto``
-choice among them (``choose``).  docs/tiers.md describes each.
+"""Timing tiers behind one entry point, :func:`run_tier`, cross-checked against the event
+model.
+
+``event`` (:mod:`.event`, the discrete-event model on every ray: the reference),
+``analytic`` (:mod:`.analytic`, the closed form), ``vector`` (:mod:`.vector`, the event
+model's exact recurrences, compiled), ``sampled`` (:mod:`.sampled`, the event model on a
+sample of the rays, with a confidence interval) and ``auto`` (:mod:`.choose`, the
+cheapest tier exact for the machine).  Every tier returns a :class:`.result.TimingResult`.
+docs/tiers.md states what each assumes and its measured error.
 """
+
+from .dispatch import FIDELITIES, TIERS, run_tier
+from .result import TimingResult, UnitStats
+
+__all__ = ["run_tier", "TIERS", "FIDELITIES", "TimingResult", "UnitStats"]

@@ -25,14 +25,13 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..machine.assemble import pick_bottleneck
 from ..machine.raycost import for_stream
 from ..machine.raystream import RayStream
 from ..machine.timing import MachineTiming, with_pvm_cycles
-from .result import TimingResult, UnitStats, hardware_fields
+from .result import TimingResult, UnitStats, hardware_fields, pick_bottleneck
 
 __all__ = ["simulate_analytic", "analytic_frame_ps", "analytic_exact", "CycleStats",
-           "cycle_stats", "with_pvm_cycles", "rdp_work_ps", "for_stream"]
+           "cycle_stats", "rdp_work_ps"]
 
 
 @dataclass(frozen=True)

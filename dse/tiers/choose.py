@@ -14,23 +14,25 @@ from __future__ import annotations
 
 from ..machine.timing import MachineTiming
 from .analytic import CycleStats, analytic_exact
+from .dispatch import TIERS
 
-__all__ = ["TIER_COST_ORDER", "choose_tier"]
+__all__ = ["choose_tier"]
 
-#: Tiers by cost, cheapest first (auto's search order among exact tiers).
-TIER_COST_ORDER = ("analytic", "vector", "sampled", "event")
 #: Tiers by accuracy when none allowed is exact: most accurate first.
 _INEXACT_PREFERENCE = ("event", "vector", "sampled", "analytic")
 
 
 def choose_tier(timing: MachineTiming, pixels: int, dispatched: int,
-                allowed: tuple[str, ...] = TIER_COST_ORDER,
+                allowed: tuple[str, ...] = TIERS,
                 cycles: CycleStats | None = None) -> tuple[str, str]:
-    """(tier, why) for auto among ``allowed``; ``cycles``: the stream's per-ray PVM
-    cycles when it carries them (``dse.tiers.analytic.cycle_stats``)."""
+    """(tier, why) for ``auto``: the cheapest tier among ``allowed`` that is exact for
+    ``timing`` on a frame of ``pixels`` tested and ``dispatched`` rays, else the most
+    accurate one allowed; ``cycles``: the stream's per-ray PVM cycles when it carries
+    them (:func:`dse.tiers.analytic.cycle_stats`).  ``why`` is one sentence for the
+    result."""
     exact_an, why_an = analytic_exact(timing, pixels, dispatched, cycles)
     exact = {"analytic": exact_an, "vector": True, "sampled": False, "event": True}
-    for tier in TIER_COST_ORDER:
+    for tier in TIERS:
         if tier in allowed and exact[tier]:
             if tier == "analytic":
                 return tier, "auto: analytic, the cheapest tier, is exact here"

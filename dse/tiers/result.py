@@ -5,7 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-__all__ = ["UnitStats", "TimingResult", "PS", "hardware_fields", "per_instance_busy"]
+from ..machine.timing import UNIT_ORDER
+
+__all__ = ["UnitStats", "TimingResult", "PS", "hardware_fields", "per_instance_busy",
+           "pick_bottleneck"]
 
 PS = 1e-12  # seconds per picosecond (the model's time base)
 
@@ -145,3 +148,15 @@ def per_instance_busy(stats: dict[str, UnitStats]) -> dict[str, float]:
     """Busy time per unit instance: what the bottleneck is picked on."""
     return {k: (v.busy_ps / v.instances if v.instances > 1 else v.busy_ps)
             for k, v in stats.items()}
+
+
+def pick_bottleneck(busy: dict[str, float]) -> str:
+    """The unit busiest over the frame, from each unit's busy time (per instance, with
+    several pipelines or RDPs: :func:`per_instance_busy`); ties go to the upstream unit
+    (RDP, PVM, LUT, VCP, SP order); ``"none"`` when no unit was busy."""
+    best, best_busy = "none", 0
+    for name in UNIT_ORDER:
+        b = busy.get(name, 0)
+        if b > best_busy:
+            best, best_busy = name, b
+    return best

@@ -36,11 +36,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..machine.assemble import pick_bottleneck, run_event
+from ..machine.assemble import run_event
 from ..machine.raycost import for_stream, pvm_slots
 from ..machine.raystream import RayStream, piece_of
 from ..machine.timing import MachineTiming
-from .result import TimingResult, UnitStats, hardware_fields
+from .result import TimingResult, UnitStats, hardware_fields, pick_bottleneck
 from .analytic import _stretched_interval, cycle_stats, rdp_work_ps
 from .proxy import proxy_d
 
@@ -142,7 +142,7 @@ class _Runner:
             if phase is None:
                 phase = int(self.rng.integers(0, timing.refresh_interval_ps))
             timing = replace(timing, refresh_phase_ps=phase)
-        run = run_event(timing, stream, self.kernel)
+        run = run_event(for_stream(timing, stream), stream, self.kernel)
         self.rays += stream.dispatched
         sent, done = run.rdp.sent_ps, run.units[-1].done_ps
         start = timing.load_ps
@@ -287,12 +287,13 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
     """Frame time estimate with a ``design.confidence`` interval from a sample of windows."""
     from scipy.special import stdtrit
     t_wall = time.perf_counter()
+    timing = for_stream(timing, stream)
     # Several RDPs each set their own pipeline's rhythm from the frame's start, which a
     # warm-up from empty does not recover (measured: biased by up to 0.6 %, intervals
     # missing the exact frame): simulate every ray instead.
     est = None if timing.rdps > 1 else estimate_frame(timing, stream, rng, kernel, design)
     if est is None:
-        from ..machine.assemble import simulate_event
+        from .event import simulate_event
         r = simulate_event(timing, stream, kernel)
         why = ("several RDPs: every ray simulated (a sample's warm-up does not recover "
                "their pipelines' rhythm)" if timing.rdps > 1
@@ -316,7 +317,7 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
         why += ("; the cycles of a double-buffered filter or an overlapped reload are "
                 "combined in closed form, outside the interval")
     d = stream.dispatched
-    st = for_stream(timing, stream)
+    st = timing
     if stream.pvm_ps is not None:
         st = replace(st, memory_cycle_ps=1, memory_access_ps=1 + st.pvm_offset_ps)
     interval, per = _stretched_interval(st, cycle_stats(stream), d)

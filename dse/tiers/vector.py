@@ -17,12 +17,12 @@ import time
 
 import numpy as np
 
-from ..machine.assemble import pick_bottleneck
 from ..machine.raystream import RayStream
 from ..machine.timing import UNIT_ORDER, MachineTiming
 from ..machine.lanes import lane_plan
-from ..machine.raycost import for_stream, pvm_slots, rdp_extra_by_rdp
-from .result import PS, TimingResult, UnitStats, hardware_fields, per_instance_busy
+from ..machine.raycost import pvm_slots, rdp_extra_by_rdp, for_stream
+from .result import (PS, TimingResult, UnitStats, hardware_fields, per_instance_busy,
+                     pick_bottleneck)
 from .recurrence import OUT_FIELDS, run_recurrence
 
 __all__ = ["simulate_vector", "recurrence_args"]
