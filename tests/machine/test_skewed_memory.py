@@ -8,9 +8,8 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from conftest import SCENES, machine
 from dse.api import ray_stream, resolve_geometry, run_tier, simulate
-from dse.config import load_scene
+from dse.config import load_machine, load_scene
 from dse.errors import InputError
 from dse.geometry import setup_rays
 from dse.machine import machine_timing
@@ -50,39 +49,39 @@ def _slow_cycles(setup, dims, n, modules, continuous, split):
     return np.array(out)
 
 
-def _scene_setup(name, n, w=24, h=24):
-    cfg = machine(volume__n=n, screen__width=w, screen__height=h)
-    geom = resolve_geometry(cfg, load_scene(SCENES / name), base_dir=SCENES)
+def _scene_setup(scenes_dir, name, n, w=24, h=24):
+    cfg = load_machine(None, [("volume.n", n), ("screen.width", w), ("screen.height", h)])
+    geom = resolve_geometry(cfg, load_scene(scenes_dir / name), base_dir=scenes_dir)
     return cfg, geom, setup_rays(geom.camera, w, h, geom.dims, True)
 
 
 @pytest.mark.parametrize("continuous,split", [(False, False), (True, False), (True, True)])
-def test_compiled_counter_equals_brute_force_on_oblique_rays(continuous, split):
-    cfg, geom, s = _scene_setup("sphere.yaml", 64)
+def test_compiled_counter_equals_brute_force_on_oblique_rays(continuous, split, scenes_dir):
+    cfg, geom, s = _scene_setup(scenes_dir, "sphere.yaml", 64)
     got = setup_cycles(s, geom.dims, 64, 64, "continuous" if continuous else "discrete",
                        split)
     assert len(s) > 100
     assert np.array_equal(got, _slow_cycles(s, geom.dims, 64, 64, continuous, split))
 
 
-def test_fewer_modules_than_planes_counts_residues_mod_nodes():
-    cfg, geom, s = _scene_setup("sphere.yaml", 64)
+def test_fewer_modules_than_planes_counts_residues_mod_nodes(scenes_dir):
+    cfg, geom, s = _scene_setup(scenes_dir, "sphere.yaml", 64)
     got = setup_cycles(s, geom.dims, 64, 7, "discrete", False)
     assert np.array_equal(got, _slow_cycles(s, geom.dims, 64, 7, False, False))
 
 
-def test_axis_parallel_rays_are_conflict_free():
+def test_axis_parallel_rays_are_conflict_free(make_machine, scenes_dir):
     # Parallel view straight along +x: every ray reads the 512 voxels of one row.
-    cfg = machine(memory__organisation="skewed", memory__copies=1, screen__width=64,
+    cfg = make_machine(memory__organisation="skewed", memory__copies=1, screen__width=64,
                   screen__height=64)
-    geom = resolve_geometry(cfg, load_scene(SCENES / "parallel-axis-512.yaml"))
+    geom = resolve_geometry(cfg, load_scene(scenes_dir / "parallel-axis-512.yaml"))
     stream = ray_stream(cfg, geom)
     assert stream.dispatched == 64 * 64
     assert set(stream.pvm_cycles.tolist()) == {1}
 
 
-def test_oblique_perspective_rays_conflict():
-    cfg = machine(memory__organisation="skewed", memory__copies=1, screen__width=64,
+def test_oblique_perspective_rays_conflict(make_machine):
+    cfg = make_machine(memory__organisation="skewed", memory__copies=1, screen__width=64,
                   screen__height=64)
     stream = ray_stream(cfg, resolve_geometry(cfg, None))      # the standard oblique view
     c = stream.pvm_cycles
@@ -109,11 +108,11 @@ def test_beam_closed_form_equals_the_counter(extent, modules):
     assert set(got.tolist()) == {beam_cycles(extent, modules)} == {-(-extent // modules)}
 
 
-def test_a_ray_that_reads_nothing_still_takes_one_cycle():
+def test_a_ray_that_reads_nothing_still_takes_one_cycle(make_machine, scenes_dir):
     # Culling off: rays that miss the volume read no voxel.
-    cfg = machine(volume__n=64, screen__width=16, screen__height=16, rdp__culling=False,
+    cfg = make_machine(volume__n=64, screen__width=16, screen__height=16, rdp__culling=False,
                   memory__organisation="skewed", memory__copies=1)
-    geom = resolve_geometry(cfg, load_scene(SCENES / "sphere.yaml"), base_dir=SCENES)
+    geom = resolve_geometry(cfg, load_scene(scenes_dir / "sphere.yaml"), base_dir=scenes_dir)
     s = setup_rays(geom.camera, 16, 16, geom.dims, False)
     missing = ~((s.t_far > 0) & (s.t_far >= np.maximum(s.t_near, 0)))
     assert missing.any()
@@ -121,10 +120,10 @@ def test_a_ray_that_reads_nothing_still_takes_one_cycle():
     assert set(cyc[missing].tolist()) == {1}
 
 
-def test_skewed_memory_costs_a_third_of_the_bytes_and_more_time():
-    tri = simulate(machine(volume__n=64, screen__width=48, screen__height=48),
+def test_skewed_memory_costs_a_third_of_the_bytes_and_more_time(make_machine):
+    tri = simulate(make_machine(volume__n=64, screen__width=48, screen__height=48),
                    fidelity="vector")
-    sk = simulate(machine(volume__n=64, screen__width=48, screen__height=48,
+    sk = simulate(make_machine(volume__n=64, screen__width=48, screen__height=48,
                           memory__organisation="skewed", memory__copies=1), fidelity="vector")
     assert tri.memory_bytes == 3 * 64 ** 3 and sk.memory_bytes == 64 ** 3
     assert sk.frame_time_ps > tri.frame_time_ps
@@ -132,8 +131,8 @@ def test_skewed_memory_costs_a_third_of_the_bytes_and_more_time():
     assert sk.to_json()["memory_bytes"] == 64 ** 3
 
 
-def test_every_tier_handles_per_ray_costs():
-    cfg = machine(volume__n=64, screen__width=40, screen__height=40,
+def test_every_tier_handles_per_ray_costs(make_machine):
+    cfg = make_machine(volume__n=64, screen__width=40, screen__height=40,
                   memory__organisation="skewed", memory__copies=1, rdp__span_setup_ns=0)
     stream = ray_stream(cfg, resolve_geometry(cfg, None))
     t = machine_timing(cfg)
@@ -151,23 +150,23 @@ def test_every_tier_handles_per_ray_costs():
     assert samp.ci_ps[0] <= ev.frame_time_ps <= samp.ci_ps[1]
 
 
-def test_analytic_from_counts_alone_says_it_assumes_no_conflicts():
-    cfg = machine(volume__n=64, memory__organisation="skewed", memory__copies=1)
+def test_analytic_from_counts_alone_says_it_assumes_no_conflicts(make_machine):
+    cfg = make_machine(volume__n=64, memory__organisation="skewed", memory__copies=1)
     r = simulate_analytic(machine_timing(cfg), pixels=100, dispatched=50)
     assert r.why.startswith("approximate") and "bank conflicts" in r.why
     assert r.error_bound_ps is None
 
 
-def test_tiers_refuse_a_skewed_timing_without_per_ray_costs():
+def test_tiers_refuse_a_skewed_timing_without_per_ray_costs(make_machine):
     from dse.machine import full_stream
-    cfg = machine(volume__n=64, memory__organisation="skewed", memory__copies=1)
+    cfg = make_machine(volume__n=64, memory__organisation="skewed", memory__copies=1)
     with pytest.raises(ValueError, match="pvm_cycles"):
         run_tier("vector", machine_timing(cfg), full_stream(10))
 
 
-def test_skewed_needs_one_copy():
+def test_skewed_needs_one_copy(make_machine):
     with pytest.raises(InputError) as ei:
-        machine(memory__organisation="skewed")
+        make_machine(memory__organisation="skewed")
     assert "memory.copies" in str(ei.value) and "must be 1" in str(ei.value)
 
 
@@ -181,8 +180,8 @@ def test_inconsistent_inputs_are_refused():
                           np.zeros((1, 2)), (4, 4, 4), 4, 0, "discrete", False)
 
 
-def test_a_beam_stream_too_large_for_memory_is_an_input_error():
-    cfg = machine(volume__n=16384, rdp__dispatch="beams", memory__organisation="skewed",
+def test_a_beam_stream_too_large_for_memory_is_an_input_error(make_machine):
+    cfg = make_machine(volume__n=16384, rdp__dispatch="beams", memory__organisation="skewed",
                   memory__copies=1)
     with pytest.raises(InputError) as ei:
         ray_stream(cfg, resolve_geometry(cfg, None))

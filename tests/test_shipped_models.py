@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 
-from conftest import MODELS, SCENES
 from dse.api import simulate
 from dse.config import load_machine, load_scene
 
-MODEL_FILES = sorted(MODELS.glob("*.yaml"))
+MODEL_FILES = sorted((Path(__file__).resolve().parents[1] / "models").glob("*.yaml"))
 #: Peers are timed on the scene they are meant for; the others on the standard view.
 PEER_SCENES = {"volumepro500": "parallel-256.yaml", "cube4-teramac": "parallel-128.yaml"}
 
@@ -38,11 +38,11 @@ def test_model_file_loads_is_named_after_itself_and_comments_every_value(path):
             f"{path.name}:{lineno} has no comment (unit and source): {line!r}"
 
 
-def _case(path):
+def _case(path, scenes_dir):
     cfg = load_machine(path)
     scene_file = PEER_SCENES.get(path.stem)
-    scene = load_scene(SCENES / scene_file) if scene_file else None
-    r = simulate(cfg, scene, fidelity="auto", base_dir=SCENES)
+    scene = load_scene(scenes_dir / scene_file) if scene_file else None
+    r = simulate(cfg, scene, fidelity="auto", base_dir=scenes_dir)
     j = r.to_json()
     return {"frame_time_s": j["frame_time_s"], "bottleneck": j["bottleneck"],
             "frame_bottleneck": j["frame_bottleneck"], "memory_bytes": j["memory_bytes"],
@@ -53,6 +53,6 @@ def _case(path):
             "scene": j["scene"], "tier": r.fidelity}
 
 
-def test_golden_values_of_every_model_file(golden_compare):
-    actual = {p.stem: _case(p) for p in MODEL_FILES}
+def test_golden_values_of_every_model_file(scenes_dir, golden_compare):
+    actual = {p.stem: _case(p, scenes_dir) for p in MODEL_FILES}
     golden_compare("models.json", actual)

@@ -10,7 +10,6 @@ import pytest
 
 from dse.cli import main
 
-from conftest import MODELS, ROOT, SCENES
 
 
 def _run(capsys, *argv):
@@ -19,8 +18,8 @@ def _run(capsys, *argv):
     return code, out.out, out.err
 
 
-def test_simulate_json_has_the_promised_fields(capsys):
-    code, out, err = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--set",
+def test_simulate_json_has_the_promised_fields(capsys, models_dir):
+    code, out, err = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--set",
                           "rdp.culling=false", "--fidelity", "analytic", "--json")
     assert code == 0
     r = json.loads(out)
@@ -32,16 +31,16 @@ def test_simulate_json_has_the_promised_fields(capsys):
     assert r["fidelity"] == "analytic"
 
 
-def test_simulate_summary_is_readable(capsys):
-    code, out, _ = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--scene",
-                        str(SCENES / "close-oblique.yaml"), "--set", "screen.width=64",
+def test_simulate_summary_is_readable(capsys, models_dir, scenes_dir):
+    code, out, _ = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--scene",
+                        str(scenes_dir / "close-oblique.yaml"), "--set", "screen.width=64",
                         "--set", "screen.height=64")
     assert code == 0
     assert "frame time:" in out and "bottleneck:" in out and "fidelity:            event" in out
 
 
-def test_repeated_set_overrides_apply(capsys):
-    code, out, _ = _run(capsys, "simulate", str(MODELS / "akashi92.yaml"), "--set",
+def test_repeated_set_overrides_apply(capsys, models_dir):
+    code, out, _ = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--set",
                         "vcp.node_latency_ns=250", "--set", "screen.width=32",
                         "--set", "screen.height=32", "--json")
     r = json.loads(out)
@@ -57,13 +56,13 @@ def test_repeated_set_overrides_apply(capsys):
     (["simulate", "{model}", "--set", "memory.cycle_ns"], "KEY=VALUE"),
     (["validate", "{bad_scene}"], "camera.eye"),
 ])
-def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle):
+def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle, models_dir):
     bad_scene = tmp_path / "bad.yaml"
     bad_scene.write_text("camera: {eye: [1, 1, 1], look_at: [1, 1, 1]}\nvolume: {dims: [4, 4, 4]}\n")
     big_scene = tmp_path / "big.yaml"
     big_scene.write_text("camera: {eye: [0, -2000, 0], look_at: [0, 0, 0]}\n"
                          "volume: {dims: [1024, 16, 16]}\n")
-    argv = [a.format(model=MODELS / "akashi92.yaml", bad_scene=bad_scene, big_scene=big_scene)
+    argv = [a.format(model=models_dir / "akashi92.yaml", bad_scene=bad_scene, big_scene=big_scene)
             for a in argv]
     code, out, err = _run(capsys, *argv)
     assert code == 2
@@ -71,16 +70,17 @@ def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle):
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
-def test_validate_accepts_the_committed_files(capsys):
-    files = [str(MODELS / "akashi92.yaml")] + [str(p) for p in sorted(SCENES.glob("*.yaml"))]
+def test_validate_accepts_the_committed_files(capsys, models_dir, scenes_dir):
+    files = [str(models_dir / "akashi92.yaml")] + [str(p) for p in
+                                                     sorted(scenes_dir.glob("*.yaml"))]
     code, out, err = _run(capsys, "validate", *files)
     assert code == 0, err
     assert out.count(": ok") == len(files)
 
 
-def test_console_script_runs_as_a_module():
-    r = subprocess.run([sys.executable, "-m", "dse", "simulate", str(MODELS / "akashi92.yaml"),
-                        "--set", "screen.width=0"], capture_output=True, text=True, cwd=ROOT)
+def test_console_script_runs_as_a_module(models_dir, root_dir):
+    r = subprocess.run([sys.executable, "-m", "dse", "simulate", str(models_dir / "akashi92.yaml"),
+                        "--set", "screen.width=0"], capture_output=True, text=True, cwd=root_dir)
     assert r.returncode == 2 and "Traceback" not in r.stderr
 
 

@@ -8,7 +8,6 @@ import pytest
 
 from dse.cli import main
 
-from conftest import MODELS, SCENES
 from test_calibrate_run import _file as calibration_file
 from test_sweep_common import write_sweep
 from test_sweep_run import TINY
@@ -32,11 +31,12 @@ def test_every_result_command_has_json():
         assert "--json" in opts, name
 
 
-def test_validate_json_lists_every_file_and_exits_2_on_a_bad_one(tmp_path, capsys):
+def test_validate_json_lists_every_file_and_exits_2_on_a_bad_one(tmp_path, capsys, models_dir,
+                                                                 scenes_dir):
     bad = tmp_path / "bad.yaml"
     bad.write_text("camera: {eye: [1, 1, 1], look_at: [1, 1, 1]}\nvolume: {dims: [4, 4, 4]}\n")
-    good = str(MODELS / "akashi92.yaml")
-    code, j, err = _json(capsys, "validate", good, str(SCENES / "sphere.yaml"), "--json")
+    good = str(models_dir / "akashi92.yaml")
+    code, j, err = _json(capsys, "validate", good, str(scenes_dir / "sphere.yaml"), "--json")
     assert code == 0 and j["ok"] is True
     assert [f["kind"] for f in j["files"]] == ["machine", "scene"]
     code, j, err = _json(capsys, "validate", good, str(bad), "--json")

@@ -20,7 +20,6 @@ import pytest
 from dse.api import simulate
 from dse.machine import machine_timing
 
-from conftest import machine
 
 NS = 1000
 BASE = dict(screen__width=64, screen__height=64, rdp__culling=False, rdp__pixel_test_ns=0,
@@ -59,9 +58,9 @@ CASES = {
 
 
 @pytest.mark.parametrize("name", list(CASES))
-def test_unit_costs_of_a_folded_machine(name):
+def test_unit_costs_of_a_folded_machine(name, make_machine):
     over, interval, latency, _, lat_ns, _ = CASES[name]
-    t = machine_timing(machine(**BASE, **over))
+    t = machine_timing(make_machine(**BASE, **over))
     for unit, ns in interval.items():
         assert t.unit(unit).interval_ps == ns * NS, unit
     for unit, ns in latency.items():
@@ -71,9 +70,9 @@ def test_unit_costs_of_a_folded_machine(name):
 
 @pytest.mark.parametrize("fidelity", ["event", "analytic", "vector", "sampled", "auto"])
 @pytest.mark.parametrize("name", list(CASES))
-def test_every_tier_pays_the_passes(name, fidelity):
+def test_every_tier_pays_the_passes(name, fidelity, make_machine):
     over, _, _, bottleneck, lat_ns, frame_ns = CASES[name]
-    r = simulate(machine(**BASE, **over), fidelity=fidelity)
+    r = simulate(make_machine(**BASE, **over), fidelity=fidelity)
     assert r.rays_dispatched == 4096
     assert r.bottleneck == bottleneck
     if fidelity == "sampled":
@@ -85,9 +84,9 @@ def test_every_tier_pays_the_passes(name, fidelity):
         assert r.latency_ps == lat_ns * NS
 
 
-def test_the_pass_accumulator_is_a_vcp_node_of_its_own():
+def test_the_pass_accumulator_is_a_vcp_node_of_its_own(make_machine):
     # 32 leaves: 16 + 8 + 4 + 2 + 1 = 31 tree nodes, and the accumulator.
-    folded = machine_timing(machine(volume__n=256, vmu__nodes=32)).cost_dict
-    flat = machine_timing(machine(volume__n=32)).cost_dict
+    folded = machine_timing(make_machine(volume__n=256, vmu__nodes=32)).cost_dict
+    flat = machine_timing(make_machine(volume__n=32)).cost_dict
     assert folded["vcp_nodes"] == 32 and flat["vcp_nodes"] == 31
     assert folded["vcp_levels"] == flat["vcp_levels"] == 5

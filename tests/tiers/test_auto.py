@@ -14,7 +14,6 @@ from dse.errors import InputError
 from dse.machine import machine_timing
 from dse.tiers.choose import choose_tier
 
-from conftest import MODELS
 
 #: A small screen, and an RDP that tests pixels at no cost unless a case says so (the
 #: closed form is exact on it).
@@ -86,8 +85,8 @@ def test_bad_allow_list_is_an_input_error():
         simulate(_cfg(), fidelity="auto", allow=("analytic", "fast"))
 
 
-def test_cli_runs_every_tier_and_prints_the_interval(capsys):
-    model = str(MODELS / "akashi92.yaml")
+def test_cli_runs_every_tier_and_prints_the_interval(capsys, models_dir):
+    model = str(models_dir / "akashi92.yaml")
     for fid in ("vector", "sampled", "auto"):
         assert main(["simulate", model, "--set", "screen.width=32", "--set", "screen.height=32",
                      "--set", "rdp.pixel_test_ns=10", "--fidelity", fid, "--json"]) == 0
@@ -97,7 +96,7 @@ def test_cli_runs_every_tier_and_prints_the_interval(capsys):
     assert "99% interval:" in capsys.readouterr().out
 
 
-def test_cli_refuses_allow_without_auto(capsys):
-    code = main(["simulate", str(MODELS / "akashi92.yaml"), "--allow", "vector"])
+def test_cli_refuses_allow_without_auto(capsys, models_dir):
+    code = main(["simulate", str(models_dir / "akashi92.yaml"), "--allow", "vector"])
     assert code == 2
     assert "--allow" in capsys.readouterr().err

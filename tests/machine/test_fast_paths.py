@@ -20,7 +20,7 @@ from dse.machine.assemble import run_event
 from dse.tiers.event import collect
 from dse.machine.pvm import Pvm
 
-MODELS = Path(__file__).resolve().parents[1] / "models"
+MODELS = Path(__file__).resolve().parents[2] / "models"
 
 
 def _inputs(model: str = "akashi92.yaml", **over):

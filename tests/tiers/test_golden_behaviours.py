@@ -11,7 +11,6 @@ import pytest
 from dse.api import simulate
 from dse.config import load_machine
 
-from conftest import MODELS
 
 SMALL = {"screen.width": 96, "screen.height": 96}
 CASES = {
@@ -43,10 +42,10 @@ CASES = {
 }
 
 
-def _run(fidelity: str) -> dict:
+def _run(models_dir, fidelity: str) -> dict:
     out = {}
     for name, over in CASES.items():
-        cfg = load_machine(MODELS / "akashi92.yaml", list({**SMALL, **over}.items()))
+        cfg = load_machine(models_dir / "akashi92.yaml", list({**SMALL, **over}.items()))
         r = simulate(cfg, fidelity=fidelity).to_json()
         out[name] = {k: r[k] for k in ("frame_time_s", "rays_dispatched", "bottleneck")}
         if "frame_ends_s" in r:
@@ -54,10 +53,10 @@ def _run(fidelity: str) -> dict:
     return out
 
 
-def test_event_model_matches_golden_behaviours(golden_compare):
-    golden_compare("behaviours.json", _run("event"))
+def test_event_model_matches_golden_behaviours(models_dir, golden_compare):
+    golden_compare("behaviours.json", _run(models_dir, "event"))
 
 
 @pytest.mark.parametrize("fidelity", ["vector"])
-def test_vector_tier_matches_the_same_golden_behaviours(fidelity, golden_compare):
-    golden_compare("behaviours.json", _run(fidelity), update=False)
+def test_vector_tier_matches_the_same_golden_behaviours(fidelity, models_dir, golden_compare):
+    golden_compare("behaviours.json", _run(models_dir, fidelity), update=False)

@@ -16,7 +16,6 @@ import pytest
 from dse.api import ray_stream, resolve_geometry, simulate
 from dse.config import SceneConfig
 
-from conftest import machine
 
 NS = 1000
 BASE = dict(volume__n=4, screen__width=5, screen__height=5)
@@ -50,27 +49,27 @@ CASES = {
 
 @pytest.mark.parametrize("name", list(CASES))
 @pytest.mark.parametrize("fidelity", ["event", "vector"])
-def test_culling_timelines_worked_by_hand(name, fidelity):
+def test_culling_timelines_worked_by_hand(name, fidelity, make_machine):
     over, frame_ns, rdp_busy_ns, bottleneck = CASES[name]
-    r = simulate(machine(**BASE, **over), SCENE, fidelity=fidelity)
+    r = simulate(make_machine(**BASE, **over), SCENE, fidelity=fidelity)
     assert r.rays_dispatched == (25 if name == "no-culling" else 9)
     assert r.frame_time_ps == frame_ns * NS
     assert r.units["rdp"].busy_ps == rdp_busy_ns * NS
     assert r.bottleneck == bottleneck
 
 
-def test_the_closed_form_is_a_lower_bound_with_span_set_ups_and_exact_without():
-    spans = simulate(machine(**BASE), SCENE, fidelity="analytic")
+def test_the_closed_form_is_a_lower_bound_with_span_set_ups_and_exact_without(make_machine):
+    spans = simulate(make_machine(**BASE), SCENE, fidelity="analytic")
     assert spans.why.startswith("approximate") and "span set-ups" in spans.why
     assert spans.frame_time_ps <= 1395 * NS
-    free = simulate(machine(**BASE, rdp__span_setup_ns=0), SCENE, fidelity="analytic")
+    free = simulate(make_machine(**BASE, rdp__span_setup_ns=0), SCENE, fidelity="analytic")
     assert free.why.startswith("exact") and free.frame_time_ps == 1195 * NS
 
 
-def test_tiles_set_up_a_span_per_row_of_each_tile():
+def test_tiles_set_up_a_span_per_row_of_each_tile(make_machine):
     # Tiles of 2: ceil(5 / 2) = 3 tile columns, so 5 rows x 3 = 15 segments of 100 ns,
     # plus 9 rays x 50: RDP busy 1950 ns.  The rays are the same 9.
-    cfg = machine(**BASE, rdp__order="tiles", rdp__tile_px=2)
+    cfg = make_machine(**BASE, rdp__order="tiles", rdp__tile_px=2)
     s = ray_stream(cfg, resolve_geometry(cfg, SCENE))
     assert s.span_starts.size == 15 and s.dispatched == 9
     for fidelity in ("event", "vector"):
@@ -78,15 +77,14 @@ def test_tiles_set_up_a_span_per_row_of_each_tile():
         assert r.units["rdp"].busy_ps == 1950 * NS
 
 
-def test_rows_of_a_box_are_always_one_span_on_the_shipped_scenes():
+def test_rows_of_a_box_are_always_one_span_on_the_shipped_scenes(make_machine, scenes_dir):
     from dse.config import load_scene
     from dse.geometry.raysetup import screen_mask
     from dse.machine.scanorder import row_holes
 
-    from conftest import SCENES
-    cfg = machine(screen__width=256, screen__height=256)
-    for path in sorted(SCENES.glob("*.yaml")):
-        geom = resolve_geometry(cfg, load_scene(path), base_dir=SCENES)
+    cfg = make_machine(screen__width=256, screen__height=256)
+    for path in sorted(scenes_dir.glob("*.yaml")):
+        geom = resolve_geometry(cfg, load_scene(path), base_dir=scenes_dir)
         mask = screen_mask(geom.camera, 256, 256, geom.dims, True)
         assert row_holes(mask) == 0, path.name
     import numpy as np
@@ -111,14 +109,14 @@ TINY = dict(volume__n=1, screen__width=4, screen__height=1, rdp__ray_setup_ns=10
 ])
 @pytest.mark.parametrize("fidelity", ["event", "vector", "analytic"])
 def test_memory_access_time_moves_the_latency_and_only_that(access_ns, frame_ns, latency_ns,
-                                                            fidelity):
+                                                            fidelity, make_machine):
     over = dict(TINY) if access_ns is None else dict(TINY, memory__access_ns=access_ns)
-    r = simulate(machine(**over), fidelity=fidelity)
+    r = simulate(make_machine(**over), fidelity=fidelity)
     assert r.frame_time_ps == frame_ns * NS
     assert r.latency_ps == latency_ns * NS
 
 
-def test_an_access_beyond_what_the_fifo_covers_costs_frame_time():
+def test_an_access_beyond_what_the_fifo_covers_costs_frame_time(make_machine):
     # With the SP at 100 ns a ray and every FIFO one ray deep the SP bounds the frame
     # either way; the data on its way waits in the PVM, which holds 3 rays: frame = first
     # ray out + 3 x 100 + 100.  access = cycle: ray 0 out at 110, SP [110, 210], ...,
@@ -127,4 +125,4 @@ def test_an_access_beyond_what_the_fifo_covers_costs_frame_time():
     for access, frame in ((None, 510), (260, 670)):
         over = base if access is None else dict(base, memory__access_ns=access)
         for fidelity in ("event", "vector"):
-            assert simulate(machine(**over), fidelity=fidelity).frame_time_ps == frame * NS
+            assert simulate(make_machine(**over), fidelity=fidelity).frame_time_ps == frame * NS

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from conftest import machine
 from dse.api import simulate
 from dse.errors import InputError
 from dse.machine import machine_timing, stream_from_mask
@@ -44,10 +43,10 @@ def test_k_rdps_test_interleaved_pixels():
     assert lane_plan(piece, 2, 2).lane.tolist() == (pos[pos >= 3] % 2).tolist()
 
 
-def test_two_pipelines_halve_the_memory_bound_frame_and_more_wait_for_the_rdp():
+def test_two_pipelines_halve_the_memory_bound_frame_and_more_wait_for_the_rdp(make_machine):
     over = dict(volume__n=64, screen__width=32, screen__height=32, rdp__culling=False)
-    one = simulate(machine(**over), fidelity="vector")
-    two = simulate(machine(pvm__count=2, **over), fidelity="vector")
+    one = simulate(make_machine(**over), fidelity="vector")
+    two = simulate(make_machine(pvm__count=2, **over), fidelity="vector")
     d = 32 * 32
     # One pipeline: a ray per memory cycle (100 ns); two: a ray per RDP set-up (50 ns).
     assert one.frame_time_ps == (d - 1) * 100 * NS + one.latency_ps
@@ -56,40 +55,40 @@ def test_two_pipelines_halve_the_memory_bound_frame_and_more_wait_for_the_rdp():
     assert two.utilization()["pvm"] == pytest.approx(1.0, abs=0.02)
     assert two.bottleneck == "rdp"           # ties with the PVM and SP go upstream
     # Four: the memories idle half the time behind the RDP; the frame does not improve.
-    four = simulate(machine(pvm__count=4, **over), fidelity="vector")
+    four = simulate(make_machine(pvm__count=4, **over), fidelity="vector")
     assert four.frame_time_ps == two.frame_time_ps and four.bottleneck == "rdp"
     assert four.utilization()["pvm"] == pytest.approx(0.5, abs=0.02)
     assert four.memory_bytes == 2 * two.memory_bytes == 4 * one.memory_bytes
     assert four.units["pvm"].instances == 4 and four.to_json()["units"]["pvm"]["instances"] == 4
 
 
-def test_an_rdp_per_pipeline_moves_the_limit_to_the_sp():
+def test_an_rdp_per_pipeline_moves_the_limit_to_the_sp(make_machine):
     over = dict(volume__n=64, screen__width=32, screen__height=32, rdp__culling=False,
                 pvm__count=4)
-    one_rdp = simulate(machine(**over), fidelity="vector")
-    four = simulate(machine(rdp__count=4, **over), fidelity="vector")
+    one_rdp = simulate(make_machine(**over), fidelity="vector")
+    four = simulate(make_machine(rdp__count=4, **over), fidelity="vector")
     assert one_rdp.bottleneck == "rdp"        # ties with the SP go upstream
     assert four.bottleneck == "sp"
     assert four.utilization()["rdp"] == pytest.approx(0.25, abs=0.01)
     assert four.cost["rdps"] == 4 and four.cost["pipelines"] == 4
 
 
-def test_each_pipeline_loads_its_own_copy_unless_broadcast():
+def test_each_pipeline_loads_its_own_copy_unless_broadcast(make_machine):
     base = dict(volume__n=16, host__load_volume=True, host__link_mb_per_s=1.0)
-    one = machine_timing(machine(**base))
-    three = machine_timing(machine(pvm__count=3, **base))
-    bc = machine_timing(machine(pvm__count=3, host__broadcast=True, **base))
+    one = machine_timing(make_machine(**base))
+    three = machine_timing(make_machine(pvm__count=3, **base))
+    bc = machine_timing(make_machine(pvm__count=3, host__broadcast=True, **base))
     assert three.load_ps == 3 * one.load_ps and bc.load_ps * 3 == one.load_ps
 
 
-def test_rdp_count_must_be_one_or_the_pipeline_count():
+def test_rdp_count_must_be_one_or_the_pipeline_count(make_machine):
     with pytest.raises(InputError) as ei:
-        machine(pvm__count=4, rdp__count=2)
+        make_machine(pvm__count=4, rdp__count=2)
     assert "rdp.count" in str(ei.value) and "must be 1 or pvm.count = 4" in str(ei.value)
 
 
-def test_analytic_with_pipelines_is_a_lower_bound():
-    cfg = machine(volume__n=16, screen__width=20, screen__height=20, pvm__count=3,
+def test_analytic_with_pipelines_is_a_lower_bound(make_machine):
+    cfg = make_machine(volume__n=16, screen__width=20, screen__height=20, pvm__count=3,
                   memory__cycle_ns=300)
     s = stream_from_mask(np.random.default_rng(1).random(400) < 0.6)
     t = machine_timing(cfg)
@@ -122,7 +121,7 @@ lanes_cfg = st.fixed_dictionaries({
 @given(over=lanes_cfg, seed=st.integers(0, 2 ** 16), per_ray=st.booleans(),
        density=st.floats(0.0, 1.0), first=st.integers(0, 3))
 def test_vector_equals_event_with_pipelines_and_per_ray_costs(over, seed, per_ray, density,
-                                                             first):
+                                                             first, make_machine):
     over = dict(over)
     k = over["pvm.count"]
     over["rdp.count"] = 1 if over.pop("rdp.shared") else k
@@ -130,7 +129,7 @@ def test_vector_equals_event_with_pipelines_and_per_ray_costs(over, seed, per_ra
         over["memory.refresh_ns"] = 200
         over["memory.refresh_interval_ns"] = 200 + 3 * over["memory.cycle_ns"]
     over.update({"volume.n": 16, "host.link_mb_per_s": 1e6})
-    cfg = machine(**{key.replace(".", "__"): v for key, v in over.items()})
+    cfg = make_machine(**{key.replace(".", "__"): v for key, v in over.items()})
     rng = np.random.default_rng(seed)
     s = stream_from_mask(rng.random(60) < density)
     if per_ray:
@@ -154,7 +153,7 @@ def test_lane_plan_refuses_rdps_that_are_neither_one_nor_the_lanes():
         lane_plan(stream_from_mask(np.ones(4, bool)), 4, 2)
 
 
-def test_a_fifos_copies_read_as_one_in_scan_order():
+def test_a_fifos_copies_read_as_one_in_scan_order(make_machine):
     from types import SimpleNamespace
 
     from dse.machine.fifo import LaneFifos
@@ -169,7 +168,7 @@ def test_a_fifos_copies_read_as_one_in_scan_order():
     with pytest.raises(AttributeError, match="not a per-ray list"):
         view.store.items
     # An event run with several pipelines shows one FIFO per unit boundary.
-    cfg = machine(volume__n=16, screen__width=5, screen__height=5, pvm__count=3)
+    cfg = make_machine(volume__n=16, screen__width=5, screen__height=5, pvm__count=3)
     stream = stream_from_mask(np.ones(25, bool))
     run = run_event(for_stream(machine_timing(cfg), stream), stream)
     assert [f.name for f in run.fifos] == ["rdp->pvm", "pvm->lut", "lut->vcp", "vcp->sp"]
@@ -177,11 +176,11 @@ def test_a_fifos_copies_read_as_one_in_scan_order():
 
 
 @pytest.mark.parametrize("lanes,cycle_ns", [(3, 160), (3, 200), (2, 250)])
-def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(lanes, cycle_ns):
+def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(lanes, cycle_ns, make_machine):
     # 3 pipelines and 32-ray windows: the warm-ups must start in the frame's round-robin
     # phase, or every window is off by the same amount (a bias the interval misses).
     from dse.api import ray_stream, resolve_geometry, run_tier
-    cfg = machine(pvm__count=lanes, memory__cycle_ns=cycle_ns)
+    cfg = make_machine(pvm__count=lanes, memory__cycle_ns=cycle_ns)
     s = ray_stream(cfg, resolve_geometry(cfg, None))
     t = machine_timing(cfg)
     exact = run_tier("vector", t, s).frame_time_ps
@@ -191,9 +190,9 @@ def test_the_sampled_interval_covers_the_exact_frame_with_pipelines(lanes, cycle
         assert samp.ci_ps[0] <= exact <= samp.ci_ps[1]
 
 
-def test_the_sampled_tier_simulates_every_ray_with_several_rdps():
+def test_the_sampled_tier_simulates_every_ray_with_several_rdps(make_machine):
     from dse.api import ray_stream, resolve_geometry, run_tier
-    cfg = machine(volume__n=64, screen__width=64, screen__height=64, pvm__count=2,
+    cfg = make_machine(volume__n=64, screen__width=64, screen__height=64, pvm__count=2,
                   rdp__count=2)
     s = ray_stream(cfg, resolve_geometry(cfg, None))
     t = machine_timing(cfg)

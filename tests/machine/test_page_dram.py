@@ -20,7 +20,6 @@ import pytest
 from dse.api import ray_stream, resolve_geometry, simulate
 from dse.config import SceneConfig
 
-from conftest import machine
 
 NS = 1000
 FAST = dict(volume__n=4, screen__width=3, screen__height=3, rdp__ray_setup_ns=0,
@@ -57,9 +56,9 @@ CASES = {
 
 
 @pytest.mark.parametrize("name", list(CASES))
-def test_per_ray_costs_and_frame_worked_by_hand(name):
+def test_per_ray_costs_and_frame_worked_by_hand(name, make_machine):
     over, up, costs, frame_ns = CASES[name]
-    cfg = machine(**FAST, **over)
+    cfg = make_machine(**FAST, **over)
     scene = _scene(up)
     stream = ray_stream(cfg, resolve_geometry(cfg, scene))
     assert stream.dispatched == 9
@@ -74,14 +73,14 @@ def test_per_ray_costs_and_frame_worked_by_hand(name):
     assert samp.frame_time_ps == frame_ns * NS        # too short to sample: every ray
 
 
-def test_tiles_change_the_order_and_so_the_cost():
+def test_tiles_change_the_order_and_so_the_cost(make_machine):
     # Tiles of 2 x 2: the RDP visits (q, c) = (0,0) (0,1) (1,0) (1,1), then (0,2) (1,2),
     # then (2,0) (2,1), then (2,2).  Screen x along y, rows of 4 (one x line per screen
     # row): each ray's row differs from the last one's whenever q changes:
     # (0,0) miss, (0,1) hit, (1,0) miss, (1,1) hit, (0,2) miss, (1,2) miss,
     # (2,0) miss, (2,1) hit, (2,2) hit: 5 misses, 4 hits = 950 + 220 + 2 = 1172 ns
     # (in scanline order the same view costs 902 ns, above).
-    cfg = machine(**FAST, memory__row_voxels=4, rdp__order="tiles", rdp__tile_px=2)
+    cfg = make_machine(**FAST, memory__row_voxels=4, rdp__order="tiles", rdp__tile_px=2)
     scene = _scene((1, 0, 0))
     stream = ray_stream(cfg, resolve_geometry(cfg, scene))
     assert stream.positions.tolist() == list(range(9))
@@ -90,11 +89,11 @@ def test_tiles_change_the_order_and_so_the_cost():
         assert simulate(cfg, scene, fidelity=fidelity).frame_time_ps == 1172 * NS
 
 
-def test_sram_is_unchanged_and_the_config_guards_page_dram():
+def test_sram_is_unchanged_and_the_config_guards_page_dram(make_machine):
     from dse.errors import InputError
-    cfg = machine(**{**FAST, "memory__kind": "sram"})
+    cfg = make_machine(**{**FAST, "memory__kind": "sram"})
     assert ray_stream(cfg, resolve_geometry(cfg, _scene((0, 1, 0)))).pvm_ps is None
     with pytest.raises(InputError, match="page_hit_ns"):
-        machine(memory__kind="page_dram", memory__page_hit_ns=300, memory__cycle_ns=190)
+        make_machine(memory__kind="page_dram", memory__page_hit_ns=300, memory__cycle_ns=190)
     with pytest.raises(InputError, match="triplicated"):
-        machine(memory__kind="page_dram", memory__organisation="skewed", memory__copies=1)
+        make_machine(memory__kind="page_dram", memory__organisation="skewed", memory__copies=1)
