@@ -47,6 +47,7 @@ class LaneFifos:
 
     @property
     def max_len(self) -> int:
+        """The largest occupancy of any one copy."""
         return max(f.max_len for f in self.fifos)
 
     def mean_occupancy(self, horizon_ps: int) -> float:

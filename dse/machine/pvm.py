@@ -52,6 +52,9 @@ class Pvm(PlacedUnit):
         self.last_read_ps = 0    # when the last ray's reads ended
 
     def run(self):
+        """The PVM's process: take a ray, read its cycles' worth of planes (waiting for
+        the refreshes that fall due), hand it on.  Without an access offset or refresh
+        a plainer loop runs, equal event for event (tests/machine/test_fast_paths.py)."""
         self._check_connected(True, True)
         if self.offset_ps == 0 and self.banks is None:
             return self._run_plain()

@@ -66,6 +66,7 @@ class RayStream:
 
     @property
     def dispatched(self) -> int:
+        """Rays the RDP sends in the frame."""
         return int(self.gaps.shape[0])
 
     @property

@@ -84,6 +84,9 @@ class Rdp(Unit):
         return self.log.sent_ps
 
     def run(self):
+        """The RDP's process: per frame, after the SCU's start, test each pixel in scan
+        order (a run of culled pixels is one wait, not one event a pixel), set up each
+        ray that meets the volume and put it in the FIFO to its pipeline's PVM."""
         self._check_connected(False, True)
         env = self.env
         sig = self.signals

@@ -30,6 +30,8 @@ class Scu:
         self.load_start_ps: list[int] = []
 
     def run(self):
+        """The SCU's process: per frame, load the volume over the host link when asked
+        (after the buffer it overwrites has been read), then signal the frame's start."""
         env, sig = self.env, self.signals
         for f in range(self.frames):
             load = self.load_ps if f == 0 else self.reload_ps

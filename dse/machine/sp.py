@@ -43,6 +43,9 @@ class Sp(Unit):
         self.out = out
 
     def run(self):
+        """The SP's process: take each frame's rays from the pipelines in scan order,
+        store each pixel in ``interval_ps``, and end the frame (filtering it first on
+        one screen memory) once its last pixel is stored and the RDP has scanned it."""
         self._check_connected(True, False)
         env = self.env
         sig = self.signals

@@ -25,6 +25,8 @@ class PipelinedStage(PlacedUnit):
     """Generic pipelined stage on the ray stream."""
 
     def run(self):
+        """The stage's process: take a ray when a place is free, hold it its latency,
+        hand it to the next FIFO; a new ray every ``interval_ps`` at most."""
         self._check_connected(True, True)
         env = self.env
         inp, out = self.inp, self.out

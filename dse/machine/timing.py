@@ -118,6 +118,7 @@ class MachineTiming:
         return self.refresh_ps > 0 and self.refresh_interval_ps > 0
 
     def unit(self, name: str) -> UnitTiming:
+        """The UnitTiming of the unit ``name`` (rdp, pvm, lut, vcp, sp); KeyError else."""
         for u in self.units:
             if u.name == name:
                 return u

@@ -2,7 +2,7 @@
 
 Each unit is a component with the same small contract: ``build`` (constructor),
 ``connect(inp, out)`` (its FIFOs), ``run()`` (a kernel process generator), and
-the counters below, which ``assemble.simulate_event`` reads after the run.
+the counters below, which :func:`dse.tiers.event.collect` reads after the run.
 """
 
 from __future__ import annotations

@@ -43,6 +43,7 @@ class CycleStats:
 
     @property
     def varies(self) -> bool:
+        """True when some rays cost more memory cycles than others."""
         return self.least != self.most
 
 

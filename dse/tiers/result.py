@@ -1,4 +1,9 @@
-"""The result of a timing question, the same for every fidelity tier."""
+"""The result of a timing question, the same for every fidelity tier.
+
+Times are integer picoseconds inside (the event model's time base); :meth:`TimingResult.
+to_json` gives seconds, with the unit in every key's name.  :func:`pick_bottleneck` is the
+one rule every tier names the bottleneck by.
+"""
 
 from __future__ import annotations
 
@@ -15,7 +20,13 @@ PS = 1e-12  # seconds per picosecond (the model's time base)
 
 @dataclass(frozen=True)
 class UnitStats:
-    """What one unit did during the frame (times in ps)."""
+    """What one unit did during the frame (times in ps).
+
+    ``busy_ps``: time spent serving rays; ``blocked_ps``: time finished rays waited for
+    room in the next FIFO; ``rays``: rays served; ``interval_ps`` and ``latency_ps``: the
+    unit's time between two rays and one ray's time through it (from the machine's
+    timing, not measured).
+    """
     busy_ps: int
     blocked_ps: int = 0
     rays: int = 0
@@ -27,7 +38,17 @@ class UnitStats:
 
 @dataclass(frozen=True)
 class TimingResult:
-    """Frame timing.  Times are integer ps inside; ``to_json`` gives seconds."""
+    """Frame timing.  Times are integer ps inside; ``to_json`` gives seconds.
+
+    ``fidelity`` names the tier that ran; ``frame_time_ps`` is the first frame's end (the
+    steady-state period with several frames); ``rays_total`` the pixels tested and
+    ``rays_dispatched`` the rays sent; ``latency_ps`` the first ray's way through the
+    empty pipeline; ``initiation_interval_ps`` the mean time between two stored pixels;
+    ``bottleneck`` the busiest unit (:func:`pick_bottleneck`); ``units`` each unit's
+    :class:`UnitStats`.  The event and vector tiers add per-ray latencies and FIFO
+    occupancies, the event tier its event count; ``error_bound_ps`` is 0 for an exact
+    answer and None when the tier gives none; ``why`` says what the tier assumed.
+    """
     fidelity: str
     frame_time_ps: int
     rays_total: int
@@ -71,6 +92,7 @@ class TimingResult:
 
     @property
     def frame_time_s(self) -> float:
+        """The frame time in seconds."""
         return self.frame_time_ps * PS
 
     @property
