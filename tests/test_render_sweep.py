@@ -7,13 +7,9 @@ import pytest
 import dse.render
 from dse.config import load_machine, load_scene
 from dse.errors import InputError
-from dse.sweep.images import image_key, renderer_problem
+from dse.sweep.images import image_key
 
 from conftest import SCENES
-
-
-def test_the_sweep_finds_the_entry_point():
-    assert renderer_problem() is None
 
 
 def test_image_metrics_of_a_scene_with_its_error():

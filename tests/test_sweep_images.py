@@ -28,12 +28,14 @@ def test_points_differing_only_in_timing_share_one_rendering(tmp_path, monkeypat
         calls.append((cfg.vmu.interpolation, outputs))
         return {"psnr_db": 40.0 if cfg.vmu.interpolation == "discrete" else 52.5,
                 "samples": cfg.screen.width * cfg.volume.n}
-    fake = types.SimpleNamespace(image_metrics=image_metrics)
+    fake = types.SimpleNamespace(image_metrics=image_metrics,
+                                 TIMING_ONLY_KEYS=("memory", "rdp.culling"))
     monkeypatch.setattr(images, "_renderer", lambda: fake)
     images.clear()
     s = run_sweep(write_sweep(tmp_path, BODY), tmp_path / "out", jobs=1, progress=False)
     assert (s.stored_done, s.stored_failed) == (12, 0)
-    # memory cycle and culling are timing-only: one rendering per interpolation model.
+    # memory cycle and culling are timing-only for this renderer: one rendering per
+    # interpolation model.
     assert sorted(calls) == [("continuous", ("timing", "image_error")),
                              ("discrete", ("timing", "image_error"))]
     for row in rows_as_dicts(s.db_path):
@@ -47,8 +49,8 @@ def test_a_renderer_that_raises_fails_its_points_only(tmp_path, monkeypatch):
         if cfg.vmu.interpolation == "continuous":
             raise ValueError("no volume to render in a dims-only scene")
         return {"psnr_db": 40.0}
-    monkeypatch.setattr(images, "_renderer",
-                        lambda: types.SimpleNamespace(image_metrics=image_metrics))
+    monkeypatch.setattr(images, "_renderer", lambda: types.SimpleNamespace(
+        image_metrics=image_metrics, TIMING_ONLY_KEYS=()))
     images.clear()
     s = run_sweep(write_sweep(tmp_path, BODY), tmp_path / "out", jobs=1, progress=False)
     assert (s.stored_done, s.stored_failed) == (6, 6)
@@ -63,7 +65,7 @@ def test_the_image_key_ignores_timing_only_keys():
     b = {"memory": {"cycle_ns": 90.0, "copies": 1}, "vmu": {"interpolation": "discrete"},
          "rdp": {"culling": False}, "fifo": {"rdp_pvm": 1}}
     c = dict(b, vmu={"interpolation": "continuous"})
-    keys = images.TIMING_ONLY_KEYS
+    keys = ("memory", "rdp.culling", "fifo")
     assert images.image_key(a, "s", keys) == images.image_key(b, "s", keys)
     assert images.image_key(a, "s", keys) != images.image_key(c, "s", keys)
     assert images.image_key(a, "s", keys) != images.image_key(a, "t", keys)

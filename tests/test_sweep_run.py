@@ -26,14 +26,15 @@ TINY = SMALL.replace("  vmu.nodes: volume.n\n",
 
 
 def _expected(row: dict, fidelity: str) -> dict:
-    """The metrics of one stored row, recomputed with dse.api.simulate (same seed)."""
-    import inspect
+    """The metrics of one stored row, recomputed with dse.api.simulate (same seed), less
+    the register-transfer twin's FPGA fit, which simulate adds to ``cost`` and a sweep
+    point does not store."""
     from dse.config import load_scene
     cfg = MachineConfig.model_validate_json(row["config_json"])
     scene = load_scene(CLOSE) if row["scene_index"] == 1 else None
-    kw = {"seed": row["seed"]} if "seed" in inspect.signature(simulate).parameters else {}
-    res = simulate(cfg, scene, fidelity=fidelity, base_dir=CLOSE.parent, **kw)
-    return flatten_metrics(res.to_json())
+    res = simulate(cfg, scene, fidelity=fidelity, base_dir=CLOSE.parent, seed=row["seed"])
+    return {k: v for k, v in flatten_metrics(res.to_json()).items()
+            if not k.startswith("cost_fpga_")}
 
 
 def test_analytic_points_equal_dse_simulate_exactly(tmp_path):

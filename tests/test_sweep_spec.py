@@ -253,20 +253,6 @@ def test_a_problem_in_the_base_model_names_the_model_file(tmp_path):
         load_sweep(write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [1]\n", model=bad))
 
 
-def test_image_outputs_are_refused_without_a_renderer(tmp_path, monkeypatch):
-    import dse.sweep.images as images
-    monkeypatch.setattr(images, "_renderer", lambda: None)
-    with pytest.raises(InputError, match=r"outputs = \['timing', 'image'\]: image needs the "
-                                         r"renderer, but this installation has no renderer"):
-        load_sweep(write_sweep(tmp_path, "axes: {}\noutputs: [timing, image]\n"))
-
-    class NoEntry:
-        pass
-    monkeypatch.setattr(images, "_renderer", lambda: NoEntry)
-    with pytest.raises(InputError, match=r"dse.render has no sweep entry point image_metrics"):
-        load_sweep(write_sweep(tmp_path, "axes: {}\noutputs: [image_error]\n"))
-
-
 def test_fidelity_names_come_from_the_tiers_one_definition(tmp_path, monkeypatch):
     import dse.tiers.dispatch as dispatch
     monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))

@@ -31,17 +31,12 @@ def executor_map(jobs: int = 1, scheduler: Optional[str] = None) -> Iterator[Cal
     if jobs == 1 and scheduler is None:
         yield map
         return
-    try:
-        from ..sweep.executors import make_executor
-    except ImportError:
-        raise InputError("parallel evaluation needs dse.sweep.executors, which this version "
-                         "does not have", source="--jobs", value=jobs,
-                         fix="leave out --jobs and --scheduler") from None
+    from ..sweep.executors import make_executor
     ex = make_executor(scheduler or "local", jobs, source="--scheduler")
 
     def map_fn(fn: Callable, items) -> list[float]:
         rows = list(items)
-        k = max(1, min(len(rows), getattr(ex, "capacity", 1)))
+        k = max(1, min(len(rows), ex.capacity))
         size = -(-len(rows) // k)
         futures = [ex.submit(eval_chunk, fn, rows[i:i + size]) for i in range(0, len(rows), size)]
         out: list[float] = []

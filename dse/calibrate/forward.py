@@ -6,15 +6,16 @@ the base machine with the point's overrides, validated once, and its scene.
 fidelity tier for the quantity.
 
 Why it is fast enough for MCMC: the free parameters are float keys, and no
-float key changes the geometry (the ray counts depend on ``volume.n``,
+float key changes the ray counts (they depend on ``volume.n``,
 ``screen.width``/``height`` and ``rdp.culling`` only), so each point's ray
-counts are computed once.  For a parameter vector only the config nodes
-holding a parameter are re-validated (their field rules and validators run;
-the nodes above them are copied), which is about 10x cheaper than
-re-validating the whole machine.  The analytic tier then needs the unit
-timings and two integers; any other tier runs through ``dse.api.run_tier`` on
-the point's ray stream, built once (or :func:`dse.api.simulate` where there is
-no ``run_tier``).
+counts are computed once, by :mod:`dse.calibrate.problem`.  For a parameter
+vector only the config nodes holding a parameter are re-validated (their field
+rules and validators run; the nodes above them are copied), which is about 10x
+cheaper than re-validating the whole machine.  The analytic tier then needs the
+unit timings and the two counts; any other tier runs through
+:func:`dse.tiers.run_tier` on the point's ray stream, built once per distinct
+stream key (:func:`dse.machine.dispatch.stream_key`: a page-mode DRAM's stream
+carries its cycle times, so a parameter can change it there).
 """
 
 from __future__ import annotations
@@ -30,10 +31,9 @@ from ..machine.timing import machine_timing
 from ..tiers.result import PS
 from ..tiers.analytic import analytic_frame_ps
 
-__all__ = ["Point", "Forward", "GEOMETRY_KEYS", "ANALYTIC"]
+__all__ = ["Point", "Forward", "ANALYTIC"]
 
-#: Machine keys the ray counts depend on (none is a float, so no parameter changes them).
-GEOMETRY_KEYS = ("volume.n", "screen.width", "screen.height", "rdp.culling")
+#: The tier computed from the unit timings and the ray counts alone (no ray stream).
 ANALYTIC = "analytic"
 
 
@@ -109,9 +109,10 @@ class Forward:
         return cfg, machine_timing(cfg)
 
     def _stream(self, point: Point, cfg: MachineConfig):
-        """The point's ray stream (parameters never change it, so it is built once)."""
+        """The point's ray stream, built once per scene, screen, culling, n and stream key."""
+        from ..machine.dispatch import stream_key
         key = (point.scene.source, cfg.screen.width, cfg.screen.height, cfg.rdp.culling,
-               cfg.volume.n)
+               cfg.volume.n) + stream_key(cfg)
         stream = self._streams.get(key)
         if stream is None:
             from ..geometry.view import resolve_geometry
@@ -129,14 +130,8 @@ class Forward:
                 return timing.unit(point.unit).interval_ps * PS
             frame_ps = analytic_frame_ps(timing, point.pixels, point.dispatched)[0]
         else:
-            from .. import api
-            run_tier = getattr(api, "run_tier", None)
-            if run_tier is not None:     # a tier on the cached stream: no geometry per call
-                result = run_tier(self.fidelity, timing, self._stream(point, cfg))
-            else:
-                ref = point.scene
-                result = api.simulate(cfg, ref.scene, fidelity=self.fidelity,
-                                      source=ref.source, base_dir=ref.base_dir)
+            from ..tiers.dispatch import run_tier   # on the cached stream: no geometry per call
+            result = run_tier(self.fidelity, timing, self._stream(point, cfg))
             if point.quantity == "unit_time_s":
                 return result.units[point.unit].interval_ps * PS
             frame_ps = result.frame_time_ps

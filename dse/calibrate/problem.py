@@ -16,7 +16,7 @@ from typing import Any, Optional
 from ..config.calibration import CalibrationFile
 from ..config.load import machine_from_dict
 from ..errors import InputError
-from .forward import GEOMETRY_KEYS, Forward, Point
+from .forward import Forward, Point
 from .likelihood import GaussianLikelihood, LogPosterior, Observation
 from .priors import Prior, prior_from_cfg
 
@@ -145,10 +145,6 @@ def build_problem(cal: CalibrationFile, evaluate: bool = True) -> Problem:
     """
     cfg = cal.cfg
     keys = tuple(cfg.parameters)
-    for key in keys:
-        if key in GEOMETRY_KEYS:   # cannot happen for float keys; a guard for future keys
-            raise InputError("changes the ray counts, which a calibration cannot sample",
-                             source=cal.source, key=f"parameters.{key}")
     priors = tuple(prior_from_cfg(p) for p in cfg.parameters.values())
     reference = tuple(p.median for p in priors)
     counts = _Counts()
@@ -202,13 +198,10 @@ def build_problem(cal: CalibrationFile, evaluate: bool = True) -> Problem:
 
 def _inexact(fidelity: str, points) -> tuple[tuple[str, str], ...]:
     """Observations for which the analytic tier is not exact (at the prior medians)."""
-    try:
-        from ..tiers.analytic import analytic_exact
-    except ImportError:   # a version of the tier without its own exactness test
-        return ()
     if fidelity != "analytic":
         return ()
     from ..machine.timing import machine_timing
+    from ..tiers.analytic import analytic_exact
     out = []
     for p in points:
         if p.quantity == "unit_time_s":

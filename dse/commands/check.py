@@ -12,6 +12,7 @@ EXIT_OK, EXIT_MOVED = 0, 1
 
 
 def register(sub) -> None:
+    from ..tiers.dispatch import FIDELITIES
     p = sub.add_parser("check", help="check modelled figures against an expectations file",
                        description="Run every case of an expectations file (models, scenes, "
                                    "--set overrides and the result fields to pin, each with "
@@ -25,7 +26,7 @@ def register(sub) -> None:
                    help="rewrite the file's expected values with the current ones "
                         "(atomically; the tolerances and cases are kept) and exit 0")
     p.add_argument("--fidelity", default=None,
-                   choices=("event", "analytic", "vector", "sampled", "auto"),
+                   choices=FIDELITIES,
                    help="run every case on this tier instead of the file's")
     p.add_argument("--all", action="store_true", help="list every field, not only those "
                                                       "that moved")

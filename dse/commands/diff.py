@@ -7,6 +7,7 @@ from .common import add_json_arg, print_json
 
 def register(sub) -> None:
     from ..expect.run import DIFF_FIELDS
+    from ..tiers.dispatch import FIDELITIES
     p = sub.add_parser("diff", help="compare two machine models on the same scenes",
                        description="Simulate two machine models on the same scenes and print, "
                                    "per scene and field, A, B, the change B - A in the "
@@ -18,7 +19,7 @@ def register(sub) -> None:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a key in both models (repeatable)")
     p.add_argument("--fidelity", default="auto",
-                   choices=("event", "analytic", "vector", "sampled", "auto"),
+                   choices=FIDELITIES,
                    help="tier (default: auto, the cheapest exact one)")
     p.add_argument("--field", dest="fields", action="append", default=None, metavar="FIELD",
                    help="a field of dse simulate --json, dotted into objects "

@@ -27,7 +27,7 @@ from .scene import SceneConfig
 
 __all__ = ["CalibrationConfig", "PriorCfg", "ObservationCfg", "PredictCfg", "PredictPoint",
            "ConvergenceCfg", "CALIBRATION_SCHEMA_VERSION", "PRIORS", "QUANTITIES", "UNITS",
-           "MOVES", "STANDARD_SCENE", "float_leaves", "machine_leaf", "load_calibration",
+           "MOVES", "STANDARD_SCENE", "float_leaves", "load_calibration",
            "CalibrationFile", "SceneRef", "MAX_PREDICT_POINTS", "log_normal_mass",
            "calibration_from_data"]
 
@@ -74,7 +74,7 @@ class PriorCfg(Node):
     ``sd``; truncnormal takes ``mean``, ``sd`` and at least one of ``low``,
     ``high``.  Values are in the key's own unit (``vcp.node_latency_ns``: ns).
     """
-    prior: Literal["uniform", "loguniform", "normal", "truncnormal"]
+    prior: Literal[PRIORS]
     low: Optional[float] = None
     high: Optional[float] = None
     mean: Optional[float] = None
@@ -163,7 +163,7 @@ class ObservationCfg(Node):
     frame_time_s: Optional[float] = None
     frames_per_s: Optional[float] = None
     unit_time_s: Optional[float] = None
-    unit: Optional[Literal["rdp", "pvm", "lut", "vcp", "sp"]] = None
+    unit: Optional[Literal[UNITS]] = None
     sigma_s: Optional[float] = None
     sigma_frames_per_s: Optional[float] = None
     sigma_rel: Optional[float] = None
@@ -238,8 +238,8 @@ class PredictCfg(Node):
 
     A bare list in the file is read as ``{points: [...]}``.
     """
-    quantity: Literal["frame_time_s", "frames_per_s", "unit_time_s"] = "frame_time_s"
-    unit: Optional[Literal["rdp", "pvm", "lut", "vcp", "sp"]] = None
+    quantity: Literal[QUANTITIES] = "frame_time_s"
+    unit: Optional[Literal[UNITS]] = None
     draws: int = Field(200, ge=1, le=100_000,
                        description="posterior samples pushed through the model")
     fidelity: Optional[str] = Field(None, description="default: the calibration's fidelity")
@@ -332,7 +332,7 @@ class CalibrationConfig(Node):
     burn: Optional[int] = Field(None, ge=0, description="default: steps // 4")
     thin: int = Field(1, ge=1, le=1_000_000)
     seed: int = Field(0, ge=0, le=2**63 - 1)
-    move: Literal["de", "stretch"] = Field(
+    move: Literal[MOVES] = Field(
         "de", description="de: differential evolution (80 %) and snooker (20 %) moves; "
                           "stretch: emcee's default affine-invariant move")
     convergence: ConvergenceCfg = ConvergenceCfg()

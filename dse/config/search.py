@@ -75,7 +75,7 @@ class SearchConfig(Node):
     constraints: list[str] = Field(default_factory=list)
     objectives: dict[str, Literal["min", "max"]] = Field(min_length=1)
     budget: int = Field(ge=1, le=MAX_BUDGET)
-    algorithm: Literal["auto", "tpe", "random"] = "auto"
+    algorithm: Literal[ALGORITHMS] = "auto"
     seed: int = Field(0, ge=0, le=2**31 - 1)
     fidelity: str = "auto"
     batch: int = Field(DEFAULT_BATCH, ge=1, le=1024)

@@ -14,10 +14,10 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from .base import Node, Rule
-from .keys import leaf_kind, machine_leaf, machine_leaves, unknown_key_rule
+from .keys import leaf_kind, machine_leaf, unknown_key_rule
 
 __all__ = ["SweepConfig", "RangeAxis", "SWEEP_SCHEMA_VERSION", "DESIGNS", "SAMPLED_DESIGNS",
-           "OUTPUTS", "MAX_POINTS", "machine_leaf", "leaf_kind", "machine_leaves"]
+           "OUTPUTS", "MAX_POINTS"]
 
 SWEEP_SCHEMA_VERSION = 1
 DESIGNS = ("grid", "zip", "random", "lhs", "sobol")
@@ -74,7 +74,7 @@ class SweepConfig(Node):
     scenes: Optional[list[str]] = Field(
         None, min_length=1, description="scene files relative to the sweep file, or 'standard' "
                                         "for the built-in view (default: [standard])")
-    design: Literal["grid", "zip", "random", "lhs", "sobol"] = "grid"
+    design: Literal[DESIGNS] = "grid"
     samples: Optional[int] = Field(None, ge=1, le=MAX_POINTS,
                                    description="points drawn by random, lhs and sobol")
     seed: Optional[int] = Field(None, ge=0, le=2**63 - 1)
@@ -84,7 +84,7 @@ class SweepConfig(Node):
     constraints: list[str] = Field(default_factory=list,
                                    description="expressions; a point is kept when all are true")
     fidelity: str = "analytic"
-    outputs: list[Literal["timing", "image", "image_error"]] = Field(["timing"], min_length=1)
+    outputs: list[Literal[OUTPUTS]] = Field(["timing"], min_length=1)
     executor: Optional[str] = Field(None, description="local | serial | a dask scheduler "
                                                       "address (tcp://HOST:PORT)")
 

@@ -26,10 +26,8 @@ from typing import Any, Optional
 
 from ..errors import InputError
 
-__all__ = ["Tolerance", "Case", "Expectations", "load_expectations", "expectations_from_data",
-           "FIDELITIES"]
+__all__ = ["Tolerance", "Case", "Expectations", "load_expectations", "expectations_from_data"]
 
-FIDELITIES = ("event", "analytic", "vector", "sampled", "auto")
 _TOP = {"schema_version", "name", "description", "model", "fidelity", "seed", "tolerances",
         "cases"}
 _CASE = {"description", "model", "scene", "set", "fidelity", "seed", "tolerances", "expect"}
@@ -111,6 +109,7 @@ def _path(value: Any, base: Path, source: str, key: str) -> Optional[Path]:
 
 
 def _fidelity(value: Any, source: str, key: str) -> str:
+    from ..tiers.dispatch import FIDELITIES
     if value not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source, key=key,
                          value=value)

@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from .atomic import atomic_write
 
-__all__ = ["write_calibration", "npz_bytes", "atomic_write", "OUTPUT_FILES"]
+__all__ = ["write_calibration", "npz_bytes", "OUTPUT_FILES"]
 
 OUTPUT_FILES = ("chain.npz", "diagnostics.json", "trace.png", "run.json", "summary.json",
                 "summary.md", "corner.png", "predictive.json", "predictive.png")

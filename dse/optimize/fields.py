@@ -29,7 +29,7 @@ from ..sweep.metrics import column_name
 from ..sweep.store import FIXED_COLUMNS
 
 __all__ = ["IMAGE_FIELDS", "TEXT_FIELDS", "result_fields", "column_of", "value_of", "violation",
-           "is_result_name"]
+           "objective_value", "close_to"]
 
 #: Image fields: a point renders when one of these is asked for.
 IMAGE_FIELDS = ("psnr_db",)
@@ -49,10 +49,6 @@ def result_fields(cost_keys) -> list[str]:
     out += [f"utilization.{u}" for u in _UNITS]
     out += [f"units.{u}.{f}" for u in _UNITS for f in _UNIT_FIELDS]
     return out + list(IMAGE_FIELDS) + list(TEXT_FIELDS)
-
-
-def is_result_name(name: str, fields: list[str]) -> bool:
-    return name in fields
 
 
 def close_to(name: str, names: list[str]) -> str:

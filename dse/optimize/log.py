@@ -11,7 +11,6 @@ resumed after a kill proposes what the uninterrupted one would have.
 from __future__ import annotations
 
 import json
-from typing import Iterator, Optional
 
 __all__ = ["ensure", "trials", "add_round", "lookup", "next_index"]
 
@@ -75,8 +74,3 @@ def next_index(conn) -> int:
     v = conn.execute("SELECT MAX(point_index) FROM points").fetchone()[0]
     return 0 if v is None else int(v) + 1
 
-
-def all_rows(conn, columns: list[str], hashes: Optional[list[str]] = None) -> Iterator[dict]:
-    q = ", ".join('"' + c.replace('"', '""') + '"' for c in columns)
-    for row in conn.execute(f"SELECT {q} FROM points ORDER BY point_index"):
-        yield dict(zip(columns, row))

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from ..config.load import parse_yaml
+from ..config.yamlsafe import parse_yaml
 from ..errors import InputError
 
 __all__ = ["NeedSearch", "need_by_search", "parse_vary", "DEFAULT_COST", "DEFAULT_BUDGET",

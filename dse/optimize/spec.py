@@ -51,10 +51,6 @@ class SearchSpec:
     outputs: tuple[str, ...]
 
     @property
-    def parameter_keys(self) -> list[str]:
-        return list(self.config.parameters)
-
-    @property
     def workloads(self):
         return self.sweep.scenes
 

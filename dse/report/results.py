@@ -145,7 +145,7 @@ class SweepResults:
 
 
 def _kind(key: str) -> str:
-    from ..config.sweep import leaf_kind, machine_leaf
+    from ..config.keys import leaf_kind, machine_leaf
     ann = machine_leaf(key)
     return leaf_kind(ann) if ann is not None else "other"
 

@@ -19,11 +19,11 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["CATEGORIES", "run_category"]
-
 from ..io.shipped import models_dir
 
-ROOT = Path(__file__).resolve().parents[2]
+__all__ = ["CATEGORIES", "run_category"]
+
+#: The paper's machine: the model every loading command of the matrix is given.
 MODEL = models_dir() / "akashi92.yaml"
 
 

@@ -17,7 +17,8 @@ from typing import Any, Iterator, Optional
 
 import numpy as np
 
-from ..config.sweep import RangeAxis, SweepConfig, leaf_kind, machine_leaf
+from ..config.keys import leaf_kind, machine_leaf
+from ..config.sweep import RangeAxis, SweepConfig
 
 __all__ = ["Axis", "build_axes", "design_size", "design_points"]
 

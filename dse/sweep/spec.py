@@ -27,8 +27,9 @@ from typing import Any, Iterator, Optional
 from ..config.base import dump, validate
 from ..config.load import load_scene, machine_from_dict, read_yaml_file
 from ..config.machine import MachineConfig
-from ..config.scene import SceneConfig
-from ..config.sweep import (MAX_POINTS, SweepConfig, leaf_kind, machine_leaf, machine_leaves)
+from ..config.keys import leaf_kind, machine_leaf, machine_leaves, unknown_key_rule
+from ..config.scene import PYVISTA_EXAMPLES_PREFIX, SceneConfig
+from ..config.sweep import MAX_POINTS, SweepConfig
 from ..errors import InputError
 from .design import Axis, build_axes, design_points, design_size
 from .expr import Expr, ExprError
@@ -117,7 +118,6 @@ def _flatten(data: Any, prefix: str = "") -> dict:
 
 
 def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneEntry:
-    from ..config import scene as scene_module
     from ..geometry.view import STANDARD_VIEW, scene_geometry
     if label == STANDARD:
         payload = {"builtin": STANDARD, "view": STANDARD_VIEW}
@@ -137,8 +137,7 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
         raise
     base_dir = path.resolve().parent
     payload = dump(scene)
-    named = getattr(scene_module, "PYVISTA_EXAMPLES_PREFIX", None)
-    if scene.volume.path is not None and not (named and scene.volume.path.startswith(named)):
+    if scene.volume.path is not None and not scene.volume.path.startswith(PYVISTA_EXAMPLES_PREFIX):
         # Where the volume file is, relative to the sweep (portable across machines).
         vol = Path(scene.volume.path)
         vol = vol if vol.is_absolute() else base_dir / vol
@@ -175,7 +174,6 @@ def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> 
                              "values are evaluated in file order", source=source, key=key,
                              value=expr.text, fix="move it after the key it uses")
         if name not in leaves and name not in SCENE_NAMES:
-            from ..config.sweep import unknown_key_rule
             raise InputError(f"refers to {name}, which {unknown_key_rule(name)}; scene "
                              f"variables: {', '.join(SCENE_NAMES)}", source=source, key=key,
                              value=expr.text)
@@ -188,25 +186,12 @@ def _check_fidelity(fidelity: str, source: str) -> None:
                          key="fidelity", value=fidelity)
 
 
-def _check_outputs(outputs: tuple[str, ...], source: str) -> None:
-    images = [o for o in outputs if o != "timing"]
-    if not images:
-        return
-    from .images import renderer_problem
-    problem = renderer_problem()
-    if problem:
-        raise InputError(f"{', '.join(images)} needs the renderer, but {problem}",
-                         source=source, key="outputs", value=list(outputs),
-                         fix="use outputs: [timing] for a timing-only sweep")
-
-
 def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> SweepSpec:
     """Validate parsed sweep data; ``path`` (the file) anchors relative paths."""
     cfg = validate(SweepConfig, data, source)
     sweep_dir = path.resolve().parent if path is not None else Path.cwd()
     _check_fidelity(cfg.fidelity, source)
     outputs = tuple(cfg.outputs)
-    _check_outputs(outputs, source)
     if cfg.model is None:
         base_data, base_source = {}, "(built-in defaults)"
     else:

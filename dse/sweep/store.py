@@ -33,14 +33,12 @@ from typing import Any, Iterable, Iterator, Optional
 
 from ..errors import InputError
 
-__all__ = ["Store", "FIXED_COLUMNS", "DB_NAME", "WALL_COLUMNS"]
+__all__ = ["Store", "FIXED_COLUMNS", "DB_NAME"]
 
 DB_NAME = "results.sqlite"
 FIXED_COLUMNS = ("point_index", "config_hash", "status", "frame_time_s", "scene", "scene_index",
                  "fidelity", "outputs", "seed", "error", "wall_s", "tool_version",
                  "config_json")
-#: Columns that measure this run's wall clock, not the point (ignored when comparing runs).
-WALL_COLUMNS = ("wall_s",)
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
