@@ -11,7 +11,7 @@ import pytest
 from conftest import machine
 from dse.api import simulate
 from dse.errors import InputError
-from dse.optimize.inverse import requirements
+from dse.optimize.need_bisect import requirements
 
 SMALL = dict(volume__n=64, screen__width=48, screen__height=48, rdp__culling=False)
 

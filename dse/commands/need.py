@@ -1,14 +1,16 @@
-"""``dse need``: what a machine needs to render a scene at a target frame rate."""
+"""``dse need``: what a machine needs to render a scene at a target frame rate.
+
+One knob at a time (``--knob``, the default) is :mod:`dse.optimize.need_bisect`;
+several knobs moved together (``--vary``) are :mod:`dse.optimize.need_search`.
+"""
 
 from __future__ import annotations
 
-import json
-
-from .common import add_model_args, format_value, load_model_and_scene
+from .common import add_model_args, format_value, load_model_and_scene, print_json
 
 
 def register(sub) -> None:
-    from ..optimize.inverse import DEFAULT_KNOBS, KNOBS
+    from ..optimize.need_bisect import DEFAULT_KNOBS, KNOBS
     p = sub.add_parser("need", help="what a machine needs for a target frame rate",
                        description="Solve the inverse question: for each knob on its own "
                                    "(the others held), the loosest value that renders the "
@@ -45,58 +47,71 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def _run_search(args) -> int:
+def _by_search(args):
+    """The several-knobs answer (``--vary``): a :class:`dse.optimize.need_search.NeedSearch`."""
     from ..config import parse_overrides
     from ..errors import InputError
-    from ..optimize.need import DEFAULT_BUDGET, DEFAULT_COST, SHOWN, need_by_search
+    from ..optimize.need_search import DEFAULT_BUDGET, DEFAULT_COST, need_by_search
     if args.knob:
         raise InputError("--knob solves one knob at a time; with --vary the search moves "
                          "every varied key at once: give one or the other", source="--knob",
                          value=args.knob)
     load_model_and_scene(args)          # the model and scene as they are must be valid
-    rep = need_by_search(args.model, parse_overrides(args.overrides), args.scene,
-                         fps=args.fps, vary=args.vary, cost=args.cost or DEFAULT_COST,
-                         budget=args.budget or DEFAULT_BUDGET, seed=args.seed, out=args.out,
-                         jobs=args.jobs, progress=not args.json)
-    if args.json:
-        print(json.dumps(rep.to_json(), sort_keys=True))
-        return 0
-    print(f"target:        {rep.fps:g} frames/s = {rep.target_frame_s * 1e3:.4g} ms per frame")
-    print(f"searched:      {rep.evaluated} designs moving {', '.join(a.split('=')[0] for a in args.vary)}"
-          f"; {len(rep.meeting)} meet the target")
+    return need_by_search(args.model, parse_overrides(args.overrides), args.scene,
+                          fps=args.fps, vary=args.vary, cost=args.cost or DEFAULT_COST,
+                          budget=args.budget or DEFAULT_BUDGET, seed=args.seed, out=args.out,
+                          jobs=args.jobs, progress=not args.json)
+
+
+def _search_lines(rep, args) -> list[str]:
+    """What the search evaluated and the cheapest designs that meet the target."""
+    from ..optimize.need_search import SHOWN
+    moving = ", ".join(a.split("=")[0] for a in args.vary)
+    lines = [f"searched:      {rep.evaluated} designs moving {moving}; {len(rep.meeting)} "
+             "meet the target"]
     if not rep.meeting:
-        print("no design evaluated meets the target: widen the ranges or raise --budget")
-        return 0
-    print(f"the cheapest in {rep.cost} that meet it:")
+        return lines + ["no design evaluated meets the target: widen the ranges or raise "
+                        "--budget"]
+    lines.append(f"the cheapest in {rep.cost} that meet it:")
     for e in rep.meeting[:SHOWN]:
         pars = ", ".join(f"{k}={format_value(v)}" for k, v in e.parameters.items())
-        print(f"  {rep.cost} {format_value(e.objectives[rep.cost])}: "
-              f"{e.objectives['frame_time_s'] * 1e3:.4g} ms  ({pars})")
+        lines.append(f"  {rep.cost} {format_value(e.objectives[rep.cost])}: "
+                     f"{e.objectives['frame_time_s'] * 1e3:.4g} ms  ({pars})")
     if rep.out:
-        print(f"  -> {rep.out}/front.json; dse report {rep.out}")
-    return 0
+        lines.append(f"  -> {rep.out}/front.json; dse report {rep.out}")
+    return lines
 
+
+def _by_bisection(args):
+    """The one-knob-at-a-time answer: a :class:`dse.optimize.need_bisect.NeedReport`."""
+    from ..optimize.need_bisect import DEFAULT_KNOBS, requirements
+    cfg, scene, source, base = load_model_and_scene(args)
+    return requirements(cfg, scene, fps=args.fps, knobs=tuple(args.knob or DEFAULT_KNOBS),
+                        source=source, base_dir=base)
+
+
+def _bisection_lines(rep) -> list[str]:
+    """The machine as it is, its work, and each knob's requirement."""
+    lines = [f"machine now:   {rep.frame_time_s * 1e3:.4g} ms ({1 / rep.frame_time_s:.4g} "
+             f"frames/s), limited by {rep.bottleneck}: target {'met' if rep.met else 'missed'}",
+             f"work:          {rep.rays_dispatched:,} rays, "
+             f"{rep.samples_per_frame * rep.fps:.4g} samples/s at the target; volume memory "
+             f"{rep.memory_bytes / 2**20:,.6g} MiB",
+             "each knob on its own (the others as now):"]
+    for r in rep.requirements:
+        need = "-" if r.needed is None else f"{r.needed:g}"
+        lines.append(f"  {r.key:22s} now {r.current:<10g} needs {need:<12s} "
+                     f"({r.frame_time_s * 1e3:.4g} ms, {r.bottleneck}; "
+                     f"{r.memory_bytes / 2**20:,.6g} MiB)  {r.note}")
+    return lines
 
 
 def run(args) -> int:
-    from ..optimize.inverse import DEFAULT_KNOBS, requirements
-    if args.vary:
-        return _run_search(args)
-    cfg, scene, source, base = load_model_and_scene(args)
-    rep = requirements(cfg, scene, fps=args.fps, knobs=tuple(args.knob or DEFAULT_KNOBS),
-                       source=source, base_dir=base)
+    rep = _by_search(args) if args.vary else _by_bisection(args)
     if args.json:
-        print(json.dumps(rep.to_json(), sort_keys=True))
+        print_json(rep.to_json())
         return 0
     print(f"target:        {rep.fps:g} frames/s = {rep.target_frame_s * 1e3:.4g} ms per frame")
-    print(f"machine now:   {rep.frame_time_s * 1e3:.4g} ms ({1 / rep.frame_time_s:.4g} "
-          f"frames/s), limited by {rep.bottleneck}: target {'met' if rep.met else 'missed'}")
-    print(f"work:          {rep.rays_dispatched:,} rays, {rep.samples_per_frame * rep.fps:.4g} "
-          f"samples/s at the target; volume memory {rep.memory_bytes / 2**20:,.6g} MiB")
-    print("each knob on its own (the others as now):")
-    for r in rep.requirements:
-        need = "-" if r.needed is None else f"{r.needed:g}"
-        print(f"  {r.key:22s} now {r.current:<10g} needs {need:<12s} "
-              f"({r.frame_time_s * 1e3:.4g} ms, {r.bottleneck}; "
-              f"{r.memory_bytes / 2**20:,.6g} MiB)  {r.note}")
+    for line in _search_lines(rep, args) if args.vary else _bisection_lines(rep):
+        print(line)
     return 0

@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from ..sweep.executors import make_executor
 from ..sweep.point import ChunkContext, evaluate_chunk
-from ..sweep.run import _discard, _row, _storage_errors, choose_executor
+from ..sweep.run import choose_executor, discard_store, plan_row, storage_errors, store_row
 from ..sweep.spec import resolve_point
 from ..sweep.store import DB_NAME, Store
 from . import log
@@ -315,9 +315,7 @@ class _Search:
             done, pending = ex.wait(pending)
             for fut in sorted(done, key=lambda f: futs[f][0].index):
                 for p, outcome in zip(futs[fut], ex.result(fut)):
-                    plan_row = (p.index, p.config_hash, p.scene_index, p.seed, p.config_json,
-                                json.dumps(p.values, allow_nan=False))
-                    self.store.add_point(_row(self.spec.sweep, plan_row, outcome))
+                    self.store.add_point(store_row(self.spec.sweep, plan_row(p), outcome))
                     self.summary.evaluated_now += 1
                     if outcome.status == "failed":
                         self.summary.failed_now += 1
@@ -367,7 +365,7 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
     out = Path(out_dir)
     kind, source = choose_executor(spec, scheduler, jobs)
     summary = SearchSummary(spec.config.name, out / DB_NAME)
-    with _storage_errors(out / DB_NAME):
+    with storage_errors(out / DB_NAME):
         dir_existed = out.exists()
         store = Store.open(out)
         try:
@@ -385,7 +383,7 @@ def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional
                 search.close()
         except InputError:
             if store.created and not sum(store.status_counts().values()):
-                _discard(store, out, dir_existed)    # nothing ran: leave nothing behind
+                discard_store(store, out, dir_existed)    # nothing ran: leave nothing behind
             raise
         finally:
             store.close()

@@ -39,7 +39,9 @@ from .progress import Progress
 from .spec import SweepSpec, load_sweep, plan_points
 from .store import DB_NAME, FIXED_COLUMNS, Store
 
-__all__ = ["run_sweep", "SweepSummary", "SweepInterrupted", "default_out_dir", "CHUNK_TARGET_S", "MAX_CHUNK"]
+__all__ = ["run_sweep", "SweepSummary", "SweepInterrupted", "default_out_dir", "choose_executor",
+           "plan", "plan_row", "store_row", "discard_store", "storage_errors", "CHUNK_TARGET_S",
+           "MAX_CHUNK"]
 
 CHUNK_TARGET_S = 0.1
 MAX_CHUNK = 256
@@ -79,12 +81,12 @@ def default_out_dir(sweep_path: str | Path) -> Path:
     return Path("out") / Path(sweep_path).stem
 
 
-def _plan_row(p) -> tuple:
+def plan_row(p) -> tuple:
     return (p.index, p.config_hash, p.scene_index, p.seed, p.config_json,
             json.dumps(p.values, allow_nan=False))
 
 
-def _discard(store: Store, out_dir: Path, dir_existed: bool) -> None:
+def discard_store(store: Store, out_dir: Path, dir_existed: bool) -> None:
     """Remove a store this run created (the sweep was refused before it ran)."""
     store.close()
     for suffix in ("", "-wal", "-shm"):
@@ -98,7 +100,7 @@ def _discard(store: Store, out_dir: Path, dir_existed: bool) -> None:
 def _planned_rows(spec: SweepSpec, bar: Progress):
     for p in plan_points(spec):
         bar.update(p.index + 1)
-        yield _plan_row(p)
+        yield plan_row(p)
 
 
 def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool = False) -> Store:
@@ -112,7 +114,7 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
     except BaseException:
         bar.close()
         if store.created:
-            _discard(store, out_dir, dir_existed)
+            discard_store(store, out_dir, dir_existed)
         else:
             store.close()
         raise
@@ -129,8 +131,8 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
     return store
 
 
-def _row(spec: SweepSpec, plan_row: tuple, outcome: Outcome) -> dict:
-    index, config_hash, scene_index, seed, config_json, values_json = plan_row
+def store_row(spec: SweepSpec, planned: tuple, outcome: Outcome) -> dict:
+    index, config_hash, scene_index, seed, config_json, values_json = planned
     metrics = dict(outcome.metrics)
     row = {"point_index": index, "config_hash": config_hash, "status": outcome.status,
            "frame_time_s": metrics.pop("frame_time_s", None),
@@ -177,8 +179,8 @@ class _Runner:
             fut = self.ex.submit(evaluate_chunk, self.ctx, [r[:5] for r in rows])
             self.inflight[fut] = (rows, self.generation)
 
-    def _store(self, plan_row: tuple, outcome: Outcome) -> None:
-        self.store.add_point(_row(self.spec, plan_row, outcome))
+    def _store(self, planned: tuple, outcome: Outcome) -> None:
+        self.store.add_point(store_row(self.spec, planned, outcome))
         self.summary.ran += 1
         if outcome.status == "failed":
             self.summary.failed_now += 1
@@ -213,8 +215,8 @@ class _Runner:
                 except WorkerLost as exc:
                     self._lost(rows, generation, exc)
                     continue
-                for plan_row, outcome in zip(rows, outcomes):
-                    self._store(plan_row, outcome)
+                for planned, outcome in zip(rows, outcomes):
+                    self._store(planned, outcome)
                 self._adapt(outcomes)
             self.progress.update(self.summary.ran, self.summary.failed_now)
             self._fill()
@@ -236,12 +238,12 @@ def run_sweep(path: str | Path, out_dir: str | Path | None = None, *,
     out = Path(out_dir) if out_dir is not None else default_out_dir(path)
     kind, source = choose_executor(spec, scheduler, jobs)
     summary = SweepSummary(name=spec.config.name, db_path=out / DB_NAME, executor=kind)
-    with _storage_errors(out / DB_NAME):
+    with storage_errors(out / DB_NAME):
         return _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0)
 
 
 @contextmanager
-def _storage_errors(db: Path):
+def storage_errors(db: Path):
     """A results file that cannot be written (full disk, read-only folder) is a clean error.
 
     Every committed point stays stored (each is its own transaction), so a rerun once
@@ -274,7 +276,7 @@ def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed,
                 executor = make_executor(kind, jobs, source)
             except InputError:
                 if store.created and not store.status_counts()["done"]:
-                    _discard(store, out, dir_existed)   # nothing ran: leave nothing behind
+                    discard_store(store, out, dir_existed)   # nothing ran: leave nothing behind
                 raise
             summary.executor = executor.describe()
             bar = Progress(pending, enabled=progress)

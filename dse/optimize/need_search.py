@@ -1,12 +1,12 @@
-"""The inverse question with several knobs at once: the cheapest designs that meet a target.
+"""``dse need --vary``: the cheapest designs that meet a target frame rate, by a search.
 
-``dse need --fps F --vary KEY=LOW:HIGH --vary KEY=A,B,C ... --cost FIELD`` builds a
-search in memory (the model and scene of the command, the varied keys as its
-design space, ``frame_time_s <= 1/F`` as its constraint, the cost and frame
-time as its objectives), runs it with :func:`dse.optimize.run_search`, and
-names the evaluated designs that meet the target, cheapest first (ties: the
-faster first).  With one knob, ``dse need --knob`` solves it exactly by
-bisection instead.
+The several-knobs answer to the inverse question; :mod:`dse.optimize.need_bisect`
+solves one knob at a time, exactly, by bisection.  ``dse need --fps F --vary
+KEY=LOW:HIGH --vary KEY=A,B,C ... --cost FIELD`` builds a search in memory (the
+model and scene of the command, the varied keys as its design space,
+``frame_time_s <= 1/F`` as its constraint, the cost and frame time as its
+objectives), runs it with :func:`dse.optimize.run_search`, and names the
+evaluated designs that meet the target, cheapest first (ties: the faster first).
 """
 
 from __future__ import annotations

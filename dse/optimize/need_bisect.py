@@ -1,7 +1,10 @@
-"""The inverse question: what must a machine have to render a scene at a target frame rate?
+"""``dse need --knob``: each knob's loosest value for a target frame rate, by bisection.
 
-For a machine, a scene and a target (frames per second), each *knob* is
-solved on its own, the others held at the machine's values:
+The one-knob-at-a-time answer to the inverse question (what must a machine have
+to render a scene at a target frame rate?); :mod:`dse.optimize.need_search`
+answers it for several knobs moved together, by a search.  For a machine, a
+scene and a target (frames per second), each *knob* is solved on its own, the
+others held at the machine's values:
 
 * a time (``memory.cycle_ns``, ``rdp.ray_setup_ns``, ``sp.pixel_ns``,
   ``vcp.node_latency_ns``, ``lut.latency_ns``): the largest value, to the
