@@ -1,6 +1,9 @@
 """Dotted keys of the machine config: which exist, their kinds, and a helpful refusal.
 
-Shared by every file type that names machine keys (sweeps, calibrations).
+Shared by every file type that names machine keys (sweeps, searches, calibrations),
+with the two rules sweeps and searches share: derived keys, and the executor.
+A key is dotted from the top of the machine file (``memory.cycle_ns``); a *leaf* is
+a key that holds a value, not a section.
 """
 
 from __future__ import annotations
@@ -9,10 +12,11 @@ import difflib
 import typing
 from typing import Any, Literal, Union
 
-from .base import Node, _node_classes
+from .base import Node, Rule, _node_classes
 from .machine import MachineConfig
 
-__all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "unknown_key_rule"]
+__all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "unknown_key_rule", "check_derived",
+           "check_executor"]
 
 
 def machine_leaf(path: str) -> Any:
@@ -67,3 +71,22 @@ def unknown_key_rule(key: str, candidates: list[str] | None = None) -> str:
                                       else machine_leaves(), n=3, cutoff=0.6)
     hint = f"; did you mean {', '.join(close)}?" if close else ""
     return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
+
+
+def check_derived(derived: dict, moved: dict, what: str, verb: str) -> None:
+    """Raise :class:`Rule` unless every key of ``derived`` is a machine leaf and none is
+    also in ``moved`` (the file's axes or parameters: ``what`` names one of them, ``verb``
+    says what the file does to it, e.g. "axis", "swept")."""
+    for key in derived:
+        if machine_leaf(key) is None:
+            raise Rule(f"derived.{key}", None, unknown_key_rule(key))
+        if key in moved:
+            raise Rule(f"derived.{key}", None, f"is also {what}; a key is either {verb} or "
+                       "derived, not both")
+
+
+def check_executor(executor: str | None) -> None:
+    """Raise :class:`Rule` unless ``executor`` is None, local, serial or a scheduler address."""
+    if executor is not None and executor not in ("local", "serial") and "://" not in executor:
+        raise Rule("executor", executor, "must be local, serial or a dask scheduler "
+                   "address such as tcp://127.0.0.1:8786")

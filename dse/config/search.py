@@ -15,7 +15,7 @@ from typing import Any, Literal, Optional, Union
 from pydantic import Field, model_validator
 
 from .base import Node, Rule
-from .keys import leaf_kind, machine_leaf, unknown_key_rule
+from .keys import check_derived, check_executor, leaf_kind, machine_leaf, unknown_key_rule
 
 __all__ = ["SearchConfig", "Parameter", "SEARCH_SCHEMA_VERSION", "ALGORITHMS", "MAX_BUDGET",
            "DEFAULT_BATCH"]
@@ -104,16 +104,8 @@ class SearchConfig(Node):
             if p.choices is None and kind == "int" and not p.integer:
                 raise Rule(f"parameters.{key}.integer", False, "must be true: the key takes "
                            "whole numbers")
-        for key in self.derived:
-            if machine_leaf(key) is None:
-                raise Rule(f"derived.{key}", None, unknown_key_rule(key))
-            if key in self.parameters:
-                raise Rule(f"derived.{key}", None, "is also a parameter; a key is either "
-                           "searched or derived, not both")
-        if self.executor is not None and self.executor not in ("local", "serial") \
-                and "://" not in self.executor:
-            raise Rule("executor", self.executor, "must be local, serial or a dask scheduler "
-                       "address such as tcp://127.0.0.1:8786")
+        check_derived(self.derived, self.parameters, "a parameter", "searched")
+        check_executor(self.executor)
         if len(set(self.scenes)) != len(self.scenes):
             raise Rule("scenes", list(self.scenes), "lists a workload twice")
         return self

@@ -14,7 +14,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from .base import Node, Rule
-from .keys import leaf_kind, machine_leaf, unknown_key_rule
+from .keys import check_derived, check_executor, leaf_kind, machine_leaf, unknown_key_rule
 
 __all__ = ["SweepConfig", "RangeAxis", "SWEEP_SCHEMA_VERSION", "DESIGNS", "SAMPLED_DESIGNS",
            "OUTPUTS", "MAX_POINTS"]
@@ -138,16 +138,8 @@ class SweepConfig(Node):
                 if length != lengths[first]:
                     raise Rule(f"axes.{key}", None, f"has {length} values but axes.{first} has "
                                f"{lengths[first]}; design: zip needs axes of equal length")
-        for key in self.derived:
-            if machine_leaf(key) is None:
-                raise Rule(f"derived.{key}", None, unknown_key_rule(key))
-            if key in self.axes:
-                raise Rule(f"derived.{key}", None, "is also an axis; a key is either swept or "
-                           "derived, not both")
+        check_derived(self.derived, self.axes, "an axis", "swept")
         if len(set(self.outputs)) != len(self.outputs):
             raise Rule("outputs", list(self.outputs), "lists an output twice")
-        if self.executor is not None and self.executor not in ("local", "serial") \
-                and "://" not in self.executor:
-            raise Rule("executor", self.executor, "must be local, serial or a dask scheduler "
-                       "address such as tcp://127.0.0.1:8786")
+        check_executor(self.executor)
         return self

@@ -18,14 +18,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional
 
-from ..config.base import dump, validate
+from ..config.base import validate
 from ..config.keys import leaf_kind, machine_leaf, machine_leaves
 from ..config.load import read_yaml_file
+from ..config.search import SearchConfig
 from ..errors import InputError
 from ..sweep.expr import Expr, ExprError
-from ..sweep.identity import canonical_json, sha256_hex
-from ..sweep.spec import SCENE_NAMES, SweepSpec, sweep_from_data
-from ..config.search import SearchConfig
+from ..sweep.spec import SCENE_NAMES, SweepSpec, spec_identity, sweep_from_data
 from .fields import IMAGE_FIELDS, TEXT_FIELDS, close_to, result_fields
 
 __all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]
@@ -56,59 +55,80 @@ class SearchSpec:
 
 
 def _parse(text: str, source: str, key: str) -> Expr:
+    """``text`` as an expression; a syntax error is an InputError at ``key``."""
     try:
         return Expr(text)
     except ExprError as exc:
         raise InputError(str(exc), source=source, key=key, value=text) from None
 
 
-def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> SearchSpec:
-    cfg = validate(SearchConfig, data, source)
-    leaves = frozenset(machine_leaves())
-    from ..config.machine import MachineConfig
-    from ..machine.timing import machine_timing
-    fields = result_fields(machine_timing(MachineConfig()).cost_dict)
-    known = sorted(leaves) + fields
-    objectives = []
+@dataclass(frozen=True)
+class _Names:
+    """What an objective or a constraint may name: machine keys and result fields."""
+    leaves: frozenset
+    fields: list
+
+    @property
+    def known(self) -> list[str]:
+        return sorted(self.leaves) + self.fields
+
+
+def _objectives(cfg: SearchConfig, names: _Names, source: str) -> list[Objective]:
+    """The file's objectives, each a numeric result field or a machine key."""
+    out = []
     for name, sense in cfg.objectives.items():
-        if name not in leaves and name not in fields:
+        if name not in names.leaves and name not in names.fields:
             raise InputError(f"is not a result field of dse simulate --json, psnr_db or a "
-                             f"machine config key{close_to(name, known)}", source=source,
+                             f"machine config key{close_to(name, names.known)}", source=source,
                              key=f"objectives.{name}", value=sense)
         if name in TEXT_FIELDS:
             raise InputError("is text (the limiting unit's name): an objective must be a "
                              "number; use it in a constraint, e.g. bottleneck != \"vcp\"",
                              source=source, key=f"objectives.{name}", value=sense)
-        objectives.append(Objective(name, sense))
+        out.append(Objective(name, sense))
+    return out
+
+
+def _split_constraints(cfg: SearchConfig, names: _Names, source: str):
+    """(parameter constraint texts, their file indices, result constraints): a constraint
+    that reads a result field is checked on the result, any other before evaluating."""
     param_texts, param_index, result_cons = [], [], []
-    uses_image = any(o.name in IMAGE_FIELDS for o in objectives)
     for i, text in enumerate(cfg.constraints):
         expr = _parse(text, source, f"constraints[{i}]")
         unknown = [n for n in sorted(expr.names)
-                   if n not in leaves and n not in fields and n not in SCENE_NAMES]
+                   if n not in names.leaves and n not in names.fields and n not in SCENE_NAMES]
         if unknown:
             raise InputError(f"refers to {unknown[0]}, which is not a result field, psnr_db, "
                              f"a machine config key or a scene variable "
-                             f"({', '.join(SCENE_NAMES)}){close_to(unknown[0], known)}",
+                             f"({', '.join(SCENE_NAMES)}){close_to(unknown[0], names.known)}",
                              source=source, key=f"constraints[{i}]", value=text)
-        if any(n in fields for n in expr.names):
+        if any(n in names.fields for n in expr.names):
             result_cons.append((i, expr))
-            uses_image |= any(n in IMAGE_FIELDS for n in expr.names)
         else:
             param_texts.append(text)
             param_index.append(i)
-    if "standard" in cfg.scenes:
-        # The standard view renders the whole n^3 volume: a search moving n would compare
-        # different workloads on one front (smaller volumes are cheaper and faster).
-        moving = "parameters.volume.n" if "volume.n" in cfg.parameters else (
-            "derived.volume.n" if isinstance(cfg.derived.get("volume.n"), str) else None)
-        if moving:
-            raise InputError("moves volume.n on the standard view, whose workload follows it "
-                             "(it renders the whole n³ volume): one front would compare "
-                             "different workloads", source=source, key=moving,
-                             fix="fix volume.n (derived: {volume.n: 256}), or give scene "
-                                 "files, for which volume.n is the machine's capacity")
-    outputs = ["timing", "image_error"] if uses_image else ["timing"]
+    return param_texts, param_index, result_cons
+
+
+def _check_standard_view(cfg: SearchConfig, source: str) -> None:
+    """The standard view renders the whole n^3 volume: a search moving n would compare
+    different workloads on one front (smaller volumes are cheaper and faster)."""
+    if "standard" not in cfg.scenes:
+        return
+    moving = "parameters.volume.n" if "volume.n" in cfg.parameters else (
+        "derived.volume.n" if isinstance(cfg.derived.get("volume.n"), str) else None)
+    if moving:
+        raise InputError("moves volume.n on the standard view, whose workload follows it "
+                         "(it renders the whole n³ volume): one front would compare "
+                         "different workloads", source=source, key=moving,
+                         fix="fix volume.n (derived: {volume.n: 256}), or give scene "
+                             "files, for which volume.n is the machine's capacity")
+
+
+def _as_sweep(cfg: SearchConfig, param_texts: list, param_index: list, outputs: list,
+              source: str, path: Optional[Path]) -> SweepSpec:
+    """The search as a sweep (one sampled point; its axes the parameters), so its points
+    are resolved and hashed as a sweep's.  Errors name the search file's keys."""
     axes = {}
     for key, p in cfg.parameters.items():
         if p.choices is not None:
@@ -120,7 +140,7 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
                   "axes": axes, "derived": dict(cfg.derived), "constraints": param_texts,
                   "fidelity": cfg.fidelity, "outputs": outputs}
     try:
-        sweep = sweep_from_data(sweep_data, source, path)
+        return sweep_from_data(sweep_data, source, path)
     except InputError as exc:
         key = exc.key
         if key.startswith("constraints["):
@@ -133,6 +153,10 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
             raise InputError(exc.rule, source=exc.source, key=key, fix=exc.fix,
                              **kwargs) from None
         raise
+
+
+def _check_choices(cfg: SearchConfig, source: str) -> None:
+    """Every listed choice is a value of its key's type (a whole number for an int key)."""
     for key, p in cfg.parameters.items():
         kind = leaf_kind(machine_leaf(key))
         for j, c in enumerate(p.choices or ()):
@@ -144,29 +168,49 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
                 raise InputError(f"must be a {'whole number' if kind == 'int' else kind} "
                                  f"for {key}", source=source,
                                  key=f"parameters.{key}.choices[{j}]", value=c)
+
+
+def _check_images(sweep: SweepSpec, objectives, result_cons, source: str) -> None:
+    """An image field needs voxels to render in every workload."""
+    for i, scene in enumerate(sweep.scenes):
+        if scene.config is None or (scene.config.volume.path is None
+                                    and scene.config.volume.synthetic is None):
+            where = next((f"objectives.{o.name}" for o in objectives
+                          if o.name in IMAGE_FIELDS), None) or \
+                f"constraints[{next(i for i, e in result_cons if e.names & set(IMAGE_FIELDS))}]"
+            raise InputError(f"needs an image of each workload, but scenes[{i}] = "
+                             f"{scene.label} has no voxels to render (the standard view "
+                             "is timing only)", source=source, key=where,
+                             fix="give scene files with volume.path or volume.synthetic, "
+                                 "e.g. models/scenes/sphere.yaml")
+
+
+def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> SearchSpec:
+    """Validate parsed search data (``path``, the file, anchors relative paths) and resolve
+    its model, workloads and names: a :class:`SearchSpec`, or an InputError naming the key."""
+    cfg = validate(SearchConfig, data, source)
+    from ..config.machine import MachineConfig
+    from ..machine.timing import machine_timing
+    names = _Names(frozenset(machine_leaves()),
+                   result_fields(machine_timing(MachineConfig()).cost_dict))
+    objectives = _objectives(cfg, names, source)
+    param_texts, param_index, result_cons = _split_constraints(cfg, names, source)
+    uses_image = any(o.name in IMAGE_FIELDS for o in objectives) or any(
+        e.names & set(IMAGE_FIELDS) for _, e in result_cons)
+    _check_standard_view(cfg, source)
+    outputs = ["timing", "image_error"] if uses_image else ["timing"]
+    sweep = _as_sweep(cfg, param_texts, param_index, outputs, source, path)
+    _check_choices(cfg, source)
     if uses_image:
-        for i, scene in enumerate(sweep.scenes):
-            if scene.config is None or (scene.config.volume.path is None
-                                        and scene.config.volume.synthetic is None):
-                where = next((f"objectives.{o.name}" for o in objectives
-                              if o.name in IMAGE_FIELDS), None) or \
-                    f"constraints[{next(i for i, e in result_cons if e.names & set(IMAGE_FIELDS))}]"
-                raise InputError(f"needs an image of each workload, but scenes[{i}] = "
-                                 f"{scene.label} has no voxels to render (the standard view "
-                                 "is timing only)", source=source, key=where,
-                                 fix="give scene files with volume.path or volume.synthetic, "
-                                     "e.g. models/scenes/sphere.yaml")
-    spec_dump = dump(cfg)
-    for k in ("name", "description", "executor", "model", "scenes"):
-        spec_dump.pop(k, None)
-    identity = sha256_hex(canonical_json({"search": spec_dump, "model": sweep.base_data,
-                                          "scenes": [s.scene_json for s in sweep.scenes]}))
+        _check_images(sweep, objectives, result_cons, source)
     return SearchSpec(source=source, config=cfg, sweep=sweep, objectives=tuple(objectives),
                       result_constraints=tuple(result_cons),
-                      param_constraint_index=tuple(param_index), leaves=leaves,
-                      identity=identity, outputs=tuple(outputs))
+                      param_constraint_index=tuple(param_index), leaves=names.leaves,
+                      identity=spec_identity("search", cfg, sweep.base_data, sweep.scenes),
+                      outputs=tuple(outputs))
 
 
 def load_search(path: str | Path) -> SearchSpec:
+    """Read and validate a search file (see :func:`search_from_data`)."""
     p = Path(path)
     return search_from_data(read_yaml_file(p), str(path), p)

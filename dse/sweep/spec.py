@@ -186,29 +186,63 @@ def _check_fidelity(fidelity: str, source: str) -> None:
                          key="fidelity", value=fidelity)
 
 
+def _base_model(cfg: SweepConfig, sweep_dir: Path, source: str) -> tuple[dict, str]:
+    """(the base model's data, where it came from): the file's ``model`` relative to the
+    sweep's folder, or the built-in defaults."""
+    if cfg.model is None:
+        return {}, "(built-in defaults)"
+    mpath = Path(cfg.model)
+    mpath = mpath if mpath.is_absolute() else sweep_dir / mpath
+    try:
+        data = read_yaml_file(mpath)
+    except InputError as exc:
+        if exc.rule == "file not found":
+            raise InputError("model file not found", source=source, key="model",
+                             value=cfg.model, fix=f"looked for {mpath}; the path is "
+                             "relative to the sweep file") from None
+        raise
+    if not isinstance(data, dict):
+        raise InputError("the top level must be a mapping of keys to values",
+                         source=str(mpath), value=data)
+    return data, str(mpath)
+
+
+def _derived(cfg: SweepConfig, source: str) -> list[tuple[str, str, Any]]:
+    """(key, kind, expression or constant) per derived key, in file order; each expression
+    may read the axes and the derived keys before it."""
+    out = []
+    keys = list(cfg.derived)
+    for pos, (key, value) in enumerate(cfg.derived.items()):
+        kind = leaf_kind(machine_leaf(key))
+        # A string is an expression, except a plain word for a string-valued key
+        # (``vmu.interpolation: continuous``), which is that value.
+        if isinstance(value, str) and (kind not in ("str", "choice") or _looks_like_expr(value)):
+            expr = _parse_expr(value, source, f"derived.{key}")
+            _check_names(expr, source, f"derived.{key}", set(keys[pos:]))
+            out.append((key, kind, expr))
+        else:
+            out.append((key, kind, value))
+    return out
+
+
+def _constraints(cfg: SweepConfig, source: str) -> list[Expr]:
+    """The constraints, parsed, every name in them checked."""
+    out = []
+    for i, text in enumerate(cfg.constraints):
+        expr = _parse_expr(text, source, f"constraints[{i}]")
+        _check_names(expr, source, f"constraints[{i}]", set())
+        out.append(expr)
+    return out
+
+
 def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> SweepSpec:
-    """Validate parsed sweep data; ``path`` (the file) anchors relative paths."""
+    """Validate parsed sweep data into a :class:`SweepSpec` (its points are checked by
+    :func:`plan_points`); ``path``, the file, anchors relative paths (default: the current
+    folder).  Raises :class:`InputError` naming ``source`` and the key."""
     cfg = validate(SweepConfig, data, source)
     sweep_dir = path.resolve().parent if path is not None else Path.cwd()
     _check_fidelity(cfg.fidelity, source)
-    outputs = tuple(cfg.outputs)
-    if cfg.model is None:
-        base_data, base_source = {}, "(built-in defaults)"
-    else:
-        mpath = Path(cfg.model)
-        mpath = mpath if mpath.is_absolute() else sweep_dir / mpath
-        try:
-            base_data = read_yaml_file(mpath)
-        except InputError as exc:
-            if exc.rule == "file not found":
-                raise InputError("model file not found", source=source, key="model",
-                                 value=cfg.model, fix=f"looked for {mpath}; the path is "
-                                 "relative to the sweep file") from None
-            raise
-        base_source = str(mpath)
-        if not isinstance(base_data, dict):
-            raise InputError("the top level must be a mapping of keys to values",
-                             source=base_source, value=base_data)
+    base_data, base_source = _base_model(cfg, sweep_dir, source)
     axes = build_axes(cfg)
     swept = {a.key for a in axes} | set(cfg.derived)
     # A problem in the base model itself, on a key no point changes, is the model's fault.
@@ -219,35 +253,18 @@ def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> Swee
             raise
     labels = cfg.scenes or [STANDARD]
     scenes = tuple(_scene_entry(i, lab, sweep_dir, source) for i, lab in enumerate(labels))
-    derived = []
-    derived_keys = list(cfg.derived)
-    for pos, (key, value) in enumerate(cfg.derived.items()):
-        kind = leaf_kind(machine_leaf(key))
-        # A string is an expression, except a plain word for a string-valued key
-        # (``vmu.interpolation: continuous``), which is that value.
-        if isinstance(value, str) and (kind not in ("str", "choice") or _looks_like_expr(value)):
-            expr = _parse_expr(value, source, f"derived.{key}")
-            _check_names(expr, source, f"derived.{key}", set(derived_keys[pos:]))
-            derived.append((key, kind, expr))
-        else:
-            derived.append((key, kind, value))
-    constraints = []
-    for i, text in enumerate(cfg.constraints):
-        expr = _parse_expr(text, source, f"constraints[{i}]")
-        _check_names(expr, source, f"constraints[{i}]", set())
-        constraints.append(expr)
-    seed = cfg.seed if cfg.seed is not None else 0
+    derived, constraints = _derived(cfg, source), _constraints(cfg, source)
     candidates = design_size(cfg, axes) * len(scenes)
     if candidates > MAX_POINTS:
         raise InputError(f"gives {candidates:,} candidate points, more than the limit of "
                          f"{MAX_POINTS:,}", source=source, key="axes",
                          fix="use fewer values, or a sampled design (lhs, sobol, random)")
-    ident = _identity(cfg, base_data, scenes)
     return SweepSpec(source=source, path=path, config=cfg, base_data=base_data,
                      base_source=base_source, scenes=scenes, axes=axes, derived=derived,
-                     constraints=constraints, fidelity=cfg.fidelity, outputs=outputs, seed=seed,
-                     identity=ident, base_flat=_flatten(base_data),
-                     default_flat=_flatten(dump(MachineConfig())))
+                     constraints=constraints, fidelity=cfg.fidelity, outputs=tuple(cfg.outputs),
+                     seed=cfg.seed if cfg.seed is not None else 0,
+                     identity=spec_identity("sweep", cfg, base_data, scenes),
+                     base_flat=_flatten(base_data), default_flat=_flatten(dump(MachineConfig())))
 
 
 def _looks_like_expr(text: str) -> bool:
@@ -255,12 +272,17 @@ def _looks_like_expr(text: str) -> bool:
     return not text.replace("_", "").replace("-", "").isalnum()
 
 
-def _identity(cfg: SweepConfig, base_data: dict, scenes: tuple[SceneEntry, ...]) -> str:
-    """What decides the sweep's points and results (not its name, paths or executor)."""
+def spec_identity(kind: str, cfg, base_data: dict, scenes: tuple[SceneEntry, ...]) -> str:
+    """The identity (SHA-256 hex) of a sweep or search: what decides its points and results.
+
+    ``kind`` (``sweep`` or ``search``) names the file's config node ``cfg``, hashed
+    without its name, description, executor and paths; the base model's data and the
+    scenes' canonical payloads (not their paths) stand in for ``model`` and ``scenes``.
+    """
     spec = dump(cfg)
     for k in ("name", "description", "executor", "model", "scenes"):
         spec.pop(k, None)
-    return sha256_hex(canonical_json({"sweep": spec, "model": base_data,
+    return sha256_hex(canonical_json({kind: spec, "model": base_data,
                                       "scenes": [s.scene_json for s in scenes]}))
 
 
