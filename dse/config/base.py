@@ -5,7 +5,12 @@ that forbid unknown keys, refuse NaN/Inf, never coerce between types
 (``"100"`` is not a number, ``1`` is not ``true``) and are frozen once built.
 :func:`validate` turns pydantic's errors into one :class:`InputError` that
 names the file, the key path, the value and the rule (and, for an unknown
-key, the keys that are allowed there).
+key, the keys that are allowed there)::
+
+    models/m.yaml: vcp.node_latncy_ns = 5: unknown key (allowed keys here: arity, ...)
+
+A validator that relates several keys raises :class:`Rule` with the key it blames;
+the message then names that key under the node's path.
 """
 
 from __future__ import annotations
@@ -23,7 +28,10 @@ __all__ = ["Node", "Rule", "validate", "allowed_keys", "dump"]
 
 
 class Rule(ValueError):
-    """Raised by a cross-field validator: names the key (relative to the node) and value."""
+    """Raised by a cross-field validator: the key (dotted, relative to the node that
+    raises it; "" for the node itself), the offending value (None: not shown) and the
+    rule as a phrase ("must be <= volume.n = 64").  :func:`validate` turns it into an
+    InputError whose key is the node's path joined with ``key``."""
 
     def __init__(self, key: str, value: Any, rule: str) -> None:
         super().__init__(rule)
@@ -35,7 +43,12 @@ T = TypeVar("T", bound="Node")
 
 
 class Node(BaseModel):
-    """Base of every config node: strict, frozen, closed to unknown keys."""
+    """Base of every config node: strict, frozen, closed to unknown keys.
+
+    Strict: no coercion between types (a string is never a number, 1 is never true);
+    NaN and infinities are refused; defaults are validated too.  Frozen: a built node
+    cannot change, so one machine can be shared by every point that uses it.
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True,
                               allow_inf_nan=False, validate_default=True)
@@ -75,6 +88,8 @@ def allowed_keys(model: type[Node], loc: tuple) -> list[str] | None:
 
 
 def _loc_to_path(loc: tuple) -> str:
+    """A pydantic error location as the dotted key a user writes (``vcp.arity``,
+    ``observations[2].set``), pydantic's pseudo-locations for unions left out."""
     path = ""
     for part in loc:
         if isinstance(part, int):
@@ -87,7 +102,7 @@ def _loc_to_path(loc: tuple) -> str:
 
 
 def _clean_loc(loc: tuple) -> tuple:
-    # pydantic inserts pseudo-locations for unions ("int", "list[...]"); drop them.
+    """``loc`` without the pseudo-locations pydantic inserts for unions ("int", "list[...]")."""
     skip_prefixes = ("function-", "tagged-union", "literal[", "list[", "tuple[", "constrained-")
     out = []
     for part in loc:
@@ -115,6 +130,8 @@ _RULES = {
 
 
 def _rule(err: dict) -> str:
+    """One pydantic error as the rule a user reads: "must be > 0", "must be one of ...";
+    a validator's own message as it is."""
     kind = err.get("type", "")
     if kind in _RULES:
         return _RULES[kind]
@@ -140,7 +157,13 @@ def _rule(err: dict) -> str:
 
 
 def validate(model: type[T], data: Any, source: str) -> T:
-    """Build ``model`` from plain ``data``; any problem raises one :class:`InputError`."""
+    """Build ``model`` from plain ``data`` (parsed YAML) read from ``source``.
+
+    Any problem raises one :class:`InputError` naming ``source``, the key path, the value
+    and the rule: an unknown key first (with the keys allowed there), then a missing one,
+    then the first other problem (with the number of further problems).  Data that is
+    not a mapping at the top, or cannot be represented as JSON, is refused the same way.
+    """
     if not isinstance(data, dict):
         raise InputError(
             "the top level must be a mapping of keys to values",
@@ -183,5 +206,6 @@ def validate(model: type[T], data: Any, source: str) -> T:
 
 
 def dump(node: Node) -> dict:
-    """The node as plain JSON-safe data (the resolved config)."""
+    """The node as plain JSON-safe data (the resolved config: every default filled in,
+    keys under their file names, e.g. ``from`` for a range's ``from_``)."""
     return node.model_dump(mode="json")

@@ -31,15 +31,19 @@ __all__ = ["CalibrationConfig", "PriorCfg", "ObservationCfg", "PredictCfg", "Pre
            "CalibrationFile", "SceneRef", "MAX_PREDICT_POINTS", "log_normal_mass",
            "calibration_from_data"]
 
+#: The calibration file format's version; a larger ``schema_version`` is refused.
 CALIBRATION_SCHEMA_VERSION = 1
+#: Prior families (:class:`PriorCfg`).
 PRIORS = ("uniform", "loguniform", "normal", "truncnormal")
 #: Measured quantities: a frame's time, its rate, or one unit's time per ray (its interval).
 QUANTITIES = ("frame_time_s", "frames_per_s", "unit_time_s")
 #: Units whose time per ray can be observed (the ray pipeline, upstream first).
 UNITS = ("rdp", "pvm", "lut", "vcp", "sp")
+#: emcee moves: differential evolution with snooker moves, or the stretch move.
 MOVES = ("de", "stretch")
 #: ``scene: standard`` is the built-in standard view of each configuration's n^3 volume.
 STANDARD_SCENE = "standard"
+#: The most configurations one ``predict`` section may list (points plus grid).
 MAX_PREDICT_POINTS = 10_000
 
 Scalar = Union[bool, int, float, str, None]
@@ -48,6 +52,7 @@ Scalar = Union[bool, int, float, str, None]
 # --- machine keys ---------------------------------------------------------------------------
 
 def _is_float(annotation: Any) -> bool:
+    """True for a float leaf (``float`` or ``Optional[float]``)."""
     if annotation is float:
         return True
     args = [a for a in typing.get_args(annotation) if a is not type(None)]
@@ -60,6 +65,7 @@ def float_leaves() -> list[str]:
 
 
 def _check_set_keys(where: str, overrides: dict) -> None:
+    """Every key of ``overrides`` is a machine leaf; else :class:`Rule` at ``where.KEY``."""
     for key in overrides:
         if machine_leaf(key) is None:
             raise Rule(f"{where}.{key}", None, unknown_key_rule(key))
@@ -82,6 +88,7 @@ class PriorCfg(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "PriorCfg":
+        """Each family's keys, and a representable mass inside a truncated normal's bounds."""
         kind = self.prior
         bounded = kind in ("uniform", "loguniform")
         gaussian = kind in ("normal", "truncnormal")
@@ -139,6 +146,7 @@ def log_normal_mass(a: float, b: float) -> float:
 # --- observations ---------------------------------------------------------------------------
 
 def _quantity_of(node) -> str:
+    """The one measured quantity ``node`` gives; :class:`Rule` when there is none or more."""
     given = [q for q in QUANTITIES if getattr(node, q) is not None]
     if len(given) != 1:
         raise Rule("" if not given else given[1], None,
@@ -170,6 +178,8 @@ class ObservationCfg(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "ObservationCfg":
+        """One positive quantity, ``unit`` with unit_time_s only, one positive sigma of the
+        quantity's kind (a time's in s, a rate's in frames/s, or relative)."""
         q = _quantity_of(self)
         value = getattr(self, q)
         if not value > 0:
@@ -229,6 +239,7 @@ class PredictPoint(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "PredictPoint":
+        """Its overrides are machine keys."""
         _check_set_keys("set", self.set_)
         return self
 
@@ -251,10 +262,13 @@ class PredictCfg(Node):
     @model_validator(mode="before")
     @classmethod
     def _list_is_points(cls, data: Any) -> Any:
+        """A bare list is the ``points``."""
         return {"points": data} if isinstance(data, list) else data
 
     @model_validator(mode="after")
     def _check(self) -> "PredictCfg":
+        """Points or axes; ``unit`` with unit_time_s only; machine keys; at most
+        MAX_PREDICT_POINTS configurations; a known fidelity."""
         if not self.points and not self.axes:
             raise Rule("", None, "needs points (a list of {set: ...}) or axes "
                        "({key: [values]}), or both")
@@ -289,6 +303,7 @@ class PredictCfg(Node):
 # --- the file -------------------------------------------------------------------------------
 
 def _check_fidelity(value: str) -> None:
+    """``value`` is a tier name (:data:`dse.tiers.FIDELITIES`); else ValueError."""
     from ..tiers.dispatch import FIDELITIES
     if value not in FIDELITIES:
         raise ValueError(f"must be one of {', '.join(FIDELITIES)}")
@@ -305,6 +320,7 @@ class ConvergenceCfg(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "ConvergenceCfg":
+        """``acceptance_min < acceptance_max``."""
         if not self.acceptance_min < self.acceptance_max:
             raise Rule("acceptance_min", self.acceptance_min,
                        f"must be < acceptance_max = {self.acceptance_max}")
@@ -312,7 +328,14 @@ class ConvergenceCfg(Node):
 
 
 class CalibrationConfig(Node):
-    """A whole calibration file."""
+    """A whole calibration file: a base model and scene, common overrides (``set``), the
+    free parameters with their priors, the observations, the sampler's settings and,
+    optionally, the configurations to predict.
+
+    Rules between the keys: parameters are float machine keys; no override (common, an
+    observation's or a prediction's) fixes a free parameter; ``walkers >= max(4, 2 x
+    parameters)``; ``burn < steps``.
+    """
     schema_version: int = Field(CALIBRATION_SCHEMA_VERSION, ge=1, le=CALIBRATION_SCHEMA_VERSION)
     name: Optional[str] = Field(None, description="default: the file's name without .yaml")
     description: str = ""
@@ -341,11 +364,13 @@ class CalibrationConfig(Node):
     @field_validator("fidelity")
     @classmethod
     def _fidelity(cls, v: str) -> str:
+        """``fidelity`` is a tier name."""
         _check_fidelity(v)
         return v
 
     @model_validator(mode="after")
     def _check(self) -> "CalibrationConfig":
+        """The rules between the keys (see the class docstring); raises :class:`Rule`."""
         floats = float_leaves()
         for key in self.parameters:
             ann = machine_leaf(key)
@@ -396,7 +421,9 @@ class CalibrationConfig(Node):
 
 @dataclass(frozen=True)
 class SceneRef:
-    """A resolved scene reference: None for the standard view, else the loaded scene."""
+    """A resolved scene reference: ``scene`` None for the standard view, else the loaded
+    scene; ``source`` names it in messages; ``base_dir`` is the scene file's folder
+    (relative volume paths are read from there; None for the standard view)."""
     scene: Optional[SceneConfig]
     source: str
     base_dir: Optional[Path]
@@ -404,7 +431,10 @@ class SceneRef:
 
 @dataclass(frozen=True)
 class CalibrationFile:
-    """A calibration file with everything it names read: model data and scenes."""
+    """A calibration file with everything it names read: ``cfg`` the validated file,
+    ``name`` its name (the file's stem by default), ``model_data`` the base model as
+    plain data (empty: the built-in defaults) read from ``model_source``, and ``scenes``
+    every scene it names, by the string written in the file."""
     cfg: CalibrationConfig
     source: str
     name: str
@@ -418,6 +448,7 @@ class CalibrationFile:
 
 
 def _scene_strings(cfg: CalibrationConfig) -> list[tuple[str, str]]:
+    """(key, scene as written) of every scene the file names, in file order."""
     out = [("scene", cfg.scene)] + [(f"observations[{i}].scene", o.scene)
                                     for i, o in enumerate(cfg.observations)]
     if cfg.predict is not None:
@@ -427,14 +458,18 @@ def _scene_strings(cfg: CalibrationConfig) -> list[tuple[str, str]]:
 
 
 def load_calibration(path: str | Path) -> CalibrationFile:
-    """Read and validate a calibration file, its machine model and its scenes."""
+    """Read and validate the calibration file at ``path`` (a missing ``sweeps/...`` path
+    is read from the shipped copy), its machine model and its scenes: a
+    :class:`CalibrationFile`.  Raises InputError naming the file and key."""
     from ..io.shipped import shipped_path
     from .load import read_yaml_file
     return calibration_from_data(read_yaml_file(path), str(path), shipped_path(path))
 
 
 def calibration_from_data(data: Any, source: str, path: str | Path) -> CalibrationFile:
-    """Validate parsed calibration data from ``path``; read the model and scenes it names."""
+    """Validate parsed calibration ``data`` (named ``source`` in messages) from the file at
+    ``path``; read the model and scenes it names, relative to the file's folder.  The
+    machine of each observation is checked later, by :mod:`dse.calibrate.problem`."""
     from .load import load_scene, read_yaml_file
     path = Path(path)
     cfg = validate(CalibrationConfig, data, source)

@@ -20,7 +20,9 @@ __all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "unknown_key_rule", "c
 
 
 def machine_leaf(path: str) -> Any:
-    """The annotation of the machine config leaf at dotted ``path``, or None if there is none."""
+    """The type annotation of the machine config leaf at dotted ``path``
+    (``memory.cycle_ns`` -> ``float``); None when ``path`` is not a leaf (unknown, or a
+    section such as ``memory``)."""
     cls: type[Node] = MachineConfig
     parts = path.split(".")
     for depth, part in enumerate(parts):
@@ -37,7 +39,8 @@ def machine_leaf(path: str) -> Any:
 
 
 def machine_leaves() -> list[str]:
-    """Every leaf key of the machine config, dotted (``memory.cycle_ns``, ...)."""
+    """Every leaf key of the machine config, dotted (``memory.cycle_ns``, ...), in the
+    order of the config's sections and fields."""
     out: list[str] = []
 
     def walk(cls: type[Node], prefix: str) -> None:
@@ -52,7 +55,8 @@ def machine_leaves() -> list[str]:
 
 
 def leaf_kind(annotation: Any) -> str:
-    """'int', 'float', 'bool', 'str' or 'choice' (a Literal) for a leaf annotation."""
+    """'int', 'float', 'bool', 'str' or 'choice' (a Literal) for a leaf annotation
+    (:func:`machine_leaf`); an Optional leaf has its inner kind; anything else 'other'."""
     args = [a for a in typing.get_args(annotation) if a is not type(None)]
     if typing.get_origin(annotation) is Literal:
         return "choice"
@@ -65,8 +69,8 @@ def leaf_kind(annotation: Any) -> str:
 
 
 def unknown_key_rule(key: str, candidates: list[str] | None = None) -> str:
-    """The message for a key that is not a machine config leaf, with the closest matches
-    (among ``candidates``, default every leaf)."""
+    """The rule for a ``key`` that is not a machine config leaf, with up to three close
+    matches among ``candidates`` (default: every leaf) as a "did you mean" hint."""
     close = difflib.get_close_matches(key, candidates if candidates is not None
                                       else machine_leaves(), n=3, cutoff=0.6)
     hint = f"; did you mean {', '.join(close)}?" if close else ""

@@ -1,4 +1,10 @@
-"""Reading config files and applying ``--set`` overrides (the I/O edge of config)."""
+"""Reading config files and applying ``--set`` overrides (the I/O edge of config).
+
+A file is read in bytes (at most :data:`MAX_CONFIG_BYTES`), decoded as UTF-8 and
+parsed by :func:`dse.config.yamlsafe.parse_yaml`; an override ``KEY=VALUE`` is a
+dotted key and a YAML scalar, applied to the file's data before validation, so a
+bad override is reported like a bad key in the file (with ``--set`` as its source).
+"""
 
 from __future__ import annotations
 
@@ -7,7 +13,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from ..errors import InputError
-from .base import Node, validate
+from .base import validate
 from .machine import MachineConfig
 from .scene import SceneConfig
 from .yamlsafe import parse_yaml
@@ -49,7 +55,10 @@ def read_yaml_file(path: str | Path) -> Any:
 
 
 def parse_overrides(items: Iterable[str]) -> list[tuple[str, Any]]:
-    """``["a.b=1", ...]`` -> ``[("a.b", 1), ...]``; values are parsed as YAML scalars."""
+    """``["a.b=1", ...]`` -> ``[("a.b", 1), ...]``; values are parsed as YAML scalars
+    (``true`` a bool, ``50`` an int, ``x`` a string, ``null`` None).  A malformed item
+    (no ``=``, no dotted key, no value) is an InputError with source ``--set``; whether
+    the key exists is checked when the overrides are applied and validated."""
     out = []
     for item in items:
         if "=" not in item:
@@ -70,9 +79,10 @@ def parse_overrides(items: Iterable[str]) -> list[tuple[str, Any]]:
     return out
 
 
-def apply_overrides(data: dict, overrides: Iterable[tuple[str, Any]],
-                    model: type[Node] | None = None) -> dict:
-    """A copy of ``data`` with each dotted key set; unknown keys are caught by validation."""
+def apply_overrides(data: dict, overrides: Iterable[tuple[str, Any]]) -> dict:
+    """A deep copy of ``data`` (None: an empty mapping) with each dotted key set to its
+    value, creating sections as needed; unknown keys are caught by validation.  Setting
+    a key below a value that is not a mapping is an InputError."""
     data = copy.deepcopy(data) if data is not None else {}
     for key, value in overrides:
         node = data
@@ -92,7 +102,9 @@ def apply_overrides(data: dict, overrides: Iterable[tuple[str, Any]],
 
 def machine_from_dict(data: Any, source: str,
                       overrides: Iterable[tuple[str, Any]] = ()) -> MachineConfig:
-    """Validate plain data (plus overrides) into a :class:`MachineConfig`."""
+    """Validate plain ``data`` from ``source`` with ``overrides`` applied into a
+    :class:`MachineConfig`.  An error caused by an override names ``SOURCE with --set``
+    and the override's value."""
     overrides = list(overrides)
     if not isinstance(data, dict):
         raise InputError("the top level must be a mapping of keys to values", source=source,
@@ -111,7 +123,9 @@ def machine_from_dict(data: Any, source: str,
 
 
 def load_machine(path: str | Path | None, overrides: Iterable[tuple[str, Any]] = ()) -> MachineConfig:
-    """Load a machine model file (or the built-in defaults when ``path`` is None)."""
+    """Load the machine model file at ``path`` (the built-in defaults, the paper's machine,
+    when ``path`` is None) with ``overrides`` (``(dotted key, value)`` pairs, as from
+    :func:`parse_overrides`) applied.  Raises InputError for a bad file or key."""
     if path is None:
         return machine_from_dict({}, "(built-in defaults)", overrides)
     # An empty file is a mistake, not a request for the defaults.
@@ -119,13 +133,18 @@ def load_machine(path: str | Path | None, overrides: Iterable[tuple[str, Any]] =
 
 
 def load_scene(path: str | Path) -> SceneConfig:
-    """Load a scene file.  Relative volume paths stay relative to the scene file's folder."""
+    """Load the scene file at ``path`` as a :class:`SceneConfig`.  A relative volume path
+    stays as written: it is relative to the scene file's folder, which the caller passes
+    on (``base_dir``) to whatever reads the volume."""
     return validate(SceneConfig, read_yaml_file(path), str(path))
 
 
 def detect_kind(data: Any) -> str:
-    """Guess what a config file is from its top-level keys: machine, scene, sweep, search
-    (``dse optimize``), calibration."""
+    """What a config file is, from its parsed ``data``'s top-level keys: ``scene``
+    (``camera``), ``sweep`` (``axes`` or ``design``), ``search`` (``objectives``, for
+    ``dse optimize``), ``calibration`` (``observations`` or ``parameters``),
+    ``expectations`` (``cases``, for ``dse check``), else ``machine``; ``unknown`` when
+    the data is not a mapping."""
     if not isinstance(data, dict):
         return "unknown"
     keys = set(data)

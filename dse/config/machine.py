@@ -3,6 +3,13 @@
 Units are in the key names.  Defaults are the paper's machine where the paper
 gives a value and a documented assumption where it is silent
 (``docs/machine-model.md`` lists each with its source).
+
+The sections follow the machine's units along a ray: ``volume`` and ``screen`` (the
+problem's size), ``memory`` and ``vmu`` (the parallel volume memory), ``rdp`` (ray
+dispatch), ``pvm`` (the pipelines), ``lut``, ``vcp`` (the compositing tree), ``sp``
+(the screen processor), ``fifo`` (the queues between them), ``host`` (loading the
+volume) and ``run`` (how many frames).  Times are in ns here and become integer
+picoseconds in :mod:`dse.machine.timing`.
 """
 
 from __future__ import annotations
@@ -15,9 +22,8 @@ from .base import Node, Rule
 
 __all__ = ["MachineConfig", "SCHEMA_VERSION"]
 
+#: The machine file format's version; a file with a larger ``schema_version`` is refused.
 SCHEMA_VERSION = 1
-
-Pos = Field(gt=0)
 
 
 class VolumeCfg(Node):
@@ -33,7 +39,14 @@ class ScreenCfg(Node):
 
 
 class MemoryCfg(Node):
-    """The VMU banks' memory technology and organisation."""
+    """The VMU banks' memory technology and organisation.
+
+    Rules between the keys: ``page_dram`` is modelled for the triplicated memory only,
+    and its page hit is never slower than a row miss (``page_hit_ns <= cycle_ns``); the
+    skewed memory stores one copy (``copies: 1``); with refresh on, one memory cycle
+    fits between two refreshes (``refresh_interval_ns >= refresh_ns + cycle_ns``, also
+    in whole picoseconds).
+    """
     cycle_ns: float = Field(100.0, gt=0, le=1e9,
                             description="time between two accesses of one bank (with "
                                         "kind: page_dram, the random (row-miss) cycle)")
@@ -63,6 +76,7 @@ class MemoryCfg(Node):
 
     @model_validator(mode="after")
     def _refresh(self) -> "MemoryCfg":
+        """The rules between the keys (see the class docstring); raises :class:`Rule`."""
         if self.kind == "page_dram" and self.organisation == "skewed":
             raise Rule("kind", self.kind, "page_dram is modelled for the triplicated memory "
                        "only; set memory.organisation: triplicated")
@@ -98,7 +112,12 @@ class VmuCfg(Node):
 
 
 class RdpCfg(Node):
-    """The ray dispatch processor."""
+    """The ray dispatch processor: which rays it sends, in which order, at what cost.
+
+    Per frame it tests pixels (or finds span ends) against the volume's box when
+    ``culling`` is on, sets up each dispatched ray (``ray_setup_ns``) and deals the
+    rays to the pipelines in scan ``order``.
+    """
     count: int = Field(1, ge=1, le=1024,
                        description="RDPs: 1 (one RDP deals the rays to the pvm.count "
                                    "pipelines in turn) or pvm.count (one per pipeline, "
@@ -140,7 +159,10 @@ class PvmCfg(Node):
 
 
 class LutCfg(Node):
-    """The c/alpha lookup tables (one per voxel stream, all in parallel)."""
+    """The c/alpha lookup tables (one per voxel stream, all in parallel).
+
+    ``delta_d_levels`` is an integer in 1 ... 4096 or ``"exact"``.
+    """
     latency_ns: float = Field(35.0, ge=0, le=1e9, description="one table look-up")
     pipeline_stages: int = Field(1, ge=1, le=1024,
                                  description="internal stages; a new ray every latency/stages")
@@ -152,6 +174,7 @@ class LutCfg(Node):
 
     @model_validator(mode="after")
     def _levels(self) -> "LutCfg":
+        """``delta_d_levels`` is ``"exact"`` or an integer in 1 ... 4096."""
         v = self.delta_d_levels
         if isinstance(v, str) and v != "exact" or isinstance(v, int) and not 1 <= v <= 4096:
             raise Rule("delta_d_levels", v, 'must be an integer in 1 ... 4096 or "exact"')
@@ -159,7 +182,9 @@ class LutCfg(Node):
 
 
 class VcpCfg(Node):
-    """The tree of voxel content processors."""
+    """The tree of voxel content processors: ``arity`` children per node, a tree over the
+    VMU nodes (padded to a full tree of ``arity ** depth`` leaves), each node compositing
+    near over far in ``node_latency_ns``."""
     arity: int = Field(2, ge=2, le=64, description="children per VCP node")
     node_latency_ns: float = Field(80.0, gt=0, le=1e9, description="one VCP node operation")
     node_pipeline_stages: int = Field(1, ge=1, le=1024,
@@ -201,14 +226,22 @@ class HostCfg(Node):
 
 
 class RunCfg(Node):
-    """What one simulation covers."""
+    """What one simulation covers: ``frames`` frames back to back (more than one gives the
+    steady-state period as the frame time)."""
     frames: int = Field(1, ge=1, le=1000,
                         description="frames rendered back to back; with more than one, the "
                                     "frame time is the steady-state period")
 
 
 class MachineConfig(Node):
-    """A whole machine model."""
+    """A whole machine model: the sections below, each with its own rules.
+
+    Rules across sections: ``vmu.nodes <= volume.n`` (a node serves at least one
+    plane); ``memory.kind: page_dram`` needs pixel dispatch on single-ported banks
+    (``rdp.dispatch: pixels``, ``vmu.split_banks: false``); ``rdp.count`` is 1 or
+    ``pvm.count``.  :attr:`access_ns` and :attr:`vmu_nodes` resolve the defaults that
+    depend on other keys.
+    """
     schema_version: int = Field(SCHEMA_VERSION, ge=1, le=SCHEMA_VERSION)
     name: str = "machine"
     description: str = ""
@@ -227,6 +260,7 @@ class MachineConfig(Node):
 
     @model_validator(mode="after")
     def _nodes_fit(self) -> "MachineConfig":
+        """The rules across sections (see the class docstring); raises :class:`Rule`."""
         if self.vmu.nodes is not None and self.vmu.nodes > self.volume.n:
             raise Rule("vmu.nodes", self.vmu.nodes,
                        f"must be <= volume.n = {self.volume.n} (a VMU node serves at "

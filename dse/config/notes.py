@@ -1,6 +1,7 @@
 """Warnings for input that is valid but probably not what was meant (pure; no printing).
 
-The commands print each on stderr as ``warning: ...``; the run goes on.
+``dse simulate``, ``render``, ``need`` and ``validate`` print each on stderr as
+``warning: ...``; the run goes on.
 """
 
 from __future__ import annotations
@@ -11,8 +12,9 @@ __all__ = ["machine_warnings"]
 
 
 def machine_warnings(cfg: MachineConfig, source: str = "") -> list[str]:
-    """What is strange about a valid machine: a one-voxel volume, an n that is not a power
-    of two (and the padded VCP tree it brings)."""
+    """What is strange about the valid machine ``cfg``: a one-voxel volume, an n that is not
+    a power of two (and the padded VCP tree it brings).  One sentence per warning, each
+    prefixed with ``source:`` when ``source`` is given; an empty list for a plain machine."""
     from ..machine.timing import vcp_depth
     where = f"{source}: " if source else ""
     n = cfg.volume.n

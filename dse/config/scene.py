@@ -2,7 +2,11 @@
 
 For timing only the geometry matters (camera and volume dimensions); the
 volume's voxels and the transfer function are read by the renderer alone.
-Conventions are normative and documented in ``docs/conventions.md``.
+Conventions are normative and documented in ``docs/conventions.md``: world
+coordinates are voxel indices, a voxel's value is one byte (0 ... 255) after the
+volume's ``window``, and a relative volume path is relative to the scene file.
+Nothing here reads the volume: :mod:`dse.geometry.view` reads a file's header for
+its dimensions, :mod:`dse.io.volume` its voxels.
 """
 
 from __future__ import annotations
@@ -18,17 +22,24 @@ __all__ = ["SceneConfig", "CameraCfg", "VolumeSource", "TransferCfg", "SCENE_SCH
            "MaskCfg", "ScreenFilterCfg", "RenderOptions", "SphereParams", "BlobsParams",
            "MarschnerLobbParams", "GENERATOR_PARAMS", "PYVISTA_EXAMPLES_PREFIX"]
 
+#: The scene file format's version; a file with a larger ``schema_version`` is refused.
 SCENE_SCHEMA_VERSION = 1
 
 Vec3 = tuple[float, float, float]
 
 
 def _norm(v) -> float:
+    """The Euclidean length of a 3-vector."""
     return math.sqrt(sum(float(c) * float(c) for c in v))
 
 
 class CameraCfg(Node):
-    """Camera in world coordinates (voxel indices)."""
+    """Camera in world coordinates (voxel indices: voxel (i, j, k) is at (i, j, k)).
+
+    ``eye`` looks at ``look_at``; ``up`` must not be parallel to the view direction.
+    A perspective camera spans ``fov_deg`` vertically; a parallel one needs
+    ``parallel_scale``, half the screen's height in voxels.
+    """
     eye: Vec3
     look_at: Vec3
     up: Vec3 = (0.0, 0.0, 1.0)
@@ -39,6 +50,7 @@ class CameraCfg(Node):
 
     @model_validator(mode="after")
     def _check_geometry(self) -> "CameraCfg":
+        """A view direction exists, ``up`` is across it, a parallel camera has its scale."""
         f = [a - b for a, b in zip(self.look_at, self.eye)]
         fn = _norm(f)
         if fn == 0 or not math.isfinite(fn):
@@ -85,6 +97,7 @@ class BlobsParams(Node):
 
     @model_validator(mode="after")
     def _sigmas(self) -> "BlobsParams":
+        """``sigma_min <= sigma_max``."""
         if self.sigma_min > self.sigma_max:
             raise Rule("sigma_min", self.sigma_min, f"must be <= sigma_max = {self.sigma_max}")
         return self
@@ -102,7 +115,13 @@ GENERATOR_PARAMS = {"sphere": SphereParams, "blobs": BlobsParams,
 
 
 class VolumeSource(Node):
-    """Where the volume comes from: dimensions only, a file, or a generator."""
+    """Where the volume comes from: dimensions only, a file, or a generator.
+
+    At least one of ``dims`` (enough for timing), ``path`` (a volume file, or
+    ``pyvista-examples:NAME``) and ``synthetic`` (a generator of
+    :data:`GENERATOR_PARAMS`, with its ``size`` and ``params``); ``path`` and
+    ``synthetic`` exclude each other.  ``window`` maps data values onto voxel values.
+    """
     dims: Optional[tuple[int, int, int]] = Field(
         None, description="voxels along x, y, z (enough for timing)")
     path: Optional[str] = Field(None, description="a volume file, relative to the scene file")
@@ -117,6 +136,7 @@ class VolumeSource(Node):
 
     @model_validator(mode="after")
     def _one_source(self) -> "VolumeSource":
+        """One source, its keys only, a known generator with valid parameters."""
         given = [k for k in ("dims", "path", "synthetic") if getattr(self, k) is not None]
         if not given:
             raise Rule("", None, "needs one of dims, path or synthetic")
@@ -148,7 +168,9 @@ class VolumeSource(Node):
         return self
 
     def generator_params(self):
-        """The generator's parameters as its typed schema (``None`` without a generator)."""
+        """The generator's parameters as its typed schema (a :data:`GENERATOR_PARAMS` node,
+    defaults filled in), or None without a generator.  A bad parameter raises
+    :class:`Rule` at ``params.KEY``."""
         if self.synthetic is None:
             return None
         import json
@@ -173,7 +195,12 @@ class VolumeSource(Node):
 
 
 class TransferCfg(Node):
-    """Transfer function: piecewise-linear control points over voxel values 0 ... 255."""
+    """Transfer function: piecewise-linear control points over voxel values 0 ... 255.
+
+    ``color`` points are (value, r, g, b), ``opacity`` points (value, alpha), values
+    strictly increasing in 0 ... 255, colours and opacities in 0 ... 1.  ``model``
+    picks what the LUT is indexed by; ``k_mode`` how colour and opacity combine.
+    """
     color: tuple[tuple[float, float, float, float], ...] = ((0, 1, 1, 1), (255, 1, 1, 1))
     opacity: tuple[tuple[float, float], ...] = ((0, 0.0), (255, 0.05))
     model: Literal["value", "difference"] = "value"
@@ -181,6 +208,7 @@ class TransferCfg(Node):
 
     @model_validator(mode="after")
     def _points(self) -> "TransferCfg":
+        """At least one control point each, in increasing voxel value, values in range."""
         for name, pts, lo_hi in (("color", self.color, (1, 4)), ("opacity", self.opacity, (1, 2))):
             if len(pts) < 1:
                 raise Rule(name, [], "needs at least one control point")
@@ -215,6 +243,7 @@ class MaskCfg(Node):
 
     @model_validator(mode="after")
     def _fields(self) -> "MaskCfg":
+        """A plane has point and normal (non-zero); a box has lo <= hi; nothing else."""
         need = ("point", "normal") if self.type == "plane" else ("lo", "hi")
         other = ("lo", "hi") if self.type == "plane" else ("point", "normal")
         for k in need:
@@ -246,6 +275,7 @@ class ScreenFilterCfg(Node):
 
     @model_validator(mode="after")
     def _light(self) -> "ScreenFilterCfg":
+        """The light direction is not the zero vector."""
         if _norm(self.light) == 0:
             raise Rule("light", list(self.light), "must not be the zero vector")
         return self
@@ -266,7 +296,9 @@ class RenderOptions(Node):
 
 
 class SceneConfig(Node):
-    """A scene: what the camera sees."""
+    """A scene: what the camera sees (a camera, a volume, its transfer function, masks,
+    the SP's filters and the renderer's options).  Only the camera and the volume's
+    dimensions affect timing."""
     schema_version: int = Field(SCENE_SCHEMA_VERSION, ge=1, le=SCENE_SCHEMA_VERSION)
     name: str = "scene"
     description: str = ""

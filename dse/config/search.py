@@ -6,6 +6,9 @@ and how many evaluations each workload may spend (``budget``).  Only the
 file's shape is checked here; :mod:`dse.optimize.spec` checks the names in
 expressions and objectives, and resolves the model and the scenes.
 ``docs/optimize.md`` documents every key.
+
+A parameter's value stays within its key's own rules too: a proposed design that
+is not a valid machine is refused when the point is resolved (and costs no budget).
 """
 
 from __future__ import annotations
@@ -20,9 +23,11 @@ from .keys import check_derived, check_executor, leaf_kind, machine_leaf, unknow
 __all__ = ["SearchConfig", "Parameter", "SEARCH_SCHEMA_VERSION", "ALGORITHMS", "MAX_BUDGET",
            "DEFAULT_BATCH"]
 
+#: The search file format's version; a file with a larger ``schema_version`` is refused.
 SEARCH_SCHEMA_VERSION = 1
 #: ``auto`` is Optuna's multi-objective TPE; ``random`` its random sampler (a baseline).
 ALGORITHMS = ("auto", "tpe", "random")
+#: The most evaluations a search may ask for per workload.
 MAX_BUDGET = 100_000
 #: Proposals per round (the same whatever the executor, so results never depend on it).
 DEFAULT_BATCH = 8
@@ -31,7 +36,11 @@ Scalar = Union[bool, int, float, str]
 
 
 class Parameter(Node):
-    """One design parameter: ``{low, high[, integer, log]}`` or ``{choices: [...]}``."""
+    """One design parameter: ``{low, high[, integer, log]}`` or ``{choices: [...]}``.
+
+    A range has ``low < high`` (both whole with ``integer``, ``low > 0`` with ``log``);
+    a list of choices takes none of the range's keys and lists no value twice.
+    """
     low: Optional[float] = None
     high: Optional[float] = None
     integer: bool = False
@@ -40,6 +49,7 @@ class Parameter(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "Parameter":
+        """A range or a list of choices, well formed (see the class docstring)."""
         if self.choices is not None:
             for k in ("low", "high"):
                 if getattr(self, k) is not None:
@@ -64,7 +74,13 @@ class Parameter(Node):
 
 
 class SearchConfig(Node):
-    """A whole search file."""
+    """A whole search file: a base model, its workloads (``scenes``), the parameters,
+    derived keys and constraints, the objectives and the budget per workload.
+
+    Rules between the keys: every parameter and derived key is a machine leaf; a range
+    only for a numeric key, with ``integer: true`` for an integer key; a key is searched
+    or derived, not both; a workload is listed once.
+    """
     schema_version: int = Field(SEARCH_SCHEMA_VERSION, ge=1, le=SEARCH_SCHEMA_VERSION)
     name: str = "search"
     description: str = ""
@@ -84,6 +100,7 @@ class SearchConfig(Node):
     @model_validator(mode="before")
     @classmethod
     def _shapes(cls, data: Any) -> Any:
+        """Each parameter is a mapping (a clearer message than the node's own)."""
         params = data.get("parameters") if isinstance(data, dict) else None
         for key, value in (params.items() if isinstance(params, dict) else ()):
             if not isinstance(value, dict):
@@ -93,6 +110,7 @@ class SearchConfig(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "SearchConfig":
+        """The rules between the keys (see the class docstring); raises :class:`Rule`."""
         for key, p in self.parameters.items():
             ann = machine_leaf(key)
             if ann is None:

@@ -19,10 +19,13 @@ from .keys import check_derived, check_executor, leaf_kind, machine_leaf, unknow
 __all__ = ["SweepConfig", "RangeAxis", "SWEEP_SCHEMA_VERSION", "DESIGNS", "SAMPLED_DESIGNS",
            "OUTPUTS", "MAX_POINTS"]
 
+#: The sweep file format's version; a file with a larger ``schema_version`` is refused.
 SWEEP_SCHEMA_VERSION = 1
+#: How the axes become points (``dse.sweep.design``): the product, the i-th values, or samples.
 DESIGNS = ("grid", "zip", "random", "lhs", "sobol")
 #: Designs that draw ``samples`` points from the unit cube with ``seed``.
 SAMPLED_DESIGNS = ("random", "lhs", "sobol")
+#: What a point computes: its timing always; with ``image``/``image_error`` the renderer too.
 OUTPUTS = ("timing", "image", "image_error")
 #: More candidate points than this is surely a mistake (and would take hours to validate).
 MAX_POINTS = 10_000_000
@@ -44,6 +47,7 @@ class RangeAxis(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "RangeAxis":
+        """A log range has positive ends; one step needs equal ends."""
         if self.scale == "log" and not (self.from_ > 0 and self.to > 0):
             raise Rule("from" if self.from_ <= 0 else "to",
                        self.from_ if self.from_ <= 0 else self.to,
@@ -54,8 +58,9 @@ class RangeAxis(Node):
 
 
 def _axis_form(value: Any) -> str:
-    # A mapping is a range, anything else a list of values.  The tag names are ones
-    # dse.config.base drops from error paths, so errors read axes.KEY.from, not axes.KEY.dict.
+    """The union tag of an axis: ``dict`` for a range mapping, ``list[values]`` otherwise."""
+    # The tag names are ones dse.config.base drops from error paths, so errors read
+    # axes.KEY.from, not axes.KEY.dict.
     return "dict" if isinstance(value, (dict, RangeAxis)) else "list[values]"
 
 
@@ -65,7 +70,14 @@ AxisSpec = Annotated[Union[Annotated[list[Scalar], Tag("list[values]")],
 
 
 class SweepConfig(Node):
-    """A whole sweep file."""
+    """A whole sweep file: a base model, scenes, a design over axes of machine keys,
+    derived keys, constraints, the tier and the outputs.
+
+    Rules between the keys: the sampled designs need ``samples`` and ``seed`` and at
+    least one axis, the others take no ``samples``; every axis and derived key is a
+    machine leaf, a range only for a numeric key, and with ``steps`` unless the design
+    samples; ``zip`` needs axes of equal length; a key is swept or derived, not both.
+    """
     schema_version: int = Field(SWEEP_SCHEMA_VERSION, ge=1, le=SWEEP_SCHEMA_VERSION)
     name: str = "sweep"
     description: str = ""
@@ -91,7 +103,8 @@ class SweepConfig(Node):
     @model_validator(mode="before")
     @classmethod
     def _axis_shapes(cls, data: Any) -> Any:
-        # Clearer messages than the union's for the two common slips.
+        """Each axis is a list of scalars or a range mapping: clearer messages than the
+        union's for the two common slips (a scalar for an axis, a list inside a list)."""
         axes = data.get("axes") if isinstance(data, dict) else None
         for key, value in (axes.items() if isinstance(axes, dict) else ()):
             if not isinstance(value, (list, dict)):
@@ -105,6 +118,7 @@ class SweepConfig(Node):
 
     @model_validator(mode="after")
     def _check(self) -> "SweepConfig":
+        """The rules between the keys (see the class docstring); raises :class:`Rule`."""
         sampled = self.design in SAMPLED_DESIGNS
         if sampled and self.samples is None:
             raise Rule("samples", None, f"is required with design: {self.design}")

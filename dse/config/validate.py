@@ -1,4 +1,14 @@
-"""``dse validate``: check any config file by its kind (machine, scene, sweep, calibration)."""
+"""``dse validate``: check any config file by its kind, as the command that reads it would.
+
+The kind comes from the file's top-level keys (:func:`dse.config.load.detect_kind`):
+machine, scene, sweep, search, calibration or expectations.  A machine or scene is
+checked here; the other kinds are checked by the package that runs them (every
+sweep point expanded by :mod:`dse.sweep.spec`, a search's names by
+:mod:`dse.optimize.spec`, a calibration's observations by :mod:`dse.calibrate.problem`,
+an expectations file by :mod:`dse.expect.spec`).  Those packages build on this one,
+so they are imported inside the validators, when a file of their kind is checked:
+importing :mod:`dse.config` never loads them (and no import cycle forms).
+"""
 
 from __future__ import annotations
 
@@ -12,6 +22,7 @@ __all__ = ["validate_file", "VALIDATORS"]
 
 
 def _machine(data, source: str, path: Path) -> list[str]:
+    """A machine model; its warnings (:func:`dse.config.notes.machine_warnings`)."""
     from .notes import machine_warnings
     return machine_warnings(machine_from_dict(data, source), source)
 
@@ -27,17 +38,21 @@ def _scene(data, source: str, path: Path) -> None:
 
 
 def _sweep(data, source: str, path: Path) -> None:
+    """A sweep file and every one of its points (the plan ``dse sweep`` writes)."""
     from ..sweep.spec import check_sweep_data   # expands and validates every point
     check_sweep_data(data, source, path)
 
 
 def _calibration(data, source: str, path: Path) -> None:
+    """A calibration file: its model, scenes and each observation's machine (no sampling,
+    and the model is not run)."""
     from ..calibrate.problem import build_problem   # checks every observation's machine
     from .calibration import calibration_from_data
     build_problem(calibration_from_data(data, source, path), evaluate=False)
 
 
 def _search(data, source: str, path: Path) -> None:
+    """A search file: its model, workloads, parameters, objectives and constraints."""
     from ..optimize.spec import search_from_data   # the file, its model, scenes and names
     search_from_data(data, source, path)
 
@@ -55,15 +70,19 @@ def _expectations(data, source: str, path: Path) -> None:
                 load_scene(case.scene)
 
 
-#: kind -> validator(data, source, path); later issues register sweeps and calibrations.
+#: kind -> validator(data, source, path), returning the file's warnings (or None).
 VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
               "calibration": _calibration, "search": _search,
               "expectations": _expectations}
 
 
 def validate_file(path: str | Path, warnings: list | None = None) -> str:
-    """Validate one file; returns its kind, raises InputError on the first problem.
-    Warnings (valid but strange input, :mod:`dse.config.notes`) are appended to ``warnings``."""
+    """Validate one file at ``path`` (a missing ``models/...`` or ``sweeps/...`` path is
+    read from the shipped copy); returns its kind (a key of :data:`VALIDATORS`).
+
+    Raises :class:`dse.errors.InputError` on the first problem.  Warnings (valid but
+    strange input, :mod:`dse.config.notes`) are appended to ``warnings`` when given.
+    """
     from ..errors import InputError
     data = read_yaml_file(path)
     kind = detect_kind(data)

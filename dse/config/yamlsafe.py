@@ -24,13 +24,18 @@ MAX_NODES = 200_000          # nodes after alias expansion
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader that counts aliases and rejects duplicate mapping keys."""
+    """SafeLoader that counts aliases and rejects duplicate mapping keys.
+
+    Both checks raise InputError (without a source: :func:`parse_yaml` adds it) naming
+    the line; a key that is not hashable (a list or a mapping) is refused as well.
+    """
 
     def __init__(self, stream: str) -> None:
         super().__init__(stream)
         self.alias_count = 0
 
     def compose_node(self, parent, index):  # noqa: D401 - PyYAML hook
+        """Count one more alias (refused past MAX_ALIASES) before composing the node."""
         if self.check_event(yaml.AliasEvent):
             self.alias_count += 1
             if self.alias_count > MAX_ALIASES:
@@ -41,6 +46,7 @@ class _Loader(yaml.SafeLoader):
         return super().compose_node(parent, index)
 
     def construct_mapping(self, node, deep=False):
+        """The mapping, refused when a key appears twice (PyYAML keeps the last)."""
         seen = {}
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=True)
@@ -58,7 +64,8 @@ class _Loader(yaml.SafeLoader):
 
 
 def _check_tree(data: Any) -> None:
-    """Reject deep nesting, huge expanded size, and non-finite floats."""
+    """Reject deep nesting (MAX_DEPTH), a huge expanded size (MAX_NODES values) and
+    non-finite floats, walking the parsed tree without recursion."""
     count = 0
     stack = [(data, 1, "")]
     while stack:
@@ -80,7 +87,12 @@ def _check_tree(data: Any) -> None:
 
 
 def parse_yaml(text: str, source: str) -> Any:
-    """Parse one YAML document from ``text``; errors name ``source``."""
+    """Parse one YAML document from ``text`` into plain data (mappings, lists, scalars).
+
+    Raises InputError naming ``source`` for malformed YAML (with line and column), a
+    character YAML does not allow, a text over MAX_YAML_BYTES, more than MAX_ALIASES
+    aliases, a duplicate key, nesting deeper than MAX_DEPTH, or a NaN or infinity.
+    """
     if len(text.encode("utf-8", "surrogatepass")) > MAX_YAML_BYTES:
         raise InputError(f"file is larger than {MAX_YAML_BYTES} bytes; not a config file",
                          source=source)
