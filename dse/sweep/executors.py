@@ -48,6 +48,7 @@ def _worker_init(parent: int) -> None:
     # parent died would otherwise take its new parent (init) for the real one.
 
     def watch() -> None:
+        """End the worker (exit status 3) once its parent is gone."""
         while os.getppid() == parent:
             time.sleep(_PARENT_POLL_S)
         os._exit(3)
@@ -64,9 +65,11 @@ class Executor:
     capacity = 1
 
     def submit(self, fn: Callable, *args: Any):
+        """Start ``fn(*args)``; a future whose result is the chunk's outcomes."""
         raise NotImplementedError
 
     def wait(self, futures) -> tuple[set, set]:
+        """(done, not done) of ``futures``, as soon as at least one is done."""
         done, pending = cf.wait(futures, return_when=cf.FIRST_COMPLETED)
         return set(done), set(pending)
 
@@ -84,9 +87,11 @@ class Executor:
         """Make the executor usable again after a lost worker."""
 
     def close(self) -> None:
+        """Release the workers (the executor is not used again)."""
         pass
 
     def describe(self) -> str:
+        """The executor as the run summary names it."""
         return self.name
 
 
@@ -96,6 +101,7 @@ class SerialExecutor(Executor):
     capacity = 1
 
     def submit(self, fn, *args):
+        """Run ``fn(*args)`` now; a finished future holding its result or exception."""
         fut: cf.Future = cf.Future()
         try:
             fut.set_result(fn(*args))
@@ -114,6 +120,7 @@ class ProcessExecutor(Executor):
         self._pool = self._new_pool()
 
     def _new_pool(self) -> cf.ProcessPoolExecutor:
+        """A pool of ``jobs`` spawned workers that ignore Ctrl-C and die with this process."""
         return cf.ProcessPoolExecutor(max_workers=self.jobs,
                                       mp_context=multiprocessing.get_context("spawn"),
                                       initializer=_worker_init, initargs=(os.getpid(),))
@@ -122,10 +129,12 @@ class ProcessExecutor(Executor):
         return self._pool.submit(fn, *args)
 
     def restart(self) -> None:
+        """Drop the broken pool (its queued chunks are cancelled) and start a new one."""
         self._pool.shutdown(wait=False, cancel_futures=True)
         self._pool = self._new_pool()
 
     def close(self) -> None:
+        """Wait for running chunks, cancel queued ones, end the workers."""
         self._pool.shutdown(wait=True, cancel_futures=True)
 
     def describe(self) -> str:
@@ -137,6 +146,9 @@ class DaskExecutor(Executor):
     name = "dask"
 
     def __init__(self, address: str, source: str) -> None:
+        """Connect to the scheduler at ``address`` (``source`` names where it was given,
+        for messages); InputError when dask.distributed is missing or the scheduler
+        cannot be reached within CONNECT_TIMEOUT_S."""
         try:
             import distributed
         except ImportError:
@@ -159,6 +171,7 @@ class DaskExecutor(Executor):
         return self.client.submit(fn, *args, pure=False)
 
     def wait(self, futures):
+        """(done, not done) of ``futures``: every future that is ready once one is."""
         # distributed.wait needs a global default client; as_completed works on ours.  It
         # is made per call over the few futures in flight, so nothing keeps finished
         # futures (and their results on the workers) alive.
@@ -169,6 +182,8 @@ class DaskExecutor(Executor):
         return done, set(futures) - done
 
     def result(self, future):
+        """The chunk's outcomes; :class:`WorkerLost` when a worker died or its
+        connection was lost (dask's KilledWorker, CommClosedError)."""
         try:
             return future.result()
         except self._distributed.comm.CommClosedError as exc:
@@ -186,7 +201,9 @@ class DaskExecutor(Executor):
 
 
 def make_executor(kind: str, jobs: Optional[int], source: str = "--scheduler") -> Executor:
-    """``serial`` | ``local`` | a scheduler address; ``jobs`` sizes the local pool."""
+    """The executor for ``kind``: ``serial``, ``local`` or a scheduler address (``source``
+    names where it was given, for messages).  ``jobs`` sizes the local pool (default:
+    one worker per core); one job, or ``serial``, runs in this process."""
     if "://" in kind:
         return DaskExecutor(kind, source)
     if jobs is None:

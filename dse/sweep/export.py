@@ -36,6 +36,7 @@ def export_columns(store: Store) -> list[str]:
 
 
 def _check_folder(path: Path) -> None:
+    """InputError naming ``path`` when the folder it would be written in does not exist."""
     folder = Path(path).parent if str(Path(path).parent) else Path(".")
     if not folder.is_dir():
         raise InputError("folder does not exist", source=str(path))

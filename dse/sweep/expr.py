@@ -65,6 +65,7 @@ def _dotted(node: ast.AST) -> str | None:
 
 
 def _is_number(v: Any) -> bool:
+    """True for an int or float that is not a bool."""
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
@@ -77,6 +78,8 @@ class Expr:
     """
 
     def __init__(self, text: str) -> None:
+        """Parse ``text``; :class:`ExprError` when it is empty, too long, not an
+        expression, or uses anything outside the whitelist."""
         if not isinstance(text, str) or not text.strip():
             raise ExprError("must be a non-empty expression")
         if len(text) > MAX_EXPR_CHARS:
@@ -92,6 +95,7 @@ class Expr:
         self.names = frozenset(names)
 
     def _check(self, node: ast.AST, names: set[str]) -> None:
+        """Walk the tree: refuse a node outside the whitelist, collect the dotted names."""
         if isinstance(node, ast.Attribute):
             name = _dotted(node)
             if name is None:
@@ -133,6 +137,8 @@ class Expr:
             raise ExprError(f"cannot be evaluated: {exc}") from None
 
     def _eval(self, node: ast.AST, env: Mapping[str, Any]) -> Any:
+        """The value of ``node`` with names looked up in ``env`` (the whitelist only:
+        :meth:`_check` has refused everything else)."""
         if isinstance(node, ast.Constant):
             return node.value
         if isinstance(node, (ast.Name, ast.Attribute)):
@@ -181,11 +187,13 @@ class Expr:
 
     @staticmethod
     def _bool(v: Any) -> bool:
+        """``v`` when it is a bool; ExprError otherwise (``and``, ``or``, ``not``, ``if``)."""
         if not isinstance(v, bool):
             raise ExprError(f"needs true or false here, got {v!r}")
         return v
 
     def _binop(self, node: ast.BinOp, a: Any, b: Any) -> Any:
+        """``a OP b`` for numbers (``+`` also joins strings), with its size bounded."""
         if isinstance(node.op, ast.Add) and isinstance(a, str) and isinstance(b, str):
             return a + b
         if not (_is_number(a) and _is_number(b)):
@@ -197,6 +205,7 @@ class Expr:
 
     @staticmethod
     def _finite(v: Any) -> Any:
+        """``v`` when it is a finite number of bounded size; ExprError otherwise."""
         if isinstance(v, bool):
             return v
         if isinstance(v, int) and abs(v) > _MAX_INT:

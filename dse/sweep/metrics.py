@@ -32,6 +32,8 @@ def column_name(name: str) -> str:
 
 
 def _put(out: dict, name: str, value: Any) -> None:
+    """Put ``value`` into ``out`` under ``name``, flattening mappings and lists as the
+    module docstring says."""
     if isinstance(value, dict):
         for k, v in value.items():
             _put(out, f"{name}_{k}", v)

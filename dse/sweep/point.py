@@ -50,6 +50,8 @@ class Outcome:
 
 
 def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
+    """The point's timing result: the analytic tier from the cached counts when they
+    describe the frame, else :func:`dse.tiers.run_tier` on the cached ray stream."""
     from ..machine.dispatch import needs_stream
     from ..machine.timing import machine_timing
     if fidelity == "analytic" and not needs_stream(cfg):

@@ -49,6 +49,8 @@ class Progress:
 
     def __init__(self, total: int, *, enabled: bool = True, stream: Optional[TextIO] = None,
                  clock=time.monotonic, what: str = "points") -> None:
+        """A bar for ``total`` items on ``stream`` (default stderr), timed by ``clock``;
+        ``what`` names the items in the line."""
         self.stream = stream if stream is not None else sys.stderr
         isatty = getattr(self.stream, "isatty", lambda: False)
         self.tty = bool(isatty())
@@ -76,6 +78,8 @@ class Progress:
         return text
 
     def update(self, done: int, failed: int = 0, force: bool = False) -> None:
+        """Show ``done`` of ``total`` (and ``failed``): redrawn at most every 0.1 s on a
+        terminal, a plain line every LOG_INTERVAL_S otherwise; ``force`` draws now."""
         if not self.enabled:
             return
         now = self.clock()
@@ -97,6 +101,7 @@ class Progress:
         self._shown = True
 
     def close(self) -> None:
+        """Clear the bar's line on a terminal (a log keeps its lines)."""
         if self.enabled and self._shown and self.tty:
             self.stream.write("\r\x1b[K")
             self.stream.flush()

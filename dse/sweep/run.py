@@ -73,6 +73,7 @@ class SweepSummary:
 
     @property
     def complete(self) -> bool:
+        """True when every planned point is stored (done or failed)."""
         return self.stored_done + self.stored_failed == self.planned
 
 
@@ -82,6 +83,8 @@ def default_out_dir(sweep_path: str | Path) -> Path:
 
 
 def plan_row(p) -> tuple:
+    """A :class:`dse.sweep.spec.PlannedPoint` as the store's plan row: (index, hash,
+    scene index, seed, config JSON, values JSON)."""
     return (p.index, p.config_hash, p.scene_index, p.seed, p.config_json,
             json.dumps(p.values, allow_nan=False))
 
@@ -98,13 +101,19 @@ def discard_store(store: Store, out_dir: Path, dir_existed: bool) -> None:
 
 
 def _planned_rows(spec: SweepSpec, bar: Progress):
+    """The plan rows of every kept point, in index order, advancing ``bar``."""
     for p in plan_points(spec):
         bar.update(p.index + 1)
         yield plan_row(p)
 
 
 def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool = False) -> Store:
-    """Open the store and write the validated plan (step 1)."""
+    """Open (or create) the store in ``out_dir`` and write the validated plan of ``spec``
+    (step 1), filling the plan's counts into ``summary``; returns the open Store.
+
+    A store of another sweep, or a bad point, raises InputError; a store this call
+    created is then removed again.
+    """
     dir_existed = out_dir.exists()
     store = Store.open(out_dir)
     bar = Progress(spec.candidates, enabled=progress, what="candidates validated")
@@ -132,6 +141,9 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
 
 
 def store_row(spec: SweepSpec, planned: tuple, outcome: Outcome) -> dict:
+    """The ``points`` row of one evaluated point: the fixed columns, the point's
+    swept and derived values, then its metrics (a metric named like a fixed
+    column is stored as ``metric_NAME``)."""
     index, config_hash, scene_index, seed, config_json, values_json = planned
     metrics = dict(outcome.metrics)
     row = {"point_index": index, "config_hash": config_hash, "status": outcome.status,
@@ -151,6 +163,8 @@ class _Runner:
 
     def __init__(self, spec: SweepSpec, store: Store, executor: Executor,
                  progress: Progress, summary: SweepSummary) -> None:
+        """A runner over the store's pending points; chunks start at 16 points for
+        the analytic tier (1 otherwise) and adapt to the measured time per point."""
         self.spec, self.store, self.ex = spec, store, executor
         self.progress, self.summary = progress, summary
         self.ctx = ChunkContext(spec.fidelity, spec.outputs, spec.scenes)
@@ -162,6 +176,8 @@ class _Runner:
         self.per_point_s: Optional[float] = None
 
     def _next_chunk(self) -> list:
+        """The next chunk's plan rows: one retried point alone, else up to ``chunk``
+        pending points in index order."""
         if self.retry:
             return [self.retry.popleft()]
         rows = []
@@ -172,6 +188,7 @@ class _Runner:
         return rows
 
     def _fill(self) -> None:
+        """Submit chunks until ``capacity`` are in flight or nothing is pending."""
         while len(self.inflight) < self.ex.capacity:
             rows = self._next_chunk()
             if not rows:
@@ -180,12 +197,15 @@ class _Runner:
             self.inflight[fut] = (rows, self.generation)
 
     def _store(self, planned: tuple, outcome: Outcome) -> None:
+        """Commit one point's row and count it."""
         self.store.add_point(store_row(self.spec, planned, outcome))
         self.summary.ran += 1
         if outcome.status == "failed":
             self.summary.failed_now += 1
 
     def _adapt(self, outcomes: list[Outcome]) -> None:
+        """Size the next chunks to about CHUNK_TARGET_S of work (at most MAX_CHUNK
+        points) from a moving mean of the time per point."""
         mean = sum(o.wall_s for o in outcomes) / len(outcomes)
         self.per_point_s = mean if self.per_point_s is None else \
             0.7 * self.per_point_s + 0.3 * mean
@@ -193,6 +213,8 @@ class _Runner:
         self.chunk = int(min(MAX_CHUNK, max(1, want)))
 
     def _lost(self, rows: list, generation: int, exc: WorkerLost) -> None:
+        """A chunk whose worker died: restart the executor once per generation, retry
+        its points one per chunk; a point that was alone is stored as failed."""
         if generation == self.generation:
             self.ex.restart()
             self.generation += 1
@@ -204,6 +226,7 @@ class _Runner:
                                      f"WorkerLost: {exc} while evaluating this point alone", 0.0))
 
     def run(self) -> None:
+        """Run until no chunk is pending or in flight."""
         self._fill()
         while self.inflight:
             done, _ = self.ex.wait(set(self.inflight))
@@ -263,6 +286,8 @@ def storage_errors(db: Path):
 
 
 def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0):
+    """Plan, then run the pending points (steps 1 and 2 of the module docstring);
+    the summary of the run.  Ctrl-C becomes :class:`SweepInterrupted`."""
     dir_existed = out.exists()
     store = plan(spec, out, summary, progress)
     summary.plan_s = time.perf_counter() - t0

@@ -62,7 +62,8 @@ class SceneEntry:
 
 @dataclass(frozen=True)
 class PlannedPoint:
-    """A validated point, ready to run."""
+    """A validated point, ready to run: its index, hash, scene, seed (from the hash,
+    :func:`dse.sweep.identity.point_seed`), resolved config JSON and swept values."""
     index: int
     config_hash: str
     scene_index: int
@@ -92,6 +93,7 @@ class SweepSpec:
 
     @property
     def design_points(self) -> int:
+        """How many points the design gives (before scenes and constraints)."""
         return design_size(self.config, self.axes)
 
     @property
@@ -106,6 +108,7 @@ class SweepSpec:
 
 
 def _flatten(data: Any, prefix: str = "") -> dict:
+    """A nested mapping as ``{dotted key: leaf value}``."""
     out = {}
     if isinstance(data, dict):
         for k, v in data.items():
@@ -118,6 +121,10 @@ def _flatten(data: Any, prefix: str = "") -> dict:
 
 
 def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneEntry:
+    """The :class:`SceneEntry` of the ``index``-th scene, ``label`` as written in the
+    sweep file (``standard``, or a path relative to ``sweep_dir``).  Its payload
+    holds the resolved scene and, for a volume file, its path relative to the
+    sweep (portable across machines), never the voxels."""
     from ..geometry.view import STANDARD_VIEW, scene_geometry
     if label == STANDARD:
         payload = {"builtin": STANDARD, "view": STANDARD_VIEW}
@@ -152,6 +159,7 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
 
 
 def _relative(path: Path, start: Path) -> str:
+    """``path`` relative to ``start`` as POSIX text (absolute on another drive)."""
     import os
     try:
         return Path(os.path.relpath(path.resolve(), start.resolve())).as_posix()
@@ -160,6 +168,7 @@ def _relative(path: Path, start: Path) -> str:
 
 
 def _parse_expr(text: str, source: str, key: str) -> Expr:
+    """``text`` as an :class:`Expr`; a syntax error is an InputError at ``key``."""
     try:
         return Expr(text)
     except ExprError as exc:
@@ -167,6 +176,8 @@ def _parse_expr(text: str, source: str, key: str) -> Expr:
 
 
 def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> None:
+    """Every name ``expr`` reads is a machine leaf or a scene variable, and none is
+    derived at or after ``key`` (``later_derived``)."""
     leaves = set(machine_leaves())
     for name in sorted(expr.names):
         if name in later_derived:
@@ -180,6 +191,7 @@ def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> 
 
 
 def _check_fidelity(fidelity: str, source: str) -> None:
+    """``fidelity`` is a tier name; else an InputError at ``fidelity``."""
     from ..tiers.dispatch import FIDELITIES
     if fidelity not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source,
@@ -301,6 +313,7 @@ class _Env:
         self.values, self.spec, self.scene_vars = values, spec, scene_vars
 
     def __getitem__(self, name: str) -> Any:
+        """The value of ``name``; KeyError when no table has it."""
         for table in (self.values, self.spec.base_flat, self.spec.default_flat,
                       self.scene_vars):
             if name in table:
@@ -309,12 +322,15 @@ class _Env:
 
 
 def _scene_vars(scene: SceneEntry, n: Any) -> dict:
+    """The scene variables of a point: the volume's dimensions (n^3 for the
+    standard view) and the scene's name."""
     dims = scene.dims if scene.dims is not None else (n, n, n)
     return {"scene.nx": dims[0], "scene.ny": dims[1], "scene.nz": dims[2],
             "scene.name": scene.name}
 
 
 def _describe(values: dict, scene: SceneEntry) -> str:
+    """A point's values and scene as ``key=value, ..., scene=LABEL`` (for messages)."""
     parts = [f"{k}={v!r}" for k, v in values.items()]
     parts.append(f"scene={scene.label}")
     return ", ".join(parts)
@@ -331,7 +347,13 @@ def _coerce(value: Any, kind: str) -> Any:
 
 def resolve_point(spec: SweepSpec, index: int, values: dict,
                   scene: SceneEntry) -> Optional[PlannedPoint]:
-    """Validate one candidate; None when a constraint drops it."""
+    """Validate the candidate ``index`` of ``spec`` (``values``: its axis values by key)
+    on ``scene``: derived values, constraints, the machine and the scene's fit.
+
+    Returns the :class:`PlannedPoint` (its config hashed with the sweep's fidelity,
+    outputs and seed), or None when a constraint drops it.  A bad point raises
+    InputError naming the point's index, its values and the key.
+    """
     where = f"{spec.source}: point {index}"
     env_values = dict(values)
     n = env_values.get("volume.n", spec.base_flat.get("volume.n",
@@ -402,6 +424,7 @@ def plan_points(spec: SweepSpec) -> Iterator[PlannedPoint]:
 
 
 def check_sweep_data(data: Any, source: str, path: Optional[Path] = None) -> int:
-    """Validate a sweep and every one of its points; returns the number of kept points."""
+    """Validate parsed sweep ``data`` and every one of its points (as ``dse validate``
+    does); returns the number of kept points, raises InputError at the first bad one."""
     spec = sweep_from_data(data, source, path)
     return sum(1 for _ in plan_points(spec))

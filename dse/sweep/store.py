@@ -123,10 +123,12 @@ class Store:
         return cls(path, conn, False)
 
     def close(self) -> None:
+        """Close the database connection."""
         self.conn.close()
 
     # -- meta and identity ----------------------------------------------------------------
     def meta(self) -> dict[str, str]:
+        """The ``meta`` table as a dict (every value as text)."""
         return dict(self.conn.execute("SELECT key, value FROM meta"))
 
     def check_identity(self, identity: str) -> None:
@@ -148,6 +150,7 @@ class Store:
 
     @contextmanager
     def _transaction(self):
+        """One ``BEGIN IMMEDIATE`` ... ``COMMIT``; rolled back on any exception."""
         self.conn.execute("BEGIN IMMEDIATE")
         try:
             yield
@@ -208,6 +211,7 @@ class Store:
 
     # -- points ---------------------------------------------------------------------------
     def _read_columns(self) -> set[str]:
+        """The points table's column names."""
         return {r[1] for r in self.conn.execute("PRAGMA table_info(points)")}
 
     def columns(self) -> list[str]:
@@ -215,6 +219,7 @@ class Store:
         return [r[1] for r in self.conn.execute("PRAGMA table_info(points)")]
 
     def _ensure_columns(self, names: Iterable[str]) -> None:
+        """Add every column of ``names`` the points table lacks (untyped)."""
         missing = [n for n in names if n not in self._columns]
         for name in missing:
             # Untyped: values keep their exact type (see the module docstring).
