@@ -3,7 +3,14 @@
     search file -> spec (workloads, space, objectives) -> engine (Optuna ask/tell rounds,
     points evaluated as sweep points, stored in ``points``) -> front.json, history.json
 
-``docs/optimize.md`` is the user's guide.
+``docs/optimize.md`` is the user's guide.  The pieces: :mod:`.spec` (the search
+file resolved as a sweep, so a design has the same ``config_hash`` in both),
+:mod:`.fields` (the names objectives and constraints may use), :mod:`.engine` (the
+ask/tell rounds), :mod:`.log` (the trial log that makes a search resumable),
+:mod:`.hypervolume` and :mod:`.outputs` (the fronts and their history).
+
+``dse need`` answers the inverse question here too: :mod:`.need_bisect` one knob at
+a time by bisection, :mod:`.need_search` several knobs at once by a search.
 """
 
 from .engine import SearchSummary, run_search

@@ -62,6 +62,9 @@ class Evaluation:
 
 @dataclass
 class WorkloadResult:
+    """One workload's part of a search: its evaluations in order, and how its
+    proposals went (repeats of a point met before, constraint drops, designs that
+    are not valid machines, with the first such one's message)."""
     index: int
     label: str
     scene: str
@@ -75,6 +78,8 @@ class WorkloadResult:
 
 @dataclass
 class SearchSummary:
+    """What a search run did: per workload a :class:`WorkloadResult`, the points
+    evaluated now, reused from the store, failed, and the wall time."""
     name: str
     db_path: Path
     executor: str = "none (nothing to evaluate)"
@@ -86,6 +91,8 @@ class SearchSummary:
 
 
 def _distributions(spec: SearchSpec) -> dict:
+    """The Optuna distribution of each parameter (categorical, int or float, log
+    or not), by key."""
     import optuna.distributions as d
     out = {}
     for key, p in spec.config.parameters.items():
@@ -99,10 +106,13 @@ def _distributions(spec: SearchSpec) -> dict:
 
 
 def _round_seed(seed: int, workload: int, round_no: int) -> int:
+    """The sampler's seed for one round of one workload, from the search's seed."""
     return int(np.random.SeedSequence([seed, workload, round_no]).generate_state(1)[0])
 
 
 def _sampler(spec: SearchSpec, seed: int):
+    """Optuna's sampler for the file's ``algorithm``: random, or multivariate TPE
+    with max(10, budget / 10) random start-up trials."""
     import optuna
     algo = spec.config.algorithm
     if algo == "random":
@@ -125,8 +135,11 @@ def _typed(spec: SearchSpec, params: dict) -> dict:
 
 
 class _Search:
+    """One search over its workloads, on an open store (see the module docstring)."""
     def __init__(self, spec: SearchSpec, store: Store, summary: SearchSummary,
                  executor_factory: Callable, progress: bool) -> None:
+        """Prepare the search of ``spec`` on ``store``; its point numbers start at the
+        first index free when the search first ran (kept in the store's meta)."""
         self.spec, self.store, self.summary = spec, store, summary
         self._make_executor = executor_factory
         self.executor = None
@@ -162,15 +175,20 @@ class _Search:
         return vals, cons or [0.0]
 
     def _constraint_dict(self, cons: list) -> Optional[dict]:
+        """The violations as Optuna constraints (``c0``, ``c1``, ...); None without
+        result constraints."""
         if not self.spec.result_constraints:
             return None
         return {f"c{k}": float(v) for k, v in enumerate(cons)}
 
     def _rows(self, hashes: list[str]) -> dict:
+        """Stored rows by config hash, for those of ``hashes`` the store holds."""
         return log.lookup(self.store.conn, self.store.columns(), hashes)
 
     # -- one workload -------------------------------------------------------------------
     def run_workload(self, w) -> WorkloadResult:
+        """Replay the trial log of workload ``w``, then run rounds until the budget
+        is met or MAX_PROPOSALS_PER_BUDGET x budget designs were proposed."""
         import optuna
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         spec, cfg = self.spec, self.spec.config
@@ -202,6 +220,7 @@ class _Search:
         return res
 
     def _replay(self, study, params, h, state, rows, seen) -> None:
+        """Tell ``study`` a logged trial again (its stored values, or failed)."""
         from optuna.trial import TrialState, create_trial
         if state == "complete" and h in rows:
             vals, cons = self._judge(rows[h])
@@ -216,6 +235,7 @@ class _Search:
 
     def _account(self, res, params, h, state, counted, rows, counted_hashes, note,
                  reused) -> None:
+        """Count one proposal in ``res``; a counted one adds an :class:`Evaluation`."""
         res.proposals += 1
         if state == "invalid":
             res.invalid += 1
@@ -240,6 +260,8 @@ class _Search:
             else (note == "reused")))
 
     def _round(self, study, w, round_no, res, seen, counted_hashes) -> None:
+        """One round: ask ``batch`` designs, resolve them as sweep points, evaluate the
+        new ones, tell the sampler and commit the round's trial log."""
         from optuna.trial import TrialState
         spec, cfg = self.spec, self.spec.config
         study.sampler = _sampler(spec, _round_seed(cfg.seed, w.index, round_no))
@@ -301,6 +323,8 @@ class _Search:
         log.add_round(self.store.conn, spec.identity, w.index, log_rows)
 
     def _evaluate(self, points) -> None:
+        """Evaluate ``points`` on the executor (started on first use), in as many
+        chunks as it keeps in flight, committing each outcome."""
         if self.executor is None:
             self.executor = self._make_executor()
             self.summary.executor = self.executor.describe()
@@ -321,6 +345,7 @@ class _Search:
                         self.summary.failed_now += 1
 
     def _say(self, res: WorkloadResult, force: bool) -> None:
+        """A progress line on stderr at most every PROGRESS_EVERY_S (``force``: now)."""
         now = time.monotonic()
         if not self.progress or (not force and now - self._last_say < PROGRESS_EVERY_S):
             return
@@ -331,11 +356,14 @@ class _Search:
               f"{res.proposals} proposals", file=sys.stderr, flush=True)
 
     def close(self) -> None:
+        """Close the executor, if one was started."""
         if self.executor is not None:
             self.executor.close()
 
 
 def _meta(store: Store, spec: SearchSpec) -> None:
+    """Record the search in the store's meta: its file, identity and value columns,
+    and the sweep keys a sweep of this store has not set already."""
     from .. import __version__
     from ..io.provenance import git_revision
     meta = store.meta()
@@ -357,8 +385,16 @@ def _meta(store: Store, spec: SearchSpec) -> None:
 
 def run_search(path, out_dir, *, jobs: Optional[int] = None, scheduler: Optional[str] = None,
                progress: bool = True, spec: Optional[SearchSpec] = None) -> SearchSummary:
-    """Run (or resume) the search in ``path``; points go to ``out_dir/results.sqlite``,
-    the fronts to ``front.json`` and the hypervolume history to ``history.json``."""
+    """Run (or resume) the search in ``path`` (or the already loaded ``spec``); points go to
+    ``out_dir/results.sqlite``, the fronts to ``front.json`` and the hypervolume history
+    to ``history.json``.  Returns the :class:`SearchSummary`.
+
+    The executor is chosen as a sweep's (:func:`dse.sweep.run.choose_executor`:
+    ``scheduler``, then ``jobs``, then the file's ``executor``); results never depend
+    on it.  ``progress`` prints a line on stderr every few seconds.  Raises InputError
+    for a bad file or a design space without a valid machine; a store this run created
+    and left empty is removed again.
+    """
     from .outputs import write_outputs
     t0 = time.perf_counter()
     spec = spec or load_search(path)

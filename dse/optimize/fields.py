@@ -52,6 +52,8 @@ def result_fields(cost_keys) -> list[str]:
 
 
 def close_to(name: str, names: list[str]) -> str:
+    """A "; did you mean ...?" hint with up to three of ``names`` close to ``name``
+    (empty when none is)."""
     close = difflib.get_close_matches(name, names, n=3, cutoff=0.6)
     return f"; did you mean {', '.join(close)}?" if close else ""
 
@@ -65,6 +67,8 @@ def column_of(name: str) -> str:
 
 
 def _config_value(row: dict, key: str) -> Any:
+    """The value of machine key ``key`` in a stored row: its own column when the
+    key was swept, else read from the row's config JSON (parsed once per row)."""
     if key in row:
         return row[key]
     cfg = row.get("_config")
@@ -87,12 +91,14 @@ def value_of(row: dict, name: str, leaves: frozenset) -> Any:
 
 
 class _Env:
+    """The names of an expression looked up in one stored row."""
     __slots__ = ("row", "leaves")
 
     def __init__(self, row: dict, leaves: frozenset) -> None:
         self.row, self.leaves = row, leaves
 
     def __getitem__(self, name: str) -> Any:
+        """The value of ``name`` in the row (KeyError when it has none)."""
         return value_of(self.row, name, self.leaves)
 
 

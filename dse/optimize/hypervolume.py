@@ -20,6 +20,7 @@ REFERENCE = 1.1
 
 
 def _dominates(a: Sequence[float], b: Sequence[float]) -> bool:
+    """True when ``a`` is no worse than ``b`` in every objective and better in one."""
     return all(x <= y for x, y in zip(a, b)) and any(x < y for x, y in zip(a, b))
 
 

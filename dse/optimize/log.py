@@ -30,6 +30,7 @@ CREATE TABLE IF NOT EXISTS search_trials (
 
 
 def ensure(conn) -> None:
+    """Create the ``search_trials`` table in the store's connection if it is missing."""
     conn.executescript(_SCHEMA)
 
 
@@ -56,7 +57,8 @@ def add_round(conn, identity: str, workload: int, rows: list[tuple]) -> None:
 
 
 def lookup(conn, columns: list[str], hashes: list[str]) -> dict[str, dict]:
-    """Stored points by config hash (only those present)."""
+    """Stored points by config hash, each a dict of ``columns`` (which must include
+    ``config_hash``); a hash the store does not hold is absent.  Read 500 at a time."""
     out: dict[str, dict] = {}
     if not hashes:
         return out
@@ -71,6 +73,7 @@ def lookup(conn, columns: list[str], hashes: list[str]) -> dict[str, dict]:
 
 
 def next_index(conn) -> int:
+    """The first point index after every point the store holds (0 for an empty store)."""
     v = conn.execute("SELECT MAX(point_index) FROM points").fetchone()[0]
     return 0 if v is None else int(v) + 1
 

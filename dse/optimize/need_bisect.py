@@ -51,7 +51,9 @@ _MAX_TIME_PS = 10 ** 9
 
 @dataclass(frozen=True)
 class Requirement:
-    """One knob's answer: the loosest value that meets the target, or why none does."""
+    """One knob's answer: the loosest value that meets the target (``needed``, in the
+    knob's unit; None when none does) beside its ``current`` value, the frame time,
+    bottleneck and volume memory there, and a note saying how far it is from now."""
     key: str
     current: float
     needed: Optional[float]
@@ -75,9 +77,11 @@ class NeedReport:
 
     @property
     def met(self) -> bool:
+        """True when the machine as it is meets the target."""
         return self.frame_time_s <= self.target_frame_s
 
     def to_json(self) -> dict:
+        """JSON-safe report (what ``dse need --json`` prints)."""
         return {"fps": self.fps, "target_frame_time_s": self.target_frame_s,
                 "frame_time_s": self.frame_time_s, "met": self.met,
                 "bottleneck": self.bottleneck, "rays_dispatched": self.rays_dispatched,
@@ -90,6 +94,7 @@ class NeedReport:
 
 
 def _with(cfg: MachineConfig, items) -> MachineConfig:
+    """``cfg`` with the ``(key, value)`` overrides ``items``, validated."""
     return machine_from_dict(cfg.model_dump(mode="json"), "(need)", list(items))
 
 
@@ -97,10 +102,12 @@ class _Timer:
     """Frame time of variants of one machine on one ray stream (built once)."""
 
     def __init__(self, cfg: MachineConfig, stream) -> None:
+        """Time variants of ``cfg`` on ``stream``."""
         self.cfg = cfg
         self.stream = stream
 
     def result(self, items):
+        """(the ``auto`` tier's result, the machine) for ``cfg`` with ``items`` set."""
         from ..tiers.dispatch import run_tier
         from ..machine.timing import machine_timing
         cfg = _with(self.cfg, items)
@@ -108,6 +115,9 @@ class _Timer:
 
 
 def _solve_time(timer: _Timer, key: str, least: float, target_ps: int):
+    """The largest value of time knob ``key`` (at least ``least`` ns), in whole ps,
+    whose frame meets ``target_ps``: doubling from the current value, then
+    bisection."""
     cur = float(getattr(getattr(timer.cfg, key.split(".")[0]), key.split(".")[1]))
     lo_ps = int(round(least * 1000))
     r, _ = timer.result([(key, lo_ps / 1000)])
@@ -148,10 +158,13 @@ def _memory(r) -> int:
 
 
 def _solve_count(timer: _Timer, key: str, target_ps: int):
+    """The smallest pipeline count (with one RDP, or one per pipeline for
+    ``pvm.count+rdp.count``) that meets ``target_ps``: doubling, then bisection."""
     both = key == "pvm.count+rdp.count"
     cur = timer.cfg.pvm.count
 
     def run(k):
+        """The result with ``k`` pipelines."""
         items = [("pvm.count", k), ("rdp.count", k if both else 1)]
         return timer.result(items)[0]
 
@@ -180,10 +193,13 @@ def _solve_count(timer: _Timer, key: str, target_ps: int):
 
 
 def _solve_scale(timer: _Timer, key: str, target_ps: int):
+    """The largest factor on every unit time of SCALED_TIMES that meets
+    ``target_ps`` (a factor below 1 is a speed-up), to a relative 1e-6."""
     base = {k: float(getattr(getattr(timer.cfg, k.split(".")[0]), k.split(".")[1]))
             for k in SCALED_TIMES}
 
     def run(f):
+        """The result with every unit time scaled by ``f``."""
         # Keep every time at least 1 ps where the schema needs it > 0.
         return timer.result([(k, max(v * f, 0.001) if v > 0 else 0.0)
                              for k, v in base.items()])[0]

@@ -29,7 +29,10 @@ SHOWN = 5
 
 
 def parse_vary(item: str) -> tuple[str, dict]:
-    """``KEY=LOW:HIGH`` (a range) or ``KEY=A,B,C`` (choices) as a search parameter."""
+    """``KEY=LOW:HIGH`` (a range) or ``KEY=A,B,C`` (choices) as (key, the search file's
+    parameter mapping): ``{low, high, integer}`` (integer for an integer key) or
+    ``{choices: [...]}``, values parsed as YAML scalars.  InputError from ``--vary``
+    when the item is malformed; the key itself is checked by the search."""
     from ..config.keys import leaf_kind, machine_leaf
     if "=" not in item:
         raise InputError("must be KEY=LOW:HIGH or KEY=A,B,C, e.g. memory.cycle_ns=20:200",
@@ -55,6 +58,8 @@ def parse_vary(item: str) -> tuple[str, dict]:
 
 @dataclass
 class NeedSearch:
+    """The answer of ``dse need --vary``: the target, the cost measure, how many
+    designs were evaluated and those that meet the target, cheapest first."""
     fps: float
     target_frame_s: float
     cost: str
@@ -63,6 +68,7 @@ class NeedSearch:
     out: Optional[str]
 
     def to_json(self) -> dict:
+        """JSON-safe summary: the target, the counts and the SHOWN cheapest designs."""
         return {"fps": self.fps, "target_frame_time_s": self.target_frame_s,
                 "cost": self.cost, "evaluated": self.evaluated,
                 "meeting": len(self.meeting), "out": self.out,
@@ -76,6 +82,14 @@ def need_by_search(model: Optional[str], overrides: list, scene: Optional[str], 
                    vary: list[str], cost: str = DEFAULT_COST, budget: int = DEFAULT_BUDGET,
                    seed: int = 0, out: Optional[Path] = None, jobs: Optional[int] = None,
                    fidelity: str = "auto", progress: bool = False) -> NeedSearch:
+    """The cheapest designs that render at ``fps`` on ``model`` (a path, None: the
+    built-in defaults) with ``overrides`` fixed, on ``scene`` (a path, None: the
+    standard view), moving the ``vary`` keys (``KEY=LOW:HIGH`` or ``KEY=A,B,C``,
+    at least two) and minimising ``cost`` (a result field or machine key).
+
+    Runs a search of ``budget`` evaluations (``seed``, ``fidelity``, ``jobs``) whose
+    store is kept in ``out`` when given (resumable), else in a temporary folder
+    removed afterwards.  Raises InputError for a bad target, knob or cost."""
     from .engine import run_search
     from .spec import search_from_data
     if not fps > 0 or fps != fps or fps == float("inf"):

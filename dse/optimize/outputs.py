@@ -30,9 +30,9 @@ the same point) nor on the executor.
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
+from ..io.atomic import atomic_write
 from .hypervolume import REFERENCE, non_dominated, normalised_hypervolume
 
 __all__ = ["front_data", "history_data", "write_outputs", "FRONT_NAME", "HISTORY_NAME"]
@@ -42,15 +42,20 @@ HISTORY_NAME = "history.json"
 
 
 def _minimised(e, objectives) -> list[float]:
+    """Evaluation ``e``'s objective values to minimise, in ``objectives`` order
+    (``max`` objectives negated)."""
     return [(-e.objectives[o.name] if o.sense == "max" else e.objectives[o.name])
             for o in objectives]
 
 
 def _feasible(res) -> list:
+    """The workload's evaluations that did not fail and meet every result constraint."""
     return [e for e in res.evaluations if e.objectives is not None and e.violation == 0]
 
 
 def front_of(res, objectives) -> list:
+    """The front of workload result ``res``: its feasible evaluations that no other
+    dominates (of equal ones, the first), ordered by the objectives, then point index."""
     feas = _feasible(res)
     idx = non_dominated([_minimised(e, objectives) for e in feas])
     front = [feas[i] for i in idx]
@@ -59,6 +64,8 @@ def front_of(res, objectives) -> list:
 
 
 def front_data(spec, summary) -> dict:
+    """The content of front.json (see the module docstring) for ``spec``'s search
+    and its run ``summary``."""
     out = []
     for res in summary.workloads:
         out.append({"workload": res.label, "scene": res.scene,
@@ -73,6 +80,8 @@ def front_data(spec, summary) -> dict:
 
 
 def hypervolume_history(res, objectives) -> tuple[list, list, list]:
+    """(ideal, nadir, hypervolume after each evaluation) of workload result
+    ``res``, in the minimised objectives; ([], [], zeros) when nothing was feasible."""
     feas = _feasible(res)
     if not feas:
         return [], [], [0.0] * len(res.evaluations)
@@ -89,6 +98,8 @@ def hypervolume_history(res, objectives) -> tuple[list, list, list]:
 
 
 def history_data(spec, summary) -> dict:
+    """The content of history.json (see the module docstring); ideal and nadir in
+    the objectives' own sense (``max`` objectives not negated)."""
     out = []
     for res in summary.workloads:
         ideal, nadir, hist = hypervolume_history(res, spec.objectives)
@@ -107,12 +118,13 @@ def history_data(spec, summary) -> dict:
 
 
 def _write(path: Path, data: dict) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=1, sort_keys=True, allow_nan=False) + "\n")
-    os.replace(tmp, path)
+    """``data`` as indented JSON with sorted keys, written whole or not at all."""
+    atomic_write(path, json.dumps(data, indent=1, sort_keys=True, allow_nan=False) + "\n")
 
 
 def write_outputs(spec, summary, out: Path) -> list[Path]:
+    """Write front.json and history.json of the run ``summary`` into ``out``;
+    returns their paths."""
     paths = [out / FRONT_NAME, out / HISTORY_NAME]
     _write(paths[0], front_data(spec, summary))
     _write(paths[1], history_data(spec, summary))

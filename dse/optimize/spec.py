@@ -32,13 +32,19 @@ __all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]
 
 @dataclass(frozen=True)
 class Objective:
+    """One objective: a result field or machine key, and ``min`` or ``max``."""
     name: str
     sense: str           # min | max
 
 
 @dataclass
 class SearchSpec:
-    """A loaded search."""
+    """A loaded search: its validated ``config``; ``sweep``, the search as a sweep (the
+    workloads, base model, derived keys and parameter constraints, resolved as a
+    sweep's); the objectives; the result constraints with their index in the file;
+    the file index of each parameter constraint; the machine's leaf keys; the search's
+    ``identity`` (:func:`dse.sweep.spec.spec_identity`) and the outputs each point
+    computes (``image_error`` too when a name needs an image)."""
     source: str
     config: SearchConfig
     sweep: SweepSpec                     # workloads, model, derived, parameter constraints
@@ -51,6 +57,7 @@ class SearchSpec:
 
     @property
     def workloads(self):
+        """The search's workloads: the sweep's scene entries, in file order."""
         return self.sweep.scenes
 
 
@@ -70,6 +77,7 @@ class _Names:
 
     @property
     def known(self) -> list[str]:
+        """Every name, machine keys first (for "did you mean" hints)."""
         return sorted(self.leaves) + self.fields
 
 
