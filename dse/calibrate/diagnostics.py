@@ -39,6 +39,7 @@ class Convergence:
     def as_dict(self, keys) -> dict:
         """JSON-safe figures, per parameter where they are per parameter."""
         def num(v):
+            """``v`` as a float, or None when it is not finite (JSON has no NaN)."""
             return float(v) if math.isfinite(v) else None
         return {"converged": self.converged, "problems": list(self.problems),
                 "tau_steps": {k: num(t) for k, t in zip(keys, self.tau)},
@@ -79,7 +80,10 @@ def autocorr_times(chain: np.ndarray) -> np.ndarray:
 def check_convergence(chain_u: np.ndarray, acceptance: np.ndarray, burn: int, keys,
                       tau_multiple: float = 50.0, burn_tau_multiple: float = 2.0,
                       acceptance_range: tuple[float, float] = (0.1, 0.9)) -> Convergence:
-    """Apply the convergence rules to a chain (in the sampler's coordinates)."""
+    """Apply the convergence rules (see the module docstring) to ``chain_u`` (steps,
+    walkers, ndim, in the sampler's coordinates) with per-walker ``acceptance``
+    fractions, ``burn`` burn-in steps and the parameter names ``keys``: a
+    :class:`Convergence` whose ``problems`` say what to change when it failed."""
     steps, walkers, _ = chain_u.shape
     kept = chain_u[burn:]
     tau = autocorr_times(kept)

@@ -35,6 +35,7 @@ def executor_map(jobs: int = 1, scheduler: Optional[str] = None) -> Iterator[Cal
     ex = make_executor(scheduler or "local", jobs, source="--scheduler")
 
     def map_fn(fn: Callable, items) -> list[float]:
+        """``fn`` over ``items`` in order, cut into one chunk per executor slot."""
         rows = list(items)
         k = max(1, min(len(rows), ex.capacity))
         size = -(-len(rows) // k)

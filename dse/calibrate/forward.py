@@ -42,7 +42,8 @@ class Point:
     """One configuration to evaluate.
 
     config: the base model with the point's overrides and the parameters at
-    their reference values (validated); pixels/dispatched: its ray counts.
+    their reference values (validated); scene: its scene; quantity and unit: what
+    is predicted (``unit`` for unit_time_s only); pixels/dispatched: its ray counts.
     """
     label: str
     where: str                 # where it is in the calibration file, for messages
@@ -58,6 +59,8 @@ class Forward:
     """Predicts a point's quantity for parameter values (in the keys' own units)."""
 
     def __init__(self, keys: Sequence[str], fidelity: str) -> None:
+        """A forward model over the parameter ``keys`` (dotted float keys) on tier
+        ``fidelity``; the keys are grouped by the config node that holds them."""
         self.keys = tuple(keys)
         self.fidelity = fidelity
         groups: dict[tuple[str, ...], list[tuple[int, str]]] = {}

@@ -37,6 +37,7 @@ class GaussianLikelihood:
     """Independent Gaussian errors on every observation."""
 
     def __init__(self, forward: Forward, observations: Sequence[Observation]) -> None:
+        """The likelihood of ``observations``, predicted by ``forward``."""
         self.forward = forward
         self.observations = tuple(observations)
         self._points = tuple(o.point for o in self.observations)
@@ -51,6 +52,8 @@ class GaussianLikelihood:
         return self.forward.predict_many(self._points, values)
 
     def __call__(self, values: Sequence[float]) -> float:
+        """log L of parameter ``values`` (the keys' own units); -inf when they make
+        an invalid machine or a prediction that is not finite."""
         pred = self.predictions(values)
         if pred is None:
             return -math.inf
@@ -68,6 +71,7 @@ class LogPosterior:
     """
 
     def __init__(self, priors: Sequence[Prior], likelihood: GaussianLikelihood) -> None:
+        """The posterior of ``priors`` (one per parameter, in order) and ``likelihood``."""
         self.priors = tuple(priors)
         self.likelihood = likelihood
 
@@ -76,9 +80,11 @@ class LogPosterior:
         return [p.from_u(float(v)) for p, v in zip(self.priors, u)]
 
     def log_prior(self, u: Sequence[float]) -> float:
+        """Sum of the priors' log densities at ``u`` (-inf outside a support)."""
         return sum(p.logpdf_u(float(v)) for p, v in zip(self.priors, u))
 
     def __call__(self, u: Sequence[float]) -> float:
+        """log prior + log likelihood at ``u``; -inf where either is."""
         lp = self.log_prior(u)
         if not math.isfinite(lp):
             return -math.inf

@@ -19,6 +19,7 @@ _LINE = "#08306b"
 
 
 def _figure(width_in: float, height_in: float):
+    """A matplotlib Figure of the given size (inches, 100 dpi) on its own Agg canvas."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     fig = Figure(figsize=(width_in, height_in), dpi=100)
@@ -27,6 +28,7 @@ def _figure(width_in: float, height_in: float):
 
 
 def _png(fig) -> bytes:
+    """The figure as PNG bytes, without metadata that would change between runs."""
     buf = io.BytesIO()
     # No software/version metadata: the same figure gives the same bytes.
     fig.savefig(buf, format="png", metadata={"Software": None})
@@ -46,7 +48,9 @@ def _levels(hist: np.ndarray, masses=(0.68, 0.95)) -> list[float]:
 
 def corner_png(samples: np.ndarray, names: Sequence[str],
                truths: Optional[Sequence[float]] = None, bins: int = 40) -> bytes:
-    """Marginals on the diagonal (median and 90 % interval marked), pairs below it."""
+    """The corner plot of ``samples`` (n x ndim, named ``names``) as PNG bytes: marginals
+    on the diagonal (median and 90 % interval marked), 68 % and 95 % contours of the
+    pairs below it, ``truths`` marked in red when given."""
     n, ndim = samples.shape
     size = max(3.0, 2.2 * ndim)
     fig = _figure(size, size)
@@ -102,7 +106,8 @@ def corner_png(samples: np.ndarray, names: Sequence[str],
 
 
 def trace_png(chain: np.ndarray, names: Sequence[str], burn: int) -> bytes:
-    """Every walker's value against step, one panel per parameter; burn-in shaded."""
+    """Every walker's value against step, one panel per parameter of ``chain`` (steps,
+    walkers, ndim); the first ``burn`` steps shaded.  PNG bytes."""
     steps, walkers, ndim = chain.shape
     fig = _figure(8.0, 1.6 * ndim + 0.6)
     axes = fig.subplots(ndim, 1, squeeze=False, sharex=True)[:, 0]
@@ -120,7 +125,10 @@ def trace_png(chain: np.ndarray, names: Sequence[str], burn: int) -> bytes:
 
 def predictive_png(rows: Sequence[dict], quantity: str,
                    x: Optional[Sequence[float]] = None, x_label: str = "") -> bytes:
-    """Median and 68 % / 90 % bands per configuration; published values as red crosses."""
+    """Median and 68 % / 90 % bands per configuration of ``rows`` (as
+    :func:`dse.calibrate.predict.predictive_bands` gives them), against ``x`` (one
+    numeric axis, labelled ``x_label``) or side by side; published values as red
+    crosses.  PNG bytes."""
     k = len(rows)
     fig = _figure(max(5.0, min(14.0, 0.5 * k + 3)), 4.0)
     ax = fig.subplots()

@@ -40,7 +40,11 @@ def _values(forward: Forward, points: Sequence[Point], samples_x: np.ndarray) ->
 
 def predictive_bands(forward: Forward, points: Sequence[Point], samples_x: np.ndarray,
                      published: Sequence[Optional[float]] = ()) -> list[dict]:
-    """One dict per point: label, quantity, median and quantiles (+ the published value)."""
+    """One dict per point of ``points``: label, where, quantity (and unit), the median
+    and quantiles (:func:`dse.calibrate.summary.quantile_summary`) of the point's quantity
+    over the posterior draws ``samples_x`` (draws x parameters, the keys' units), the
+    number of draws that gave a valid machine and, with a ``published`` value, whether
+    it lies in the 90 % and 95 % bands."""
     published = list(published) + [None] * (len(points) - len(published))
     values = _values(forward, points, samples_x)
     out = []
@@ -62,7 +66,8 @@ def predictive_bands(forward: Forward, points: Sequence[Point], samples_x: np.nd
 
 
 def observation_fit(forward: Forward, observations, samples_x: np.ndarray) -> list[dict]:
-    """Each observation beside its posterior prediction, with z = (observed - median) / sigma."""
+    """:func:`predictive_bands` of each observation (``observations``: the likelihood's),
+    with its observed value, sigma and z = (observed - median) / sigma."""
     rows = predictive_bands(forward, [o.point for o in observations], samples_x)
     for row, obs in zip(rows, observations):
         row["observed"] = obs.value

@@ -24,7 +24,9 @@ _LOG_SQRT_2PI = 0.5 * math.log(2 * math.pi)
 
 @dataclass(frozen=True)
 class Prior:
-    """One parameter's prior (see :class:`dse.config.calibration.PriorCfg` for the rules)."""
+    """One parameter's prior (see :class:`dse.config.calibration.PriorCfg` for the rules):
+    ``kind`` one of uniform, loguniform, normal, truncnormal; bounds and moments in the
+    parameter's own unit (None where the family has none)."""
     kind: str
     low: Optional[float] = None
     high: Optional[float] = None
@@ -38,9 +40,11 @@ class Prior:
         return self.kind == "loguniform"
 
     def to_u(self, x: float) -> float:
+        """Parameter value ``x`` to the sampler's coordinate (ln x for log-uniform)."""
         return math.log(x) if self.log_scale else float(x)
 
     def from_u(self, u: float) -> float:
+        """The sampler's coordinate ``u`` to the parameter's value."""
         return math.exp(u) if self.log_scale else float(u)
 
     @property
@@ -69,6 +73,7 @@ class Prior:
         return -0.5 * z * z - self._log_norm
 
     def __post_init__(self) -> None:
+        """Compute the Gaussian normalisation once (with the truncated mass)."""
         # The Gaussian normalisation (with the truncated mass) is computed once.
         norm = 0.0
         if self.sd is not None:

@@ -47,6 +47,8 @@ class _Counts:
         self._cache: dict[tuple, tuple[int, int]] = {}
 
     def get(self, cfg, ref, written: str) -> tuple[int, int]:
+        """(pixels, dispatched rays) of machine ``cfg`` on scene ``ref`` (``written``:
+        the scene as the file names it), computed once per key."""
         key = (written, cfg.screen.width, cfg.screen.height, cfg.rdp.culling, cfg.volume.n)
         if key not in self._cache:
             from ..geometry.view import resolve_geometry
@@ -83,7 +85,11 @@ def _machine(cal: CalibrationFile, where: str, overrides: dict, keys, values):
 
 def build_points(cal: CalibrationFile, specs: list[dict[str, Any]], keys, reference,
                  counts: Optional[_Counts] = None) -> list[Point]:
-    """Points from specs: {where, label, set, scene, quantity, unit}."""
+    """One :class:`Point` per spec (a dict of ``where``, ``label``, ``set``, ``scene``,
+    ``quantity``, ``unit``): its machine is the model with the file's and the spec's
+    overrides and the parameters ``keys`` at ``reference``; equal machines are one
+    object (so :meth:`Forward.predict_many` prepares each once).  ``counts`` shares the
+    ray counts between calls.  A bad machine or scene raises InputError at ``where``."""
     counts = counts or _Counts()
     machines: dict[str, object] = {}   # equal machines become one object: see predict_many
     out = []
@@ -104,6 +110,7 @@ def build_points(cal: CalibrationFile, specs: list[dict[str, Any]], keys, refere
 
 
 def _set_text(overrides: dict) -> str:
+    """Overrides as ``key=value, ...`` (a point's default label)."""
     return ", ".join(f"{k}={v}" for k, v in overrides.items()) or "(base model)"
 
 
@@ -137,11 +144,12 @@ def _check_bounds(cal: CalibrationFile, keys, priors, reference, first_set: dict
 
 
 def build_problem(cal: CalibrationFile, evaluate: bool = True) -> Problem:
-    """Check and assemble the calibration problem (no sampling yet).
+    """Check and assemble the calibration problem of ``cal`` (no sampling yet): a
+    :class:`Problem`, or an InputError naming the calibration file and key.
 
     ``evaluate``: also run the model once per observation at the prior medians
-    (checks the predictions are usable; ``dse validate`` skips it, since with
-    the event tier it takes seconds).
+    (checks the predictions are usable, and finds the parameters no observation
+    depends on; ``dse validate`` skips it, since with the event tier it takes seconds).
     """
     cfg = cal.cfg
     keys = tuple(cfg.parameters)

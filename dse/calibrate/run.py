@@ -41,6 +41,7 @@ class CalibrationOutcome:
 
     @property
     def converged(self) -> bool:
+        """True when every convergence check passed (a posterior is reported)."""
         return self.convergence.converged
 
 
@@ -55,7 +56,13 @@ def to_natural(problem: Problem, chain_u: np.ndarray) -> np.ndarray:
 
 def calibrate(cal: CalibrationFile, map_fn: MapFn = map,
               progress: Optional[Callable[[str], None]] = None) -> CalibrationOutcome:
-    """Sample the posterior of ``cal``'s parameters and, if it converged, summarise it."""
+    """Sample the posterior of ``cal``'s parameters and, if it converged, summarise it.
+
+    ``map_fn`` evaluates the log-posterior over a batch (builtin ``map``, or
+    :func:`dse.calibrate.executor.executor_map`'s); ``progress`` receives one-line
+    messages.  Returns the :class:`CalibrationOutcome`; the same file and seed give the
+    same chain.  Raises InputError for a bad file (before any sampling).
+    """
     t0 = time.perf_counter()
     say = progress or (lambda msg: None)
     cfg = cal.cfg

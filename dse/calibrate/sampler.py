@@ -58,10 +58,12 @@ class _Batch:
     """Vectorised log-probability: one map_fn call per half-ensemble."""
 
     def __init__(self, log_prob: Callable, map_fn: MapFn) -> None:
+        """Evaluate ``log_prob`` through ``map_fn``."""
         self.log_prob = log_prob
         self.map_fn = map_fn
 
     def __call__(self, coords: np.ndarray) -> np.ndarray:
+        """log_prob of every row of ``coords`` (walkers x ndim), as one array."""
         rows = [np.array(r, dtype=float) for r in coords]
         return np.fromiter(self.map_fn(self.log_prob, rows), dtype=float, count=len(rows))
 
@@ -70,7 +72,10 @@ def run_ensemble(log_prob: Callable, start_u: np.ndarray, steps: int,
                  random_state: np.random.RandomState, move: str = "de",
                  map_fn: MapFn = map,
                  progress: Optional[Callable[[int, int], None]] = None) -> Chain:
-    """Run emcee's ensemble sampler for ``steps`` steps from ``start_u``.
+    """Run emcee's ensemble sampler for ``steps`` steps from ``start_u`` (walkers x ndim)
+    with ``move`` (:func:`make_moves`), ``random_state`` its only randomness and
+    ``map_fn`` evaluating ``log_prob`` on each half-ensemble.  Returns the
+    :class:`Chain`.
 
     ``progress(done, steps)`` is called about every 5 % of the run.
     """

@@ -27,13 +27,15 @@ _WALL = 1e300
 
 
 def _eval(log_prob: Callable, rows: np.ndarray, map_fn) -> np.ndarray:
+    """``log_prob`` of every row of ``rows`` through ``map_fn``, as an array."""
     return np.fromiter(map_fn(log_prob, [np.array(r, dtype=float) for r in rows]), dtype=float,
                        count=len(rows))
 
 
 def find_mode(log_prob: Callable, priors: Sequence[Prior], rng: np.random.Generator,
               draws: int, map_fn=map) -> np.ndarray:
-    """The posterior mode (approximately), in u."""
+    """The posterior mode (approximately), in u: the best of ``draws`` prior draws (from
+    ``rng``), refined by Nelder-Mead.  InputError when no draw has a finite posterior."""
     from scipy.optimize import minimize
     ndim = len(priors)
     cand = np.column_stack([p.sample_u(rng, draws) for p in priors])
@@ -46,6 +48,7 @@ def find_mode(log_prob: Callable, priors: Sequence[Prior], rng: np.random.Genera
     scales = np.array([p.scale_u for p in priors])
 
     def cost(u):
+        """-log_prob at ``u``; _WALL where the posterior is zero."""
         v = log_prob(np.asarray(u, dtype=float))
         return -v if math.isfinite(v) else _WALL
 
@@ -66,6 +69,7 @@ def axis_scales(log_prob: Callable, mode: np.ndarray, priors: Sequence[Prior]) -
         found = []
         for sign in (1.0, -1.0):
             def drop(delta):
+                """How far log_prob falls a step ``delta`` from the mode (inf: to zero)."""
                 u = mode.copy()
                 u[d] += sign * delta
                 v = log_prob(u)
@@ -87,7 +91,9 @@ def axis_scales(log_prob: Callable, mode: np.ndarray, priors: Sequence[Prior]) -
 
 def initial_walkers(log_prob: Callable, priors: Sequence[Prior], walkers: int,
                     rng: np.random.Generator, map_fn=map) -> np.ndarray:
-    """(walkers, ndim) starting positions in u, every one with a finite posterior."""
+    """(walkers, ndim) starting positions in u, every one with a finite posterior: a
+    Gaussian ball around the mode (:func:`find_mode`) sized by :func:`axis_scales`,
+    redrawn closer to the mode where the posterior is zero.  Draws come from ``rng``."""
     ndim = len(priors)
     mode = find_mode(log_prob, priors, rng, max(64, 2 * walkers, 16 * ndim), map_fn)
     scale = axis_scales(log_prob, mode, priors)

@@ -56,6 +56,7 @@ def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
 
 
 def _chain_arrays(outcome) -> dict[str, np.ndarray]:
+    """The arrays of chain.npz (see the module docstring) of ``outcome``."""
     from ..calibrate.report import config_doc
     from ..calibrate.run import to_natural
     prob = outcome.problem
