@@ -19,12 +19,15 @@ __all__ = ["fixed_point_bound", "fixed_point_errors"]
 
 
 def fixed_point_bound(m: int, bits: int) -> float:
-    """Worst-case |K - K_exact| + |alpha - alpha_exact| of ``m`` composited b-bit samples."""
+    """B(m, b): the worst-case |K - K_exact| + |alpha - alpha_exact| of ``m`` samples
+    composited in ``bits``-bit words (0 for one sample)."""
     u = 1.0 / ((1 << int(bits)) - 1)
     return max(0, int(m) - 1) * u * (1.0 + int(m) * u)
 
 
 def _setup(n: int, seed: int):
+    """A random rod volume n x 6 x 6 (voxel values 40 ... 255) and a parallel
+    camera looking along it: every ray meets about n planes of real samples."""
     from ..config.scene import SceneConfig
     from ..render.volumes import Volume
 
@@ -45,7 +48,11 @@ def _setup(n: int, seed: int):
 
 def fixed_point_errors(n: int, bits: int, w: int = 10, h: int = 8, arity: int = 2,
                        seed: int = 0) -> dict:
-    """Measured max error of the b-bit tree and sequential orders against exact compositing."""
+    """Measured max pixel error of the ``bits``-bit VCP, in tree and sequential order,
+    against exact (float64) compositing of the same LUT words, on a rod ``n`` voxels long
+    (screen ``w`` x ``h``, VCP ``arity``, volume from ``seed``).  A dict of n, bits,
+    arity, tree depth, rays, samples per ray, the three errors, the bound and whether
+    both images are finite."""
     from ..config import load_machine
     from ..machine.timing import vcp_depth
     from ..render.emulator import MachineEmulator

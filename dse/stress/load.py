@@ -3,7 +3,9 @@
 Its wall time, and the memory of the sweep process and its workers: the peak of their
 summed resident set sizes (sampled with psutil every 0.1 s), the sum over the first and
 last quarter of the run (flat memory: the second is not much above the first), and the
-largest single process's peak RSS from ``getrusage(RUSAGE_CHILDREN)``.
+largest single process's peak RSS from ``getrusage(RUSAGE_CHILDREN)``.  The sweep
+runs in a subprocess so that its memory is measured apart from this process's; its
+rows are then counted in the store to check that every point was stored once.
 """
 
 from __future__ import annotations
@@ -16,29 +18,41 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["SWEEP_100K", "load_sweep_check"]
-
 from ..io.shipped import models_dir
 
+__all__ = ["SWEEP_100K", "POINTS", "grid_sweep", "load_sweep_check"]
+
+#: The folder holding the ``dse`` package the sweep process must import (this tree's).
 ROOT = Path(__file__).resolve().parents[2]
 
-#: 100 x 100 x 10 = 100,000 analytic points on small screens.
-SWEEP_100K = f"""schema_version: 1
-name: stress-100k
-model: {models_dir() / 'akashi92.yaml'}
-axes:
-  memory.cycle_ns: {{from: 25, to: 190, steps: 100}}
-  vcp.node_latency_ns: {{from: 20, to: 320, steps: 100, scale: log}}
+
+def grid_sweep(name: str, cycle_steps: int, latency_steps: int, model: Path | None = None
+               ) -> str:
+    """The text of an analytic grid sweep named ``name``: ``memory.cycle_ns`` (25 ... 190 ns
+    in ``cycle_steps`` values) x ``vcp.node_latency_ns`` (20 ... 320 ns, ``latency_steps``
+    values on a log scale) x ``vcp.node_pipeline_stages`` 1 ... 10, on 64 x 48 screens:
+    ``cycle_steps * latency_steps * 10`` points.  ``model`` is
+    the base model (None: the line is left out, so the built-in defaults)."""
+    head = f"schema_version: 1\nname: {name}\n" + (f"model: {model}\n" if model else "")
+    return head + f"""axes:
+  memory.cycle_ns: {{from: 25, to: 190, steps: {cycle_steps}}}
+  vcp.node_latency_ns: {{from: 20, to: 320, steps: {latency_steps}, scale: log}}
   vcp.node_pipeline_stages: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 derived:
   screen.width: 64
   screen.height: 48
 fidelity: analytic
 """
+
+
+#: 100 x 100 x 10 = 100,000 analytic points on small screens.
+SWEEP_100K = grid_sweep("stress-100k", 100, 100, models_dir() / "akashi92.yaml")
 POINTS = 100_000
 
 
 def _tree_rss(proc) -> int:
+    """Summed resident set size (bytes) of process ``proc`` and its children (0
+    when it has gone)."""
     import psutil
     try:
         p = psutil.Process(proc.pid)
@@ -55,7 +69,10 @@ def _tree_rss(proc) -> int:
 
 
 def load_sweep_check(jobs: int = 2) -> dict:
-    """Run the 100,000-point sweep into a temporary folder; its figures and row checks."""
+    """Run the 100,000-point sweep with ``jobs`` worker processes into a temporary folder
+    (``python -m dse sweep`` in a subprocess importing this tree's ``dse``): its exit
+    status, the tail of its stderr, wall time and rate, the stored rows (all, distinct,
+    done) and the memory figures of the module docstring, in bytes."""
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         f = tmp / "stress-100k.yaml"

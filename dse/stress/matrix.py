@@ -4,6 +4,18 @@ Every case ends in one of three outcomes: ``held`` (a valid answer that passed i
 checks), ``refused`` (a clean InputError, exit status 2, with its message kept) or
 ``broken`` (a NaN, an out-of-range value, a failed check, a traceback).  A healthy
 build has no broken case.
+
+The categories (:data:`CATEGORIES`):
+
+* ``renderer`` -- extreme opacities, jumps in the transfer function, odd n, thin
+  volumes and eyes inside or far away: finite images in [0, 1];
+* ``fixed_point`` -- the b-bit VCP's error against its derived bound;
+* ``timing`` -- screens, n and memory cycles at their extremes: finite integer
+  picosecond frame times, monotone in the memory cycle;
+* ``bad_input`` -- hostile YAML through every loading command and hostile volume
+  files through ``dse render``: exit 2 with one clean ``error:`` line;
+* ``too_large`` -- requests too large for memory: refused before allocating,
+  naming the bytes.
 """
 
 from __future__ import annotations
@@ -28,7 +40,9 @@ MODEL = models_dir() / "akashi92.yaml"
 
 
 class _Tally:
+    """The cases of one category and their outcomes."""
     def __init__(self, name: str) -> None:
+        """An empty tally for category ``name``: no case tried yet."""
         self.name, self.tried, self.held, self.refused, self.broken = name, 0, 0, [], []
 
     def case(self, label: str, fn) -> None:
@@ -48,12 +62,14 @@ class _Tally:
             self.held += 1
 
     def summary(self, **extra) -> dict:
+        """The category's counts and its refused and broken cases (with ``extra`` keys)."""
         return {"category": self.name, "tried": self.tried, "held": self.held,
                 "refused": len(self.refused), "broken": len(self.broken),
                 "refusals": self.refused, "failures": self.broken, **extra}
 
 
 def _cli(argv) -> tuple[int, str]:
+    """Run ``dse ARGV`` in this process; (exit status, what it wrote on stderr)."""
     from ..cli import main
     err = io.StringIO()
     with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
@@ -62,6 +78,7 @@ def _cli(argv) -> tuple[int, str]:
 
 
 def _image_ok(img) -> str | None:
+    """None for an image that is finite and in [0, 1]; else what is wrong."""
     if not np.all(np.isfinite(img.rgb)):
         return "NaN or Inf in the image"
     if img.rgb.min() < 0 or img.rgb.max() > 1 + 1e-12:
@@ -70,7 +87,10 @@ def _image_ok(img) -> str | None:
 
 
 def renderer() -> dict:
-    """Opacities 0 ... 1, jumps, odd n, thin volumes, the eye inside: finite, in range."""
+    """Opacities 0 ... 1 (in float64 and 8- and 16-bit words), jumps in the opacity,
+    odd n with arity 2 and 3, thin volumes, the eye inside, at the edge and very far:
+    every image (machine, both compositing orders, and reference) finite and in
+    [0, 1]."""
     from ..config import load_machine
     from ..config.scene import SceneConfig
     from ..render.emulator import MachineEmulator
@@ -81,6 +101,7 @@ def renderer() -> dict:
     rng = np.random.default_rng(9)
 
     def scene(dims, eye, opacity, up=(0, 0, 1)):
+        """A scene of a ``dims`` volume seen from ``eye`` with the ``opacity`` points."""
         return SceneConfig.model_validate({
             "camera": {"eye": list(eye), "look_at": [(d - 1) / 2 for d in dims],
                        "up": list(up), "fov_deg": 40},
@@ -89,6 +110,8 @@ def renderer() -> dict:
             strict=False)
 
     def render_case(n, dims, eye, opacity, over=(), up=(0, 0, 1)):
+        """A case: the machine's image (tree and sequential compositing) and the
+        reference's of a random volume, each finite and in range."""
         def fn():
             vol = Volume(data=rng.integers(0, 256, dims).astype(np.uint8))
             sc = scene(dims, eye, opacity, up)
@@ -124,13 +147,15 @@ def renderer() -> dict:
 
 
 def fixed_point() -> dict:
-    """The fixed-point error against word length and tree depth, beside its bound."""
+    """The fixed-point error against word length (8 ... 16 bits) and tree depth (n = 8 ...
+    512), beside its bound; the summary's ``table`` has every measurement."""
     from .fixedpoint import fixed_point_errors
     t = _Tally("fixed_point")
     rows = []
     for bits in (8, 10, 12, 16):
         for n in (8, 16, 32, 64, 128, 256, 512):
             def fn(bits=bits, n=n):
+                """Both orders' errors finite and within the bound B(n, bits)."""
                 r = fixed_point_errors(n, bits)
                 rows.append(r)
                 if not r["finite"]:
@@ -143,12 +168,16 @@ def fixed_point() -> dict:
 
 
 def timing() -> dict:
-    """Screens 1x1 ... 4096^2, n 1 ... 2048, cycles down to 1 ps: finite, exact and monotone."""
+    """Screens 1x1 ... 4096^2, n 1 ... 2048, cycles down to 1 ps (analytic tier): finite
+    frame times in whole picoseconds, monotone in the memory cycle, and a 100000 x
+    100000 screen answered or refused cleanly."""
     from ..api import simulate
     from ..config import load_machine
     t = _Tally("timing")
 
     def case(over, fidelity="analytic"):
+        """A case: the frame time of the defaults with ``over`` is a finite integer
+        number of picoseconds."""
         def fn():
             r = simulate(load_machine(None, over), fidelity=fidelity)
             vals = [r.frame_time_s, r.frame_time_ps]
@@ -169,6 +198,7 @@ def timing() -> dict:
                                       ("screen.height", 64)]))
 
     def monotone():
+        """The frame time never falls as the memory cycle grows."""
         prev = -1
         for c in (0.001, 1, 25, 100, 190, 1000):
             ft = simulate(load_machine(None, [("memory.cycle_ns", c), ("screen.width", 32),
@@ -201,7 +231,9 @@ HOSTILE_YAML = {
 
 
 def bad_input() -> dict:
-    """Hostile YAML through every loading command, hostile volume files through render."""
+    """Hostile YAML (:data:`HOSTILE_YAML`) through every loading command (simulate with it
+    as model and as scene, sweep, calibrate, render), hostile volume files
+    (:func:`dse.stress.volumes.hostile_volume_files`) through render."""
     t = _Tally("bad_input")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -213,6 +245,7 @@ def bad_input() -> dict:
                          ["calibrate", f, "--out", tmp / "c", "--quiet"],
                          ["render", MODEL, "--scene", f, "-o", tmp / "x.exr"]):
                 def fn(argv=argv):
+                    """Exit 2 with one clean ``error:`` message, no traceback."""
                     rc, err = _cli(argv)
                     if rc != 2 or "Traceback" in err or not err.startswith("error:"):
                         return f"exit {rc}: {err[:200]}"
@@ -225,6 +258,7 @@ def bad_input() -> dict:
                              f"volume: {{path: {name}}}\n")
 
             def fn(scene=scene):
+                """Exit 2, no traceback, and no image written."""
                 rc, err = _cli(["render", MODEL, "--scene", scene, "-o", tmp / "v.exr",
                                 "--set", "screen.width=8", "--set", "screen.height=8"])
                 if rc != 2 or "Traceback" in err or (tmp / "v.exr").exists():
@@ -235,7 +269,9 @@ def bad_input() -> dict:
 
 
 def memory_refusals() -> dict:
-    """Requests too large for memory: refused fast, before allocation, naming the bytes."""
+    """Requests too large for memory (a 100000 x 100000 screen rendered or simulated on two
+    tiers, a 4096^3 volume rendered): refused fast, before allocation, naming the bytes;
+    the summary's ``cases`` keep each refusal's message, time and traced peak."""
     import tracemalloc
     t = _Tally("too_large")
     refusals = []
@@ -260,6 +296,8 @@ def memory_refusals() -> dict:
         }
         for label, argv in cases.items():
             def fn(argv=argv, label=label):
+                """Exit 2 naming the memory, with under 200 MiB traced before refusing;
+                the refusal is kept for the report's table."""
                 tracemalloc.start()
                 t0 = time.perf_counter()
                 try:
@@ -284,6 +322,8 @@ CATEGORIES = {"renderer": renderer, "fixed_point": fixed_point, "timing": timing
 
 
 def run_category(name: str) -> dict:
+    """Run the category ``name`` of :data:`CATEGORIES`; its summary (see ``_Tally.summary``)
+    with its wall time in seconds."""
     t0 = time.perf_counter()
     out = CATEGORIES[name]()
     out["wall_s"] = round(time.perf_counter() - t0, 2)

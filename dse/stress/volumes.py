@@ -10,6 +10,7 @@ __all__ = ["hostile_volume_files"]
 
 
 def _grid(data, name="density"):
+    """A pyvista ImageData of ``data``'s shape with ``data`` as point array ``name``."""
     import pyvista as pv
     g = pv.ImageData(dimensions=data.shape)
     g.point_data[name] = data.ravel(order="F")
@@ -17,12 +18,16 @@ def _grid(data, name="density"):
 
 
 def _nrrd(path: Path, sizes: str, kind: str, payload: bytes) -> None:
+    """Write a raw NRRD file: a header with ``sizes`` and ``kind``, then ``payload``."""
     head = f"NRRD0004\ntype: {kind}\ndimension: 3\nsizes: {sizes}\nencoding: raw\n\n"
     path.write_bytes(head.encode() + payload)
 
 
 def hostile_volume_files(folder: Path) -> list[str]:
-    """Write the hostile files into ``folder``; their names (plus one that does not exist)."""
+    """Write the hostile files into ``folder``; their names (plus one that does not exist):
+    a truncated and an empty VTI, garbage, a short and a wrongly typed NRRD, NaN and
+    infinite voxels, a 2-D image, a file with two arrays, and a folder named like a
+    volume.  Every one must be refused cleanly by whatever reads it."""
     ramp = (np.arange(6 * 5 * 4) % 256).astype(np.uint8).reshape(6, 5, 4)
     _grid(ramp).save(str(folder / "ok.vti"))
     full = (folder / "ok.vti").read_bytes()
