@@ -71,10 +71,13 @@ SPACES = {
 
 
 def _yaml(data: dict) -> str:
+    """``data`` as file text (JSON, which is YAML)."""
     return json.dumps(data, indent=1)        # JSON is YAML
 
 
 def _files(name: str, space: dict, folder: Path, budget: int, seed: int, algorithm: str):
+    """Write the space's grid sweep and the search of ``algorithm`` and ``seed`` with
+    ``budget`` evaluations into ``folder``; (grid path, search path)."""
     model = space.get("model") or str(_MODELS / "akashi92.yaml")
     fidelity = space.get("fidelity", "auto")
     grid = {"schema_version": 1, "name": f"{name}-grid", "model": model,
@@ -176,6 +179,9 @@ def _scaled(v: list, scale: str) -> list:
 
 
 def _exhaustive_front(feasible: dict, d: int):
+    """Per scale, (ideal, nadir, hypervolume) of the exhaustive front of the
+    ``feasible`` designs' minimised objective vectors (``d`` objectives), and the
+    front itself as a set of vectors."""
     from ..optimize.hypervolume import non_dominated, normalised_hypervolume
     scales = {}
     for scale in SCALES:
@@ -191,11 +197,40 @@ def _exhaustive_front(feasible: dict, d: int):
     return scales, front_set
 
 
+def _score_run(res: dict, w, seed: int, wall: float) -> dict:
+    """One search run on workload result ``w`` against the exhaustive figures in ``res``:
+    its evaluations, the share of the exhaustive front it found, and its hypervolume as a
+    ratio of the exhaustive one, per objective scale."""
+    from ..optimize.hypervolume import non_dominated, normalised_hypervolume
+    feasible, front_set = res["_feasible"], res["_front"]
+    found = {tuple(feasible[e.config_hash]) for e in w.evaluations if e.config_hash in feasible}
+    run = {"seed": seed, "evaluations": len(w.evaluations), "proposals": w.proposals,
+           "wall_s": wall, "front_found": len(found & front_set) / len(front_set)}
+    for scale, (ideal, nadir, hv_full) in res["_scales"].items():
+        got = [_scaled(feasible[e.config_hash], scale) for e in w.evaluations
+               if e.config_hash in feasible]
+        hv = normalised_hypervolume([got[i] for i in non_dominated(got)], ideal,
+                                    nadir) if got else 0.0
+        run[f"ratio_{scale}"] = hv / hv_full if hv_full > 0 else 1.0
+    return run
+
+
+def _summarise(runs: list[dict]) -> dict:
+    """The seeds' runs of one algorithm: each, the median share of the front found, and
+    the median, least and largest hypervolume ratio per scale."""
+    summary = {"per_seed": runs,
+               "front_found_median": statistics.median(r["front_found"] for r in runs)}
+    for scale in SCALES:
+        ratios = [r[f"ratio_{scale}"] for r in runs]
+        summary[scale] = {"median_ratio": statistics.median(ratios),
+                          "min_ratio": min(ratios), "max_ratio": max(ratios)}
+    return summary
+
+
 def run_space(name: str, space: dict, seeds: int, fraction: float, folder: Path,
               say) -> list[dict]:
     """One result per workload of the space (see the module docstring)."""
     from ..optimize import load_search, run_search
-    from ..optimize.hypervolume import non_dominated, normalised_hypervolume
     from ..sweep.run import run_sweep
     size = math.prod(len(v) for v in space["parameters"].values())
     budget = max(1, int(size * fraction))
@@ -230,18 +265,7 @@ def run_space(name: str, space: dict, seeds: int, fraction: float, folder: Path,
             wall = time.perf_counter() - t0
             for res in results:
                 w = next(x for x in summ.workloads if x.scene == res["workload"])
-                feasible, front_set = res["_feasible"], res["_front"]
-                found = {tuple(feasible[e.config_hash]) for e in w.evaluations
-                         if e.config_hash in feasible}
-                run = {"seed": seed, "evaluations": len(w.evaluations),
-                       "proposals": w.proposals, "wall_s": wall,
-                       "front_found": len(found & front_set) / len(front_set)}
-                for scale, (ideal, nadir, hv_full) in res["_scales"].items():
-                    got = [_scaled(feasible[e.config_hash], scale) for e in w.evaluations
-                           if e.config_hash in feasible]
-                    hv = normalised_hypervolume([got[i] for i in non_dominated(got)], ideal,
-                                                nadir) if got else 0.0
-                    run[f"ratio_{scale}"] = hv / hv_full if hv_full > 0 else 1.0
+                run = _score_run(res, w, seed, wall)
                 per[res["workload"]].append(run)
                 say(f"  {res['workload']} {algorithm:6s} seed {seed}: {len(w.evaluations)} "
                     "evaluations, "
@@ -249,14 +273,7 @@ def run_space(name: str, space: dict, seeds: int, fraction: float, folder: Path,
                     + f" of the exhaustive hypervolume, {run['front_found']:.0%} of its front "
                     f"({wall:.1f} s for the search)")
         for res in results:
-            runs = per[res["workload"]]
-            summary = {"per_seed": runs,
-                       "front_found_median": statistics.median(r["front_found"] for r in runs)}
-            for scale in SCALES:
-                ratios = [r[f"ratio_{scale}"] for r in runs]
-                summary[scale] = {"median_ratio": statistics.median(ratios),
-                                  "min_ratio": min(ratios), "max_ratio": max(ratios)}
-            res["runs"][algorithm] = summary
+            res["runs"][algorithm] = _summarise(per[res["workload"]])
     for res in results:
         for k in ("_feasible", "_scales", "_front"):
             res.pop(k)
@@ -268,6 +285,9 @@ def run_space(name: str, space: dict, seeds: int, fraction: float, folder: Path,
 
 
 def main(argv=None) -> int:
+    """The benchmark's command line (``--help``); exit status 0 when every space
+    meets 99 % of the exhaustive hypervolume and beats random search, 1 when one
+    does not, 2 for a bad search file."""
     ap = argparse.ArgumentParser(prog="python -m dse.bench.optimize", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--space", action="append", choices=sorted(SPACES), default=None,
@@ -293,6 +313,7 @@ def main(argv=None) -> int:
 
 
 def _run(args, say) -> list[dict]:
+    """Every space asked for (named, or from ``--file``), each in a temporary folder."""
     out = []
     with tempfile.TemporaryDirectory(prefix="dse-bench-opt-") as tmp:
         spaces = [(n, SPACES[n]) for n in (args.space or ([] if args.file else list(SPACES)))]
@@ -303,6 +324,7 @@ def _run(args, say) -> list[dict]:
 
 
 def _print(out: list[dict], args) -> None:
+    """The results as JSON (``--json``) or a table with the targets' verdicts."""
     if args.json:
         print(json.dumps({"spaces": out}, sort_keys=True))
     else:

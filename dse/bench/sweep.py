@@ -45,6 +45,7 @@ def sweep_text(points: int, fidelity: str = "analytic") -> str:
 
 
 def _rss_mb(who: int) -> float:
+    """Peak resident set size of ``who`` (RUSAGE_SELF or RUSAGE_CHILDREN), in MB."""
     return resource.getrusage(who).ru_maxrss / 1024.0   # Linux reports KiB
 
 
@@ -69,6 +70,7 @@ def measure(points: int, jobs: int | None, folder: Path, fidelity: str = "analyt
 
 
 def _child(points: int, jobs: int | None, fidelity: str) -> dict:
+    """``measure`` run in a fresh process (so its peak RSS is that size's alone)."""
     cmd = [sys.executable, "-m", "dse.bench.sweep", "--child", str(points), "--fidelity",
            fidelity]
     if jobs is not None:
@@ -78,6 +80,8 @@ def _child(points: int, jobs: int | None, fidelity: str) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The benchmark's command line (``--help``); prints the table and the target's
+    verdict, exit status 0."""
     p = argparse.ArgumentParser(prog="python -m dse.bench.sweep", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--sizes", default="1000,10000,30000",

@@ -12,6 +12,7 @@ EXIT_NOT_CONVERGED = 3
 
 
 def register(sub) -> None:
+    """Add the ``calibrate`` subcommand to the subparsers ``sub``."""
     p = sub.add_parser(
         "calibrate", help="fit model parameters to measurements (Bayesian, emcee)",
         description="Sample the posterior of the free parameters of a calibration file "
@@ -34,6 +35,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Calibrate the file of ``args``, write its outputs and print the posterior;
+    exit status 0 when the chain converged, EXIT_NOT_CONVERGED otherwise."""
     from ..calibrate import calibrate
     from ..calibrate.executor import executor_map
     from ..calibrate.report import refusal_message

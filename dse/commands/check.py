@@ -12,6 +12,7 @@ EXIT_OK, EXIT_MOVED = 0, 1
 
 
 def register(sub) -> None:
+    """Add the ``check`` subcommand to the subparsers ``sub``."""
     from ..tiers.dispatch import FIDELITIES
     p = sub.add_parser("check", help="check modelled figures against an expectations file",
                        description="Run every case of an expectations file (models, scenes, "
@@ -35,6 +36,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Check (or ``--update``) the expectations file of ``args`` and print what moved;
+    exit status EXIT_OK, or EXIT_MOVED when a pinned field moved."""
     from ..expect.run import run_check
     from ..expect.table import rows_table
     report = run_check(args.file, fidelity=args.fidelity, update=args.update)

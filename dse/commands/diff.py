@@ -6,6 +6,7 @@ from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
+    """Add the ``diff`` subcommand to the subparsers ``sub``."""
     from ..expect.run import DIFF_FIELDS
     from ..tiers.dispatch import FIDELITIES
     p = sub.add_parser("diff", help="compare two machine models on the same scenes",
@@ -29,6 +30,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Print the fields of the two models of ``args`` side by side; exit status 0."""
     from ..config import parse_overrides
     from ..expect.run import DIFF_FIELDS, diff_models
     from ..expect.table import rows_table

@@ -6,6 +6,7 @@ from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
+    """Add the ``export`` subcommand to the subparsers ``sub``."""
     p = sub.add_parser("export", help="export sweep results to CSV or Parquet",
                        description="Write the points table of a sweep's DIR/results.sqlite, "
                                    "one row per point in index order, for pandas and friends.")
@@ -17,6 +18,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Write the CSV and/or Parquet files ``args`` asks for; exit status 0.  Parquet
+    without pyarrow is refused before anything is written."""
     from pathlib import Path
 
     from ..errors import InputError

@@ -10,6 +10,7 @@ from .common import add_model_args, format_value, load_model_and_scene, print_js
 
 
 def register(sub) -> None:
+    """Add the ``need`` subcommand to the subparsers ``sub``."""
     from ..optimize.need_bisect import DEFAULT_KNOBS, KNOBS
     p = sub.add_parser("need", help="what a machine needs for a target frame rate",
                        description="Solve the inverse question: for each knob on its own "
@@ -107,6 +108,8 @@ def _bisection_lines(rep) -> list[str]:
 
 
 def run(args) -> int:
+    """Answer ``dse need`` for ``args`` (by search with ``--vary``, else knob by
+    knob) and print it; exit status 0."""
     rep = _by_search(args) if args.vary else _by_bisection(args)
     if args.json:
         print_json(rep.to_json())

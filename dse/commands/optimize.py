@@ -8,6 +8,7 @@ from .common import format_value
 
 
 def register(sub) -> None:
+    """Add the ``optimize`` subcommand to the subparsers ``sub``."""
     p = sub.add_parser("optimize", help="multi-objective search over a design space "
                                         "(resumable)",
                        description="Search the design space of a search file for the "
@@ -31,6 +32,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Run (or resume) the search of ``args`` and print each workload's front (or, with
+    ``--json``, front.json); exit status 0."""
     from ..optimize import run_search
     from ..optimize.outputs import front_of
     s = run_search(args.file, args.out, jobs=args.jobs, scheduler=args.scheduler,

@@ -9,6 +9,7 @@ from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
+    """Add the ``stress`` subcommand to the subparsers ``sub``."""
     from ..stress.matrix import CATEGORIES
     p = sub.add_parser("stress", help="run the stress matrix (extreme and hostile input) and "
                                       "write reports/stress/",
@@ -28,6 +29,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Run the stress matrix of ``args`` and write its report; exit status 1 when a
+    case broke, else 0."""
     from ..errors import InputError
     from ..stress.run import run_stress, write_report
     out = Path(args.out)

@@ -8,10 +8,11 @@ from .common import add_json_arg, print_json
 
 #: Exit statuses (also in docs/sweeps.md): 0 every point done, 1 some points failed
 #: (their errors are in the table), 2 bad input (nothing ran), 130 interrupted.
-EXIT_OK, EXIT_FAILED_POINTS, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED_POINTS = 0, 1
 
 
 def register(sub) -> None:
+    """Add the ``sweep`` subcommand to the subparsers ``sub``."""
     p = sub.add_parser("sweep", help="run a parameter sweep (resumable)",
                        description="Expand and validate every point of a sweep file, then "
                                    "evaluate the points not yet stored in DIR/results.sqlite. "
@@ -37,6 +38,7 @@ def register(sub) -> None:
 
 
 def _report(s) -> str:
+    """The run summary ``s`` as the lines ``dse sweep`` prints (with the first failures)."""
     lines = [f"sweep {s.name}: {s.planned} points ({s.candidates} candidates, {s.dropped} "
              f"dropped by constraints, {s.duplicates} duplicates)",
              f"  this run: {s.ran} evaluated ({s.failed_now} failed"
@@ -52,6 +54,8 @@ def _report(s) -> str:
 
 
 def run(args) -> int:
+    """Run the sweep of ``args``; exit status 0 when every point is done, 1 when some
+    failed (bad input raises InputError, which the CLI turns into status 2)."""
     from ..sweep.run import run_sweep
     summary = run_sweep(args.file, args.out, jobs=args.jobs, scheduler=args.scheduler,
                         progress=not args.quiet, retry_failed=args.retry_failed)

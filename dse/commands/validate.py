@@ -9,16 +9,19 @@ from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
-    p = sub.add_parser("validate", help="check model, scene or sweep files",
-                       description="Check config files (machine models, scenes, and the kinds "
-                                   "later commands add); prints what is wrong and exits 2 if "
-                                   "any file is bad.")
+    """Add the ``validate`` subcommand to the subparsers ``sub``."""
+    p = sub.add_parser("validate", help="check config files (models, scenes, sweeps, ...)",
+                       description="Check config files by their kind (machine models, scenes, "
+                                   "sweeps, searches, calibrations, expectations files); "
+                                   "prints what is wrong and exits 2 if any file is bad.")
     p.add_argument("files", nargs="+", help="YAML files")
     add_json_arg(p)
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
+    """Validate every file of ``args``, printing each verdict and warning; exit status
+    0, or 2 when any file is bad (every file is checked)."""
     from ..config.validate import validate_file
     problems = 0
     files = []

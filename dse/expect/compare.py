@@ -25,13 +25,16 @@ class Row:
     unit: str = ""
 
     def to_json(self) -> dict:
+        """The row as JSON-safe data (what ``--json`` prints per field)."""
         return {"case": self.case, "field": self.field, "expected": self.expected,
                 "actual": self.actual, "ok": self.ok, "diff": self.diff, "rel": self.rel,
                 "allowed": self.allowed, "unit": self.unit}
 
 
 def unit_of(field: str) -> str:
-    """The unit a field's name carries (the project names units in keys)."""
+    """The unit a dotted field's name carries (the project names units in keys):
+    ``fraction`` for a utilisation, ``1/s``, ``ps``, ``ns``, ``s``, ``bytes``, ``dB``,
+    ``rays`` or ``count``; "" when the name says none."""
     last = field.rsplit(".", 1)[-1]
     if last.startswith("utilization") or field.startswith("utilization."):
         return "fraction"
@@ -45,8 +48,11 @@ def unit_of(field: str) -> str:
 
 
 def field_value(result: dict, field: str, source: str, key: str) -> Any:
-    """``result[field]``, following dots into nested objects; an unknown field is an
-    InputError naming the fields there are."""
+    """``result[field]``, following dots into nested objects (``units.pvm.interval_s``).
+
+    An unknown field is an InputError at ``key`` in ``source`` naming the fields there
+    are; a field that is an object or a list, not a value, is one too.
+    """
     node: Any = result
     for part in field.split("."):
         if not isinstance(node, dict) or part not in node:
@@ -64,13 +70,15 @@ def field_value(result: dict, field: str, source: str, key: str) -> Any:
 
 
 def _number(v: Any) -> bool:
+    """True for an int or float that is not a bool."""
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def compare_value(case: str, field: str, expected: Any, actual: Any,
                   tol: Optional[Tolerance]) -> Row:
-    """The verdict on one field: numbers within the tolerance (exact without one), other
-    values equal."""
+    """The :class:`Row` of field ``field`` of ``case``: numbers pass within ``tol`` (exactly
+    equal without one), other values (text, booleans) when equal.  The row carries the
+    change (actual - expected, and relative to expected) and the allowed difference."""
     unit = unit_of(field)
     if _number(expected) and _number(actual):
         diff = float(actual) - float(expected)

@@ -1,4 +1,9 @@
-"""Evaluating expectations (``dse check``) and two models side by side (``dse diff``)."""
+"""Evaluating expectations (``dse check``) and two models side by side (``dse diff``).
+
+A case is simulated through :func:`dse.api.simulate` on its model (with its ``set``
+overrides), scene, tier and seed, and its pinned fields are read from the result's
+JSON (``dse simulate --json``'s object), so a check pins exactly what a user sees.
+"""
 
 from __future__ import annotations
 
@@ -21,19 +26,24 @@ DIFF_FIELDS = ("frame_time_s", "frames_per_s", "latency_s", "initiation_interval
 
 @dataclass
 class CheckReport:
+    """What ``dse check`` found: the file, one row per pinned field, and whether the
+    file was rewritten (``--update``)."""
     path: Path
     rows: list = field(default_factory=list)
     updated: bool = False
 
     @property
     def moved(self) -> list:
+        """The rows outside their tolerance."""
         return [r for r in self.rows if not r.ok]
 
     @property
     def ok(self) -> bool:
+        """True when no row moved."""
         return not self.moved
 
     def to_json(self) -> dict:
+        """JSON-safe report (what ``dse check --json`` prints)."""
         return {"file": str(self.path), "ok": self.ok, "updated": self.updated,
                 "checked": len(self.rows), "moved": len(self.moved),
                 "rows": [r.to_json() for r in self.rows]}
@@ -50,7 +60,8 @@ def in_case(case: Case, source: str):
 
 
 def evaluate_case(case: Case, fidelity: Optional[str] = None) -> dict:
-    """The case's result object (``dse simulate --json``'s) for its model and scene."""
+    """The result object (``dse simulate --json``'s) of ``case``: its model, overrides,
+    scene and seed, on ``fidelity`` when given, else the case's tier."""
     from ..api import simulate
     from ..config import load_machine, load_scene
     cfg = load_machine(case.model, list(case.overrides))
@@ -64,8 +75,10 @@ def evaluate_case(case: Case, fidelity: Optional[str] = None) -> dict:
 
 def run_check(path: str | Path | Expectations, fidelity: Optional[str] = None,
               update: bool = False) -> CheckReport:
-    """Every case of an expectations file against the model; with ``update`` the file's
-    expected values are rewritten with the current ones (atomically)."""
+    """Every case of an expectations file (a path, or an :class:`Expectations` already
+    loaded) against the model: a :class:`CheckReport`.  ``fidelity`` runs every case on
+    that tier; with ``update`` the file's expected values are rewritten with the
+    current ones (atomically).  InputError for a bad file, naming the case."""
     spec = path if isinstance(path, Expectations) else load_expectations(path)
     report = CheckReport(spec.path)
     actuals = {}
@@ -105,7 +118,9 @@ def write_updated(spec: Expectations, actuals: dict) -> None:
 def diff_models(model_a: str, model_b: str, scenes: Sequence[Optional[str]] = (None,),
                 overrides: Sequence[tuple] = (), fidelity: str = "auto",
                 fields: Sequence[str] = DIFF_FIELDS) -> list[Row]:
-    """Rows of ``fields`` per scene: A as expected, B as actual (B - A is the change)."""
+    """Rows of ``fields`` per scene of ``scenes`` (None: the standard view) for the model
+    files ``model_a`` and ``model_b``, both with ``overrides``, on ``fidelity``: A as
+    expected, B as actual (B - A is the change), compared exactly."""
     from pathlib import Path as P
 
     from ..io.shipped import shipped_path

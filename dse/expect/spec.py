@@ -40,11 +40,14 @@ class Tolerance:
     rel: float = 0.0
 
     def allowed(self, expected: float) -> float:
+        """The allowed |actual - expected| for ``expected``."""
         return max(self.abs, self.rel * abs(expected))
 
 
 @dataclass(frozen=True)
 class Case:
+    """One case of an expectations file, resolved: its model and scene paths,
+    overrides, tier, seed, the pinned fields and their tolerances."""
     name: str
     model: Optional[Path]            # None: the built-in defaults
     scene: Optional[Path]            # None: the standard view
@@ -57,6 +60,8 @@ class Case:
 
 @dataclass
 class Expectations:
+    """A loaded expectations file: its path, the name used in messages, the
+    parsed data (rewritten by ``--update``) and its cases in file order."""
     path: Path
     source: str
     data: dict                       # the parsed file, rewritten by --update
@@ -64,12 +69,14 @@ class Expectations:
 
 
 def _need_mapping(value: Any, source: str, key: str) -> dict:
+    """``value`` when it is a mapping; else an InputError at ``key``."""
     if not isinstance(value, dict):
         raise InputError("must be a mapping", source=source, key=key, value=value)
     return value
 
 
 def _unknown(d: dict, allowed: set, source: str, prefix: str) -> None:
+    """InputError at the first key of ``d`` not in ``allowed`` (naming those)."""
     for k in d:
         if k not in allowed:
             raise InputError(f"unknown key (allowed: {', '.join(sorted(allowed))})",
@@ -77,6 +84,8 @@ def _unknown(d: dict, allowed: set, source: str, prefix: str) -> None:
 
 
 def _tolerances(d: Any, source: str, key: str) -> dict:
+    """A ``tolerances`` mapping as {field: Tolerance}; each entry gives ``abs``
+    and/or ``rel``, numbers >= 0."""
     out = {}
     for fname, tol in _need_mapping(d, source, key).items():
         k = f"{key}.{fname}"
@@ -95,6 +104,8 @@ def _tolerances(d: Any, source: str, key: str) -> dict:
 
 
 def _path(value: Any, base: Path, source: str, key: str) -> Optional[Path]:
+    """A path written in the file, relative to ``base`` (the file's folder), or
+    the shipped copy of a ``models/...`` path; None when not given."""
     if value is None:
         return None
     if not isinstance(value, str) or not value:
@@ -109,6 +120,7 @@ def _path(value: Any, base: Path, source: str, key: str) -> Optional[Path]:
 
 
 def _fidelity(value: Any, source: str, key: str) -> str:
+    """``value`` when it is a tier name; else an InputError at ``key``."""
     from ..tiers.dispatch import FIDELITIES
     if value not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source, key=key,
@@ -117,13 +129,17 @@ def _fidelity(value: Any, source: str, key: str) -> str:
 
 
 def _seed(value: Any, source: str, key: str) -> int:
+    """``value`` when it is an integer >= 0; else an InputError at ``key``."""
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         raise InputError("must be an integer >= 0", source=source, key=key, value=value)
     return value
 
 
 def expectations_from_data(data: Any, source: str, path: Path) -> Expectations:
-    """Validate parsed data; relative paths are taken from ``path``'s folder."""
+    """Validate parsed ``data`` (named ``source`` in messages) read from ``path`` into
+    :class:`Expectations`; relative paths are taken from ``path``'s folder, and each
+    case inherits the file's model, tier, seed and tolerances unless it gives its own.
+    Raises InputError at the first problem, naming its key."""
     base = path.resolve().parent
     top = _need_mapping(data, source, "")
     _unknown(top, _TOP, source, "")

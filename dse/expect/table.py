@@ -10,12 +10,14 @@ __all__ = ["rows_table"]
 
 
 def _num(v) -> str:
+    """A value for the table: ints with thousands separators, floats to 9 digits."""
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         return str(v)
     return f"{v:,}" if isinstance(v, int) else f"{v:.9g}"
 
 
 def _signed(v) -> str:
+    """A change with its sign, to 6 digits; "" for None."""
     return "" if v is None else f"{v:+.6g}"
 
 
