@@ -469,7 +469,8 @@ def load_calibration(path: str | Path) -> CalibrationFile:
 def calibration_from_data(data: Any, source: str, path: str | Path) -> CalibrationFile:
     """Validate parsed calibration ``data`` (named ``source`` in messages) from the file at
     ``path``; read the model and scenes it names, relative to the file's folder.  The
-    machine of each observation is checked later, by :mod:`dse.calibrate.problem`."""
+    machine of each observation is checked when the problem is built
+    (:mod:`dse.calibrate.problem`)."""
     from .load import load_scene, read_yaml_file
     path = Path(path)
     cfg = validate(CalibrationConfig, data, source)

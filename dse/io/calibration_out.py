@@ -20,7 +20,7 @@ and only when the chain converged:
   ``predictive.png``.
 
 Outputs of an earlier run that this run does not produce are removed, so a
-refused run never leaves an older ``summary.json`` behind.
+refused run never leaves the ``summary.json`` of another run behind.
 """
 
 from __future__ import annotations
