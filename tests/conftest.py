@@ -104,10 +104,112 @@ def golden_compare(golden_dir, update_golden):
     return compare
 
 
+# -- Small sweep and search files: the tests of sweeps, searches, reports and the CLI ------------
+
+_MODEL = _ROOT / "models" / "akashi92.yaml"
+_CLOSE = _ROOT / "models" / "scenes" / "close-oblique.yaml"
+
+#: A small analytic sweep over the paper's axes on two scenes (60 points).
+SMALL_SWEEP = f"""
+name: small
+scenes: [standard, {_CLOSE}]
+axes:
+  volume.n: {{from: 64, to: 512, steps: 4, scale: log}}
+  memory.cycle_ns: {{from: 25, to: 190, steps: 5}}
+  rdp.culling: [true, false]
+derived:
+  vmu.nodes: volume.n
+constraints:
+  - max(scene.nx, scene.ny, scene.nz) <= volume.n
+fidelity: analytic
+"""
+#: SMALL_SWEEP on 48 x 40 screens (the same 60 points, each a few times faster).
+TINY_SWEEP = SMALL_SWEEP.replace("  vmu.nodes: volume.n\n",
+                                 "  vmu.nodes: volume.n\n  screen.width: 48\n  screen.height: 40\n")
+#: A small search: 24 designs on the standard view of a 32^3 volume, budget 12.
+SMALL_SEARCH = f"""
+schema_version: 1
+name: t
+model: {_MODEL}
+scenes: [standard]
+parameters:
+  memory.cycle_ns: {{choices: [25, 50, 100]}}
+  vmu.nodes: {{choices: [4, 8, 16, 32]}}
+  vcp.node_pipeline_stages: {{low: 1, high: 2, integer: true}}
+derived:
+  volume.n: 32
+constraints: ["frame_time_s <= 0.05"]
+objectives: {{frame_time_s: min, cost.vcp_nodes: min}}
+budget: 12
+batch: 4
+seed: 3
+fidelity: analytic
+"""
+
+
+def _write_sweep(folder: Path, body: str, name: str = "s.yaml",
+                 model: Path | None = _MODEL) -> Path:
+    import textwrap
+    text = textwrap.dedent(body)
+    if model is not None and "model:" not in text:
+        text = f"model: {model}\n" + text
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+def _write_search(folder: Path, text: str, name: str = "s.yaml") -> Path:
+    import textwrap
+    path = folder / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+@pytest.fixture(scope="session")
+def write_sweep():
+    """``write_sweep(folder, body, name="s.yaml", model=models/akashi92.yaml)``: write a
+    sweep file (``body`` dedented; ``model:`` filled in unless the body sets it or
+    ``model`` is None) and return its path."""
+    return _write_sweep
+
+
+@pytest.fixture(scope="session")
+def write_search():
+    """``write_search(folder, text, name="s.yaml")``: write a search file (``text``
+    dedented) and return its path."""
+    return _write_search
+
+
+@pytest.fixture(scope="session")
+def small_sweep() -> str:
+    """:data:`SMALL_SWEEP`, a 60-point analytic sweep on the standard view and
+    ``close-oblique.yaml``."""
+    return SMALL_SWEEP
+
+
+@pytest.fixture(scope="session")
+def tiny_sweep() -> str:
+    """:data:`TINY_SWEEP`, the small sweep's 60 points on 48 x 40 screens."""
+    return TINY_SWEEP
+
+
+@pytest.fixture(scope="session")
+def small_search() -> str:
+    """:data:`SMALL_SEARCH`, a 24-design analytic search with budget 12."""
+    return SMALL_SEARCH
+
+
+@pytest.fixture(scope="session")
+def close_scene() -> Path:
+    """``models/scenes/close-oblique.yaml``, the second scene of the small sweep."""
+    return _CLOSE
+
+
 # Module-level names still imported by test modules not yet moved into their folders.
 ROOT, MODELS, SCENES, GOLDEN, DATA = _ROOT, _ROOT / "models", _ROOT / "models" / "scenes", \
     _TESTS / "golden", _TESTS / "data"
 machine = _machine
+CLOSE, write_sweep_file, write_search_file = _CLOSE, _write_sweep, _write_search
 
 
 def golden_compare_file(name: str, actual: dict, update: bool, rel: float = 1e-9) -> None:

@@ -13,7 +13,7 @@ from dse.optimize import run_search
 from dse.report.build import report_sweep
 
 from test_browser_report import Browser, close_page, open_page
-from test_optimize_search import SEARCH, _write
+from conftest import SMALL_SEARCH as SEARCH, write_search_file as _write
 
 #: What the page does, step by step, as one JavaScript function returning a record.
 STEPS = r"""

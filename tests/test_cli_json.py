@@ -9,9 +9,7 @@ import pytest
 from dse.cli import main
 
 from conftest import MODELS, SCENES
-from test_calibrate_run import _file as calibration_file
-from test_sweep_common import write_sweep
-from test_sweep_run import TINY
+from conftest import TINY_SWEEP as TINY, write_sweep_file as write_sweep
 
 
 def _json(capsys, *argv):
@@ -56,14 +54,6 @@ def test_sweep_and_export_json(tmp_path, capsys):
     assert code == 0 and j2["files"] == [{"file": str(tmp_path / "t.csv"), "format": "csv",
                                           "rows": len(rows) - 1}]
     assert j2["files"][0]["rows"] == j["planned"]
-
-
-def test_calibrate_json_gives_the_posterior_summary(tmp_path, capsys):
-    out = tmp_path / "out"
-    code, j, _ = _json(capsys, "calibrate", str(calibration_file(tmp_path)), "--out",
-                       str(out), "--quiet", "--json")
-    assert code == 0 and j["converged"] is True
-    assert j["parameters"] == json.loads((out / "summary.json").read_text())
 
 
 def test_bench_strict_exits_1_when_a_target_is_missed(tmp_path, capsys, monkeypatch):

@@ -126,7 +126,7 @@ def test_markdown_and_html_carry_the_same_numbers(small_reproduction, tmp_path):
 def test_a_sweep_report_carries_the_same_numbers_in_both(tmp_path):
     from dse.report.build import report_sweep
     from dse.sweep.run import run_sweep
-    from test_sweep_common import SMALL, write_sweep
+    from conftest import SMALL_SWEEP as SMALL, write_sweep_file as write_sweep
     body = SMALL.replace("  vmu.nodes: volume.n\n",
                          "  vmu.nodes: volume.n\n  screen.width: 32\n  screen.height: 32\n")
     run_sweep(write_sweep(tmp_path, body), tmp_path / "s", jobs=1, progress=False)

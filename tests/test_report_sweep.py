@@ -13,7 +13,7 @@ from dse.sweep.identity import canonical_json, sha256_hex
 from dse.sweep.run import run_sweep
 from dse.sweep.store import Store
 
-from test_sweep_common import CLOSE, write_sweep
+from conftest import CLOSE, write_sweep_file as write_sweep
 
 #: Small screens keep the sweeps and the traced timeline fast.
 TINY = f"""

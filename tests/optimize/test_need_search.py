@@ -1,4 +1,5 @@
-"""``dse need --vary``: several knobs at once, answered by the search, checked exhaustively."""
+"""``dse need --vary``: several knobs at once, answered by a search
+(:mod:`dse.optimize.need_search`), checked exhaustively."""
 
 from __future__ import annotations
 
@@ -8,27 +9,26 @@ from dse.api import simulate
 from dse.cli import main
 from dse.config import load_machine
 
-from conftest import MODELS
-
-MODEL = str(MODELS / "akashi92.yaml")
 SETS = ["volume.n=16", "screen.width=32", "screen.height=32"]
 CYCLES = (25.0, 50.0, 100.0, 200.0)
 NODES = (2, 4, 8, 16)
 
 
-def _args(*extra):
-    out = ["need", MODEL, "--fps", "FPS"]
+def _args(model, *extra):
+    """``dse need MODEL --fps FPS --set ...`` and ``extra`` (FPS filled in by the test)."""
+    out = ["need", str(model), "--fps", "FPS"]
     for s in SETS:
         out += ["--set", s]
     return out + list(extra)
 
 
-def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys):
+def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys, models_dir):
+    model = models_dir / "akashi92.yaml"
     # Every design of the 16, timed by the public API (exact tier), beside the search.
     times = {}
     for c in CYCLES:
         for k in NODES:
-            cfg = load_machine(MODEL, [("volume.n", 16), ("screen.width", 32),
+            cfg = load_machine(model, [("volume.n", 16), ("screen.width", 32),
                                        ("screen.height", 32), ("memory.cycle_ns", c),
                                        ("vmu.nodes", k)])
             times[(c, k)] = simulate(cfg, None, fidelity="auto").frame_time_s
@@ -38,7 +38,7 @@ def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys
     # has one more, the pass accumulator (docs/machine-model.md, "Folded nodes").
     meeting = sorted((k - 1 + (k < 16), t, c, k) for (c, k), t in times.items()
                      if t <= 1 / fps)
-    argv = [a if a != "FPS" else repr(fps) for a in _args(
+    argv = [a if a != "FPS" else repr(fps) for a in _args(model,
         "--vary", "memory.cycle_ns=" + ",".join(map(str, CYCLES)),
         "--vary", "vmu.nodes=" + ",".join(map(str, NODES)),
         "--cost", "cost.vcp_nodes", "--budget", "16", "--jobs", "1", "--json",
@@ -53,16 +53,17 @@ def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys
     assert (tmp_path / "need" / "front.json").is_file()
 
 
-def test_one_knob_or_knob_with_vary_is_refused(capsys):
-    one = [a if a != "FPS" else "30" for a in _args("--vary", "memory.cycle_ns=20:200")]
+def test_one_knob_or_knob_with_vary_is_refused(capsys, models_dir):
+    model = models_dir / "akashi92.yaml"
+    one = [a if a != "FPS" else "30" for a in _args(model, "--vary", "memory.cycle_ns=20:200")]
     assert main(one) == 2
     assert "for one knob use --knob KEY" in capsys.readouterr().err
-    both = [a if a != "FPS" else "30" for a in _args(
+    both = [a if a != "FPS" else "30" for a in _args(model,
         "--vary", "memory.cycle_ns=20:200", "--vary", "vmu.nodes=4,8",
         "--knob", "memory.cycle_ns")]
     assert main(both) == 2
     assert "give one or the other" in capsys.readouterr().err
-    bad = [a if a != "FPS" else "30" for a in _args(
+    bad = [a if a != "FPS" else "30" for a in _args(model,
         "--vary", "memory.cycle_ns=20:x", "--vary", "vmu.nodes=4,8")]
     assert main(bad) == 2
     assert "--vary: memory.cycle_ns" in capsys.readouterr().err

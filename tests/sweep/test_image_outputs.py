@@ -7,8 +7,6 @@ import types
 from dse.sweep import images
 from dse.sweep.run import run_sweep
 
-from test_sweep_common import rows_as_dicts, write_sweep
-
 BODY = """
 axes:
   memory.cycle_ns: [50, 100, 150]
@@ -21,7 +19,8 @@ outputs: [timing, image_error]
 """
 
 
-def test_points_differing_only_in_timing_share_one_rendering(tmp_path, monkeypatch):
+def test_points_differing_only_in_timing_share_one_rendering(tmp_path, monkeypatch, rows_as_dicts,
+                                                             write_sweep):
     calls = []
 
     def image_metrics(cfg, scene, *, base_dir, outputs):
@@ -44,7 +43,8 @@ def test_points_differing_only_in_timing_share_one_rendering(tmp_path, monkeypat
         assert row["outputs"] == "timing,image_error"
 
 
-def test_a_renderer_that_raises_fails_its_points_only(tmp_path, monkeypatch):
+def test_a_renderer_that_raises_fails_its_points_only(tmp_path, monkeypatch, rows_as_dicts,
+                                                      write_sweep):
     def image_metrics(cfg, scene, *, base_dir, outputs):
         if cfg.vmu.interpolation == "continuous":
             raise ValueError("no volume to render in a dims-only scene")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import textwrap
 
 import pytest
 
@@ -12,50 +11,6 @@ from dse.errors import InputError
 from dse.optimize import load_search, run_search
 from dse.optimize.hypervolume import hypervolume, non_dominated, normalised_hypervolume
 from dse.sweep.run import run_sweep
-
-from conftest import MODELS
-
-SEARCH = f"""
-schema_version: 1
-name: t
-model: {MODELS / 'akashi92.yaml'}
-scenes: [standard]
-parameters:
-  memory.cycle_ns: {{choices: [25, 50, 100]}}
-  vmu.nodes: {{choices: [4, 8, 16, 32]}}
-  vcp.node_pipeline_stages: {{low: 1, high: 2, integer: true}}
-derived:
-  volume.n: 32
-constraints: ["frame_time_s <= 0.05"]
-objectives: {{frame_time_s: min, cost.vcp_nodes: min}}
-budget: 12
-batch: 4
-seed: 3
-fidelity: analytic
-"""
-#: The same 24 design points as a grid sweep.
-GRID = f"""
-schema_version: 1
-model: {MODELS / 'akashi92.yaml'}
-axes:
-  memory.cycle_ns: [25, 50, 100]
-  vmu.nodes: [4, 8, 16, 32]
-  vcp.node_pipeline_stages: [1, 2]
-derived:
-  volume.n: 32
-fidelity: analytic
-"""
-
-
-def _write(tmp_path, text, name="s.yaml"):
-    p = tmp_path / name
-    p.write_text(textwrap.dedent(text))
-    return p
-
-
-def _replace(text, old, new):
-    assert old in text
-    return text.replace(old, new)
 
 
 @pytest.mark.parametrize("old,new,key,rule", [
@@ -83,13 +38,14 @@ def _replace(text, old, new):
     ("  volume.n: 32", "  volume.n: vmu.nodes", "derived.volume.n", "whose workload follows it"),
     ("cost.vcp_nodes: min", "bottleneck: min", "objectives.bottleneck", "must be a number"),
 ])
-def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key, rule):
-    text = SEARCH + ("algorithm: annealing\n" if old == "algorithm" else "")
+def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key, rule,
+                                                         replace_once, small_search, write_search):
+    text = small_search + ("algorithm: annealing\n" if old == "algorithm" else "")
     if old == "algorithm":
         key, rule = "algorithm", "must be one of"
     else:
-        text = _replace(text, old, new)
-    path = _write(tmp_path, text)
+        text = replace_once(text, old, new)
+    path = write_search(tmp_path, text)
     with pytest.raises(InputError) as info:
         load_search(path)
     err = info.value
@@ -99,16 +55,18 @@ def test_a_bad_search_file_names_file_key_value_and_rule(tmp_path, old, new, key
     assert not (tmp_path / "out").exists()
 
 
-def test_a_result_constraint_on_psnr_asks_for_images_and_a_parameter_one_does_not(tmp_path):
-    plain = load_search(_write(tmp_path, SEARCH))
+def test_a_result_constraint_on_psnr_asks_for_images_and_a_parameter_one_does_not(
+        tmp_path, models_dir, replace_once, small_search, write_search):
+    plain = load_search(write_search(tmp_path, small_search))
     assert plain.outputs == ("timing",) and len(plain.result_constraints) == 1
-    text = _replace(SEARCH, '["frame_time_s <= 0.05"]', '["vmu.nodes >= 8", "psnr_db >= 30"]')
+    text = replace_once(small_search, '["frame_time_s <= 0.05"]',
+                        '["vmu.nodes >= 8", "psnr_db >= 30"]')
     # The standard view has no voxels: an image cannot be rendered of it.
     with pytest.raises(InputError) as info:
-        load_search(_write(tmp_path, text, "std.yaml"))
+        load_search(write_search(tmp_path, text, "std.yaml"))
     assert info.value.key == "constraints[1]" and "no voxels to render" in str(info.value)
-    mixed = _write(tmp_path, _replace(text, "scenes: [standard]",
-                                      f"scenes: [{MODELS / 'scenes' / 'sphere.yaml'}]"),
+    mixed = write_search(tmp_path, replace_once(text, "scenes: [standard]",
+                                      f"scenes: [{models_dir / 'scenes' / 'sphere.yaml'}]"),
                    "m.yaml")
     spec = load_search(mixed)
     assert spec.outputs == ("timing", "image_error")
@@ -136,8 +94,9 @@ def _front(out):
     return json.loads((out / "front.json").read_text())
 
 
-def test_the_same_seed_gives_the_same_files_and_the_front_is_the_exhaustive_one(tmp_path):
-    path = _write(tmp_path, SEARCH)
+def test_the_same_seed_gives_the_same_files_and_the_front_is_the_exhaustive_one(
+        tmp_path, replace_once, search_grid, small_search, write_search, write_sweep):
+    path = write_search(tmp_path, small_search)
     a = run_search(path, tmp_path / "a", jobs=1, progress=False)
     run_search(path, tmp_path / "b", jobs=1, progress=False)
     for name in ("front.json", "history.json"):
@@ -148,10 +107,11 @@ def test_the_same_seed_gives_the_same_files_and_the_front_is_the_exhaustive_one(
     assert len(hist["hypervolume"]) == 12
     assert hist["hypervolume"] == sorted(hist["hypervolume"])       # never decreases
     # Every evaluation of the space (budget 24 = the whole space) gives the exhaustive front.
-    full = _write(tmp_path, _replace(SEARCH, "budget: 12", "budget: 24"), "full.yaml")
+    full = write_search(tmp_path, replace_once(small_search, "budget: 12", "budget: 24"),
+                        "full.yaml")
     s = run_search(full, tmp_path / "full", jobs=1, progress=False)
     assert len(s.workloads[0].evaluations) == 24
-    grid = run_sweep(_write(tmp_path, GRID, "grid.yaml"), tmp_path / "grid", jobs=1,
+    grid = run_sweep(write_sweep(tmp_path, search_grid, "grid.yaml"), tmp_path / "grid", jobs=1,
                      progress=False)
     import sqlite3
     conn = sqlite3.connect(grid.db_path)
@@ -178,22 +138,24 @@ def _designs(out):
             for w in _front(out)["workloads"]]
 
 
-def test_points_of_a_sweep_are_not_evaluated_again_and_give_the_same_front(tmp_path):
-    path = _write(tmp_path, SEARCH)
+def test_points_of_a_sweep_are_not_evaluated_again_and_give_the_same_front(
+        tmp_path, replace_once, search_grid, small_search, write_search, write_sweep):
+    path = write_search(tmp_path, small_search)
     fresh = run_search(path, tmp_path / "fresh", jobs=1, progress=False)
-    run_sweep(_write(tmp_path, GRID, "grid.yaml"), tmp_path / "one-store", jobs=1, progress=False)
+    run_sweep(write_sweep(tmp_path, search_grid, "grid.yaml"), tmp_path / "one-store", jobs=1,
+              progress=False)
     reused = run_search(path, tmp_path / "one-store", jobs=1, progress=False)
     assert reused.evaluated_now == 0 and reused.reused == 12 and fresh.reused == 0
     # The same designs and values (point numbers are the store's: the sweep's here).
     assert _designs(tmp_path / "one-store") == _designs(tmp_path / "fresh")
     # A second search with another seed in the same store reuses what the first evaluated.
-    other = _write(tmp_path, _replace(SEARCH, "seed: 3", "seed: 4"), "o.yaml")
+    other = write_search(tmp_path, replace_once(small_search, "seed: 3", "seed: 4"), "o.yaml")
     again = run_search(other, tmp_path / "fresh", jobs=1, progress=False)
     assert again.reused + again.evaluated_now == 12 and again.reused > 0
 
 
-def test_a_rerun_resumes_without_evaluating_anything(tmp_path, capsys):
-    path = _write(tmp_path, SEARCH)
+def test_a_rerun_resumes_without_evaluating_anything(tmp_path, capsys, small_search, write_search):
+    path = write_search(tmp_path, small_search)
     out = tmp_path / "out"
     assert main(["optimize", str(path), "--out", str(out), "--jobs", "1", "--quiet"]) == 0
     first = (out / "front.json").read_bytes()
@@ -204,23 +166,23 @@ def test_a_rerun_resumes_without_evaluating_anything(tmp_path, capsys):
     assert (out / "front.json").read_bytes() == first
 
 
-def test_the_example_search_files_are_valid():
-    from conftest import ROOT
-    files = sorted((ROOT / "sweeps").glob("search-*.yaml"))
+def test_the_example_search_files_are_valid(root_dir):
+    files = sorted((root_dir / "sweeps").glob("search-*.yaml"))
     assert len(files) >= 2
     for f in files:
         spec = load_search(f)
         assert spec.config.budget >= 1 and spec.objectives
-    small = load_search(ROOT / "tests" / "data" / "search-small.yaml")   # the docs' quick one
+    small = load_search(root_dir / "tests" / "data" / "search-small.yaml")   # the docs' quick one
     assert small.config.budget == 12 and small.sweep.fidelity == "analytic"
-    two = load_search(ROOT / "sweeps" / "search-two-workloads.yaml")
+    two = load_search(root_dir / "sweeps" / "search-two-workloads.yaml")
     assert [w.name for w in two.workloads] == ["standard", "close-oblique"]
 
 
-def test_a_constraint_on_the_bottleneck_keeps_only_those_points(tmp_path):
-    text = _replace(SEARCH, '["frame_time_s <= 0.05"]', "['bottleneck != \"pvm\"']")
-    text = _replace(text, "budget: 12", "budget: 24")
-    s = run_search(_write(tmp_path, text), tmp_path / "o", jobs=1, progress=False)
+def test_a_constraint_on_the_bottleneck_keeps_only_those_points(tmp_path, replace_once,
+                                                                small_search, write_search):
+    text = replace_once(small_search, '["frame_time_s <= 0.05"]', "['bottleneck != \"pvm\"']")
+    text = replace_once(text, "budget: 12", "budget: 24")
+    s = run_search(write_search(tmp_path, text), tmp_path / "o", jobs=1, progress=False)
     import sqlite3
     conn = sqlite3.connect(s.db_path)
     limited = dict(conn.execute("SELECT config_hash, bottleneck FROM points"))
@@ -230,18 +192,21 @@ def test_a_constraint_on_the_bottleneck_keeps_only_those_points(tmp_path):
     assert 0 < len(feasible) < 24
 
 
-def test_dse_validate_recognises_a_search_file(tmp_path, capsys):
-    assert main(["validate", str(_write(tmp_path, SEARCH))]) == 0
+def test_dse_validate_recognises_a_search_file(tmp_path, capsys, replace_once, small_search,
+                                               write_search):
+    assert main(["validate", str(write_search(tmp_path, small_search))]) == 0
     assert "search" in capsys.readouterr().out
-    bad = _write(tmp_path, _replace(SEARCH, "cost.vcp_nodes: min", "cost.vcp_node: min"), "b.yaml")
+    bad = write_search(tmp_path, replace_once(small_search, "cost.vcp_nodes: min",
+                                              "cost.vcp_node: min"), "b.yaml")
     assert main(["validate", str(bad)]) == 2
     assert "objectives.cost.vcp_node" in capsys.readouterr().err
 
 
-def test_a_space_of_no_valid_machine_is_one_clear_error(tmp_path, capsys):
+def test_a_space_of_no_valid_machine_is_one_clear_error(tmp_path, capsys, replace_once,
+                                                        small_search, write_search):
     # vmu.nodes above volume.n = 32 is never a machine.
-    text = _replace(SEARCH, "{choices: [4, 8, 16, 32]}", "{choices: [64, 128]}")
-    path = _write(tmp_path, text)
+    text = replace_once(small_search, "{choices: [4, 8, 16, 32]}", "{choices: [64, 128]}")
+    path = write_search(tmp_path, text)
     assert main(["optimize", str(path), "--out", str(tmp_path / "o"), "--quiet",
                  "--jobs", "1"]) == 2
     err = capsys.readouterr().err

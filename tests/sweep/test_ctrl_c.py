@@ -9,31 +9,30 @@ import subprocess
 import sys
 import time
 
-from conftest import ROOT
-from test_sweep_common import write_sweep
-from test_sweep_kill import SWEEP, TOTAL, _stored
 
-
-def test_ctrl_c_says_how_many_points_are_stored_and_a_rerun_resumes(tmp_path):
-    sweep = write_sweep(tmp_path, SWEEP)
+def test_ctrl_c_says_how_many_points_are_stored_and_a_rerun_resumes(tmp_path, root_dir,
+                                                                    write_sweep, long_sweep,
+                                                                    stored_points):
+    text, total = long_sweep
+    sweep = write_sweep(tmp_path, text)
     out = tmp_path / "out"
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "PYTHONPATH": str(root_dir)}
     proc = subprocess.Popen([sys.executable, "-m", "dse", "sweep", str(sweep), "--out",
                              str(out), "--jobs", "1"], cwd=tmp_path, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     db = out / "results.sqlite"
     deadline = time.monotonic() + 120
-    while _stored(db) <= 0 and proc.poll() is None and time.monotonic() < deadline:
+    while stored_points(db) <= 0 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
     if proc.returncode == 0:        # finished before the signal: nothing to check
-        assert _stored(db) == TOTAL
+        assert stored_points(db) == total
         return
     assert proc.returncode == 130, err
     print(err.strip().splitlines()[-1])
-    m = re.search(r"interrupted: ([\d,]+) of 6000 points are stored \((\d+) done, (\d+) failed\)",
-                  err)
+    m = re.search(rf"interrupted: ([\d,]+) of {total} points are stored \((\d+) done, "
+                  r"(\d+) failed\)", err)
     assert m, err
-    assert int(m.group(1)) == _stored(db) == int(m.group(2)) + int(m.group(3))
+    assert int(m.group(1)) == stored_points(db) == int(m.group(2)) + int(m.group(3))
     assert "Traceback" not in err and "rerun the same command to resume" in err

@@ -15,8 +15,6 @@ import pytest
 from dse.cli import main
 from dse.sweep.run import run_sweep
 
-from conftest import ROOT
-from test_sweep_common import table, write_sweep
 
 SWEEP = """
 name: stress-kill
@@ -33,7 +31,8 @@ TOTAL = 2000
 
 
 @pytest.mark.slow
-def test_random_sigkills_then_resume_equal_an_uninterrupted_run(tmp_path):
+def test_random_sigkills_then_resume_equal_an_uninterrupted_run(tmp_path, root_dir, write_sweep,
+                                                               points_table):
     path = write_sweep(tmp_path, SWEEP)
     ref = tmp_path / "ref"
     run_sweep(path, ref, jobs=1)
@@ -41,14 +40,14 @@ def test_random_sigkills_then_resume_equal_an_uninterrupted_run(tmp_path):
     out = tmp_path / "killed"
     for k in range(5):
         proc = subprocess.Popen([sys.executable, "-m", "dse", "sweep", str(path), "--out",
-                                 str(out), "--quiet", "--jobs", str(1 + k % 2)], cwd=ROOT,
+                                 str(out), "--quiet", "--jobs", str(1 + k % 2)], cwd=root_dir,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(rng.uniform(0.5, 3.0))
         proc.kill()
         proc.wait()
     assert main(["sweep", str(path), "--out", str(out), "--quiet", "--jobs", "2"]) == 0
-    cols, rows = table(out / "results.sqlite")
-    assert (cols, rows) == table(ref / "results.sqlite")
+    cols, rows = points_table(out / "results.sqlite")
+    assert (cols, rows) == points_table(ref / "results.sqlite")
     idx = [r[cols.index("point_index")] for r in rows]
     assert idx == list(range(TOTAL))          # none missing, none repeated
 
@@ -87,9 +86,9 @@ def _fill(folder) -> None:
             pass
 
 
-def _stored_then_broken(tmp_path, capsys, monkeypatch, mode):
+def _stored_then_broken(tmp_path, capsys, monkeypatch, mode, write_sweep, table):
     """Store a small sweep, break the folder (``mode``), rerun a larger one: exit status,
-    error text, and whether the first run's rows are intact."""
+    error text, and the rows before and after (``table``: the points_table fixture)."""
     from dse.sweep.store import Store
     bigger = write_sweep(tmp_path, SMALL.replace("steps: 6", "steps: 400"), name="big.yaml")
     mnt = tmp_path / "mnt"
@@ -146,8 +145,9 @@ def _stored_then_broken(tmp_path, capsys, monkeypatch, mode):
 
 @pytest.mark.parametrize("mode", ["full", "read-only"])
 def test_full_disk_and_read_only_folder_are_clean_errors_and_keep_results(
-        tmp_path, capsys, monkeypatch, mode):
-    rc, err, stored, after = _stored_then_broken(tmp_path, capsys, monkeypatch, mode)
+        tmp_path, capsys, monkeypatch, mode, write_sweep, points_table):
+    rc, err, stored, after = _stored_then_broken(tmp_path, capsys, monkeypatch, mode,
+                                                 write_sweep, points_table)
     assert rc == 2, err
     assert err.startswith("error:") and "Traceback" not in err, err
     assert "cannot write the results" in err, err      # not some other refusal
@@ -158,12 +158,13 @@ def test_full_disk_and_read_only_folder_are_clean_errors_and_keep_results(
         assert by_index.get(r[cols.index("point_index")]) == r
 
 
-def test_results_are_byte_identical_across_runs_and_worker_counts(tmp_path):
+def test_results_are_byte_identical_across_runs_and_worker_counts(tmp_path, write_sweep,
+                                                                  points_table):
     path = write_sweep(tmp_path, SMALL)
     tables = []
     for name, jobs in (("a", 1), ("b", 1), ("c", 2)):
         run_sweep(path, tmp_path / name, jobs=jobs)
-        tables.append(table(tmp_path / name / "results.sqlite"))
+        tables.append(points_table(tmp_path / name / "results.sqlite"))
     assert tables[0] == tables[1] == tables[2]
     import csv
     csvs = []
@@ -177,7 +178,7 @@ def test_results_are_byte_identical_across_runs_and_worker_counts(tmp_path):
     assert csvs[0] == csvs[1] == csvs[2]
 
 
-def test_render_images_are_byte_identical_across_runs(tmp_path):
+def test_render_images_are_byte_identical_across_runs(tmp_path, models_dir):
     scene = tmp_path / "s.yaml"
     scene.write_text("camera: {eye: [40, -30, 25], look_at: [8, 8, 8]}\n"
                      "volume: {synthetic: blobs, size: 17}\n"
@@ -186,7 +187,7 @@ def test_render_images_are_byte_identical_across_runs(tmp_path):
     for k, over in enumerate([[], [], ["--set", "vcp.datapath_bits=10"],
                               ["--set", "vcp.datapath_bits=10"]]):
         f = tmp_path / f"i{k}.exr"
-        assert main(["render", str(ROOT / "models" / "akashi92.yaml"), "--scene", str(scene),
+        assert main(["render", str(models_dir / "akashi92.yaml"), "--scene", str(scene),
                      "-o", str(f), "--set", "screen.width=24", "--set", "screen.height=20"]
                     + over) == 0
         images.append(f.read_bytes())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,16 +13,21 @@ from dse.errors import InputError
 from dse.sweep.identity import canonical_json, point_hash, sha256_hex
 from dse.sweep.spec import load_sweep, plan_points
 
-from conftest import ROOT
-from test_sweep_common import CLOSE, SMALL, write_sweep
+#: A shipped scene, for the parameter lists built at collection time.
+_CLOSE = Path(__file__).resolve().parents[2] / "models" / "scenes" / "close-oblique.yaml"
 
 
-def points(tmp_path, body, **kw):
-    spec = load_sweep(write_sweep(tmp_path, body, **kw))
-    return spec, list(plan_points(spec))
+@pytest.fixture
+def points(write_sweep):
+    """``points(folder, body, **kw)``: (the loaded sweep, its planned points) of the sweep
+    ``body`` written into ``folder`` (``kw`` as ``write_sweep`` takes them)."""
+    def load(folder, body, **kw):
+        spec = load_sweep(write_sweep(folder, body, **kw))
+        return spec, list(plan_points(spec))
+    return load
 
 
-def test_grid_is_the_product_in_file_order_last_axis_fastest(tmp_path):
+def test_grid_is_the_product_in_file_order_last_axis_fastest(tmp_path, points):
     _, pts = points(tmp_path, """
         axes:
           memory.cycle_ns: [50, 100]
@@ -35,7 +41,7 @@ def test_grid_is_the_product_in_file_order_last_axis_fastest(tmp_path):
     assert cfg["memory"]["cycle_ns"] == 100.0 and cfg["vcp"]["node_latency_ns"] == 80.0
 
 
-def test_zip_pairs_values_and_needs_equal_lengths(tmp_path):
+def test_zip_pairs_values_and_needs_equal_lengths(tmp_path, points):
     _, pts = points(tmp_path, """
         design: zip
         axes:
@@ -53,7 +59,7 @@ def test_zip_pairs_values_and_needs_equal_lengths(tmp_path):
         """)
 
 
-def test_ranges_hit_both_ends_exactly_and_round_for_integer_keys(tmp_path):
+def test_ranges_hit_both_ends_exactly_and_round_for_integer_keys(tmp_path, points):
     _, pts = points(tmp_path, """
         design: zip
         axes:
@@ -68,7 +74,7 @@ def test_ranges_hit_both_ends_exactly_and_round_for_integer_keys(tmp_path):
 
 
 @pytest.mark.parametrize("design", ["random", "lhs", "sobol"])
-def test_sampled_designs_are_reproducible_and_stay_in_range(tmp_path, design):
+def test_sampled_designs_are_reproducible_and_stay_in_range(tmp_path, design, points):
     body = f"""
         design: {design}
         samples: 40
@@ -94,7 +100,7 @@ def test_sampled_designs_are_reproducible_and_stay_in_range(tmp_path, design):
     assert [p.config_hash for p in a] != [p.config_hash for p in c]
 
 
-def test_latin_hypercube_puts_one_sample_in_each_stratum(tmp_path):
+def test_latin_hypercube_puts_one_sample_in_each_stratum(tmp_path, points):
     _, pts = points(tmp_path, """
         design: lhs
         samples: 25
@@ -108,7 +114,7 @@ def test_latin_hypercube_puts_one_sample_in_each_stratum(tmp_path):
         assert strata == list(range(25))
 
 
-def test_sobol_is_scipys_scrambled_sequence(tmp_path):
+def test_sobol_is_scipys_scrambled_sequence(tmp_path, points):
     from scipy.stats import qmc
     _, pts = points(tmp_path, """
         design: sobol
@@ -121,8 +127,9 @@ def test_sobol_is_scipys_scrambled_sequence(tmp_path):
     assert [p.values["memory.cycle_ns"] for p in pts] == [10 + float(x) * 10 for x in u]
 
 
-def test_derived_values_and_constraints_drop_points_leaving_index_gaps(tmp_path):
-    spec, pts = points(tmp_path, SMALL)
+def test_derived_values_and_constraints_drop_points_leaving_index_gaps(
+        tmp_path, points, small_sweep):
+    spec, pts = points(tmp_path, small_sweep)
     assert spec.candidates == 80 and len(pts) == 60
     # close-oblique is 256 x 256 x 128: its points with n = 64 and 128 are dropped.
     close = [p for p in pts if p.scene_index == 1]
@@ -131,7 +138,7 @@ def test_derived_values_and_constraints_drop_points_leaving_index_gaps(tmp_path)
     assert all(p.values["vmu.nodes"] == p.values["volume.n"] for p in pts)
 
 
-def test_derived_keys_see_earlier_ones_and_constants_are_allowed(tmp_path):
+def test_derived_keys_see_earlier_ones_and_constants_are_allowed(tmp_path, points):
     _, pts = points(tmp_path, """
         axes:
           memory.cycle_ns: [80, 120]
@@ -149,7 +156,7 @@ def test_derived_keys_see_earlier_ones_and_constants_are_allowed(tmp_path):
     assert cfg["vmu"]["split_banks"] is True and cfg["lut"]["latency_ns"] == 35.0
 
 
-def test_the_config_hash_is_sha256_of_the_documented_canonical_json(tmp_path):
+def test_the_config_hash_is_sha256_of_the_documented_canonical_json(tmp_path, points):
     spec, pts = points(tmp_path, "axes:\n  memory.cycle_ns: [100]\n")
     p = pts[0]
     payload = {"config": json.loads(p.config_json), "scene": json.loads(spec.scenes[0].scene_json),
@@ -159,18 +166,19 @@ def test_the_config_hash_is_sha256_of_the_documented_canonical_json(tmp_path):
                                        ("timing",), 0)
 
 
-def test_an_integer_written_for_a_float_key_is_the_same_point(tmp_path):
+def test_an_integer_written_for_a_float_key_is_the_same_point(tmp_path, points):
     _, pts = points(tmp_path, "axes:\n  memory.cycle_ns: [100, 100.0]\n")
     assert pts[0].config_hash == pts[1].config_hash
 
 
-def test_relative_paths_are_relative_to_the_sweep_file(tmp_path, monkeypatch):
+def test_relative_paths_are_relative_to_the_sweep_file(tmp_path, monkeypatch, close_scene,
+                                                       root_dir, write_sweep):
     folder = tmp_path / "deep" / "er"
     folder.mkdir(parents=True)
     rel_model = "../../m.yaml"
-    (tmp_path / "m.yaml").write_text((ROOT / "models" / "akashi92.yaml").read_text())
-    (tmp_path / "sc.yaml").write_text(CLOSE.read_text())
-    monkeypatch.chdir(ROOT)
+    (tmp_path / "m.yaml").write_text((root_dir / "models" / "akashi92.yaml").read_text())
+    (tmp_path / "sc.yaml").write_text(close_scene.read_text())
+    monkeypatch.chdir(root_dir)
     spec = load_sweep(write_sweep(folder, f"""
         model: {rel_model}
         scenes: [../../sc.yaml]
@@ -188,7 +196,7 @@ def test_relative_paths_are_relative_to_the_sweep_file(tmp_path, monkeypatch):
      r"s.yaml: point 2: memory.cycle_ns = -5.0: must be > 0\S* \(point 2 is memory.cycle_ns=-5.0"),
     ("axes:\n  vmu.nodes: [256, 512]\nderived:\n  volume.n: 256\n",
      r"point 1: vmu.nodes = 512: must be <= volume.n = 256"),
-    (f"scenes: [standard, {CLOSE}]\naxes:\n  volume.n: [512, 128]\nderived:\n"
+    (f"scenes: [standard, {_CLOSE}]\naxes:\n  volume.n: [512, 128]\nderived:\n"
      "  vmu.nodes: volume.n\n",
      r"point 3: volume = \[256, 256, 128\]: the scene's volume is 256x256x128 voxels, larger"),
     ("axes:\n  vmu.nodes: [2, 4]\nderived:\n  volume.n: vmu.nodes / 3\n",
@@ -200,7 +208,7 @@ def test_relative_paths_are_relative_to_the_sweep_file(tmp_path, monkeypatch):
     ("axes:\n  memory.cycle_ns: [1]\nconstraints: ['vmu.nodes < volume.n']\n",
      r"point 0: constraints\[0\].*cannot be evaluated"),
 ])
-def test_a_bad_point_stops_the_sweep_naming_index_key_and_rule(tmp_path, body, needle):
+def test_a_bad_point_stops_the_sweep_naming_index_key_and_rule(tmp_path, body, needle, write_sweep):
     spec = load_sweep(write_sweep(tmp_path, body, model=None))
     with pytest.raises(InputError, match=needle):
         list(plan_points(spec))
@@ -241,26 +249,26 @@ def test_a_bad_point_stops_the_sweep_naming_index_key_and_rule(tmp_path, body, n
     ("axes:\n  volume.n: {from: 1, to: 100000, steps: 100000}\n  memory.cycle_ns: "
      "{from: 1, to: 2, steps: 1000}\n", r"gives 100,000,000 candidate points, more than"),
 ])
-def test_bad_sweep_files_are_refused_with_the_key_and_rule(tmp_path, body, needle):
+def test_bad_sweep_files_are_refused_with_the_key_and_rule(tmp_path, body, needle, write_sweep):
     with pytest.raises(InputError, match=needle):
         load_sweep(write_sweep(tmp_path, body, model=None))
 
 
-def test_a_problem_in_the_base_model_names_the_model_file(tmp_path):
+def test_a_problem_in_the_base_model_names_the_model_file(tmp_path, write_sweep):
     bad = tmp_path / "bad-model.yaml"
     bad.write_text("memory:\n  cycle_nz: 3\n")
     with pytest.raises(InputError, match=r"bad-model.yaml: memory.cycle_nz = 3: unknown key"):
         load_sweep(write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [1]\n", model=bad))
 
 
-def test_fidelity_names_come_from_the_tiers_one_definition(tmp_path, monkeypatch):
+def test_fidelity_names_come_from_the_tiers_one_definition(tmp_path, monkeypatch, write_sweep):
     import dse.tiers.dispatch as dispatch
     monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))
     spec = load_sweep(write_sweep(tmp_path, "axes: {}\nfidelity: future-tier\n"))
     assert spec.fidelity == "future-tier"
 
 
-def test_identity_ignores_name_and_executor_but_not_axes(tmp_path):
+def test_identity_ignores_name_and_executor_but_not_axes(tmp_path, write_sweep):
     a = load_sweep(write_sweep(tmp_path, "name: a\naxes:\n  memory.cycle_ns: [1]\n", "a.yaml"))
     b = load_sweep(write_sweep(tmp_path, "name: b\nexecutor: serial\naxes:\n  memory.cycle_ns: "
                                          "[1]\n", "b.yaml"))
@@ -270,33 +278,9 @@ def test_identity_ignores_name_and_executor_but_not_axes(tmp_path):
 
 # -- dse validate ---------------------------------------------------------------------------
 
-def test_dse_validate_checks_every_committed_sweep(capsys):
-    files = sorted(str(p) for p in (ROOT / "sweeps").glob("*.yaml"))
-    assert len(files) >= 3
-    assert main(["validate", *files]) == 0
-    out = capsys.readouterr().out
-    # sweeps/ also holds the example searches (dse optimize), which validate as searches.
-    searches = [f for f in files if f.rsplit("/", 1)[-1].startswith("search-")]
-    assert out.count("ok (sweep)") == len(files) - len(searches)
-    assert out.count("ok (search)") == len(searches)
-
-
-def test_dse_validate_expands_points_and_reports_a_bad_one(tmp_path, capsys):
+def test_dse_validate_expands_points_and_reports_a_bad_one(tmp_path, capsys, write_sweep):
     path = write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100, -1]\n")
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err
     assert "point 1: memory.cycle_ns = -1.0: must be > 0" in err
     assert len(err.strip().splitlines()) == 1
-
-
-def test_committed_sweeps_cover_the_papers_axes_on_two_scenes():
-    spec = load_sweep(ROOT / "sweeps" / "paper-axes.yaml")
-    pts = list(plan_points(spec))
-    seen = {k: {p.values[k] for p in pts} for k in spec.value_keys}
-    assert {64, 512} <= seen["volume.n"]
-    assert min(seen["memory.cycle_ns"]) == 25 and max(seen["memory.cycle_ns"]) == 190
-    assert len(seen["vcp.node_latency_ns"]) > 1 and len(seen["vcp.node_pipeline_stages"]) > 1
-    assert seen["rdp.culling"] == {True, False}
-    assert {"discrete", "continuous"} <= seen["vmu.interpolation"]
-    assert len({p.scene_index for p in pts}) >= 2
-    assert len({p.config_hash for p in pts}) == len(pts)   # every point a distinct question

@@ -19,31 +19,28 @@ from dse.sweep.metrics import flatten_metrics
 from dse.sweep.progress import Progress
 from dse.sweep.run import run_sweep
 
-from test_sweep_common import CLOSE, SMALL, rows_as_dicts, table, write_sweep
-
-TINY = SMALL.replace("  vmu.nodes: volume.n\n",
-                     "  vmu.nodes: volume.n\n  screen.width: 48\n  screen.height: 40\n")
 
 
-def _expected(row: dict, fidelity: str) -> dict:
+def _expected(row: dict, fidelity: str, close) -> dict:
     """The metrics of one stored row, recomputed with dse.api.simulate (same seed), less
     the register-transfer twin's FPGA fit, which simulate adds to ``cost`` and a sweep
     point does not store."""
     from dse.config import load_scene
     cfg = MachineConfig.model_validate_json(row["config_json"])
-    scene = load_scene(CLOSE) if row["scene_index"] == 1 else None
-    res = simulate(cfg, scene, fidelity=fidelity, base_dir=CLOSE.parent, seed=row["seed"])
+    scene = load_scene(close) if row["scene_index"] == 1 else None
+    res = simulate(cfg, scene, fidelity=fidelity, base_dir=close.parent, seed=row["seed"])
     return {k: v for k, v in flatten_metrics(res.to_json()).items()
             if not k.startswith("cost_fpga_")}
 
 
-def test_analytic_points_equal_dse_simulate_exactly(tmp_path):
-    s = run_sweep(write_sweep(tmp_path, TINY), tmp_path / "out", jobs=1, progress=False)
+def test_analytic_points_equal_dse_simulate_exactly(tmp_path, close_scene, rows_as_dicts,
+                                                    tiny_sweep, write_sweep):
+    s = run_sweep(write_sweep(tmp_path, tiny_sweep), tmp_path / "out", jobs=1, progress=False)
     assert (s.planned, s.ran, s.stored_done, s.stored_failed) == (60, 60, 60, 0)
     rows = rows_as_dicts(s.db_path)
     assert [r["point_index"] for r in rows] == sorted(r["point_index"] for r in rows)
     for row in rows:
-        want = _expected(row, "analytic")
+        want = _expected(row, "analytic", close_scene)
         assert row["frame_time_s"] == want.pop("frame_time_s")
         for key, value in want.items():
             assert row[key] == value, (row["point_index"], key)
@@ -53,9 +50,10 @@ def test_analytic_points_equal_dse_simulate_exactly(tmp_path):
 
 
 @pytest.mark.parametrize("fidelity", [f for f in FIDELITIES if f != "analytic"])
-def test_every_tier_the_api_lists_gives_what_dse_simulate_gives(tmp_path, fidelity):
+def test_every_tier_the_api_lists_gives_what_dse_simulate_gives(tmp_path, fidelity, close_scene,
+                                                                rows_as_dicts, write_sweep):
     body = f"""
-        scenes: [standard, {CLOSE}]
+        scenes: [standard, {close_scene}]
         axes:
           memory.cycle_ns: [25, 190]
           fifo.rdp_pvm: [1, 4]
@@ -70,31 +68,34 @@ def test_every_tier_the_api_lists_gives_what_dse_simulate_gives(tmp_path, fideli
     rows = rows_as_dicts(s.db_path)
     assert [r["status"] for r in rows] == ["done"] * 8, [r["error"] for r in rows]
     for row in rows:
-        want = _expected(row, fidelity)
+        want = _expected(row, fidelity, close_scene)
         assert row["frame_time_s"] == want.pop("frame_time_s")
         assert {k: row[k] for k in want} == want
 
 
-def test_a_rerun_skips_every_stored_point_and_changes_nothing(tmp_path):
-    path = write_sweep(tmp_path, TINY)
+def test_a_rerun_skips_every_stored_point_and_changes_nothing(tmp_path, points_table, tiny_sweep,
+                                                              write_sweep):
+    path = write_sweep(tmp_path, tiny_sweep)
     first = run_sweep(path, tmp_path / "out", jobs=1, progress=False)
-    before = table(first.db_path, ignore=())
+    before = points_table(first.db_path, ignore=())
     again = run_sweep(path, tmp_path / "out", jobs=1, progress=False)
     assert (again.ran, again.already_stored) == (0, 60)
-    assert table(again.db_path, ignore=()) == before
+    assert points_table(again.db_path, ignore=()) == before
 
 
-def test_results_do_not_depend_on_the_number_of_worker_processes(tmp_path):
-    path = write_sweep(tmp_path, TINY)
+def test_results_do_not_depend_on_the_number_of_worker_processes(tmp_path, points_table,
+                                                                 tiny_sweep, write_sweep):
+    path = write_sweep(tmp_path, tiny_sweep)
     serial = run_sweep(path, tmp_path / "serial", jobs=1, progress=False)
     pool = run_sweep(path, tmp_path / "pool", jobs=2, progress=False)
     assert "2 worker processes" in pool.executor
-    assert table(serial.db_path) == table(pool.db_path)
+    assert points_table(serial.db_path) == points_table(pool.db_path)
 
 
-def test_geometry_is_computed_once_per_scene_screen_culling_and_n(tmp_path):
+def test_geometry_is_computed_once_per_scene_screen_culling_and_n(tmp_path, tiny_sweep,
+                                                                  write_sweep):
     cache.clear()
-    s = run_sweep(write_sweep(tmp_path, TINY.replace(
+    s = run_sweep(write_sweep(tmp_path, tiny_sweep.replace(
         "rdp.culling: [true, false]", "rdp.culling: [true, false]\n  vcp.node_pipeline_stages: "
                                       "[1, 2, 4]")), tmp_path / "out", jobs=1, progress=False)
     assert s.planned == 180
@@ -102,7 +103,7 @@ def test_geometry_is_computed_once_per_scene_screen_culling_and_n(tmp_path):
     assert cache.stats() == {"geometry": 6, "counts": 12, "streams": 0}
 
 
-def test_timing_only_sweeps_never_read_voxels(tmp_path):
+def test_timing_only_sweeps_never_read_voxels(tmp_path, write_sweep):
     import numpy as np
     import pyvista as pv
     grid = pv.ImageData(dimensions=(20, 18, 16))
@@ -125,8 +126,9 @@ def test_timing_only_sweeps_never_read_voxels(tmp_path):
         assert (s.stored_done, s.stored_failed) == (2, 0), s.first_failures
 
 
-def test_a_point_that_raises_is_stored_failed_and_the_sweep_goes_on(tmp_path, monkeypatch,
-                                                                    capsys):
+def test_a_point_that_raises_is_stored_failed_and_the_sweep_goes_on(tmp_path, monkeypatch, capsys,
+                                                                    points_table, rows_as_dicts,
+                                                                    tiny_sweep, write_sweep):
     import dse.sweep.point as point
     real = point._timing_result
 
@@ -135,7 +137,7 @@ def test_a_point_that_raises_is_stored_failed_and_the_sweep_goes_on(tmp_path, mo
             raise ZeroDivisionError("boom at 66.25 ns")
         return real(fidelity, cfg, scene_entry, seed)
     monkeypatch.setattr(point, "_timing_result", flaky)
-    path = write_sweep(tmp_path, TINY)
+    path = write_sweep(tmp_path, tiny_sweep)
     code = main(["sweep", str(path), "--out", str(tmp_path / "out"), "--jobs", "1", "--quiet"])
     out, err = capsys.readouterr()
     assert code == 1
@@ -148,10 +150,10 @@ def test_a_point_that_raises_is_stored_failed_and_the_sweep_goes_on(tmp_path, mo
     assert all(r["error"].startswith("ZeroDivisionError: boom at 66.25 ns") for r in failed)
     # A rerun keeps the stored failures (same table) and still reports them ...
     monkeypatch.setattr(point, "_timing_result", real)
-    before = table(tmp_path / "out" / "results.sqlite")
+    before = points_table(tmp_path / "out" / "results.sqlite")
     assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--jobs", "1",
                  "--quiet"]) == 1
-    assert table(tmp_path / "out" / "results.sqlite") == before
+    assert points_table(tmp_path / "out" / "results.sqlite") == before
     capsys.readouterr()
     # ... and --retry-failed evaluates them again.
     assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--jobs", "1",
@@ -159,10 +161,10 @@ def test_a_point_that_raises_is_stored_failed_and_the_sweep_goes_on(tmp_path, mo
     assert "12 evaluated (0 failed, 12 of them retried), 48 already stored" in \
         capsys.readouterr().out
     ref = run_sweep(path, tmp_path / "ref", jobs=1, progress=False)
-    assert table(tmp_path / "out" / "results.sqlite") == table(ref.db_path)
+    assert points_table(tmp_path / "out" / "results.sqlite") == points_table(ref.db_path)
 
 
-def test_a_bad_point_stops_before_anything_runs_and_leaves_no_store(tmp_path, capsys):
+def test_a_bad_point_stops_before_anything_runs_and_leaves_no_store(tmp_path, capsys, write_sweep):
     path = write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100, 50, 0]\n")
     code = main(["sweep", str(path), "--out", str(tmp_path / "out"), "--quiet"])
     err = capsys.readouterr().err
@@ -171,25 +173,27 @@ def test_a_bad_point_stops_before_anything_runs_and_leaves_no_store(tmp_path, ca
     assert not (tmp_path / "out").exists()
 
 
-def test_a_store_of_another_sweep_is_refused(tmp_path, capsys):
+def test_a_store_of_another_sweep_is_refused(tmp_path, capsys, points_table, write_sweep):
     run_sweep(write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100]\n", "a.yaml"),
               tmp_path / "out", jobs=1, progress=False)
-    before = table(tmp_path / "out" / "results.sqlite", ignore=())
+    before = points_table(tmp_path / "out" / "results.sqlite", ignore=())
     other = write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [120]\n", "b.yaml")
     assert main(["sweep", str(other), "--out", str(tmp_path / "out"), "--quiet"]) == 2
     assert "holds the results of a different sweep" in capsys.readouterr().err
-    assert table(tmp_path / "out" / "results.sqlite", ignore=()) == before
+    assert points_table(tmp_path / "out" / "results.sqlite", ignore=()) == before
 
 
-def test_duplicate_points_are_stored_once_under_the_first_index(tmp_path):
+def test_duplicate_points_are_stored_once_under_the_first_index(tmp_path, rows_as_dicts,
+                                                                write_sweep):
     path = write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100, 50, 100.0]\n")
     s = run_sweep(path, tmp_path / "out", jobs=1, progress=False)
     assert (s.candidates, s.duplicates, s.planned) == (3, 1, 2)
     assert [r["point_index"] for r in rows_as_dicts(s.db_path)] == [0, 1]
 
 
-def test_export_csv_round_trips_every_stored_value(tmp_path, capsys):
-    s = run_sweep(write_sweep(tmp_path, TINY), tmp_path / "out", jobs=1, progress=False)
+def test_export_csv_round_trips_every_stored_value(tmp_path, capsys, rows_as_dicts, tiny_sweep,
+                                                   write_sweep):
+    s = run_sweep(write_sweep(tmp_path, tiny_sweep), tmp_path / "out", jobs=1, progress=False)
     target = tmp_path / "points.csv"
     assert main(["export", str(tmp_path / "out"), "--csv", str(target)]) == 0
     assert "60 rows" in capsys.readouterr().out
@@ -212,8 +216,8 @@ def test_export_csv_round_trips_every_stored_value(tmp_path, capsys):
     assert not list(tmp_path.glob(".points.csv.*"))   # no temporary file left behind
 
 
-def test_export_refuses_parquet_without_pyarrow_and_writes_nothing(tmp_path, monkeypatch,
-                                                                   capsys):
+def test_export_refuses_parquet_without_pyarrow_and_writes_nothing(tmp_path, monkeypatch, capsys,
+                                                                   write_sweep):
     import importlib.util
     run_sweep(write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100]\n"), tmp_path / "out",
               jobs=1, progress=False)
@@ -235,8 +239,8 @@ def test_export_refuses_parquet_without_pyarrow_and_writes_nothing(tmp_path, mon
     (["sweep", "{sweep}", "--scheduler", "tcp://127.0.0.1:9", "--out", "{tmp}/o"],
      "--scheduler = 'tcp://127.0.0.1:9': cannot reach the dask scheduler"),
 ])
-def test_command_line_mistakes_exit_2_with_one_line(tmp_path, capsys, monkeypatch, argv,
-                                                   needle):
+def test_command_line_mistakes_exit_2_with_one_line(tmp_path, capsys, monkeypatch, argv, needle,
+                                                    write_sweep):
     import dse.sweep.executors as executors
     monkeypatch.setattr(executors, "CONNECT_TIMEOUT_S", 0.5)
     sweep = write_sweep(tmp_path, "axes:\n  memory.cycle_ns: [100]\n")
@@ -281,8 +285,8 @@ def test_progress_shows_rate_and_eta_on_a_terminal_and_plain_lines_in_a_log():
     assert off.stream.getvalue() == ""
 
 
-def test_the_store_is_sqlite_with_the_promised_columns(tmp_path):
-    s = run_sweep(write_sweep(tmp_path, TINY), tmp_path / "out", jobs=1, progress=False)
+def test_the_store_is_sqlite_with_the_promised_columns(tmp_path, tiny_sweep, write_sweep):
+    s = run_sweep(write_sweep(tmp_path, tiny_sweep), tmp_path / "out", jobs=1, progress=False)
     conn = sqlite3.connect(s.db_path)
     assert conn.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
     cols = {r[1] for r in conn.execute("PRAGMA table_info(points)")}
@@ -299,7 +303,7 @@ def test_the_store_is_sqlite_with_the_promised_columns(tmp_path):
 
 
 def test_points_of_a_lost_worker_are_retried_alone_and_a_killer_point_is_stored_failed(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, rows_as_dicts, write_sweep):
     import dse.sweep.run as run_mod
     from dse.sweep.executors import SerialExecutor, WorkerLost
 

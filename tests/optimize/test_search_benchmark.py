@@ -7,12 +7,11 @@ import json
 
 from dse.bench.optimize import main
 
-from test_optimize_search import SEARCH, _replace, _write
 
-
-def test_a_search_given_the_whole_space_finds_the_exhaustive_front(tmp_path, capsys):
-    text = _replace(SEARCH, "{low: 1, high: 2, integer: true}", "{choices: [1, 2]}")
-    path = _write(tmp_path, text)
+def test_a_search_given_the_whole_space_finds_the_exhaustive_front(tmp_path, capsys, replace_once,
+                                                                   small_search, write_search):
+    text = replace_once(small_search, "{low: 1, high: 2, integer: true}", "{choices: [1, 2]}")
+    path = write_search(tmp_path, text)
     code = main(["--file", str(path), "--seeds", "1", "--fraction", "1.0", "--json"])
     out = json.loads(capsys.readouterr().out)
     (r,) = out["spaces"]
@@ -25,8 +24,8 @@ def test_a_search_given_the_whole_space_finds_the_exhaustive_front(tmp_path, cap
     assert r["meets_99"] and not r["beats_random"] and code == 1
 
 
-def test_a_space_that_cannot_be_enumerated_is_refused(tmp_path, capsys):
-    path = _write(tmp_path, SEARCH)          # vcp.node_pipeline_stages is a range
+def test_a_space_that_cannot_be_enumerated_is_refused(tmp_path, capsys, small_search, write_search):
+    path = write_search(tmp_path, small_search)          # vcp.node_pipeline_stages is a range
     assert main(["--file", str(path), "--seeds", "1"]) == 2
     err = capsys.readouterr().err
     assert "parameters.vcp.node_pipeline_stages" in err and "to be enumerated" in err
