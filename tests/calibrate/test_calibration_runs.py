@@ -20,8 +20,6 @@ from dse.cli import main
 from dse.config.calibration import calibration_from_data
 from dse.config.load import machine_from_dict
 
-from conftest import MODELS, ROOT
-
 #: A small machine whose closed form is exact (free span set-ups), so the analytic surrogate
 #: of the calibration and the event model that made the data agree.
 SMALL = {"volume.n": 32, "screen.width": 32, "screen.height": 32, "rdp.span_setup_ns": 0}
@@ -152,26 +150,33 @@ def test_90_percent_intervals_cover_the_truth_about_90_percent_of_the_time(tmp_p
 
 # -- the command: refusal, determinism, outputs -----------------------------------------------
 
-def _file(tmp_path, steps=500, seed=3, name="c.yaml", **extra):
-    rng = np.random.default_rng(5)
-    configs = [{**SMALL, "rdp.culling": False}]
-    data = {"schema_version": 1, "model": str(MODELS / "akashi92.yaml"),
-            "parameters": {"memory.cycle_ns": {"prior": "loguniform", "low": 20, "high": 400}},
-            "observations": _observations(configs, {"memory.cycle_ns": 120.0}, rng, 0.01),
-            "walkers": 8, "steps": steps, "seed": seed,
-            "predict": {"points": [{"set": {**SMALL}, "label": "std", "published": 7e-5}]}}
-    data.update(extra)
-    path = tmp_path / name
-    path.write_text(yaml.safe_dump(data, sort_keys=False))
-    return path
+@pytest.fixture
+def calibration_file(models_dir):
+    """``calibration_file(folder, steps=500, seed=3, name="c.yaml", **extra)``: write a small
+    one-parameter calibration (memory.cycle_ns from event-tier data, one prediction) that
+    converges in 500 steps; ``extra`` keys are added to the file.  Its path."""
+    def write(folder, steps=500, seed=3, name="c.yaml", **extra):
+        rng = np.random.default_rng(5)
+        configs = [{**SMALL, "rdp.culling": False}]
+        data = {"schema_version": 1, "model": str(models_dir / "akashi92.yaml"),
+                "parameters": {"memory.cycle_ns": {"prior": "loguniform", "low": 20,
+                                                   "high": 400}},
+                "observations": _observations(configs, {"memory.cycle_ns": 120.0}, rng, 0.01),
+                "walkers": 8, "steps": steps, "seed": seed,
+                "predict": {"points": [{"set": {**SMALL}, "label": "std", "published": 7e-5}]}}
+        data.update(extra)
+        path = folder / name
+        path.write_text(yaml.safe_dump(data, sort_keys=False))
+        return path
+    return write
 
 
-def test_a_chain_that_has_not_converged_is_refused(tmp_path, capsys):
+def test_a_chain_that_has_not_converged_is_refused(tmp_path, capsys, calibration_file):
     out = tmp_path / "out"
     out.mkdir()
     (out / "summary.json").write_text("{}")   # a stale summary of an earlier run
-    code = main(["calibrate", str(_file(tmp_path, steps=40, burn=10)), "--out", str(out),
-                 "--quiet"])
+    code = main(["calibrate", str(calibration_file(tmp_path, steps=40, burn=10)), "--out",
+                 str(out), "--quiet"])
     err = capsys.readouterr().err
     assert code == 3
     assert "has not converged" in err and "raise steps to at least" in err
@@ -181,13 +186,13 @@ def test_a_chain_that_has_not_converged_is_refused(tmp_path, capsys):
     assert (out / "chain.npz").exists()   # kept for inspection
 
 
-def test_the_same_seed_gives_the_same_chain(tmp_path, capsys):
-    path = _file(tmp_path)
+def test_the_same_seed_gives_the_same_chain(tmp_path, capsys, calibration_file):
+    path = calibration_file(tmp_path)
     for name in ("a", "b"):
         assert main(["calibrate", str(path), "--out", str(tmp_path / name), "--quiet"]) == 0
     for f in ("chain.npz", "summary.json", "predictive.json", "corner.png", "trace.png"):
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
-    other = _file(tmp_path, seed=4, name="d.yaml")
+    other = calibration_file(tmp_path, seed=4, name="d.yaml")
     assert main(["calibrate", str(other), "--out", str(tmp_path / "c"), "--quiet"]) == 0
     with np.load(tmp_path / "a" / "chain.npz") as a, np.load(tmp_path / "c" / "chain.npz") as c:
         assert not np.array_equal(a["chain"], c["chain"])
@@ -195,9 +200,20 @@ def test_the_same_seed_gives_the_same_chain(tmp_path, capsys):
         assert json.loads(str(a["config_json"]))["calibration"]["seed"] == 3
 
 
-def test_outputs_of_a_converged_run(tmp_path, capsys):
+def test_json_gives_the_posterior_summary(tmp_path, capsys, calibration_file):
     out = tmp_path / "out"
-    code = main(["calibrate", str(_file(tmp_path)), "--out", str(out), "--quiet"])
+    code = main(["calibrate", str(calibration_file(tmp_path)), "--out", str(out), "--quiet",
+                 "--json"])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert code == 0 and len(lines) == 1              # one object, on one line
+    j = json.loads(lines[0])
+    assert j["converged"] is True
+    assert j["parameters"] == json.loads((out / "summary.json").read_text())
+
+
+def test_outputs_of_a_converged_run(tmp_path, capsys, calibration_file):
+    out = tmp_path / "out"
+    code = main(["calibrate", str(calibration_file(tmp_path)), "--out", str(out), "--quiet"])
     stdout = capsys.readouterr().out
     assert code == 0
     assert "memory.cycle_ns" in stdout and "90 % interval" in stdout
@@ -224,8 +240,9 @@ def test_outputs_of_a_converged_run(tmp_path, capsys):
     assert run["seed"] == 3 and run["converged"] is True and run["wall_s"] > 0
 
 
-def test_log_probabilities_go_through_the_injected_map(tmp_path):
-    cal = calibration_from_data(yaml.safe_load(_file(tmp_path, steps=200).read_text()),
+def test_log_probabilities_go_through_the_injected_map(tmp_path, calibration_file):
+    text = calibration_file(tmp_path, steps=200).read_text()
+    cal = calibration_from_data(yaml.safe_load(text),
                                 "c.yaml", tmp_path / "c.yaml")
     calls = []
 
@@ -243,9 +260,10 @@ def test_log_probabilities_go_through_the_injected_map(tmp_path):
 
 
 @pytest.mark.slow
-def test_worker_processes_give_the_same_chain(tmp_path):
+def test_worker_processes_give_the_same_chain(tmp_path, calibration_file):
     from dse.calibrate.executor import executor_map
-    cal = calibration_from_data(yaml.safe_load(_file(tmp_path, steps=30).read_text()),
+    text = calibration_file(tmp_path, steps=30).read_text()
+    cal = calibration_from_data(yaml.safe_load(text),
                                 "c.yaml", tmp_path / "c.yaml")
     with executor_map(jobs=2) as map_fn:
         a = calibrate(cal, map_fn=map_fn)
@@ -253,9 +271,10 @@ def test_worker_processes_give_the_same_chain(tmp_path):
 
 
 @pytest.mark.slow
-def test_peers_example_recovers_the_pipeline_clock_and_predicts_the_third_figure(tmp_path):
+def test_peers_example_recovers_the_pipeline_clock_and_predicts_the_third_figure(
+        tmp_path, root_dir):
     from dse.config.calibration import load_calibration
-    out = calibrate(load_calibration(ROOT / "sweeps" / "calibrate" /
+    out = calibrate(load_calibration(root_dir / "sweeps" / "calibrate" /
                                      "peers-pipeline-scaling.yaml"))
     assert out.converged, out.convergence.problems
     s = out.summary["memory.cycle_ns"]

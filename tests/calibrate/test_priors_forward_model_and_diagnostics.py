@@ -18,8 +18,6 @@ from dse.config.calibration import calibration_from_data
 from dse.config.load import load_scene, machine_from_dict
 from dse.io.calibration_out import npz_bytes
 
-from conftest import MODELS, SCENES
-
 PRIORS = [Prior("uniform", low=10.0, high=200.0), Prior("loguniform", low=2.0, high=500.0),
           Prior("normal", mean=50.0, sd=7.0),
           Prior("truncnormal", mean=20.0, sd=30.0, low=0.0, high=None),
@@ -53,29 +51,36 @@ def test_loguniform_is_flat_in_log_and_one_over_x_in_x():
     assert p.logpdf_u(math.log(0.5)) == -math.inf
 
 
-def _cal(tmp_path, **extra):
-    data = {"model": str(MODELS / "akashi92.yaml"),
-            "parameters": {"rdp.ray_setup_ns": {"prior": "uniform", "low": 10, "high": 200},
-                           "vcp.node_latency_ns": {"prior": "loguniform", "low": 10,
-                                                   "high": 400}},
-            "observations": [
-                {"set": {"volume.n": 64, "screen.width": 40, "screen.height": 30,
-                         "memory.cycle_ns": 30}, "frame_time_s": 1e-4, "sigma_rel": 0.01},
-                {"set": {"volume.n": 256, "screen.width": 48, "screen.height": 48,
-                         "rdp.culling": False}, "frames_per_s": 900.0, "sigma_rel": 0.02},
-                {"set": {"screen.width": 64, "screen.height": 64}, "scene": str(
-                    SCENES / "close-oblique.yaml"), "frame_time_s": 2e-4, "sigma_s": 1e-6},
-                {"set": {"volume.n": 64}, "unit_time_s": 8e-8, "unit": "vcp",
-                 "sigma_s": 2e-9}],
-            "walkers": 8, "steps": 100, "seed": 1}
-    data.update(extra)
-    return calibration_from_data(data, "test.yaml", tmp_path / "test.yaml")
+@pytest.fixture
+def calibration(models_dir, scenes_dir):
+    """``calibration(folder, **extra)``: a loaded calibration of two parameters (an RDP and a
+    VCP time) with four observations of every kind (a frame time, a rate, a scene file's
+    frame time, a unit's time), ``extra`` keys added."""
+    def load(folder, **extra):
+        data = {"model": str(models_dir / "akashi92.yaml"),
+                "parameters": {"rdp.ray_setup_ns": {"prior": "uniform", "low": 10, "high": 200},
+                               "vcp.node_latency_ns": {"prior": "loguniform", "low": 10,
+                                                       "high": 400}},
+                "observations": [
+                    {"set": {"volume.n": 64, "screen.width": 40, "screen.height": 30,
+                             "memory.cycle_ns": 30}, "frame_time_s": 1e-4, "sigma_rel": 0.01},
+                    {"set": {"volume.n": 256, "screen.width": 48, "screen.height": 48,
+                             "rdp.culling": False}, "frames_per_s": 900.0, "sigma_rel": 0.02},
+                    {"set": {"screen.width": 64, "screen.height": 64}, "scene": str(
+                        scenes_dir / "close-oblique.yaml"), "frame_time_s": 2e-4,
+                     "sigma_s": 1e-6},
+                    {"set": {"volume.n": 64}, "unit_time_s": 8e-8, "unit": "vcp",
+                     "sigma_s": 2e-9}],
+                "walkers": 8, "steps": 100, "seed": 1}
+        data.update(extra)
+        return calibration_from_data(data, "test.yaml", folder / "test.yaml")
+    return load
 
 
-def test_fast_analytic_path_equals_the_api(tmp_path):
-    problem = build_problem(_cal(tmp_path))
+def test_fast_analytic_path_equals_the_api(tmp_path, calibration, scenes_dir):
+    problem = build_problem(calibration(tmp_path))
     rng = np.random.default_rng(5)
-    scene = load_scene(SCENES / "close-oblique.yaml")
+    scene = load_scene(scenes_dir / "close-oblique.yaml")
     cal = problem.cal
     for _ in range(5):
         values = [float(rng.uniform(10, 200)), float(rng.uniform(10, 400))]
@@ -92,11 +97,11 @@ def test_fast_analytic_path_equals_the_api(tmp_path):
 
 
 @pytest.mark.parametrize("fidelity", [f for f in FIDELITIES if f != "analytic"])
-def test_every_other_tier_gives_what_the_api_gives(tmp_path, fidelity):
-    problem = build_problem(_cal(tmp_path))
+def test_every_other_tier_gives_what_the_api_gives(tmp_path, fidelity, calibration, scenes_dir):
+    problem = build_problem(calibration(tmp_path))
     forward = Forward(problem.keys, fidelity)
     values = [77.0, 91.0]
-    scene = load_scene(SCENES / "close-oblique.yaml")
+    scene = load_scene(scenes_dir / "close-oblique.yaml")
     for obs, ocfg in zip(problem.likelihood.observations[:3], problem.cal.cfg.observations):
         cfg = forward.configure(obs.point.config, values)
         res = simulate(cfg, scene if ocfg.scene else None, fidelity=fidelity)
@@ -104,15 +109,33 @@ def test_every_other_tier_gives_what_the_api_gives(tmp_path, fidelity):
         assert forward.predict(obs.point, values) == pytest.approx(want, rel=1e-12)
 
 
-def test_a_value_the_schema_refuses_has_zero_likelihood(tmp_path):
-    problem = build_problem(_cal(tmp_path))
+def test_a_parameter_that_changes_the_ray_stream_is_timed_on_its_own_stream(tmp_path,
+                                                                          models_dir):
+    # Page-mode DRAM: the stream carries each ray's row misses at memory.cycle_ns, so a
+    # stream built at one cycle time must not time another.
+    data = {"model": str(models_dir / "akashi92-dram.yaml"),
+            "parameters": {"memory.cycle_ns": {"prior": "uniform", "low": 60, "high": 300}},
+            "observations": [{"set": {"volume.n": 64, "screen.width": 40, "screen.height": 30},
+                              "frame_time_s": 1e-4, "sigma_rel": 0.01}],
+            "fidelity": "vector", "walkers": 4, "steps": 100, "seed": 1}
+    problem = build_problem(calibration_from_data(data, "test.yaml", tmp_path / "test.yaml"),
+                            evaluate=False)
+    point = problem.likelihood.observations[0].point
+    got = [problem.forward.predict(point, [c]) for c in (80.0, 250.0)]
+    want = [simulate(problem.forward.configure(point.config, [c]), fidelity="vector")
+            .frame_time_s for c in (80.0, 250.0)]
+    assert got == pytest.approx(want, rel=1e-12) and got[0] != got[1]
+
+
+def test_a_value_the_schema_refuses_has_zero_likelihood(tmp_path, calibration):
+    problem = build_problem(calibration(tmp_path))
     assert problem.likelihood([-3.0, 50.0]) == -math.inf     # ray_setup_ns must be >= 0
     assert problem.posterior(np.array([-3.0, math.log(50.0)])) == -math.inf
     assert math.isfinite(problem.likelihood([50.0, 50.0]))
 
 
-def test_gaussian_likelihood_is_the_textbook_formula(tmp_path):
-    problem = build_problem(_cal(tmp_path))
+def test_gaussian_likelihood_is_the_textbook_formula(tmp_path, calibration):
+    problem = build_problem(calibration(tmp_path))
     values = [60.0, 70.0]
     f = np.array(problem.likelihood.predictions(values))
     y = np.array([o.value for o in problem.likelihood.observations])
@@ -125,17 +148,17 @@ def test_gaussian_likelihood_is_the_textbook_formula(tmp_path):
     assert problem.posterior(u) == pytest.approx(want + lp, rel=1e-12)
 
 
-def test_points_on_one_machine_share_one_object(tmp_path):
+def test_points_on_one_machine_share_one_object(tmp_path, calibration):
     obs = [{"set": {"volume.n": 64}, "unit_time_s": 5e-8, "unit": u, "sigma_rel": 0.02}
            for u in ("rdp", "vcp")]
-    problem = build_problem(_cal(tmp_path, observations=obs))
+    problem = build_problem(calibration(tmp_path, observations=obs))
     a, b = (o.point for o in problem.likelihood.observations)
     assert a.config is b.config
 
 
-def test_insensitive_parameters_are_named(tmp_path):
+def test_insensitive_parameters_are_named(tmp_path, calibration):
     obs = [{"set": {"volume.n": 64}, "unit_time_s": 5e-8, "unit": "rdp", "sigma_rel": 0.02}]
-    problem = build_problem(_cal(tmp_path, observations=obs))
+    problem = build_problem(calibration(tmp_path, observations=obs))
     assert problem.insensitive == ("vcp.node_latency_ns",)
 
 

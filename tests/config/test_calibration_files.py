@@ -3,18 +3,17 @@
 from __future__ import annotations
 
 import copy
+from pathlib import Path
 
 import pytest
 import yaml
 
 from dse.cli import main
 
-from conftest import MODELS, ROOT, SCENES
-
-#: A small valid calibration (no sampling happens in this file).
-GOOD = {
-    "schema_version": 1,
-    "model": str(MODELS / "akashi92.yaml"),
+#: The repository (the shipped examples are listed at collection time).
+_ROOT = Path(__file__).resolve().parents[2]
+#: A small valid calibration (no sampling happens in this file), less its model.
+_GOOD = {
     "parameters": {"rdp.ray_setup_ns": {"prior": "uniform", "low": 10, "high": 200},
                    "vcp.node_latency_ns": {"prior": "loguniform", "low": 10, "high": 400}},
     "observations": [
@@ -24,15 +23,22 @@ GOOD = {
 }
 
 
+@pytest.fixture
+def good(models_dir) -> dict:
+    """A small valid calibration on the paper's model, as plain data (a fresh copy)."""
+    return {"schema_version": 1, "model": str(models_dir / "akashi92.yaml"),
+            **copy.deepcopy(_GOOD)}
+
+
 def _write(tmp_path, data, name="cal.yaml"):
     path = tmp_path / name
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
 
 
-def _edit(**changes):
-    """GOOD with dotted-path edits; a value of None deletes the key."""
-    data = copy.deepcopy(GOOD)
+def _edit(good: dict, **changes):
+    """``good`` with dotted-path edits (``a__b`` is key b in a); None deletes the key."""
+    data = copy.deepcopy(good)
     for dotted, value in changes.items():
         node = data
         parts = dotted.split("__")
@@ -128,39 +134,40 @@ UR = "parameters__rdp.ray_setup_ns"
     ({"predict": {"quantity": "unit_time_s", "points": [{"set": {}}]}}, "predict.unit"),
 ])
 @pytest.mark.parametrize("command", ["validate", "calibrate"])
-def test_bad_calibration_exits_2_with_one_clear_line(tmp_path, capsys, changes, needle, command):
-    code, err = _err_of(tmp_path, capsys, _edit(**changes), command)
+def test_bad_calibration_exits_2_with_one_clear_line(tmp_path, capsys, changes, needle, command,
+                                                     good):
+    code, err = _err_of(tmp_path, capsys, _edit(good, **changes), command)
     assert code == 2, err
     assert needle in err, err
     assert err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "out").exists()   # nothing written for bad input
 
 
-def test_fidelity_accepts_whatever_the_tiers_define(tmp_path, capsys, monkeypatch):
+def test_fidelity_accepts_whatever_the_tiers_define(tmp_path, capsys, monkeypatch, good):
     import dse.tiers.dispatch as dispatch
     monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))
-    code, err = _err_of(tmp_path, capsys, _edit(fidelity="future-tier"))
+    code, err = _err_of(tmp_path, capsys, _edit(good, fidelity="future-tier"))
     assert code == 0, err
 
 
-def test_good_file_validates_as_a_calibration(tmp_path, capsys):
-    code, out, err = _run(capsys, ["validate", str(_write(tmp_path, GOOD))])
+def test_good_file_validates_as_a_calibration(tmp_path, capsys, good):
+    code, out, err = _run(capsys, ["validate", str(_write(tmp_path, good))])
     assert code == 0, err
     assert "ok (calibration)" in out
 
 
-def test_open_bound_at_the_edge_of_a_keys_range_is_accepted(tmp_path, capsys):
+def test_open_bound_at_the_edge_of_a_keys_range_is_accepted(tmp_path, capsys, good):
     # vcp.node_latency_ns must be > 0: a uniform prior from 0 has zero mass at 0 exactly.
-    data = _edit(**{"parameters__vcp.node_latency_ns": {"prior": "uniform", "low": 0,
-                                                        "high": 100}})
+    data = _edit(good, **{"parameters__vcp.node_latency_ns": {"prior": "uniform", "low": 0,
+                                                              "high": 100}})
     code, _, err = _run(capsys, ["validate", str(_write(tmp_path, data))])
     assert code == 0, err
 
 
-def test_predict_list_and_scenes_relative_to_the_file(tmp_path, capsys):
+def test_predict_list_and_scenes_relative_to_the_file(tmp_path, capsys, good, scenes_dir):
     (tmp_path / "scenes").mkdir()
-    (tmp_path / "scenes" / "s.yaml").write_text((SCENES / "close-oblique.yaml").read_text())
-    data = _edit(scene="scenes/s.yaml",
+    (tmp_path / "scenes" / "s.yaml").write_text((scenes_dir / "close-oblique.yaml").read_text())
+    data = _edit(good, scene="scenes/s.yaml",
                  observations__0__set={"screen.width": 32, "screen.height": 32})
     data["predict"] = [{"set": {"memory.cycle_ns": 50}, "label": "fast", "published": 0.01},
                        {"set": {}, "scene": "standard"}]
@@ -168,7 +175,7 @@ def test_predict_list_and_scenes_relative_to_the_file(tmp_path, capsys):
     assert code == 0, err
 
 
-@pytest.mark.parametrize("path", sorted((ROOT / "sweeps" / "calibrate").glob("*.yaml")),
+@pytest.mark.parametrize("path", sorted((_ROOT / "sweeps" / "calibrate").glob("*.yaml")),
                          ids=lambda p: p.name)
 def test_shipped_examples_validate(capsys, path):
     code, out, err = _run(capsys, ["validate", str(path)])

@@ -11,11 +11,9 @@ from dse.config import MachineConfig, load_machine, load_scene, parse_overrides
 from dse.config.yamlsafe import parse_yaml
 from dse.errors import InputError
 
-from conftest import MODELS, SCENES, DATA
 
-
-def test_paper_model_has_the_papers_values():
-    cfg = load_machine(MODELS / "akashi92.yaml")
+def test_paper_model_has_the_papers_values(models_dir):
+    cfg = load_machine(models_dir / "akashi92.yaml")
     assert cfg.volume.n == 512
     assert (cfg.screen.width, cfg.screen.height) == (512, 512)
     assert cfg.memory.cycle_ns == 100
@@ -25,16 +23,16 @@ def test_paper_model_has_the_papers_values():
     assert cfg.vmu_nodes == 512
 
 
-def test_builtin_defaults_equal_the_paper_model_file():
-    from_file = load_machine(MODELS / "akashi92.yaml").model_dump()
+def test_builtin_defaults_equal_the_paper_model_file(models_dir):
+    from_file = load_machine(models_dir / "akashi92.yaml").model_dump()
     builtin = MachineConfig().model_dump()
     for key in ("name", "description"):
         from_file.pop(key), builtin.pop(key)
     assert from_file == builtin
 
 
-def test_every_value_in_the_paper_model_is_commented():
-    for lineno, line in enumerate((MODELS / "akashi92.yaml").read_text().splitlines(), 1):
+def test_every_value_in_the_paper_model_is_commented(models_dir):
+    for lineno, line in enumerate((models_dir / "akashi92.yaml").read_text().splitlines(), 1):
         stripped = line.strip()
         if not stripped or stripped.startswith("#") or stripped.endswith(":"):
             continue
@@ -68,9 +66,9 @@ def test_vmu_nodes_defaults_to_n():
     ("memory.cycle_ns=.inf", "memory.cycle_ns", "finite"),
     ("memory=5", "memory", "must be a mapping"),
 ])
-def test_bad_overrides_name_key_value_and_rule(override, key, rule):
+def test_bad_overrides_name_key_value_and_rule(override, key, rule, models_dir):
     with pytest.raises(InputError) as ei:
-        load_machine(MODELS / "akashi92.yaml", parse_overrides([override]))
+        load_machine(models_dir / "akashi92.yaml", parse_overrides([override]))
     msg = str(ei.value)
     assert key in msg and rule in msg
     assert "akashi92.yaml" in msg or "--set" in msg
@@ -129,10 +127,10 @@ def test_schema_version_from_the_future_is_refused():
         load_machine(None, parse_overrides(["schema_version=99"]))
 
 
-def test_scene_files_load(tmp_path):
-    for f in SCENES.glob("*.yaml"):
+def test_scene_files_load(tmp_path, data_dir, scenes_dir):
+    for f in scenes_dir.glob("*.yaml"):
         load_scene(f)
-    load_scene(DATA / "vectors" / "vector1.yaml")
+    load_scene(data_dir / "vectors" / "vector1.yaml")
 
 
 @pytest.mark.parametrize("camera, key, rule", [

@@ -13,8 +13,6 @@ from dse.cli import main
 from dse.config import load_machine, load_scene
 from dse.errors import InputError
 
-from conftest import MODELS
-
 KEYS = ["volume", "n", "screen", "width", "height", "memory", "cycle_ns", "vmu", "nodes",
         "interpolation", "rdp", "culling", "vcp", "node_latency_ns", "camera", "eye",
         "look_at", "fov_deg", "dims", "schema_version", "x", "&a", "*a", "<<"]
@@ -55,8 +53,8 @@ def test_random_text_gives_a_clean_error_or_a_config(tmp_path, text):
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(cut=st.integers(0, 4000))
-def test_truncated_model_files(tmp_path, cut):
-    text = (MODELS / "akashi92.yaml").read_text()
+def test_truncated_model_files(tmp_path, cut, models_dir):
+    text = (models_dir / "akashi92.yaml").read_text()
     f = tmp_path / "m.yaml"
     f.write_text(text[: cut % (len(text) + 1)])
     _load_any(f)

@@ -16,20 +16,24 @@ import yaml
 
 from dse.cli import main
 
-from conftest import MODELS
-
 FRAME_S, FRAME_SRAM_S = 7255e-9, 5905e-9
 
 
-def _file(tmp_path, expect, tolerances=None, name="expect.yaml", model="akashi92.yaml"):
-    data = {"model": str(MODELS / model), "fidelity": "analytic",
-            "tolerances": tolerances or {"frame_time_s": {"rel": 1e-9}},
-            "cases": {"small-full-screen": {
-                "set": {"rdp.culling": False, "screen.width": 8, "screen.height": 8},
-                "expect": expect}}}
-    path = tmp_path / name
-    path.write_text("# pinned figures\n" + yaml.safe_dump(data, sort_keys=False))
-    return path
+@pytest.fixture
+def expectations(models_dir):
+    """``expectations(folder, expect, tolerances=None, name="expect.yaml",
+    model="akashi92.yaml")``: write an expectations file of one case (the hand-worked 8 x 8
+    screen with culling off) pinning ``expect``; its path."""
+    def write(folder, expect, tolerances=None, name="expect.yaml", model="akashi92.yaml"):
+        data = {"model": str(models_dir / model), "fidelity": "analytic",
+                "tolerances": tolerances or {"frame_time_s": {"rel": 1e-9}},
+                "cases": {"small-full-screen": {
+                    "set": {"rdp.culling": False, "screen.width": 8, "screen.height": 8},
+                    "expect": expect}}}
+        path = folder / name
+        path.write_text("# pinned figures\n" + yaml.safe_dump(data, sort_keys=False))
+        return path
+    return write
 
 
 def _run(capsys, *argv):
@@ -38,16 +42,16 @@ def _run(capsys, *argv):
     return code, cap.out, cap.err
 
 
-def test_what_holds_passes(tmp_path, capsys):
-    path = _file(tmp_path, {"frame_time_s": FRAME_S, "bottleneck": "pvm",
+def test_what_holds_passes(tmp_path, capsys, expectations):
+    path = expectations(tmp_path, {"frame_time_s": FRAME_S, "bottleneck": "pvm",
                             "latency_s": 955e-9, "rays_dispatched": 64},
                  {"frame_time_s": {"rel": 1e-9}, "latency_s": {"abs": 1e-15}})
     code, out, err = _run(capsys, "check", path)
     assert code == 0 and "all 4 pinned fields within tolerance" in out and err == ""
 
 
-def test_a_moved_field_exits_1_with_how_much_and_the_unit(tmp_path, capsys):
-    path = _file(tmp_path, {"frame_time_s": 7.2e-6, "bottleneck": "vcp"})
+def test_a_moved_field_exits_1_with_how_much_and_the_unit(tmp_path, capsys, expectations):
+    path = expectations(tmp_path, {"frame_time_s": 7.2e-6, "bottleneck": "vcp"})
     code, out, err = _run(capsys, "check", path)
     assert code == 1 and "2 pinned field(s) moved" in err
     rows = {line.split()[1]: line.split() for line in out.splitlines()[2:4]}
@@ -60,16 +64,17 @@ def test_a_moved_field_exits_1_with_how_much_and_the_unit(tmp_path, capsys):
     assert code == 1 and j["moved"] == 2 and j["rows"][0]["diff"] == pytest.approx(55e-9)
 
 
-def test_an_absolute_or_relative_tolerance_lets_a_small_change_pass(tmp_path, capsys):
+def test_an_absolute_or_relative_tolerance_lets_a_small_change_pass(tmp_path, capsys, expectations):
     for tol in ({"abs": 1e-8}, {"rel": 1e-3}):
-        path = _file(tmp_path, {"frame_time_s": 7.25e-6}, {"frame_time_s": tol})
+        path = expectations(tmp_path, {"frame_time_s": 7.25e-6}, {"frame_time_s": tol})
         assert _run(capsys, "check", path)[0] == 0, tol          # 5 ns off
-    path = _file(tmp_path, {"frame_time_s": 7.25e-6}, {"frame_time_s": {"abs": 1e-9}})
+    path = expectations(tmp_path, {"frame_time_s": 7.25e-6}, {"frame_time_s": {"abs": 1e-9}})
     assert _run(capsys, "check", path)[0] == 1
 
 
-def test_update_rewrites_the_expected_values_atomically_and_keeps_the_rest(tmp_path, capsys):
-    path = _file(tmp_path, {"frame_time_s": 1.0, "bottleneck": "vcp"})
+def test_update_rewrites_the_expected_values_atomically_and_keeps_the_rest(
+        tmp_path, capsys, expectations):
+    path = expectations(tmp_path, {"frame_time_s": 1.0, "bottleneck": "vcp"})
     code, out, err = _run(capsys, "check", path, "--update")
     assert code == 0 and "expected values rewritten" in out
     data = yaml.safe_load(path.read_text())
@@ -82,9 +87,9 @@ def test_update_rewrites_the_expected_values_atomically_and_keeps_the_rest(tmp_p
     assert _run(capsys, "check", path)[0] == 0
 
 
-def test_json_files_stay_json_on_update(tmp_path, capsys):
+def test_json_files_stay_json_on_update(tmp_path, capsys, models_dir):
     path = tmp_path / "e.json"
-    path.write_text(json.dumps({"model": str(MODELS / "akashi92.yaml"), "fidelity": "analytic",
+    path.write_text(json.dumps({"model": str(models_dir / "akashi92.yaml"), "fidelity": "analytic",
                                 "tolerances": {"frame_time_s": {"rel": 1e-09}},
                                 "cases": {"c": {"set": {"rdp.culling": False,
                                                         "screen.width": 8, "screen.height": 8},
@@ -105,8 +110,8 @@ def test_json_files_stay_json_on_update(tmp_path, capsys):
     (lambda d: d["cases"]["small-full-screen"].update(scene="nope.yaml"), "nope.yaml"),
     (lambda d: d.update(cases={}), "cases: must list at least one case"),
 ])
-def test_bad_expectations_exit_2_with_one_line(tmp_path, capsys, edit, needle):
-    path = _file(tmp_path, {"frame_time_s": FRAME_S})
+def test_bad_expectations_exit_2_with_one_line(tmp_path, capsys, edit, needle, expectations):
+    path = expectations(tmp_path, {"frame_time_s": FRAME_S})
     data = yaml.safe_load(path.read_text())
     edit(data)
     path.write_text(yaml.safe_dump(data))
@@ -115,8 +120,9 @@ def test_bad_expectations_exit_2_with_one_line(tmp_path, capsys, edit, needle):
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
 
 
-def test_diff_shows_two_models_with_the_change_and_its_unit(capsys):
-    code, out, err = _run(capsys, "diff", MODELS / "akashi92.yaml", MODELS / "tech-sram10.yaml",
+def test_diff_shows_two_models_with_the_change_and_its_unit(capsys, models_dir):
+    code, out, err = _run(capsys, "diff", models_dir / "akashi92.yaml",
+                          models_dir / "tech-sram10.yaml",
                           "--set", "rdp.culling=false", "--set", "screen.width=8",
                           "--set", "screen.height=8", "--json")
     rows = {r["field"]: r for r in json.loads(out)["rows"]}
@@ -127,17 +133,16 @@ def test_diff_shows_two_models_with_the_change_and_its_unit(capsys):
         rows["frame_time_s"]["unit"] == "s"
     assert (rows["bottleneck"]["expected"], rows["bottleneck"]["actual"]) == ("pvm", "vcp")
     assert rows["rays_dispatched"]["ok"] is True
-    code, out, err = _run(capsys, "diff", MODELS / "akashi92.yaml",
-                          MODELS / "tech-sram10.yaml", "--set", "screen.width=8",
+    code, out, err = _run(capsys, "diff", models_dir / "akashi92.yaml",
+                          models_dir / "tech-sram10.yaml", "--set", "screen.width=8",
                           "--set", "screen.height=8", "--field", "latency_s")
     assert "latency_s" in out and "-9e-08" in out and "1 of 1 fields differ" in out
 
 
-def test_validate_knows_an_expectations_file(tmp_path, capsys):
-    from conftest import GOLDEN
-    code, out, err = _run(capsys, "validate", GOLDEN / "timing.json")
+def test_validate_knows_an_expectations_file(tmp_path, capsys, expectations, golden_dir):
+    code, out, err = _run(capsys, "validate", golden_dir / "timing.json")
     assert code == 0 and out.strip().endswith("ok (expectations)")
-    path = _file(tmp_path, {"frame_time_s": FRAME_S})
+    path = expectations(tmp_path, {"frame_time_s": FRAME_S})
     data = yaml.safe_load(path.read_text())
     data["cases"]["small-full-screen"]["set"]["vcp.latency"] = 3
     path.write_text(yaml.safe_dump(data))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import string
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +17,8 @@ from dse.config.calibration import load_calibration
 from dse.errors import InputError
 from dse.sweep.spec import load_sweep
 
-from conftest import MODELS, ROOT
+#: The repository (the truncated real files are listed at collection time).
+_ROOT = Path(__file__).resolve().parents[2]
 
 SWEEP_KEYS = ["schema_version", "name", "model", "scenes", "design", "axes", "derived",
               "constraints", "fidelity", "outputs", "samples", "seed", "executor",
@@ -51,19 +53,15 @@ FUZZ = settings(max_examples=120, deadline=None,
 
 
 @FUZZ
-@given(tree=_trees(SWEEP_KEYS))
-def test_random_sweep_documents(tmp_path, tree):
-    f = tmp_path / "s.yaml"
+@given(data=st.data())
+@pytest.mark.parametrize("loader, keys", [(load_sweep, SWEEP_KEYS),
+                                          (load_calibration, CALIB_KEYS)],
+                         ids=["sweep", "calibration"])
+def test_random_documents(tmp_path, loader, keys, data):
+    tree = data.draw(_trees(keys))
+    f = tmp_path / "x.yaml"
     f.write_text(yaml.safe_dump(tree) if not isinstance(tree, str) else tree)
-    _clean(load_sweep, f)
-
-
-@FUZZ
-@given(tree=_trees(CALIB_KEYS))
-def test_random_calibration_documents(tmp_path, tree):
-    f = tmp_path / "c.yaml"
-    f.write_text(yaml.safe_dump(tree) if not isinstance(tree, str) else tree)
-    _clean(load_calibration, f)
+    _clean(loader, f)
 
 
 @FUZZ
@@ -79,12 +77,12 @@ def test_random_text_sweep_and_calibration(tmp_path, text):
                                  "sweeps/calibrate/akashi-prototype.yaml"])
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(frac=st.floats(0, 1))
-def test_truncated_real_files(tmp_path, src, frac):
-    text = (ROOT / src).read_text()
-    folder = tmp_path / (ROOT / src).parent.relative_to(ROOT)
+def test_truncated_real_files(tmp_path, src, frac, models_dir):
+    text = (_ROOT / src).read_text()
+    folder = tmp_path / (_ROOT / src).parent.relative_to(_ROOT)
     folder.mkdir(parents=True, exist_ok=True)
     (tmp_path / "models").mkdir(exist_ok=True)
-    (tmp_path / "models" / "akashi92.yaml").write_text((MODELS / "akashi92.yaml").read_text())
+    (tmp_path / "models" / "akashi92.yaml").write_text((models_dir / "akashi92.yaml").read_text())
     f = folder / "t.yaml"
     f.write_text(text[:int(len(text) * frac)])
     _clean(load_calibration if "calibrate" in src else load_sweep, f)
@@ -122,14 +120,14 @@ def _bad_files(tmp):
     return hostile_volume_files(tmp)
 
 
-def test_hostile_volume_files_exit_2_and_write_nothing(tmp_path, capsys):
+def test_hostile_volume_files_exit_2_and_write_nothing(tmp_path, capsys, models_dir):
     names = _bad_files(tmp_path)
     for name in names:
         scene = tmp_path / f"{name}.yaml"
         scene.write_text(f"camera: {{eye: [3, -20, 2], look_at: [3, 2, 2]}}\n"
                          f"volume: {{path: {name}}}\n")
         out = tmp_path / "img.exr"
-        rc = main(["render", str(MODELS / "akashi92.yaml"), "--scene", str(scene), "-o",
+        rc = main(["render", str(models_dir / "akashi92.yaml"), "--scene", str(scene), "-o",
                    str(out), "--set", "screen.width=8", "--set", "screen.height=8"])
         err = capsys.readouterr().err
         assert rc == 2, (name, err)
@@ -138,7 +136,7 @@ def test_hostile_volume_files_exit_2_and_write_nothing(tmp_path, capsys):
     # and the good file renders, so the refusals are about the files
     scene = tmp_path / "ok.yaml"
     scene.write_text("camera: {eye: [3, -20, 2], look_at: [3, 2, 2]}\nvolume: {path: ok.vti}\n")
-    assert main(["render", str(MODELS / "akashi92.yaml"), "--scene", str(scene), "-o",
+    assert main(["render", str(models_dir / "akashi92.yaml"), "--scene", str(scene), "-o",
                  str(tmp_path / "img.exr"), "--set", "screen.width=8",
                  "--set", "screen.height=8"]) == 0
 
@@ -160,27 +158,27 @@ def _refused_before_allocation(argv, capsys, needle):
     return err
 
 
-def test_huge_screen_refused_for_render_and_simulate(tmp_path, capsys):
+def test_huge_screen_refused_for_render_and_simulate(tmp_path, capsys, models_dir):
     scene = tmp_path / "s.yaml"
     scene.write_text("camera: {eye: [8, -30, 8], look_at: [8, 8, 8]}\n"
                      "volume: {synthetic: sphere, size: 16}\n")
     big = ["--set", "screen.width=100000", "--set", "screen.height=100000"]
     err = _refused_before_allocation(
-        ["render", str(MODELS / "akashi92.yaml"), "--scene", str(scene), "-o",
+        ["render", str(models_dir / "akashi92.yaml"), "--scene", str(scene), "-o",
          str(tmp_path / "x.exr")] + big, capsys, "100000x100000")
     assert "800,000,000,000 bytes" in err            # 80 B per pixel, docs/stress.md
     for fidelity in ("analytic", "event", "auto"):
-        _refused_before_allocation(["simulate", str(MODELS / "akashi92.yaml"), "--fidelity",
+        _refused_before_allocation(["simulate", str(models_dir / "akashi92.yaml"), "--fidelity",
                                     fidelity] + big, capsys, "100000x100000")
     assert not (tmp_path / "x.exr").exists()
 
 
-def test_huge_volumes_refused_or_run_without_voxels(tmp_path, capsys):
+def test_huge_volumes_refused_or_run_without_voxels(tmp_path, capsys, models_dir):
     # The largest synthetic volume the schema allows (4096^3) is refused with its bytes ...
     scene = tmp_path / "s.yaml"
     scene.write_text("camera: {eye: [2000, -9000, 2000], look_at: [2000, 2000, 2000]}\n"
                      "volume: {synthetic: sphere, size: 4096}\n")
-    _refused_before_allocation(["render", str(MODELS / "akashi92.yaml"), "--scene", str(scene),
+    _refused_before_allocation(["render", str(models_dir / "akashi92.yaml"), "--scene", str(scene),
                                 "-o", str(tmp_path / "x.exr"), "--set", "volume.n=4096",
                                 "--set", "vmu.nodes=4096", "--set", "screen.width=8",
                                 "--set", "screen.height=8"], capsys, "4096x4096x4096")
@@ -190,12 +188,12 @@ def test_huge_volumes_refused_or_run_without_voxels(tmp_path, capsys):
                     "500000]}\nvolume: {dims: [1000000, 1000000, 1000000]}\n")
     over = ["--set", "volume.n=1000000", "--set", "vmu.nodes=1000000", "--set",
             "screen.width=16", "--set", "screen.height=16"]
-    assert main(["simulate", str(MODELS / "akashi92.yaml"), "--scene", str(dims),
+    assert main(["simulate", str(models_dir / "akashi92.yaml"), "--scene", str(dims),
                  "--fidelity", "analytic", "--json"] + over) == 0
     import json
     out = json.loads(capsys.readouterr().out)
     assert all(np.isfinite(v) for v in out.values() if isinstance(v, float))
     # and rendering it says that a dims-only scene has no voxels
-    assert main(["render", str(MODELS / "akashi92.yaml"), "--scene", str(dims), "-o",
+    assert main(["render", str(models_dir / "akashi92.yaml"), "--scene", str(dims), "-o",
                  str(tmp_path / "y.exr")] + over) == 2
     assert "Traceback" not in capsys.readouterr().err
