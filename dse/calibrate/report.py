@@ -111,17 +111,16 @@ def _convergence_lines(outcome: CalibrationOutcome) -> list[str]:
 
 def _fit_lines(outcome: CalibrationOutcome) -> list[str]:
     """Each observation beside its posterior median and 90 % band, with z."""
-    lines = ["## Observations against the posterior", "",
-             "| observation | observed | sigma | posterior median | 90 % band | z |",
-             "|---|---|---|---|---|---|"]
-    for row in outcome.fit or []:
+    def line(row: dict) -> str:
         q = row["quantity"]
         unit = f" ({row['unit']})" if row.get("unit") else ""
-        lines.append(f"| {row['label']}{unit} | {fmt_quantity(row['observed'], q)} | "
-                     f"{fmt_quantity(row['sigma'], q)} | {fmt_quantity(row.get('median'), q)} | "
-                     f"{fmt_quantity(row.get('q05'), q)} ... {fmt_quantity(row.get('q95'), q)} | "
-                     f"{row.get('z', float('nan')):+.2f} |")
-    return lines
+        return (f"| {row['label']}{unit} | {fmt_quantity(row['observed'], q)} | "
+                f"{fmt_quantity(row['sigma'], q)} | {fmt_quantity(row.get('median'), q)} | "
+                f"{fmt_quantity(row.get('q05'), q)} ... {fmt_quantity(row.get('q95'), q)} | "
+                f"{row.get('z', float('nan')):+.2f} |")
+    return ["## Observations against the posterior", "",
+            "| observation | observed | sigma | posterior median | 90 % band | z |",
+            "|---|---|---|---|---|---|"] + [line(row) for row in outcome.fit or []]
 
 
 def _prediction_lines(outcome: CalibrationOutcome) -> list[str]:

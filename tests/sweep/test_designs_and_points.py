@@ -100,15 +100,15 @@ def test_sampled_designs_are_reproducible_and_stay_in_range(tmp_path, design, po
     assert [p.config_hash for p in a] != [p.config_hash for p in c]
 
 
+def _sampled(design: str, samples: int, seed: int, ranges: dict) -> str:
+    """The body of a sampled design over continuous ranges (key -> (from, to))."""
+    axes = "".join(f"  {k}: {{from: {lo}, to: {hi}}}\n" for k, (lo, hi) in ranges.items())
+    return f"design: {design}\nsamples: {samples}\nseed: {seed}\naxes:\n{axes}"
+
+
 def test_latin_hypercube_puts_one_sample_in_each_stratum(tmp_path, points):
-    _, pts = points(tmp_path, """
-        design: lhs
-        samples: 25
-        seed: 3
-        axes:
-          memory.cycle_ns: {from: 0.5, to: 25.5}
-          vcp.node_latency_ns: {from: 0.5, to: 25.5}
-    """)
+    _, pts = points(tmp_path, _sampled("lhs", 25, 3, {"memory.cycle_ns": (0.5, 25.5),
+                                                     "vcp.node_latency_ns": (0.5, 25.5)}))
     for key in ("memory.cycle_ns", "vcp.node_latency_ns"):
         strata = sorted(int(p.values[key] - 0.5) for p in pts)
         assert strata == list(range(25))
@@ -116,13 +116,7 @@ def test_latin_hypercube_puts_one_sample_in_each_stratum(tmp_path, points):
 
 def test_sobol_is_scipys_scrambled_sequence(tmp_path, points):
     from scipy.stats import qmc
-    _, pts = points(tmp_path, """
-        design: sobol
-        samples: 8
-        seed: 5
-        axes:
-          memory.cycle_ns: {from: 10, to: 20}
-    """)
+    _, pts = points(tmp_path, _sampled("sobol", 8, 5, {"memory.cycle_ns": (10, 20)}))
     u = qmc.Sobol(1, rng=np.random.default_rng(5)).random_base2(3)[:, 0]
     assert [p.values["memory.cycle_ns"] for p in pts] == [10 + float(x) * 10 for x in u]
 
