@@ -259,20 +259,17 @@ class _Search:
             objs, 0.0 if vals is None else max(cons), bool(reused) if reused is not None
             else (note == "reused")))
 
-    def _round(self, study, w, round_no, res, seen, counted_hashes) -> None:
-        """One round: ask ``batch`` designs, resolve them as sweep points, evaluate the
-        new ones, tell the sampler and commit the round's trial log."""
-        from optuna.trial import TrialState
-        spec, cfg = self.spec, self.spec.config
-        study.sampler = _sampler(spec, _round_seed(cfg.seed, w.index, round_no))
-        want = min(cfg.batch, cfg.budget - len(counted_hashes))
-        asked = []
+    def _ask(self, study, w, round_no: int, want: int) -> list:
+        """Ask ``want`` designs and resolve each as a sweep point of workload ``w``:
+        (trial, params, PlannedPoint or None, state, note) per design, state
+        ``complete``, ``dropped`` (by a parameter constraint) or ``invalid`` (the note
+        says why)."""
+        spec = self.spec
+        study.sampler = _sampler(spec, _round_seed(spec.config.seed, w.index, round_no))
+        planned = []
         for _ in range(want):
             trial = study.ask(self.dists)
             params = {k: trial.params[k] for k in self.dists}
-            asked.append((trial, params))
-        planned = []        # (trial, params, PlannedPoint | None, state, note)
-        for trial, params in asked:
             # A point's number: the search's first free number in the store (fixed when
             # the search first ran), then its proposals in order, so a resumed search
             # numbers its points as an uninterrupted one.
@@ -283,6 +280,14 @@ class _Search:
                 planned.append((trial, params, None, "invalid", str(exc)))
                 continue
             planned.append((trial, params, p, "dropped" if p is None else "complete", None))
+        return planned
+
+    def _round(self, study, w, round_no, res, seen, counted_hashes) -> None:
+        """One round: ask ``batch`` designs, resolve them as sweep points, evaluate the
+        new ones, tell the sampler and commit the round's trial log."""
+        from optuna.trial import TrialState
+        spec, cfg = self.spec, self.spec.config
+        planned = self._ask(study, w, round_no, min(cfg.batch, cfg.budget - len(counted_hashes)))
         hashes = [p.config_hash for _t, _pa, p, _s, _n in planned if p is not None]
         stored = self._rows(hashes)
         new, new_hashes = [], set()
