@@ -2,7 +2,7 @@
 # 512^3, and a 256 x 256 x 128 close-up), exact tier. A variant whose volume memory is
 # smaller than a scene's volume is dropped for that scene by the constraint.
 #   dse sweep sweeps/variants-512.yaml    results in out/variants-512/results.sqlite (~1 min)
-# Columns as in sweeps/variants.yaml (tests/test_variants_sweep.py checks both files).
+# Columns as in sweeps/variants.yaml (tests/sweep/test_shipped_sweeps.py checks both files).
 schema_version: 1
 name: variants-512
 description: architectural variants and peers on 512^3 scenes (timing only)

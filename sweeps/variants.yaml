@@ -4,7 +4,7 @@
 #   dse sweep sweeps/variants.yaml        results in out/variants/results.sqlite (~1-2 min)
 #   dse report out/variants
 # One zip point per model file: column i of every axis is models/<name[i]>.yaml (the keys
-# where some variant differs from models/akashi92.yaml; tests/test_variants_sweep.py checks
+# where some variant differs from models/akashi92.yaml; tests/sweep/test_shipped_sweeps.py checks
 # that each point equals its model file). Metrics per point: frame_time_s, memory_bytes,
 # cost_* (part counts), bottleneck and frame_bottleneck (scu when the host link's volume
 # loads limit), psnr_db / rms (image error against the reference renderer).
