@@ -23,17 +23,13 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..errors import InputError
-    from ..sweep.export import export_csv, export_parquet
+    from ..sweep.export import export_csv, export_parquet, require_pyarrow
     from ..sweep.store import Store
     if not args.csv and not args.parquet:
         raise InputError("nothing to write", source="command line",
                          fix="give --csv FILE and/or --parquet FILE")
     if args.parquet:
-        import importlib.util
-        if importlib.util.find_spec("pyarrow") is None:   # refuse before writing anything
-            raise InputError("Parquet needs pyarrow, which is not installed",
-                             source="--parquet", value=args.parquet,
-                             fix="pip install pyarrow, or use --csv")
+        require_pyarrow(args.parquet)          # refuse before writing anything
     store = Store.open_existing(Path(args.dir))
     written = []
     try:

@@ -20,7 +20,7 @@ from ..errors import InputError
 from ..io.atomic import atomic_path
 from .store import FIXED_COLUMNS, Store
 
-__all__ = ["export_columns", "export_csv", "export_parquet", "HEAD", "TAIL"]
+__all__ = ["export_columns", "export_csv", "export_parquet", "require_pyarrow", "HEAD", "TAIL"]
 
 HEAD = ("point_index", "config_hash", "status", "scene", "scene_index", "fidelity", "outputs",
         "seed", "frame_time_s")
@@ -57,11 +57,17 @@ def export_csv(store: Store, path: Path) -> int:
     return n
 
 
-def export_parquet(store: Store, path: Path) -> int:
-    """Write every row to ``path`` as Parquet (needs pyarrow); returns the number of rows."""
+def require_pyarrow(path: Path) -> None:
+    """InputError (from ``--parquet``, naming ``path``) when pyarrow, an optional
+    dependency, is not installed."""
     if importlib.util.find_spec("pyarrow") is None:
         raise InputError("Parquet needs pyarrow, which is not installed", source="--parquet",
                          value=str(path), fix="pip install pyarrow, or use --csv")
+
+
+def export_parquet(store: Store, path: Path) -> int:
+    """Write every row to ``path`` as Parquet (needs pyarrow); returns the number of rows."""
+    require_pyarrow(path)
     import pyarrow as pa
     import pyarrow.parquet as pq
     cols = export_columns(store)
