@@ -12,6 +12,8 @@ EXIT_OK, EXIT_MOVED = 0, 1
 
 
 def register(sub) -> None:
+    """Add the ``check`` subcommand to the subparsers ``sub``."""
+    from ..tiers.dispatch import FIDELITIES
     p = sub.add_parser("check", help="check modelled figures against an expectations file",
                        description="Run every case of an expectations file (models, scenes, "
                                    "--set overrides and the result fields to pin, each with "
@@ -25,7 +27,7 @@ def register(sub) -> None:
                    help="rewrite the file's expected values with the current ones "
                         "(atomically; the tolerances and cases are kept) and exit 0")
     p.add_argument("--fidelity", default=None,
-                   choices=("event", "analytic", "vector", "sampled", "auto"),
+                   choices=FIDELITIES,
                    help="run every case on this tier instead of the file's")
     p.add_argument("--all", action="store_true", help="list every field, not only those "
                                                       "that moved")
@@ -34,6 +36,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Check (or ``--update``) the expectations file of ``args`` and print what moved;
+    exit status EXIT_OK, or EXIT_MOVED when a pinned field moved."""
     from ..expect.run import run_check
     from ..expect.table import rows_table
     report = run_check(args.file, fidelity=args.fidelity, update=args.update)

@@ -6,6 +6,7 @@ from .common import add_json_arg, print_json
 
 
 def register(sub) -> None:
+    """Add the ``export`` subcommand to the subparsers ``sub``."""
     p = sub.add_parser("export", help="export sweep results to CSV or Parquet",
                        description="Write the points table of a sweep's DIR/results.sqlite, "
                                    "one row per point in index order, for pandas and friends.")
@@ -17,20 +18,18 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """Write the CSV and/or Parquet files ``args`` asks for; exit status 0.  Parquet
+    without pyarrow is refused before anything is written."""
     from pathlib import Path
 
     from ..errors import InputError
-    from ..sweep.export import export_csv, export_parquet
+    from ..sweep.export import export_csv, export_parquet, require_pyarrow
     from ..sweep.store import Store
     if not args.csv and not args.parquet:
         raise InputError("nothing to write", source="command line",
                          fix="give --csv FILE and/or --parquet FILE")
     if args.parquet:
-        import importlib.util
-        if importlib.util.find_spec("pyarrow") is None:   # refuse before writing anything
-            raise InputError("Parquet needs pyarrow, which is not installed",
-                             source="--parquet", value=args.parquet,
-                             fix="pip install pyarrow, or use --csv")
+        require_pyarrow(args.parquet)          # refuse before writing anything
     store = Store.open_existing(Path(args.dir))
     written = []
     try:

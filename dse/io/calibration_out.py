@@ -20,7 +20,7 @@ and only when the chain converged:
   ``predictive.png``.
 
 Outputs of an earlier run that this run does not produce are removed, so a
-refused run never leaves an older ``summary.json`` behind.
+refused run never leaves the ``summary.json`` of another run behind.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ import numpy as np
 from ..errors import InputError
 from .atomic import atomic_write
 
-__all__ = ["write_calibration", "npz_bytes", "atomic_write", "OUTPUT_FILES"]
+__all__ = ["write_calibration", "npz_bytes", "OUTPUT_FILES"]
 
 OUTPUT_FILES = ("chain.npz", "diagnostics.json", "trace.png", "run.json", "summary.json",
                 "summary.md", "corner.png", "predictive.json", "predictive.png")
@@ -56,6 +56,7 @@ def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
 
 
 def _chain_arrays(outcome) -> dict[str, np.ndarray]:
+    """The arrays of chain.npz (see the module docstring) of ``outcome``."""
     from ..calibrate.report import config_doc
     from ..calibrate.run import to_natural
     prob = outcome.problem

@@ -17,7 +17,8 @@ from typing import Any, Iterator, Optional
 
 import numpy as np
 
-from ..config.sweep import RangeAxis, SweepConfig, leaf_kind, machine_leaf
+from ..config.keys import leaf_kind, machine_leaf
+from ..config.sweep import RangeAxis, SweepConfig
 
 __all__ = ["Axis", "build_axes", "design_size", "design_points"]
 
@@ -73,6 +74,8 @@ def _range_values(r: RangeAxis, kind: str) -> tuple:
 
 
 def _list_value(v: Any, kind: str) -> Any:
+    """A listed value as its key stores it: an int for a float key becomes a float,
+    so that 100 and 100.0 give one point (and one hash)."""
     # An integer written for a float key is the same value: store it as float so that
     # "100" and "100.0" give one point (and one hash).
     if kind == "float" and isinstance(v, int) and not isinstance(v, bool):

@@ -39,7 +39,9 @@ from .progress import Progress
 from .spec import SweepSpec, load_sweep, plan_points
 from .store import DB_NAME, FIXED_COLUMNS, Store
 
-__all__ = ["run_sweep", "SweepSummary", "SweepInterrupted", "default_out_dir", "CHUNK_TARGET_S", "MAX_CHUNK"]
+__all__ = ["run_sweep", "SweepSummary", "SweepInterrupted", "default_out_dir", "choose_executor",
+           "plan", "plan_row", "store_row", "discard_store", "storage_errors", "CHUNK_TARGET_S",
+           "MAX_CHUNK"]
 
 CHUNK_TARGET_S = 0.1
 MAX_CHUNK = 256
@@ -71,6 +73,7 @@ class SweepSummary:
 
     @property
     def complete(self) -> bool:
+        """True when every planned point is stored (done or failed)."""
         return self.stored_done + self.stored_failed == self.planned
 
 
@@ -79,12 +82,14 @@ def default_out_dir(sweep_path: str | Path) -> Path:
     return Path("out") / Path(sweep_path).stem
 
 
-def _plan_row(p) -> tuple:
+def plan_row(p) -> tuple:
+    """A :class:`dse.sweep.spec.PlannedPoint` as the store's plan row: (index, hash,
+    scene index, seed, config JSON, values JSON)."""
     return (p.index, p.config_hash, p.scene_index, p.seed, p.config_json,
             json.dumps(p.values, allow_nan=False))
 
 
-def _discard(store: Store, out_dir: Path, dir_existed: bool) -> None:
+def discard_store(store: Store, out_dir: Path, dir_existed: bool) -> None:
     """Remove a store this run created (the sweep was refused before it ran)."""
     store.close()
     for suffix in ("", "-wal", "-shm"):
@@ -96,13 +101,19 @@ def _discard(store: Store, out_dir: Path, dir_existed: bool) -> None:
 
 
 def _planned_rows(spec: SweepSpec, bar: Progress):
+    """The plan rows of every kept point, in index order, advancing ``bar``."""
     for p in plan_points(spec):
         bar.update(p.index + 1)
-        yield _plan_row(p)
+        yield plan_row(p)
 
 
 def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool = False) -> Store:
-    """Open the store and write the validated plan (step 1)."""
+    """Open (or create) the store in ``out_dir`` and write the validated plan of ``spec``
+    (step 1), filling the plan's counts into ``summary``; returns the open Store.
+
+    A store of another sweep, or a bad point, raises InputError; a store this call
+    created is then removed again.
+    """
     dir_existed = out_dir.exists()
     store = Store.open(out_dir)
     bar = Progress(spec.candidates, enabled=progress, what="candidates validated")
@@ -112,7 +123,7 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
     except BaseException:
         bar.close()
         if store.created:
-            _discard(store, out_dir, dir_existed)
+            discard_store(store, out_dir, dir_existed)
         else:
             store.close()
         raise
@@ -129,8 +140,11 @@ def plan(spec: SweepSpec, out_dir: Path, summary: SweepSummary, progress: bool =
     return store
 
 
-def _row(spec: SweepSpec, plan_row: tuple, outcome: Outcome) -> dict:
-    index, config_hash, scene_index, seed, config_json, values_json = plan_row
+def store_row(spec: SweepSpec, planned: tuple, outcome: Outcome) -> dict:
+    """The ``points`` row of one evaluated point: the fixed columns, the point's
+    swept and derived values, then its metrics (a metric named like a fixed
+    column is stored as ``metric_NAME``)."""
+    index, config_hash, scene_index, seed, config_json, values_json = planned
     metrics = dict(outcome.metrics)
     row = {"point_index": index, "config_hash": config_hash, "status": outcome.status,
            "frame_time_s": metrics.pop("frame_time_s", None),
@@ -149,6 +163,8 @@ class _Runner:
 
     def __init__(self, spec: SweepSpec, store: Store, executor: Executor,
                  progress: Progress, summary: SweepSummary) -> None:
+        """A runner over the store's pending points; chunks start at 16 points for
+        the analytic tier (1 otherwise) and adapt to the measured time per point."""
         self.spec, self.store, self.ex = spec, store, executor
         self.progress, self.summary = progress, summary
         self.ctx = ChunkContext(spec.fidelity, spec.outputs, spec.scenes)
@@ -160,6 +176,8 @@ class _Runner:
         self.per_point_s: Optional[float] = None
 
     def _next_chunk(self) -> list:
+        """The next chunk's plan rows: one retried point alone, else up to ``chunk``
+        pending points in index order."""
         if self.retry:
             return [self.retry.popleft()]
         rows = []
@@ -170,6 +188,7 @@ class _Runner:
         return rows
 
     def _fill(self) -> None:
+        """Submit chunks until ``capacity`` are in flight or nothing is pending."""
         while len(self.inflight) < self.ex.capacity:
             rows = self._next_chunk()
             if not rows:
@@ -177,13 +196,16 @@ class _Runner:
             fut = self.ex.submit(evaluate_chunk, self.ctx, [r[:5] for r in rows])
             self.inflight[fut] = (rows, self.generation)
 
-    def _store(self, plan_row: tuple, outcome: Outcome) -> None:
-        self.store.add_point(_row(self.spec, plan_row, outcome))
+    def _store(self, planned: tuple, outcome: Outcome) -> None:
+        """Commit one point's row and count it."""
+        self.store.add_point(store_row(self.spec, planned, outcome))
         self.summary.ran += 1
         if outcome.status == "failed":
             self.summary.failed_now += 1
 
     def _adapt(self, outcomes: list[Outcome]) -> None:
+        """Size the next chunks to about CHUNK_TARGET_S of work (at most MAX_CHUNK
+        points) from a moving mean of the time per point."""
         mean = sum(o.wall_s for o in outcomes) / len(outcomes)
         self.per_point_s = mean if self.per_point_s is None else \
             0.7 * self.per_point_s + 0.3 * mean
@@ -191,6 +213,8 @@ class _Runner:
         self.chunk = int(min(MAX_CHUNK, max(1, want)))
 
     def _lost(self, rows: list, generation: int, exc: WorkerLost) -> None:
+        """A chunk whose worker died: restart the executor once per generation, retry
+        its points one per chunk; a point that was alone is stored as failed."""
         if generation == self.generation:
             self.ex.restart()
             self.generation += 1
@@ -202,6 +226,7 @@ class _Runner:
                                      f"WorkerLost: {exc} while evaluating this point alone", 0.0))
 
     def run(self) -> None:
+        """Run until no chunk is pending or in flight."""
         self._fill()
         while self.inflight:
             done, _ = self.ex.wait(set(self.inflight))
@@ -213,8 +238,8 @@ class _Runner:
                 except WorkerLost as exc:
                     self._lost(rows, generation, exc)
                     continue
-                for plan_row, outcome in zip(rows, outcomes):
-                    self._store(plan_row, outcome)
+                for planned, outcome in zip(rows, outcomes):
+                    self._store(planned, outcome)
                 self._adapt(outcomes)
             self.progress.update(self.summary.ran, self.summary.failed_now)
             self._fill()
@@ -236,12 +261,12 @@ def run_sweep(path: str | Path, out_dir: str | Path | None = None, *,
     out = Path(out_dir) if out_dir is not None else default_out_dir(path)
     kind, source = choose_executor(spec, scheduler, jobs)
     summary = SweepSummary(name=spec.config.name, db_path=out / DB_NAME, executor=kind)
-    with _storage_errors(out / DB_NAME):
+    with storage_errors(out / DB_NAME):
         return _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0)
 
 
 @contextmanager
-def _storage_errors(db: Path):
+def storage_errors(db: Path):
     """A results file that cannot be written (full disk, read-only folder) is a clean error.
 
     Every committed point stays stored (each is its own transaction), so a rerun once
@@ -261,6 +286,8 @@ def _storage_errors(db: Path):
 
 
 def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed, t0):
+    """Plan, then run the pending points (steps 1 and 2 of the module docstring);
+    the summary of the run.  Ctrl-C becomes :class:`SweepInterrupted`."""
     dir_existed = out.exists()
     store = plan(spec, out, summary, progress)
     summary.plan_s = time.perf_counter() - t0
@@ -274,7 +301,7 @@ def _run_planned(spec, out, summary, kind, jobs, source, progress, retry_failed,
                 executor = make_executor(kind, jobs, source)
             except InputError:
                 if store.created and not store.status_counts()["done"]:
-                    _discard(store, out, dir_existed)   # nothing ran: leave nothing behind
+                    discard_store(store, out, dir_existed)   # nothing ran: leave nothing behind
                 raise
             summary.executor = executor.describe()
             bar = Progress(pending, enabled=progress)

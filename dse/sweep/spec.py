@@ -27,8 +27,9 @@ from typing import Any, Iterator, Optional
 from ..config.base import dump, validate
 from ..config.load import load_scene, machine_from_dict, read_yaml_file
 from ..config.machine import MachineConfig
-from ..config.scene import SceneConfig
-from ..config.sweep import (MAX_POINTS, SweepConfig, leaf_kind, machine_leaf, machine_leaves)
+from ..config.keys import leaf_kind, machine_leaf, machine_leaves, unknown_key_rule
+from ..config.scene import PYVISTA_EXAMPLES_PREFIX, SceneConfig
+from ..config.sweep import MAX_POINTS, SweepConfig
 from ..errors import InputError
 from .design import Axis, build_axes, design_points, design_size
 from .expr import Expr, ExprError
@@ -61,7 +62,8 @@ class SceneEntry:
 
 @dataclass(frozen=True)
 class PlannedPoint:
-    """A validated point, ready to run."""
+    """A validated point, ready to run: its index, hash, scene, seed (from the hash,
+    :func:`dse.sweep.identity.point_seed`), resolved config JSON and swept values."""
     index: int
     config_hash: str
     scene_index: int
@@ -91,6 +93,7 @@ class SweepSpec:
 
     @property
     def design_points(self) -> int:
+        """How many points the design gives (before scenes and constraints)."""
         return design_size(self.config, self.axes)
 
     @property
@@ -105,6 +108,7 @@ class SweepSpec:
 
 
 def _flatten(data: Any, prefix: str = "") -> dict:
+    """A nested mapping as ``{dotted key: leaf value}``."""
     out = {}
     if isinstance(data, dict):
         for k, v in data.items():
@@ -117,7 +121,10 @@ def _flatten(data: Any, prefix: str = "") -> dict:
 
 
 def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneEntry:
-    from ..config import scene as scene_module
+    """The :class:`SceneEntry` of the ``index``-th scene, ``label`` as written in the
+    sweep file (``standard``, or a path relative to ``sweep_dir``).  Its payload
+    holds the resolved scene and, for a volume file, its path relative to the
+    sweep (portable across machines), never the voxels."""
     from ..geometry.view import STANDARD_VIEW, scene_geometry
     if label == STANDARD:
         payload = {"builtin": STANDARD, "view": STANDARD_VIEW}
@@ -137,8 +144,7 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
         raise
     base_dir = path.resolve().parent
     payload = dump(scene)
-    named = getattr(scene_module, "PYVISTA_EXAMPLES_PREFIX", None)
-    if scene.volume.path is not None and not (named and scene.volume.path.startswith(named)):
+    if scene.volume.path is not None and not scene.volume.path.startswith(PYVISTA_EXAMPLES_PREFIX):
         # Where the volume file is, relative to the sweep (portable across machines).
         vol = Path(scene.volume.path)
         vol = vol if vol.is_absolute() else base_dir / vol
@@ -153,6 +159,7 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
 
 
 def _relative(path: Path, start: Path) -> str:
+    """``path`` relative to ``start`` as POSIX text (absolute on another drive)."""
     import os
     try:
         return Path(os.path.relpath(path.resolve(), start.resolve())).as_posix()
@@ -161,6 +168,7 @@ def _relative(path: Path, start: Path) -> str:
 
 
 def _parse_expr(text: str, source: str, key: str) -> Expr:
+    """``text`` as an :class:`Expr`; a syntax error is an InputError at ``key``."""
     try:
         return Expr(text)
     except ExprError as exc:
@@ -168,6 +176,8 @@ def _parse_expr(text: str, source: str, key: str) -> Expr:
 
 
 def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> None:
+    """Every name ``expr`` reads is a machine leaf or a scene variable, and none is
+    derived at or after ``key`` (``later_derived``)."""
     leaves = set(machine_leaves())
     for name in sorted(expr.names):
         if name in later_derived:
@@ -175,55 +185,76 @@ def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> 
                              "values are evaluated in file order", source=source, key=key,
                              value=expr.text, fix="move it after the key it uses")
         if name not in leaves and name not in SCENE_NAMES:
-            from ..config.sweep import unknown_key_rule
             raise InputError(f"refers to {name}, which {unknown_key_rule(name)}; scene "
                              f"variables: {', '.join(SCENE_NAMES)}", source=source, key=key,
                              value=expr.text)
 
 
 def _check_fidelity(fidelity: str, source: str) -> None:
+    """``fidelity`` is a tier name; else an InputError at ``fidelity``."""
     from ..tiers.dispatch import FIDELITIES
     if fidelity not in FIDELITIES:
         raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source,
                          key="fidelity", value=fidelity)
 
 
-def _check_outputs(outputs: tuple[str, ...], source: str) -> None:
-    images = [o for o in outputs if o != "timing"]
-    if not images:
-        return
-    from .images import renderer_problem
-    problem = renderer_problem()
-    if problem:
-        raise InputError(f"{', '.join(images)} needs the renderer, but {problem}",
-                         source=source, key="outputs", value=list(outputs),
-                         fix="use outputs: [timing] for a timing-only sweep")
+def _base_model(cfg: SweepConfig, sweep_dir: Path, source: str) -> tuple[dict, str]:
+    """(the base model's data, where it came from): the file's ``model`` relative to the
+    sweep's folder, or the built-in defaults."""
+    if cfg.model is None:
+        return {}, "(built-in defaults)"
+    mpath = Path(cfg.model)
+    mpath = mpath if mpath.is_absolute() else sweep_dir / mpath
+    try:
+        data = read_yaml_file(mpath)
+    except InputError as exc:
+        if exc.rule == "file not found":
+            raise InputError("model file not found", source=source, key="model",
+                             value=cfg.model, fix=f"looked for {mpath}; the path is "
+                             "relative to the sweep file") from None
+        raise
+    if not isinstance(data, dict):
+        raise InputError("the top level must be a mapping of keys to values",
+                         source=str(mpath), value=data)
+    return data, str(mpath)
+
+
+def _derived(cfg: SweepConfig, source: str) -> list[tuple[str, str, Any]]:
+    """(key, kind, expression or constant) per derived key, in file order; each expression
+    may read the axes and the derived keys before it."""
+    out = []
+    keys = list(cfg.derived)
+    for pos, (key, value) in enumerate(cfg.derived.items()):
+        kind = leaf_kind(machine_leaf(key))
+        # A string is an expression, except a plain word for a string-valued key
+        # (``vmu.interpolation: continuous``), which is that value.
+        if isinstance(value, str) and (kind not in ("str", "choice") or _looks_like_expr(value)):
+            expr = _parse_expr(value, source, f"derived.{key}")
+            _check_names(expr, source, f"derived.{key}", set(keys[pos:]))
+            out.append((key, kind, expr))
+        else:
+            out.append((key, kind, value))
+    return out
+
+
+def _constraints(cfg: SweepConfig, source: str) -> list[Expr]:
+    """The constraints, parsed, every name in them checked."""
+    out = []
+    for i, text in enumerate(cfg.constraints):
+        expr = _parse_expr(text, source, f"constraints[{i}]")
+        _check_names(expr, source, f"constraints[{i}]", set())
+        out.append(expr)
+    return out
 
 
 def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> SweepSpec:
-    """Validate parsed sweep data; ``path`` (the file) anchors relative paths."""
+    """Validate parsed sweep data into a :class:`SweepSpec` (its points are checked by
+    :func:`plan_points`); ``path``, the file, anchors relative paths (default: the current
+    folder).  Raises :class:`InputError` naming ``source`` and the key."""
     cfg = validate(SweepConfig, data, source)
     sweep_dir = path.resolve().parent if path is not None else Path.cwd()
     _check_fidelity(cfg.fidelity, source)
-    outputs = tuple(cfg.outputs)
-    _check_outputs(outputs, source)
-    if cfg.model is None:
-        base_data, base_source = {}, "(built-in defaults)"
-    else:
-        mpath = Path(cfg.model)
-        mpath = mpath if mpath.is_absolute() else sweep_dir / mpath
-        try:
-            base_data = read_yaml_file(mpath)
-        except InputError as exc:
-            if exc.rule == "file not found":
-                raise InputError("model file not found", source=source, key="model",
-                                 value=cfg.model, fix=f"looked for {mpath}; the path is "
-                                 "relative to the sweep file") from None
-            raise
-        base_source = str(mpath)
-        if not isinstance(base_data, dict):
-            raise InputError("the top level must be a mapping of keys to values",
-                             source=base_source, value=base_data)
+    base_data, base_source = _base_model(cfg, sweep_dir, source)
     axes = build_axes(cfg)
     swept = {a.key for a in axes} | set(cfg.derived)
     # A problem in the base model itself, on a key no point changes, is the model's fault.
@@ -234,35 +265,18 @@ def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> Swee
             raise
     labels = cfg.scenes or [STANDARD]
     scenes = tuple(_scene_entry(i, lab, sweep_dir, source) for i, lab in enumerate(labels))
-    derived = []
-    derived_keys = list(cfg.derived)
-    for pos, (key, value) in enumerate(cfg.derived.items()):
-        kind = leaf_kind(machine_leaf(key))
-        # A string is an expression, except a plain word for a string-valued key
-        # (``vmu.interpolation: continuous``), which is that value.
-        if isinstance(value, str) and (kind not in ("str", "choice") or _looks_like_expr(value)):
-            expr = _parse_expr(value, source, f"derived.{key}")
-            _check_names(expr, source, f"derived.{key}", set(derived_keys[pos:]))
-            derived.append((key, kind, expr))
-        else:
-            derived.append((key, kind, value))
-    constraints = []
-    for i, text in enumerate(cfg.constraints):
-        expr = _parse_expr(text, source, f"constraints[{i}]")
-        _check_names(expr, source, f"constraints[{i}]", set())
-        constraints.append(expr)
-    seed = cfg.seed if cfg.seed is not None else 0
+    derived, constraints = _derived(cfg, source), _constraints(cfg, source)
     candidates = design_size(cfg, axes) * len(scenes)
     if candidates > MAX_POINTS:
         raise InputError(f"gives {candidates:,} candidate points, more than the limit of "
                          f"{MAX_POINTS:,}", source=source, key="axes",
                          fix="use fewer values, or a sampled design (lhs, sobol, random)")
-    ident = _identity(cfg, base_data, scenes)
     return SweepSpec(source=source, path=path, config=cfg, base_data=base_data,
                      base_source=base_source, scenes=scenes, axes=axes, derived=derived,
-                     constraints=constraints, fidelity=cfg.fidelity, outputs=outputs, seed=seed,
-                     identity=ident, base_flat=_flatten(base_data),
-                     default_flat=_flatten(dump(MachineConfig())))
+                     constraints=constraints, fidelity=cfg.fidelity, outputs=tuple(cfg.outputs),
+                     seed=cfg.seed if cfg.seed is not None else 0,
+                     identity=spec_identity("sweep", cfg, base_data, scenes),
+                     base_flat=_flatten(base_data), default_flat=_flatten(dump(MachineConfig())))
 
 
 def _looks_like_expr(text: str) -> bool:
@@ -270,12 +284,17 @@ def _looks_like_expr(text: str) -> bool:
     return not text.replace("_", "").replace("-", "").isalnum()
 
 
-def _identity(cfg: SweepConfig, base_data: dict, scenes: tuple[SceneEntry, ...]) -> str:
-    """What decides the sweep's points and results (not its name, paths or executor)."""
+def spec_identity(kind: str, cfg, base_data: dict, scenes: tuple[SceneEntry, ...]) -> str:
+    """The identity (SHA-256 hex) of a sweep or search: what decides its points and results.
+
+    ``kind`` (``sweep`` or ``search``) names the file's config node ``cfg``, hashed
+    without its name, description, executor and paths; the base model's data and the
+    scenes' canonical payloads (not their paths) stand in for ``model`` and ``scenes``.
+    """
     spec = dump(cfg)
     for k in ("name", "description", "executor", "model", "scenes"):
         spec.pop(k, None)
-    return sha256_hex(canonical_json({"sweep": spec, "model": base_data,
+    return sha256_hex(canonical_json({kind: spec, "model": base_data,
                                       "scenes": [s.scene_json for s in scenes]}))
 
 
@@ -294,6 +313,7 @@ class _Env:
         self.values, self.spec, self.scene_vars = values, spec, scene_vars
 
     def __getitem__(self, name: str) -> Any:
+        """The value of ``name``; KeyError when no table has it."""
         for table in (self.values, self.spec.base_flat, self.spec.default_flat,
                       self.scene_vars):
             if name in table:
@@ -302,12 +322,15 @@ class _Env:
 
 
 def _scene_vars(scene: SceneEntry, n: Any) -> dict:
+    """The scene variables of a point: the volume's dimensions (n^3 for the
+    standard view) and the scene's name."""
     dims = scene.dims if scene.dims is not None else (n, n, n)
     return {"scene.nx": dims[0], "scene.ny": dims[1], "scene.nz": dims[2],
             "scene.name": scene.name}
 
 
 def _describe(values: dict, scene: SceneEntry) -> str:
+    """A point's values and scene as ``key=value, ..., scene=LABEL`` (for messages)."""
     parts = [f"{k}={v!r}" for k, v in values.items()]
     parts.append(f"scene={scene.label}")
     return ", ".join(parts)
@@ -324,7 +347,13 @@ def _coerce(value: Any, kind: str) -> Any:
 
 def resolve_point(spec: SweepSpec, index: int, values: dict,
                   scene: SceneEntry) -> Optional[PlannedPoint]:
-    """Validate one candidate; None when a constraint drops it."""
+    """Validate the candidate ``index`` of ``spec`` (``values``: its axis values by key)
+    on ``scene``: derived values, constraints, the machine and the scene's fit.
+
+    Returns the :class:`PlannedPoint` (its config hashed with the sweep's fidelity,
+    outputs and seed), or None when a constraint drops it.  A bad point raises
+    InputError naming the point's index, its values and the key.
+    """
     where = f"{spec.source}: point {index}"
     env_values = dict(values)
     n = env_values.get("volume.n", spec.base_flat.get("volume.n",
@@ -395,6 +424,7 @@ def plan_points(spec: SweepSpec) -> Iterator[PlannedPoint]:
 
 
 def check_sweep_data(data: Any, source: str, path: Optional[Path] = None) -> int:
-    """Validate a sweep and every one of its points; returns the number of kept points."""
+    """Validate parsed sweep ``data`` and every one of its points (as ``dse validate``
+    does); returns the number of kept points, raises InputError at the first bad one."""
     spec = sweep_from_data(data, source, path)
     return sum(1 for _ in plan_points(spec))

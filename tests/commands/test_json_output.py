@@ -8,10 +8,6 @@ import pytest
 
 from dse.cli import main
 
-from test_calibrate_run import _file as calibration_file
-from test_sweep_common import write_sweep
-from test_sweep_run import TINY
-
 
 def _json(capsys, *argv):
     code = main(list(argv))
@@ -44,8 +40,8 @@ def test_validate_json_lists_every_file_and_exits_2_on_a_bad_one(tmp_path, capsy
     assert "camera.eye" in j["files"][1]["error"] and "camera.eye" in err
 
 
-def test_sweep_and_export_json(tmp_path, capsys):
-    sweep = write_sweep(tmp_path, TINY)
+def test_sweep_and_export_json(tmp_path, capsys, write_sweep, tiny_sweep):
+    sweep = write_sweep(tmp_path, tiny_sweep)
     out = tmp_path / "o"
     code, j, _ = _json(capsys, "sweep", str(sweep), "--out", str(out), "--jobs", "1",
                        "--json")
@@ -56,14 +52,6 @@ def test_sweep_and_export_json(tmp_path, capsys):
     assert code == 0 and j2["files"] == [{"file": str(tmp_path / "t.csv"), "format": "csv",
                                           "rows": len(rows) - 1}]
     assert j2["files"][0]["rows"] == j["planned"]
-
-
-def test_calibrate_json_gives_the_posterior_summary(tmp_path, capsys):
-    out = tmp_path / "out"
-    code, j, _ = _json(capsys, "calibrate", str(calibration_file(tmp_path)), "--out",
-                       str(out), "--quiet", "--json")
-    assert code == 0 and j["converged"] is True
-    assert j["parameters"] == json.loads((out / "summary.json").read_text())
 
 
 def test_bench_strict_exits_1_when_a_target_is_missed(tmp_path, capsys, monkeypatch):

@@ -1,12 +1,12 @@
-"""The inverse question with several knobs at once: the cheapest designs that meet a target.
+"""``dse need --vary``: the cheapest designs that meet a target frame rate, by a search.
 
-``dse need --fps F --vary KEY=LOW:HIGH --vary KEY=A,B,C ... --cost FIELD`` builds a
-search in memory (the model and scene of the command, the varied keys as its
-design space, ``frame_time_s <= 1/F`` as its constraint, the cost and frame
-time as its objectives), runs it with :func:`dse.optimize.run_search`, and
-names the evaluated designs that meet the target, cheapest first (ties: the
-faster first).  With one knob, ``dse need --knob`` solves it exactly by
-bisection instead.
+The several-knobs answer to the inverse question; :mod:`dse.optimize.need_bisect`
+solves one knob at a time, exactly, by bisection.  ``dse need --fps F --vary
+KEY=LOW:HIGH --vary KEY=A,B,C ... --cost FIELD`` builds a search in memory (the
+model and scene of the command, the varied keys as its design space,
+``frame_time_s <= 1/F`` as its constraint, the cost and frame time as its
+objectives), runs it with :func:`dse.optimize.run_search`, and names the
+evaluated designs that meet the target, cheapest first (ties: the faster first).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from ..config.load import parse_yaml
+from ..config.yamlsafe import parse_yaml
 from ..errors import InputError
 
 __all__ = ["NeedSearch", "need_by_search", "parse_vary", "DEFAULT_COST", "DEFAULT_BUDGET",
@@ -29,7 +29,10 @@ SHOWN = 5
 
 
 def parse_vary(item: str) -> tuple[str, dict]:
-    """``KEY=LOW:HIGH`` (a range) or ``KEY=A,B,C`` (choices) as a search parameter."""
+    """``KEY=LOW:HIGH`` (a range) or ``KEY=A,B,C`` (choices) as (key, the search file's
+    parameter mapping): ``{low, high, integer}`` (integer for an integer key) or
+    ``{choices: [...]}``, values parsed as YAML scalars.  InputError from ``--vary``
+    when the item is malformed; the key itself is checked by the search."""
     from ..config.keys import leaf_kind, machine_leaf
     if "=" not in item:
         raise InputError("must be KEY=LOW:HIGH or KEY=A,B,C, e.g. memory.cycle_ns=20:200",
@@ -55,6 +58,8 @@ def parse_vary(item: str) -> tuple[str, dict]:
 
 @dataclass
 class NeedSearch:
+    """The answer of ``dse need --vary``: the target, the cost measure, how many
+    designs were evaluated and those that meet the target, cheapest first."""
     fps: float
     target_frame_s: float
     cost: str
@@ -63,6 +68,7 @@ class NeedSearch:
     out: Optional[str]
 
     def to_json(self) -> dict:
+        """JSON-safe summary: the target, the counts and the SHOWN cheapest designs."""
         return {"fps": self.fps, "target_frame_time_s": self.target_frame_s,
                 "cost": self.cost, "evaluated": self.evaluated,
                 "meeting": len(self.meeting), "out": self.out,
@@ -76,6 +82,14 @@ def need_by_search(model: Optional[str], overrides: list, scene: Optional[str], 
                    vary: list[str], cost: str = DEFAULT_COST, budget: int = DEFAULT_BUDGET,
                    seed: int = 0, out: Optional[Path] = None, jobs: Optional[int] = None,
                    fidelity: str = "auto", progress: bool = False) -> NeedSearch:
+    """The cheapest designs that render at ``fps`` on ``model`` (a path, None: the
+    built-in defaults) with ``overrides`` fixed, on ``scene`` (a path, None: the
+    standard view), moving the ``vary`` keys (``KEY=LOW:HIGH`` or ``KEY=A,B,C``,
+    at least two) and minimising ``cost`` (a result field or machine key).
+
+    Runs a search of ``budget`` evaluations (``seed``, ``fidelity``, ``jobs``) whose
+    store is kept in ``out`` when given (resumable), else in a temporary folder
+    removed afterwards.  Raises InputError for a bad target, knob or cost."""
     from .engine import run_search
     from .spec import search_from_data
     if not fps > 0 or fps != fps or fps == float("inf"):
