@@ -10,7 +10,7 @@ from __future__ import annotations
 import asyncio
 
 from dse.optimize import run_search
-from dse.report.build import report_sweep
+from dse.report.exploration.build import report_sweep
 
 from test_browser_report import Browser, close_page, open_page
 from test_optimize_search import SEARCH, _write

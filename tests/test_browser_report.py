@@ -194,7 +194,7 @@ def test_the_committed_reproduction_report_loads_cleanly(tmp_path):
 
 
 def test_a_sweep_report_with_failures_and_intervals_loads_cleanly(tmp_path):
-    from dse.report.build import report_sweep
+    from dse.report.exploration.build import report_sweep
     from test_report_sweep import make_store
     rows = []
     for k, (c, interp) in enumerate((c, i) for c in (50.0, 100.0, 150.0)

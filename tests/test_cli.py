@@ -85,7 +85,7 @@ def test_console_script_runs_as_a_module():
 
 
 def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
-    import dse.reproduce as rep
+    import dse.report.reproduce.run as rep
     monkeypatch.setattr(rep, "SIZES_N", (64, 512))
     monkeypatch.setattr(rep, "CYCLES_NS", (25, 100))
     code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--quiet",

@@ -4,8 +4,8 @@ import ast
 import json
 from pathlib import Path
 
-import dse.report.reproduction as report
-import dse.reproduce as rep
+import dse.report.reproduce.compose as report
+import dse.report.reproduce.run as rep
 
 ROOT = Path(__file__).resolve().parents[1] / "dse"
 
@@ -26,19 +26,20 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_no_report_module_imports_the_reproduce_computation():
-    for path in sorted((ROOT / "report").glob("*.py")):
-        assert "dse.reproduce" not in _imports(path), path.name
+    for path in sorted((ROOT / "report").rglob("*.py")):
+        if path != ROOT / "report" / "reproduce" / "run.py":
+            assert "dse.report.reproduce.run" not in _imports(path), path.name
 
 
 def test_the_paper_constants_live_below_both():
-    assert "dse.paper" in _imports(ROOT / "report" / "reproduction.py")
-    assert "dse.paper" in _imports(ROOT / "reproduce.py")
+    assert "dse.report.reproduce.paper" in _imports(ROOT / "report" / "reproduce" / "compose.py")
+    assert "dse.report.reproduce.paper" in _imports(ROOT / "report" / "reproduce" / "run.py")
     assert rep.PAPER_FRAME_S == 25e-3 and rep.CYCLES_NS[2] == 100
 
 
 def test_a_step_and_a_section_added_through_the_hooks_reach_the_report(monkeypatch):
     from dse.config.load import load_machine
-    from dse.report.markdown import to_markdown
+    from dse.report.document.markdown import to_markdown
     seen = {}
 
     def step(base, variant, say):

@@ -7,7 +7,7 @@ import re
 import pytest
 
 from conftest import ROOT
-from dse.peers import PEERS, ROLES, SOURCES, compare, predictions_table, table
+from dse.report.reproduce.peers import PEERS, ROLES, SOURCES, compare, predictions_table, table
 
 DOC = ROOT / "docs" / "variants.md"
 CHECKS = [f for f in PEERS if f.role == "check" and f.tolerance is not None]

@@ -5,10 +5,10 @@ from __future__ import annotations
 import pytest
 
 from dse.config import load_machine
-from dse.report.doc import Document
-from dse.report.markdown import to_markdown
-from dse.report.repro_assumptions import assumptions_section, compute_assumptions
-from dse.reproduce import _variant_maker
+from dse.report.document.blocks import Document
+from dse.report.document.markdown import to_markdown
+from dse.report.reproduce.assumptions import assumptions_section, compute_assumptions
+from dse.report.reproduce.run import _variant_maker
 
 
 @pytest.fixture(scope="module")

@@ -10,16 +10,16 @@ import pytest
 from dse.api import ray_stream, resolve_geometry
 from dse.tiers.event import simulate_event
 from dse.machine.timing import machine_timing
-from dse.report.cost import machine_cost, point_cost, vcp_nodes
-from dse.report.doc import Document
+from dse.report.data.cost import machine_cost, point_cost, vcp_nodes
+from dse.report.document.blocks import Document
 from dse.report.figures import figure, finish
-from dse.report.html import to_html
-from dse.report.markdown import to_markdown
-from dse.report.mdparse import blocks_from_markdown
+from dse.report.document.html import to_html
+from dse.report.document.markdown import to_markdown
+from dse.report.document.from_markdown import blocks_from_markdown
 from dse.report.pareto import pareto_front
-from dse.report.results import find_axes, results_from_rows
-from dse.report.sensitivity import bins_of, sensitivities
-from dse.report.timeline import trace_window, tracing_kernel
+from dse.report.data.results import find_axes, results_from_rows
+from dse.report.data.sensitivity import bins_of, sensitivities
+from dse.report.data.timeline import trace_window, tracing_kernel
 
 from conftest import machine
 
@@ -153,7 +153,7 @@ def test_traced_rays_follow_the_pipeline_rules(paper_stream):
 
 
 def test_a_window_far_into_the_frame_is_run_after_a_warm_up(paper_stream, monkeypatch):
-    import dse.report.timeline as tl
+    import dse.report.data.timeline as tl
     cfg, stream = paper_stream
     timing = machine_timing(cfg)
     exact = trace_window(timing, stream, 3000, 10)

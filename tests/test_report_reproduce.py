@@ -8,11 +8,11 @@ import re
 
 import pytest
 
-import dse.reproduce as rep
+import dse.report.reproduce.run as rep
 from dse.api import simulate
 from dse.config.load import load_machine
-from dse.report.output import write_report
-from dse.report.reproduction import reproduction_document
+from dse.report.document.write import write_report
+from dse.report.reproduce.compose import reproduction_document
 
 from conftest import ROOT, machine
 
@@ -50,7 +50,7 @@ def small_reproduction():
 
 
 def _write(result, folder, bench=None):
-    import dse.reproduce as r2
+    import dse.report.reproduce.run as r2
     doc = reproduction_document(result, bench=bench or [], bench_files=["b.json"] if bench
                                 else [])
     payload = json.dumps(r2.results_payload(result), indent=1, sort_keys=True) + "\n"
@@ -124,7 +124,7 @@ def test_markdown_and_html_carry_the_same_numbers(small_reproduction, tmp_path):
 
 
 def test_a_sweep_report_carries_the_same_numbers_in_both(tmp_path):
-    from dse.report.build import report_sweep
+    from dse.report.exploration.build import report_sweep
     from dse.sweep.run import run_sweep
     from test_sweep_common import SMALL, write_sweep
     body = SMALL.replace("  vmu.nodes: volume.n\n",

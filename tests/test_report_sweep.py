@@ -174,7 +174,7 @@ def test_failed_points_and_categorical_axes(tmp_path, capsys):
 
 
 def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsys):
-    from dse.report import maps
+    from dse.report.figures import _maps as maps
     rows = []
     for culling in (True, False):
         for c in (50.0, 100.0, 150.0):
@@ -191,9 +191,9 @@ def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsy
     # One map per level of rdp.culling (panels of one figure), over the two numeric axes.
     assert "one map per combination of the categorical axes' levels (rdp.culling" in md
     assert (tmp_path / "r" / "figures" / "frame-time-maps.png").exists()
-    from dse.report.results import load_results
-    from dse.report.sweep_report import _maps, ReportInputs
-    from dse.report.doc import Document
+    from dse.report.data.results import load_results
+    from dse.report.exploration.compose import _maps, ReportInputs
+    from dse.report.document.blocks import Document
     res = load_results(tmp_path / "s")
     doc = Document("t")
     seen = []
@@ -202,7 +202,7 @@ def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsy
     def spy(results, pairs, *a, **k):
         seen.append([(p[0].key, p[1].key, p[3], len(p[2].rows)) for p in pairs])
         return orig(results, pairs, *a, **k)
-    import dse.report.sweep_report as sr
+    import dse.report.exploration.compose as sr
     sr.heatmap_figure, saved = spy, sr.heatmap_figure
     try:
         _maps(doc, res, res.axes, "frame_time_s", "m", "Frame time (ms)", 6, ReportInputs())

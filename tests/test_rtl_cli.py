@@ -122,9 +122,9 @@ def test_simulate_json_cost_gains_the_fitted_fpga_resources(tmp_path):
 
 
 def test_against_rtl_section_reads_the_committed_results():
-    from dse.report.against_rtl import against_rtl, load_rtl_results
-    from dse.report.doc import Document
-    from dse.report.markdown import to_markdown
+    from dse.report.reproduce.against_rtl import against_rtl, load_rtl_results
+    from dse.report.document import Document
+    from dse.report.document import to_markdown
     res = load_rtl_results()
     assert {r["n"] for r in res["runs"]} >= {4, 8, 16, 32}
     assert all(r["cycles"] == r["model_cycles"] and r["image_max_abs_diff"] == 0
@@ -163,6 +163,6 @@ def test_ecp5_model_runs_on_the_twins_clock_by_hand():
     assert r.frame_time_ps == (64 * 64 * 9 + 2213) * round(clock_ns * 1000)
     # The clock is the routed Fmax the committed results give (reports/rtl/).
     from dse.bench.rtl import ecp5_clock
-    from dse.report.against_rtl import load_rtl_results
+    from dse.report.reproduce.against_rtl import load_rtl_results
     fmax, _where = ecp5_clock({r_["n"]: r_ for r_ in load_rtl_results()["runs"]})
     assert clock_ns == round(1000.0 / fmax, 2)

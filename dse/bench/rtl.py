@@ -19,7 +19,7 @@ from pathlib import Path
 from ..config import load_machine, load_scene, parse_overrides
 from ..io.volume import read_scene_volume
 from ..rtl import SCENES_DIR
-from ..report.against_rtl import load_rtl_results
+from ..report.reproduce.against_rtl import load_rtl_results
 from ..rtl.fit import fit_resources, holdout
 from ..rtl.run import run_twin, twin_defaults, verilog_sha256, write_json
 

@@ -38,7 +38,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..report.build import report_sweep
+    from ..report.exploration.build import report_sweep
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     paths = report_sweep(Path(args.dir), Path(args.out) if args.out else None,
                          fmt=args.format, point=args.point, timeline=not args.no_timeline,

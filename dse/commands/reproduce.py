@@ -36,14 +36,14 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..errors import InputError
-    from ..reproduce import run_reproduce
+    from ..report.reproduce.run import run_reproduce
     if args.bench and not Path(args.bench).exists():
         raise InputError("not found", source="--bench", value=args.bench)
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress,
                           fmt=args.format, bench=Path(args.bench) if args.bench else None,
                           study=not args.no_images)
-    from ..report.reproduction import headline, headline_text
+    from ..report.reproduce.compose import headline, headline_text
     out = Path(args.out)
     data = json.loads((out / "results.json").read_text())
     page = out / "index.html"

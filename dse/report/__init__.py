@@ -1,8 +1,15 @@
-"""Reports made from results: ``dse report`` (a sweep) and ``dse reproduce`` (the paper).
+"""Reports made from results: ``dse report`` (a sweep or a search) and ``dse reproduce``.
 
-A report is a :class:`~dse.report.doc.Document` (blocks of text, tables and
-figures) rendered twice from the same blocks: Markdown (``markdown.py``) and
-one self-contained HTML page (``html.py``).  Figures are matplotlib PNG or
-SVG bytes drawn deterministically (``figures.py``).  ``build.report_sweep``
-is the ``dse report`` pipeline; ``docs/reports.md`` is the user's guide.
+Five rooms, each a package:
+
+* :mod:`.document`: the document model (blocks, their Markdown and HTML
+  renderings, a report folder written atomically);
+* :mod:`.figures`: every figure family, drawn deterministically with matplotlib
+  (imported only when a figure is drawn);
+* :mod:`.data`: what reports read from stored results and other inputs;
+* :mod:`.exploration`: the report of a sweep or a search (``dse report DIR``);
+* :mod:`.reproduce`: the paper's reproduction (``dse reproduce``).
+
+:mod:`.text` formats numbers and one timing result as text (``dse simulate``
+prints it).  ``docs/reports.md`` is the user's guide.
 """

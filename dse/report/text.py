@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
+
 from ..config.machine import MachineConfig
 from ..tiers.result import TimingResult
 
-__all__ = ["timing_summary", "fmt_time"]
+__all__ = ["timing_summary", "fmt_time", "fmt_num"]
 
 
 def fmt_time(seconds: float) -> str:
@@ -18,6 +20,21 @@ def fmt_time(seconds: float) -> str:
     if a >= 1e-6:
         return f"{seconds * 1e6:.6g} us"
     return f"{seconds * 1e9:.6g} ns"
+
+
+def fmt_num(v, digits: int = 4) -> str:
+    """A short, exact-enough number for a tick or a cell (ints stay ints)."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return f"{v:,}" if abs(v) >= 10000 else str(v)
+    if isinstance(v, float):
+        if v == 0 or not math.isfinite(v):
+            return f"{v:g}"
+        if v.is_integer() and abs(v) < 1e6:
+            return str(int(v))
+        return f"{v:.{digits}g}"
+    return str(v)
 
 
 def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:

@@ -1,0 +1,56 @@
+"""Writing a report folder: the Markdown, the HTML page and the figures, atomically.
+
+Each file is written under a temporary name and renamed, so a reader never
+sees half a file.  Figures that an earlier run of the same report wrote and
+this one does not are removed (only files under ``figures/`` with a figure
+extension), so the folder always matches the document.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ...errors import InputError
+from ...io.atomic import atomic_write
+from .blocks import Document
+from .html import to_html
+from .markdown import FIGURE_DIR, to_markdown
+
+__all__ = ["atomic_write", "write_report"]
+
+_FIGURE_SUFFIXES = (".png", ".svg")
+
+
+def _prepare(out_dir: Path) -> None:
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError("exists and is not a folder", source="--out", value=str(out_dir))
+    try:
+        (out_dir / FIGURE_DIR).mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot create the folder: {exc.strerror}", source="--out",
+                         value=str(out_dir)) from None
+
+
+def write_report(doc: Document, out_dir: Path, markdown_name: str = "report.md",
+                 extra: dict[str, bytes | str] | None = None) -> list[Path]:
+    """Write figures, ``markdown_name``, ``index.html`` (and ``extra`` files); the paths."""
+    out_dir = Path(out_dir)
+    _prepare(out_dir)
+    figs = doc.figures()
+    written = []
+    for f in figs:
+        p = out_dir / FIGURE_DIR / f.name
+        atomic_write(p, f.data)
+        written.append(p)
+    keep = {f.name for f in figs}
+    for old in sorted((out_dir / FIGURE_DIR).iterdir()):
+        if old.suffix in _FIGURE_SUFFIXES and old.is_file() and old.name not in keep:
+            old.unlink()
+    for name, data in (extra or {}).items():
+        atomic_write(out_dir / name, data)
+        written.append(out_dir / name)
+    md = out_dir / markdown_name
+    atomic_write(md, to_markdown(doc))
+    page = out_dir / "index.html"
+    atomic_write(page, to_html(doc))
+    return written + [md, page]

@@ -1,0 +1,144 @@
+"""The interactive front of a sweep or search report: the data the inline script draws.
+
+One :class:`~dse.report.doc.Interactive` block per report, holding every
+workload: each point's parameters (as written) and measures (frame time in
+ms, the cost measures, image metrics, a search's objectives).  A sweep with
+many points embeds each workload's front and a deterministic, evenly spaced
+selection of the other points, at most ``MAX_POINTS`` in all, so the page
+stays small (``docs/reports.md``).
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+from ..data.cost import COST_MEASURES, point_cost
+from ..document.blocks import Document, Interactive
+from ..figures import axis_label
+from ..text import fmt_num
+from ..pareto import pareto_front
+from ..data.results import SweepResults
+
+__all__ = ["front_section", "search_front_section", "view_block", "MAX_POINTS"]
+
+#: Points embedded in the page at most (all workloads together).
+MAX_POINTS = 3000
+_NOTE = ("The HTML page (index.html) has an interactive version of this front: hover a "
+         "point for its parameters and measures, click it to find it in the table, and "
+         "filter by a limit on any measure.")
+
+
+def _canon(obj) -> str:
+    from ...sweep.identity import canonical_json
+    return canonical_json(obj)
+
+
+def _thin(rows: list, keep: set, budget: int) -> list:
+    """``keep`` (indices) and evenly spaced others, at most ``budget`` (>= len(keep))."""
+    if len(rows) <= budget:
+        return rows
+    others = [i for i in range(len(rows)) if i not in keep]
+    room = max(0, budget - len(keep))
+    step = len(others) / room if room else 0
+    chosen = set(keep) | {others[int(k * step)] for k in range(room)}
+    return [rows[i] for i in sorted(chosen)]
+
+
+def _sweep_measures(res_list: Sequence[SweepResults]) -> tuple[list[dict], list[str]]:
+    rows = [r for res in res_list for r in res.done]
+    costs = [point_cost(r) for r in rows]
+    labels = dict(COST_MEASURES)
+    keys = [k for k, _ in COST_MEASURES if len({c.get(k) for c in costs}) > 1]
+    measures = [{"key": "frame_time_ms", "label": "frame time (ms)", "sense": "min"}]
+    measures += [{"key": k, "label": labels[k].replace("(MiB, all copies)", "(bytes)")
+                  if k == "memory_bytes" else labels[k], "sense": "min"} for k in keys]
+    if any(isinstance(r.get("psnr_db"), (int, float)) for r in rows):
+        measures.append({"key": "psnr_db", "label": "PSNR (dB)", "sense": "max"})
+    return measures, keys
+
+
+def _point(row: dict, params: list[str], axes_by_key: dict, cost_keys: list[str]) -> dict:
+    cost = point_cost(row)
+    v = {"frame_time_ms": row["frame_time_s"] * 1e3}
+    for k in cost_keys:
+        if k in cost:
+            v[k] = cost[k]
+    if isinstance(row.get("psnr_db"), (int, float)):
+        v["psnr_db"] = float(row["psnr_db"])
+    p = {}
+    for k in params:
+        a = axes_by_key.get(k)
+        val = row.get(k)
+        p[k] = a.label_of(val) if a is not None and val in a.values else fmt_num(val)
+    return {"i": row["point_index"], "p": p, "v": v}
+
+
+def view_block(name: str, data: dict, note: str = _NOTE) -> Interactive:
+    return Interactive(name, "front", _canon(data), note)
+
+
+def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -> None:
+    """The sweep's interactive front (frame time against cost), all workloads in one view."""
+    groups = [(w.label, w.results) for w in workloads] if workloads else [("all points", res)]
+    measures, cost_keys = _sweep_measures([g for _, g in groups])
+    if not cost_keys or not any(g.done for _, g in groups):
+        return
+    params = [a.key for a in res.axes if a.key != "scene"]
+    axes_by_key = {a.key: a for a in res.axes}
+    per = max(50, MAX_POINTS // len(groups))
+    out = []
+    for label, g in groups:
+        done = g.done
+        if not done:
+            continue
+        costs = [point_cost(r) for r in done]
+        front = set(pareto_front([r["frame_time_s"] for r in done],
+                                 [float(c.get(cost_keys[0], 0)) for c in costs]))
+        rows = _thin(done, front, per)
+        out.append({"label": label, "points": [_point(r, params, axes_by_key, cost_keys)
+                                               for r in rows]})
+    data = {"workloads": out, "measures": measures, "params": params,
+            "x": "frame_time_ms", "y": cost_keys[0], "filter": "frame_time_ms"}
+    doc.h2("Explore the front")
+    doc.p("Each point is a design; the red points joined by the step line are the designs "
+          "no other is both faster and cheaper than, in the measures chosen, among the points "
+          "that pass the filter. One workload at a time: fronts are never drawn across "
+          "workloads." + (f" {sum(len(w['points']) for w in out):,} of "
+                          f"{sum(len(g.done) for _, g in groups):,} done points are drawn "
+                          "(every front point, and an even selection of the others)."
+                          if sum(len(w['points']) for w in out) < sum(len(g.done)
+                                                                      for _, g in groups)
+                          else ""))
+    doc.add(view_block("front-view", data))
+
+
+def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
+                         evaluated: dict) -> None:
+    """A search's interactive front: every evaluated point of each workload, its objectives
+    (and frame time), feasibility from the search's constraints."""
+    objectives = front.get("objectives") or {}
+    order = [k for k in front.get("objective_order") or [] if k in objectives]
+    order += [k for k in objectives if k not in order]
+    measures = [{"key": k, "label": axis_label(k) if "." in k else k, "sense": objectives[k]}
+                for k in order]
+    if "frame_time_s" not in objectives:
+        measures.append({"key": "frame_time_s", "label": "frame_time_s", "sense": "min"})
+    params: list[str] = []
+    out = []
+    for w in front.get("workloads", []):
+        pts = []
+        for e in evaluated.get(w["workload"], []):
+            for k in e["parameters"]:
+                if k not in params:
+                    params.append(k)
+            v = {k: float(x) for k, x in (e["objectives"] or {}).items()}
+            row = rows_by_hash.get(e["config_hash"]) or {}
+            if "frame_time_s" not in v and isinstance(row.get("frame_time_s"), (int, float)):
+                v["frame_time_s"] = float(row["frame_time_s"])
+            pts.append({"i": e["point_index"], "f": e["feasible"], "v": v,
+                        "p": {k: fmt_num(x) for k, x in e["parameters"].items()}})
+        out.append({"label": w["workload"], "points": pts[:MAX_POINTS]})
+    keys = [m["key"] for m in measures]
+    data = {"workloads": out, "measures": measures, "params": params, "x": keys[0],
+            "y": keys[1] if len(keys) > 1 else keys[0], "filter": keys[0]}
+    doc.add(view_block("search-front-view", data))

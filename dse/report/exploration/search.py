@@ -1,0 +1,82 @@
+"""The search part of a report (``dse report DIR`` on a ``dse optimize`` folder).
+
+Reads nothing itself: the caller passes the parsed ``front.json`` and
+``history.json``.  Per workload: the front (parameters and objectives), the
+hypervolume after each evaluation, and the interactive front of every
+evaluated point (feasible ones in colour).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+from ...errors import InputError
+from ..document.blocks import Document
+from ..figures import history_figure
+from ..text import fmt_num
+from .front import search_front_section
+
+__all__ = ["read_search", "search_section"]
+
+MAX_FRONT_ROWS = 30
+
+
+def read_search(folder: Path) -> Optional[dict]:
+    """``{"front": ..., "history": ...}`` of a search folder, or None when it has none."""
+    f, h = Path(folder) / "front.json", Path(folder) / "history.json"
+    if not f.is_file():
+        return None
+    out = {}
+    for key, path in (("front", f), ("history", h)):
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise InputError("is missing beside front.json (rerun dse optimize)",
+                             source=str(path)) from None
+        except ValueError:
+            raise InputError("is not valid JSON (rerun dse optimize to rewrite it)",
+                             source=str(path)) from None
+        if not isinstance(data, dict) or not isinstance(data.get("workloads"), list):
+            raise InputError("is not a dse optimize output (no workloads list)",
+                             source=str(path))
+        out[key] = data
+    return out
+
+
+def search_section(doc: Document, search: dict, rows_by_hash: dict, fmt: str) -> None:
+    front, history = search["front"], search["history"]
+    objectives = front.get("objectives") or {}
+    order = [k for k in front.get("objective_order") or [] if k in objectives]
+    objectives = {k: objectives[k] for k in order + [k for k in objectives if k not in order]}
+    doc.h2("Search: the fronts")
+    cons = front.get("constraints") or []
+    doc.p(f"Search **{front.get('search', '?')}** (`dse optimize`): objectives "
+          + ", ".join(f"`{k}` ({'minimised' if s == 'min' else 'maximised'})"
+                      for k, s in objectives.items())
+          + (("; constraints " + ", ".join(f"`{c}`" for c in cons)) if cons else "")
+          + ". Each workload has its own front: the evaluated designs that meet every "
+            "constraint and that no other such design beats in every objective.")
+    evaluated = {w["workload"]: w.get("evaluations") or [] for w in history["workloads"]}
+    for w in front["workloads"]:
+        doc.h3(f"Front — {w['workload']}")
+        doc.p(f"{w['evaluations']:,} designs evaluated, {w['feasible']:,} meet the "
+              f"constraints, {len(w['front']):,} on the front.")
+        params = sorted({k for p in w["front"] for k in p["parameters"]})
+        rows = []
+        for p in w["front"][:MAX_FRONT_ROWS]:
+            rows.append([str(p["point_index"])] + [fmt_num(p["parameters"].get(k))
+                                                   for k in params]
+                        + [fmt_num(float(p["objectives"][k]), 5) for k in objectives])
+        if rows:
+            doc.table(["point"] + [f"`{k}`" for k in params] + [f"`{k}`" for k in objectives],
+                      rows, caption="" if len(w["front"]) <= MAX_FRONT_ROWS else
+                      f"The first {MAX_FRONT_ROWS} of {len(w['front'])} (all in front.json).")
+    doc.figure(history_figure(history, "search-hypervolume",
+                              "Hypervolume of each workload's front after each evaluation "
+                              "(objectives mapped onto [0, 1] between the best and worst "
+                              "feasible values found; reference point 1.1).", fmt))
+    doc.p("Below, every evaluated design of one workload at a time: the search's front is "
+          "recomputed in the two objectives shown, among the designs that pass the filter.")
+    search_front_section(doc, front, rows_by_hash, evaluated)

@@ -1,0 +1,56 @@
+"""Cost against speed: each cost measure against frame time, the Pareto front marked."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from ..pareto import pareto_front
+from ._style import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, reference_lines,
+                     set_scale, unit_label)
+
+__all__ = ["cost_figure"]
+
+
+def cost_figure(times_ms: Sequence[float], costs: dict[str, Sequence[float]],
+                labels: dict[str, str], units: Sequence[str], name: str, caption: str,
+                fmt: str = "png"):
+    """One panel per cost measure: cost against frame time, Pareto front marked."""
+    measures = [k for k, v in costs.items() if len(set(v)) > 1]
+    if not measures or not times_ms:
+        return None
+    cols = min(2, len(measures))
+    nrows = -(-len(measures) // cols)
+    with figure(5.2 * cols, 3.3 * nrows + 0.6) as fig:
+        axs = fig.subplots(nrows, cols, squeeze=False)
+        for k, key in enumerate(measures):
+            ax = axs[k // cols][k % cols]
+            c = [float(v) for v in costs[key]]
+            if key == "memory_bytes":
+                c = [v / 2 ** 20 for v in c]
+            colors = [UNIT_COLORS.get(u or "none", "#999999") for u in units]
+            ax.scatter(times_ms, c, s=12, c=colors, alpha=0.6, edgecolors="none", zorder=3)
+            front = pareto_front(times_ms, c)
+            fx = [times_ms[i] for i in front]
+            fy = [c[i] for i in front]
+            ax.step(fx, fy, where="post", color="black", linewidth=1.1, zorder=4,
+                    label="Pareto front")
+            ax.scatter(fx, fy, s=34, facecolors="none", edgecolors="black", linewidths=1.1,
+                       zorder=5)
+            set_scale(ax, "x", times_ms)
+            set_scale(ax, "y", c)
+            reference_lines(ax, times_ms, horizontal=False)
+            ax.set_xlabel("frame time (ms)")
+            ax.set_ylabel(labels.get(key, axis_label(key)))
+        for k in range(len(measures), nrows * cols):
+            axs[k // cols][k % cols].set_visible(False)
+        from matplotlib.lines import Line2D
+        handles, names = axs[0][0].get_legend_handles_labels()
+        for u in UNIT_ORDER:
+            if u in units:
+                handles.append(Line2D([], [], marker="o", linestyle="none",
+                                      color=UNIT_COLORS[u], markersize=5))
+                names.append(f"limited by {unit_label(u)}")
+        fig.legend(handles, names, loc="lower center", ncol=min(5, len(handles)),
+                   frameon=False)
+        fig.tight_layout(rect=(0, 0.08 if nrows == 1 else 0.05, 1, 1))
+        return finish(fig, name, caption, fmt, alt="cost against frame time")

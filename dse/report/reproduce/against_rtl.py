@@ -1,0 +1,110 @@
+"""The reproduction report's section "Against RTL": the register-transfer twin's committed
+results (``reports/rtl/n<N>.json`` and ``fit.json``, written by ``python -m dse.bench.rtl``)
+beside the event model.  No simulation or synthesis here: ``dse reproduce`` stays fast."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ...io.shipped import rtl_results_dir
+from ..document.blocks import Document
+
+__all__ = ["against_rtl", "load_rtl_results", "RTL_DIR"]
+
+RTL_DIR = rtl_results_dir()
+
+
+def load_rtl_results(folder: Path = RTL_DIR) -> dict:
+    """{"runs": [rtl.json, ...] by n, "fit": fit.json or None} from the committed files."""
+    runs = []
+    for f in sorted(Path(folder).glob("n*.json")):
+        try:
+            runs.append(json.loads(f.read_text()))
+        except (OSError, ValueError):
+            continue
+    runs.sort(key=lambda r: r.get("n", 0))
+    fit = None
+    try:
+        fit = json.loads((Path(folder) / "fit.json").read_text())
+    except (OSError, ValueError):
+        pass
+    variants = []
+    try:
+        variants = json.loads((Path(folder) / "variants.json").read_text())
+    except (OSError, ValueError):
+        pass
+    return {"runs": runs, "fit": fit, "variants": variants}
+
+
+def _num(x, fmt="{:,}"):
+    return "–" if x is None else fmt.format(x)
+
+
+def against_rtl(doc: Document, res: dict) -> None:
+    """Append the section (from ``load_rtl_results``'s dict)."""
+    doc.h2("Against RTL")
+    runs = res.get("runs") or []
+    if not runs:
+        doc.p("No register-transfer results were found (`python -m dse.bench.rtl` writes "
+              "them to `reports/rtl/`; docs/rtl.md).")
+        return
+    doc.p("The machine built as register-transfer logic (Amaranth, `dse/rtl/`), one frame "
+          "simulated per n with the fixed-point settings of docs/rtl.md, beside the event "
+          "model run with the RTL's own unit times (one clock per time unit); the image "
+          "against the emulator in the same fixed-point configuration; resources from Yosys "
+          "`synth_ecp5` and Fmax from nextpnr-ecp5 (LFE5U-85F). From the committed "
+          "`reports/rtl/n<N>.json`.")
+    rows = []
+    for r in runs:
+        s = r.get("synth") or {}
+        t = s.get("total") or {}
+        fmax = s.get("fmax_mhz")
+        est = s.get("fmax_mhz_after_placement")
+        nodsp = (r.get("synth_nodsp") or {}).get("fmax_mhz")
+        f = fmax or est or nodsp
+        frame_ms = (r["cycles"] / f / 1000.0) if f else None
+        if fmax:
+            fcell = f"{fmax:.1f}"
+        elif s.get("pnr_error"):
+            dsp = (s.get("utilisation") or {}).get("MULT18X18D")
+            why = f"needs {dsp[0]} of {dsp[1]} DSP blocks" if dsp else "does not fit"
+            fcell = f"– ({why})" + (f"; {nodsp:.1f} with multipliers in LUTs" if nodsp else "")
+        elif est:
+            fcell = f"{est:.1f} (after placement)"
+        else:
+            fcell = "–"
+        rows.append((str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
+                     _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
+                     "yes" if r["cycles"] == r["model_cycles"] else "NO",
+                     f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
+                     _num(t.get("brams")), _num(t.get("dsps")),
+                     fcell, _num(frame_ms, "{:.3f}")))
+    doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
+               "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
+               "frame at Fmax (ms)"), rows)
+    variants = res.get("variants") or []
+    if variants:
+        doc.p("Other configurations, simulated only (32 x 32 screens, the scenes above; "
+              "`python -m dse.bench.rtl --variants`, `reports/rtl/variants.json`):")
+        doc.table(("n", "configuration", "nodes", "RTL cycles", "model cycles", "equal",
+                   "image max diff", "rays"),
+                  [(str(v["n"]), v["name"], str(v["nodes"]), _num(v["cycles"]),
+                    _num(v["model_cycles"], "{:,.0f}"),
+                    "yes" if v["cycles"] == v["model_cycles"] else "NO",
+                    f"{v['image_max_abs_diff']:g}", _num(v["rays_dispatched"]))
+                   for v in variants])
+    fit = res.get("fit")
+    if fit:
+        worst = max(f[k]["max_rel_error"] for f in fit["units"].values()
+                    for k in ("luts", "ffs", "brams", "dsps"))
+        doc.p(f"Resources fitted per unit to the part-count laws over n = "
+              f"{', '.join(str(n) for n in fit['n'])} (largest relative residual "
+              f"{worst:.1%}); `dse simulate --json` reports the fit as `cost.fpga_luts`, "
+              "`fpga_ffs`, `fpga_brams`, `fpga_dsps` (docs/rtl.md says how far it extrapolates).")
+        h = fit.get("holdout")
+        if h:
+            doc.p(f"The extrapolation measured: fitted on n = {', '.join(map(str, h['fit_n']))} "
+                  f"only, the fit predicts n = {h['n']}'s totals with errors of "
+                  + ", ".join(f"{h['rel_error'][r]:+.1%} ({r})"
+                              for r in ("luts", "ffs", "brams", "dsps")) + ".")
