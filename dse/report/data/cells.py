@@ -19,7 +19,7 @@ from ..text import fmt_num
 from .results import Axis, SweepResults
 from .sensitivity import bins_of
 
-__all__ = ["Grid", "cell_grid", "bottleneck_of", "MAX_BINS"]
+__all__ = ["Grid", "cell_grid", "bottleneck_of"]
 
 #: Bins of a continuous axis at most.
 MAX_BINS = 8

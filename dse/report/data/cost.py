@@ -1,30 +1,24 @@
-"""Hardware cost measures of a machine config: what a design point would take to build.
+"""A design point's hardware cost, as the model counts it (``dse.machine.hardware``).
 
-The model has no price list, so cost is counted in parts that grow with the
-design:
+Reports have no cost formula of their own.  A stored sweep row carries the
+model's counts already: ``memory_bytes`` and one ``cost_<part>`` column per
+part that :func:`dse.machine.hardware.hardware_cost` counts
+(:func:`dse.tiers.result.hardware_fields` puts them in every result).  A row
+without them (a store written by hand, a test's) is counted by the same
+model functions from its ``config_json``.
 
-* ``memory_bytes``: the volume memory, every copy stored (``memory.copies``
-  x n³ x ``volume.voxel_bytes``; the paper's machine keeps 3 copies, one per
-  principal axis, 3 x 512³ bytes = 384 MiB);
-* ``vmu_nodes``: VMU nodes (one memory bank set and RALU each);
-* ``vcp_nodes``: nodes of the VCP tree over the VMU nodes' voxel streams,
-  ceil(width / arity) per level up to the root (``leaves - 1`` for a binary
-  tree over a power of two; a padded tree otherwise, as the timing assumes);
-* ``luts``: c/alpha look-up tables, one per voxel stream (per VMU node).
-
-The simulator's own count (``dse.machine.hardware``, which also knows several
-pipelines, volume buffers and the skewed memory) is used when this
-installation has it, and a result that already carries ``memory_bytes`` or
-``cost_*`` columns is used as it is: :func:`point_cost` prefers stored values
-to recomputed ones.
+:data:`COST_MEASURES` are the measures every report shows; the model's
+further counts (memory banks, pipelines, the FPGA fit, ...) come along as
+``cost_<part>`` keys and are shown where they vary.  :func:`speed_cost_front` is
+the optimizer's non-dominated filter (:func:`dse.optimize.hypervolume.non_dominated`)
+over frame time and one cost measure, in the order a report lists a front.
 """
 
 from __future__ import annotations
 
-import json
-from typing import Any, Mapping, Optional
+from typing import Any, Mapping, Sequence
 
-__all__ = ["COST_MEASURES", "vcp_nodes", "machine_cost", "point_cost"]
+__all__ = ["COST_MEASURES", "point_cost", "speed_cost_front"]
 
 #: (key, label with unit) of every measure, in the order reports show them.
 COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
@@ -33,65 +27,45 @@ COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
                  ("luts", "c/α LUTs"))
 
 
-def vcp_nodes(leaves: int, arity: int = 2) -> int:
-    """Nodes of a tree with ``arity`` children per node over ``leaves`` inputs.
-
-    ceil(width / arity) nodes per level up to the root (``leaves - 1`` for a
-    binary tree over a power of two), the same count as
-    ``dse.machine.hardware``: a tree over a leaf count that is not a power of
-    the arity is padded, as its timing is (``machine.timing.vcp_depth``).
-    """
-    total, width = 0, leaves
-    while width > 1:
-        width = -(-width // arity)
-        total += width
-    return total
+def _number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def machine_cost(config: Mapping[str, Any]) -> dict[str, int]:
-    """The cost measures of a resolved machine config (a dict, as stored in a sweep).
-
-    Counted here, then replaced by the simulator's own count
-    (``dse.machine.hardware``) for every measure it gives, when this
-    installation has it and the config validates.
-    """
-    vol = config.get("volume", {})
-    n = int(vol.get("n", 512))
-    voxel = int(vol.get("voxel_bytes", 1))
-    copies = int(config.get("memory", {}).get("copies", 3))
-    nodes = config.get("vmu", {}).get("nodes") or n
-    arity = int(config.get("vcp", {}).get("arity", 2))
-    out = {"memory_bytes": copies * n ** 3 * voxel, "vmu_nodes": int(nodes),
-           "vcp_nodes": vcp_nodes(int(nodes), arity), "luts": int(nodes)}
-    out.update(_simulator_cost(config) or {})
-    return out
+def _model_cost(config_json: str) -> dict[str, int]:
+    """``memory_bytes`` and the part counts of a stored config, from the model."""
+    from ...config.machine import MachineConfig
+    from ...machine.hardware import hardware_cost, memory_bytes
+    cfg = MachineConfig.model_validate_json(config_json)
+    return {"memory_bytes": memory_bytes(cfg), **hardware_cost(cfg)}
 
 
-def _simulator_cost(config: Mapping[str, Any]) -> Optional[dict[str, int]]:
-    try:
-        from ...config.machine import MachineConfig
-        from ...machine.hardware import hardware_cost
-        cfg = MachineConfig.model_validate(dict(config))
-        full = dict(hardware_cost(cfg))
-        if "memory_bytes" not in full:
-            from ...machine.hardware import memory_bytes
-            full["memory_bytes"] = memory_bytes(cfg)
-    except (ImportError, ValueError, TypeError, AttributeError):
-        return None
-    return {k: int(full[k]) for k, _ in COST_MEASURES if k in full}
+def point_cost(row: Mapping[str, Any]) -> dict:
+    """The cost of a stored sweep row: ``{measure: count}`` for every key of
+    :data:`COST_MEASURES`, then ``cost_<part>: count`` for each further numeric cost
+    column the row has.
 
-
-def point_cost(row: Mapping[str, Any]) -> dict[str, int]:
-    """Cost of a stored sweep row: its own cost columns where present, else computed."""
-    out = machine_cost(json.loads(row["config_json"]))
+    A measure is read from the row's ``memory_bytes`` / ``cost_<measure>`` column when
+    it has one, else counted by the model from ``row["config_json"]`` (a pydantic
+    ValidationError when that is not a valid machine config)."""
+    stored = {}
     for key, _ in COST_MEASURES:
         for col in (key, f"cost_{key}"):
-            v = row.get(col)
-            if isinstance(v, (int, float)) and not isinstance(v, bool):
-                out[key] = v
+            if _number(row.get(col)):
+                stored[key] = row[col]
+    model = _model_cost(row["config_json"]) if len(stored) < len(COST_MEASURES) else {}
+    out = {key: stored[key] if key in stored else model[key] for key, _ in COST_MEASURES}
     for col, v in row.items():
-        # Further cost figures of the simulator (a total, a price): shown as they are.
-        if (col == "cost" or col.startswith("cost_")) and col[5:] not in out \
-                and isinstance(v, (int, float)) and not isinstance(v, bool):
+        if col.startswith("cost_") and col[5:] not in out and _number(v):
             out[col] = v
     return out
+
+
+def speed_cost_front(times: Sequence[float], costs: Sequence[float]) -> list[int]:
+    """Indices of the points no other is at least as fast and as cheap as, and better in
+    one (both minimised; of equal points, the first), by increasing time, then cost.
+
+    The filter is the optimizer's (:func:`dse.optimize.hypervolume.non_dominated`);
+    only the order is the report's."""
+    from ...optimize.hypervolume import non_dominated
+    front = non_dominated(list(zip(times, costs)))
+    return sorted(front, key=lambda i: (times[i], costs[i], i))

@@ -29,8 +29,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
-__all__ = ["Axis", "SweepResults", "load_results", "results_from_rows", "find_axes", "as_written",
-           "TIMING_PREFIXES", "CONTINUOUS_LEVELS"]
+__all__ = ["Axis", "SweepResults", "load_results", "results_from_rows", "find_axes",
+           "CONTINUOUS_LEVELS"]
 
 #: Above this many distinct values a numeric axis is treated as continuous (binned in maps).
 CONTINUOUS_LEVELS = 12

@@ -26,9 +26,11 @@ from ...machine.raycost import for_stream
 from ...machine.raystream import RayStream
 from ...machine.timing import UNIT_ORDER, MachineTiming
 
-__all__ = ["tracing_kernel", "UnitTrace", "Window", "trace_window", "prefix_stream",
-           "DIRECT_LIMIT"]
+__all__ = ["tracing_kernel", "UnitTrace", "Window", "trace_window", "DIRECT_LIMIT",
+           "GANTT_RAYS"]
 
+#: Rays in one window of a pipeline Gantt chart.
+GANTT_RAYS = 12
 #: Rays simulated from the frame's start at most; a window further in is run after a warm-up.
 DIRECT_LIMIT = 400_000
 

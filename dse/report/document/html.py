@@ -14,7 +14,7 @@ import html
 
 from .blocks import INLINE, Bullets, Code, Document, Figure, Heading, Interactive, Para, Table, slug
 
-__all__ = ["to_html", "STYLE"]
+__all__ = ["to_html"]
 
 STYLE = """
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1b1f24;

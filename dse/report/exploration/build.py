@@ -14,7 +14,7 @@ from typing import Callable, Optional, Sequence
 
 from ...errors import InputError
 from ..figures import FORMATS
-from ..data.inputs import read_bench, read_predictive
+from ..data.inputs import read_bench, read_predictive, read_search
 from ..document.write import write_report
 from .replay import choose_point, replay_point, resolve_scene
 from ..data.results import load_results
@@ -83,7 +83,6 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
                              source="--calibration", value=str(c))
         if doc is not None:
             inp.predictive.append(doc)
-    from .search import read_search
     inp.search = read_search(folder)
     say("drawing ...")
     doc = sweep_document(res, inp)

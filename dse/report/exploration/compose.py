@@ -17,14 +17,14 @@ from typing import Optional
 
 from ..figures import bands_figure, bench_figure, cost_figure, sensitivity_figure, \
     utilisation_figure
-from ..data.cost import COST_MEASURES, point_cost
+from ..data.cost import COST_MEASURES, point_cost, speed_cost_front
 from ..document.blocks import Document
 from ..figures import UNIT_ORDER, axis_label, unit_label
+from ..reproduce.paper import PAPER_FRAME_S
 from ..text import fmt_num
 from ..figures import gantt_figure
 from ..figures import bottleneck_figure, heatmap_figure
 from ..data.cells import bottleneck_of, cell_grid
-from ..pareto import pareto_front
 from .replay import Replay, describe
 from ..figures import response_figure
 from ..data.results import Axis, SweepResults
@@ -37,7 +37,6 @@ MAX_TABLE_ROWS = 100
 MAX_PAIRS = 6
 FPS_30_S = 1 / 30
 FPS_60_S = 1 / 60
-PAPER_S = 25e-3
 
 
 @dataclass
@@ -131,7 +130,7 @@ def _frame_time(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportI
     med = by_t[len(by_t) // 2]
     n = len(done)
     meets = [sum(1 for r in done if r["frame_time_s"] <= lim)
-             for lim in (PAPER_S, FPS_30_S, FPS_60_S)]
+             for lim in (PAPER_FRAME_S, FPS_30_S, FPS_60_S)]
     doc.p(f"Over {n:,} done points the frame takes {ms(fast['frame_time_s'])} ms at the "
           f"fastest ({describe(fast, res)}), {ms(med['frame_time_s'])} ms at the median and "
           f"{ms(slow['frame_time_s'])} ms at the slowest ({describe(slow, res)}). "
@@ -365,7 +364,7 @@ def _cost(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
                            "by the step line are the Pareto front. Vertical lines: 25 ms, 30 "
                            "and 60 frames/s.", inp.fmt))
     key = varying[0]
-    front = pareto_front(times, [float(v) for v in series[key]])
+    front = speed_cost_front(times, [float(v) for v in series[key]])
     head = ["frame time (ms)"] + [labels.get(k, axis_label(k)) for k in varying] + ["point"]
     trows = []
     for i in front[:20]:

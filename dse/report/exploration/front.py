@@ -12,14 +12,13 @@ from __future__ import annotations
 
 from typing import Optional, Sequence
 
-from ..data.cost import COST_MEASURES, point_cost
+from ..data.cost import COST_MEASURES, point_cost, speed_cost_front
 from ..document.blocks import Document, Interactive
 from ..figures import axis_label
 from ..text import fmt_num
-from ..pareto import pareto_front
 from ..data.results import SweepResults
 
-__all__ = ["front_section", "search_front_section", "view_block", "MAX_POINTS"]
+__all__ = ["front_section", "search_front_section", "MAX_POINTS"]
 
 #: Points embedded in the page at most (all workloads together).
 MAX_POINTS = 3000
@@ -73,7 +72,7 @@ def _point(row: dict, params: list[str], axes_by_key: dict, cost_keys: list[str]
     return {"i": row["point_index"], "p": p, "v": v}
 
 
-def view_block(name: str, data: dict, note: str = _NOTE) -> Interactive:
+def _view_block(name: str, data: dict, note: str = _NOTE) -> Interactive:
     return Interactive(name, "front", _canon(data), note)
 
 
@@ -92,7 +91,7 @@ def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -
         if not done:
             continue
         costs = [point_cost(r) for r in done]
-        front = set(pareto_front([r["frame_time_s"] for r in done],
+        front = set(speed_cost_front([r["frame_time_s"] for r in done],
                                  [float(c.get(cost_keys[0], 0)) for c in costs]))
         rows = _thin(done, front, per)
         out.append({"label": label, "points": [_point(r, params, axes_by_key, cost_keys)
@@ -109,7 +108,7 @@ def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -
                           if sum(len(w['points']) for w in out) < sum(len(g.done)
                                                                       for _, g in groups)
                           else ""))
-    doc.add(view_block("front-view", data))
+    doc.add(_view_block("front-view", data))
 
 
 def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
@@ -141,4 +140,4 @@ def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
     keys = [m["key"] for m in measures]
     data = {"workloads": out, "measures": measures, "params": params, "x": keys[0],
             "y": keys[1] if len(keys) > 1 else keys[0], "filter": keys[0]}
-    doc.add(view_block("search-front-view", data))
+    doc.add(_view_block("search-front-view", data))

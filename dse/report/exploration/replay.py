@@ -9,19 +9,15 @@ describes the same sweep, i.e. its identity matches the store's).
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
 from ...errors import InputError
 from ..data.results import SweepResults
-from ..data.timeline import Window, trace_window
+from ..data.timeline import GANTT_RAYS, Window, trace_window
 
-__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point", "describe", "config_of",
-           "GANTT_RAYS"]
-
-GANTT_RAYS = 12
+__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point", "describe"]
 
 
 @dataclass(frozen=True)
@@ -111,7 +107,3 @@ def describe(row: dict, results: SweepResults) -> str:
     parts = [f"{a.key} = {shown(a, row.get(a.key))}" for a in results.axes if a.key != "scene"]
     parts.append(f"scene {row['scene']}")
     return f"point {row['point_index']} ({', '.join(parts)})"
-
-
-def config_of(row: dict) -> dict:
-    return json.loads(row["config_json"])

@@ -8,41 +8,14 @@ evaluated point (feasible ones in colour).
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-from typing import Optional
-
-from ...errors import InputError
 from ..document.blocks import Document
 from ..figures import history_figure
 from ..text import fmt_num
 from .front import search_front_section
 
-__all__ = ["read_search", "search_section"]
+__all__ = ["search_section"]
 
 MAX_FRONT_ROWS = 30
-
-
-def read_search(folder: Path) -> Optional[dict]:
-    """``{"front": ..., "history": ...}`` of a search folder, or None when it has none."""
-    f, h = Path(folder) / "front.json", Path(folder) / "history.json"
-    if not f.is_file():
-        return None
-    out = {}
-    for key, path in (("front", f), ("history", h)):
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise InputError("is missing beside front.json (rerun dse optimize)",
-                             source=str(path)) from None
-        except ValueError:
-            raise InputError("is not valid JSON (rerun dse optimize to rewrite it)",
-                             source=str(path)) from None
-        if not isinstance(data, dict) or not isinstance(data.get("workloads"), list):
-            raise InputError("is not a dse optimize output (no workloads list)",
-                             source=str(path))
-        out[key] = data
-    return out
 
 
 def search_section(doc: Document, search: dict, rows_by_hash: dict, fmt: str) -> None:

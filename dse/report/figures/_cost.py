@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ..pareto import pareto_front
+from ..data.cost import speed_cost_front
 from ._style import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, reference_lines,
                      set_scale, unit_label)
 
@@ -29,7 +29,7 @@ def cost_figure(times_ms: Sequence[float], costs: dict[str, Sequence[float]],
                 c = [v / 2 ** 20 for v in c]
             colors = [UNIT_COLORS.get(u or "none", "#999999") for u in units]
             ax.scatter(times_ms, c, s=12, c=colors, alpha=0.6, edgecolors="none", zorder=3)
-            front = pareto_front(times_ms, c)
+            front = speed_cost_front(times_ms, c)
             fx = [times_ms[i] for i in front]
             fy = [c[i] for i in front]
             ax.step(fx, fy, where="post", color="black", linewidth=1.1, zorder=4,

@@ -15,7 +15,7 @@ from typing import Optional, Sequence
 from ._style import UNIT_COLORS, figure, finish, unit_label
 from ..data.timeline import Window
 
-__all__ = ["gantt_figure", "RAY_COLORS"]
+__all__ = ["gantt_figure"]
 
 RAY_COLORS = ("#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860",
               "#da8bc3", "#8c8c8c", "#ccb974", "#64b5cd")

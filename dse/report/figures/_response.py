@@ -18,7 +18,7 @@ from ._style import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, numeri
                       reference_lines, set_scale, unit_label)
 from ..data.results import Axis, SweepResults
 
-__all__ = ["response_figure", "response_values", "SCENE_COLORS", "MAX_PANELS"]
+__all__ = ["response_figure"]
 
 MAX_PANELS = 9
 SCENE_COLORS = ("#1b1b1b", "#3366cc", "#b3541e", "#2e8b57", "#7b3294", "#8c6d31")

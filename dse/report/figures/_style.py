@@ -15,10 +15,11 @@ from contextlib import contextmanager
 from typing import Iterable, Optional, Sequence
 
 from ..document.blocks import Figure
+from ..reproduce.paper import PAPER_FRAME_S
 from ..text import fmt_num
 
-__all__ = ["RC", "UNIT_COLORS", "UNIT_ORDER", "REFERENCE_LINES_MS", "figure", "finish",
-           "axis_label", "unit_label", "reference_lines", "set_scale", "numeric_xaxis", "fmt_num",
+__all__ = ["UNIT_COLORS", "UNIT_ORDER", "REFERENCE_LINES_MS", "figure", "finish",
+           "axis_label", "unit_label", "reference_lines", "set_scale", "numeric_xaxis",
            "FORMATS", "palette_png"]
 
 FORMATS = ("png", "svg")
@@ -47,8 +48,10 @@ RC = {
 UNIT_ORDER = ("rdp", "pvm", "lut", "vcp", "sp")
 UNIT_COLORS = {"rdp": "#E69F00", "pvm": "#0072B2", "lut": "#009E73", "vcp": "#D55E00",
                "sp": "#CC79A7", "none": "#999999"}
-#: Reference frame times: the paper's 25 ms, and 30 and 60 frames per second.
-REFERENCE_LINES_MS = ((25.0, "paper: 25 ms", "#b00020", "-"),
+_PAPER_MS = PAPER_FRAME_S * 1e3
+#: Reference frame times (ms, label, colour, line style): the paper's 25 ms, and 30 and 60
+#: frames per second.
+REFERENCE_LINES_MS = ((_PAPER_MS, f"paper: {_PAPER_MS:g} ms", "#b00020", "-"),
                       (1e3 / 30, "30 frames/s", "#555555", "--"),
                       (1e3 / 60, "60 frames/s", "#555555", ":"))
 
@@ -147,7 +150,7 @@ def reference_lines(ax, values_ms: Sequence[float], legend: bool = True,
         return None
     lo, hi = min(vals), max(vals)
     refs = [r for r in REFERENCE_LINES_MS]
-    if hi < 1e3 / 60 / 20 or lo > 25.0 * 20:
+    if hi < 1e3 / 60 / 20 or lo > _PAPER_MS * 20:
         where = "above" if hi < 1e3 / 60 / 20 else "below"
         note = (f"25 ms, 30 and 60 frames/s lie far {where} the data "
                 f"({fmt_num(lo, 3)} to {fmt_num(hi, 3)} ms): not drawn")

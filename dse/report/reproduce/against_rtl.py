@@ -10,7 +10,7 @@ from pathlib import Path
 from ...io.shipped import rtl_results_dir
 from ..document.blocks import Document
 
-__all__ = ["against_rtl", "load_rtl_results", "RTL_DIR"]
+__all__ = ["against_rtl", "load_rtl_results"]
 
 RTL_DIR = rtl_results_dir()
 

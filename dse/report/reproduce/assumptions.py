@@ -12,7 +12,7 @@ from typing import Callable
 
 from .figures import tornado_figure
 
-__all__ = ["compute_assumptions", "assumptions_section", "TORNADO_KEYS", "PIXEL_TEST_NS"]
+__all__ = ["compute_assumptions", "assumptions_section"]
 
 #: Per-pixel test times of the culling table (ns), cull_mode: pixels.
 PIXEL_TEST_NS = (0, 10, 25, 50)

@@ -11,12 +11,11 @@ from typing import Optional
 from .paper import PAPER_FRAME_S, PAPER_PIXELS
 from .against_rtl import against_rtl, load_rtl_results
 from ..figures import bench_figure, cost_figure
-from ..data.cost import COST_MEASURES, machine_cost, point_cost
+from ..data.cost import COST_MEASURES, point_cost, speed_cost_front
 from ..document.blocks import Document
 from ..figures import gantt_figure
 from ..figures import bottleneck_figure, heatmap_figure
 from ..document.from_markdown import blocks_from_markdown
-from ..pareto import pareto_front
 from .assumptions import assumptions_section
 from .figures import bars_figure, cycle_lines_figure, headline_figure
 from ..data.results import SweepResults, results_from_rows
@@ -24,7 +23,7 @@ from ..data.sensitivity import sensitivities
 from .study import frames_figure, study_figures
 from ..text import fmt_num, fmt_time
 
-__all__ = ["reproduction_document", "MAP_CYCLES_NS", "SECTIONS", "headline", "headline_text"]
+__all__ = ["reproduction_document", "SECTIONS", "headline", "headline_text"]
 
 #: Memory cycles of the maps (every 15 ns, like sweeps/n-by-cycle.yaml).
 MAP_CYCLES_NS = tuple(range(25, 191, 15))
@@ -297,7 +296,7 @@ def _cost(doc: Document, res: SweepResults, fmt: str) -> None:
     series = {k: [c[k] for c in costs] for k, _ in COST_MEASURES}
     doc.h3("Cost against speed")
     times = [row["frame_time_s"] * 1e3 for row in done]
-    front = pareto_front(times, [float(c["memory_bytes"]) for c in costs])
+    front = speed_cost_front(times, [float(c["memory_bytes"]) for c in costs])
     names = "; ".join(f"n = {done[i]['volume.n']} at {fmt_num(done[i]['memory.cycle_ns'])} ns "
                       f"({times[i]:.3f} ms, {costs[i]['memory_bytes'] / 2 ** 20:,.6g} MiB)"
                       for i in front)
@@ -343,7 +342,8 @@ def _claims(doc: Document, r: dict) -> None:
     fe = r["full_screen"]["event"]
     ce = r["culled_standard_view"]["event"]
     cycle_s = m["memory"]["cycle_ns"] * 1e-9
-    cost = machine_cost(m)
+    # The model's counts, as the full-screen result carries them.
+    cost = {"memory_bytes": fe["memory_bytes"], **fe["cost"]}
     n = m["volume"]["n"]
     interp = {x["interpolation"] + (" split" if x["split_banks"] else ""): x
               for x in r.get("interpolation") or []}

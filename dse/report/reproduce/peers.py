@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from .paper import PAPER_FRAME_S
+
 __all__ = ["PeerFigure", "PeerComparison", "PEERS", "SOURCES", "compare", "compare_all",
            "QUANTITIES", "ROLES", "table", "predictions_table"]
 
@@ -115,7 +117,7 @@ class PeerComparison:
 
 
 PEERS: tuple[PeerFigure, ...] = (
-    PeerFigure("Akashi et al. (this machine)", "frame_time_s", 0.025, "seen",
+    PeerFigure("Akashi et al. (this machine)", "frame_time_s", PAPER_FRAME_S, "seen",
                "models/akashi92.yaml", None, None, (("rdp.culling", False),),
                "every one of the 512 x 512 pixels dispatched; the paper's 25 ms reads "
                "1/4 M as 250,000 (262,144 x 100 ns = 26.2144 ms): the difference is that "

@@ -36,15 +36,13 @@ from ...config.machine import MachineConfig
 from ...errors import InputError
 from ...machine.timing import machine_timing, vcp_depth
 from ...io.shipped import models_dir
-from .paper import CYCLES_NS, FINE_CYCLES_NS, PAPER_FRAME_S, PAPER_PIXELS, SIZES_N  # noqa: F401
+from .paper import CYCLES_NS, FINE_CYCLES_NS, SIZES_N
 from ...sweep.identity import canonical_json, sha256_hex
 from ...sweep.metrics import flatten_metrics
 from .assumptions import compute_assumptions
 from ...tiers.analytic import analytic_exact
 
-__all__ = ["compute_reproduction", "reproduction_markdown", "run_reproduce",
-           "STEPS", "CYCLES_NS", "SIZES_N", "FINE_CYCLES_NS", "PAPER_FRAME_S", "PAPER_PIXELS",
-           "SCENES_DIR"]
+__all__ = ["compute_reproduction", "run_reproduce", "results_payload", "STEPS"]
 
 #: The committed scenes (their files with a size known without reading a volume).
 SCENES_DIR = models_dir() / "scenes"
@@ -175,8 +173,7 @@ def _interpolation(variant, say) -> list:
 
 def _trace(variant, say):
     """The pipeline of the paper's machine on the standard view, traced ray by ray."""
-    from ..exploration.replay import GANTT_RAYS
-    from ..data.timeline import trace_window
+    from ..data.timeline import GANTT_RAYS, trace_window
     say("pipeline timeline of the paper's machine (event model, traced) ...")
     cfg = variant(rdp__culling=True)
     stream = ray_stream(cfg, resolve_geometry(cfg, None))
@@ -278,13 +275,6 @@ def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | 
             "vcp_levels": vcp_depth(base.vmu_nodes, base.vcp.arity),
             "frames": {k: v for k, v in frames.items() if not k.startswith("_")},
             "_windows": windows, "_grid_rows": rows, "_study": st, "_frames": frames}
-
-
-def reproduction_markdown(r: dict, bench: Optional[list] = None) -> str:
-    """The report as Markdown (the HTML page carries the same blocks)."""
-    from ..document.markdown import to_markdown
-    from .compose import reproduction_document
-    return to_markdown(reproduction_document(r, bench=bench))
 
 
 def _json_safe(value):

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..figures import figure, finish
 
-__all__ = ["study_figures", "frames_figure", "psnr_db", "to_display"]
+__all__ = ["study_figures", "frames_figure", "psnr_db"]
 
 _MODEL_STYLE = {"discrete": ("#0072B2", "o"), "continuous": ("#D55E00", "s"),
                 "literal": ("#009E73", "^")}
