@@ -1,12 +1,11 @@
-"""The reproduce report's culling table and assumptions tornado (dse/report/repro_assumptions.py)."""
+"""The reproduction's culling table and assumptions tornado (dse.report.reproduce.assumptions)."""
 
 from __future__ import annotations
 
 import pytest
 
 from dse.config import load_machine
-from dse.report.document.blocks import Document
-from dse.report.document.markdown import to_markdown
+from dse.report.document import Document, to_markdown
 from dse.report.reproduce.assumptions import assumptions_section, compute_assumptions
 from dse.report.reproduce.run import _variant_maker
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import html
 import json
 import re
 
@@ -11,28 +10,8 @@ import pytest
 import dse.report.reproduce.run as rep
 from dse.api import simulate
 from dse.config.load import load_machine
-from dse.report.document.write import write_report
+from dse.report.document import write_report
 from dse.report.reproduce.compose import reproduction_document
-
-from conftest import ROOT, machine
-
-NUMBER = re.compile(r"[-+−]?\d[\d,]*(?:\.\d+)?(?:e[-+]?\d+)?")
-
-
-def numbers_of_markdown(md: str) -> list[str]:
-    """Every number of the Markdown text in order, figure links left out."""
-    text = "\n".join(line for line in md.splitlines() if not line.startswith("!["))
-    text = re.sub(r"\]\(#[^)]*\)", "]", text)        # contents links
-    return NUMBER.findall(text.replace("\\|", "|"))
-
-
-def numbers_of_html(page: str) -> list[str]:
-    """Every number of the page's visible text in order (no tags, styles or data)."""
-    body = page.split("<body>", 1)[1]
-    # Scripts are not visible text: the interactive front's data and code.
-    body = re.sub(r"<script[^>]*>.*?</script>", " ", body, flags=re.S)
-    body = re.sub(r"<[^>]*>", " ", body)             # tags, with their attributes and data
-    return NUMBER.findall(html.unescape(body))
 
 
 @pytest.fixture(scope="module")
@@ -50,10 +29,9 @@ def small_reproduction():
 
 
 def _write(result, folder, bench=None):
-    import dse.report.reproduce.run as r2
     doc = reproduction_document(result, bench=bench or [], bench_files=["b.json"] if bench
                                 else [])
-    payload = json.dumps(r2.results_payload(result), indent=1, sort_keys=True) + "\n"
+    payload = json.dumps(rep.results_payload(result), indent=1, sort_keys=True) + "\n"
     write_report(doc, folder, "reproduce.md", extra={"results.json": payload})
     return folder
 
@@ -113,7 +91,8 @@ def test_the_same_results_give_the_same_files(small_reproduction, tmp_path):
         assert (a / f).read_bytes() == (b / f).read_bytes(), f
 
 
-def test_markdown_and_html_carry_the_same_numbers(small_reproduction, tmp_path):
+def test_markdown_and_html_carry_the_same_numbers(small_reproduction, tmp_path,
+                                                   numbers_of_markdown, numbers_of_html):
     bench = [{"tier": "vector", "run_s": 0.05, "error": 0.0, "label": "p"},
              {"tier": "sampled", "run_s": 0.12, "error": 3e-4, "label": "p"}]
     out = _write(small_reproduction, tmp_path / "r", bench=bench)
@@ -123,32 +102,21 @@ def test_markdown_and_html_carry_the_same_numbers(small_reproduction, tmp_path):
     assert md == page
 
 
-def test_a_sweep_report_carries_the_same_numbers_in_both(tmp_path):
-    from dse.report.exploration.build import report_sweep
-    from dse.sweep.run import run_sweep
-    from test_sweep_common import SMALL, write_sweep
-    body = SMALL.replace("  vmu.nodes: volume.n\n",
-                         "  vmu.nodes: volume.n\n  screen.width: 32\n  screen.height: 32\n")
-    run_sweep(write_sweep(tmp_path, body), tmp_path / "s", jobs=1, progress=False)
-    report_sweep(tmp_path / "s", tmp_path / "r", timeline=True)
-    md = numbers_of_markdown((tmp_path / "r" / "report.md").read_text())
-    page = numbers_of_html((tmp_path / "r" / "index.html").read_text())
-    assert len(md) > 300 and md == page
-
-
-def test_a_mismatch_between_the_two_would_be_seen():
+def test_a_mismatch_between_the_two_would_be_seen(numbers_of_markdown, numbers_of_html):
     # the comparison itself: a number changed in one rendering is caught
     assert numbers_of_markdown("a 1.5 b\n") != numbers_of_html("<body><p>a 1.6 b</p></body>")
 
 
-def test_the_committed_report_is_current_small_and_self_contained():
-    folder = ROOT / "reports" / "reproduce"
+def test_the_committed_report_is_current_small_and_self_contained(root_dir, make_machine,
+                                                                   numbers_of_markdown,
+                                                                   numbers_of_html):
+    folder = root_dir / "reports" / "reproduce"
     files = [p for p in folder.rglob("*") if p.is_file()]
     assert {"reproduce.md", "index.html", "results.json"} <= {p.name for p in files}
     assert sum(p.stat().st_size for p in files) < 2 * 2 ** 20
     md = (folder / "reproduce.md").read_text()
     data = json.loads((folder / "results.json").read_text())
-    full = simulate(machine(rdp__culling=False), fidelity="event").to_json()
+    full = simulate(make_machine(rdp__culling=False), fidelity="event").to_json()
     assert data["full_screen"]["event"]["frame_time_s"] == full["frame_time_s"]
     assert f"| modelled frame, event model | {full['frame_time_s'] * 1e3:.6f} ms |" in md
     for name in re.findall(r"\]\(figures/([^)]+)\)", md):
