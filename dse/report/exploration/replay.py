@@ -17,7 +17,7 @@ from ...errors import InputError
 from ..data.results import SweepResults
 from ..data.timeline import GANTT_RAYS, Window, trace_window
 
-__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point", "describe"]
+__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point"]
 
 
 @dataclass(frozen=True)
@@ -96,14 +96,3 @@ def replay_point(row: dict, scene=None, base_dir: Optional[Path] = None,
     note = "" if all(w.exact for w, _ in windows) else \
         "the middle window was simulated after a warm-up from an empty pipeline"
     return Replay(row, tuple(windows), note)
-
-
-def describe(row: dict, results: SweepResults) -> str:
-    """``point 17 (memory.cycle_ns = 100, scene standard)``."""
-    from ..text import fmt_num
-
-    def shown(a, v) -> str:
-        return a.label_of(v) if v in a.values else fmt_num(v)
-    parts = [f"{a.key} = {shown(a, row.get(a.key))}" for a in results.axes if a.key != "scene"]
-    parts.append(f"scene {row['scene']}")
-    return f"point {row['point_index']} ({', '.join(parts)})"

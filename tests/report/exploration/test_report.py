@@ -151,7 +151,8 @@ def test_failed_points_and_categorical_axes(tmp_path, capsys, make_store):
 
 def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsys,
                                                                 make_store, monkeypatch):
-    import dse.report.exploration.compose as compose
+    import dse.report.exploration.frame_time as frame_time
+    from dse.report.exploration.shared import ReportInputs
     from dse.report.data.results import load_results
     from dse.report.document import Document
     from dse.report.figures import _maps as maps
@@ -177,9 +178,9 @@ def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsy
     def spy(results, pairs, *a, **k):
         seen.append([(p[0].key, p[1].key, p[3], len(p[2].rows)) for p in pairs])
         return orig(results, pairs, *a, **k)
-    monkeypatch.setattr(compose, "heatmap_figure", spy)
-    compose._maps(doc, res, res.axes, "frame_time_s", "m", "Frame time (ms)", 6,
-                  compose.ReportInputs())
+    monkeypatch.setattr(frame_time, "heatmap_figure", spy)
+    frame_time.maps_section(doc, res, res.axes, "frame_time_s", "m", "Frame time (ms)", 6,
+                            ReportInputs())
     assert sorted(seen[0]) == [("memory.cycle_ns", "vcp.node_latency_ns",
                                 "rdp.culling = false", 6),
                                ("memory.cycle_ns", "vcp.node_latency_ns",
