@@ -1,4 +1,8 @@
-"""Readable text summaries of timing results (no I/O: returns strings)."""
+"""Readable text of numbers and of one timing result (no I/O: returns strings).
+
+:func:`fmt_num` writes a value for a tick, a label or a table cell;
+:func:`fmt_time` a time with the unit a person would pick; :func:`timing_summary`
+the lines ``dse simulate`` prints for one result."""
 
 from __future__ import annotations
 
@@ -11,7 +15,7 @@ __all__ = ["timing_summary", "fmt_time", "fmt_num"]
 
 
 def fmt_time(seconds: float) -> str:
-    """A time with a unit a person would pick (s, ms, us, ns)."""
+    """A time in seconds with a unit a person would pick (s, ms, us, ns), 6 significant digits."""
     a = abs(seconds)
     if a >= 1:
         return f"{seconds:.6g} s"
@@ -23,7 +27,10 @@ def fmt_time(seconds: float) -> str:
 
 
 def fmt_num(v, digits: int = 4) -> str:
-    """A short, exact-enough number for a tick or a cell (ints stay ints)."""
+    """A short, exact-enough value for a tick or a cell: booleans as ``true``/``false``,
+    ints as they are (with thousands separators from 10,000), whole floats below a
+    million as ints, other floats to ``digits`` significant digits, anything else as
+    ``str``."""
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, int):
@@ -38,7 +45,10 @@ def fmt_num(v, digits: int = 4) -> str:
 
 
 def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:
-    """A few lines: the frame, the rays, the bottleneck and each unit's utilisation."""
+    """A few lines on the result ``r`` of machine ``cfg``: the machine, the tier, the
+    frame time and rate, the rays, the latency, the initiation interval, the
+    bottleneck, each unit's utilisation, the volume memory and part counts, the
+    volume load and the wall time."""
     j = r.to_json()
     fps = j["frames_per_s"]
     lines = [

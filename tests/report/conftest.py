@@ -165,6 +165,7 @@ async def _open_page(ws_url: str, page_url: str):
     ``call(method, **params)`` sends one command and returns its result; every event
     received so far is appended to ``events``."""
     import asyncio
+
     from tornado.websocket import websocket_connect
     conn = await websocket_connect(ws_url, max_message_size=256 * 2 ** 20)
     events: list[dict] = []

@@ -39,6 +39,9 @@ class Grid:
 
 
 def _levels(axis: Axis, rows: list[dict]) -> tuple[list[int], tuple[str, ...]]:
+    """The level index of each row along ``axis`` and the levels' labels; a
+    continuous axis is cut into equal-count bins (empty ones dropped), labelled
+    with the range of values they hold."""
     if not axis.continuous:
         return [axis.values.index(r[axis.key]) for r in rows], axis.labels
     vals = [float(r[axis.key]) for r in rows]

@@ -28,11 +28,12 @@ COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
 
 
 def _number(v: Any) -> bool:
+    """True for an int or a float that is not a bool."""
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _model_cost(config_json: str) -> dict[str, int]:
-    """``memory_bytes`` and the part counts of a stored config, from the model."""
+    """``memory_bytes`` and the part counts of a stored config (JSON), from the model."""
     from ...config.machine import MachineConfig
     from ...machine.hardware import hardware_cost, memory_bytes
     cfg = MachineConfig.model_validate_json(config_json)

@@ -20,13 +20,17 @@ from typing import Any, Optional
 
 from ...errors import InputError
 
-__all__ = ["bench_records", "read_bench", "read_predictive", "read_search"]
+__all__ = ["DEFAULT_BENCH", "bench_records", "read_bench", "find_bench", "read_predictive",
+           "read_search"]
 
 #: The file of a ``dse bench`` folder that reports read.
 BENCH_FILE = "summary.json"
+#: Where ``dse bench`` writes, under the current folder; read when no benchmark is given.
+DEFAULT_BENCH = Path("reports/bench")
 
 
 def _num(v: Any) -> bool:
+    """True for an int or a float that is not a bool."""
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
@@ -59,6 +63,17 @@ def read_bench(path: Path) -> tuple[list[dict], list[str]]:
         return [], []
     records = bench_records(data) if isinstance(data, dict) else []
     return (records, [str(f)]) if records else ([], [])
+
+
+def find_bench(path: Optional[Path] = None) -> tuple[list[dict], list[str]]:
+    """:func:`read_bench` of ``path``, or of :data:`DEFAULT_BENCH` when ``path`` is None
+    (``([], [])`` when that does not exist either).  InputError (source ``--bench``) when
+    a given ``path`` does not exist."""
+    if path is None:
+        return read_bench(DEFAULT_BENCH) if DEFAULT_BENCH.exists() else ([], [])
+    if not Path(path).exists():
+        raise InputError("not found", source="--bench", value=str(path))
+    return read_bench(Path(path))
 
 
 def read_predictive(path: Path) -> Optional[dict]:

@@ -8,8 +8,8 @@ them apart from the data (a ``meta['axes']`` list, when a store has one, is
 used as it is):
 
 * a column with one value is a constant of the sweep;
-* a column that is a function of an earlier axis is derived from it (a
-  derived ``vmu.nodes: volume.n``).  When the earlier axis takes a different
+* a column that is a function of an axis listed before it is derived from it
+  (a derived ``vmu.nodes: volume.n``).  When that axis takes a different
   value at every point (a single-axis sweep, a Latin hypercube), any column
   is trivially a function of it, so there it counts only when it is also
   monotonic in it (``rdp.ray_setup_ns: memory.cycle_ns / 2``), which
@@ -44,7 +44,12 @@ TIMING_PREFIXES = ("units_", "utilization_", "fifo_", "frames_per_s", "rays_", "
 
 @dataclass(frozen=True)
 class Axis:
-    """One independently swept quantity (a config key, or ``scene``)."""
+    """One independently swept quantity (a config key, or ``scene``).
+
+    ``kind`` is "numeric" or "categorical"; ``values`` are the distinct values,
+    sorted (a scene axis keeps the sweep's scene order); ``labels`` name them as
+    the sweep file wrote them (``true``/``false`` for booleans); ``derived`` are
+    the keys that follow this axis."""
     key: str
     kind: str                      # 'numeric' | 'categorical'
     values: tuple                  # distinct values, sorted (categorical: first-seen order)
@@ -53,6 +58,8 @@ class Axis:
 
     @property
     def continuous(self) -> bool:
+        """True for a numeric axis of more than :data:`CONTINUOUS_LEVELS` values (binned in
+        maps)."""
         return self.kind == "numeric" and len(self.values) > CONTINUOUS_LEVELS
 
     def position(self, value: Any) -> float:
@@ -62,12 +69,17 @@ class Axis:
         return float(self.values.index(value))
 
     def label_of(self, value: Any) -> str:
+        """The label of ``value``, one of the axis's values (ValueError otherwise)."""
         return self.labels[self.values.index(value)]
 
 
 @dataclass
 class SweepResults:
-    """Everything a report reads from one sweep folder."""
+    """Everything a report reads from one sweep folder: ``source`` (where it was read),
+    the store's ``meta``, every stored ``row`` (a dict per point, column -> value),
+    the store's ``value_columns``, and what :func:`find_axes` made of them:
+    ``axes``, ``constants`` (key -> the one value) and ``derived`` (key -> the axis
+    it follows, "" for one derived from several)."""
     source: str
     meta: dict
     rows: list[dict]
@@ -78,14 +90,17 @@ class SweepResults:
 
     @property
     def done(self) -> list[dict]:
+        """The rows of finished points (status done, with a frame time), in store order."""
         return [r for r in self.rows if r["status"] == "done" and r["frame_time_s"] is not None]
 
     @property
     def failed(self) -> list[dict]:
+        """The rows of every other point (failed, or done without a frame time)."""
         return [r for r in self.rows if r["status"] != "done" or r["frame_time_s"] is None]
 
     @property
     def name(self) -> str:
+        """The sweep's name from its meta, else the folder's name."""
         return self.meta.get("name") or Path(self.source).name
 
     def column(self, name: str) -> bool:
@@ -94,21 +109,28 @@ class SweepResults:
 
     @property
     def has_interval(self) -> bool:
+        """True when done points carry a sampled interval (``ci_low_s`` and ``ci_high_s``)."""
         return self.column("ci_low_s") and self.column("ci_high_s")
 
     @property
     def tiers(self) -> list[str]:
+        """The tiers that ran the done points (the ``tier`` column, else the asked ``fidelity``),
+        sorted."""
         return sorted({str(r.get("tier") or r.get("fidelity")) for r in self.done})
 
     @property
     def scenes(self) -> list[str]:
+        """The scenes' names in the sweep's scene order."""
         seen: dict[int, str] = {}
         for r in self.rows:
             seen.setdefault(r["scene_index"], r["scene"])
         return [seen[k] for k in sorted(seen)]
 
     def image_metrics(self) -> list[str]:
-        """Numeric columns the renderer added (PSNR, RMS, ...), in table order."""
+        """The numeric columns the renderer added (PSNR, RMS, ...), in table order: every
+        column that is not fixed, not a value column and not a timing metric
+        (:data:`TIMING_PREFIXES`) and holds only numbers.  Empty for a timing-only
+        sweep (no ``image`` or ``image_error`` output)."""
         from ...sweep.store import FIXED_COLUMNS
         outputs = {o.strip() for r in self.rows for o in str(r.get("outputs") or "").split(",")}
         if not outputs & {"image", "image_error"}:
@@ -125,7 +147,9 @@ class SweepResults:
         return out
 
     def provenance(self) -> dict:
-        """Tool version, revision, hashes, seeds and wall time, as recorded."""
+        """Tool versions, git revision, sweep identity, a SHA-256 digest of the sorted
+        config hashes with their distinct count, the range of seeds and the points'
+        wall time (total, median, longest; s), as recorded in the rows and meta."""
         hashes = sorted(r["config_hash"] for r in self.rows)
         digest = hashlib.sha256("\n".join(hashes).encode()).hexdigest()
         walls = sorted(float(r["wall_s"]) for r in self.rows if r.get("wall_s") is not None)
@@ -145,16 +169,23 @@ class SweepResults:
 
 
 def _kind(key: str) -> str:
+    """The config leaf kind of ``key`` ("int", "float", "bool", "str", ...), "other" for a key that
+    is not a machine config key."""
     from ...config.sweep import leaf_kind, machine_leaf
     ann = machine_leaf(key)
     return leaf_kind(ann) if ann is not None else "other"
 
 
 def _sort_key(v: Any):
+    """A sort key putting numbers (by value) before anything else (by text)."""
     return (0, float(v), "") if isinstance(v, (int, float)) else (1, 0.0, str(v))
 
 
 def _make_axis(key: str, values: list, derived: tuple[str, ...] = ()) -> Axis:
+    """An :class:`Axis` of ``key`` over ``values`` (a value per row, repeats allowed):
+    numeric when the config says so (or, for other keys, every value is a number),
+    boolean levels false then true, other categories sorted (the scene's kept in
+    order)."""
     distinct: list = []
     for v in values:
         if v not in distinct:
@@ -178,6 +209,7 @@ def _make_axis(key: str, values: list, derived: tuple[str, ...] = ()) -> Axis:
 
 
 def _label(v: Any) -> str:
+    """A value as a tick label or table cell (:func:`dse.report.text.fmt_num`)."""
     from ..text import fmt_num
     return fmt_num(v)
 
@@ -194,6 +226,8 @@ def _function_of(rows: list[dict], a: str, c: str) -> bool:
 
 
 def _monotonic(rows: list[dict], a: str, c: str) -> bool:
+    """True when column ``c``, ordered by column ``a``, never rises or never falls (numbers
+    only)."""
     pairs = sorted(((r.get(a), r.get(c)) for r in rows), key=lambda p: _sort_key(p[0]))
     ys = [p[1] for p in pairs]
     if not all(isinstance(y, (int, float)) for y in ys):
@@ -205,7 +239,11 @@ def _monotonic(rows: list[dict], a: str, c: str) -> bool:
 
 def find_axes(rows: list[dict], value_columns: list[str], meta: dict
               ) -> tuple[list[Axis], dict, dict]:
-    """(axes, constants, derived) of a sweep's rows (see the module docstring)."""
+    """``(axes, constants, derived)`` of a sweep's ``rows``, from the store's
+    ``value_columns`` (axes first) and its ``meta`` (see the module docstring):
+    the :class:`Axis` list, ``{key: value}`` of the columns with one value, and
+    ``{key: axis it follows}`` ("" when a store's ``meta['axes']`` names the axes
+    and a column follows none of them)."""
     constants: dict = {}
     derived: dict = {}
     named = None
@@ -249,9 +287,9 @@ def find_axes(rows: list[dict], value_columns: list[str], meta: dict
 def as_written(rows: list[dict], value_columns: list[str]) -> None:
     """Boolean config values as ``true``/``false`` again (SQLite stores them as 1/0).
 
-    In place: a value column of a boolean config key (``rdp.culling``) holding 0 or 1
-    gets False or True, so every table, label and tooltip shows what the file said.
-    """
+    In place: a value column of a boolean config key (``rdp.culling``) holding 0
+    or 1 gets False or True, so every table, label and tooltip shows what the
+    file said."""
     bools = [c for c in value_columns if _kind(c) == "bool"]
     for r in rows:
         for c in bools:
@@ -261,7 +299,10 @@ def as_written(rows: list[dict], value_columns: list[str]) -> None:
 
 
 def results_from_rows(source: str, meta: dict, rows: list[dict]) -> SweepResults:
-    """SweepResults of rows already read (tests build them directly)."""
+    """A :class:`SweepResults` of rows already read (``source`` names where from):
+    booleans as written, the axes found over the done rows (over every row when
+    none is done).  The value columns are ``meta['value_columns']`` (JSON), else
+    the rows' dotted columns."""
     try:
         value_columns = list(json.loads(meta.get("value_columns", "[]")))
     except ValueError:
@@ -277,7 +318,9 @@ def results_from_rows(source: str, meta: dict, rows: list[dict]) -> SweepResults
 
 
 def load_results(folder: Path, limit: Optional[int] = None) -> SweepResults:
-    """Read ``folder/results.sqlite`` (read only); InputError when it is not a sweep."""
+    """Read ``folder/results.sqlite`` (read only, through :class:`dse.sweep.store.Store`)
+    into a :class:`SweepResults`.  InputError when the folder has no store, the store
+    has no point, or it has more than ``limit`` points."""
     from ...errors import InputError
     from ...sweep.store import Store
     store = Store.open_existing(Path(folder))

@@ -32,7 +32,10 @@ __all__ = ["Sensitivity", "sensitivities", "bins_of"]
 
 @dataclass(frozen=True)
 class Sensitivity:
-    """The sensitivity of the response to one axis."""
+    """The sensitivity of the response to one axis (``key``): its ``variance_share``
+    (0 to 1), its ``elasticity`` d ln T / d ln x with the range over the pairs
+    (``elasticity_low``, ``elasticity_high``), and the ``method`` it came from:
+    "pairs (k)", "regression" or "" (none: a categorical axis, or no fit)."""
     key: str
     variance_share: float
     elasticity: Optional[float]          # median over pairs, or the regression coefficient
@@ -42,7 +45,8 @@ class Sensitivity:
 
 
 def bins_of(values: Sequence[float], bins: int) -> list[int]:
-    """Equal-count bin index of each value (ties stay together), 0 ... bins-1."""
+    """The equal-count bin (0 ... ``bins`` - 1) of each of ``values``, by rank; equal
+    values share the bin of their first occurrence, so a bin may end up empty."""
     order = sorted(range(len(values)), key=lambda i: (values[i], i))
     out = [0] * len(values)
     n = len(values)
@@ -57,6 +61,8 @@ def bins_of(values: Sequence[float], bins: int) -> list[int]:
 
 
 def _levels(axis: Axis, rows: list[dict]) -> list:
+    """The level of each row along ``axis``: its value, or its equal-count bin on a continuous
+    axis."""
     if axis.continuous:
         vals = [float(r[axis.key]) for r in rows]
         return bins_of(vals, max(2, min(10, int(math.sqrt(len(vals))))))
@@ -64,6 +70,7 @@ def _levels(axis: Axis, rows: list[dict]) -> list:
 
 
 def _variance_share(y: np.ndarray, levels: list) -> float:
+    """Var(E[y | level]) / Var(y), at most 1; 0 when y does not vary."""
     var = float(np.var(y))
     if var <= 0:
         return 0.0
@@ -77,6 +84,8 @@ def _variance_share(y: np.ndarray, levels: list) -> float:
 
 def _pair_elasticities(axis: Axis, axes: list[Axis], rows: list[dict], y: np.ndarray
                        ) -> list[float]:
+    """(y2 - y1) / (ln x2 - ln x1) for every pair of rows that differ only in ``axis``,
+    at neighbouring levels of it (``y`` is ln T of each row)."""
     others = [a.key for a in axes if a.key != axis.key]
     level = {v: i for i, v in enumerate(axis.values)}
     cells: dict = {}
@@ -94,6 +103,9 @@ def _pair_elasticities(axis: Axis, axes: list[Axis], rows: list[dict], y: np.nda
 
 
 def _regression(axes: list[Axis], rows: list[dict], y: np.ndarray) -> dict[str, float]:
+    """The coefficients of ln x of each numeric axis (with positive values) in a
+    least-squares fit of ``y`` on those logs and indicators of the categorical
+    axes' levels; empty when there are no more rows than unknowns."""
     cols, names = [np.ones(len(rows))], []
     for a in axes:
         if a.kind == "numeric":
@@ -114,7 +126,10 @@ def _regression(axes: list[Axis], rows: list[dict], y: np.ndarray) -> dict[str, 
 
 def sensitivities(axes: list[Axis], rows: list[dict], response: str = "frame_time_s"
                   ) -> list[Sensitivity]:
-    """Ranked sensitivities of ``response`` (a positive column) to each axis."""
+    """The :class:`Sensitivity` of ``response`` (a positive column; the rows without
+    one are left out) to each of ``axes`` over ``rows``, ranked by variance share,
+    then by the size of the elasticity, then by key.  Empty with fewer than two
+    rows or no axis."""
     rows = [r for r in rows if isinstance(r.get(response), (int, float))
             and r[response] > 0]
     if len(rows) < 2 or not axes:

@@ -36,7 +36,9 @@ DIRECT_LIMIT = 400_000
 
 
 def tracing_kernel():
-    """A module-like kernel: ``dse.sim`` whose Store logs completed puts and gets."""
+    """A module-like kernel for :func:`dse.machine.assemble.run_event`: every name of
+    ``dse.sim``, with a Store that logs the time (ps) of each completed put
+    (``put_ps``) and get (``get_ps``)."""
     from ... import sim
 
     class TracingStore(sim.Store):
@@ -44,17 +46,20 @@ def tracing_kernel():
         __slots__ = ("put_ps", "get_ps")
 
         def __init__(self, env, capacity=sim.Infinity) -> None:
+            """A Store of ``capacity`` with empty put and get logs."""
             super().__init__(env, capacity)
             self.put_ps: list[int] = []
             self.get_ps: list[int] = []
 
         def put(self, item):
+            """The Store's put event, logging its time once it is processed (the item is in)."""
             ev = super().put(item)
             # Called when the event is processed: the moment the item is in.
             ev.callbacks.append(lambda e: self.put_ps.append(e.env.now))
             return ev
 
         def get(self):
+            """The Store's get event, logging its time once it is processed (the item is out)."""
             ev = super().get()
             ev.callbacks.append(lambda e: self.get_ps.append(e.env.now))
             return ev
@@ -66,7 +71,10 @@ def tracing_kernel():
 
 @dataclass(frozen=True)
 class UnitTrace:
-    """One unit's times for the rays of a window (ps, arrays of equal length)."""
+    """One unit's times for the rays of a window (ps, arrays of equal length):
+    ``enter_ps`` when the unit takes each ray (the RDP: its own pixel test starts),
+    ``leave_ps`` when the ray is in the next FIFO (the SP: the pixel is stored),
+    the unit's busy time per ray ``interval_ps`` and its latency ``latency_ps``."""
     name: str
     enter_ps: np.ndarray        # the unit takes the ray (RDP: its own pixel test starts)
     leave_ps: np.ndarray        # the ray is in the next FIFO (SP: the pixel is stored)
@@ -76,7 +84,10 @@ class UnitTrace:
 
 @dataclass(frozen=True)
 class Window:
-    """The traced rays ``first`` ... ``first + count - 1`` of a frame."""
+    """The traced rays ``first`` ... ``first + count - 1`` of a frame: one
+    :class:`UnitTrace` per unit (RDP first), the culled pixels the RDP tested just
+    before each ray, one pixel test's time (ps), whether the rays were simulated
+    from the frame's start (``exact``) or after a ``warmup`` of that many rays."""
     first: int
     count: int
     units: tuple[UnitTrace, ...]
@@ -85,15 +96,10 @@ class Window:
     exact: bool                 # False: run after a warm-up, not from the frame's start
     warmup: int = 0
 
-    @property
-    def origin_ps(self) -> int:
-        """The window's time zero: when the RDP starts on its first ray's culled tests."""
-        rdp = self.units[0]
-        return int(rdp.enter_ps[0] - self.culled_before[0] * self.test_ps)
-
 
 def prefix_stream(stream: RayStream, start: int, stop: int) -> RayStream:
-    """Rays ``start`` ... ``stop - 1`` of ``stream`` as a stream of their own."""
+    """Rays ``start`` ... ``stop - 1`` of ``stream`` as a stream of their own (no trailing
+    pixels)."""
     gaps = np.asarray(stream.gaps[start:stop], dtype=np.int64)
     cycles = None if stream.pvm_cycles is None else np.asarray(stream.pvm_cycles[start:stop])
     return RayStream(pixels=int(gaps.sum()), gaps=gaps, trailing=0, pvm_cycles=cycles)
@@ -101,12 +107,13 @@ def prefix_stream(stream: RayStream, start: int, stop: int) -> RayStream:
 
 def trace_window(timing: MachineTiming, stream: RayStream, first: int, count: int,
                  warmup: int = 512) -> Window:
-    """Trace rays ``first`` ... ``first + count - 1`` of one frame of ``stream``.
+    """Trace rays ``first`` ... ``first + count - 1`` (``count`` cut at the frame's
+    end) of one frame of ``stream`` on ``timing``, with the event model; returns the
+    :class:`Window`.
 
     Exact (simulated from the frame's start) when ``first + count`` is at most
-    ``DIRECT_LIMIT``; otherwise the rays are simulated after ``warmup`` rays
-    from an empty pipeline (``Window.exact`` is then False).
-    """
+    :data:`DIRECT_LIMIT`; otherwise the rays are simulated after ``warmup`` rays
+    from an empty pipeline, with no volume load (``Window.exact`` is then False)."""
     count = max(0, min(count, stream.dispatched - first))
     one = replace(timing, frames=1, reload_ps=0)
     if first + count <= DIRECT_LIMIT:

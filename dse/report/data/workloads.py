@@ -36,7 +36,9 @@ MAX_STRATA = 6
 
 @dataclass
 class Workload:
-    """One workload's points, as a results set of their own."""
+    """One workload's points, as a results set of their own: its ``index`` and
+    ``label`` in the report, its ``scene``, the standard view's ``n`` when the
+    workload follows ``volume.n`` (else None), and its ``results``."""
     index: int
     label: str
     scene: str
@@ -45,6 +47,7 @@ class Workload:
 
 
 def _n_of(row: dict) -> Optional[int]:
+    """A row's ``volume.n``: its value column, else its config's (None when neither has one)."""
     v = row.get(FOLLOWS_N)
     if v is None:
         try:
@@ -55,7 +58,9 @@ def _n_of(row: dict) -> Optional[int]:
 
 
 def split_workloads(res: SweepResults) -> tuple[list[Workload], bool]:
-    """(the workloads in scene order, then n; whether volume.n changes a workload)."""
+    """``(workloads, follows)``: the sweep's workloads in scene order, the standard
+    view split by ``volume.n`` when that varies, and whether it did (so the report
+    says which axis changes the workload)."""
     by_scene: dict[int, list[dict]] = {}
     for r in res.rows:
         by_scene.setdefault(r["scene_index"], []).append(r)
@@ -81,14 +86,16 @@ def split_workloads(res: SweepResults) -> tuple[list[Workload], bool]:
 
 @dataclass(frozen=True)
 class Stratum:
-    """The points at one combination of categorical levels."""
+    """The points at one combination of categorical levels: its ``label``
+    ("rdp.culling = true, vmu.interpolation = discrete"), the ``values`` (one per
+    split axis) and the ``rows``."""
     label: str                         # "rdp.culling = true, vmu.interpolation = discrete"
     values: tuple                      # one value per split axis
     rows: tuple
 
 
 def split_axes(axes: list[Axis], exclude: tuple[str, ...] = ()) -> list[Axis]:
-    """The categorical axes to split by (not the scene, not ``exclude``)."""
+    """The categorical axes of ``axes`` that summaries split by (not the scene, not ``exclude``)."""
     return [a for a in axes if a.kind == "categorical" and a.key != "scene"
             and a.key not in exclude]
 

@@ -15,8 +15,7 @@
 Nothing here knows what a sweep or the paper is.
 """
 
-from .blocks import (Block, Bullets, Code, Document, Figure, Heading, Interactive, Para, Table,
-                     slug)
+from .blocks import Block, Bullets, Code, Document, Figure, Heading, Interactive, Para, Table, slug
 from .from_markdown import blocks_from_markdown
 from .html import to_html
 from .markdown import FIGURE_DIR, to_markdown

@@ -23,7 +23,8 @@ INLINE = re.compile(r"`([^`]+)`|\*\*([^*]+)\*\*")
 
 
 def slug(text: str) -> str:
-    """An HTML id / Markdown anchor for a heading: lower case, words joined by '-'."""
+    """An HTML id / Markdown anchor for a heading: its text without inline markup, lower
+    case, runs of other characters joined by ``-`` (``section`` when nothing is left)."""
     s = re.sub(r"[^0-9a-z]+", "-", INLINE.sub(lambda m: m.group(1) or m.group(2),
                                                  text).lower())
     return s.strip("-") or "section"
@@ -57,6 +58,8 @@ class Table:
     caption: str = ""
 
     def alignment(self) -> tuple[str, ...]:
+        """Each column's alignment: ``align`` when given, else "r" for a column whose
+        non-empty cells all start with a number, "l" otherwise."""
         if self.align is not None:
             return self.align
         out = []
@@ -78,6 +81,7 @@ class Figure:
 
     @property
     def mime(self) -> str:
+        """The figure's MIME type, from its file name (SVG or PNG)."""
         return "image/svg+xml" if self.name.endswith(".svg") else "image/png"
 
 
@@ -110,33 +114,43 @@ class Document:
     blocks: list = field(default_factory=list)
 
     def add(self, *blocks: Block) -> "Document":
+        """Append ``blocks`` in order; returns the document (calls chain)."""
         self.blocks.extend(blocks)
         return self
 
     def h2(self, text: str) -> "Document":
+        """Append a level-2 heading (a section); returns the document."""
         return self.add(Heading(2, text))
 
     def h3(self, text: str) -> "Document":
+        """Append a level-3 heading (a subsection); returns the document."""
         return self.add(Heading(3, text))
 
     def p(self, text: str) -> "Document":
+        """Append a paragraph of ``text`` (inline markup allowed); returns the document."""
         return self.add(Para(text))
 
     def bullets(self, items: Sequence[str]) -> "Document":
+        """Append a bulleted list of ``items``; returns the document."""
         return self.add(Bullets(tuple(items)))
 
     def table(self, header: Sequence[str], rows: Sequence[Sequence[str]],
               align: Optional[Sequence[str]] = None, caption: str = "") -> "Document":
+        """Append a :class:`Table` of ``header`` and ``rows`` (cells turned into text),
+        ``align`` per column ("l" or "r"; guessed from the cells when None) and a
+        ``caption``; returns the document."""
         return self.add(Table(tuple(header), tuple(tuple(str(c) for c in r) for r in rows),
                               tuple(align) if align is not None else None, caption))
 
     def figure(self, fig: Optional[Figure]) -> "Document":
+        """Append ``fig``, or nothing when it is None (a figure function returns None when
+        it has no data to draw); returns the document."""
         if fig is not None:
             self.blocks.append(fig)
         return self
 
     def figures(self) -> list[Figure]:
-        """Every figure, in order (names are unique: later duplicates are an error)."""
+        """Every figure, in order; ValueError when two share a file name."""
         figs = [b for b in self.blocks if isinstance(b, Figure)]
         names = [f.name for f in figs]
         if len(set(names)) != len(names):
@@ -145,4 +159,5 @@ class Document:
         return figs
 
     def headings(self) -> list[Heading]:
+        """Every heading, in order."""
         return [b for b in self.blocks if isinstance(b, Heading)]

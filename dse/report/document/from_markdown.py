@@ -1,10 +1,11 @@
 """Markdown written by another part of the project (the image study), as report blocks.
 
 Only the subset the project writes is understood: ATX headings, paragraphs,
-``-``/``*`` bullet lists, pipe tables, fenced code.  Headings are moved down
-under the section that embeds them (``#`` becomes ``###`` by default).  An
-image line (``![alt](path)``) cannot be embedded from here and becomes a note.
-"""
+``-``/``*`` bullet lists (continuation lines indented), pipe tables (a
+right-aligned rule ``---:`` gives a right-aligned column) and fenced code.
+Headings are moved down under the section that embeds them (``#`` becomes
+``###`` by default).  An image line (``![alt](path)``) cannot be embedded from
+here and becomes a note naming the file."""
 
 from __future__ import annotations
 
@@ -21,6 +22,7 @@ _RULE = re.compile(r"^\|?\s*:?-{3,}:?\s*(\|\s*:?-{3,}:?\s*)*\|?\s*$")
 
 
 def _cells(line: str) -> list[str]:
+    """The cells of a pipe-table row, ``\\|`` unescaped."""
     s = line.strip()
     if s.startswith("|"):
         s = s[1:]
@@ -31,7 +33,9 @@ def _cells(line: str) -> list[str]:
 
 
 def blocks_from_markdown(text: str, top_level: int = 3) -> list[Block]:
-    """The blocks of ``text``; its first heading level maps to ``top_level``."""
+    """The blocks of Markdown ``text`` (the subset of the module docstring); its
+    smallest heading level becomes ``top_level`` and the others keep their depth
+    below it (levels kept between 2 and 4).  Returns the list of blocks."""
     lines = text.splitlines()
     levels = [len(m.group(1)) for m in map(_HEADING.match, lines) if m]
     shift = top_level - min(levels) if levels else 0
@@ -39,6 +43,7 @@ def blocks_from_markdown(text: str, top_level: int = 3) -> list[Block]:
     para: list[str] = []
 
     def flush() -> None:
+        """Close the paragraph being read, if any."""
         if para:
             out.append(Para(" ".join(s.strip() for s in para)))
             para.clear()

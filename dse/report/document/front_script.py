@@ -1,4 +1,5 @@
-"""The inline script and style of the interactive front (:class:`~dse.report.doc.Interactive`).
+"""The inline script and style of the interactive front
+(:class:`~dse.report.document.Interactive`, kind ``front``).
 
 Vanilla JavaScript, no library, no network: it reads each view's JSON::
 
@@ -11,11 +12,22 @@ and draws, for the chosen workload, every point as an SVG dot over two
 measures, the non-dominated points among those passing the filter (the
 front) in red joined by a step line, a tooltip with a point's parameters and
 measures on hover, and a table of the front whose rows and dots select each
-other on click.  The filter is a constraint ``measure <= value`` (or
-``>=`` for a measure to maximise), plus "meeting the search's constraints only" (on at first) when the data
-marks points infeasible.  The status line under the chart says how many points pass
-and how many are on the front.
-"""
+other on click.  The filter is a constraint ``measure <= value`` (or ``>=``
+for a measure to maximise), plus "meeting the search's constraints only" (on
+at first) when the data marks points infeasible.  The status line under the
+chart says how many points pass and how many are on the front.
+
+The rules the script follows:
+
+* an axis is logarithmic when its values are positive and span more than a
+  factor 30, with ticks at 1, 2 and 5 x 10^k; linear otherwise, 5 ticks;
+* the front is computed in the browser over the two measures shown, each in
+  its sense; of equal points the first is kept, as in
+  :func:`dse.optimize.hypervolume.non_dominated`;
+* changing the workload clears the selection and the limit.
+
+The browser test (``tests/report/exploration/test_browser_front.py``) drives
+every one of these controls."""
 
 FRONT_CSS = """
 .iv { border: 1px solid #d0d7de; border-radius: 6px; padding: 10px 12px; margin: 1em 0;

@@ -1,11 +1,12 @@
-"""A :class:`~dse.report.doc.Document` as one self-contained HTML page.
+"""A :class:`~dse.report.document.Document` as one self-contained HTML page.
 
-Figures are embedded as base64 ``data:`` URIs and the style sheet is inline.
-A page with an :class:`~dse.report.doc.Interactive` view also carries its data
-(JSON in a ``<script type="application/json">``) and one small inline script
-(:mod:`dse.report.front_script`) that draws it as SVG: the page needs no
-network and no other file.
-"""
+Figures are embedded as base64 ``data:`` URIs and the style sheet is inline
+(``STYLE``: one column at most 1060 px wide, numeric columns right-aligned in
+tabular figures).  A page with an :class:`~dse.report.document.Interactive`
+view also carries its data (JSON in a ``<script type="application/json">``,
+with ``</`` written ``<\\/`` so it cannot end the script early) and one small
+inline script (:mod:`dse.report.document.front_script`) that draws it as SVG:
+the page needs no network and no other file, and asks for no favicon."""
 
 from __future__ import annotations
 
@@ -45,7 +46,7 @@ p.caption { font-size: 0.9em; color: #444c56; margin-top: -0.3em; }
 
 
 def _inline(text: str) -> str:
-    """Escape text and turn `code` and **bold** into HTML."""
+    """``text`` HTML-escaped, with `code` and **bold** turned into ``<code>`` and ``<strong>``."""
     out, pos = [], 0
     for m in INLINE.finditer(text):
         out.append(html.escape(text[pos:m.start()], quote=False))
@@ -59,9 +60,11 @@ def _inline(text: str) -> str:
 
 
 def _table(t: Table) -> str:
+    """A table as HTML (numeric columns right-aligned), wrapped to scroll, with its caption."""
     al = t.alignment()
 
     def cls(j: int) -> str:
+        """The class attribute of column ``j`` (``r`` when right-aligned)."""
         return ' class="r"' if j < len(al) and al[j] == "r" else ""
     head = "".join(f"<th{cls(j)}>{_inline(h)}</th>" for j, h in enumerate(t.header))
     body = "\n".join("<tr>" + "".join(f"<td{cls(j)}>{_inline(c)}</td>"
@@ -74,6 +77,7 @@ def _table(t: Table) -> str:
 
 
 def _figure(f: Figure, number: int) -> str:
+    """A figure embedded as a base64 ``data:`` URI, numbered ``number`` in its caption."""
     b64 = base64.b64encode(f.data).decode("ascii")
     alt = html.escape(f.alt or f.caption)
     return (f'<figure id="{html.escape(f.name)}"><img alt="{alt}" '
@@ -82,7 +86,11 @@ def _figure(f: Figure, number: int) -> str:
 
 
 def to_html(doc: Document, contents: bool = True) -> str:
-    """The whole page (UTF-8 text)."""
+    """The whole page as UTF-8 text: the title, a contents line (as in the Markdown)
+    when there are more than two level-2 headings, every block in order, the
+    style sheet inline, and the front's script and style only when the document
+    has an :class:`~dse.report.document.Interactive` view.  ``contents=False``
+    leaves the contents line out.  TypeError on a block type it does not know."""
     parts = []
     heads = [h for h in doc.headings() if h.level == 2]
     if contents and len(heads) > 2:

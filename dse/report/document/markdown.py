@@ -1,4 +1,9 @@
-"""A :class:`~dse.report.doc.Document` as Markdown (figures referenced as files)."""
+"""A :class:`~dse.report.document.Document` as GitHub-flavoured Markdown.
+
+Figures are links to ``figures/NAME`` (:data:`FIGURE_DIR`), numbered in
+order with their captions; an :class:`~dse.report.document.Interactive`
+view, which only the HTML page can show, is replaced by its note.  A
+document with more than two level-2 headings opens with a contents line."""
 
 from __future__ import annotations
 
@@ -11,10 +16,12 @@ FIGURE_DIR = "figures"
 
 
 def _cell(text: str) -> str:
+    """A table cell's text with ``|`` escaped and line breaks as spaces."""
     return text.replace("|", "\\|").replace("\n", " ")
 
 
 def _table(t: Table) -> list[str]:
+    """The lines of a pipe table (right-aligned columns marked ``---:``), then its caption."""
     al = t.alignment()
     lines = ["| " + " | ".join(_cell(h) for h in t.header) + " |",
              "|" + "|".join("---:" if a == "r" else "---" for a in al) + "|"]
@@ -25,7 +32,9 @@ def _table(t: Table) -> list[str]:
 
 
 def to_markdown(doc: Document, contents: bool = True) -> str:
-    """The document as GitHub-flavoured Markdown; figures are ``figures/NAME`` links."""
+    """The document as Markdown text (ending in one newline); figures are
+    ``figures/NAME`` links.  ``contents=False`` leaves the contents line out.
+    TypeError on a block type it does not know."""
     out = [f"# {doc.title}", ""]
     heads = [h for h in doc.headings() if h.level == 2]
     if contents and len(heads) > 2:

@@ -1,10 +1,10 @@
 """Writing a report folder: the Markdown, the HTML page and the figures, atomically.
 
-Each file is written under a temporary name and renamed, so a reader never
-sees half a file.  Figures that an earlier run of the same report wrote and
-this one does not are removed (only files under ``figures/`` with a figure
-extension), so the folder always matches the document.
-"""
+Each file is written under a temporary name and renamed
+(:func:`dse.io.atomic.atomic_write`), so a reader never sees half a file.
+Figure files in ``figures/`` that the document does not have (a figure
+extension, left by another run into the same folder) are removed, so the
+folder always matches the document."""
 
 from __future__ import annotations
 
@@ -22,6 +22,8 @@ _FIGURE_SUFFIXES = (".png", ".svg")
 
 
 def _prepare(out_dir: Path) -> None:
+    """Create ``out_dir/figures``; InputError (source ``--out``) when ``out_dir`` is a
+    file or cannot be created."""
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError("exists and is not a folder", source="--out", value=str(out_dir))
     try:
@@ -33,7 +35,11 @@ def _prepare(out_dir: Path) -> None:
 
 def write_report(doc: Document, out_dir: Path, markdown_name: str = "report.md",
                  extra: dict[str, bytes | str] | None = None) -> list[Path]:
-    """Write figures, ``markdown_name``, ``index.html`` (and ``extra`` files); the paths."""
+    """Write ``doc``'s figures to ``out_dir/figures/``, then each of ``extra`` (file name
+    -> bytes or text) to ``out_dir``, then the Markdown as ``markdown_name`` and the
+    HTML page as ``index.html``.  Returns the paths written, in that order (the page
+    last).  InputError when ``out_dir`` cannot be made a folder; ValueError when two
+    figures share a name."""
     out_dir = Path(out_dir)
     _prepare(out_dir)
     figs = doc.figures()

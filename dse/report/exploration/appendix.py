@@ -1,5 +1,11 @@
-"""The sweep report's closing sections: the benchmark and calibration inputs when given,
-the failed points and every point."""
+"""The sweep report's closing sections: the benchmark and calibration inputs when
+given, the failed points and every point.
+
+The benchmark's records are :func:`dse.report.data.inputs.bench_records`
+(per tier and design point, run time and relative error against the event
+model); :func:`bench_table` summarises them per tier for this report and for
+the reproduction's.  A calibration's bands come from ``predictive.json``
+(:func:`~dse.report.data.inputs.read_predictive`)."""
 
 from __future__ import annotations
 
@@ -9,7 +15,8 @@ from ..figures import bands_figure, bench_figure, unit_label
 from ..text import fmt_num
 from .shared import ReportInputs, describe, ms
 
-__all__ = ["bench_table", "bench_section", "calibration_section", "failed_section", "points_section"]
+__all__ = ["bench_table", "bench_section", "calibration_section", "failed_section",
+           "points_section"]
 
 
 MAX_TABLE_ROWS = 100
@@ -29,6 +36,8 @@ def bench_table(doc: Document, records: list[dict]) -> None:
 
 
 def bench_section(doc: Document, inp: ReportInputs) -> None:
+    """The benchmark section, when ``inp.bench`` has records: the files they came from,
+    :func:`bench_table` and the run time against error figure."""
     if not inp.bench:
         return
     doc.h2("Benchmark: run time against error")
@@ -42,6 +51,10 @@ def bench_section(doc: Document, inp: ReportInputs) -> None:
 
 
 def calibration_section(doc: Document, inp: ReportInputs) -> None:
+    """The calibration section, when ``inp.predictive`` holds parsed ``predictive.json``
+    documents: for each, its observations and its predictions (those with a median),
+    a table of median, 68 % and 95 % bands and the published or observed value, and
+    the bands figure."""
     if not inp.predictive:
         return
     doc.h2("Calibration: posterior-predictive bands")
@@ -81,6 +94,8 @@ def calibration_section(doc: Document, inp: ReportInputs) -> None:
 
 
 def failed_section(doc: Document, res: SweepResults) -> None:
+    """The failed points, when there are any: how many, and a table of the first 20 with
+    their values and (the first 160 characters of) their error."""
     failed = res.failed
     if not failed:
         return
@@ -95,6 +110,9 @@ def failed_section(doc: Document, res: SweepResults) -> None:
 
 
 def points_section(doc: Document, res: SweepResults) -> None:
+    """Every point (the first :data:`MAX_TABLE_ROWS`): its index, scene, axis values,
+    frame time in ms (with its sampled interval when the sweep has them), the unit
+    that limits it and its status."""
     doc.h2("Every point")
     keys = [a.key for a in res.axes if a.key != "scene"]
     head = ["point", "scene"] + [f"`{k}`" for k in keys] + ["frame time (ms)"]

@@ -13,42 +13,17 @@ from pathlib import Path
 from typing import Callable, Optional, Sequence
 
 from ...errors import InputError
-from ..figures import FORMATS
-from ..data.inputs import read_bench, read_predictive, read_search
-from ..document.write import write_report
-from .replay import choose_point, replay_point, resolve_scene
+from ..data.inputs import find_bench, read_predictive, read_search
 from ..data.results import load_results
+from ..document.write import write_report
+from ..figures import FORMATS
 from .compose import ReportInputs, sweep_document
+from .replay import trace_chosen_point
 
-__all__ = ["report_sweep", "DEFAULT_BENCH", "MAX_POINTS"]
+__all__ = ["report_sweep", "MAX_POINTS"]
 
-#: Where ``dse bench`` writes; read when it exists and no --bench is given.
-DEFAULT_BENCH = Path("reports/bench")
+#: Stored points a report reads at most.
 MAX_POINTS = 200_000
-
-
-def _replay(res, point: Optional[int], sweep_file: Optional[Path], say) -> tuple:
-    known: dict[int, bool] = {}
-
-    def resolvable(row) -> bool:
-        # One attempt per scene: every point of a scene shares its file.
-        if row["scene_index"] not in known:
-            try:
-                resolve_scene(res, row, sweep_file)
-                known[row["scene_index"]] = True
-            except (LookupError, InputError):
-                known[row["scene_index"]] = False
-        return known[row["scene_index"]]
-    row = choose_point(res, point, resolvable if point is None else None)
-    if row is None:
-        return None, "no finished point whose scene can be rebuilt (the sweep file is needed "\
-                     "for scene files)"
-    try:
-        scene, base = resolve_scene(res, row, sweep_file)
-    except (LookupError, InputError) as exc:
-        return None, f"point {row['point_index']}'s scene cannot be rebuilt ({exc})"
-    say(f"tracing point {row['point_index']} with the event model ...")
-    return replay_point(row, scene, base), ""
 
 
 def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "png",
@@ -56,7 +31,18 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
                  bench: Optional[Path] = None, calibrations: Sequence[Path] = (),
                  sweep_file: Optional[Path] = None,
                  progress: Optional[Callable[[str], None]] = None) -> list[Path]:
-    """Write the report of the sweep in ``folder`` (default out: ``folder/report``)."""
+    """Write the report of the sweep (or search) stored in ``folder``; returns the paths
+    written (figures, ``report.md``, then ``index.html``).
+
+    ``out_dir`` defaults to ``folder/report``; ``fmt`` is the figure format ("png" or
+    "svg"); ``point`` is the point_index to trace for the pipeline timeline (default:
+    the median frame time, :func:`.replay.choose_point`), ``timeline=False`` leaves the
+    timeline out (then nothing is computed); ``bench`` is a benchmark folder or
+    file (default ``reports/bench`` when it exists); ``calibrations`` are ``dse
+    calibrate`` folders (a ``predictive.json`` in ``folder`` is shown too);
+    ``sweep_file`` rebuilds a scene file's geometry for the timeline; ``progress``
+    gets a line per stage.  InputError for a bad format, store, point, benchmark or
+    calibration."""
     say = progress or (lambda m: None)
     if fmt not in FORMATS:
         raise InputError(f"must be one of {', '.join(FORMATS)}", source="--format", value=fmt)
@@ -66,15 +52,10 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
     res = load_results(folder, MAX_POINTS)
     inp = ReportInputs(fmt=fmt)
     if timeline:
-        inp.replay, inp.replay_problem = _replay(res, point, sweep_file, say)
+        inp.replay, inp.replay_problem = trace_chosen_point(res, point, sweep_file, say)
     else:
         inp.replay_problem = "left out (--no-timeline)"
-    bench_path = bench if bench is not None else (DEFAULT_BENCH if DEFAULT_BENCH.exists()
-                                                  else None)
-    if bench_path is not None:
-        if not Path(bench_path).exists():
-            raise InputError("not found", source="--bench", value=str(bench_path))
-        inp.bench, inp.bench_files = read_bench(Path(bench_path))
+    inp.bench, inp.bench_files = find_bench(bench)
     found = [folder / "predictive.json"] if (folder / "predictive.json").is_file() else []
     for c in list(calibrations) + found:
         doc = read_predictive(Path(c))

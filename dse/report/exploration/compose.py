@@ -28,19 +28,24 @@ __all__ = ["ReportInputs", "sweep_document"]
 
 class _Scoped:
     """A Document seen by one workload's sections: their headings become level 3 and
-    name the workload, their figure files carry its number (PNGs with a palette: the page
-    holds every workload's figures)."""
+    name the workload, their figure files carry its number (``-w2``) and PNGs are
+    stored with a palette (the page holds every workload's figures).  Everything else
+    is the document's own."""
 
     def __init__(self, doc: Document, label: str, number: int) -> None:
+        """Scope ``doc`` to the workload ``label``, figure suffix ``-w{number}``."""
         self.doc, self.label, self.number = doc, label, number
 
     def h2(self, text: str):
+        """A section heading of the workload's: level 3, with the workload's name."""
         return self.doc.h3(f"{text} — {self.label}")
 
     def h3(self, text: str):
+        """A subsection heading of the workload's: level 3, with the workload's name."""
         return self.doc.h3(f"{text} — {self.label}")
 
     def figure(self, fig):
+        """Add ``fig`` (when not None) renamed for the workload, a PNG with a palette."""
         if fig is None:
             return self.doc
         import dataclasses
@@ -53,15 +58,20 @@ class _Scoped:
                                                    data=data))
 
     def __getattr__(self, name):
+        """Every other method is the document's."""
         return getattr(self.doc, name)
 
 
 def _ranked_axes(res: SweepResults, sens) -> list[Axis]:
+    """The sweep's axes, most influential first (the order of ``sens``), the rest by key."""
     order = {s.key: k for k, s in enumerate(sens)}
     return sorted(res.axes, key=lambda a: (order.get(a.key, len(order)), a.key))
 
 
 def _design_sections(doc, res: SweepResults, inp: ReportInputs, timeline: bool) -> None:
+    """The sections of one workload (or of a sweep with one): frame time, what limits
+    each point (with the pipeline timeline when ``timeline``), cost against speed,
+    sensitivity and image quality."""
     sens = sensitivities(res.axes, res.done)
     axes = _ranked_axes(res, sens)
     frame_time_section(doc, res, axes, inp)
@@ -72,7 +82,10 @@ def _design_sections(doc, res: SweepResults, inp: ReportInputs, timeline: bool) 
 
 
 def sweep_document(res: SweepResults, inp: Optional[ReportInputs] = None) -> Document:
-    """The whole report of a sweep."""
+    """The whole report of a sweep, or of a search when ``inp.search`` is set, as a
+    :class:`~dse.report.document.Document` (sections in the module docstring's
+    order).  ``inp`` defaults to no timeline, benchmark or calibration and PNG
+    figures."""
     inp = inp or ReportInputs()
     doc = Document(f"{'Search' if inp.search is not None else 'Sweep'} report: {res.name}")
     question_section(doc, res)

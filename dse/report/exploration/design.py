@@ -1,5 +1,14 @@
-"""The sweep report's sections on the designs: cost against speed with the Pareto front, the
-sensitivity ranking of the axes, and image quality when the sweep rendered images."""
+"""The sweep report's sections on the designs: cost against speed with the Pareto
+front, the sensitivity ranking of the axes, and image quality when the sweep
+rendered images.
+
+Cost is the model's (:func:`dse.report.data.cost.point_cost`: the stored
+``memory_bytes`` and ``cost_*`` columns); the front in one measure against
+frame time is the optimizer's non-dominated set
+(:func:`~dse.report.data.cost.speed_cost_front`).  Memory is shown in MiB.
+Image metrics are the renderer's columns (:meth:`SweepResults.image_metrics
+<dse.report.data.results.SweepResults.image_metrics>`); run times and speeds
+among them are left out, since they measure the run, not the image."""
 
 from __future__ import annotations
 
@@ -15,6 +24,9 @@ __all__ = ["cost_section", "sensitivity_section", "images_section"]
 
 
 def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
+    """Cost against speed: a table of each cost measure's range (the model's further
+    counts where they vary), the cost figure and the Pareto front in the first varying
+    measure (at most 20 rows); a sentence when no measure varies."""
     done = res.done
     doc.h2("Cost against speed")
     if not done:
@@ -67,6 +79,8 @@ def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
 
 
 def sensitivity_section(doc: Document, res: SweepResults, sens, inp: ReportInputs) -> None:
+    """The sensitivity ranking ``sens`` (:func:`dse.report.data.sensitivity.sensitivities`)
+    as a table (variance share, elasticity and its range, the method) and a figure."""
     doc.h2("Sensitivity")
     if not sens:
         doc.p("Fewer than two finished points or no axis: nothing to rank.")
@@ -102,6 +116,9 @@ MAX_IMAGE_FIGURES = 3
 
 def images_section(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs) -> None:
     # Render wall times and speeds measure the run, not the image.
+    """Image quality, when the renderer stored image metrics (run times and speeds left
+    out): their ranges, and up to :data:`MAX_IMAGE_FIGURES` of them (in the order of
+    :data:`FIGURE_METRICS`) against each axis and over pairs of axes."""
     metrics = [m for m in res.image_metrics() if not m.endswith(("wall_s", "_per_s"))]
     if not metrics:
         return

@@ -1,5 +1,12 @@
-"""The sweep report's frame-time section: the spread, the response against each axis, a table
-over the top axis and heat maps over pairs of axes."""
+"""The sweep report's frame-time section: the spread, the response against each axis,
+a table over the top axis and heat maps over pairs of axes.
+
+The points meeting the paper's 25 ms (:data:`~dse.report.reproduce.paper.PAPER_FRAME_S`),
+30 and 60 frames/s are counted.  Categorical axes with at most
+:data:`~dse.report.data.workloads.MAX_STRATA` level combinations are never
+pooled: the section tables each combination, and the heat maps are drawn once
+per combination over the two most influential numeric axes.  Otherwise up to
+:data:`MAX_PAIRS` pairs of axes are mapped, most influential first."""
 
 from __future__ import annotations
 
@@ -27,6 +34,10 @@ FPS_60_S = 1 / 60
 
 def frame_time_section(doc: Document, res: SweepResults, axes: list[Axis],
                        inp: ReportInputs) -> None:
+    """Frame time: the fastest, median and slowest points and how many meet 25 ms, 30
+    and 60 frames/s; a table per combination of the categorical levels; the sampled
+    intervals and error bounds when there are any; the response figure over ``axes``
+    (most influential first), the level table and the heat maps."""
     done = res.done
     doc.h2("Frame time")
     if not done:
@@ -78,8 +89,10 @@ def frame_time_section(doc: Document, res: SweepResults, axes: list[Axis],
 
 def maps_section(doc: Document, res: SweepResults, axes: list[Axis], metric: str, name: str,
           what: str, limit: int, inp: ReportInputs) -> None:
-    """Heat maps over pairs of axes; one figure per level combination of the categorical
-    axes when there are few (their points are never pooled into one median)."""
+    """Heat maps of ``metric`` over pairs of ``axes`` (at most ``limit`` pairs, most
+    influential first), one figure ``name``; with categorical axes of few level
+    combinations, one map per combination over the two most influential numeric axes
+    instead (their points never pooled).  ``what`` names the metric in the caption."""
     groups = strata(res, res.rows)
     if len(groups) > 1:
         split = {a.key for a in split_axes(res.axes)}
@@ -107,13 +120,15 @@ def maps_section(doc: Document, res: SweepResults, axes: list[Axis], metric: str
 
 
 def _pairs(axes: list[Axis], limit: int) -> list[tuple[Axis, Axis]]:
-    """Pairs of the most influential axes first: (0,1), (0,2), (1,2), (0,3), ..."""
+    """The first ``limit`` pairs of ``axes`` in the order (0, 1), (0, 2), (1, 2), (0, 3), ..."""
     pairs = sorted(combinations(range(len(axes)), 2), key=lambda p: (p[1], p[0]))
     return [(axes[i], axes[j]) for i, j in pairs[:limit]]
 
 
 def _level_table(doc: Document, res: SweepResults, axes: list[Axis]) -> None:
-    """Frame time over the top axis (and the second, as columns, when small)."""
+    """Frame time at each level of the most influential discrete axis: the median, range
+    and limiting unit, or, with a small second axis (a categorical one first), the
+    median and limiting unit of each cell with its levels as the columns."""
     if not axes:
         return
     a = axes[0]

@@ -13,10 +13,10 @@ from __future__ import annotations
 from typing import Optional, Sequence
 
 from ..data.cost import COST_MEASURES, point_cost, speed_cost_front
+from ..data.results import SweepResults
 from ..document.blocks import Document, Interactive
 from ..figures import axis_label
 from ..text import fmt_num
-from ..data.results import SweepResults
 
 __all__ = ["front_section", "search_front_section", "MAX_POINTS"]
 
@@ -28,12 +28,15 @@ _NOTE = ("The HTML page (index.html) has an interactive version of this front: h
 
 
 def _canon(obj) -> str:
+    """``obj`` as canonical JSON (sorted keys, no spaces): the page's bytes do not depend on dict
+    order."""
     from ...sweep.identity import canonical_json
     return canonical_json(obj)
 
 
 def _thin(rows: list, keep: set, budget: int) -> list:
-    """``keep`` (indices) and evenly spaced others, at most ``budget`` (>= len(keep))."""
+    """``rows`` when at most ``budget``; else the rows whose indices are in ``keep`` and
+    an evenly spaced selection of the others, ``budget`` in all, in the rows' order."""
     if len(rows) <= budget:
         return rows
     others = [i for i in range(len(rows)) if i not in keep]
@@ -44,6 +47,8 @@ def _thin(rows: list, keep: set, budget: int) -> list:
 
 
 def _sweep_measures(res_list: Sequence[SweepResults]) -> tuple[list[dict], list[str]]:
+    """``(measures, cost keys)`` of the view: frame time (ms), every cost measure that
+    varies over the points of ``res_list`` and PSNR when stored."""
     rows = [r for res in res_list for r in res.done]
     costs = [point_cost(r) for r in rows]
     labels = dict(COST_MEASURES)
@@ -57,6 +62,8 @@ def _sweep_measures(res_list: Sequence[SweepResults]) -> tuple[list[dict], list[
 
 
 def _point(row: dict, params: list[str], axes_by_key: dict, cost_keys: list[str]) -> dict:
+    """One point of the view: its index, its parameters as written (``params``), its
+    measures (frame time in ms, the ``cost_keys``, PSNR)."""
     cost = point_cost(row)
     v = {"frame_time_ms": row["frame_time_s"] * 1e3}
     for k in cost_keys:
@@ -73,11 +80,15 @@ def _point(row: dict, params: list[str], axes_by_key: dict, cost_keys: list[str]
 
 
 def _view_block(name: str, data: dict, note: str = _NOTE) -> Interactive:
+    """The :class:`~dse.report.document.Interactive` front view ``name`` drawing ``data``."""
     return Interactive(name, "front", _canon(data), note)
 
 
 def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -> None:
-    """The sweep's interactive front (frame time against cost), all workloads in one view."""
+    """The sweep's interactive front (frame time against cost), one view of all
+    ``workloads`` (or of every point of ``res`` when None), each workload's front and
+    an even selection of its other points (at most :data:`MAX_POINTS` in all).  Nothing
+    when no cost measure varies or no point is done."""
     groups = [(w.label, w.results) for w in workloads] if workloads else [("all points", res)]
     measures, cost_keys = _sweep_measures([g for _, g in groups])
     if not cost_keys or not any(g.done for _, g in groups):
@@ -113,8 +124,10 @@ def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -
 
 def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
                          evaluated: dict) -> None:
-    """A search's interactive front: every evaluated point of each workload, its objectives
-    (and frame time), feasibility from the search's constraints."""
+    """A search's interactive front: every evaluated point of each workload of
+    ``front.json`` (``evaluated``: workload -> history evaluations), its objectives
+    (and frame time from its stored row, ``rows_by_hash``), feasible or not by the
+    search's constraints."""
     objectives = front.get("objectives") or {}
     order = [k for k in front.get("objective_order") or [] if k in objectives]
     order += [k for k in objectives if k not in order]

@@ -1,5 +1,12 @@
-"""The sweep report's section on what limits each point: the bottleneck units, the bottleneck
-map, utilisation per unit and the traced pipeline timeline of one point."""
+"""The sweep report's section on what limits each point: the bottleneck units, the
+bottleneck map, utilisation per unit and the traced pipeline timeline of one point.
+
+A point's bottleneck is its stored ``bottleneck`` column (the model's rule,
+:func:`dse.tiers.result.pick_bottleneck`); a unit's utilisation is its
+``utilization_<unit>`` column.  The timeline is the one part of a sweep report
+that runs the model again (:mod:`dse.report.exploration.replay`); its table
+gives each unit's busy time and latency per ray and the measured time between
+rays in the last window, which in the steady state is the bottleneck's interval."""
 
 from __future__ import annotations
 
@@ -14,6 +21,9 @@ __all__ = ["limits_section"]
 
 def limits_section(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs,
             timeline: bool = True) -> None:
+    """What limits each point: the points per bottleneck unit, the bottleneck map over
+    the two most influential axes, utilisation per unit (table and figure) and, when
+    ``timeline``, the pipeline timeline of the traced point."""
     done = res.done
     doc.h2("What limits each point")
     if not done:
@@ -55,6 +65,9 @@ def limits_section(doc: Document, res: SweepResults, axes: list[Axis], inp: Repo
 
 
 def _timeline_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
+    """The pipeline timeline of ``inp.replay``: which point was traced, its Gantt chart
+    and a table of each unit's busy time, latency and measured spacing of rays in the
+    last window; or why there is none."""
     doc.h3("Pipeline timeline")
     rp = inp.replay
     if rp is None:

@@ -1,5 +1,11 @@
-"""The sweep report's opening: the question a sweep asks (its machine, scenes, axes and
-provenance) and, when its points answer several, the workloads."""
+"""The sweep report's opening: the question a sweep asks (its machine, scenes, axes
+and provenance) and, when its points answer several, the workloads.
+
+The axes table comes from :func:`dse.report.data.results.find_axes` (which
+columns were swept, which follow an axis, which are constant).  The provenance
+table gives the tool versions, the git revision when the store records one, the
+sweep's identity, a digest of the points' config hashes (two stores of the same
+points have the same digest), the seeds and the points' wall time."""
 
 from __future__ import annotations
 
@@ -16,6 +22,9 @@ __all__ = ["question_section", "workloads_section"]
 
 
 def question_section(doc: Document, res: SweepResults) -> None:
+    """The question: the sweep's name and file, machine, scenes, tiers and point
+    counts; a table of the axes (levels, values, the derived keys that follow each);
+    the constants; and the provenance table."""
     meta = res.meta
     cfg0 = json.loads(res.rows[0]["config_json"])
     prov = res.provenance()
@@ -66,6 +75,9 @@ def question_section(doc: Document, res: SweepResults) -> None:
 
 def workloads_section(doc: Document, res: SweepResults, workloads: list[Workload],
                        follows: bool) -> None:
+    """The workloads (:func:`dse.report.data.workloads.split_workloads`) and why points
+    of different ones are never compared; ``follows`` says that ``volume.n`` changes
+    the standard view's workload."""
     doc.h2("Workloads")
     doc.p(f"This sweep's points answer {len(workloads)} different rendering questions "
           "(workloads). A smaller volume is both cheaper and faster to render, so points of "

@@ -3,7 +3,7 @@ traced ray by ray for the pipeline Gantt chart.
 
 Everything else in a report comes from the stored results.  A point's scene
 is rebuilt for it: the standard view from the point's own n, a scene file
-from the sweep file recorded in the store (only when that file still
+from the sweep file recorded in the store (only when that file
 describes the same sweep, i.e. its identity matches the store's).
 """
 
@@ -11,31 +11,36 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional
+from typing import Callable, Optional
 
 from ...errors import InputError
 from ..data.results import SweepResults
 from ..data.timeline import GANTT_RAYS, Window, trace_window
 
-__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point"]
+__all__ = ["Replay", "choose_point", "resolve_scene", "replay_point", "trace_chosen_point"]
 
 
 @dataclass(frozen=True)
 class Replay:
-    """A traced point: its row, the windows to draw and what they are."""
+    """A traced point: its stored ``row``, the ``(window, title)`` pairs to draw (the
+    first rays and the steady state; none when no ray meets the volume) and a
+    ``note`` on how they were simulated ("" when from the frame's start)."""
     row: dict
     windows: tuple[tuple[Window, str], ...]
     note: str
 
 
 def _standard(row: dict) -> bool:
+    """True for a point of the built-in standard view (rebuilt from its own n)."""
     return row["scene"] == "standard"
 
 
 def choose_point(results: SweepResults, index: Optional[int] = None,
                  resolvable=None) -> Optional[dict]:
-    """The point to trace: ``index`` if given, else the median frame time among the
-    points whose scene can be rebuilt (standard view first)."""
+    """The row to trace: the point ``index`` when given (InputError when it is not a
+    point of the sweep or failed), else the median frame time among the done
+    standard-view points or, without those, among the points ``resolvable`` accepts
+    (None when there is none)."""
     done = results.done
     if index is not None:
         for r in results.rows:
@@ -56,7 +61,10 @@ def choose_point(results: SweepResults, index: Optional[int] = None,
 
 
 def resolve_scene(results: SweepResults, row: dict, sweep_file: Optional[Path] = None):
-    """(scene config or None for the standard view, base folder) or raise LookupError."""
+    """``(scene config, base folder)`` of ``row`` to rebuild its geometry: ``(None,
+    None)`` for the standard view; for a scene file, the entry of the sweep file
+    (``sweep_file``, else the path the store records).  LookupError when that file is
+    not at hand or does not describe the stored sweep (its identity differs)."""
     if _standard(row):
         return None, None
     from ...sweep.spec import load_sweep
@@ -66,17 +74,20 @@ def resolve_scene(results: SweepResults, row: dict, sweep_file: Optional[Path] =
                           f"{row['scene']!r} cannot be rebuilt")
     spec = load_sweep(path)
     if spec.identity != results.meta.get("identity"):
-        raise LookupError(f"{path} no longer describes the stored sweep")
+        raise LookupError(f"{path} describes another sweep (its identity is not the store's)")
     entry = spec.scenes[row["scene_index"]]
     return entry.config, (Path(entry.base_dir) if entry.base_dir else None)
 
 
 def replay_point(row: dict, scene=None, base_dir: Optional[Path] = None,
                  rays: int = GANTT_RAYS) -> Replay:
-    """Trace the first rays and a window in the middle of the frame of a stored point."""
+    """Trace the stored point ``row`` with the event model (:mod:`dse.report.data.timeline`):
+    its first ``rays`` rays and ``rays`` in the middle of the frame (the steady state,
+    when the frame has that many).  ``scene`` and ``base_dir`` come from
+    :func:`resolve_scene`.  Returns the :class:`Replay`."""
+    from ...config.machine import MachineConfig
     from ...geometry.view import resolve_geometry
     from ...machine.dispatch import ray_stream
-    from ...config.machine import MachineConfig
     from ...machine.timing import machine_timing
     cfg = MachineConfig.model_validate_json(row["config_json"])
     geom = resolve_geometry(cfg, scene, row["scene"], base_dir)
@@ -96,3 +107,33 @@ def replay_point(row: dict, scene=None, base_dir: Optional[Path] = None,
     note = "" if all(w.exact for w, _ in windows) else \
         "the middle window was simulated after a warm-up from an empty pipeline"
     return Replay(row, tuple(windows), note)
+
+
+def trace_chosen_point(res: SweepResults, point: Optional[int], sweep_file: Optional[Path],
+                       say: Callable[[str], None]) -> tuple[Optional[Replay], str]:
+    """``(replay, problem)`` for the sweep report's timeline: the point ``point`` (or the
+    one :func:`choose_point` picks among those whose scene can be rebuilt) traced, and
+    "" as the problem; or None and a sentence saying why no point can be traced.
+    ``say`` gets a progress line."""
+    known: dict[int, bool] = {}
+
+    def resolvable(row) -> bool:
+        # One attempt per scene: every point of a scene shares its file.
+        """True when ``row``'s scene can be rebuilt (tried once per scene)."""
+        if row["scene_index"] not in known:
+            try:
+                resolve_scene(res, row, sweep_file)
+                known[row["scene_index"]] = True
+            except (LookupError, InputError):
+                known[row["scene_index"]] = False
+        return known[row["scene_index"]]
+    row = choose_point(res, point, resolvable if point is None else None)
+    if row is None:
+        return None, "no finished point whose scene can be rebuilt (the sweep file is needed "\
+                     "for scene files)"
+    try:
+        scene, base = resolve_scene(res, row, sweep_file)
+    except (LookupError, InputError) as exc:
+        return None, f"point {row['point_index']}'s scene cannot be rebuilt ({exc})"
+    say(f"tracing point {row['point_index']} with the event model ...")
+    return replay_point(row, scene, base), ""

@@ -19,6 +19,12 @@ MAX_FRONT_ROWS = 30
 
 
 def search_section(doc: Document, search: dict, rows_by_hash: dict, fmt: str) -> None:
+    """A search's fronts: its objectives and constraints; per workload, how many designs
+    were evaluated, met the constraints and are on the front, and the front's table
+    (at most :data:`MAX_FRONT_ROWS` rows); the hypervolume history; and the
+    interactive view of every evaluated design.  ``search`` is
+    :func:`dse.report.data.inputs.read_search`'s dict, ``rows_by_hash`` the stored rows
+    by config hash, ``fmt`` the figure format."""
     front, history = search["front"], search["history"]
     objectives = front.get("objectives") or {}
     order = [k for k in front.get("objective_order") or [] if k in objectives]

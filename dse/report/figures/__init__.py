@@ -32,11 +32,11 @@ from ._maps import bottleneck_figure, heatmap_figure
 from ._response import response_figure
 from ._search import history_figure
 from ._sensitivity import sensitivity_figure
-from ._style import (FORMATS, REFERENCE_LINES_MS, UNIT_COLORS, UNIT_ORDER, axis_label, figure,
-                     finish, numeric_xaxis, palette_png, reference_lines, set_scale, unit_label)
+from ._style import (FORMATS, REFERENCE_LINES_MS, UNIT_COLORS, axis_label, figure, finish,
+                     numeric_xaxis, palette_png, reference_lines, set_scale, unit_label)
 from ._units import utilisation_figure
 
-__all__ = ["figure", "finish", "FORMATS", "UNIT_COLORS", "UNIT_ORDER", "REFERENCE_LINES_MS",
+__all__ = ["figure", "finish", "FORMATS", "UNIT_COLORS", "REFERENCE_LINES_MS",
            "axis_label", "unit_label", "reference_lines", "set_scale", "numeric_xaxis",
            "palette_png", "response_figure", "heatmap_figure", "bottleneck_figure",
            "gantt_figure", "utilisation_figure", "cost_figure", "sensitivity_figure",

@@ -1,12 +1,17 @@
-"""Cost against speed: each cost measure against frame time, the Pareto front marked."""
+"""Cost against speed: each cost measure against frame time, the Pareto front marked.
+
+A point's cost is the model's (:func:`dse.report.data.cost.point_cost`); the
+front in each measure is the optimizer's non-dominated set over (frame time,
+that measure), both minimised (:func:`dse.report.data.cost.speed_cost_front`).
+Both axes go logarithmic when their values span a factor 8."""
 
 from __future__ import annotations
 
 from typing import Sequence
 
+from ...machine.timing import UNIT_ORDER
 from ..data.cost import speed_cost_front
-from ._style import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, reference_lines,
-                     set_scale, unit_label)
+from ._style import UNIT_COLORS, axis_label, figure, finish, reference_lines, set_scale, unit_label
 
 __all__ = ["cost_figure"]
 
@@ -14,7 +19,15 @@ __all__ = ["cost_figure"]
 def cost_figure(times_ms: Sequence[float], costs: dict[str, Sequence[float]],
                 labels: dict[str, str], units: Sequence[str], name: str, caption: str,
                 fmt: str = "png"):
-    """One panel per cost measure: cost against frame time, Pareto front marked."""
+    """One panel per cost measure that varies: the measure (memory in MiB) against
+    frame time, each point coloured by the unit that limits it, the Pareto front
+    (:func:`~dse.report.data.cost.speed_cost_front`) circled and joined by a step
+    line, the 25 ms / 30 / 60 frames/s lines vertical.
+
+    ``times_ms`` are the points' frame times (ms); ``costs`` maps a measure to one
+    value per point; ``labels`` names the measures (axis label otherwise);
+    ``units`` is each point's bottleneck.  Returns the Figure ``name.fmt``, or None
+    when no measure varies or there is no point."""
     measures = [k for k, v in costs.items() if len(set(v)) > 1]
     if not measures or not times_ms:
         return None

@@ -12,21 +12,27 @@ from __future__ import annotations
 
 from typing import Optional, Sequence
 
-from ._style import UNIT_COLORS, figure, finish, unit_label
 from ..data.timeline import Window
+from ._style import UNIT_COLORS, figure, finish, unit_label
 
 __all__ = ["gantt_figure"]
 
+#: Colours of the rays, in turn (a window's rays are told apart by colour and number).
 RAY_COLORS = ("#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860",
               "#da8bc3", "#8c8c8c", "#ccb974", "#64b5cd")
 
 
 def _bar(ax, x0: float, width: float, y: float, h: float, **kw) -> None:
+    """One horizontal bar from ``x0`` of ``width`` ns at height ``y``; nothing when empty."""
     if width > 0:
         ax.broken_barh([(x0, width)], (y, h), **kw)
 
 
 def _panel(ax, w: Window, title: str) -> None:
+    """Draw one traced window on ``ax``: a row per unit, a bar per ray (its busy time
+    solid, the rest of a pipelined unit's latency light, in lanes, the wait for room
+    in the next FIFO hatched), grey before an RDP bar for the culled pixels tested
+    before it; times in ns from the first ray's own RDP test."""
     t0 = int(w.units[0].enter_ps[0])     # the first ray's own pixel test
     rows = len(w.units)
     span_end = max((int(u.leave_ps[-1]) - t0) / 1e3 for u in w.units)
@@ -81,7 +87,9 @@ def _panel(ax, w: Window, title: str) -> None:
 
 def gantt_figure(windows: Sequence[tuple[Window, str]], name: str, caption: str,
                  fmt: str = "png", legend_note: Optional[str] = None):
-    """Stacked Gantt panels, one per (window, title)."""
+    """Stacked Gantt panels, one per ``(window, title)`` of ``windows``
+    (:class:`dse.report.data.timeline.Window`), with one legend for all.  Returns the
+    Figure ``name.fmt`` with ``caption``; ``legend_note`` is added to its alt text."""
     from matplotlib.patches import Patch
     with figure(10.0, 2.5 * len(windows) + 0.7) as fig:
         axes = fig.subplots(len(windows), 1, squeeze=False)[:, 0]

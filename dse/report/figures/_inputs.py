@@ -13,7 +13,11 @@ __all__ = ["bench_figure", "bands_figure"]
 
 
 def bench_figure(rows: Sequence[dict], name: str, caption: str, fmt: str = "png"):
-    """Run time against error, one colour per tier (log-log; zero error drawn at the floor)."""
+    """The tier benchmark's run time per point (s) against relative error, log-log, one
+    colour per tier; a zero error (the exact tiers, the event reference) is drawn on
+    a dotted floor a decade below the smallest non-zero error.  ``rows`` are
+    :func:`dse.report.data.inputs.bench_records` records.  Returns the Figure
+    ``name.fmt``, or None without records."""
     if not rows:
         return None
     tiers = sorted({r["tier"] for r in rows})
@@ -41,7 +45,12 @@ def bench_figure(rows: Sequence[dict], name: str, caption: str, fmt: str = "png"
 
 def bands_figure(points: Sequence[dict], quantity: str, unit: str, name: str, caption: str,
                  fmt: str = "png"):
-    """Posterior-predictive medians with 68 % and 95 % bands (published values marked)."""
+    """A calibration's posterior-predictive points: the median of each point with its
+    68 % and 95 % bands (bars) and, where the point has one, the published or measured
+    value (a cross).  ``points`` are dicts with ``median``, ``q16``/``q84``,
+    ``q025``/``q975``, ``label`` and optional ``published``; ``quantity`` and ``unit``
+    label the y axis (seconds are drawn in ms, with the reference lines for a frame
+    time).  Returns the Figure ``name.fmt``, or None when no point has a median."""
     pts = [p for p in points if "median" in p]
     if not pts:
         return None

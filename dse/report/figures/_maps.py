@@ -1,10 +1,12 @@
 """Maps over pairs of axes: a response as a heat map, and which unit limits each cell.
 
-A cell is one pair of levels (a continuous axis is cut into equal-count
-bins); its value is the median over the points in it, which differ in the
-other axes when there are more than two.  Cells without a done point are
-grey, marked ``failed`` when the points there failed.
-"""
+A cell is one pair of levels (:func:`dse.report.data.cells.cell_grid`; a
+continuous axis is cut into equal-count bins); its value is the median over
+the points in it, which differ in the other axes when there are more than two.
+Cells without a done point are grey and hatched, marked ``failed`` when the
+points there failed.  The colour scale is logarithmic when the values span a
+factor 8, and spans at least 2 % of the largest value, so that differences too
+small to matter do not fill the whole colour map."""
 
 from __future__ import annotations
 
@@ -12,10 +14,11 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from ...machine.timing import UNIT_ORDER
 from ..data.cells import Grid, bottleneck_of, cell_grid
 from ..data.results import Axis, SweepResults
 from ..text import fmt_num
-from ._style import UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, unit_label
+from ._style import UNIT_COLORS, axis_label, figure, finish, unit_label
 
 __all__ = ["heatmap_figure", "bottleneck_figure", "CELL_FONT_PT", "SMALL_CELL_FONT_PT"]
 
@@ -27,6 +30,7 @@ ROW_IN = 0.42
 
 
 def _decorate(ax, grid: Grid, a: Axis, b: Optional[Axis]) -> None:
+    """Ticks, labels and no grid or spines for a map of ``grid`` over ``a`` (and ``b``)."""
     ax.set_xticks(range(len(grid.a_labels)))
     rot = 30 if sum(len(s) for s in grid.a_labels) > 36 else 0
     ax.set_xticklabels(grid.a_labels, rotation=rot, ha="right" if rot else "center")
@@ -41,6 +45,8 @@ def _decorate(ax, grid: Grid, a: Axis, b: Optional[Axis]) -> None:
 
 
 def _missing(ax, grid: Grid, annotate: bool) -> None:
+    """Hatch the cells of ``grid`` without a done point; with ``annotate``, write
+    ``failed`` in those whose points all failed."""
     for i in range(len(grid.a_labels)):
         for j in range(len(grid.b_labels)):
             if (i, j) not in grid.cells:
@@ -58,6 +64,7 @@ def _plain_ticks(axis) -> None:
 
 
 def _hatched(i: int, j: int):
+    """The grey hatched square of cell (i, j)."""
     from matplotlib.patches import Rectangle
     return Rectangle((i - 0.5, j - 0.5), 1, 1, facecolor="#eeeeee", edgecolor="#bbbbbb",
                      hatch="xx", linewidth=0.0)
@@ -65,7 +72,12 @@ def _hatched(i: int, j: int):
 
 def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], metric: str,
                    name: str, caption: str, fmt: str = "png"):
-    """One heat map per pair of axes (median of ``metric`` per cell), or None."""
+    """One heat map per pair of ``pairs``: the median of ``metric`` (frame time in ms)
+    over each cell's done points (:func:`~dse.report.data.cells.cell_grid`), on a log
+    colour scale when the values span a factor 8, the value written in each cell of a
+    map of at most 14 x 14.  A pair is ``(a, b)`` over ``results``, or ``(a, b,
+    points, title)`` with its own points and panel title.  Returns the Figure
+    ``name.fmt``, or None without pairs."""
     if not pairs:
         return None
     from matplotlib.colors import LogNorm, Normalize
@@ -128,7 +140,9 @@ def heatmap_figure(results: SweepResults, pairs: Sequence[tuple[Axis, Axis]], me
 
 def bottleneck_figure(results: SweepResults, a: Axis, b: Optional[Axis], name: str,
                       caption: str, fmt: str = "png"):
-    """The unit that limits most points of each cell, coloured, with its share if < 100 %."""
+    """The unit that limits most of each cell's points over axes ``a`` and ``b`` (a
+    single row when ``b`` is None), coloured by unit, with its share written where it
+    is under 100 % (maps of at most 16 x 16).  Returns the Figure ``name.fmt``."""
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
     g = cell_grid(results, a, b)

@@ -14,13 +14,24 @@ from __future__ import annotations
 import math
 from typing import Optional, Sequence
 
-from ._style import (UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, numeric_xaxis,
-                      reference_lines, set_scale, unit_label)
+from ...machine.timing import UNIT_ORDER
 from ..data.results import Axis, SweepResults
+from ._style import (
+    UNIT_COLORS,
+    axis_label,
+    figure,
+    finish,
+    numeric_xaxis,
+    reference_lines,
+    set_scale,
+    unit_label,
+)
 
 __all__ = ["response_figure"]
 
+#: Axes drawn at most (one panel each).
 MAX_PANELS = 9
+#: Colours of the median lines, one per group (scene, categorical levels).
 SCENE_COLORS = ("#1b1b1b", "#3366cc", "#b3541e", "#2e8b57", "#7b3294", "#8c6d31")
 
 
@@ -37,10 +48,12 @@ def response_values(results: SweepResults, metric: str) -> tuple[list[dict], lis
 
 
 def _x(axis: Axis, row: dict) -> float:
+    """Where ``row`` sits along ``axis`` (its value, or its category's index)."""
     return axis.position(row[axis.key])
 
 
 def _median(vals: list[float]) -> float:
+    """The median of ``vals`` (the mean of the middle two for an even count)."""
     s = sorted(vals)
     n = len(s)
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
@@ -57,6 +70,10 @@ def _group(r: dict, axis: Axis, scene_axis: Optional[Axis], split: Sequence[Axis
 
 def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[float],
            metric: str, scene_axis: Optional[Axis], split: Sequence[Axis] = ()) -> None:
+    """Draw one axis's panel on ``ax``: every point a dot (coloured by its bottleneck
+    for frame time), its sampled interval when it has one, and per group of
+    :func:`_group` the median at each level with its min-max band (a mark per
+    category on a categorical axis)."""
     xs = [_x(axis, r) for r in rows]
     frame = metric == "frame_time_s"
     units = [r.get("bottleneck") or "none" for r in rows]
@@ -113,7 +130,13 @@ def _panel(ax, results: SweepResults, axis: Axis, rows: list[dict], ys: list[flo
 
 def response_figure(results: SweepResults, metric: str, axes: Sequence[Axis], name: str,
                     caption: str, fmt: str = "png", ylabel: Optional[str] = None):
-    """The panels (at most MAX_PANELS axes, in the given order), or None without data."""
+    """``metric`` (a result column; frame time drawn in ms, on a log scale when it
+    spans a factor 8, with the reference lines) against each of ``axes`` (at most
+    :data:`MAX_PANELS`, in the given order), one panel each, over the done points of
+    ``results``; the categorical axes split the median lines when they have at most
+    :data:`~dse.report.data.workloads.MAX_STRATA` level combinations.  Returns the
+    Figure ``name.fmt`` (a note added to ``caption`` when the reference lines were
+    left out), or None without a finite value or an axis."""
     rows, ys = response_values(results, metric)
     axes = list(axes)[:MAX_PANELS]
     if not rows or not axes:

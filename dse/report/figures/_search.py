@@ -9,6 +9,9 @@ __all__ = ["history_figure"]
 
 
 def history_figure(history: dict, name: str, caption: str, fmt: str = "png"):
+    """The normalised hypervolume of each workload's front after each evaluation, one
+    line per workload, from a parsed ``history.json`` of ``dse optimize``.  Returns the
+    Figure ``name.fmt``, or None when no workload has a hypervolume history."""
     series = [(w["workload"], w.get("hypervolume") or []) for w in history["workloads"]]
     series = [(lab, hv) for lab, hv in series if hv]
     if not series:

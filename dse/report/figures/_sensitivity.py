@@ -12,7 +12,9 @@ __all__ = ["sensitivity_figure"]
 
 def sensitivity_figure(sens: Sequence[Sensitivity], name: str, caption: str,
                        fmt: str = "png"):
-    """Ranked horizontal bars of the variance share, elasticity written beside each."""
+    """Ranked horizontal bars of each axis's variance share (%), its elasticity written
+    beside the bar, from ``sens`` (:func:`dse.report.data.sensitivity.sensitivities`,
+    ranked already).  Returns the Figure ``name.fmt``, or None when ``sens`` is empty."""
     if not sens:
         return None
     with figure(7.5, 0.42 * len(sens) + 1.2) as fig:

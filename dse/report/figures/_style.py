@@ -1,10 +1,14 @@
 """Figure plumbing shared by every report figure: style, colours, labels, bytes out.
 
 Figures are drawn with matplotlib's object API on their own canvas (no
-pyplot, no global backend) inside a fixed ``rc_context``, so the same data
-give the same bytes: one bundled font (DejaVu Sans) at fixed sizes, a fixed
-SVG hash salt, and no date or software version in the file's metadata.
-"""
+pyplot, no global backend) inside a fixed ``rc_context`` (:data:`RC`), so the
+same data give the same bytes: one bundled font (DejaVu Sans) at fixed sizes,
+a fixed SVG hash salt, and no date or software version in the file's
+metadata.  matplotlib is imported inside the functions only.
+
+Frame-time axes carry the reference lines of :data:`REFERENCE_LINES_MS`: the
+paper's 25 ms (:data:`dse.report.reproduce.paper.PAPER_FRAME_S`) and 30 and
+60 frames per second."""
 
 from __future__ import annotations
 
@@ -18,12 +22,15 @@ from ..document.blocks import Figure
 from ..reproduce.paper import PAPER_FRAME_S
 from ..text import fmt_num
 
-__all__ = ["UNIT_COLORS", "UNIT_ORDER", "REFERENCE_LINES_MS", "figure", "finish",
+__all__ = ["UNIT_COLORS", "REFERENCE_LINES_MS", "figure", "finish",
            "axis_label", "unit_label", "reference_lines", "set_scale", "numeric_xaxis",
            "FORMATS", "palette_png"]
 
+#: Figure formats a report can write.
 FORMATS = ("png", "svg")
+#: Resolution of PNG figures (dots per inch).
 DPI = 110
+#: The report's matplotlib style, in force while a figure is drawn and saved.
 RC = {
     "font.family": "DejaVu Sans",
     "font.size": 9.0,
@@ -44,8 +51,7 @@ RC = {
     "path.simplify": True,
     "image.interpolation": "nearest",
 }
-#: The pipeline's units, upstream first, and one colour each (Okabe-Ito, colour-blind safe).
-UNIT_ORDER = ("rdp", "pvm", "lut", "vcp", "sp")
+#: One colour per unit of the pipeline (Okabe-Ito, colour-blind safe), and grey for none.
 UNIT_COLORS = {"rdp": "#E69F00", "pvm": "#0072B2", "lut": "#009E73", "vcp": "#D55E00",
                "sp": "#CC79A7", "none": "#999999"}
 _PAPER_MS = PAPER_FRAME_S * 1e3
@@ -66,7 +72,10 @@ _NAMES = {"volume.n": "n (voxels per edge)", "vmu.nodes": "VMU nodes", "scene": 
 
 
 def axis_label(key: str) -> str:
-    """A readable label with its unit: ``memory.cycle_ns`` -> ``memory cycle (ns)``."""
+    """A readable label with its unit for a config key or a result column:
+    ``memory.cycle_ns`` -> ``memory cycle (ns)``, ``vcp.node_latency_ns`` -> ``VCP node
+    latency (ns)``; a few keys have names of their own (``volume.n`` -> ``n (voxels per
+    edge)``).  Returns the label."""
     if key in _NAMES:
         return _NAMES[key]
     name, unit = key, ""
@@ -81,13 +90,16 @@ def axis_label(key: str) -> str:
 
 
 def unit_label(unit: str) -> str:
-    """``pvm`` -> ``PVM``."""
+    """A unit's name as the figures write it: ``pvm`` -> ``PVM``; anything that is not a
+    unit (``none``, ``?``) unchanged."""
     return unit.upper() if unit in UNIT_COLORS else unit
 
 
 @contextmanager
 def figure(width_in: float, height_in: float):
-    """A new matplotlib Figure inside the report's style (use as a context manager)."""
+    """A context manager yielding a new matplotlib Figure of ``width_in`` x ``height_in``
+    inches at the report's resolution, with the report's style (:data:`RC`) in force
+    while it is drawn."""
     import matplotlib
     from matplotlib.figure import Figure as MplFigure
     with matplotlib.rc_context(RC):
@@ -96,7 +108,10 @@ def figure(width_in: float, height_in: float):
 
 
 def finish(fig, name: str, caption: str, fmt: str = "png", alt: str = "") -> Figure:
-    """Render ``fig`` to bytes (deterministically) and wrap it as a report Figure block."""
+    """Render ``fig`` to ``fmt`` bytes ("png" at the report's resolution, or "svg";
+    no date or software name written) and return them as a
+    :class:`~dse.report.document.Figure` block named ``NAME.FMT`` with ``caption``
+    and ``alt`` text (the caption when empty)."""
     import matplotlib
     buf = io.BytesIO()
     with matplotlib.rc_context(RC):
@@ -112,8 +127,9 @@ def finish(fig, name: str, caption: str, fmt: str = "png", alt: str = "") -> Fig
 
 
 def numeric_xaxis(ax, axis) -> None:
-    """The x axis of a numeric sweep axis: linear or log (``set_scale``), and the axis'
-    own values as the ticks when it has few discrete ones."""
+    """Set up the x axis of ``ax`` for a numeric sweep axis ``axis``: linear or log
+    (:func:`set_scale` on its values), and the axis' own values and labels as the ticks
+    when it has at most 12 discrete ones."""
     set_scale(ax, "x", [float(v) for v in axis.values])
     if not axis.continuous and len(axis.values) <= 12:
         ax.set_xticks([float(v) for v in axis.values])
@@ -122,7 +138,9 @@ def numeric_xaxis(ax, axis) -> None:
 
 
 def set_scale(ax, axis: str, values: Iterable[float]) -> str:
-    """Log scale when every value is positive and they span a factor of 8 or more."""
+    """Give ``ax``'s ``axis`` ("x" or "y") a log scale, with plain-number ticks at 1, 2
+    and 5 x 10^k, when every finite value is positive and they span a factor of 8 or
+    more; leave it linear otherwise.  Returns "log" or "linear"."""
     vals = [v for v in values if v is not None and math.isfinite(v)]
     if vals and min(vals) > 0 and max(vals) / min(vals) >= 8:
         from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
@@ -139,12 +157,14 @@ def set_scale(ax, axis: str, values: Iterable[float]) -> str:
 
 def reference_lines(ax, values_ms: Sequence[float], legend: bool = True,
                     horizontal: bool = True) -> Optional[str]:
-    """Draw the 25 ms, 30 and 60 frames/s lines on a frame-time (ms) axis.
+    """Draw the 25 ms, 30 and 60 frames/s lines (:data:`REFERENCE_LINES_MS`) on a
+    frame-time axis of ``ax`` in ms: horizontal lines, or vertical ones with
+    ``horizontal=False``; labelled for the legend unless ``legend`` is False.
 
-    When the data lie far from them (more than a factor 20 away) the lines
-    would squash the data into a sliver: they are left out and a note in the
-    axes says where they are.  Returns that note, or None when drawn.
-    """
+    When the data (``values_ms``) lie more than a factor 20 away from the lines,
+    drawing them would squash the data into a sliver: they are left out and a
+    note in the axes says where they are.  Returns that note, or None when the
+    lines were drawn (or there is no finite positive value)."""
     vals = [v for v in values_ms if v is not None and math.isfinite(v) and v > 0]
     if not vals:
         return None
@@ -166,7 +186,13 @@ def reference_lines(ax, values_ms: Sequence[float], legend: bool = True,
 
 
 def palette_png(data: bytes) -> bytes:
-    """``data`` (a PNG) with a 256-colour palette, or unchanged if that is not smaller."""
+    """``data`` (PNG bytes) re-encoded with an adaptive 256-colour palette (median cut,
+    no dithering), or ``data`` unchanged when that is not smaller.
+
+    The report's figures are flat colours, lines and text, which a palette keeps
+    exactly enough to read at about a third of the bytes; a report with several
+    workloads holds several times the figures, so it stores them this way.  The
+    same PNG gives the same bytes."""
     from PIL import Image
     with Image.open(io.BytesIO(data)) as im:
         q = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT,

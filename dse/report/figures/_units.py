@@ -1,4 +1,9 @@
-"""Per-unit utilisation over a sweep's points: its spread, and its median along an axis."""
+"""Per-unit utilisation over a sweep's points: its spread, and its median along an axis.
+
+Utilisation is the fraction of the frame a unit spends serving rays (the
+stored ``utilization_<unit>`` columns, drawn in %); units are drawn upstream
+first in their colours (:data:`~dse.report.figures.UNIT_COLORS`).  On a
+categorical axis the medians are marks only, with no line between categories."""
 
 from __future__ import annotations
 
@@ -6,15 +11,20 @@ from typing import Optional
 
 import numpy as np
 
+from ...machine.timing import UNIT_ORDER
 from ..data.results import Axis, SweepResults
-from ._style import UNIT_COLORS, UNIT_ORDER, axis_label, figure, finish, numeric_xaxis, unit_label
+from ._style import UNIT_COLORS, axis_label, figure, finish, numeric_xaxis, unit_label
 
 __all__ = ["utilisation_figure"]
 
 
 def utilisation_figure(results: SweepResults, axis: Optional[Axis], name: str, caption: str,
                        fmt: str = "png"):
-    """Per-unit utilisation: its spread over all points, and its median along ``axis``."""
+    """Per-unit utilisation of the done points of ``results``: a box plot of each unit's
+    utilisation over all points (box: quartiles, whiskers: range) and, when ``axis``
+    is given, each unit's median at each level of that axis (dots over a continuous
+    one).  Returns the Figure ``name.fmt`` with ``caption``, or None when no point
+    has a utilisation column."""
     rows = results.done
     units = [u for u in UNIT_ORDER if any(r.get(f"utilization_{u}") is not None for r in rows)]
     if not rows or not units:

@@ -1,6 +1,12 @@
-"""The reproduction report's section "Against RTL": the register-transfer twin's committed
-results (``reports/rtl/n<N>.json`` and ``fit.json``, written by ``python -m dse.bench.rtl``)
-beside the event model.  No simulation or synthesis here: ``dse reproduce`` stays fast."""
+"""The reproduction report's section "Against RTL": the register-transfer twin's
+committed results beside the event model.
+
+The results are ``reports/rtl/n<N>.json`` (one simulated frame per n, with
+Yosys ``synth_ecp5`` resources and the nextpnr-ecp5 Fmax), ``variants.json``
+(other configurations, simulated only) and ``fit.json`` (resources fitted per
+unit to the part counts), written by ``python -m dse.bench.rtl``.  No
+simulation or synthesis runs here, so ``dse reproduce`` stays fast; an
+"equal" column says whether the RTL's cycle count is the model's."""
 
 from __future__ import annotations
 
@@ -16,7 +22,10 @@ RTL_DIR = rtl_results_dir()
 
 
 def load_rtl_results(folder: Path = RTL_DIR) -> dict:
-    """{"runs": [rtl.json, ...] by n, "fit": fit.json or None} from the committed files."""
+    """``{"runs", "fit", "variants"}`` of the committed register-transfer results in
+    ``folder`` (default ``reports/rtl/``, or the wheel's copy): every readable
+    ``n<N>.json`` by n, ``fit.json`` (None when missing or unreadable) and
+    ``variants.json`` ([] likewise)."""
     runs = []
     for f in sorted(Path(folder).glob("n*.json")):
         try:
@@ -38,11 +47,43 @@ def load_rtl_results(folder: Path = RTL_DIR) -> dict:
 
 
 def _num(x, fmt="{:,}"):
+    """``x`` formatted with ``fmt``, or an en dash for None."""
     return "–" if x is None else fmt.format(x)
 
 
+def _run_row(r: dict) -> tuple:
+    """The table row of one committed run ``r``: n, screen, scene, RTL and model cycles and
+    whether they are equal, the image difference, the resources, Fmax (routed, or why
+    not, or after placement) and the frame time at that clock."""
+    s = r.get("synth") or {}
+    t = s.get("total") or {}
+    fmax = s.get("fmax_mhz")
+    est = s.get("fmax_mhz_after_placement")
+    nodsp = (r.get("synth_nodsp") or {}).get("fmax_mhz")
+    f = fmax or est or nodsp
+    frame_ms = (r["cycles"] / f / 1000.0) if f else None
+    if fmax:
+        fcell = f"{fmax:.1f}"
+    elif s.get("pnr_error"):
+        dsp = (s.get("utilisation") or {}).get("MULT18X18D")
+        why = f"needs {dsp[0]} of {dsp[1]} DSP blocks" if dsp else "does not fit"
+        fcell = f"– ({why})" + (f"; {nodsp:.1f} with multipliers in LUTs" if nodsp else "")
+    elif est:
+        fcell = f"{est:.1f} (after placement)"
+    else:
+        fcell = "–"
+    return (str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
+            _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
+            "yes" if r["cycles"] == r["model_cycles"] else "NO",
+            f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
+            _num(t.get("brams")), _num(t.get("dsps")), fcell, _num(frame_ms, "{:.3f}"))
+
+
 def against_rtl(doc: Document, res: dict) -> None:
-    """Append the section (from ``load_rtl_results``'s dict)."""
+    """Append the section "Against RTL" to ``doc`` from :func:`load_rtl_results`'s dict
+    ``res``: a table of each run (cycles against the model's, image difference,
+    resources and Fmax), the simulated variants, and the resource fit with its
+    hold-out error; a sentence when there is no run."""
     doc.h2("Against RTL")
     runs = res.get("runs") or []
     if not runs:
@@ -55,31 +96,7 @@ def against_rtl(doc: Document, res: dict) -> None:
           "against the emulator in the same fixed-point configuration; resources from Yosys "
           "`synth_ecp5` and Fmax from nextpnr-ecp5 (LFE5U-85F). From the committed "
           "`reports/rtl/n<N>.json`.")
-    rows = []
-    for r in runs:
-        s = r.get("synth") or {}
-        t = s.get("total") or {}
-        fmax = s.get("fmax_mhz")
-        est = s.get("fmax_mhz_after_placement")
-        nodsp = (r.get("synth_nodsp") or {}).get("fmax_mhz")
-        f = fmax or est or nodsp
-        frame_ms = (r["cycles"] / f / 1000.0) if f else None
-        if fmax:
-            fcell = f"{fmax:.1f}"
-        elif s.get("pnr_error"):
-            dsp = (s.get("utilisation") or {}).get("MULT18X18D")
-            why = f"needs {dsp[0]} of {dsp[1]} DSP blocks" if dsp else "does not fit"
-            fcell = f"– ({why})" + (f"; {nodsp:.1f} with multipliers in LUTs" if nodsp else "")
-        elif est:
-            fcell = f"{est:.1f} (after placement)"
-        else:
-            fcell = "–"
-        rows.append((str(r["n"]), f"{r['screen'][0]}x{r['screen'][1]}", r["scene"].split("/")[-1],
-                     _num(r["cycles"]), _num(r["model_cycles"], "{:,.0f}"),
-                     "yes" if r["cycles"] == r["model_cycles"] else "NO",
-                     f"{r['image_max_abs_diff']:g}", _num(t.get("luts")), _num(t.get("ffs")),
-                     _num(t.get("brams")), _num(t.get("dsps")),
-                     fcell, _num(frame_ms, "{:.3f}")))
+    rows = [_run_row(r) for r in runs]
     doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
                "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
                "frame at Fmax (ms)"), rows)

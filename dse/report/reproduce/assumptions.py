@@ -24,8 +24,10 @@ FACTORS = (0.5, 2.0)
 
 
 def _run(cfg, stream) -> dict:
-    from ...tiers.dispatch import run_tier
+    """The vector tier's frame time, bottleneck, rays dispatched and RDP and PVM busy times of
+    ``cfg`` on ``stream``."""
     from ...machine.timing import machine_timing
+    from ...tiers.dispatch import run_tier
     r = run_tier("vector", machine_timing(cfg), stream).to_json()
     busy = {u: r["units"][u]["busy_s"] for u in ("rdp", "pvm")}
     return {"frame_time_s": r["frame_time_s"], "bottleneck": r["bottleneck"],
@@ -34,6 +36,8 @@ def _run(cfg, stream) -> dict:
 
 
 def _scaled(cfg_dict: dict, key: str, factor: float):
+    """The value of dotted ``key`` in ``cfg_dict`` times ``factor`` (a FIFO depth rounded, at least
+    1)."""
     sec, name = key.split(".")
     value = cfg_dict[sec][name]
     new = max(1, int(round(value * factor))) if sec == "fifo" else value * factor
@@ -42,8 +46,17 @@ def _scaled(cfg_dict: dict, key: str, factor: float):
 
 def compute_assumptions(variant: Callable, say: Callable[[str], None] = lambda m: None
                         ) -> dict:
-    """The culling table and the tornado of the standard view (``variant(**over)`` builds
-    a config from the report's machine, as in dse.reproduce)."""
+    """The culling table and the assumptions tornado of the standard view, as plain
+    numbers for results.json; ``variant(**over)`` builds a config from the report's
+    machine (:func:`dse.report.reproduce.run.compute_reproduction` passes it), ``say``
+    gets a progress line.
+
+    Returns ``full_screen`` (culling off), ``culling`` (one row per pixel test time
+    of :data:`PIXEL_TEST_NS` and one for spans, with the speed-up against the full
+    screen), ``rdp_crossing`` (the pixel test and span set-up times at which the
+    RDP's work passes the PVM's), ``standard``, ``tornado`` (each of
+    :data:`TORNADO_KEYS` halved and doubled on both views, largest change first) and
+    the rays dispatched of all pixels."""
     from ...geometry.view import resolve_geometry
     from ...machine.dispatch import ray_stream
     say("culling modes and assumptions (vector tier) ...")
@@ -88,15 +101,19 @@ def compute_assumptions(variant: Callable, say: Callable[[str], None] = lambda m
 
 
 def _ms(s: float) -> str:
+    """Seconds as ms with 4 decimals."""
     return f"{s * 1e3:.4f} ms"
 
 
 def _us(s: float) -> str:
+    """Seconds as a signed change in us with 3 decimals."""
     return f"{s * 1e6:+.3f} us"
 
 
 def assumptions_section(doc, r: dict, fmt: str = "png") -> None:
-    """The culling table and the assumptions tornado (no-op when they were not computed)."""
+    """The sections "What culling costs the RDP" (the culling table and where the RDP
+    becomes the bottleneck) and "What each assumption moves" (the tornado table and
+    figure), from ``r["assumptions"]``; nothing when the step did not run."""
     a = r.get("assumptions")
     if not a:
         return

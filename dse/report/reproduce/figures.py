@@ -1,18 +1,30 @@
-"""Figures of the reproduction report (``dse reproduce``) that sweeps do not have."""
+"""Figures only the reproduction report draws (``dse reproduce``).
+
+* :func:`headline_figure`: the paper's 25 ms beside the exact product and the
+  event model's frames;
+* :func:`bars_figure`: grouped bars (culling on and off per scene, the
+  interpolation models);
+* :func:`cycle_lines_figure`: frame time against memory cycle, one line per n;
+* :func:`tornado_figure`: what halving and doubling each assumed value moves.
+
+All draw frame times in ms beside the reference lines of
+:data:`dse.report.figures.REFERENCE_LINES_MS`, in the report's style."""
 
 from __future__ import annotations
 
 from typing import Sequence
 
-from ..figures import (REFERENCE_LINES_MS, UNIT_COLORS, UNIT_ORDER, figure, finish,
-                      reference_lines, unit_label)
+from ...machine.timing import UNIT_ORDER
+from ..figures import REFERENCE_LINES_MS, UNIT_COLORS, figure, finish, reference_lines, unit_label
 
 __all__ = ["headline_figure", "bars_figure", "cycle_lines_figure", "tornado_figure"]
 
 
 def headline_figure(bars: Sequence[tuple[str, float, str]], name: str, caption: str,
                     fmt: str = "png"):
-    """Horizontal bars (label, ms, colour) with the ms value written at each end."""
+    """Horizontal bars, one per ``(label, ms, colour)`` of ``bars``, each with its value
+    written at its end, and the 25 ms / 30 / 60 frames/s lines.  Returns the Figure
+    ``name.fmt``."""
     with figure(8.0, 0.55 * len(bars) + 1.3) as fig:
         ax = fig.subplots()
         ys = list(range(len(bars)))[::-1]
@@ -34,7 +46,9 @@ def headline_figure(bars: Sequence[tuple[str, float, str]], name: str, caption: 
 
 def bars_figure(groups: Sequence[str], series: Sequence[tuple[str, Sequence[float], str]],
                 name: str, caption: str, fmt: str = "png", xlabel: str = "frame time (ms)"):
-    """Grouped horizontal bars: one group per label, one bar per series (ms)."""
+    """Grouped horizontal bars: one group per label of ``groups``, one bar per ``(label,
+    values in ms, colour)`` of ``series``, each value written at its bar's end, and
+    the reference lines.  Returns the Figure ``name.fmt``."""
     k = len(series)
     with figure(8.5, 0.3 * k * len(groups) + 0.35 * len(groups) + 1.4) as fig:
         ax = fig.subplots()
@@ -59,10 +73,9 @@ def bars_figure(groups: Sequence[str], series: Sequence[tuple[str, Sequence[floa
 
 def cycle_lines_figure(points: Sequence[dict], sizes: Sequence[int], name: str, caption: str,
                        fmt: str = "png"):
-    """Frame time against memory cycle, one line per n, markers coloured by bottleneck.
-
-    ``points``: dicts with ``n``, ``cycle_ns``, ``frame_time_s``, ``bottleneck``.
-    """
+    """Frame time against memory cycle, one line per n of ``sizes``, markers coloured by
+    bottleneck; ``points`` are dicts with ``n``, ``cycle_ns``, ``frame_time_s`` and
+    ``bottleneck``.  Returns the Figure ``name.fmt``."""
     from matplotlib.lines import Line2D
     styles = ("-", "--", "-.", ":")
     greys = ("#222222", "#555555", "#888888", "#aaaaaa")
@@ -92,7 +105,10 @@ def cycle_lines_figure(points: Sequence[dict], sizes: Sequence[int], name: str, 
 
 def tornado_figure(entries: Sequence[dict], view: str, name: str, caption: str,
                    fmt: str = "png"):
-    """Horizontal bars of the frame-time change (us) at x0.5 and x2, largest first."""
+    """Horizontal bars of the frame-time change (us) when each assumption of ``entries``
+    (:func:`~dse.report.reproduce.assumptions.compute_assumptions`'s tornado, largest
+    first) is halved and doubled, on ``view`` ("standard" or "full_screen").  Returns
+    the Figure ``name.fmt``."""
     n = len(entries)
     with figure(8.0, 0.32 * n + 1.3) as fig:
         ax = fig.subplots()

@@ -1,6 +1,11 @@
-"""The reproduction report's section on the grid over n and the memory cycle: the table
-(vector tier, cross-checked by the event model at its corners), the fine grid's lines, maps
-and sensitivity, and cost against speed over the grid's machines."""
+"""The reproduction report's section on the grid over n and the memory cycle.
+
+It reads ``r["sweep"]`` (the n x cycle table: vector tier and closed form per
+cell), ``r["event_checks"]`` (the event model at the table's corners),
+``r["fine_grid"]`` (every 5 ns per n, exact tier) and ``r["_grid_rows"]``, the
+fine grid as sweep-store rows, so that the sweep report's maps
+(:data:`MAP_CYCLES_NS`), sensitivity and cost figures draw it as they would a
+sweep.  Costs are the model's counts stored in those rows."""
 
 from __future__ import annotations
 
@@ -20,7 +25,7 @@ MAP_CYCLES_NS = tuple(range(25, 191, 15))
 
 
 def _limits_sentence(r: dict) -> str:
-    """Which other units limit the machine once the memory is fast enough (from the data)."""
+    """Which units other than the memory limit cells of the n x cycle table, and at which cycles."""
     others = {}
     for p in r["sweep"]:
         e = p["vector"]
@@ -37,7 +42,7 @@ def _limits_sentence(r: dict) -> str:
 
 
 def _pace_sentence(fine: list) -> str:
-    """Where a unit other than the memory limits the fine grid (from the data)."""
+    """Where a unit other than the memory limits the fine grid, and which."""
     others = sorted({(p["cycle_ns"], p["bottleneck"]) for p in fine if p["bottleneck"] != "pvm"})
     if not others:
         return "The memory (PVM) limits at every memory cycle."
@@ -48,12 +53,18 @@ def _pace_sentence(fine: list) -> str:
 
 
 def _grid_results(r: dict) -> SweepResults:
+    """The fine grid's rows as a :class:`~dse.report.data.results.SweepResults` over n and the
+    memory cycle."""
     meta = {"name": "reproduce: n x memory cycle", "value_columns":
             '["volume.n", "memory.cycle_ns"]', "fidelity": "analytic"}
     return results_from_rows("dse reproduce", meta, r["_grid_rows"])
 
 
 def grid_section(doc: Document, r: dict, fmt: str) -> None:
+    """Frame time over the memory cycle and n (standard view, culling on): the table with
+    each cell's bottleneck and the event model's agreement at the corners, the lines
+    of the fine grid, its frame-time and bottleneck maps (every 15 ns), the
+    elasticities, and cost against speed."""
     doc.h2("Frame time over memory cycle and n (standard view, culling on)")
     by = {(p["n"], p["cycle_ns"]): p["vector"] for p in r["sweep"]}
     sizes_n = sorted({n for n, _ in by})        # the table's axes, as computed
@@ -113,6 +124,9 @@ def grid_section(doc: Document, r: dict, fmt: str) -> None:
 
 
 def _cost_section(doc: Document, res: SweepResults, fmt: str) -> None:
+    """Cost against speed over the fine grid's machines: the Pareto front in memory
+    against frame time (listed), and the memory and VCP node counts against frame
+    time (figure)."""
     done = res.done
     costs = [point_cost(row) for row in done]
     labels = dict(COST_MEASURES)

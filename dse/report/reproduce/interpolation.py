@@ -1,10 +1,16 @@
-"""The reproduction report's section on discrete against continuous interpolation: what
-each model costs the PVM, and the image error (the machine's frames beside the reference,
-and the renderer's image study when this installation has it)."""
+"""The reproduction report's section on discrete against continuous interpolation.
+
+What each model costs the PVM comes from ``r["interpolation"]`` (cycles per ray
+and frame time, exact tier); the image error from ``r["_frames"]`` (the
+machine's frames of ``models/scenes/blobs.yaml`` beside the float64 reference,
+with their PSNR) and ``r["_study"]`` (the renderer's image study: its data
+drawn by :func:`~dse.report.reproduce.study.study_figures`, its Markdown read
+into blocks).  Either may be absent (``--no-images``) or failed, and the
+section says so."""
 
 from __future__ import annotations
 
-from ..document import Document, Figure, blocks_from_markdown
+from ..document import Document, blocks_from_markdown
 from .figures import bars_figure
 from .sections import fmt_ms
 from .study import frames_figure, study_figures
@@ -13,6 +19,9 @@ __all__ = ["interpolation_section"]
 
 
 def interpolation_section(doc: Document, r: dict, fmt: str) -> None:
+    """Discrete against continuous: what each interpolation model costs the PVM (a table
+    and a bar chart), then the image error: the machine's frames beside the reference
+    and, when it ran, the renderer's image study (its figures and its Markdown)."""
     rows = r.get("interpolation") or []
     if not rows:
         return
@@ -53,28 +62,10 @@ def interpolation_section(doc: Document, r: dict, fmt: str) -> None:
     if st.get("status") == "done":
         doc.p("From the renderer's image study (`dse.render.study`): the machine's images "
               "against a reference ray caster over view angles, Δd tables and word lengths.")
-        figs = [_study_figure(f, k) for k, f in enumerate(st.get("figures") or [])]
-        figs = [f for f in figs if f is not None] or study_figures(st.get("data") or {}, fmt)
-        for f in figs:
+        for f in study_figures(st.get("data") or {}, fmt):
             doc.figure(f)
         doc.add(*blocks_from_markdown(st.get("markdown") or "", top_level=4))
     else:
         why = st.get("why") or r.get("image_study", {}).get("why", "not run")
         doc.p(f"The image study is not reported: {why}. The timing above does not depend "
               "on it.")
-
-
-def _study_figure(f, k: int):
-    """A figure the study returned: a dict (name, data/png, caption) or a tuple."""
-    if isinstance(f, Figure):
-        return f
-    if isinstance(f, dict):
-        name = str(f.get("name") or f"study-{k}")
-        data = f.get("data") or f.get("png") or f.get("svg")
-        caption = str(f.get("caption", ""))
-    else:
-        name, data, caption = (list(f) + ["", "", ""])[:3]
-    if not isinstance(data, (bytes, bytearray)):
-        return None
-    name = name if name.endswith((".png", ".svg")) else f"{name}.png"
-    return Figure(name=f"study-{name}", data=bytes(data), caption=caption)

@@ -76,9 +76,9 @@ class PeerFigure:
     published: float            # the figure, in the quantity's unit
     sure: str                   # seen (read in the source) | derived (arithmetic on seen figures)
     model: str                  # machine model file, relative to the repository root
-    scene: Optional[str]        # scene file (relative to the root), None = standard view
-    tolerance: Optional[float]  # check: relative error accepted (the figure's rounding);
-    #                             prediction: None (reported, not passed or failed)
+    scene: Optional[str] = None  # scene file (relative to the root), None = standard view
+    tolerance: Optional[float] = None  # check: relative error accepted (the figure's
+    #                             rounding); prediction: None (reported, not passed or failed)
     overrides: tuple = ()       # (dotted key, value) on top of the model file
     note: str = ""
     role: str = "check"         # one of ROLES
@@ -88,6 +88,7 @@ class PeerFigure:
 
     @property
     def label(self) -> str:
+        """The peer's name with its overrides, as the tables write it."""
         over = ", ".join(f"{k}={v}" for k, v in self.overrides)
         return f"{self.peer}" + (f" ({over})" if over else "")
 
@@ -103,10 +104,12 @@ class PeerComparison:
 
     @property
     def published(self) -> float:
+        """The published figure."""
         return self.figure.published
 
     @property
     def rel_error(self) -> float:
+        """(modelled - published) / published."""
         return (self.modelled - self.figure.published) / self.figure.published
 
     @property
@@ -117,64 +120,72 @@ class PeerComparison:
 
 
 PEERS: tuple[PeerFigure, ...] = (
-    PeerFigure("Akashi et al. (this machine)", "frame_time_s", PAPER_FRAME_S, "seen",
-               "models/akashi92.yaml", None, None, (("rdp.culling", False),),
-               "every one of the 512 x 512 pixels dispatched; the paper's 25 ms reads "
-               "1/4 M as 250,000 (262,144 x 100 ns = 26.2144 ms): the difference is that "
-               "reading, explained, not tolerated",
-               "check", "akashi", "25 ms/frame",
-               "512 x 512 pixels, one pixel per 100 ns memory cycle"),
-    PeerFigure("Akashi et al. (this machine)", "frame_time_s", 0.0262144, "derived",
-               "models/akashi92.yaml", None, 0.001, (("rdp.culling", False),),
-               "262,144 pixels x 100 ns, the paper's arithmetic done exactly",
-               "check", "akashi", "262,144 x 100 ns = 26.2144 ms",
-               "512 x 512 pixels, one pixel per 100 ns memory cycle"),
-    PeerFigure("VolumePro 500", "frames_per_s", 30.0, "seen",
-               "models/volumepro500.yaml", "models/scenes/parallel-256.yaml", 0.02, (),
-               "256^3, 4 pipelines at 125 MHz, beam order from a 4-module skewed memory",
-               "check", "volumepro500", "256^3 at 30 frames/s",
-               "256^3 voxels, 4 pipelines x 125 MHz (256^3 / 500 M/s = 33.6 ms)"),
-    PeerFigure("VolumePro 500", "samples_per_s", 500e6, "seen",
-               "models/volumepro500.yaml", "models/scenes/parallel-256.yaml", 0.02, (),
-               "published as more than 500 M samples/s",
-               "check", "volumepro500", "more than 500 million samples/s",
-               "4 pipelines x 125 MHz, one sample per pipeline per clock"),
-    PeerFigure("Ogata, Pfister et al. (2000)", "frames_per_s", 30.0, "seen",
-               "models/volumepro500.yaml", None, 0.02,
-               (("volume.n", 512), ("vmu.nodes", 32)),
-               "512^3 with 32 pipelines at the VolumePro rate",
-               "check", "ogata", "30 Hz for 512^3 with 32 pipelines",
-               "512^3 voxels, 32 pipelines at the VolumePro 500's 125 MHz"),
-    PeerFigure("Ogata, Pfister et al. (2000)", "frames_per_s", 30.0, "seen",
-               "models/volumepro500.yaml", None, 0.02,
-               (("volume.n", 1024), ("vmu.nodes", 256), ("screen.width", 64),
-                ("screen.height", 64)),
-               "1024^3 with 256 pipelines at the VolumePro rate (beams: the screen does "
-               "not matter)",
-               "check", "ogata", "30 Hz for 1024^3 with 256 pipelines",
-               "1024^3 voxels, 256 pipelines at the VolumePro 500's 125 MHz"),
-    PeerFigure("Cube-4 on Teramac (prototype)", "frame_time_s", 0.65, "seen",
-               "models/cube4-teramac.yaml", "models/scenes/parallel-128.yaml", None, (),
-               "128^3 at 0.96 MHz; 4 pipelines assumed (the source's abstract gives no "
-               "pipeline count): the frame time depends on overheads the inputs do not fix",
-               "prediction", "cube4-teramac", "128^3 in 0.65 s at 0.96 MHz",
-               "128^3 voxels, 0.96 MHz clock (and the assumed 4 pipelines)"),
-    PeerFigure("Cube-3", "frames_per_s", 30.0, "derived",
-               "models/cube3.yaml", None, 0.02, (),
-               "a design target; its 127 ns per 512-voxel beam is derived from the 30 "
-               "frames/s itself",
-               "check", "cube3", "512^3 at about 30 frames/s (target)",
-               "512^3 voxels, one 512-voxel beam per 127 ns (derived from the target)"),
-    PeerFigure("VolumePro 1000", "frames_per_s", 7.45, "derived",
-               "models/volumepro1000.yaml", None, 0.02, (),
-               "10^9 samples/s on 512^3 before space skipping; 8 modules at 125 MHz "
-               "assumed",
-               "check", "volumepro1000", "10^9 samples/s, so 512^3 at 7.45 frames/s",
-               "10^9 samples/s (as 8 x 125 MHz), 512^3 voxels"),
+    PeerFigure(peer="Akashi et al. (this machine)", quantity="frame_time_s",
+               published=PAPER_FRAME_S, sure="seen", source="akashi",
+               figure_text="25 ms/frame",
+               inputs="512 x 512 pixels, one pixel per 100 ns memory cycle",
+               model="models/akashi92.yaml", overrides=(("rdp.culling", False),),
+               note="every one of the 512 x 512 pixels dispatched; the paper's 25 ms reads 1/4 "
+                    "M as 250,000 (262,144 x 100 ns = 26.2144 ms): the difference is that "
+                    "reading, explained, not tolerated"),
+    PeerFigure(peer="Akashi et al. (this machine)", quantity="frame_time_s",
+               published=0.0262144, sure="derived", source="akashi",
+               figure_text="262,144 x 100 ns = 26.2144 ms",
+               inputs="512 x 512 pixels, one pixel per 100 ns memory cycle",
+               model="models/akashi92.yaml", overrides=(("rdp.culling", False),),
+               tolerance=0.001,
+               note="262,144 pixels x 100 ns, the paper's arithmetic done exactly"),
+    PeerFigure(peer="VolumePro 500", quantity="frames_per_s", published=30.0, sure="seen",
+               source="volumepro500", figure_text="256^3 at 30 frames/s",
+               inputs="256^3 voxels, 4 pipelines x 125 MHz (256^3 / 500 M/s = 33.6 ms)",
+               model="models/volumepro500.yaml", scene="models/scenes/parallel-256.yaml",
+               tolerance=0.02,
+               note="256^3, 4 pipelines at 125 MHz, beam order from a 4-module skewed memory"),
+    PeerFigure(peer="VolumePro 500", quantity="samples_per_s", published=500e6, sure="seen",
+               source="volumepro500", figure_text="more than 500 million samples/s",
+               inputs="4 pipelines x 125 MHz, one sample per pipeline per clock",
+               model="models/volumepro500.yaml", scene="models/scenes/parallel-256.yaml",
+               tolerance=0.02, note="published as more than 500 M samples/s"),
+    PeerFigure(peer="Ogata, Pfister et al. (2000)", quantity="frames_per_s", published=30.0,
+               sure="seen", source="ogata", figure_text="30 Hz for 512^3 with 32 pipelines",
+               inputs="512^3 voxels, 32 pipelines at the VolumePro 500's 125 MHz",
+               model="models/volumepro500.yaml",
+               overrides=(("volume.n", 512), ("vmu.nodes", 32)), tolerance=0.02,
+               note="512^3 with 32 pipelines at the VolumePro rate"),
+    PeerFigure(peer="Ogata, Pfister et al. (2000)", quantity="frames_per_s", published=30.0,
+               sure="seen", source="ogata", figure_text="30 Hz for 1024^3 with 256 pipelines",
+               inputs="1024^3 voxels, 256 pipelines at the VolumePro 500's 125 MHz",
+               model="models/volumepro500.yaml",
+               overrides=(("volume.n", 1024), ("vmu.nodes", 256), ("screen.width", 64),
+                          ("screen.height", 64)), tolerance=0.02,
+               note="1024^3 with 256 pipelines at the VolumePro rate (beams: the screen does "
+                    "not matter)"),
+    PeerFigure(peer="Cube-4 on Teramac (prototype)", quantity="frame_time_s", published=0.65,
+               sure="seen", source="cube4-teramac", role="prediction",
+               figure_text="128^3 in 0.65 s at 0.96 MHz",
+               inputs="128^3 voxels, 0.96 MHz clock (and the assumed 4 pipelines)",
+               model="models/cube4-teramac.yaml", scene="models/scenes/parallel-128.yaml",
+               note="128^3 at 0.96 MHz; 4 pipelines assumed (the source's abstract gives no "
+                    "pipeline count): the frame time depends on overheads the inputs do not fix"),
+    PeerFigure(peer="Cube-3", quantity="frames_per_s", published=30.0, sure="derived",
+               source="cube3", figure_text="512^3 at about 30 frames/s (target)",
+               inputs="512^3 voxels, one 512-voxel beam per 127 ns (derived from the target)",
+               model="models/cube3.yaml", tolerance=0.02,
+               note="a design target; its 127 ns per 512-voxel beam is derived from the 30 "
+                    "frames/s itself"),
+    PeerFigure(peer="VolumePro 1000", quantity="frames_per_s", published=7.45, sure="derived",
+               source="volumepro1000", figure_text="10^9 samples/s, so 512^3 at 7.45 frames/s",
+               inputs="10^9 samples/s (as 8 x 125 MHz), 512^3 voxels",
+               model="models/volumepro1000.yaml", tolerance=0.02,
+               note="10^9 samples/s on 512^3 before space skipping; 8 modules at 125 MHz "
+                    "assumed"),
 )
 
 
 def _value(quantity: str, result, cfg, dims) -> float:
+    """The quantity of ``result`` (the model's run of ``cfg``, volume ``dims``): the frame
+    time (s), frames per second or samples per second (every voxel a sample in beam
+    order, n per ray otherwise).  ValueError for an unknown quantity."""
     T = result.frame_time_ps * 1e-12
     if quantity == "frame_time_s":
         return T
@@ -191,7 +202,9 @@ def _value(quantity: str, result, cfg, dims) -> float:
 
 
 def compare(fig: PeerFigure, root: Path, fidelity: str = "auto") -> PeerComparison:
-    """Model ``fig``'s machine (files under ``root``) and compare with the published value."""
+    """Model ``fig``'s machine (its model and scene files under ``root``, with its
+    overrides) at ``fidelity`` and return the :class:`PeerComparison` with the
+    published value."""
     from ...api import simulate
     from ...config import load_machine, load_scene
     cfg = load_machine(root / fig.model, list(fig.overrides))
@@ -205,11 +218,12 @@ def compare(fig: PeerFigure, root: Path, fidelity: str = "auto") -> PeerComparis
 
 
 def compare_all(root: Path, fidelity: str = "auto") -> list[PeerComparison]:
-    """Every figure of PEERS against its model."""
+    """Every figure of :data:`PEERS` against its model (files under ``root``)."""
     return [compare(f, root, fidelity) for f in PEERS]
 
 
 def _fmt(q: str, v: float) -> str:
+    """A value of quantity ``q`` with its unit (ms, M/s, /s)."""
     if q == "frame_time_s":
         return f"{v * 1e3:.4g} ms"
     if q == "samples_per_s":
@@ -218,13 +232,14 @@ def _fmt(q: str, v: float) -> str:
 
 
 def _role(f: PeerFigure) -> str:
+    """What the figure's role means, with its inputs."""
     if f.role == "check":
         return f"check: the inputs ({f.inputs}) determine it"
     return f"prediction: not determined by the inputs ({f.inputs})"
 
 
 def table(rows: list[PeerComparison]) -> str:
-    """A Markdown table of comparisons (what docs/variants.md shows)."""
+    """A Markdown table of ``rows``, one per comparison (what docs/variants.md shows)."""
     out = ["| peer | figure | published | source | role | modelled | error | tolerance |",
            "|---|---|---|---|---|---|---|---|"]
     for c in rows:
@@ -237,7 +252,8 @@ def table(rows: list[PeerComparison]) -> str:
 
 
 def predictions_table(rows: list[PeerComparison]) -> str:
-    """Per peer: its out-of-sample figure against the model, or that it has none."""
+    """A Markdown table: per peer of ``rows``, its out-of-sample figure against the model, or that
+    it has none."""
     out = ["| peer | out-of-sample figure | modelled | error |", "|---|---|---|---|"]
     peers = list(dict.fromkeys(c.figure.peer for c in rows))
     for peer in peers:

@@ -1,9 +1,12 @@
-"""``dse reproduce``: the paper's claims, derived by the model, as a full report.
+"""The paper's reproduction computed, step by step, and written (``dse reproduce``).
 
-Computes (library calls only; :func:`compute_reproduction`), then writes
-``reproduce.md``, ``index.html`` (self-contained), ``figures/`` and
-``results.json`` under the output folder, each file atomically.  The same
-model gives byte-identical files: no wall time or date is written.
+:func:`compute_reproduction` runs the steps (library calls only) and returns
+one dict; :func:`run_reproduce` also writes ``reproduce.md``, ``index.html``
+(self-contained), ``figures/`` and ``results.json`` (:func:`results_payload`)
+under the output folder, each file atomically.  The same model gives
+byte-identical files: no wall time or date is written.  The grid is this
+module's ``SIZES_N``, ``CYCLES_NS`` and ``FINE_CYCLES_NS`` (from :mod:`.paper`),
+read when the steps run.
 
 Which tier computes what (all exact where used; docs/tiers.md):
 
@@ -14,33 +17,33 @@ Which tier computes what (all exact where used; docs/tiers.md):
   event model at the table's four corners;
 * the fine grid behind the figures, and the scenes and interpolation
   variants: the closed form where ``analytic_exact`` says it is exact, else
-  the vector tier.
-"""
+  the vector tier;
+* the culling modes and the assumptions (:mod:`.assumptions`): the vector tier."""
 
 from __future__ import annotations
 
-import importlib
-import importlib.util
 import json
 import time
 from pathlib import Path
 from typing import Callable, Optional
 
+import numpy as np
+
 from ... import __version__
 from ...api import simulate
-from ...geometry.view import resolve_geometry
-from ...machine.dispatch import ray_stream
-from ...tiers.dispatch import run_tier
 from ...config.load import load_machine, load_scene
 from ...config.machine import MachineConfig
 from ...errors import InputError
-from ...machine.timing import machine_timing, vcp_depth
+from ...geometry.view import resolve_geometry
 from ...io.shipped import models_dir
-from .paper import CYCLES_NS, FINE_CYCLES_NS, SIZES_N
+from ...machine.dispatch import ray_stream
+from ...machine.timing import machine_timing, vcp_depth
 from ...sweep.identity import canonical_json, sha256_hex
 from ...sweep.metrics import flatten_metrics
-from .assumptions import compute_assumptions
 from ...tiers.analytic import analytic_exact
+from ...tiers.dispatch import run_tier
+from .assumptions import compute_assumptions
+from .paper import CYCLES_NS, FINE_CYCLES_NS, SIZES_N
 
 __all__ = ["compute_reproduction", "run_reproduce", "results_payload", "STEPS"]
 
@@ -49,6 +52,9 @@ SCENES_DIR = models_dir() / "scenes"
 
 
 def _both(cfg: MachineConfig) -> dict:
+    """``{"event", "analytic", "rel_diff"}``: ``cfg`` on the standard view with the event
+    model and with the closed form (result JSON each), and their frames' relative
+    difference."""
     ev = simulate(cfg, fidelity="event")
     an = simulate(cfg, fidelity="analytic")
     e, a = ev.to_json(), an.to_json()
@@ -57,16 +63,21 @@ def _both(cfg: MachineConfig) -> dict:
 
 
 def _exact_tier(timing, stream) -> tuple[str, dict]:
-    """The closed form where it is exact, else the vector tier; (tier, result JSON)."""
+    """``(tier, result JSON)``: the closed form where it is exact for ``stream``, else the vector
+    tier."""
     exact, _why = analytic_exact(timing, stream.pixels, stream.dispatched)
     tier = "analytic" if exact else "vector"
     return tier, run_tier(tier, timing, stream).to_json()
 
 
 def _variant_maker(base: MachineConfig):
+    """``(data, variant)``: ``base`` as a JSON dict, and ``variant(**{"section__key":
+    value})``, which builds a validated config from ``base`` with those keys changed
+    (a new ``volume__n`` resets ``vmu.nodes`` to follow it)."""
     data = base.model_dump(mode="json")
 
     def variant(**over) -> MachineConfig:
+        """``base`` with the ``section__key=value`` overrides, validated."""
         d = json.loads(json.dumps(data))
         for key, val in over.items():
             sec, name = key.split("__")
@@ -78,7 +89,10 @@ def _variant_maker(base: MachineConfig):
 
 
 def _grid(variant, say) -> tuple[list, list, list, list]:
-    """The n x cycle table (vector + closed form), its event corners, and the fine grid."""
+    """``(table, checks, fine, rows)``: the n x memory-cycle table (vector tier and closed
+    form per cell), the event model's frames at the table's corners, the fine grid
+    (every :data:`FINE_CYCLES_NS` cycle per n, exact tier) and the fine grid's points as
+    sweep-store rows (so the sweep report's maps and sensitivity read them)."""
     table, checks, fine, rows = [], [], [], []
     corners = {(n, c) for n in (SIZES_N[0], SIZES_N[-1]) for c in (CYCLES_NS[0], CYCLES_NS[-1])}
     for n in SIZES_N:
@@ -108,7 +122,8 @@ def _grid(variant, say) -> tuple[list, list, list, list]:
 
 
 def _store_row(index: int, cfg: MachineConfig, result: dict, values: dict) -> dict:
-    """A point in the sweep store's row format (so the sweep report's figures apply)."""
+    """A point in the sweep store's row format: ``index``, the config and its hash, the result's
+    flat metrics and the axis ``values``."""
     config_json = canonical_json(cfg.model_dump(mode="json"))
     metrics = flatten_metrics(dict(result))
     row = {"point_index": index, "config_hash": sha256_hex(config_json), "status": "done",
@@ -122,7 +137,8 @@ def _store_row(index: int, cfg: MachineConfig, result: dict, values: dict) -> di
 
 
 def _scenes(variant, say) -> tuple[list, list]:
-    """Culling on the committed scenes whose size needs no volume file; (rows, skipped)."""
+    """``(rows, skipped)``: culling on and off on every committed scene whose size needs no
+    volume file (exact tier), and the scenes left out with why."""
     cfg_on, cfg_off = variant(rdp__culling=True), variant(rdp__culling=False)
     timing = machine_timing(cfg_on)
     out, skipped = [], []
@@ -152,7 +168,8 @@ def _scenes(variant, say) -> tuple[list, list]:
 
 
 def _interpolation(variant, say) -> list:
-    """Discrete against continuous cost on the standard view (culling on)."""
+    """The standard view (culling on) with discrete, continuous (with and without split banks) and
+    the paper's printed weights: PVM cycles per ray, frame time, bottleneck, tier."""
     cases = (("discrete", "discrete", False), ("continuous", "continuous", False),
              ("continuous, split banks", "continuous", True),
              ("paper's printed weights (bilinear_literal)", "bilinear_literal", False))
@@ -172,7 +189,9 @@ def _interpolation(variant, say) -> list:
 
 
 def _trace(variant, say):
-    """The pipeline of the paper's machine on the standard view, traced ray by ray."""
+    """The paper's machine on the standard view traced ray by ray: the first
+    :data:`~dse.report.data.timeline.GANTT_RAYS` rays and as many in the middle of the
+    frame, as ``(window, title)`` pairs."""
     from ..data.timeline import GANTT_RAYS, trace_window
     say("pipeline timeline of the paper's machine (event model, traced) ...")
     cfg = variant(rdp__culling=True)
@@ -190,9 +209,9 @@ FRAME_PIXELS = 160
 
 
 def _frames(variant, say) -> dict:
-    """The machine's frames of a committed scene beside the reference renderer's."""
-    if importlib.util.find_spec("dse.render") is None:
-        return {"status": "absent", "why": "this installation has no renderer (dse.render)"}
+    """The machine's discrete and continuous frames of ``models/scenes/blobs.yaml`` beside
+    the reference renderer's (PSNR of each, and the images under ``_reference`` and
+    ``_frames``); ``{"status": "failed", "why"}`` when rendering raised."""
     path = SCENES_DIR / FRAME_SCENE
     try:
         from ...render.emulator import MachineEmulator
@@ -218,20 +237,15 @@ def _frames(variant, say) -> dict:
 
 
 def _study(say) -> dict:
-    """The renderer's image study when this installation has it (else why not)."""
-    if importlib.util.find_spec("dse.render") is None or \
-            importlib.util.find_spec("dse.render.study") is None:
-        return {"status": "absent", "why": "this installation has no image study "
-                                           "(dse.render.study)"}
+    """The renderer's image study (``dse.render.study``): its data and its Markdown."""
     try:
-        mod = importlib.import_module("dse.render.study")
+        from ...render.study import run_image_study, study_markdown
         say("the renderer's image study ...")
-        data = mod.run_image_study(progress=say)
-        md = mod.study_markdown(data)
-        figs = list(mod.study_figures(data)) if hasattr(mod, "study_figures") else []
+        data = run_image_study(progress=say)
+        md = study_markdown(data)
     except Exception as exc:   # the report says what went wrong rather than crash
         return {"status": "failed", "why": f"{type(exc).__name__}: {exc}"}
-    return {"status": "done", "data": data, "markdown": md, "figures": figs}
+    return {"status": "done", "data": data, "markdown": md}
 
 
 #: Further computations of the reproduction, run after the built-in ones, in
@@ -247,11 +261,16 @@ STEPS: list[tuple[str, Callable]] = [
 
 def compute_reproduction(base: MachineConfig, progress: Callable[[str], None] | None = None,
                          study: bool = True) -> dict:
-    """All figures of the reproduction (see the module docstring for the tiers).
+    """Every number of the reproduction for the machine ``base`` (the tiers are in the
+    module docstring), as one dict: the machine, the full-screen and standard-view
+    frames, the n x cycle table and its event checks, the fine grid, the scenes, the
+    interpolation variants, the VCP's levels, the image study's and the frames'
+    status, and the data of each of :data:`STEPS` under its key.  ``progress`` gets a
+    line per stage; ``study=False`` leaves the renderer's images out.
 
     Keys starting with ``_`` hold objects for the figures (traced windows,
-    store-format rows, the study's raw output), not written to results.json.
-    """
+    store-format rows, the study's raw output, the frames), not written to
+    results.json."""
     say = progress or (lambda m: None)
     data, variant = _variant_maker(base)
     t0 = time.perf_counter()
@@ -288,12 +307,8 @@ def _json_safe(value):
         return value
     if isinstance(value, float):
         return value if value == value and abs(value) != float("inf") else None
-    try:
-        import numpy as np
-        if isinstance(value, np.generic):
-            return _json_safe(value.item())
-    except ImportError:   # pragma: no cover
-        pass
+    if isinstance(value, np.generic):
+        return _json_safe(value.item())
     return _SKIP
 
 
@@ -301,7 +316,8 @@ _SKIP = object()
 
 
 def results_payload(result: dict) -> dict:
-    """What results.json holds: every number of the report, no wall times."""
+    """What results.json holds: every key of ``result`` not starting with ``_``, as plain
+    JSON, without wall times, and the image study's data when it ran."""
     payload = json.loads(json.dumps({k: v for k, v in result.items() if not k.startswith("_")}))
     parts = [payload["full_screen"], payload["culled_standard_view"]]
     for part in parts:
@@ -319,18 +335,18 @@ def results_payload(result: dict) -> dict:
 def run_reproduce(out_dir: Path, model: str | None = None,
                   progress: Callable[[str], None] | None = None, fmt: str = "png",
                   bench: Optional[Path] = None, study: bool = True) -> list[Path]:
-    """Compute the reproduction and write it under ``out_dir``; returns the files written."""
-    from ..exploration.build import DEFAULT_BENCH
-    from ..data.inputs import read_bench
+    """Compute the reproduction of ``model`` (a machine file; None: the built-in
+    defaults) and write it under ``out_dir``: figures in ``fmt``, the benchmark of
+    ``bench`` (default ``reports/bench`` when it exists) and the renderer's images
+    unless ``study`` is False.  Returns the files written (``index.html`` last)."""
+    from ..data.inputs import find_bench
     from ..document.write import write_report
     from .compose import reproduction_document
     base = load_machine(model)
     result = compute_reproduction(base, progress, study=study)
     result["model_source"] = (f"`{model}`" if model else
                               "the built-in defaults (equal to `models/akashi92.yaml`)")
-    bench_path = bench if bench is not None else (DEFAULT_BENCH if DEFAULT_BENCH.exists()
-                                                  else None)
-    records, files = read_bench(bench_path) if bench_path is not None else ([], [])
+    records, files = find_bench(bench)
     doc = reproduction_document(result, bench=records, bench_files=files, fmt=fmt)
     payload = json.dumps(results_payload(result), indent=1, sort_keys=True) + "\n"
     return write_report(doc, Path(out_dir), "reproduce.md", extra={"results.json": payload})

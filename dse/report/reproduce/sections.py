@@ -1,5 +1,21 @@
 """The reproduction report's sections on the headline, culling, the benchmark and the
-paper's claims; each is ``section(doc, r, fmt)`` over the computed dict ``r`` only."""
+paper's claims.
+
+Each is ``section(doc, r, fmt)`` over the dict ``r`` of
+:func:`dse.report.reproduce.run.compute_reproduction` only, and reads:
+
+* the headline: ``r["machine"]`` (screen, memory cycle), ``r["full_screen"]``
+  (event and closed form), ``r["culled_standard_view"]``, ``r["vcp_levels"]``
+  and the traced ``r["_windows"]``;
+* culling: the two event frames and ``r["scenes"]`` / ``r["scenes_skipped"]``;
+* the benchmark: ``r["_bench"]`` and ``r["_bench_files"]``, which
+  :func:`~dse.report.reproduce.compose.reproduction_document` adds;
+* the claims: the full-screen result (its cost counts are the model's),
+  ``r["interpolation"]``, ``r["image_study"]`` and the n = 128 cell of
+  ``r["sweep"]``.
+
+Times are written in ms with 6 decimals (:func:`fmt_ms`), so the report's
+26.215255 ms is the event model's frame to the picosecond."""
 
 from __future__ import annotations
 
@@ -14,10 +30,14 @@ __all__ = ["fmt_ms", "headline_section", "culling_section", "bench_section", "cl
 
 
 def fmt_ms(s: float) -> str:
+    """Seconds as ms with 6 decimals (``26.215255 ms``)."""
     return f"{s * 1e3:.6f} ms"
 
 
 def headline_section(doc: Document, r: dict, fmt: str) -> None:
+    """The headline: the paper's arithmetic beside the model's frame (a table), why 26.2144
+    ms and not 25 ms, a bar chart and the pipeline of the paper's machine ray by ray
+    (when the dict has the traced windows)."""
     m = r["machine"]
     fe, fa = r["full_screen"]["event"], r["full_screen"]["analytic"]
     ce = r["culled_standard_view"]["event"]
@@ -70,6 +90,8 @@ def headline_section(doc: Document, r: dict, fmt: str) -> None:
 
 
 def culling_section(doc: Document, r: dict, fmt: str) -> None:
+    """Ray culling on the standard view (event model) and on every committed scene whose
+    size needs no volume file, culling on against off, with a bar chart."""
     fe = r["full_screen"]["event"]
     ce = r["culled_standard_view"]["event"]
     doc.h2("Ray culling on the standard view")
@@ -112,6 +134,8 @@ def culling_section(doc: Document, r: dict, fmt: str) -> None:
 
 
 def bench_section(doc: Document, r: dict, fmt: str) -> None:
+    """The benchmark: where it came from, :func:`~dse.report.exploration.appendix.bench_table`
+    and the run time against error figure; a sentence when no benchmark was found."""
     bench, files = r["_bench"], r["_bench_files"]
     doc.h2("Benchmark: run time against error")
     if not bench:
@@ -126,6 +150,10 @@ def bench_section(doc: Document, r: dict, fmt: str) -> None:
 
 
 def claims_section(doc: Document, r: dict, fmt: str) -> None:
+    """What the paper claims and what the model measures, a table: the frame, pixels per
+    cycle, culling, the memory and the part counts (the model's, as the full-screen
+    result carries them), the continuous model, the image question and the 128³
+    prototype."""
     m = r["machine"]
     fe = r["full_screen"]["event"]
     ce = r["culled_standard_view"]["event"]

@@ -4,8 +4,12 @@
   (PSNR against view angle, against the number of Δd tables and against word
   length); a part the result lacks is left out.
 * :func:`frames_figure` shows the machine's frames beside the reference, with
-  maps of the error, from RGB arrays someone else rendered.
-"""
+  maps of the error, from RGB arrays the renderer made.
+* :func:`psnr_db` is the image error the reproduction reports, over linear RGB
+  with peak 1.
+
+Images are linear RGB in [0, 1]; they are sRGB-encoded (:func:`to_display`)
+only to be looked at, never to be compared."""
 
 from __future__ import annotations
 
@@ -22,18 +26,20 @@ _MODEL_STYLE = {"discrete": ("#0072B2", "o"), "continuous": ("#D55E00", "s"),
 
 
 def psnr_db(img: np.ndarray, ref: np.ndarray) -> Optional[float]:
-    """20 log10(1 / RMS) over linear RGB (peak 1); None when identical."""
+    """20 log10(1 / RMS) of ``img`` against ``ref`` over linear RGB (peak 1), in dB; None when
+    identical."""
     rms = float(np.sqrt(np.mean((np.asarray(img, float) - np.asarray(ref, float)) ** 2)))
     return None if rms == 0 else float(20 * np.log10(1.0 / rms))
 
 
 def to_display(rgb: np.ndarray) -> np.ndarray:
-    """Linear RGB in [0, 1] -> sRGB-encoded, for looking at."""
+    """Linear RGB in [0, 1] -> sRGB-encoded (clipped), for looking at."""
     x = np.clip(np.asarray(rgb, dtype=float), 0.0, 1.0)
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
 
 
 def _views_figure(views: Sequence[dict], fmt: str):
+    """PSNR against the view angle, one panel per scene, one line per interpolation model."""
     scenes = sorted({v["scene"] for v in views})
     with figure(4.4 * len(scenes) + 1.6, 3.4) as fig:
         axs = fig.subplots(1, len(scenes), squeeze=False)[0]
@@ -59,6 +65,8 @@ def _views_figure(views: Sequence[dict], fmt: str):
 
 
 def _tables_figure(tables: Sequence[dict], fmt: str):
+    """PSNR of the continuous model against the number of Δd tables, exact Δd as a thin line; None
+    without such rows."""
     rows = [t for t in tables if isinstance(t.get("levels"), int)
             and t.get("psnr_vs_reference_db") is not None]
     if not rows:
@@ -92,6 +100,8 @@ def _tables_figure(tables: Sequence[dict], fmt: str):
 
 
 def _bits_figure(bits: Sequence[dict], fmt: str):
+    """PSNR of fixed-point words against float64, per word length and part (LUT, VCP, both); None
+    without rows."""
     if not bits:
         return None
     scenes = sorted({b["scene"] for b in bits})
@@ -123,24 +133,25 @@ def _bits_figure(bits: Sequence[dict], fmt: str):
 
 
 def study_figures(result: dict, fmt: str = "png") -> list:
-    """The study's figures, for the parts its result has."""
+    """The figures of the image study's ``result`` (:func:`dse.render.study.run_image_study`):
+    PSNR against view angle, Δd tables and word length, for the parts it has.
+    Returns the list of Figures."""
     out = []
-    try:
-        if result.get("views"):
-            out.append(_views_figure(result["views"], fmt))
-        if result.get("delta_d_tables"):
-            out.append(_tables_figure(result["delta_d_tables"], fmt))
-        if result.get("bit_widths"):
-            out.append(_bits_figure(result["bit_widths"], fmt))
-    except (KeyError, TypeError, ValueError):
-        # A study result of another shape: its tables (Markdown) still say it all.
-        return [f for f in out if f is not None]
+    if result.get("views"):
+        out.append(_views_figure(result["views"], fmt))
+    if result.get("delta_d_tables"):
+        out.append(_tables_figure(result["delta_d_tables"], fmt))
+    if result.get("bit_widths"):
+        out.append(_bits_figure(result["bit_widths"], fmt))
     return [f for f in out if f is not None]
 
 
 def frames_figure(reference: np.ndarray, frames: Sequence[tuple[str, np.ndarray]], title: str,
                   fmt: str = "png"):
-    """The reference and each machine frame (sRGB-encoded), then |frame - reference|."""
+    """The reference and each ``(name, RGB image)`` of ``frames`` (sRGB-encoded, cropped to
+    where the reference has content, titled with the whole frame's PSNR), and below
+    each machine frame the map of its mean absolute error.  Returns the Figure
+    ``frames.fmt`` with ``title`` as its caption."""
     from matplotlib.colors import Normalize
     k = len(frames)
     # PSNR of the whole frames (before the crop below), as the report's text gives it.

@@ -63,9 +63,10 @@ STEPS = r"""
 
 def test_the_interactive_front_responds_to_hover_click_and_filter(tmp_path, write_sweep,
                                                                   chromium):
+    import yaml
+
     from dse.optimize import run_search
     from dse.report.exploration.build import report_sweep
-    import yaml
     run_search(write_sweep(tmp_path, yaml.safe_dump(SEARCH, sort_keys=False)), tmp_path / "s", jobs=1, progress=False)
     report_sweep(tmp_path / "s", tmp_path / "r", timeline=False)
     page = tmp_path / "r" / "index.html"

@@ -152,9 +152,9 @@ def test_failed_points_and_categorical_axes(tmp_path, capsys, make_store):
 def test_heat_maps_split_a_boolean_axis_and_label_cells_readably(tmp_path, capsys,
                                                                 make_store, monkeypatch):
     import dse.report.exploration.frame_time as frame_time
-    from dse.report.exploration.shared import ReportInputs
     from dse.report.data.results import load_results
     from dse.report.document import Document
+    from dse.report.exploration.shared import ReportInputs
     from dse.report.figures import _maps as maps
     rows = []
     for culling in (True, False):
@@ -259,6 +259,7 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, make_store, argv, ne
 def test_a_sweep_report_carries_the_same_numbers_in_both(tmp_path, write_sweep, scenes_dir,
                                                           numbers_of_markdown, numbers_of_html):
     import yaml
+
     from dse.report.exploration.build import report_sweep
     spec = {"name": "small", "scenes": ["standard", str(scenes_dir / "close-oblique.yaml")],
             "axes": {"volume.n": {"from": 64, "to": 512, "steps": 4, "scale": "log"},
