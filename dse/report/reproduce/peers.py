@@ -119,64 +119,67 @@ class PeerComparison:
         return tol is None or abs(self.rel_error) <= tol
 
 
+def _peer(peer: str, source: str, model: str, figures: list[dict], **shared) -> tuple:
+    """The :class:`PeerFigure` of each of ``figures`` (its own fields) of one ``peer``,
+    whose ``source``, ``model`` and ``shared`` fields (scene, overrides, inputs) they
+    have in common."""
+    return tuple(PeerFigure(peer=peer, source=source, model=model, **{**shared, **f})
+                 for f in figures)
+
+
 PEERS: tuple[PeerFigure, ...] = (
-    PeerFigure(peer="Akashi et al. (this machine)", quantity="frame_time_s",
-               published=PAPER_FRAME_S, sure="seen", source="akashi",
-               figure_text="25 ms/frame",
-               inputs="512 x 512 pixels, one pixel per 100 ns memory cycle",
-               model="models/akashi92.yaml", overrides=(("rdp.culling", False),),
-               note="every one of the 512 x 512 pixels dispatched; the paper's 25 ms reads 1/4 "
-                    "M as 250,000 (262,144 x 100 ns = 26.2144 ms): the difference is that "
-                    "reading, explained, not tolerated"),
-    PeerFigure(peer="Akashi et al. (this machine)", quantity="frame_time_s",
-               published=0.0262144, sure="derived", source="akashi",
-               figure_text="262,144 x 100 ns = 26.2144 ms",
-               inputs="512 x 512 pixels, one pixel per 100 ns memory cycle",
-               model="models/akashi92.yaml", overrides=(("rdp.culling", False),),
-               tolerance=0.001,
-               note="262,144 pixels x 100 ns, the paper's arithmetic done exactly"),
-    PeerFigure(peer="VolumePro 500", quantity="frames_per_s", published=30.0, sure="seen",
-               source="volumepro500", figure_text="256^3 at 30 frames/s",
-               inputs="256^3 voxels, 4 pipelines x 125 MHz (256^3 / 500 M/s = 33.6 ms)",
-               model="models/volumepro500.yaml", scene="models/scenes/parallel-256.yaml",
-               tolerance=0.02,
-               note="256^3, 4 pipelines at 125 MHz, beam order from a 4-module skewed memory"),
-    PeerFigure(peer="VolumePro 500", quantity="samples_per_s", published=500e6, sure="seen",
-               source="volumepro500", figure_text="more than 500 million samples/s",
-               inputs="4 pipelines x 125 MHz, one sample per pipeline per clock",
-               model="models/volumepro500.yaml", scene="models/scenes/parallel-256.yaml",
-               tolerance=0.02, note="published as more than 500 M samples/s"),
-    PeerFigure(peer="Ogata, Pfister et al. (2000)", quantity="frames_per_s", published=30.0,
-               sure="seen", source="ogata", figure_text="30 Hz for 512^3 with 32 pipelines",
-               inputs="512^3 voxels, 32 pipelines at the VolumePro 500's 125 MHz",
-               model="models/volumepro500.yaml",
-               overrides=(("volume.n", 512), ("vmu.nodes", 32)), tolerance=0.02,
-               note="512^3 with 32 pipelines at the VolumePro rate"),
-    PeerFigure(peer="Ogata, Pfister et al. (2000)", quantity="frames_per_s", published=30.0,
-               sure="seen", source="ogata", figure_text="30 Hz for 1024^3 with 256 pipelines",
-               inputs="1024^3 voxels, 256 pipelines at the VolumePro 500's 125 MHz",
-               model="models/volumepro500.yaml",
-               overrides=(("volume.n", 1024), ("vmu.nodes", 256), ("screen.width", 64),
-                          ("screen.height", 64)), tolerance=0.02,
-               note="1024^3 with 256 pipelines at the VolumePro rate (beams: the screen does "
-                    "not matter)"),
-    PeerFigure(peer="Cube-4 on Teramac (prototype)", quantity="frame_time_s", published=0.65,
-               sure="seen", source="cube4-teramac", role="prediction",
+    *_peer("Akashi et al. (this machine)", "akashi", "models/akashi92.yaml",
+           overrides=(("rdp.culling", False),),
+           inputs="512 x 512 pixels, one pixel per 100 ns memory cycle", figures=[
+               dict(quantity="frame_time_s", published=PAPER_FRAME_S, sure="seen",
+                    figure_text="25 ms/frame",
+                    note="every one of the 512 x 512 pixels dispatched; the paper's 25 ms "
+                         "reads 1/4 M as 250,000 (262,144 x 100 ns = 26.2144 ms): the "
+                         "difference is that reading, explained, not tolerated"),
+               dict(quantity="frame_time_s", published=512 * 512 * 100e-9, sure="derived",
+                    tolerance=0.001, figure_text="262,144 x 100 ns = 26.2144 ms",
+                    note="262,144 pixels x 100 ns, the paper's arithmetic done exactly")]),
+    *_peer("VolumePro 500", "volumepro500", "models/volumepro500.yaml",
+           scene="models/scenes/parallel-256.yaml", tolerance=0.02, figures=[
+               dict(quantity="frames_per_s", published=30.0, sure="seen",
+                    figure_text="256^3 at 30 frames/s",
+                    inputs="256^3 voxels, 4 pipelines x 125 MHz (256^3 / 500 M/s = 33.6 ms)",
+                    note="256^3, 4 pipelines at 125 MHz, beam order from a 4-module skewed "
+                         "memory"),
+               dict(quantity="samples_per_s", published=500e6, sure="seen",
+                    figure_text="more than 500 million samples/s",
+                    inputs="4 pipelines x 125 MHz, one sample per pipeline per clock",
+                    note="published as more than 500 M samples/s")]),
+    *_peer("Ogata, Pfister et al. (2000)", "ogata", "models/volumepro500.yaml",
+           quantity="frames_per_s", published=30.0, sure="seen", tolerance=0.02, figures=[
+               dict(overrides=(("volume.n", 512), ("vmu.nodes", 32)),
+                    figure_text="30 Hz for 512^3 with 32 pipelines",
+                    inputs="512^3 voxels, 32 pipelines at the VolumePro 500's 125 MHz",
+                    note="512^3 with 32 pipelines at the VolumePro rate"),
+               dict(overrides=(("volume.n", 1024), ("vmu.nodes", 256), ("screen.width", 64),
+                               ("screen.height", 64)),
+                    figure_text="30 Hz for 1024^3 with 256 pipelines",
+                    inputs="1024^3 voxels, 256 pipelines at the VolumePro 500's 125 MHz",
+                    note="1024^3 with 256 pipelines at the VolumePro rate (beams: the screen "
+                         "does not matter)")]),
+    PeerFigure(peer="Cube-4 on Teramac (prototype)", source="cube4-teramac",
+               model="models/cube4-teramac.yaml", scene="models/scenes/parallel-128.yaml",
+               quantity="frame_time_s", published=0.65, sure="seen", role="prediction",
                figure_text="128^3 in 0.65 s at 0.96 MHz",
                inputs="128^3 voxels, 0.96 MHz clock (and the assumed 4 pipelines)",
-               model="models/cube4-teramac.yaml", scene="models/scenes/parallel-128.yaml",
                note="128^3 at 0.96 MHz; 4 pipelines assumed (the source's abstract gives no "
                     "pipeline count): the frame time depends on overheads the inputs do not fix"),
-    PeerFigure(peer="Cube-3", quantity="frames_per_s", published=30.0, sure="derived",
-               source="cube3", figure_text="512^3 at about 30 frames/s (target)",
+    PeerFigure(peer="Cube-3", source="cube3", model="models/cube3.yaml",
+               quantity="frames_per_s", published=30.0, sure="derived", tolerance=0.02,
+               figure_text="512^3 at about 30 frames/s (target)",
                inputs="512^3 voxels, one 512-voxel beam per 127 ns (derived from the target)",
-               model="models/cube3.yaml", tolerance=0.02,
                note="a design target; its 127 ns per 512-voxel beam is derived from the 30 "
                     "frames/s itself"),
-    PeerFigure(peer="VolumePro 1000", quantity="frames_per_s", published=7.45, sure="derived",
-               source="volumepro1000", figure_text="10^9 samples/s, so 512^3 at 7.45 frames/s",
+    PeerFigure(peer="VolumePro 1000", source="volumepro1000", model="models/volumepro1000.yaml",
+               quantity="frames_per_s", published=round(1e9 / 512 ** 3, 2), sure="derived",
+               tolerance=0.02,
+               figure_text="10^9 samples/s, so 512^3 at 7.45 frames/s",
                inputs="10^9 samples/s (as 8 x 125 MHz), 512^3 voxels",
-               model="models/volumepro1000.yaml", tolerance=0.02,
                note="10^9 samples/s on 512^3 before space skipping; 8 modules at 125 MHz "
                     "assumed"),
 )
