@@ -1,6 +1,6 @@
 """The interactive front of a sweep or search report: the data the inline script draws.
 
-One :class:`~dse.report.doc.Interactive` block per report, holding every
+One :class:`~dse.report.document.Interactive` block per report, holding every
 workload: each point's parameters (as written) and measures (frame time in
 ms, the cost measures, image metrics, a search's objectives).  A sweep with
 many points embeds each workload's front and a deterministic, evenly spaced

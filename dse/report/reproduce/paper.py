@@ -1,9 +1,11 @@
 """The paper's published figures and the reproduction's grid (plain constants).
 
-The lowest layer of the reproduction: :mod:`dse.reproduce` (the computation)
-and :mod:`dse.report.reproduction` (the report) both read these, so neither
-needs the other's module.  Akashi et al. give 1/4 Mpixel at one pixel per
-100 ns memory cycle, 25 ms per frame.
+The lowest layer of the reproduction: :mod:`dse.report.reproduce.run` (the
+computation) and :mod:`dse.report.reproduce.compose` (the report) both read
+these, so neither needs the other's module; the figures' reference lines, the
+sweep report's 25 ms count and the peers' table read them too.  This is the
+only module that writes the paper's numbers.  Akashi et al. give 1/4 Mpixel
+at one pixel per 100 ns memory cycle, 25 ms per frame.
 """
 
 from __future__ import annotations

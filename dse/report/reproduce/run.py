@@ -253,7 +253,7 @@ def _study(say) -> dict:
 #: ``base`` is the machine, ``variant(**{"section__key": value})`` a variant
 #: of it and ``say`` the progress callback.  ``data`` lands in the result under
 #: ``key`` (in results.json too, unless the key starts with ``_``); a section in
-#: :data:`dse.report.reproduction.SECTIONS` reports it.
+#: :data:`dse.report.reproduce.compose.SECTIONS` reports it.
 STEPS: list[tuple[str, Callable]] = [
     ("assumptions", lambda base, variant, say: compute_assumptions(variant, say)),
 ]
