@@ -1,0 +1,72 @@
+"""A design point's hardware cost, as the model counts it (``dse.machine.hardware``).
+
+Reports have no cost formula of their own.  A stored sweep row carries the
+model's counts already: ``memory_bytes`` and one ``cost_<part>`` column per
+part that :func:`dse.machine.hardware.hardware_cost` counts
+(:func:`dse.tiers.result.hardware_fields` puts them in every result).  A row
+without them (a store written by hand, a test's) is counted by the same
+model functions from its ``config_json``.
+
+:data:`COST_MEASURES` are the measures every report shows; the model's
+further counts (memory banks, pipelines, the FPGA fit, ...) come along as
+``cost_<part>`` keys and are shown where they vary.  :func:`speed_cost_front` is
+the optimizer's non-dominated filter (:func:`dse.optimize.hypervolume.non_dominated`)
+over frame time and one cost measure, in the order a report lists a front.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+__all__ = ["COST_MEASURES", "point_cost", "speed_cost_front"]
+
+#: (key, label with unit) of every measure, in the order reports show them.
+COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
+                 ("vmu_nodes", "VMU nodes"),
+                 ("vcp_nodes", "VCP nodes"),
+                 ("luts", "c/α LUTs"))
+
+
+def _number(v: Any) -> bool:
+    """True for an int or a float that is not a bool."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _model_cost(config_json: str) -> dict[str, int]:
+    """``memory_bytes`` and the part counts of a stored config (JSON), from the model."""
+    from ...config.machine import MachineConfig
+    from ...machine.hardware import hardware_cost, memory_bytes
+    cfg = MachineConfig.model_validate_json(config_json)
+    return {"memory_bytes": memory_bytes(cfg), **hardware_cost(cfg)}
+
+
+def point_cost(row: Mapping[str, Any]) -> dict:
+    """The cost of a stored sweep row: ``{measure: count}`` for every key of
+    :data:`COST_MEASURES`, then ``cost_<part>: count`` for each further numeric cost
+    column the row has.
+
+    A measure is read from the row's ``memory_bytes`` / ``cost_<measure>`` column when
+    it has one, else counted by the model from ``row["config_json"]`` (a pydantic
+    ValidationError when that is not a valid machine config)."""
+    stored = {}
+    for key, _ in COST_MEASURES:
+        for col in (key, f"cost_{key}"):
+            if _number(row.get(col)):
+                stored[key] = row[col]
+    model = _model_cost(row["config_json"]) if len(stored) < len(COST_MEASURES) else {}
+    out = {key: stored[key] if key in stored else model[key] for key, _ in COST_MEASURES}
+    for col, v in row.items():
+        if col.startswith("cost_") and col[5:] not in out and _number(v):
+            out[col] = v
+    return out
+
+
+def speed_cost_front(times: Sequence[float], costs: Sequence[float]) -> list[int]:
+    """Indices of the points no other is at least as fast and as cheap as, and better in
+    one (both minimised; of equal points, the first), by increasing time, then cost.
+
+    The filter is the optimizer's (:func:`dse.optimize.hypervolume.non_dominated`);
+    only the order is the report's."""
+    from ...optimize.hypervolume import non_dominated
+    front = non_dominated(list(zip(times, costs)))
+    return sorted(front, key=lambda i: (times[i], costs[i], i))
