@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 from .common import add_model_args, load_model_and_scene
@@ -55,21 +54,13 @@ def _check_output(path: str | None, suffixes: tuple, flag: str) -> Path | None:
     return p
 
 
-def _finite(x):
-    return x if isinstance(x, (int, float)) and math.isfinite(x) else None
-
-
 def run(args) -> int:
-    import numpy as np
-
-    from ..errors import InputError
     import sys
 
-    from ..io.images import (IMAGE_SUFFIXES, compare_images, error_display, error_map,
-                             write_exr, write_image, write_png)
+    from ..errors import InputError
+    from ..io.images import IMAGE_SUFFIXES
     from ..io.volume import read_scene_volume
-    from ..render.emulator import MachineEmulator, check_fits
-    from ..render.reference import render_reference
+    from ..render.run import run_render
 
     out = _check_output(args.output, IMAGE_SUFFIXES, "-o")
     png = _check_output(args.png, (".png",), "--png")
@@ -81,82 +72,40 @@ def run(args) -> int:
     volume = read_scene_volume(scene, source, base)
     if volume.info.get("note"):
         print(f"note: {volume.info['note']}", file=sys.stderr)
-    check_fits(volume.dims, cfg, source)
-    machine = image = reference = None
-    # Each renderer runs once untimed on a sliver of the screen first, so that wall_s is
-    # the frame's, not the loading of the compiled kernels.
-    if args.renderer == "machine" or args.compare:
-        emulator = MachineEmulator(cfg, scene, volume, source)
-        emulator.warm_up()
-        machine = emulator.render()
-    if args.renderer == "reference" or args.compare:
-        render_reference(scene, volume, 2, 2)
-        reference = render_reference(scene, volume, cfg.screen.width, cfg.screen.height)
-    image = machine if args.renderer == "machine" else reference
-    write_image(out, image.rgb)
-    if png is not None:
-        write_png(png, image.rgb)
-    if z_out is not None:
-        write_exr(z_out, np.where(np.isfinite(image.z), image.z, 0.0))
-    report = {
-        "renderer": image.renderer, "image": str(out), "png": str(png) if png else None,
-        "z_image": str(z_out) if z_out else None, "scene": scene.name, "model": cfg.name,
-        "width": image.width, "height": image.height, "volume_dims": list(volume.dims),
-        "rays_dispatched": image.rays_dispatched, "samples": image.samples,
-        "wall_s": image.wall_s, "samples_per_s": image.samples_per_s,
-    }
-    if machine is not None:
-        report.update({"machine_samples": machine.info["machine_samples"],
-                       "interpolation": cfg.vmu.interpolation,
-                       "delta_d_levels": cfg.lut.delta_d_levels,
-                       "compositing": machine.info["compositing"]})
-    if reference is not None:
-        report["reference_step"] = reference.info["reference_step"]
-    if args.compare:
-        other = reference if image is machine else machine
-        other_path = out.with_name(f"{out.stem}-{other.renderer}{out.suffix}")
-        err_path = out.with_name(f"{out.stem}-error{out.suffix}")
-        write_image(other_path, other.rgb)
-        errors = error_map(machine.rgb, reference.rgb)
-        shown, scale = error_display(errors)
-        if out.suffix.lower() == ".exr":
-            write_exr(err_path, errors)         # the numbers, unscaled
-        else:
-            write_image(err_path, shown)        # for looking at: scaled, with a colour bar
-        report["error_scale"] = scale
-        if png is not None:
-            err_png = png.with_name(f"{png.stem}-error.png")
-            write_png(err_png, shown)
-            report["error_png"] = str(err_png)
-        err = compare_images(machine.rgb, reference.rgb)
-        report.update({
-            f"{other.renderer}_image": str(other_path), "error_image": str(err_path),
-            "psnr_db": _finite(err.psnr_db), "identical": err.rms == 0.0,
-            "rms": err.rms, "max_error": _finite(err.max_error),
-            "max_pixel": list(err.max_pixel), "mean_error": err.mean_error,
-            "nan_count": err.nan_count, "flip_mean": _finite(err.flip_mean),
-            "machine_wall_s": machine.wall_s, "reference_wall_s": reference.wall_s,
-            "reference_samples": reference.samples})
+    res = run_render(cfg, scene, volume, out, source=source, renderer=args.renderer,
+                     compare=args.compare, png=png, z_output=z_out)
     if args.json:
-        print(json.dumps(report, sort_keys=True))
+        print(json.dumps(res.report, sort_keys=True))
     else:
-        print(f"{image.renderer} image of {scene.name!r} on {cfg.name!r}: "
-              f"{image.width}x{image.height}, {image.rays_dispatched:,} rays, "
-              f"{image.samples:,} samples in {image.wall_s:.3f} s "
-              f"({image.samples_per_s / 1e6:.1f} M samples/s) -> {out}")
-        if args.compare:
-            psnr = "identical" if report["identical"] else f"{err.psnr_db:.2f} dB"
-            print(f"machine vs reference: PSNR {psnr}, RMS {err.rms:.3g}, max error "
-                  f"{err.max_error:.3g} at {list(err.max_pixel)}, NaN pixels "
-                  f"{err.nan_count}, FLIP {err.flip_mean:.4f}")
-            print(f"{other.renderer} image -> {report[other.renderer + '_image']}")
-            shown_maps = [p for p in (None if out.suffix.lower() == ".exr" else
-                                      report["error_image"], report.get("error_png")) if p]
-            print(f"error map -> {report['error_image']}"
-                  + (" (|machine - reference| per channel, unscaled)"
-                     if out.suffix.lower() == ".exr" else ""))
-            if shown_maps:
-                print(f"error map for viewing ({', '.join(shown_maps)}): the largest channel "
-                      f"error scaled to its maximum {scale:.3g} (linear RGB), magma colours; "
-                      f"colour bar on the right edge, 0 at the bottom to {scale:.3g} at the top")
+        print("\n".join(_summary(res, scene.name, cfg.name, out)))
     return 0
+
+
+def _summary(res, scene_name: str, model_name: str, out: Path) -> list[str]:
+    """The text ``dse render`` prints without --json: the frame, and with --compare the
+    error and where the other frame and the error maps went."""
+    image, report = res.image, res.report
+    lines = [f"{image.renderer} image of {scene_name!r} on {model_name!r}: "
+             f"{image.width}x{image.height}, {image.rays_dispatched:,} rays, "
+             f"{image.samples:,} samples in {image.wall_s:.3f} s "
+             f"({image.samples_per_s / 1e6:.1f} M samples/s) -> {out}"]
+    err = res.error
+    if err is None:
+        return lines
+    exr = out.suffix.lower() == ".exr"
+    scale = res.error_scale
+    psnr = "identical" if report["identical"] else f"{err.psnr_db:.2f} dB"
+    lines.append(f"machine vs reference: PSNR {psnr}, RMS {err.rms:.3g}, max error "
+                 f"{err.max_error:.3g} at {list(err.max_pixel)}, NaN pixels "
+                 f"{err.nan_count}, FLIP {err.flip_mean:.4f}")
+    other = res.other.renderer
+    lines.append(f"{other} image -> {report[other + '_image']}")
+    shown_maps = [p for p in (None if exr else report["error_image"],
+                              report.get("error_png")) if p]
+    lines.append(f"error map -> {report['error_image']}"
+                 + (" (|machine - reference| per channel, unscaled)" if exr else ""))
+    if shown_maps:
+        lines.append(f"error map for viewing ({', '.join(shown_maps)}): the largest channel "
+                     f"error scaled to its maximum {scale:.3g} (linear RGB), magma colours; "
+                     f"colour bar on the right edge, 0 at the bottom to {scale:.3g} at the top")
+    return lines

@@ -3,14 +3,20 @@
 * :mod:`.emulator` -- the machine's datapath (RDP set-up, VMU sampling, c/alpha LUT,
   VCP tree, SP filters), float64 or fixed point.
 * :mod:`.reference` -- a float64 trilinear ray caster with a fine uniform step.
-* :mod:`.transfer`, :mod:`.synthetic`, :mod:`.masks`, :mod:`.volumes`, :mod:`.sp`,
-  :mod:`.fixedpoint` -- the pieces; :mod:`.kernels` -- the compiled loops.
-* :mod:`.vtkref` -- VTK renderings (validation and the speed benchmark).
+* :mod:`.run` -- ``dse render`` as a library call: render, write, compare.
+* :mod:`.sweep` -- a sweep point's image metrics (:func:`image_metrics`).
 * :mod:`.study` -- the image-error study of the reproduce report.
+* :mod:`.transfer` (control points to LUT tables), :mod:`.synthetic` (generated volumes),
+  :mod:`.volumes` (the Volume and the VMU banks), :mod:`.masks` (mask bits),
+  :mod:`.fixedpoint` (LUT and VCP words), :mod:`.sp` (the SP's filters),
+  :mod:`.leap` (empty-space leaping), :mod:`.budget` (memory a render needs),
+  :mod:`.image` (RenderImage) -- the pieces; :mod:`.compiled` -- the numba loops.
+* :mod:`.vtkref` -- VTK renderings (validation and the speed benchmark).
 
-Nothing here opens a file: volumes are read by :mod:`dse.io.volume`, images are
-written and compared by :mod:`dse.io.images`.  Importing this package is cheap; the
-numba kernels compile (or load from their cache) on first use.
+No module here opens a file: volumes are read by :mod:`dse.io.volume`, images are
+written and compared by :mod:`dse.io.images` (which :mod:`.run` calls for the files it
+writes).  Importing this package is cheap; the numba code compiles (or loads from its
+cache) on first use.
 """
 
 __all__ = ["image_metrics", "TIMING_ONLY_KEYS"]
