@@ -52,7 +52,8 @@ VARIANT_N = (8, 16)
 
 
 def _inputs(n: int, screen: int, extra: tuple = ()):
-    # Later --set values win: a variant's rdp.cull_mode replaces the pinned one.
+    # Of two --set values of one key the last wins: a variant's rdp.cull_mode
+    # replaces the pinned one.
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
                             f"screen.height={screen}", *PINNED, *extra])
     cfg, applied = twin_defaults(load_machine(MODEL, over), {k for k, _ in over})
@@ -279,7 +280,7 @@ def _keep_synthesis(r: dict, prev: dict) -> None:
             r[key] = old
 
 
-def main(argv=None) -> int:
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
     ap.add_argument("--screen", type=int, default=SCREEN)
@@ -310,93 +311,120 @@ def main(argv=None) -> int:
                          "n<N>.json's synth_nodsp (for a design with more products than the "
                          "device's 156 DSP blocks)")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
-    a = ap.parse_args(argv)
-    OUT.mkdir(parents=True, exist_ok=True)
-    if a.collect:
-        # Runs whose synthesis was still going: their simulation's rtl.json (and the Yosys
-        # statistics when they are there) into reports/rtl/.
-        from ..rtl.synth import parse_stat
-        for work in a.collect:
-            for f in sorted(Path(work).glob("n*/rtl.json")):
-                n = int(f.parent.name[1:])
-                r = json.loads(f.read_text())
-                stat = f.parent / "synth" / "stat.json"
-                if "synth" not in r and stat.exists():
-                    r["synth"] = parse_stat(json.loads(stat.read_text()))
-                    r["synth"]["note"] = "resources only: place and route not run"
-                _keep_synthesis(r, _read(n))
-                r["command"] = command(n, r["screen"][0], "synth" in r)
-                _write(n, r)
-                print(f"n={n}: collected {f}")
-    elif a.restat:
-        from ..rtl.synth import parse_stat
-        for work in a.restat:
-            for stat in sorted(Path(work).glob("n*/synth*/stat.json")):
-                n = int(stat.parent.parent.name[1:])
-                key = "synth_nodsp" if stat.parent.name == "synth-nodsp" else "synth"
-                r = _read(n)
-                if key in r:
-                    r[key].update(parse_stat(json.loads(stat.read_text())))
-                    v = stat.parent / "machine.v"
-                    if v.exists():
-                        r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
-                    _write(n, r)
-                    print(f"n={n}: re-read {stat}")
-    elif a.ecp5_model:
-        runs = {r["n"]: r for r in load_rtl_results(OUT)["runs"]}
-        fmax, where = ecp5_clock(runs)
-        if 32 not in runs or fmax is None:
-            print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
-            return 2
-        ECP5_MODEL.write_text(ecp5_model_text(runs[32], fmax, where))
-        print(f"wrote {ECP5_MODEL}: one clock at {where}")
-    elif a.variants:
-        rows = []
-        for n in VARIANT_N:
-            for name, sets, per_n in VARIANTS:
-                r = run_variant(n, a.screen, name, (*sets, *per_n.get(n, ())), Path(a.work))
-                rows.append(r)
-                print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
-                      f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
-                      f"sim {r['sim_wall_s']:.0f} s", flush=True)
-        write_json(OUT / "variants.json", rows)
-    elif a.synth_only:
-        for n in a.n:
-            pnr = a.pnr_n is None or n in a.pnr_n
-            s = synth_one(n, a.screen, Path(a.work), pnr, a.nodsp)
-            r = _read(n) or {"n": n}
-            if a.nodsp:
-                r["synth_nodsp"] = s
-                _write(n, r)
-                print(f"n={n:3d} -nodsp luts {s['total']['luts']} fmax {s.get('fmax_mhz')} MHz "
-                      f"({s['wall_s']} s)", flush=True)
-                continue
-            if r.get("verilog_sha256") not in (None, s["verilog_sha256"]):
-                s["note"] = ("synthesised from another Verilog than the simulation's "
-                             "(the design changed since): run without --synth-only")
-            r["synth"] = s
-            r["command"] = command(n, a.screen, True)
+    return ap
+
+
+def collect(works) -> None:
+    """Runs whose synthesis was still going: their simulation's rtl.json (and the Yosys
+    statistics when they are there) from WORK/n<N>/ into reports/rtl/n<N>.json, beside
+    the committed synthesis of the same design."""
+    from ..rtl.synth import parse_stat
+    for work in works:
+        for f in sorted(Path(work).glob("n*/rtl.json")):
+            n = int(f.parent.name[1:])
+            r = json.loads(f.read_text())
+            stat = f.parent / "synth" / "stat.json"
+            if "synth" not in r and stat.exists():
+                r["synth"] = parse_stat(json.loads(stat.read_text()))
+                r["synth"]["note"] = "resources only: place and route not run"
+            _keep_synthesis(r, _read(n))
+            r["command"] = command(n, r["screen"][0], "synth" in r)
             _write(n, r)
-            t = s["total"]
-            print(f"n={n:3d} luts {t['luts']} ffs {t['ffs']} brams {t['brams']} dsps {t['dsps']} "
-                  f"fmax {s.get('fmax_mhz')} MHz synth+pnr {s['wall_s']} s", flush=True)
-    elif not a.fit_only:
-        for n in a.n:
-            pnr = a.pnr_n is None or n in a.pnr_n
-            res = run_one(n, a.screen, not a.no_synth, Path(a.work), pnr)
-            if "synth" not in res:
-                # A simulation alone keeps the committed synthesis of the same Verilog.
-                _keep_synthesis(res, _read(n))
-                if "synth" in res:
-                    res["command"] = command(n, a.screen, True)
-            _write(n, res)
-            s = res.get("synth", {})
-            t = s.get("total", {})
-            print(f"n={n:3d} cycles {res['cycles']:7d} model {res['model_cycles']:9.0f} "
-                  f"diff {res['image_max_abs_diff']:g} sim {res['sim_wall_s']:.1f} s "
-                  f"({res['sim_clocks_per_s']} clk/s) luts {t.get('luts')} ffs {t.get('ffs')} "
-                  f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
-                  f"synth {s.get('wall_s')} s", flush=True)
+            print(f"n={n}: collected {f}")
+
+
+def restat(works) -> None:
+    """The Yosys statistics kept in WORK/n<N>/synth*/stat.json (and the hash of the
+    machine.v beside them) read again into reports/rtl/n<N>.json."""
+    from ..rtl.synth import parse_stat
+    for work in works:
+        for stat in sorted(Path(work).glob("n*/synth*/stat.json")):
+            n = int(stat.parent.parent.name[1:])
+            key = "synth_nodsp" if stat.parent.name == "synth-nodsp" else "synth"
+            r = _read(n)
+            if key in r:
+                r[key].update(parse_stat(json.loads(stat.read_text())))
+                v = stat.parent / "machine.v"
+                if v.exists():
+                    r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
+                _write(n, r)
+                print(f"n={n}: re-read {stat}")
+
+
+def write_ecp5_model() -> bool:
+    """Rewrite models/akashi92-ecp5.yaml from the committed results; False (and a
+    message) without reports/rtl/n32.json or a routed Fmax."""
+    runs = {r["n"]: r for r in load_rtl_results(OUT)["runs"]}
+    fmax, where = ecp5_clock(runs)
+    if 32 not in runs or fmax is None:
+        print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
+        return False
+    ECP5_MODEL.write_text(ecp5_model_text(runs[32], fmax, where))
+    print(f"wrote {ECP5_MODEL}: one clock at {where}")
+    return True
+
+
+def run_variants(screen: int, work: Path) -> None:
+    """Every one of VARIANTS at each of VARIANT_N simulated, into reports/rtl/variants.json."""
+    rows = []
+    for n in VARIANT_N:
+        for name, sets, per_n in VARIANTS:
+            r = run_variant(n, screen, name, (*sets, *per_n.get(n, ())), work)
+            rows.append(r)
+            print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
+                  f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
+                  f"sim {r['sim_wall_s']:.0f} s", flush=True)
+    write_json(OUT / "variants.json", rows)
+
+
+def synth_only(ns, screen: int, work: Path, pnr_n, nodsp: bool) -> None:
+    """Synthesise (and place and route the n in ``pnr_n``, all when None) each n of ``ns``
+    without simulating, into n<N>.json's synth (or synth_nodsp with ``nodsp``)."""
+    for n in ns:
+        pnr = pnr_n is None or n in pnr_n
+        s = synth_one(n, screen, work, pnr, nodsp)
+        r = _read(n) or {"n": n}
+        if nodsp:
+            r["synth_nodsp"] = s
+            _write(n, r)
+            print(f"n={n:3d} -nodsp luts {s['total']['luts']} fmax {s.get('fmax_mhz')} MHz "
+                  f"({s['wall_s']} s)", flush=True)
+            continue
+        if r.get("verilog_sha256") not in (None, s["verilog_sha256"]):
+            s["note"] = ("synthesised from another Verilog than the simulation's "
+                         "(the design changed since): run without --synth-only")
+        r["synth"] = s
+        r["command"] = command(n, screen, True)
+        _write(n, r)
+        t = s["total"]
+        print(f"n={n:3d} luts {t['luts']} ffs {t['ffs']} brams {t['brams']} dsps {t['dsps']} "
+              f"fmax {s.get('fmax_mhz')} MHz synth+pnr {s['wall_s']} s", flush=True)
+
+
+def simulate(ns, screen: int, work: Path, synth: bool, pnr_n) -> None:
+    """``run_one`` for each n of ``ns`` into n<N>.json; a simulation without synthesis
+    keeps the committed synthesis of the same Verilog."""
+    for n in ns:
+        pnr = pnr_n is None or n in pnr_n
+        res = run_one(n, screen, synth, work, pnr)
+        if "synth" not in res:
+            _keep_synthesis(res, _read(n))
+            if "synth" in res:
+                res["command"] = command(n, screen, True)
+        _write(n, res)
+        s = res.get("synth", {})
+        t = s.get("total", {})
+        print(f"n={n:3d} cycles {res['cycles']:7d} model {res['model_cycles']:9.0f} "
+              f"diff {res['image_max_abs_diff']:g} sim {res['sim_wall_s']:.1f} s "
+              f"({res['sim_clocks_per_s']} clk/s) luts {t.get('luts')} ffs {t.get('ffs')} "
+              f"brams {t.get('brams')} dsps {t.get('dsps')} fmax {s.get('fmax_mhz')} MHz "
+              f"synth {s.get('wall_s')} s", flush=True)
+
+
+def refit(markdown: bool) -> None:
+    """The resource fit (reports/rtl/fit.json, with the hold-out check from three
+    synthesised n) from the committed results; with ``markdown`` docs/rtl.md's tables
+    printed too."""
     committed = load_rtl_results(OUT)
     runs = committed["runs"]
     points = {r["n"]: r["synth"] for r in runs if "synth" in r}
@@ -411,8 +439,30 @@ def main(argv=None) -> int:
             print(f"{unit:5s} ({f['law']}): " + "  ".join(
                 f"{r} {f[r]['a']:.1f} + {f[r]['b']:.2f}x (err {f[r]['max_rel_error']:.1%})"
                 for r in ("luts", "ffs", "brams", "dsps")))
-    if a.markdown:
+    if markdown:
         print(markdown_tables(runs, fit, committed["variants"]))
+
+
+def main(argv=None) -> int:
+    """``python -m dse.bench.rtl`` (the module docstring); exit status 0, 2 when
+    --ecp5-model lacks its inputs.  Every mode ends with the fit refreshed."""
+    a = _parser().parse_args(argv)
+    OUT.mkdir(parents=True, exist_ok=True)
+    work = Path(a.work)
+    if a.collect:
+        collect(a.collect)
+    elif a.restat:
+        restat(a.restat)
+    elif a.ecp5_model:
+        if not write_ecp5_model():
+            return 2
+    elif a.variants:
+        run_variants(a.screen, work)
+    elif a.synth_only:
+        synth_only(a.n, a.screen, work, a.pnr_n, a.nodsp)
+    elif not a.fit_only:
+        simulate(a.n, a.screen, work, not a.no_synth, a.pnr_n)
+    refit(a.markdown)
     return 0
 
 

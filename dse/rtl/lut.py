@@ -18,6 +18,7 @@ from amaranth import Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from .hold import hold_ray
 from .layouts import leaves_layout, samples_layout
 
 __all__ = ["Lut", "pack_entry", "lut_tables"]
@@ -47,23 +48,10 @@ class Lut(wiring.Component):
         m = Module()
         b, P, n = p.bits, p.passes, p.n
         K = lut_tables(p)
-        inp, out = self.i, self.o
-        busy = Signal()
-        ph = Signal(range(max(P, 2)))
-        last = ph == P - 1
-        ready = ~busy | (last & out.ready)
-        accept = inp.valid & ready
-        m.d.comb += [inp.ready.eq(ready), out.valid.eq(busy & last)]
-        held = Signal(samples_layout(p))
-        with m.If(accept):
-            m.d.sync += [held.eq(inp.payload), busy.eq(1), ph.eq(0)]
-        with m.Elif(busy & ~last):
-            m.d.sync += ph.eq(ph + 1)
-        with m.Elif(busy & last & out.ready):
-            m.d.sync += busy.eq(0)
-        src = samples_layout(p)(Mux(accept, inp.payload.as_value(), held.as_value()))
-        pass_no = Mux(accept, 0, ph + 1)
-        issue = accept | (busy & ~last)
+        out = self.o
+        hold = hold_ray(m, self.i, out, P, samples_layout(p), "held")
+        busy, ph, held, src = hold.busy, hold.ph, hold.held, hold.src
+        pass_no, issue = hold.step, hold.issue
         init = [pack_entry(*[int(x) for x in p.lut[lv, v]], b)
                 for lv in range(p.delta_levels) for v in range(256)]
         words = []

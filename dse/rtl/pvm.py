@@ -33,6 +33,7 @@ from amaranth import Array, C, Cat, Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from .hold import hold_ray
 from .layouts import ray_layout, samples_layout
 
 __all__ = ["Pvm"]
@@ -54,39 +55,20 @@ class Pvm(wiring.Component):
     def elaborate(self, platform):
         p = self.p
         m = Module()
-        F, P, K, n = p.frac_bits, p.passes, p.nodes, p.n
-        R = p.reads
-        inp, out = self.i, self.o
-        busy = Signal()
-        # The step (pass · R + read) whose data is on the banks' outputs.
-        ph = Signal(range(max(P * R, 2)))
-        last = ph == P * R - 1
-        in_ready = ~busy | (last & out.ready)
-        accept = inp.valid & in_ready
-        m.d.comb += [inp.ready.eq(in_ready), out.valid.eq(busy & last)]
-        ray = Signal(ray_layout(p))
-        with m.If(accept):
-            m.d.sync += [ray.eq(inp.payload), busy.eq(1), ph.eq(0)]
-        with m.Elif(busy & ~last):
-            m.d.sync += ph.eq(ph + 1)
-        with m.Elif(busy & last & out.ready):
-            m.d.sync += busy.eq(0)
+        F, P, K, R = p.frac_bits, p.passes, p.nodes, p.reads
+        hold = hold_ray(m, self.i, self.o, P * R, ray_layout(p), "ray")
         # Address generation from the incoming ray (first pass) or the held one.
-        src = Mux(accept, inp.payload.as_value(), ray.as_value())
-        src = ray_layout(p)(src)
+        src, issue = hold.src, hold.issue
         if R == 1:
-            pass_no = Mux(accept, 0, ph + 1)
+            pass_no, rd = hold.step, None
         else:
-            step = Mux(accept, 0, ph + 1)
+            step = hold.step
             pass_no = step >> 2               # R = 4
-            rd_b, rd_c = step[0], step[1]     # read r: voxel (fb + r % 2, fc + r // 2)
-        issue = accept | (busy & ~last)
-        half = 1 << (F - 1)
-        dims = p.dims
+            rd = step[0], step[1]             # read r: voxel (fb + r % 2, fc + r // 2)
         shapes = [p.bank_shape(a) for a in range(3)]
-        nb_s = Array(C(shapes[a][0], 8) for a in range(3))[src.axis]
-        nc_s = Array(C(shapes[a][1], 8) for a in range(3))[src.axis]
-        na_s = Array(C(dims[a], 8) for a in range(3))[src.axis]
+        sizes = (Array(C(shapes[a][0], 8) for a in range(3))[src.axis],
+                 Array(C(shapes[a][1], 8) for a in range(3))[src.axis],
+                 Array(C(p.dims[a], 8) for a in range(3))[src.axis])
         plane_words = Array(C(shapes[a][0] * shapes[a][1], 16) for a in range(3))[src.axis]
         axis_r = Signal(2)
         with m.If(issue):
@@ -98,50 +80,74 @@ class Pvm(wiring.Component):
             i_f = (i << F).as_signed()
             pos_b = src.eb + i * src.sb
             pos_c = src.ec + i * src.sc
-            if p.split_banks:
-                front = Mux(src.sign, i_f > src.oa, i_f < src.oa)
-                v, front_r = self._split_node(m, k, i, pos_b, pos_c, front, issue, pass_no,
-                                              src.axis, axis_r, na_s)
-                v_now.append(v)
-                f_now.append(front_r)
-                continue
-            if R == 1:
-                ib = (pos_b + half) >> F
-                ic = (pos_c + half) >> F
-            else:
-                ib = (pos_b >> F) + rd_b
-                ic = (pos_c >> F) + rd_c
-                frac_b = Signal(F, name=f"xb{k}")
-                frac_c = Signal(F, name=f"xc{k}")
-                with m.If(issue):
-                    m.d.sync += [frac_b.eq(pos_b[:F]), frac_c.eq(pos_c[:F])]
-            inb = ((ib >= 0) & (ib < nb_s) & (ic >= 0) & (ic < nc_s) & (i < na_s))
             front = Mux(src.sign, i_f > src.oa, i_f < src.oa)
-            depth = max(len(p.banks[k][a]) for a in range(3))
-            addr = Signal(range(max(depth, 2)), name=f"addr{k}")
-            m.d.comb += addr.eq(Mux(inb, pass_no * plane_words + ib.as_unsigned() * nc_s
-                                    + ic.as_unsigned(), 0))
-            inb_r = Signal(name=f"inb{k}")
-            front_r = Signal(name=f"front{k}")
-            with m.If(issue):
-                m.d.sync += [inb_r.eq(inb), front_r.eq(front)]
-            datas = []
-            for a in range(3):
-                mem = memory.Memory(shape=unsigned(8), depth=len(p.banks[k][a]),
-                                    init=p.banks[k][a])
-                m.submodules[f"bank{k}_{'xyz'[a]}"] = mem
-                rp = mem.read_port()
-                wp = mem.write_port()
-                m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue), wp.addr.eq(self.load_addr),
-                             wp.data.eq(self.load_data),
-                             wp.en.eq(self.load_en & (self.load_sel == 3 * k + a))]
-                datas.append(rp.data)
-            v = Mux(inb_r, Array(datas)[axis_r], 0)
-            if R > 1:
-                v = self._bilinear(m, k, v, busy, ph, frac_b, frac_c, F)
+            if p.split_banks:
+                v, front_r = self._split_node(m, k, i, pos_b, pos_c, front, issue, pass_no,
+                                              src.axis, axis_r, sizes[2])
+            else:
+                v, front_r = self._node(m, k, i, pos_b, pos_c, front, hold, pass_no, rd,
+                                        sizes, plane_words, axis_r)
             v_now.append(v)
             f_now.append(front_r)
-        # Collected passes 0 ... P-2; the last pass comes straight from the banks.
+        self._collect(m, hold, v_now, f_now)
+        return m
+
+    def _node(self, m, k, i, pos_b, pos_c, front, hold, pass_no, rd, sizes, plane_words,
+              axis_r):
+        """Node k with one bank per axis: the address of its sample (or, continuous, of
+        the read ``rd`` = (r % 2, r // 2) of its four), the banks, and the value.  Returns
+        the node's value on the banks' outputs and its in-front flag (both of the step
+        issued in the clock before)."""
+        p, F, R = self.p, self.p.frac_bits, self.p.reads
+        nb_s, nc_s, na_s = sizes
+        issue = hold.issue
+        if R == 1:
+            half = 1 << (F - 1)
+            ib = (pos_b + half) >> F
+            ic = (pos_c + half) >> F
+        else:
+            ib = (pos_b >> F) + rd[0]
+            ic = (pos_c >> F) + rd[1]
+            frac_b = Signal(F, name=f"xb{k}")
+            frac_c = Signal(F, name=f"xc{k}")
+            with m.If(issue):
+                m.d.sync += [frac_b.eq(pos_b[:F]), frac_c.eq(pos_c[:F])]
+        inb = ((ib >= 0) & (ib < nb_s) & (ic >= 0) & (ic < nc_s) & (i < na_s))
+        depth = max(len(p.banks[k][a]) for a in range(3))
+        addr = Signal(range(max(depth, 2)), name=f"addr{k}")
+        m.d.comb += addr.eq(Mux(inb, pass_no * plane_words + ib.as_unsigned() * nc_s
+                                + ic.as_unsigned(), 0))
+        inb_r = Signal(name=f"inb{k}")
+        front_r = Signal(name=f"front{k}")
+        with m.If(issue):
+            m.d.sync += [inb_r.eq(inb), front_r.eq(front)]
+        datas = []
+        for a in range(3):
+            mem = memory.Memory(shape=unsigned(8), depth=len(p.banks[k][a]),
+                                init=p.banks[k][a])
+            m.submodules[f"bank{k}_{'xyz'[a]}"] = mem
+            datas.append(self._bank_ports(m, mem, addr, issue, 3 * k + a))
+        v = Mux(inb_r, Array(datas)[axis_r], 0)
+        if R > 1:
+            v = self._bilinear(m, k, v, hold.busy, hold.ph, frac_b, frac_c, F)
+        return v, front_r
+
+    def _bank_ports(self, m, mem, addr, issue, sel: int):
+        """Bank ``mem``'s read port at ``addr`` (enabled by ``issue``) and its write port
+        for the SCU (bank number ``sel``); returns the read data."""
+        rp = mem.read_port()
+        wp = mem.write_port()
+        m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue), wp.addr.eq(self.load_addr),
+                     wp.data.eq(self.load_data),
+                     wp.en.eq(self.load_en & (self.load_sel == sel))]
+        return rp.data
+
+    def _collect(self, m, hold, v_now, f_now) -> None:
+        """The samples out: passes 0 ... P-2 collected in registers as they are read, the
+        last pass straight from the banks, with the held ray's pixel, sign and level."""
+        p, out = self.p, self.o
+        P, K, R = p.passes, p.nodes, p.reads
+        busy, ph, ray = hold.busy, hold.ph, hold.held
         coll_v = [[Signal(8, name=f"cv{k}_{j}") for j in range(P - 1)] for k in range(K)]
         coll_f = [[Signal(name=f"cf{k}_{j}") for j in range(P - 1)] for k in range(K)]
         for j in range(P - 1):
@@ -149,14 +155,13 @@ class Pvm(wiring.Component):
                 for k in range(K):
                     m.d.sync += [coll_v[k][j].eq(v_now[k]), coll_f[k][j].eq(f_now[k])]
         fronts = []
-        for i in range(n):
+        for i in range(p.n):
             k, j = i % K, i // K
             vi, fi = (v_now[k], f_now[k]) if j == P - 1 else (coll_v[k][j], coll_f[k][j])
             m.d.comb += out.payload.v[i].eq(vi)
             fronts.append(fi)
         m.d.comb += [out.payload.front.eq(Cat(*fronts)), out.payload.pixel.eq(ray.pixel),
                      out.payload.sign.eq(ray.sign), out.payload.level.eq(ray.level)]
-        return m
 
     def _split_node(self, m, k, i, pos_b, pos_c, front, issue, pass_no, axis, axis_r, na_s):
         """Node k with split banks: each axis's bank in four by the parity of (b, c), so the
@@ -198,6 +203,9 @@ class Pvm(wiring.Component):
                     mem = memory.Memory(shape=unsigned(8), depth=max(len(words), 1),
                                         init=words)
                     m.submodules[f"bank{k}_{'xyz'[a]}{qb}{qc}"] = mem
+                    # Ports made unnamed (a tuple assignment), unlike _bank_ports' "rp"
+                    # and "wp": the names of the Verilog's wires, and so the committed
+                    # designs' verilog_sha256, follow from it.
                     rp, wp = mem.read_port(), mem.write_port()
                     sel = 12 * k + 4 * a + 2 * qb + qc
                     m.d.comb += [rp.addr.eq(addr), rp.en.eq(issue),

@@ -32,6 +32,8 @@ culling"); ``span_start`` is high in a row's SPAN clock.
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import Out
@@ -69,221 +71,279 @@ class Rdp(wiring.Component):
         super().__init__(ports)
 
     def elaborate(self, platform):
-        p = self.p
+        # The datapath is built in the order of the clocks above, one method a stage; the
+        # registers keep the names of the variables they are assigned to (Amaranth names
+        # signals after them), which the committed designs' verilog_sha256 depends on.
         m = Module()
-        W, F = p.word_bits, p.frac_bits
-        cam = p.cam
-        w, h = p.width, p.height
-        sw = signed(W)
-        o = [Signal(sw, init=cam.o0[i], name=f"o{i}") for i in range(3)]
-        d = [Signal(sw, init=cam.d0[i], name=f"d{i}") for i in range(3)]
-        orow = [Signal(sw, init=cam.o0[i], name=f"orow{i}") for i in range(3)]
-        drow = [Signal(sw, init=cam.d0[i], name=f"drow{i}") for i in range(3)]
-        col = Signal(range(max(w, 2)))
-        row = Signal(range(max(h, 2)))
-        pix = Signal(self.o.payload.pixel.shape())
+        r = SimpleNamespace()
+        self._scan_registers(r)
+        self._setup_stage(r)
+        self._entry_stage(r)
+        self._test_stages(r)
+        pay = self.o.payload
+        m.d.comb += [
+            pay.pixel.eq(r.pix), pay.axis.eq(r.ax), pay.sign.eq(r.sgn), pay.oa.eq(r.oa),
+            pay.eb.eq(r.eb), pay.ec.eq(r.ec), pay.sb.eq(r.sb), pay.sc.eq(r.sc),
+            pay.level.eq(r.level),
+        ]
+        if self.p.spans:
+            next_pixel, spans = self._span_scanner(m, r)
+        else:
+            next_pixel, spans = self._pixel_scanner(m, r), None
+        with m.FSM(init="SPAN" if spans else "SETUP"):
+            if spans:
+                self._span_states(m, r, *spans)
+            self._pixel_states(m, r, next_pixel)
+        return m
 
-        # --- SETUP: axis, sign, divider operands (combinational from o, d)
-        ad = [abs(x) for x in d]
+    def _scan_registers(self, r) -> None:
+        """The scan's registers: o and d of the pixel and of its row's first pixel, the
+        column, the row and the pixel number."""
+        p, sw = self.p, signed(self.p.word_bits)
+        cam = p.cam
+        r.o = [Signal(sw, init=cam.o0[i], name=f"o{i}") for i in range(3)]
+        r.d = [Signal(sw, init=cam.d0[i], name=f"d{i}") for i in range(3)]
+        r.orow = [Signal(sw, init=cam.o0[i], name=f"orow{i}") for i in range(3)]
+        r.drow = [Signal(sw, init=cam.d0[i], name=f"drow{i}") for i in range(3)]
+        r.col = Signal(range(max(p.width, 2)))
+        r.row = Signal(range(max(p.height, 2)))
+        r.pix = Signal(self.o.payload.pixel.shape())
+
+    def _setup_stage(self, r) -> None:
+        """SETUP's registers (axis, sign, the divider's operands and quotients) and its
+        combinational inputs from o and d."""
+        p = self.p
+        W, F = p.word_bits, p.frac_bits
+        sw = signed(W)
+        ad = [abs(x) for x in r.d]
         a1 = ad[1] > ad[0]
         amax01 = Mux(a1, ad[1], ad[0])
-        axis_c = Mux(ad[2] > amax01, 2, Mux(a1, 1, 0))
-        ax = Signal(2)
-        sgn = Signal()
-        divisor = Signal(W)
-        rb = Signal(W + 2)
-        rc = Signal(W + 2)
-        n_div = divide_clocks(p)
-        q_bits = n_div * DIV_BITS_PER_CLOCK
-        extra = q_bits - (F + 1)
-        qb = Signal(q_bits)
-        qc = Signal(q_bits)
-        negb = Signal()
-        negc = Signal()
-        oa = Signal(sw)
-        ob = Signal(sw)
-        oc = Signal(sw)
-        step_no = Signal(range(n_div + 1))
-        sb = Signal(signed(F + 2))
-        sc = Signal(signed(F + 2))
-        eb = Signal(sw)
-        ec = Signal(sw)
-        level = Signal(self.o.payload.level.shape())
+        r.axis_c = Mux(ad[2] > amax01, 2, Mux(a1, 1, 0))
+        r.ax = Signal(2)
+        r.sgn = Signal()
+        r.divisor = Signal(W)
+        r.rb = Signal(W + 2)
+        r.rc = Signal(W + 2)
+        r.n_div = divide_clocks(p)
+        q_bits = r.n_div * DIV_BITS_PER_CLOCK
+        r.extra = q_bits - (F + 1)
+        r.qb = Signal(q_bits)
+        r.qc = Signal(q_bits)
+        r.negb = Signal()
+        r.negc = Signal()
+        r.oa = Signal(sw)
+        r.ob = Signal(sw)
+        r.oc = Signal(sw)
+        r.step_no = Signal(range(r.n_div + 1))
+        r.sb = Signal(signed(F + 2))
+        r.sc = Signal(signed(F + 2))
+        r.eb = Signal(sw)
+        r.ec = Signal(sw)
+        r.level = Signal(self.o.payload.level.shape())
+        r.da_c = _pick(r.d, r.axis_c, None)
+        r.db_c = _pick(r.d, r.axis_c, 0)
+        r.dc_c = _pick(r.d, r.axis_c, 1)
 
-        def pick(vals, a, idx):
-            return Array(vals[IN_PLANE[k][idx]] if idx is not None else vals[k]
-                         for k in range(3))[a]
-
-        da_c = pick(d, axis_c, None)
-        db_c = pick(d, axis_c, 0)
-        dc_c = pick(d, axis_c, 1)
-
-        # --- ENTRY (combinational from the divider)
-        qbs = Cat(qb[extra:], C(0, 1)).as_signed()
-        qcs = Cat(qc[extra:], C(0, 1)).as_signed()
-        sb_c = Mux(negb, -qbs, qbs)
-        sc_c = Mux(negc, -qcs, qcs)
+    def _entry_stage(self, r) -> None:
+        """ENTRY's combinational values from the divider: the signed steps and the entry."""
+        F = self.p.frac_bits
+        qbs = Cat(r.qb[r.extra:], C(0, 1)).as_signed()
+        qcs = Cat(r.qc[r.extra:], C(0, 1)).as_signed()
+        r.sb_c = Mux(r.negb, -qbs, qbs)
+        r.sc_c = Mux(r.negc, -qcs, qcs)
         half = C(1 << (F - 1), F + 1)
-        eb_c = ob - ((oa * sb_c + half) >> F)
-        ec_c = oc - ((oa * sc_c + half) >> F)
+        r.eb_c = r.ob - ((r.oa * r.sb_c + half) >> F)
+        r.ec_c = r.oc - ((r.oa * r.sc_c + half) >> F)
 
-        # --- TEST1 (combinational from ENTRY's registers)
+    def _test_stages(self, r) -> None:
+        """TEST1's registers and their combinational inputs (segment end points, cross
+        products), and TEST2's decision from them (``hit``) and Delta-d table (``lvl``)."""
+        p = self.p
+        W, F = p.word_bits, p.frac_bits
         dims = p.dims
-        na = Array(C(dims[k] - 1, 8) for k in range(3))[ax]
-        nb = Array(C(dims[IN_PLANE[k][0]] - 1, 8) for k in range(3))[ax]
-        nc = Array(C(dims[IN_PLANE[k][1]] - 1, 8) for k in range(3))[ax]
-        one = 1 << F
+        na = Array(C(dims[k] - 1, 8) for k in range(3))[r.ax]
+        r.nb = Array(C(dims[IN_PLANE[k][0]] - 1, 8) for k in range(3))[r.ax]
+        r.nc = Array(C(dims[IN_PLANE[k][1]] - 1, 8) for k in range(3))[r.ax]
+        r.one = one = 1 << F
         ha = na * one
-        far_b = eb + na * sb
-        far_c = ec + na * sc
-        eye_lo = sgn & (oa > 0)
-        eye_hi = ~sgn & (oa < ha)
-        nonempty_c = Mux(sgn, oa < ha, oa > 0)
+        far_b = r.eb + na * r.sb
+        far_c = r.ec + na * r.sc
+        eye_lo = r.sgn & (r.oa > 0)
+        eye_hi = ~r.sgn & (r.oa < ha)
+        r.nonempty_c = Mux(r.sgn, r.oa < ha, r.oa > 0)
         ew = W + 2
-        p0b, p0c, p1b, p1c = (Signal(signed(ew), name=nm) for nm in ("p0b", "p0c", "p1b", "p1c"))
+        r.p0b, r.p0c, r.p1b, r.p1c = (Signal(signed(ew), name=nm)
+                                      for nm in ("p0b", "p0c", "p1b", "p1c"))
         pw = 2 * ew + 2
-        c0 = Signal(signed(pw))
-        ebhc = Signal(signed(pw))
-        echb = Signal(signed(pw))
-        nonempty = Signal()
-        sq = Signal(unsigned(2 * F + 4))
-        p0b_c = Mux(eye_lo, ob, eb)
-        p0c_c = Mux(eye_lo, oc, ec)
-        p1b_c = Mux(eye_hi, ob, far_b)
-        p1c_c = Mux(eye_hi, oc, far_c)
-        e_b_c = p1b_c - p0b_c
-        e_c_c = p1c_c - p0c_c
-
-        # --- TEST2 (combinational from TEST1's registers)
-        hb = nb * one
-        hc = nc * one
+        r.c0 = Signal(signed(pw))
+        r.ebhc = Signal(signed(pw))
+        r.echb = Signal(signed(pw))
+        r.nonempty = Signal()
+        r.sq = Signal(unsigned(2 * F + 4))
+        r.p0b_c = Mux(eye_lo, r.ob, r.eb)
+        r.p0c_c = Mux(eye_lo, r.oc, r.ec)
+        r.p1b_c = Mux(eye_hi, r.ob, far_b)
+        r.p1c_c = Mux(eye_hi, r.oc, far_c)
+        r.e_b_c = r.p1b_c - r.p0b_c
+        r.e_c_c = r.p1c_c - r.p0c_c
+        # TEST2, from TEST1's registers.
+        hb = r.nb * one
+        hc = r.nc * one
+        p0b, p0c, p1b, p1c, c0 = r.p0b, r.p0c, r.p1b, r.p1c, r.c0
         bbox = ((Mux(p0b < p1b, p0b, p1b) <= hb) & (Mux(p0b > p1b, p0b, p1b) >= 0)
                 & (Mux(p0c < p1c, p0c, p1c) <= hc) & (Mux(p0c > p1c, p0c, p1c) >= 0))
-        crs = [-c0, ebhc - c0, -echb - c0, ebhc - echb - c0]   # corners (0,0) (hb,0) (0,hc) (hb,hc)
+        # corners (0,0) (hb,0) (0,hc) (hb,hc)
+        crs = [-c0, r.ebhc - c0, -r.echb - c0, r.ebhc - r.echb - c0]
         all_pos = crs[0] > 0
         all_neg = crs[0] < 0
         for cr in crs[1:]:
             all_pos = all_pos & (cr > 0)
             all_neg = all_neg & (cr < 0)
-        hit = nonempty & bbox & ~all_pos & ~all_neg if p.culling else C(1, 1)
-        dd2 = sq + (1 << (2 * F))
+        r.hit = r.nonempty & bbox & ~all_pos & ~all_neg if p.culling else C(1, 1)
+        dd2 = r.sq + (1 << (2 * F))
         lvl = C(0, self.o.payload.level.shape().width)
         for t in p.thresholds:
             lvl = lvl + (dd2 >= t)
+        r.lvl = lvl
 
-        m.d.comb += [
-            self.o.payload.pixel.eq(pix), self.o.payload.axis.eq(ax),
-            self.o.payload.sign.eq(sgn), self.o.payload.oa.eq(oa),
-            self.o.payload.eb.eq(eb), self.o.payload.ec.eq(ec),
-            self.o.payload.sb.eq(sb), self.o.payload.sc.eq(sc),
-            self.o.payload.level.eq(level),
-        ]
+    def _pixel_scanner(self, m, r):
+        """``next_pixel()`` of the RDP that visits every pixel: the next column, or the
+        next row's first pixel, or DONE after the last."""
+        p, cam = self.p, self.p.cam
 
         def next_pixel():
-            last_col = col == w - 1
-            with m.If(last_col):
-                m.d.sync += col.eq(0)
-                with m.If(row == h - 1):
+            with m.If(r.col == p.width - 1):
+                m.d.sync += r.col.eq(0)
+                with m.If(r.row == p.height - 1):
                     m.next = "DONE"
                 with m.Else():
-                    m.d.sync += row.eq(row + 1)
+                    m.d.sync += r.row.eq(r.row + 1)
                     m.next = "SETUP"
-                for k in range(3):
-                    m.d.sync += [orow[k].eq(orow[k] + cam.oq[k]), o[k].eq(orow[k] + cam.oq[k]),
-                                 drow[k].eq(drow[k] + cam.dq[k]), d[k].eq(drow[k] + cam.dq[k])]
+                self._next_row_vectors(m, r, True)
             with m.Else():
-                m.d.sync += col.eq(col + 1)
+                m.d.sync += r.col.eq(r.col + 1)
                 m.next = "SETUP"
                 for k in range(3):
-                    m.d.sync += [o[k].eq(o[k] + cam.oc[k]), d[k].eq(d[k] + cam.dc[k])]
-            m.d.sync += pix.eq(pix + 1)
+                    m.d.sync += [r.o[k].eq(r.o[k] + cam.oc[k]), r.d[k].eq(r.d[k] + cam.dc[k])]
+            m.d.sync += r.pix.eq(r.pix + 1)
 
-        if p.spans:
-            # The span table: per row valid, x_first, x_last (the SCU's, per frame).
-            cb = max(1, (w - 1).bit_length())
-            init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1]
-                    for e in p.span_table]
-            tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
-            m.submodules.spans = tab
-            trp = tab.read_port()
-            m.d.comb += trp.addr.eq(row)
-            span_last = Signal(range(max(w, 2)))
-            first = trp.data[cb:2 * cb]
+        return next_pixel
 
-            def next_row():
-                with m.If(row == h - 1):
-                    m.next = "DONE"
-                with m.Else():
-                    m.d.sync += row.eq(row + 1)
-                    m.next = "SPAN"
-                    for k in range(3):
-                        m.d.sync += [orow[k].eq(orow[k] + cam.oq[k]),
-                                     drow[k].eq(drow[k] + cam.dq[k])]
+    def _next_row_vectors(self, m, r, to_pixel: bool) -> None:
+        """Step orow and drow to the next row (and o, d with them when ``to_pixel``: the
+        row's first pixel is visited next)."""
+        cam = self.p.cam
+        for k in range(3):
+            if to_pixel:
+                m.d.sync += [r.orow[k].eq(r.orow[k] + cam.oq[k]), r.o[k].eq(r.orow[k] + cam.oq[k]),
+                             r.drow[k].eq(r.drow[k] + cam.dq[k]), r.d[k].eq(r.drow[k] + cam.dq[k])]
+            else:
+                m.d.sync += [r.orow[k].eq(r.orow[k] + cam.oq[k]),
+                             r.drow[k].eq(r.drow[k] + cam.dq[k])]
 
-            def next_pixel():                       # noqa: F811  (the spans RDP's)
-                with m.If(col == span_last):
-                    next_row()
-                with m.Else():
-                    m.d.sync += [col.eq(col + 1), pix.eq(pix + 1)]
-                    m.next = "SETUP"
-                    for k in range(3):
-                        m.d.sync += [o[k].eq(o[k] + cam.oc[k]), d[k].eq(d[k] + cam.dc[k])]
+    def _span_scanner(self, m, r):
+        """The span table and ``next_pixel()`` of the RDP that visits spans only: the next
+        column up to the span's last, else the next row's SPAN (or DONE).  Returns
+        (next_pixel, (table read port, table column bits, next_row, span_last))."""
+        p, cam = self.p, self.p.cam
+        w, h = p.width, p.height
+        # The span table: per row valid, x_first, x_last (the SCU's, per frame).
+        cb = max(1, (w - 1).bit_length())
+        init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1]
+                for e in p.span_table]
+        tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
+        m.submodules.spans = tab
+        trp = tab.read_port()
+        m.d.comb += trp.addr.eq(r.row)
+        span_last = Signal(range(max(w, 2)))
 
-        with m.FSM(init="SPAN" if p.spans else "SETUP"):
-            if p.spans:
-                with m.State("SPAN"):
-                    m.d.comb += self.span_start.eq(1)
-                    m.next = "SPAN2"
-                with m.State("SPAN2"):
-                    with m.If(trp.data[2 * cb]):
-                        m.d.sync += [col.eq(first), span_last.eq(trp.data[:cb]),
-                                     pix.eq(row * w + first)]
-                        for k in range(3):
-                            m.d.sync += [o[k].eq(orow[k] + first * cam.oc[k]),
-                                         d[k].eq(drow[k] + first * cam.dc[k])]
-                        m.next = "SETUP"
-                    with m.Else():
-                        next_row()
-            with m.State("SETUP"):
-                m.d.comb += self.pixel_start.eq(1)
-                m.d.sync += [
-                    ax.eq(axis_c), sgn.eq(da_c > 0), divisor.eq(abs(da_c)),
-                    rb.eq(abs(db_c)), rc.eq(abs(dc_c)), qb.eq(0), qc.eq(0),
-                    negb.eq((db_c >= 0) != (da_c > 0)), negc.eq((dc_c >= 0) != (da_c > 0)),
-                    oa.eq(pick(o, axis_c, None)), ob.eq(pick(o, axis_c, 0)),
-                    oc.eq(pick(o, axis_c, 1)), step_no.eq(0),
-                ]
-                m.next = "DIVIDE"
-            with m.State("DIVIDE"):
-                for r, q in ((rb, qb), (rc, qc)):
-                    rv, qv = r, q
-                    for _ in range(DIV_BITS_PER_CLOCK):
-                        ge = rv >= divisor
-                        rv = (Mux(ge, rv - divisor, rv) << 1)[:W + 2]
-                        qv = Cat(ge, qv[:-1])
-                    m.d.sync += [r.eq(rv), q.eq(qv)]
-                m.d.sync += step_no.eq(step_no + 1)
-                with m.If(step_no == n_div - 1):
-                    m.next = "ENTRY"
-            with m.State("ENTRY"):
-                m.d.sync += [sb.eq(sb_c), sc.eq(sc_c), eb.eq(eb_c), ec.eq(ec_c)]
-                m.next = "TEST1"
-            with m.State("TEST1"):
-                m.d.sync += [p0b.eq(p0b_c), p0c.eq(p0c_c), p1b.eq(p1b_c), p1c.eq(p1c_c),
-                             c0.eq(e_b_c * p0c_c - e_c_c * p0b_c),
-                             ebhc.eq(e_b_c * (nc * one)), echb.eq(e_c_c * (nb * one)),
-                             nonempty.eq(nonempty_c), sq.eq(sb * sb + sc * sc)]
-                m.next = "TEST2"
-            with m.State("TEST2"):
-                m.d.sync += level.eq(lvl)
-                with m.If(hit):
-                    m.next = "SEND"
-                with m.Else():
-                    next_pixel()
-            with m.State("SEND"):
-                m.d.comb += self.o.valid.eq(1)
-                with m.If(self.o.ready):
-                    next_pixel()
-            with m.State("DONE"):
-                m.d.comb += self.scan_end.eq(1)
-        return m
+        def next_row():
+            with m.If(r.row == h - 1):
+                m.next = "DONE"
+            with m.Else():
+                m.d.sync += r.row.eq(r.row + 1)
+                m.next = "SPAN"
+                self._next_row_vectors(m, r, False)
+
+        def next_pixel():
+            with m.If(r.col == span_last):
+                next_row()
+            with m.Else():
+                m.d.sync += [r.col.eq(r.col + 1), r.pix.eq(r.pix + 1)]
+                m.next = "SETUP"
+                for k in range(3):
+                    m.d.sync += [r.o[k].eq(r.o[k] + cam.oc[k]), r.d[k].eq(r.d[k] + cam.dc[k])]
+
+        return next_pixel, (trp, cb, next_row, span_last)
+
+    def _span_states(self, m, r, trp, cb, next_row, span_last) -> None:
+        """SPAN (the table read) and SPAN2 (the row's first pixel, or the next row)."""
+        p, cam = self.p, self.p.cam
+        first = trp.data[cb:2 * cb]
+        with m.State("SPAN"):
+            m.d.comb += self.span_start.eq(1)
+            m.next = "SPAN2"
+        with m.State("SPAN2"):
+            with m.If(trp.data[2 * cb]):
+                m.d.sync += [r.col.eq(first), span_last.eq(trp.data[:cb]),
+                             r.pix.eq(r.row * p.width + first)]
+                for k in range(3):
+                    m.d.sync += [r.o[k].eq(r.orow[k] + first * cam.oc[k]),
+                                 r.d[k].eq(r.drow[k] + first * cam.dc[k])]
+                m.next = "SETUP"
+            with m.Else():
+                next_row()
+
+    def _pixel_states(self, m, r, next_pixel) -> None:
+        """A pixel's states: SETUP, DIVIDE, ENTRY, TEST1, TEST2, SEND; and DONE."""
+        W = self.p.word_bits
+        with m.State("SETUP"):
+            m.d.comb += self.pixel_start.eq(1)
+            da_c, db_c, dc_c = r.da_c, r.db_c, r.dc_c
+            m.d.sync += [
+                r.ax.eq(r.axis_c), r.sgn.eq(da_c > 0), r.divisor.eq(abs(da_c)),
+                r.rb.eq(abs(db_c)), r.rc.eq(abs(dc_c)), r.qb.eq(0), r.qc.eq(0),
+                r.negb.eq((db_c >= 0) != (da_c > 0)), r.negc.eq((dc_c >= 0) != (da_c > 0)),
+                r.oa.eq(_pick(r.o, r.axis_c, None)), r.ob.eq(_pick(r.o, r.axis_c, 0)),
+                r.oc.eq(_pick(r.o, r.axis_c, 1)), r.step_no.eq(0),
+            ]
+            m.next = "DIVIDE"
+        with m.State("DIVIDE"):
+            for rem, q in ((r.rb, r.qb), (r.rc, r.qc)):
+                rv, qv = rem, q
+                for _ in range(DIV_BITS_PER_CLOCK):
+                    ge = rv >= r.divisor
+                    rv = (Mux(ge, rv - r.divisor, rv) << 1)[:W + 2]
+                    qv = Cat(ge, qv[:-1])
+                m.d.sync += [rem.eq(rv), q.eq(qv)]
+            m.d.sync += r.step_no.eq(r.step_no + 1)
+            with m.If(r.step_no == r.n_div - 1):
+                m.next = "ENTRY"
+        with m.State("ENTRY"):
+            m.d.sync += [r.sb.eq(r.sb_c), r.sc.eq(r.sc_c), r.eb.eq(r.eb_c), r.ec.eq(r.ec_c)]
+            m.next = "TEST1"
+        with m.State("TEST1"):
+            m.d.sync += [r.p0b.eq(r.p0b_c), r.p0c.eq(r.p0c_c), r.p1b.eq(r.p1b_c),
+                         r.p1c.eq(r.p1c_c),
+                         r.c0.eq(r.e_b_c * r.p0c_c - r.e_c_c * r.p0b_c),
+                         r.ebhc.eq(r.e_b_c * (r.nc * r.one)),
+                         r.echb.eq(r.e_c_c * (r.nb * r.one)),
+                         r.nonempty.eq(r.nonempty_c), r.sq.eq(r.sb * r.sb + r.sc * r.sc)]
+            m.next = "TEST2"
+        with m.State("TEST2"):
+            m.d.sync += r.level.eq(r.lvl)
+            with m.If(r.hit):
+                m.next = "SEND"
+            with m.Else():
+                next_pixel()
+        with m.State("SEND"):
+            m.d.comb += self.o.valid.eq(1)
+            with m.If(self.o.ready):
+                next_pixel()
+        with m.State("DONE"):
+            m.d.comb += self.scan_end.eq(1)
+
+
+def _pick(vals, a, idx):
+    """vals[a] (``idx`` None) or vals[IN_PLANE[a][idx]], for the signal ``a`` (an axis)."""
+    return Array(vals[IN_PLANE[k][idx]] if idx is not None else vals[k] for k in range(3))[a]

@@ -30,7 +30,6 @@ class Sp(wiring.Component):
         p = self.p
         m = Module()
         inp = self.i
-        pixels = p.width * p.height
         m.d.comb += inp.ready.eq(1)
         valid = Signal()
         addr = Signal(inp.payload.pixel.shape())

@@ -27,7 +27,7 @@ clock; its remaining stages - 1 are delay registers, so a ray's latency is
 
 from __future__ import annotations
 
-from amaranth import Module, Mux, Signal
+from amaranth import Cat, Module, Mux, Signal
 from amaranth.lib import stream, wiring
 from amaranth.lib.wiring import In, Out
 
@@ -83,7 +83,7 @@ class Vcp(wiring.Component):
         p = self.p
         m = Module()
         inp, out = self.i, self.o
-        N, levels, S = p.leaves, p.levels, p.vcp_stages
+        N = p.leaves
         ll = leaf_layout(p)
         # Leaf positions: plane p going up, plane N-1-p going down; padding is identity.
         ident = ll.const({"k0": 0, "k1": 0, "k2": 0, "a": p.scale})
@@ -92,48 +92,22 @@ class Vcp(wiring.Component):
             return inp.payload.leaf[i].as_value() if i < p.n else ident.as_value()
 
         cur = [ll(Mux(inp.payload.sign, plane(q), plane(N - 1 - q))) for q in range(N)]
-        pix = inp.payload.pixel
-        valid_in = inp.valid
-        stages = []
-        width = N
-        for lv in range(levels):
-            width //= 2
-            for st in range(S):
-                if st == 0:
-                    nodes = []
-                    for j in range(width):
-                        k0, k1, k2, a = self._node(cur[2 * j], cur[2 * j + 1])
-                        nodes.append((k0, k1, k2, a))
-                else:
-                    nodes = [(c.k0, c.k1, c.k2, c.a) for c in cur]
-                regs = [Signal(ll, name=f"l{lv}s{st}n{j}") for j in range(width)]
-                pix_r = Signal(pix.shape(), name=f"pix_l{lv}s{st}")
-                valid = Signal(name=f"v_l{lv}s{st}")
-                stages.append((valid, regs, nodes, pix_r, pix, valid_in))
-                cur, pix, valid_in = regs, pix_r, valid
-        # Elastic handshake: stage s loads when it is empty or its ray moves on.
-        ready_next = out.ready
-        readies = []
-        for valid, *_ in reversed(stages):
-            r = ~valid | ready_next
-            readies.append(r)
-            ready_next = r
-        readies.reverse()
-        m.d.comb += inp.ready.eq(readies[0] if stages else out.ready)
-        for (valid, regs, nodes, pix_r, pix_src, valid_src), r in zip(stages, readies):
-            with m.If(r):
-                m.d.sync += [valid.eq(valid_src), pix_r.eq(pix_src)]
-                for reg, (k0, k1, k2, a) in zip(regs, nodes):
-                    m.d.sync += [reg.k0.eq(k0), reg.k1.eq(k1), reg.k2.eq(k2), reg.a.eq(a)]
-        root = cur[0]
-        m.d.comb += [out.valid.eq(valid_in), out.payload.pixel.eq(pix),
+        root, pix, valid, _ = self._tree(m, cur, inp.payload.pixel, inp.valid, out.ready,
+                                         p.vcp_stages, "l", "pix_l", ready_into=inp.ready)
+        m.d.comb += [out.valid.eq(valid), out.payload.pixel.eq(pix),
                      out.payload.k0.eq(root.k0), out.payload.k1.eq(root.k1),
                      out.payload.k2.eq(root.k2)]
         return m
 
-    def _tree(self, m, cur, tag, valid_in, ready_out, S):
-        """An elastic pipelined tree over ``cur`` (leaf views); ``tag``: a value that
-        travels with each item.  Returns (root view, tag, valid, ready_in)."""
+    def _tree(self, m, cur, tag, valid_in, ready_out, S, prefix="t", tag_prefix="tag_t",
+              ready_into=None):
+        """An elastic pipelined tree over ``cur`` (leaf views), S register stages a level;
+        ``tag``: a value that travels with each item.  Registers are named
+        ``<prefix><level>s<stage>n<node>``, ``<tag_prefix><level>s<stage>`` and
+        ``v_<prefix><level>s<stage>``; ``ready_into``: a signal driven with the tree's
+        ready before its registers' statements (the order of the statements, like the
+        names, shapes the Verilog, and so the committed designs' verilog_sha256).
+        Returns (root view, tag, valid, ready_in)."""
         ll = leaf_layout(self.p)
         stages = []
         width = len(cur)
@@ -145,33 +119,57 @@ class Vcp(wiring.Component):
                     nodes = [tuple(self._node(cur[2 * j], cur[2 * j + 1])) for j in range(width)]
                 else:
                     nodes = [(c.k0, c.k1, c.k2, c.a) for c in cur]
-                regs = [Signal(ll, name=f"t{lv}s{st}n{j}") for j in range(width)]
-                tag_r = Signal(len(tag), name=f"tag_t{lv}s{st}")
-                valid = Signal(name=f"v_t{lv}s{st}")
+                regs = [Signal(ll, name=f"{prefix}{lv}s{st}n{j}") for j in range(width)]
+                tag_r = Signal(len(tag), name=f"{tag_prefix}{lv}s{st}")
+                valid = Signal(name=f"v_{prefix}{lv}s{st}")
                 stages.append((valid, regs, nodes, tag_r, tag, valid_in))
                 cur, tag, valid_in = regs, tag_r, valid
             lv += 1
-        ready_next = ready_out
-        readies = []
-        for valid, *_ in reversed(stages):
-            r = ~valid | ready_next
-            readies.append(r)
-            ready_next = r
-        readies.reverse()
+        readies = _readies([s[0] for s in stages], ready_out)
+        ready_in = readies[0] if stages else ready_out
+        if ready_into is not None:
+            m.d.comb += ready_into.eq(ready_in)
         for (valid, regs, nodes, tag_r, tag_src, valid_src), r in zip(stages, readies):
             with m.If(r):
                 m.d.sync += [valid.eq(valid_src), tag_r.eq(tag_src)]
                 for reg, (k0, k1, k2, a) in zip(regs, nodes):
                     m.d.sync += [reg.k0.eq(k0), reg.k1.eq(k1), reg.k2.eq(k2), reg.a.eq(a)]
-        return cur[0], tag, valid_in, (readies[0] if stages else ready_out)
+        return cur[0], tag, valid_in, ready_in
+
+    def _pass_leaves(self, src, pass_idx, ident) -> list:
+        """The tree's leaves for the pass ``pass_idx`` of the ray ``src`` (a leaves view):
+        leaf q holds node q's plane of that pass going up, node N-1-q's going down
+        (identity where there is no such node or plane)."""
+        p = self.p
+        P, K = p.passes, p.nodes
+        N = 1 << tree_levels(p)
+        ll = leaf_layout(p)
+        leaves_flat = src.leaf.as_value()
+        lw = len(ident)
+
+        def plane(i):
+            return leaves_flat.word_select(i, lw) if i is not None and i < p.n else ident
+
+        cur = []
+        for q in range(N):
+            opts = []
+            for kp in range(P):
+                up = kp * K + q if q < K else None        # going up: leaf q is node q
+                dn = kp * K + (N - 1 - q) if N - 1 - q < K else None
+                opts.append(Mux(src.sign, plane(up), plane(dn)))
+            sel = opts[0]
+            for kp in range(1, P):
+                sel = Mux(pass_idx == kp, opts[kp], sel)
+            cur.append(ll(sel))
+        return cur
 
     def _folded(self):
-        from amaranth import Cat
+        """The folded VCP (the module docstring): the feeder that issues a held ray's
+        passes, the tree over one leaf per node, and the pass accumulator."""
         p = self.p
         m = Module()
         inp, out = self.i, self.o
-        P, K, S = p.passes, p.nodes, p.vcp_stages
-        N = 1 << tree_levels(p)
+        P, S = p.passes, p.vcp_stages
         ll = leaf_layout(p)
         ident = ll.const({"k0": 0, "k1": 0, "k2": 0, "a": p.scale}).as_value()
         # The feeder: holds the ray, issues one pass a clock, nearest first.
@@ -196,23 +194,7 @@ class Vcp(wiring.Component):
             with m.Else():
                 m.d.sync += ph.eq(ph + 1)
         issue_valid = take | busy
-        leaves_flat = src.leaf.as_value()
-        lw = len(ident)
-
-        def plane(i):
-            return leaves_flat.word_select(i, lw) if i is not None and i < p.n else ident
-
-        cur = []
-        for q in range(N):
-            opts = []
-            for kp in range(P):
-                up = kp * K + q if q < K else None        # going up: leaf q is node q
-                dn = kp * K + (N - 1 - q) if N - 1 - q < K else None
-                opts.append(Mux(sign, plane(up), plane(dn)))
-            sel = opts[0]
-            for kp in range(1, P):
-                sel = Mux(pass_idx == kp, opts[kp], sel)
-            cur.append(ll(sel))
+        cur = self._pass_leaves(src, pass_idx, ident)
         first = k_issue == 0
         lastp = Mux(take, P == 1, ph == P - 1)
         tag = Cat(src.pixel, first, lastp)
@@ -234,13 +216,7 @@ class Vcp(wiring.Component):
             d = Signal(len(d_prev), name=f"acc_d{st}")
             regs.append((v, d, v_prev, d_prev))
             v_prev, d_prev = v, d
-        ready_next = out.ready
-        readies = []
-        for v, *_ in reversed(regs):
-            r = ~v | ready_next
-            readies.append(r)
-            ready_next = r
-        readies.reverse()
+        readies = _readies([r[0] for r in regs], out.ready)
         for (v, d, vs, ds), r in zip(regs, readies):
             with m.If(r):
                 m.d.sync += [v.eq(vs), d.eq(ds)]
@@ -256,3 +232,15 @@ class Vcp(wiring.Component):
                      out.payload.k0.eq(d_last[pw:pw + b]), out.payload.k1.eq(d_last[pw + b:pw + 2 * b]),
                      out.payload.k2.eq(d_last[pw + 2 * b:pw + 3 * b])]
         return m
+
+
+def _readies(valids: list, ready_out) -> list:
+    """The ready of each stage of an elastic pipeline whose stages hold ``valids`` (first
+    to last) before a consumer's ``ready_out``: a stage loads when it is empty or its
+    item moves on (``~valid | ready of the next``)."""
+    ready_next = ready_out
+    readies = []
+    for v in reversed(valids):
+        ready_next = ~v | ready_next
+        readies.append(ready_next)
+    return readies[::-1]
