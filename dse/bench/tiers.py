@@ -227,17 +227,13 @@ def kernel_figures(quick: bool) -> dict:
     return out
 
 
-def renderer_figures(quick: bool) -> Optional[dict]:
-    """The renderer's samples/s beside VTK's, when ``dse.bench.render`` provides it."""
+def renderer_figures(quick: bool) -> dict:
+    """The renderer's samples/s beside VTK's (``dse.bench.render``): per renderer its best
+    frame time and samples per second, or ``{"failed": ...}`` when the run fails (VTK
+    missing, say), which does not stop the tier report."""
+    from .render import run_benchmark
     try:
-        from . import render
-    except ImportError:
-        return None
-    fn = getattr(render, "run_benchmark", None)
-    if not callable(fn):
-        return None
-    try:
-        res = fn(size=128, screen=256, repeat=1) if quick else fn()
+        res = run_benchmark(size=128, screen=256, repeat=1) if quick else run_benchmark()
     except Exception as exc:    # another component's failure must not sink the tier report
         return {"failed": f"{type(exc).__name__}: {exc}"}
     return {"size": res.get("size"), "screen": res.get("screen"), "repeat": res.get("repeat"),

@@ -164,12 +164,6 @@ class RaySetup:
     def __len__(self) -> int:
         return int(self.pixel.shape[0])
 
-    def plane_t(self, i: np.ndarray | int) -> np.ndarray:
-        """Ray parameter t at plane i (broadcast over rays)."""
-        a = self.axis.astype(np.intp)
-        o_a = self.origin[np.arange(len(self)), a]
-        d_a = self.direction[np.arange(len(self)), a]
-        return (np.asarray(i, dtype=np.float64) - o_a) / d_a
 
 
 def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = True,

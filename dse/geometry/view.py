@@ -45,29 +45,25 @@ class SceneGeometry:
     dims: tuple[int, int, int]
 
 
-def _dims_of(scene: SceneConfig, source: str, base_dir: Path | None):
+def scene_dims(scene: SceneConfig, source: str = "(scene)",
+               base_dir: Path | None = None) -> tuple[int, int, int]:
+    """The scene volume's size (nx, ny, nz) as every timing tier reads it: ``volume.dims``,
+    or ``volume.size`` of a synthetic volume, or a volume file's header (read and checked;
+    ``base_dir``: where a relative path is read from).  ``dse validate`` calls this too.
+    Raises InputError for a synthetic volume without a size or an unreadable header."""
     vol = scene.volume
     if vol.dims is not None:
-        dims = tuple(vol.dims)
-    elif vol.synthetic is not None:
+        return tuple(vol.dims)
+    if vol.synthetic is not None:
         size = vol.size
         if size is None:
             raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
                              source=source, key="volume.size")
-        dims = (size,) * 3 if isinstance(size, int) else tuple(size)
-    else:
-        from ..io.volume import resolve_volume_path
-        from ..io.volume_header import volume_dims_from_header
-        path = resolve_volume_path(vol.path, base_dir)   # also pyvista-examples:NAME
-        dims = volume_dims_from_header(path, source)
-    return dims
-
-
-def scene_dims(scene: SceneConfig, source: str = "(scene)",
-               base_dir: Path | None = None) -> tuple[int, int, int]:
-    """The scene volume's size as every timing tier reads it (a volume file's header is
-    read and checked; ``dse validate`` calls this too)."""
-    return _dims_of(scene, source, base_dir)
+        return (size,) * 3 if isinstance(size, int) else tuple(size)
+    from ..io.volume import resolve_volume_path
+    from ..io.volume_header import volume_dims_from_header
+    path = resolve_volume_path(vol.path, base_dir)       # also pyvista-examples:NAME
+    return volume_dims_from_header(path, source)
 
 
 def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
@@ -83,7 +79,7 @@ def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
 def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(scene)",
                    base_dir: Path | None = None) -> SceneGeometry:
     """The scene's camera and volume box, checked against the machine's volume memory."""
-    dims = _dims_of(scene, source, base_dir)
+    dims = scene_dims(scene, source, base_dir)
     check_volume_fits(dims, machine.volume.n, source)
     return SceneGeometry(name=scene.name, camera=camera_from_config(scene.camera), dims=dims)
 

@@ -304,6 +304,22 @@ def _content_planes(box, a_id, sg, i_first, count, eb, sb, ec, sc, interp):
 
 
 @njit(cache=True, inline="always")
+def _run_tested(flat, off, nb, nc, na, interp, buf, keep, m, eb, ec, sb, sc, i_first, sg,
+                k0, k1):
+    """The ray's samples k0 ... k1-1 (plane i_first + k sg) with bounds tests
+    (:func:`_sample`: voxels outside the volume read 0), appended to ``buf`` as
+    :func:`_run_discrete` does; returns m."""
+    u8 = np.uint64(8)
+    for k in range(k0, k1):
+        ii = i_first + k * sg
+        v = _sample(flat, off, nb, nc, na, interp, eb + float(ii) * sb, ec + float(ii) * sc, ii)
+        uv = np.uint64(v)
+        buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
+        m += keep[uv]
+    return m
+
+
+@njit(cache=True, inline="always")
 def _run_discrete(flat, off, buf, keep, m, eb, ec, sb, sc, s0, s1, ii, sg, n):
     """n discrete samples from plane ii on (step sg), all inside the bank stored from
     ``flat[off]``, appended to ``buf`` (packed i * 256 + v; m advances only for kept
@@ -398,7 +414,6 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
     # Kept samples, packed as plane * 256 + value; unsigned, as are the look-up indices
     # (their arithmetic then needs no negative-index handling).
     buf = np.zeros(n_planes + 1, dtype=np.uint64)
-    u8 = np.uint64(8)
     u255 = np.uint64(255)
     keep = np.zeros(256, dtype=np.int64)
     v_lo = 256
@@ -450,13 +465,8 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                                                sc, interp)
                 m = 0
                 k_in = k_lo if k_lo < count else count
-                for k in range(kc_lo, min(k_in, kc_hi + 1)):
-                    ii = i_first + k * sg
-                    v = _sample(bank_flat, off, nb, nc, na, interp, eb + float(ii) * sb,
-                                ec + float(ii) * sc, ii)
-                    uv = np.uint64(v)
-                    buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
-                    m += keep[uv]
+                m = _run_tested(bank_flat, off, nb, nc, na, interp, buf, keep, m, eb, ec, sb,
+                                sc, i_first, sg, kc_lo, min(k_in, kc_hi + 1))
                 k = max(k_lo, kc_lo)
                 k_end = min(k_hi, kc_hi)
                 gap = SKIP_BLOCK
@@ -487,13 +497,9 @@ def machine_band_fast(width, height, q0, q1, eye, fw, rt, up, tan_half, parallel
                         m = _run_continuous(bank_flat, off, buf, keep, m, eb, ec, sb, sc, s0,
                                             s1, ii, sg, end - k)
                     k = end
-                for k in range(max(k_hi + 1, k_in, kc_lo), min(count, kc_hi + 1)):
-                    ii = i_first + k * sg
-                    v = _sample(bank_flat, off, nb, nc, na, interp, eb + float(ii) * sb,
-                                ec + float(ii) * sc, ii)
-                    uv = np.uint64(v)
-                    buf[np.uint64(m)] = (np.uint64(ii) << u8) | uv
-                    m += keep[uv]
+                m = _run_tested(bank_flat, off, nb, nc, na, interp, buf, keep, m, eb, ec, sb,
+                                sc, i_first, sg, max(k_hi + 1, k_in, kc_lo),
+                                min(count, kc_hi + 1))
                 if m == 0:
                     continue
                 # 2. and 3.: the LUT stage and compositing.

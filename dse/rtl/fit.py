@@ -10,6 +10,7 @@ relative residual over the measured points.  ``fit_resources`` is pure; the comm
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -106,9 +107,23 @@ def holdout(points: dict) -> dict:
 
 
 def load_fit(path: Path = FIT_PATH) -> dict | None:
-    """The committed fit, or None when there is none."""
+    """The fit stored at ``path`` (the committed one by default), or None when there is
+    none or it is not JSON.  Read once per path and modification time: every
+    ``dse.api.simulate`` asks for it, and the same dict is given to every caller (do not
+    change it)."""
+    p = Path(path).resolve()
     try:
-        return json.loads(Path(path).read_text())
+        stamp = p.stat().st_mtime_ns
+    except OSError:
+        return None
+    return _read_fit(p, stamp)
+
+
+@functools.lru_cache(maxsize=8)
+def _read_fit(path: Path, stamp: int) -> dict | None:
+    """``path``'s JSON (``stamp``, its modification time, keys the cache)."""
+    try:
+        return json.loads(path.read_text())
     except (OSError, ValueError):
         return None
 

@@ -18,13 +18,12 @@ from ..geometry.rdpfixed import (COORD_LIMIT_BITS, FixedCamera, fixed_camera, fi
                                  level_thresholds)
 from ..machine.timing import vcp_depth
 
-__all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_PIXELS", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
+__all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
            "round_div"]
 
-#: Largest machine the twin builds (volume.n), and screen (pixels, and edge).
+#: Largest machine the twin builds (volume.n), and screen edge (pixels).
 MAX_N = 32
 MAX_SCREEN_EDGE = 64
-MAX_PIXELS = 64 * 64
 #: Widest K / alpha word (the node's division by 2^b - 1 is checked exhaustively up to it in tests).
 MAX_WORD_BITS = 10
 
