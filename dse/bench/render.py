@@ -8,11 +8,11 @@ Same volume (a synthetic 256^3 uint8 volume), same transfer function, same camer
 one process and one run: the emulator's discrete and continuous models (machine
 volume.n = the volume's edge, exact Delta-d, float64, every other key as in
 models/akashi92.yaml), and vtkFixedPointVolumeRayCastMapper at sample distance 1
-(nearest and trilinear).  After one warm-up frame each (compiled kernels loaded,
+(nearest and trilinear).  After one warm-up frame each (compiled loops loaded,
 VTK's tables built) the four renderers take turns, one frame each for ``--repeat``
 rounds, so that load from other work falls on all of them alike; each figure is
 the best of its frames.  A frame of the emulator includes the RDP set-up of every
-pixel (its float64 kernel runs the set-up and the datapath of each band in one pass,
+pixel (its fused float64 loop runs the set-up and the datapath of each band in one pass,
 so there is no set-up to reuse).  Samples per second: the emulator's plane samples
 (planes each dispatched ray crosses inside the volume, leapt-over ones included);
 VTK's are estimated from the geometry as the number of unit steps along each ray's
@@ -117,7 +117,7 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
         frames[name] = r.render
         info[name] = {"samples": n_vtk}
     try:
-        say("warm-up frames (compiled kernels loaded, VTK's tables built)")
+        say("warm-up frames (compiled loops loaded, VTK's tables built)")
         for fn in frames.values():
             fn()
         best = {name: float("inf") for name in frames}

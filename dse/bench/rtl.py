@@ -6,6 +6,7 @@ reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minu
     python -m dse.bench.rtl                 # n = 4 8 16 32
     python -m dse.bench.rtl --n 16 32       # some of them
     python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
+    python -m dse.bench.rtl --check         # every committed design's Verilog hash again
 """
 
 from __future__ import annotations
@@ -310,6 +311,10 @@ def _parser() -> argparse.ArgumentParser:
                     help="with --synth-only: multipliers in LUTs (synth_ecp5 -nodsp), into "
                          "n<N>.json's synth_nodsp (for a design with more products than the "
                          "device's 156 DSP blocks)")
+    ap.add_argument("--check", action="store_true",
+                    help="elaborate every committed design again and compare its "
+                         "verilog_sha256 with reports/rtl's (exit 1 when one differs); "
+                         "writes nothing")
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     return ap
 
@@ -443,10 +448,46 @@ def refit(markdown: bool) -> None:
         print(markdown_tables(runs, fit, committed["variants"]))
 
 
+def committed_designs() -> list:
+    """Every design of the committed results: (label, n, extra --set values, its
+    verilog_sha256) for reports/rtl/n<N>.json and each row of variants.json."""
+    out = []
+    for n in sorted(SCENES):
+        r = _read(n)
+        if r.get("verilog_sha256"):
+            out.append((f"n{n}", n, (), r["verilog_sha256"]))
+    f = OUT / "variants.json"
+    rows = json.loads(f.read_text()) if f.exists() else []
+    extras = {(n, name): (*sets, *per_n.get(n, ())) for n in VARIANT_N
+              for name, sets, per_n in VARIANTS}
+    for v in rows:
+        out.append((f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
+                    v["verilog_sha256"]))
+    return out
+
+
+def check_designs(screen: int = SCREEN) -> bool:
+    """Elaborate every committed design again (no simulation, no synthesis) and compare
+    its verilog_sha256 with the committed one; prints a line a design, returns whether
+    all agree.  Minutes: the sixteen-plane variants take the longest."""
+    from ..rtl.run import elaborate
+    ok = True
+    for label, n, extra, want in committed_designs():
+        cfg, _applied, _path, scene, vol = _inputs(n, screen, extra)
+        *_, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+        got = verilog_sha256(vtext)
+        ok &= got == want
+        print(f"{'same' if got == want else 'DIFFERENT'}  {label}: {got}", flush=True)
+    return ok
+
+
 def main(argv=None) -> int:
-    """``python -m dse.bench.rtl`` (the module docstring); exit status 0, 2 when
-    --ecp5-model lacks its inputs.  Every mode ends with the fit refreshed."""
+    """``python -m dse.bench.rtl`` (the module docstring); exit status 0, 1 when --check
+    finds a design changed, 2 when --ecp5-model lacks its inputs.  Every mode but --check
+    ends with the fit refreshed."""
     a = _parser().parse_args(argv)
+    if a.check:
+        return 0 if check_designs(a.screen) else 1
     OUT.mkdir(parents=True, exist_ok=True)
     work = Path(a.work)
     if a.collect:

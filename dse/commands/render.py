@@ -60,7 +60,7 @@ def run(args) -> int:
     from ..errors import InputError
     from ..io.images import IMAGE_SUFFIXES
     from ..io.volume import read_scene_volume
-    from ..render.run import run_render
+    from ..render.compare import render_image, write_render
 
     out = _check_output(args.output, IMAGE_SUFFIXES, "-o")
     png = _check_output(args.png, (".png",), "--png")
@@ -72,20 +72,21 @@ def run(args) -> int:
     volume = read_scene_volume(scene, source, base)
     if volume.info.get("note"):
         print(f"note: {volume.info['note']}", file=sys.stderr)
-    res = run_render(cfg, scene, volume, out, source=source, renderer=args.renderer,
-                     compare=args.compare, png=png, z_output=z_out)
+    res = render_image(cfg, scene, volume, source=source, renderer=args.renderer,
+                       compare=args.compare)
+    report = write_render(res, out, png=png, z_output=z_out)
     if args.json:
-        print(json.dumps(res.report, sort_keys=True))
+        print(json.dumps(report, sort_keys=True))
     else:
-        print("\n".join(_summary(res, scene.name, cfg.name, out)))
+        print("\n".join(_summary(res, report, out)))
     return 0
 
 
-def _summary(res, scene_name: str, model_name: str, out: Path) -> list[str]:
-    """The text ``dse render`` prints without --json: the frame, and with --compare the
+def _summary(res, report: dict, out: Path) -> list[str]:
+    """The lines ``dse render`` prints without --json: the frame, and with --compare the
     error and where the other frame and the error maps went."""
-    image, report = res.image, res.report
-    lines = [f"{image.renderer} image of {scene_name!r} on {model_name!r}: "
+    image = res.image
+    lines = [f"{image.renderer} image of {res.scene.name!r} on {res.cfg.name!r}: "
              f"{image.width}x{image.height}, {image.rays_dispatched:,} rays, "
              f"{image.samples:,} samples in {image.wall_s:.3f} s "
              f"({image.samples_per_s / 1e6:.1f} M samples/s) -> {out}"]
@@ -93,7 +94,7 @@ def _summary(res, scene_name: str, model_name: str, out: Path) -> list[str]:
     if err is None:
         return lines
     exr = out.suffix.lower() == ".exr"
-    scale = res.error_scale
+    scale = report["error_scale"]
     psnr = "identical" if report["identical"] else f"{err.psnr_db:.2f} dB"
     lines.append(f"machine vs reference: PSNR {psnr}, RMS {err.rms:.3g}, max error "
                  f"{err.max_error:.3g} at {list(err.max_pixel)}, NaN pixels "

@@ -21,13 +21,13 @@ def slab_interval(origins: np.ndarray, dirs: np.ndarray, hi: np.ndarray):
     Returns ``(t_near, t_far)`` arrays of the rays' leading shape; empty
     intervals have t_near > t_far (possibly +-inf).
     """
-    from .compiled import slab_kernel
+    from .compiled import slab_into
     shape = origins.shape[:-1]
     o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
     d = np.ascontiguousarray(dirs, dtype=np.float64).reshape(-1, 3)
     t_near = np.empty(o.shape[0])
     t_far = np.empty(o.shape[0])
-    slab_kernel(o, d, np.ascontiguousarray(hi, dtype=np.float64), t_near, t_far)
+    slab_into(o, d, np.ascontiguousarray(hi, dtype=np.float64), t_near, t_far)
     return t_near.reshape(shape), t_far.reshape(shape)
 
 

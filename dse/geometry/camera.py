@@ -53,10 +53,10 @@ def pixel_rays(camera: Camera, width: int, height: int, rows: slice | None = Non
 
     ``rows`` selects a band of screen rows (for processing large screens in chunks).
     """
-    from .compiled import pixel_rays_kernel
+    from .compiled import pixel_rays_into
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     origins = np.empty((max(q1 - q0, 0), width, 3))
     dirs = np.empty_like(origins)
-    pixel_rays_kernel(width, height, q0, q1, camera.eye, camera.f, camera.r, camera.u,
+    pixel_rays_into(width, height, q0, q1, camera.eye, camera.f, camera.r, camera.u,
                       camera.tan_half_fov, camera.parallel, camera.parallel_scale, origins, dirs)
     return origins, dirs

@@ -1,4 +1,4 @@
-"""Compiled kernels behind the camera, box test and ray set-up (numba, cached on disk).
+"""The numba-compiled loops behind the camera, box test and ray set-up (cached on disk).
 
 These are the single implementation of the formulas documented in
 ``docs/conventions.md``; ``camera.pixel_rays``, ``box.slab_interval`` and
@@ -15,9 +15,9 @@ import numpy as np
 from numba import njit, prange
 
 __all__ = ["pixel_ray", "slab", "ray_dispatched", "ray_params", "in_plane_axes", "bank_dims",
-           "pixel_rays_kernel",
-           "slab_kernel", "mask_kernel", "setup_kernel", "mask_kernel_serial",
-           "setup_kernel_serial"]
+           "pixel_rays_into",
+           "slab_into", "mask_into", "setup_into", "mask_into_serial",
+           "setup_into_serial"]
 
 
 @njit(cache=True, inline="always")
@@ -61,7 +61,7 @@ def slab(o, d, hi):
 
 
 @njit(cache=True, parallel=True)
-def pixel_rays_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale,
+def pixel_rays_into(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale,
                       origins, dirs):
     """Fill (rows, width, 3) origins and directions for rows q0 ... q1-1."""
     for qi in prange(q1 - q0):
@@ -71,7 +71,7 @@ def pixel_rays_kernel(width, height, q0, q1, eye, f, r, u, tan_half, parallel, s
 
 
 @njit(cache=True, parallel=True)
-def slab_kernel(origins, dirs, hi, t_near, t_far):
+def slab_into(origins, dirs, hi, t_near, t_far):
     """Slab intervals of many rays ((R, 3) arrays)."""
     for k in prange(origins.shape[0]):
         tn, tf = slab(origins[k], dirs[k], hi)
@@ -160,7 +160,7 @@ def _setup(width, height, q0, q1, eye, f, r, u, tan_half, parallel, scale, hi, s
 # The set-up is compiled twice from the same source: threaded for a whole screen, and
 # serial for a band of rows, whose caller (the renderer) already runs bands in parallel
 # and would otherwise have two thread pools fight over two cores.
-mask_kernel = njit(cache=True, parallel=True)(_mask)
-setup_kernel = njit(cache=True, parallel=True)(_setup)
-mask_kernel_serial = njit(cache=True, nogil=True)(_mask)      # callers may run bands in threads
-setup_kernel_serial = njit(cache=True, nogil=True)(_setup)
+mask_into = njit(cache=True, parallel=True)(_mask)
+setup_into = njit(cache=True, parallel=True)(_setup)
+mask_into_serial = njit(cache=True, nogil=True)(_mask)      # callers may run bands in threads
+setup_into_serial = njit(cache=True, nogil=True)(_setup)

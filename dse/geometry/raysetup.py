@@ -40,7 +40,7 @@ def principal_axis(dirs: np.ndarray) -> np.ndarray:
 
 
 def camera_args(camera: Camera) -> tuple:
-    """The camera as the set-up kernels take it: (eye, f, r, u, tan_half_fov, parallel,
+    """The camera as the compiled set-up loops take it: (eye, f, r, u, tan_half_fov, parallel,
     parallel_scale)."""
     return (camera.eye, camera.f, camera.r, camera.u, camera.tan_half_fov, camera.parallel,
             camera.parallel_scale)
@@ -51,7 +51,7 @@ THREADED_MIN_PIXELS = 1 << 17
 
 
 def _threaded(rows: slice | None, pixels: int) -> bool:
-    """Threaded kernels for a whole large screen; serial for bands (their caller runs
+    """Threaded loops for a whole large screen; serial for bands (their caller runs
     bands in parallel) and for small screens."""
     return rows is None and pixels >= THREADED_MIN_PIXELS
 
@@ -95,13 +95,13 @@ def screen_rect(camera: Camera, width: int, height: int, dims, margin: int = 2) 
 def dispatch_mask(camera: Camera, width: int, height: int, dims, culling: bool = True,
                   rows: slice | None = None) -> np.ndarray:
     """Boolean (rows, width) mask of the pixels whose rays the RDP dispatches."""
-    from .compiled import mask_kernel, mask_kernel_serial
+    from .compiled import mask_into, mask_into_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = np.ones(max(q1 - q0, 0) * width, dtype=np.bool_)
     if culling:
         hi = np.asarray(dims, dtype=np.float64) - 1.0
-        kernel = mask_kernel if _threaded(rows, keep.size) else mask_kernel_serial
-        kernel(width, height, q0, q1, *camera_args(camera), hi, keep)
+        loop = mask_into if _threaded(rows, keep.size) else mask_into_serial
+        loop(width, height, q0, q1, *camera_args(camera), hi, keep)
     return keep.reshape(max(q1 - q0, 0), width)
 
 
@@ -172,7 +172,7 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
 
     ``rows`` restricts it to a band of screen rows (pixel indices stay whole-screen ones).
     """
-    from .compiled import setup_kernel, setup_kernel_serial
+    from .compiled import setup_into, setup_into_serial
     q0, q1 = (0, height) if rows is None else (rows.start or 0, min(rows.stop, height))
     keep = dispatch_mask(camera, width, height, dims, culling, slice(q0, q1)).reshape(-1)
     idx = np.flatnonzero(keep)
@@ -184,9 +184,9 @@ def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = Tr
     axis, sign = np.empty(r, dtype=np.int8), np.empty(r, dtype=np.int8)
     entry, step = np.empty((r, 2)), np.empty((r, 2))
     hi = np.asarray(dims, dtype=np.float64) - 1.0
-    kernel = setup_kernel if _threaded(rows, keep.size) else setup_kernel_serial
-    kernel(width, height, q0, q1, *camera_args(camera), hi, slot, origin, direction,
-                 t_near, t_far, axis, sign, entry, step, delta_d)
+    loop = setup_into if _threaded(rows, keep.size) else setup_into_serial
+    loop(width, height, q0, q1, *camera_args(camera), hi, slot, origin, direction,
+         t_near, t_far, axis, sign, entry, step, delta_d)
     return RaySetup(width=width, height=height, pixel=idx + q0 * width, origin=origin,
                     direction=direction, axis=axis, sign=sign, entry=entry, step=step,
                     delta_d=delta_d, t_near=t_near, t_far=t_far)

@@ -3,7 +3,8 @@
 * :mod:`.emulator` -- the machine's datapath (RDP set-up, VMU sampling, c/alpha LUT,
   VCP tree, SP filters), float64 or fixed point.
 * :mod:`.reference` -- a float64 trilinear ray caster with a fine uniform step.
-* :mod:`.run` -- ``dse render`` as a library call: render, write, compare.
+* :mod:`.compare` -- the machine's image beside the reference's (``render_image``, which
+  ``import dse`` offers as ``dse.render_image``) and the files ``dse render`` writes.
 * :mod:`.sweep` -- a sweep point's image metrics (:func:`image_metrics`).
 * :mod:`.study` -- the image-error study of the reproduce report.
 * :mod:`.transfer` (control points to LUT tables), :mod:`.synthetic` (generated volumes),
@@ -14,8 +15,7 @@
 * :mod:`.vtkref` -- VTK renderings (validation and the speed benchmark).
 
 No module here opens a file: volumes are read by :mod:`dse.io.volume`, images are
-written and compared by :mod:`dse.io.images` (which :mod:`.run` calls for the files it
-writes).  Importing this package is cheap; the numba code compiles (or loads from its
+written and compared by :mod:`dse.io.images` (:mod:`.compare` calls both).  Importing this package is cheap; the numba code compiles (or loads from its
 cache) on first use.
 """
 

@@ -1,8 +1,8 @@
-"""Numba kernels of the machine emulator and the reference ray caster.
+"""The numba-compiled loops of the machine emulator and the reference ray caster.
 
 Compiled with ``cache=True`` so that a second process loads the machine code
-instead of compiling again.  The machine kernels run one band of rays each and
-release the GIL (the emulator spreads bands over threads); the reference kernel
+instead of compiling again.  The machine loops run one band of rays each and
+release the GIL (the emulator spreads bands over threads); the reference loop
 is parallel itself, dealing blocks of consecutive rays (neighbouring pixels reuse
 the same cache lines) to its chunks round-robin so both cores get rays from the
 whole screen.
@@ -25,11 +25,11 @@ from numba import njit, prange
 from ..geometry.compiled import bank_dims, in_plane_axes, pixel_ray, ray_dispatched, ray_params
 from .transfer import SQRT3
 
-__all__ = ["machine_rays", "machine_band_fast", "reference_kernel", "BLOCK_RAYS", "N_CHUNKS",
+__all__ = ["machine_rays", "machine_band_fast", "reference_rays", "BLOCK_RAYS", "N_CHUNKS",
            "SKIP_SHIFT", "SKIP_BLOCK", "TILE"]
 
 BLOCK_RAYS = 32
-#: Columns per tile of the fused machine kernel's pixel order.
+#: Columns per tile of the fused machine loop's pixel order.
 TILE = 8
 N_CHUNKS = 64
 STACK = 72
@@ -791,7 +791,7 @@ def _trilinear(vol, nx, ny, nz, px, py, pz):
 
 
 @njit(cache=True, parallel=True)
-def reference_kernel(vol, origins, dirs, t0, t1, h_max, delta_d, cxp, cr, cg, cb, oxp, oyp,
+def reference_rays(vol, origins, dirs, t0, t1, h_max, delta_d, cxp, cr, cg, cb, oxp, oyp,
                      diff, premult, out_rgb, out_z, out_samples):
     """Float64 ray casting with trilinear interpolation and a uniform step per ray.
 

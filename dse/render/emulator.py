@@ -16,10 +16,10 @@ exactly transparent: a dispatched ray that misses the volume then composites
 n samples of value 0 (as the hardware would), a culled ray is background.
 
 The screen is processed in bands of rows, handed to a thread pool as cores free up (the
-kernels release the GIL).  The float64 value model runs the fused kernel
-(``kernels.machine_band_fast``: the RDP set-up of each pixel and the datapath in one
+compiled loops release the GIL).  The float64 value model runs the fused loop
+(``compiled.machine_band_fast``: the RDP set-up of each pixel and the datapath in one
 pass); everything else (fixed point, tree order, the difference model, the literal
-formula, the approximations) runs the general kernel on the band's set-up arrays.
+formula, the approximations) runs the general loop (``compiled.machine_rays``) on the band's set-up arrays.
 """
 
 from __future__ import annotations
@@ -144,10 +144,10 @@ class MachineEmulator:
     ``composite``: ``"auto"`` (the VCP tree whenever its rounding can matter, i.e. in
     fixed point; near-to-far sequential in float64, where the two agree to rounding),
     ``"tree"`` or ``"sequential"`` (to compare the two).  ``cache_setup``: reuse the RDP
-    set-up of a view rendered just before (by any machine; the fused float64 kernel sets
+    set-up of a view rendered just before (by any machine; the fused float64 loop sets
     up its own rays and needs none); False times it every frame.  ``kernel``: ``"auto"``
-    (the fused float64 kernel wherever it applies, else the general one) or
-    ``"general"`` (always the general kernel, to cross-check the fused one).
+    (the fused float64 loop wherever it applies, else the general one) or
+    ``"general"`` (always the general loop, to cross-check the fused one).
     """
 
     def __init__(self, cfg: MachineConfig, scene: SceneConfig, volume: Volume,
@@ -180,9 +180,9 @@ class MachineEmulator:
 
     @functools.cached_property
     def _fused_args(self) -> tuple:
-        """The fused kernel's arguments that depend on the machine and scene only (from
+        """The fused loop's arguments that depend on the machine and scene only (from
         the banks to the exact-mode tables), built at the first fused frame: a machine
-        that only runs the general kernel never computes its skip grids, content box or
+        that only runs the general loop never computes its skip grids, content box or
         fine Delta-d grid."""
         from .leap import bank_skip_grids, content_box, sample_bounds
 
@@ -191,7 +191,7 @@ class MachineEmulator:
         bounds = sample_bounds(self.data, interp)        # shared by both, computed once
         skip_flat, skip_off, self._skips = stack_flat(
             bank_skip_grids(self.data, interp, self.null_v, bounds))
-        # Fine grid of Delta-d for the exact mode (see kernels.machine_band_fast).
+        # Fine grid of Delta-d for the exact mode (see compiled.machine_band_fast).
         fine_dd = np.linspace(1.0, SQRT3, FINE_LEVELS)
         fine_a = np.ascontiguousarray(t.transparency[None, :] ** fine_dd[:, None])
         log_t0 = np.where(t.transparency > 0, self.log_t, 0.0)
@@ -206,7 +206,7 @@ class MachineEmulator:
 
     @property
     def skips(self) -> tuple:
-        """The skip grids of the fused kernel's exact leaps, one per bank
+        """The skip grids of the fused loop's exact leaps, one per bank
         (``leap.bank_skip_grids``)."""
         self._fused_args                      # builds them
         return self._skips
@@ -236,7 +236,7 @@ class MachineEmulator:
         return self.composite == "tree" or self.cfg.vcp.datapath_bits is not None
 
     def _fast(self, tree: bool) -> bool:
-        """Whether the fused float64 kernel applies (value model, near to far, no rounding)."""
+        """Whether the fused float64 loop applies (value model, near to far, no rounding)."""
         cfg, opts = self.cfg, self.scene.render
         return (self.kernel == "auto" and not tree and not self.tables.difference
                 and cfg.rdp.setup_bits is None
@@ -245,7 +245,9 @@ class MachineEmulator:
                 and cfg.vmu.interpolation != "bilinear_literal")
 
     def _prepare(self, cam: Camera, rows: slice, tree: bool):
-        """The RDP set-up of one band of screen rows, as the kernel's arguments."""
+        """The RDP set-up of one band of screen rows (``rows``) of ``cam``'s view, as the
+        general loop's arguments: (pixels, the loop, its arguments, its outputs (RGB, Z,
+        samples per ray), the set-up's wall time).  ``tree``: composite in tree order."""
         from .compiled import machine_rays
 
         cfg, t = self.cfg, self.tables
@@ -295,18 +297,18 @@ class MachineEmulator:
                 arity, arity ** depth, pow_a, tree,
                 (1.0 - ert) if ert is not None else -1.0,
                 float(ess) if ess is not None else 0.0, *out, nodes if nodes < n else 0)
-        kernel = machine_rays
-        return pixel, kernel, args, out, time.perf_counter() - t0
+        return pixel, machine_rays, args, out, time.perf_counter() - t0
 
     @staticmethod
     def _run(prepared):
-        """The datapath of one prepared band (the kernel releases the GIL)."""
-        pixel, kernel, args, out, setup_s = prepared
-        kernel(*args)
+        """The datapath of one band ``prepared`` by :meth:`_prepare` (the loop releases the
+        GIL): (pixels, RGB, Z, samples, the set-up's wall time)."""
+        pixel, loop, args, out, setup_s = prepared
+        loop(*args)
         return pixel, out[0], out[1], int(out[2].sum()), setup_s
 
     def _fast_band(self, cam: Camera, rows: slice, out, rect=None) -> int:
-        """RDP set-up and datapath of one band of rows by the fused float64 kernel, written
+        """RDP set-up and datapath of one band of rows by the fused float64 loop, written
         into the whole-screen outputs ``out``; returns the rays dispatched (releases the GIL)."""
         from .compiled import machine_band_fast
 
@@ -319,7 +321,8 @@ class MachineEmulator:
             *self._fused_args, *out)
 
     def warm_up(self) -> None:
-        """Load (or compile) the kernel this machine uses, so that a timed frame does not."""
+        """Load (or compile) the compiled loop this machine uses, so that a timed frame does
+        not: one row of the screen rendered and thrown away."""
         cam = camera_from_config(self.scene.camera)
         tree = self.tree_order()
         if self._fast(tree):
@@ -332,7 +335,7 @@ class MachineEmulator:
         """``task(band)`` for every band of ``rows`` screen rows, spread over the threads."""
         bands = [slice(q, min(q + rows, h)) for q in range(0, h, rows)]
         if self.threads > 1 and len(bands) > 1 and not getattr(_IN_POOL, "on", False):
-            # Each task sets up its band and runs its datapath (both kernels release the
+            # Each task sets up its band and runs its datapath (both loops release the
             # GIL), so every core stays busy; the pool hands out bands as cores free up.
             return list(_pool(self.threads).map(task, bands))
         return [task(b) for b in bands]
@@ -385,8 +388,8 @@ class MachineEmulator:
 
 
 def _fixed_rays(cam: Camera, w: int, h: int, dims, cfg: MachineConfig, rows: slice):
-    """The fixed-point RDP's rays of a band (``rdp.setup_bits``), as the general kernel's
-    set-up arrays: every entry and step is a multiple of 2^-F, which the kernel's float64
+    """The fixed-point RDP's rays of a band (``rdp.setup_bits``), as the general loop's
+    set-up arrays: every entry and step is a multiple of 2^-F, which the loop's float64
     sampling (entry + i step, floor(c + 0.5), the bilinear lerps) handles exactly.  Also
     the rays' Delta-d tables from the integer comparison (or None in exact mode)."""
     from ..geometry.rdpfixed import fixed_camera, fixed_setup
@@ -410,7 +413,7 @@ def _fixed_rays(cam: Camera, w: int, h: int, dims, cfg: MachineConfig, rows: sli
 
 
 def _frame_outputs(pixels: int):
-    """Whole-screen outputs of the fused kernel: RGB (P, 3), Z (P,), samples (P,)."""
+    """Whole-screen outputs of the fused loop: RGB (P, 3), Z (P,), samples (P,)."""
     return np.empty((pixels, 3)), np.empty(pixels), np.empty(pixels, dtype=np.int64)
 
 

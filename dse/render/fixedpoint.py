@@ -15,7 +15,7 @@ __all__ = ["word_scale", "quantize"]
 
 
 def word_scale(bits: int | None) -> float:
-    """The scale 2^b - 1 of a b-bit word, or 0.0 for float64 (the kernels' "no rounding")."""
+    """The scale 2^b - 1 of a b-bit word, or 0.0 for float64 (the compiled loops' "no rounding")."""
     return 0.0 if bits is None else float((1 << int(bits)) - 1)
 
 

@@ -30,7 +30,7 @@ __all__ = ["render_reference"]
 def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int,
                      camera: Camera | None = None, step: float | None = None) -> RenderImage:
     """The reference image of ``scene`` on a ``width`` x ``height`` screen."""
-    from .compiled import reference_kernel
+    from .compiled import reference_rays
     from .budget import check_image_memory
     from .sp import apply_screen_filters
 
@@ -53,7 +53,7 @@ def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int
     out_z = np.full(n, np.inf)
     out_samples = np.zeros(n, dtype=np.int64)
     cp, op = t.color_points, t.opacity_points
-    reference_kernel(np.ascontiguousarray(data), o, d, np.ascontiguousarray(t_near[pix]),
+    reference_rays(np.ascontiguousarray(data), o, d, np.ascontiguousarray(t_near[pix]),
                      np.ascontiguousarray(t_far[pix]), h_max, delta_d,
                      np.ascontiguousarray(cp[:, 0]), np.ascontiguousarray(cp[:, 1]),
                      np.ascontiguousarray(cp[:, 2]), np.ascontiguousarray(cp[:, 3]),

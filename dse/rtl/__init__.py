@@ -3,11 +3,14 @@
 One module per unit, mirroring ``dse/machine/``: ``rdp`` (fixed-point ray set-up and box
 test), ``pvm`` (VMU nodes with X/Y/Z plane banks), ``lut`` (c/alpha tables with Delta-d
 banks), ``vcp`` (the binary compositing tree), ``sp`` (the screen memory), joined by
-valid/ready streams through ``fifo`` on one clock in ``top``.  ``params`` turns a machine
+valid/ready streams through ``fifo`` on one clock in ``top`` (``layouts``: the streams'
+payloads; ``hold``: the one-ray hold of the PVM and the LUT).  ``params`` turns a machine
 config, scene and volume into the integers the hardware holds; ``sim`` runs one frame in
 Amaranth's simulator; ``model`` runs the event model with the RTL's unit times;
-``synth`` runs Yosys and nextpnr.  Amaranth is an optional extra: ``pip install -e
-'.[rtl]'``; :func:`require_amaranth` says so when it is missing.
+``synth`` runs Yosys and nextpnr; ``fit`` fits the measured resources to the cost laws;
+``run`` is ``dse rtl`` as a library call (:func:`dse.rtl.run.run_twin`).  Amaranth is an
+optional extra: ``pip install -e '.[rtl]'``; :func:`require_amaranth` says so when it is
+missing.  Importing this package does not import Amaranth.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ from pathlib import Path
 __all__ = ["require_amaranth", "INSTALL_HINT", "SCENES_DIR"]
 
 def _scenes_dir() -> Path:
+    """The shipped scenes' folder (a checkout's models/scenes or the wheel's copy)."""
     from ..io.shipped import models_dir
     return models_dir() / "scenes"
 
@@ -24,6 +28,7 @@ def _scenes_dir() -> Path:
 #: The scenes shipped with the project (the twin's default: rtl-blobs.yaml).
 SCENES_DIR = _scenes_dir()
 
+#: The command that installs the twin's tools (Amaranth, Yosys and nextpnr for WebAssembly).
 INSTALL_HINT = "pip install -e '.[rtl]'"
 
 

@@ -19,6 +19,9 @@ __all__ = ["Fifo"]
 
 
 class Fifo(wiring.Component):
+    """A FIFO of ``depth`` entries of ``shape`` (a data layout): stream ports ``i`` (in)
+    and ``o`` (out).  Raises ValueError for a depth below 1."""
+
     def __init__(self, shape, depth: int) -> None:
         if depth < 1:
             raise ValueError("a FIFO holds at least one ray")
@@ -27,6 +30,8 @@ class Fifo(wiring.Component):
         super().__init__({"i": In(stream.Signature(shape)), "o": Out(stream.Signature(shape))})
 
     def elaborate(self, platform):
+        """The ring of ``depth`` slot registers, its head, tail and count, and the bypass
+        (an empty FIFO passes its input through in the same clock)."""
         m = Module()
         D = self.depth
         slots = Array(Signal(self.shape, name=f"slot{k}") for k in range(D))

@@ -46,14 +46,18 @@ def pvm_bram_law(n: int) -> float:
 
 
 def _law(unit: str, res: str):
+    """(the law's words, x(n)) of ``unit``'s resource ``res``: :data:`LAWS`, but the PVM's
+    block RAMs follow :func:`pvm_bram_law`."""
     if unit == "pvm" and res == "brams":
         return "3n ceil(n^2 / 2048) blocks from n = 16", pvm_bram_law
     return LAWS[unit]
 
 
 def fit_resources(points: dict) -> dict:
-    """``points``: {n: synth dict with "units"}; returns per unit and resource the fitted
-    (a, b), the law, and the largest relative residual."""
+    """``points``: {n: synth dict with "units"} (``synth.synthesize``'s result); returns
+    {"n": the measured n, "units": {unit: {"law", resource: {"a", "b", "max_rel_error",
+    "law"}}}}: per unit and resource the least-squares a + b x(n), the law, and the
+    largest relative residual (a constant law's a is the mean)."""
     ns = sorted(int(n) for n in points)
     out = {}
     for unit in LAWS:
@@ -95,7 +99,9 @@ def fpga_cost(n: int, fit: dict) -> dict:
 
 
 def holdout(points: dict) -> dict:
-    """The extrapolation's error measured: fit without the largest n, predict its totals."""
+    """The extrapolation's error measured: fit ``points`` (as :func:`fit_resources`) without
+    the largest n and predict its totals.  Returns {"n", "fit_n", "predicted", "measured",
+    "rel_error"} (per resource; rel_error = predicted / measured - 1)."""
     top = max(points)
     sub = fit_resources({n: v for n, v in points.items() if n != top})
     pred = fpga_cost(top, sub)

@@ -9,10 +9,12 @@ __all__ = ["ray_layout", "samples_layout", "leaves_layout", "leaf_layout", "pixe
 
 
 def _pixel_bits(p) -> int:
+    """Bits of a pixel number on the screen of ``p`` (``params.RtlParams``)."""
     return max(1, (p.width * p.height - 1).bit_length())
 
 
 def _level_bits(p) -> int:
+    """Bits of a Delta-d table number."""
     return max(1, (p.delta_levels - 1).bit_length())
 
 
@@ -36,6 +38,7 @@ def samples_layout(p) -> data.StructLayout:
 
 
 def leaf_layout(p) -> data.StructLayout:
+    """One plane's leaf of the VCP tree: K (three channels) and alpha' as b-bit words."""
     b = p.bits
     return data.StructLayout({"k0": unsigned(b), "k1": unsigned(b), "k2": unsigned(b),
                               "a": unsigned(b)})

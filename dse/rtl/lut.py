@@ -25,15 +25,20 @@ __all__ = ["Lut", "pack_entry", "lut_tables"]
 
 
 def pack_entry(k0: int, k1: int, k2: int, a: int, bits: int) -> int:
+    """One table word: K0, K1, K2 and alpha' (``bits``-bit words) packed low to high."""
     return k0 | (k1 << bits) | (k2 << (2 * bits)) | (a << (3 * bits))
 
 
 def lut_tables(p) -> int:
-    """Tables: one per node (one per plane when every plane has its node)."""
+    """The number of tables of the twin ``p``: one per node (one per plane when every
+    plane has its node)."""
     return p.nodes if p.passes > 1 else p.n
 
 
 class Lut(wiring.Component):
+    """The LUTs of the twin ``p`` (``params.RtlParams``): stream ports ``i`` (the PVM's
+    samples) and ``o`` (the leaves), and the SCU's table write port ``load_*``."""
+
     def __init__(self, p) -> None:
         self.p = p
         super().__init__({"i": In(stream.Signature(samples_layout(p))),
@@ -44,6 +49,9 @@ class Lut(wiring.Component):
                           "load_data": In(4 * p.bits)})
 
     def elaborate(self, platform):
+        """The hold (one ray, P passes), one table memory per node read at table * 256 +
+        value, the collected words of passes 0 ... P-2, and the leaves (identity behind
+        the eye)."""
         p = self.p
         m = Module()
         b, P, n = p.bits, p.passes, p.n

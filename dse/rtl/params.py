@@ -37,7 +37,8 @@ def round_div(p: int, bits: int) -> int:
 
 @dataclass(frozen=True)
 class RtlParams:
-    """Everything elaboration needs (all integers)."""
+    """Everything elaboration needs (all integers), from :func:`rtl_params`; the units
+    (``rdp`` ... ``sp``, ``top.Machine``) take it as ``p``."""
     n: int
     nodes: int
     passes: int                 # planes per node, ceil(n / nodes)
@@ -65,24 +66,28 @@ class RtlParams:
 
     @property
     def scale(self) -> int:
+        """2^b - 1: the VCP word of 1 (an opaque alpha' of 0 is word 0, transparent 1 this)."""
         return (1 << self.bits) - 1
 
     @property
     def leaves(self) -> int:
+        """Leaves of the unfolded VCP tree: 2^levels (the planes padded with identities)."""
         return 1 << self.levels
 
     def bank_shape(self, a: int) -> tuple:
-        """(n_b, n_c) of axis a's planes."""
+        """(n_b, n_c): the sizes of axis a's planes along its in-plane axes b and c."""
         b, c = ((1, 2), (0, 2), (0, 1))[a]
         return self.dims[b], self.dims[c]
 
 
 def _refuse(key: str, value, rule: str, fix: str | None = None):
+    """Raise the InputError of a configuration the twin does not build."""
     raise InputError(rule, source="dse rtl", key=key, value=value, fix=fix)
 
 
 def check_size(cfg) -> None:
-    """Refuse machines and screens larger than the twin builds (before anything else)."""
+    """Refuse machines and screens larger than the twin builds (InputError naming the key;
+    checked before anything else, so a large config costs nothing)."""
     n, w, h = cfg.volume.n, cfg.screen.width, cfg.screen.height
     if n > MAX_N or n < 2:
         _refuse("volume.n", n, f"must be in 2 ... {MAX_N} for the register-transfer twin "
@@ -94,7 +99,9 @@ def check_size(cfg) -> None:
 
 
 def check_supported(cfg, scene) -> None:
-    """Refuse the configurations the twin does not build (each names its key)."""
+    """Refuse the configurations of machine ``cfg`` and ``scene`` the twin does not build:
+    an InputError naming the key, its value and (where there is one) the --set that fixes
+    it.  Returns None when the twin builds it."""
     check_size(cfg)
     if cfg.rdp.setup_bits is None:
         _refuse("rdp.setup_bits", None, "must be set: the twin's RDP works in fixed point",
@@ -193,7 +200,8 @@ def span_table(hit: np.ndarray) -> tuple:
 
 def lut_words(emulator, bits: int) -> np.ndarray:
     """(levels, 256, 4) VCP words of the emulator's tables (its LUT words, then the VCP
-    word each becomes on entering the tree: the same float64 rounding as the kernel)."""
+    word each becomes on entering the tree: the same float64 rounding as the emulator's
+    compiled loop, ``_q``)."""
     n_levels, _dd, _la, lev_kq, lev_aq = emulator._levels
     s = float((1 << bits) - 1)
     vals = np.concatenate([lev_kq, lev_aq[:, :, None]], axis=2)
@@ -203,8 +211,10 @@ def lut_words(emulator, bits: int) -> np.ndarray:
 
 
 def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
-    """The twin's parameters for ``cfg`` rendering ``scene`` (``emulator``: the machine
-    emulator loaded with the scene's volume, for its masked voxels and tables)."""
+    """The twin's :class:`RtlParams` for machine ``cfg`` rendering ``scene`` through
+    ``camera`` (``emulator``: the machine emulator loaded with the scene's volume, for its
+    masked voxels and tables).  Raises InputError for what the twin does not build
+    (:func:`check_supported`) or a volume edge below 2 voxels."""
     check_supported(cfg, scene)
     n = cfg.volume.n
     nodes = cfg.vmu_nodes
@@ -238,5 +248,6 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
 
 
 def _shape(dims, a) -> tuple:
+    """(n_b, n_c): the in-plane sizes of axis a's planes."""
     b, c = ((1, 2), (0, 2), (0, 1))[a]
     return dims[b], dims[c]

@@ -40,6 +40,9 @@ __all__ = ["Pvm"]
 
 
 class Pvm(wiring.Component):
+    """The PVM of the twin ``p`` (``params.RtlParams``): stream ports ``i`` (the RDP's
+    rays) and ``o`` (the samples), and the SCU's bank write port ``load_*``."""
+
     def __init__(self, p) -> None:
         self.p = p
         depth = max(len(b) for node in p.banks for b in node)
@@ -53,6 +56,9 @@ class Pvm(wiring.Component):
                           "load_addr": In(range(max(depth, 2))), "load_data": In(8)})
 
     def elaborate(self, platform):
+        """The hold (one ray, P passes of R reads), each node's address, banks and value
+        (:meth:`_node`, or :meth:`_split_node` with split banks), and the samples out
+        (:meth:`_collect`)."""
         p = self.p
         m = Module()
         F, P, K, R = p.frac_bits, p.passes, p.nodes, p.reads

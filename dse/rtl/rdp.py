@@ -50,6 +50,7 @@ DIV_BITS_PER_CLOCK = 4
 
 
 def divide_clocks(p) -> int:
+    """Clocks of the divider: ceil((F + 1) / 4) for the F + 1 quotient bits of a step."""
     return -(-(p.frac_bits + 1) // DIV_BITS_PER_CLOCK)
 
 
@@ -58,10 +59,14 @@ def pixel_test_cycles(p) -> int:
     return divide_clocks(p) + 4
 
 
+#: In-plane axes (b, c) of each principal axis a (as ``dse.geometry.raysetup``).
 IN_PLANE = ((1, 2), (0, 2), (0, 1))
 
 
 class Rdp(wiring.Component):
+    """The RDP of the twin ``p`` (``params.RtlParams``): stream port ``o`` (the rays), and
+    the flags ``pixel_start``, ``scan_end`` (and ``span_start`` when it culls by spans)."""
+
     def __init__(self, p) -> None:
         self.p = p
         ports = {"o": Out(stream.Signature(ray_layout(p))),
@@ -71,6 +76,8 @@ class Rdp(wiring.Component):
         super().__init__(ports)
 
     def elaborate(self, platform):
+        """The scan's registers, the datapath of each clock of a pixel (and of a row's
+        span set-up), and the FSM that steps through them."""
         # The datapath is built in the order of the clocks above, one method a stage; the
         # registers keep the names of the variables they are assigned to (Amaranth names
         # signals after them), which the committed designs' verilog_sha256 depends on.
@@ -212,6 +219,7 @@ class Rdp(wiring.Component):
         p, cam = self.p, self.p.cam
 
         def next_pixel():
+            """The statements of leaving a pixel: its successor's o and d, or DONE."""
             with m.If(r.col == p.width - 1):
                 m.d.sync += r.col.eq(0)
                 with m.If(r.row == p.height - 1):
@@ -258,6 +266,8 @@ class Rdp(wiring.Component):
         span_last = Signal(range(max(w, 2)))
 
         def next_row():
+            """The statements of leaving a row: the next row's SPAN (orow, drow stepped),
+            or DONE after the last."""
             with m.If(r.row == h - 1):
                 m.next = "DONE"
             with m.Else():
@@ -266,6 +276,8 @@ class Rdp(wiring.Component):
                 self._next_row_vectors(m, r, False)
 
         def next_pixel():
+            """The statements of leaving a pixel: the next column of the span, or the
+            next row."""
             with m.If(r.col == span_last):
                 next_row()
             with m.Else():

@@ -22,7 +22,9 @@ RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_b
 
 
 def twin_defaults(cfg, user_keys) -> tuple:
-    """(cfg with the twin's fixed-point defaults where unset, the defaults applied)."""
+    """(``cfg`` with the twin's fixed-point defaults, :data:`RTL_DEFAULTS`, where the
+    model leaves them unset and the user did not set them (``user_keys``: the dotted keys
+    given with --set), the (key, value) pairs applied).  ``cfg`` itself when none apply."""
     from ..config.load import machine_from_dict
     unset = {"rdp.setup_bits": cfg.rdp.setup_bits is None,
              "lut.output_bits": cfg.lut.output_bits is None,
@@ -36,7 +38,8 @@ def twin_defaults(cfg, user_keys) -> tuple:
 
 
 def write_json(path: Path, obj) -> None:
-    """``obj`` as indented JSON with sorted keys, written whole or not at all."""
+    """``obj`` as indented JSON with sorted keys at ``path``, written whole or not at all
+    (:func:`dse.io.atomic.atomic_write`: the folder is created)."""
     atomic_write(path, json.dumps(obj, indent=2, sort_keys=True) + "\n")
 
 
@@ -47,7 +50,9 @@ def verilog_sha256(text: str) -> str:
 
 
 def elaborate(cfg, scene, volume, source: str):
-    """(params, emulator, camera, Verilog text) of the twin for ``cfg`` and ``scene``."""
+    """(params, emulator, camera, Verilog text) of the twin for machine ``cfg`` rendering
+    ``scene`` with ``volume``'s voxels (``source``: the scene's name in messages).  Raises
+    InputError for what the twin does not build."""
     from ..geometry.camera import camera_from_config
     from ..render.emulator import MachineEmulator
     from .params import rtl_params
@@ -60,7 +65,13 @@ def elaborate(cfg, scene, volume, source: str):
 
 def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
              applied=(), progress=None, place_and_route: bool = True) -> dict:
-    """Everything ``dse rtl`` does; returns the rtl.json object (also written)."""
+    """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
+    (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
+    (frame.exr, frame.png), run the event model with the RTL's unit times, and with
+    ``synth`` synthesise (and with ``place_and_route`` place and route) it.  ``applied``:
+    the defaults :func:`twin_defaults` applied; ``progress``: called with a message per
+    step.  Returns the rtl.json object (also written to out_dir/rtl.json, before the
+    synthesis too)."""
     from ..io.images import write_exr, write_png
     from .model import model_cycles
     from .sim import simulate_frame, structural_unit_cycles

@@ -18,6 +18,13 @@ __all__ = ["RtlFrame", "simulate_frame", "verilog", "structural_unit_cycles"]
 
 @dataclass
 class RtlFrame:
+    """One simulated frame (:func:`simulate_frame`).
+
+    cycles: the frame's end in clocks (the module docstring);  rays: rays the RDP sent
+    unit_cycles: each unit's times measured from its handshakes (None where the frame
+    shows none);  wall_s: the simulation's wall time;  sim_cycles: clocks simulated
+    traces: the clock of every handshake, per stream (``rdp_out``, ``pvm_in`` ...)
+    """
     cycles: int
     image_words: np.ndarray          # (h, w, 3) VCP words
     rays: int
@@ -28,7 +35,9 @@ class RtlFrame:
 
 
 def structural_unit_cycles(p) -> dict:
-    """The units' cycle counts by construction (what the measurement must find)."""
+    """The units' cycle counts of the twin ``p`` by construction (what the measurement must
+    find): {unit: {"interval"/"latency"/...: clocks}}, the shape of
+    ``RtlFrame.unit_cycles``."""
     from .rdp import RAY_SETUP_CYCLES, SPAN_SETUP_CYCLES, pixel_test_cycles
     from .vcp import tree_levels, vcp_interval_cycles, vcp_latency_cycles
     rdp = {"pixel_test": pixel_test_cycles(p), "ray_setup": RAY_SETUP_CYCLES}
@@ -58,6 +67,7 @@ def verilog(p) -> str:
 
 
 def _min_or_none(xs):
+    """The least of ``xs`` as an int, or None when there is none."""
     return int(min(xs)) if len(xs) else None
 
 
@@ -80,6 +90,8 @@ def _measure(p, tr) -> dict:
     setup = _min_or_none(sends + 1 - starts[own] - t_used) if len(sends) else None
 
     def lat(a, b):
+        """The least clocks from an item's handshake on stream ``a`` to its handshake on
+        ``b`` (None unless both saw the same items)."""
         x, y = np.asarray(tr[a]), np.asarray(tr[b])
         return _min_or_none(y - x) if len(x) and len(y) == len(x) else None
 
@@ -99,7 +111,10 @@ def _measure(p, tr) -> dict:
 
 
 def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> RtlFrame:
-    """Run one frame of the twin for ``p`` (``params.RtlParams``)."""
+    """Run one frame of the twin for ``p`` (``params.RtlParams``) in Amaranth's simulator
+    and return its :class:`RtlFrame`.  ``max_cycles``: the limit (default: a bound from the
+    screen and the units' times); ``vcd``: a file to write the waveforms to.  Raises
+    RuntimeError when the frame does not finish within the limit."""
     from amaranth.sim import Simulator
 
     from .top import Machine
@@ -119,6 +134,8 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
     pixels = p.width * p.height
 
     async def bench(ctx):
+        """Record the clock of every handshake and flag until the scan has ended and every
+        ray sent is stored, then read the screen memory."""
         k = 0
         scan_end = None
         while k < limit:

@@ -18,6 +18,9 @@ __all__ = ["Sp"]
 
 
 class Sp(wiring.Component):
+    """The SP of the twin ``p``: stream port ``i`` (the VCP's pixels), ``store``, and the
+    host's read port ``rd_addr`` / ``rd_data`` of the screen memory ``screen``."""
+
     def __init__(self, p) -> None:
         self.p = p
         pixels = p.width * p.height
@@ -27,6 +30,7 @@ class Sp(wiring.Component):
         self.screen = memory.Memory(shape=unsigned(3 * p.bits), depth=pixels, init=[])
 
     def elaborate(self, platform):
+        """The pixel register and the screen memory's write and read ports."""
         p = self.p
         m = Module()
         inp = self.i

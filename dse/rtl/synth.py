@@ -23,6 +23,7 @@ UNIT_OF = (("fifo", "fifo"), ("rdp", "rdp"), ("pvm", "pvm"), ("lut", "lut"), ("v
 
 
 def _tool(name: str) -> list[str]:
+    """The command that runs tool ``name``: its executable, else ``python -m`` its module."""
     exe = shutil.which(name)
     if exe:
         return [exe]
@@ -31,6 +32,8 @@ def _tool(name: str) -> list[str]:
 
 
 def _unit(module: str) -> str | None:
+    """The unit a Yosys module belongs to (by its Amaranth submodule name), or None for
+    the top."""
     parts = module.split(".")
     if len(parts) < 2:
         return None
@@ -42,6 +45,8 @@ def _unit(module: str) -> str | None:
 
 
 def _cells(mod: dict) -> dict:
+    """A Yosys module's own LUT4s, flip-flops, block RAMs and DSP blocks from its cell
+    counts (a carry cell counts as two LUT4s, a 16x4 distributed RAM as four)."""
     cells = mod.get("num_cells_by_type", {})
     luts = sum(v for k, v in cells.items() if k in ("LUT4", "TRELLIS_COMB"))
     luts += 2 * cells.get("CCU2C", 0)            # a carry cell holds two LUT4s
@@ -108,7 +113,12 @@ def parse_utilisation(text: str) -> dict:
 
 def synthesize(verilog_text: str, folder: Path, place_and_route: bool = True,
                seed: int = 1, top: str = "machine", nodsp: bool = False) -> dict:
-    """Resources (per unit and total) and, with ``place_and_route``, Fmax in MHz.
+    """Synthesise ``verilog_text`` in ``folder`` (created; machine.v, yosys.log, stat.json
+    and, placed and routed, nextpnr.log land there) and return its resources
+    ({"units": {unit: counts}, "total": counts, "device", "tool"}) and, with
+    ``place_and_route`` (``seed``: nextpnr's), ``fmax_mhz`` and
+    ``fmax_mhz_after_placement`` in MHz, the utilisation and, when the device cannot hold
+    the design, ``pnr_error``.  Raises RuntimeError when a tool fails otherwise.
     ``top``: the Verilog module to synthesise (a single unit for a quick run); ``nodsp``:
     multipliers in LUTs (``synth_ecp5 -nodsp``), for a design with more products than the
     device has DSP blocks."""

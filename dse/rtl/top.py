@@ -23,6 +23,9 @@ UNITS = ("rdp", "pvm", "lut", "vcp", "sp")
 
 
 class Machine(wiring.Component):
+    """The whole twin for ``p`` (``params.RtlParams``): its five units and four FIFOs, with
+    the ports of the module docstring."""
+
     def __init__(self, p) -> None:
         self.p = p
         pixels = p.width * p.height
@@ -37,6 +40,8 @@ class Machine(wiring.Component):
         self.fifos = [Fifo(s, d) for s, d in zip(shapes, p.fifo_depths)]
 
     def elaborate(self, platform):
+        """The units as submodules, each joined to the next through its FIFO, and the
+        host's and SCU's ports passed through."""
         m = Module()
         units = [self.rdp, self.pvm, self.lut, self.vcp, self.sp]
         for name, u in zip(UNITS, units):

@@ -42,21 +42,28 @@ def tree_leaves(p) -> int:
 
 
 def tree_levels(p) -> int:
+    """Levels of the tree over :func:`tree_leaves` (ceil(log2))."""
     from ..machine.timing import vcp_depth
     return vcp_depth(tree_leaves(p), 2)
 
 
 def vcp_latency_cycles(p) -> int:
+    """Clocks from a ray's leaves in to its pixel out: levels x stages; folded,
+    (P - 1) + (levels + 1) x stages (the passes, then the accumulator)."""
     if p.passes > 1:
         return (p.passes - 1) + (tree_levels(p) + 1) * p.vcp_stages
     return p.levels * p.vcp_stages
 
 
 def vcp_interval_cycles(p) -> int:
+    """Clocks between rays: one a pass (P; 1 without folding)."""
     return p.passes
 
 
 class Vcp(wiring.Component):
+    """The VCP of the twin ``p``: stream ports ``i`` (the leaves) and ``o`` (the pixel and
+    its K)."""
+
     def __init__(self, p) -> None:
         self.p = p
         super().__init__({"i": In(stream.Signature(leaves_layout(p))),
@@ -68,6 +75,7 @@ class Vcp(wiring.Component):
         b, s = p.bits, p.scale
 
         def rnd(x):
+            """x / (2^b - 1) rounded to the nearest word (``params.round_div``)."""
             t = x + (1 << (b - 1))
             return ((t + (t >> b)) >> b)[:b + 1]
 
@@ -78,6 +86,8 @@ class Vcp(wiring.Component):
         return ks + [rnd(left.a * right.a)[:b]]
 
     def elaborate(self, platform):
+        """The tree over the padded leaves in tree order (:meth:`_tree`); folded nodes
+        build :meth:`_folded` instead."""
         if self.p.passes > 1:
             return self._folded()
         p = self.p
