@@ -8,11 +8,9 @@ from amaranth.back import verilog
 from dse.rtl.synth import synthesize
 from dse.rtl.vcp import Vcp
 
-from test_rtl_twin import _twin
 
-
-def test_vcp_of_four_planes_synthesises_with_its_registers(tmp_path):
-    *_, p = _twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
+def test_vcp_of_four_planes_synthesises_with_its_registers(tmp_path, twin):
+    *_, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
                                    ("screen.height", 4)])
     text = verilog.convert(Vcp(p), name="vcp")
     r = synthesize(text, tmp_path, place_and_route=False, top="vcp")

@@ -7,25 +7,15 @@ import json
 import numpy as np
 import pytest
 
-from dse.cli import main
 from dse.io.images import BAR_PX, read_image
 
-from conftest import MODELS, SCENES
 
-SMALL = ["--set", "screen.width=48", "--set", "screen.height=40", "--set", "volume.n=64"]
-
-
-def _run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_render_compare_writes_images_and_reports_the_error(tmp_path, capsys):
+def test_render_compare_writes_images_and_reports_the_error(tmp_path, dse_render, scenes_dir,
+                                                            small_render_args):
     out = tmp_path / "s.exr"
-    code, stdout, err = _run(capsys, "render", MODELS / "akashi92.yaml", "--scene",
-                             SCENES / "sphere.yaml", "-o", out, "--png", tmp_path / "s.png",
-                             "--z", tmp_path / "z.exr", "--compare", "--json", *SMALL)
+    code, stdout, err = dse_render("--scene", scenes_dir / "sphere.yaml", "-o", out,
+                                   "--png", tmp_path / "s.png", "--z", tmp_path / "z.exr",
+                                   "--compare", "--json", *small_render_args)
     assert code == 0, err
     r = json.loads(stdout)
     for key in ("psnr_db", "rms", "max_error", "samples", "rays_dispatched", "wall_s",
@@ -43,36 +33,27 @@ def test_render_compare_writes_images_and_reports_the_error(tmp_path, capsys):
     assert np.all(z[machine.sum(axis=-1) == 0] == 0) and z.max() > 100   # 0 where no sample
 
 
-def test_reference_renderer_and_text_summary(tmp_path, capsys):
-    code, stdout, err = _run(capsys, "render", MODELS / "akashi92.yaml", "--scene",
-                             SCENES / "blobs.yaml", "-o", tmp_path / "b.exr", "--renderer",
-                             "reference", *SMALL[:4], "--set", "volume.n=128")
+def test_reference_renderer_and_text_summary(tmp_path, dse_render, scenes_dir,
+                                             small_render_args):
+    code, stdout, err = dse_render("--scene", scenes_dir / "blobs.yaml", "-o",
+                                   tmp_path / "b.exr", "--renderer", "reference",
+                                   *small_render_args[:4], "--set", "volume.n=128")
     assert code == 0, err
     assert stdout.startswith("reference image of 'blobs'") and "samples/s" in stdout
 
 
-def test_literal_formula_and_fixed_point_through_set(tmp_path, capsys):
+def test_literal_formula_and_fixed_point_through_set(tmp_path, dse_render, scenes_dir,
+                                                     small_render_args):
     # The sphere's opacity rises with the voxel value, so the literal formula's smaller
     # values (its weights sum to 1 - 2xy) must give a dimmer image.
-    base = ["render", MODELS / "akashi92.yaml", "--scene", SCENES / "sphere.yaml",
-            "--json", *SMALL]
-    code, a, _ = _run(capsys, *base, "-o", tmp_path / "a.exr")
-    code2, b, _ = _run(capsys, *base, "-o", tmp_path / "b.exr", "--set",
+    base = ["--scene", scenes_dir / "sphere.yaml", "--json", *small_render_args]
+    code, a, _ = dse_render(*base, "-o", tmp_path / "a.exr")
+    code2, b, _ = dse_render(*base, "-o", tmp_path / "b.exr", "--set",
                        "vmu.interpolation=bilinear_literal", "--set", "lut.output_bits=8",
                        "--set", "vcp.datapath_bits=8", "--set", "lut.delta_d_levels=4")
     assert code == code2 == 0
     assert json.loads(b)["compositing"].startswith("tree")
     assert read_image(tmp_path / "b.exr").mean() < read_image(tmp_path / "a.exr").mean()
-
-
-def _scene_file(tmp_path, volume, transfer=None):
-    import yaml
-    data = {"camera": {"eye": [60, -40, 30], "look_at": [7.5, 7.5, 7.5]}, "volume": volume}
-    if transfer:
-        data["transfer"] = transfer
-    p = tmp_path / "scene.yaml"
-    p.write_text(yaml.safe_dump(data))
-    return p
 
 
 def _vti(tmp_path, name="v.vti", shape=(16, 16, 16), arrays=("density",)):
@@ -102,55 +83,55 @@ def _vti(tmp_path, name="v.vti", shape=(16, 16, 16), arrays=("density",)):
     ("bad_generator", "volume.params.radius = -1: must be > 0"),
     ("bad_levels", "lut.delta_d_levels = 'some': must be an integer in 1 ... 4096 or \"exact\""),
 ])
-def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, monkeypatch, case, needle):
+def test_bad_input_exits_2_with_one_clear_line(tmp_path, dse_render, write_scene, monkeypatch,
+                                               case, needle):
     monkeypatch.chdir(tmp_path)
-    model = MODELS / "akashi92.yaml"
     out = tmp_path / "out.exr"
     extra = []
     if case == "missing_scene":
         scene = tmp_path / "nope.yaml"
     elif case == "missing_volume":
-        scene = _scene_file(tmp_path, {"path": "gone.vti"})
+        scene = write_scene({"path": "gone.vti"})
     elif case == "corrupt_volume":
         (tmp_path / "v.vti").write_bytes(b"<?xml version='1.0'?><VTKFile type=" + b"\x00" * 64)
-        scene = _scene_file(tmp_path, {"path": "v.vti"})
+        scene = write_scene({"path": "v.vti"})
     elif case == "unknown_array":
         _vti(tmp_path)
-        scene = _scene_file(tmp_path, {"path": "v.vti", "array": "temp"})
+        scene = write_scene({"path": "v.vti", "array": "temp"})
     elif case == "two_arrays":
         _vti(tmp_path, arrays=("a", "b"))
-        scene = _scene_file(tmp_path, {"path": "v.vti"})
+        scene = write_scene({"path": "v.vti"})
     elif case == "too_big":
         _vti(tmp_path)
-        scene = _scene_file(tmp_path, {"path": "v.vti"})
+        scene = write_scene({"path": "v.vti"})
         extra = ["--set", "volume.n=8"]
     elif case == "order":
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16},
+        scene = write_scene({"synthetic": "sphere", "size": 16},
                             {"opacity": [[10, 0.0], [5, 0.1]]})
     elif case == "range":
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16},
+        scene = write_scene({"synthetic": "sphere", "size": 16},
                             {"color": [[0, 0, 0, 0], [300, 1, 1, 1]]})
     elif case == "opacity_range":
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16},
+        scene = write_scene({"synthetic": "sphere", "size": 16},
                             {"opacity": [[0, 0.0], [200, 1.5]]})
     elif case == "dims_only":
-        scene = _scene_file(tmp_path, {"dims": [16, 16, 16]})
+        scene = write_scene({"dims": [16, 16, 16]})
     elif case == "bad_generator":
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16,
+        scene = write_scene({"synthetic": "sphere", "size": 16,
                                        "params": {"radius": -1}})
     elif case == "bad_levels":
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16})
+        scene = write_scene({"synthetic": "sphere", "size": 16})
         extra = ["--set", "lut.delta_d_levels=some"]
     else:
-        scene = _scene_file(tmp_path, {"synthetic": "sphere", "size": 16})
-    argv = ["render", model, "-o", out]
+        scene = write_scene({"synthetic": "sphere", "size": 16})
+    argv = ["-o", out]
     if case != "no_scene":
         argv += ["--scene", scene]
     if case == "bad_suffix":
-        argv[3] = "out.jpg"
+        argv[1] = "out.jpg"
     if case == "no_folder":
-        argv[3] = tmp_path / "missing" / "out.exr"
-    code, stdout, err = _run(capsys, *argv, *extra)
+        argv[1] = tmp_path / "missing" / "out.exr"
+    code, stdout, err = dse_render(*argv, *extra)
     assert code == 2
     assert needle in err, err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1

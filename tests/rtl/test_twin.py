@@ -3,35 +3,12 @@ cycles against the event model run with its unit times, and hand-worked figures.
 
 from __future__ import annotations
 
-
 import numpy as np
 import pytest
 
-from dse.config import load_machine, load_scene
-from dse.geometry.camera import Camera, camera_from_config
-from dse.geometry.rdpfixed import fixed_camera, fixed_mask, fixed_setup
-from dse.geometry.raysetup import screen_mask
-from dse.io.volume import read_scene_volume
-from dse.render.emulator import MachineEmulator
 from dse.rtl.model import model_cycles
-from dse.rtl.params import MAX_WORD_BITS, round_div, rtl_params
+from dse.rtl.params import MAX_WORD_BITS, round_div
 from dse.rtl.sim import simulate_frame, structural_unit_cycles
-
-from conftest import MODELS, SCENES
-
-# The twin's fixed point, and the per-pixel RDP unless a test asks for spans.
-FIXED = [("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
-         ("lut.delta_d_levels", 4), ("rdp.cull_mode", "pixels")]
-
-
-def _twin(scene_name: str, over: list):
-    path = SCENES / f"{scene_name}.yaml"
-    scene = load_scene(path)
-    vol = read_scene_volume(scene, str(path), path.parent)
-    cfg = load_machine(MODELS / "akashi92.yaml", FIXED + over)
-    emu = MachineEmulator(cfg, scene, vol)
-    p = rtl_params(cfg, scene, emu, camera_from_config(scene.camera))
-    return cfg, scene, path, emu, p
 
 
 def test_round_div_is_exact_rounding_for_every_product_of_two_words():
@@ -43,34 +20,11 @@ def test_round_div_is_exact_rounding_for_every_product_of_two_words():
     assert round_div(127 * 255, 8) == 127 and round_div(128, 8) == 1 and round_div(127, 8) == 0
 
 
-def test_fixed_setup_by_hand_axis_parallel_view():
-    # Parallel view along -x from x = 10 through the middle of a 4^3 volume: every ray has
-    # principal axis x, sign -1, zero steps; with F = 4 the 2 x 2 screen's pixel (0, 0)
-    # is half a pixel (scale 2: one voxel) off the middle on each in-plane axis.
-    cam = Camera.look(np.array([10.0, 1.5, 1.5]), np.array([1.5, 1.5, 1.5]), (0, 0, 1), 30.0,
-                      "parallel", 2.0)
-    fc = fixed_camera(cam, 2, 2, 4)
-    fr = fixed_setup(fc, (4, 4, 4))
-    assert fr.axis.tolist() == [0, 0, 0, 0] and fr.sign.tolist() == [-1] * 4
-    assert fr.step.tolist() == [[0, 0]] * 4
-    # r = f x up = (0, 1, 0), u = z.  Pixel (0, 0): sx = -1/2, sy = +1/2, so
-    # y = 1.5 - 0.5 * 2 = 0.5 (8 sixteenths) and z = 1.5 + 0.5 * 2 = 2.5 (40); pixel (1, 1)
-    # the other way round.
-    assert fr.entry[0].tolist() == [8, 40] and fr.entry[3].tolist() == [40, 8]
-    assert fr.hit.all()
-    assert fr.level(4).tolist() == [0, 0, 0, 0]       # Delta-d = 1: the first table
-
-
-def test_fixed_mask_agrees_with_the_float_box_test_but_for_grazing_rays():
-    cam = Camera.look(np.array([60.0, -40.0, 30.0]), np.array([15.5, 15.5, 15.5]),
-                      (0, 0, 1), 30.0)
-    a = screen_mask(cam, 48, 40, (32, 32, 32))
-    b = fixed_mask(cam, 48, 40, (32, 32, 32), 16)
-    assert a.sum() > 500 and (a != b).sum() <= 2
-
-
-def _check(scene_name, over):
-    cfg, scene, path, emu, p = _twin(scene_name, over)
+def _check(twin, scene_name, over):
+    """Simulate the twin's frame; check its image against the emulator's bit for bit, its
+    measured unit times against the design's and its rays against the model's; return
+    (frame, model clocks)."""
+    cfg, scene, path, emu, p = twin(scene_name, over)
     frame = simulate_frame(p)
     image = emu.render()
     assert frame.rays == image.rays_dispatched > 0
@@ -96,16 +50,16 @@ def _check(scene_name, over):
                       ("lut.delta_d_levels", 2), ("vcp.datapath_bits", 10),
                       ("lut.output_bits", 6), ("fifo.rdp_pvm", 1)]),
 ])
-def test_twin_image_is_the_emulators_and_cycles_are_the_models(scene_name, over):
-    frame, mc = _check(scene_name, over)
+def test_twin_image_is_the_emulators_and_cycles_are_the_models(twin, scene_name, over):
+    frame, mc = _check(twin, scene_name, over)
     assert frame.cycles == mc
 
 
-def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling():
+def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling(twin):
     # Every pixel is dispatched: the RDP takes 9 + 1 clocks a ray (F = 16: 5 division
     # clocks), so the 4th ray enters the FIFO at 40; then PVM 1 + LUT 1 + VCP 2 levels
     # + SP 1 = 45 clocks.
-    cfg, scene, path, emu, p = _twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2),
+    cfg, scene, path, emu, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2),
                                                       ("screen.height", 2),
                                                       ("rdp.culling", False)])
     frame = simulate_frame(p)
@@ -119,18 +73,18 @@ def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling():
     [("volume.n", 8), ("vmu.nodes", 2), ("vcp.node_pipeline_stages", 2), ("rdp.culling", False),
      ("screen.width", 8), ("screen.height", 8)],
 ])
-def test_folded_nodes_pay_per_pass_in_the_twin_as_in_the_model(over):
+def test_folded_nodes_pay_per_pass_in_the_twin_as_in_the_model(twin, over):
     # Folded nodes (docs/machine-model.md, "Folded nodes"): the PVM, the LUT and the VCP
     # take P = ceil(8 / nodes) clocks a ray; the tree has one leaf per node and a pass
     # accumulator.  Image and cycles as the emulator's and the model's.
-    frame, mc = _check("rtl-blobs", over)
+    frame, mc = _check(twin, "rtl-blobs", over)
     assert frame.cycles == mc
 
 
-def test_twin_backpressure_from_a_slow_memory_matches_the_model():
+def test_twin_backpressure_from_a_slow_memory_matches_the_model(twin):
     # 16 planes on one node: the PVM needs 16 clocks a ray, more than the RDP's 10, so the
     # one-ray FIFO fills and the RDP waits with its ray (the model's blocking put).
-    frame, mc = _check("rtl-parallel", [("volume.n", 16), ("vmu.nodes", 1),
+    frame, mc = _check(twin, "rtl-parallel", [("volume.n", 16), ("vmu.nodes", 1),
                                         ("screen.width", 8), ("screen.height", 8),
                                         ("rdp.culling", False), ("fifo.rdp_pvm", 1)])
     # 64 rays, the PVM busy 16 clocks each from the first ray's arrival at 10: 10 + 64 x 16
@@ -202,16 +156,16 @@ def test_split_banks_by_hand():
                       ("rdp.cull_mode", "spans"), ("fifo.rdp_pvm", 1),
                       ("vmu.interpolation", "continuous"), ("vmu.split_banks", True)]),
 ])
-def test_twin_continuous_model_and_spans_match_emulator_and_model(scene_name, over):
-    frame, mc = _check(scene_name, over)
+def test_twin_continuous_model_and_spans_match_emulator_and_model(twin, scene_name, over):
+    frame, mc = _check(twin, scene_name, over)
     assert frame.cycles == mc
 
 
-def test_twin_continuous_image_is_not_the_discrete_one():
+def test_twin_continuous_image_is_not_the_discrete_one(twin):
     # The interpolation is really exercised: the same view's discrete image differs.
     base = [("volume.n", 8), ("screen.width", 12), ("screen.height", 12)]
-    _, _, _, emu_d, _ = _twin("rtl-blobs", base)
-    _, _, _, emu_c, p = _twin("rtl-blobs", base + [("vmu.interpolation", "continuous")])
+    _, _, _, emu_d, _ = twin("rtl-blobs", base)
+    _, _, _, emu_c, p = twin("rtl-blobs", base + [("vmu.interpolation", "continuous")])
     frame = simulate_frame(p)
     cont = np.rint(emu_c.render().rgb * p.scale).astype(np.int64)
     disc = np.rint(emu_d.render().rgb * p.scale).astype(np.int64)
@@ -219,13 +173,13 @@ def test_twin_continuous_image_is_not_the_discrete_one():
     assert (cont != disc).sum() > 20
 
 
-def test_twin_spans_by_hand():
+def test_twin_spans_by_hand(twin):
     # 4 x 4 view of rtl-parallel: rows 1 and 2 meet the volume in columns 1 ... 2.
     # Row 0: span set-up, clocks 0-1 (empty).  Row 1: set-up 2-3; pixel (1, 1) 4-12 (9
     # clocks), offered in 13; pixel (2, 1) 14-22, sent 23.  Row 2: 24-25, rays sent in 35
     # and 45.  Row 3: 46-47; the scan ends at 48.  The last ray: PVM 46, LUT 47, VCP
     # 48-49, SP 50, stored at edge 51.
-    cfg, scene, path, emu, p = _twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
+    cfg, scene, path, emu, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
                                                       ("screen.height", 4),
                                                       ("rdp.cull_mode", "spans")])
     assert p.span_table == (None, (1, 2), (1, 2), None)
@@ -237,11 +191,11 @@ def test_twin_spans_by_hand():
     assert mc == 51
 
 
-def test_twin_empty_frame_spans_against_pixels_by_hand():
+def test_twin_empty_frame_spans_against_pixels_by_hand(twin):
     # 2 x 2 view that misses the volume: spans pay 2 clocks a row (4), pixel tests 9 a
     # pixel (36); the model agrees on both.
     for mode, clocks in (("spans", 4), ("pixels", 36)):
-        cfg, scene, path, emu, p = _twin("rtl-parallel", [
+        cfg, scene, path, emu, p = twin("rtl-parallel", [
             ("volume.n", 4), ("screen.width", 2), ("screen.height", 2),
             ("rdp.cull_mode", mode)])
         frame = simulate_frame(p)

@@ -10,21 +10,20 @@ from dse.io.images import read_image, write_exr
 from dse.io.volume import read_scene_volume
 from dse.render.emulator import render_machine
 
-from conftest import GOLDEN, SCENES
-
 CASES = [(scene, model) for scene in ("sphere", "blobs", "marschner-lobb")
          for model in ("discrete", "continuous")]
 
 
 @pytest.mark.parametrize("scene_name, model", CASES)
-def test_machine_image_matches_its_golden_image(scene_name, model, update_golden):
-    path = SCENES / f"{scene_name}.yaml"
+def test_machine_image_matches_its_golden_image(scene_name, model, update_golden, scenes_dir,
+                                                golden_dir):
+    path = scenes_dir / f"{scene_name}.yaml"
     scene = load_scene(path)
     vol = read_scene_volume(scene, str(path), path.parent)
     cfg = load_machine(None, [("volume.n", 128), ("screen.width", 40), ("screen.height", 32),
                               ("vmu.interpolation", model)])
     img = render_machine(cfg, scene, vol).rgb
-    golden = GOLDEN / "render" / f"{scene_name}-{model}.exr"
+    golden = golden_dir / "render" / f"{scene_name}-{model}.exr"
     if update_golden:
         golden.parent.mkdir(parents=True, exist_ok=True)
         write_exr(golden, img)

@@ -1,7 +1,7 @@
 """The machine emulator against an independent, plain-Python model of the digest's datapath.
 
-The model below is written from the digest, not from the kernels: every plane's sample,
-the LUT (pow, not the kernels' series), and the VCP as an explicit recursive tree over
+The model below is written from the digest, not from the compiled loops: every plane's sample,
+the LUT (pow, not the compiled loops' series), and the VCP as an explicit recursive tree over
 n leaves padded to a full tree, children composited near to far.  The emulator must
 agree with it for every sampling model, opacity model, K mode, table mode, word length
 and arity, on a small oblique perspective scene with rays of both signs on every axis.
@@ -166,7 +166,7 @@ def test_fixed_point_emulator_follows_the_vcp_tree(eye, over):
     want = reference_machine(cfg, scene, vol)
     bits = min(b for b in (cfg.lut.output_bits, cfg.vcp.datapath_bits) if b is not None)
     lsb = 1.0 / ((1 << bits) - 1)
-    # The kernels take alpha^d as exp(d log alpha), the model as pow: a rounding may
+    # The compiled loops take alpha^d as exp(d log alpha), the model as pow: a rounding may
     # rarely land one word apart; everything else must be identical.
     assert np.max(np.abs(got - want)) <= 2 * lsb + 1e-12
     assert np.mean(np.abs(got - want) < 1e-12) > 0.98
@@ -366,9 +366,9 @@ def _boxed_volume(seed=5):
 @pytest.mark.parametrize("opacity", [[[0, 0.0], [40, 0.0], [200, 0.3], [255, 0.6]],
                                      # a band: blends of invisible values can be visible
                                      [[0, 0.0], [100, 0.0], [128, 0.5], [150, 0.0]]])
-def test_fused_kernel_equals_the_general_kernel(eye, over, opacity):
-    # The fused float64 kernel (set-up inline, tiles of columns, content box, leaps)
-    # against the general kernel on the same rays; screens not a multiple of the tile.
+def test_fused_loop_equals_the_general_loop(eye, over, opacity):
+    # The fused float64 loop (set-up inline, tiles of columns, content box, leaps)
+    # against the general loop on the same rays; screens not a multiple of the tile.
     vol = _boxed_volume()
     scene = SceneConfig.model_validate({
         "camera": {"eye": list(eye), "look_at": [9.5, 8.5, 7.5], "up": [0, 1, 0] if eye[2] == 60.0

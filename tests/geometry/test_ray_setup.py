@@ -13,8 +13,6 @@ from dse.config import load_scene
 from dse.geometry import (Camera, count_dispatched, dispatch_mask, meets_box, pixel_rays,
                           principal_axis, setup_rays)
 
-from conftest import SCENES, DATA
-
 
 def _meets_exact(o, d, dims) -> bool:
     """Independent box test in exact rational arithmetic (per ray, no numpy)."""
@@ -34,8 +32,8 @@ def _meets_exact(o, d, dims) -> bool:
     return hi_t > 0 and hi_t >= max(lo_t, 0)
 
 
-def test_vector1_ray_count_matches_the_shared_test_vector():
-    vec = DATA / "vectors"
+def test_vector1_ray_count_matches_the_shared_test_vector(data_dir):
+    vec = data_dir / "vectors"
     expected = json.loads((vec / "vector1-expected.json").read_text())
     scene = load_scene(vec / "vector1.yaml")
     cam = Camera.look(scene.camera.eye, scene.camera.look_at, scene.camera.up,
@@ -46,8 +44,8 @@ def test_vector1_ray_count_matches_the_shared_test_vector():
 
 
 @pytest.mark.parametrize("scene_file", ["close-oblique.yaml", "standard.yaml"])
-def test_dispatch_mask_matches_an_exact_independent_count(scene_file):
-    scene = load_scene(SCENES / scene_file)
+def test_dispatch_mask_matches_an_exact_independent_count(scenes_dir, scene_file):
+    scene = load_scene(scenes_dir / scene_file)
     c = scene.camera
     cam = Camera.look(c.eye, c.look_at, c.up, c.fov_deg)
     w, h = 48, 36
@@ -129,8 +127,8 @@ def test_ray_setup_samples_lie_on_the_ray(ex, ey, ez, lx, ly, lz):
         assert rs.sign[j] == (1 if d[a] > 0 else -1)
 
 
-def test_setup_rays_dispatch_order_is_scan_order_and_matches_mask():
-    scene = load_scene(SCENES / "close-oblique.yaml")
+def test_setup_rays_dispatch_order_is_scan_order_and_matches_mask(scenes_dir):
+    scene = load_scene(scenes_dir / "close-oblique.yaml")
     c = scene.camera
     cam = Camera.look(c.eye, c.look_at, c.up, c.fov_deg)
     rs = setup_rays(cam, 40, 30, scene.volume.dims)
@@ -140,8 +138,8 @@ def test_setup_rays_dispatch_order_is_scan_order_and_matches_mask():
     assert len(everything) == 40 * 30
 
 
-def test_counting_in_chunks_equals_one_pass():
-    scene = load_scene(SCENES / "standard.yaml")
+def test_counting_in_chunks_equals_one_pass(scenes_dir):
+    scene = load_scene(scenes_dir / "standard.yaml")
     c = scene.camera
     cam = Camera.look(c.eye, c.look_at, c.up, c.fov_deg)
     one = int(dispatch_mask(cam, 200, 150, (512,) * 3).sum())
@@ -175,3 +173,11 @@ def test_no_pixel_outside_the_screen_rect_is_dispatched():
         assert not np.any(mask & ~inside)
         skipped.append(1.0 - inside.mean())
     assert np.mean(skipped) > 0.3             # and it does leave many pixels out
+
+
+def test_banded_ray_setup_equals_the_whole_screen():
+    cam = Camera.look([40, -30, 20], [7, 7, 7])
+    whole = setup_rays(cam, 20, 12, (8, 8, 8), True)
+    parts = [setup_rays(cam, 20, 12, (8, 8, 8), True, slice(q, q + 5)) for q in (0, 5, 10)]
+    assert np.array_equal(np.concatenate([p.pixel for p in parts]), whole.pixel)
+    assert np.array_equal(np.concatenate([p.entry for p in parts]), whole.entry)

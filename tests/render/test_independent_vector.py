@@ -14,7 +14,7 @@ from dse.io.images import read_image
 from dse.io.volume import read_scene_volume
 from dse.render.emulator import render_machine
 
-VECTORS = Path(__file__).resolve().parent / "data" / "vectors"
+VECTORS = Path(__file__).resolve().parents[1] / "data" / "vectors"
 
 
 def _expected():
@@ -45,7 +45,7 @@ def test_vector1_through_the_command_line(tmp_path, capsys):
     exp = _expected()
     w, h = exp["screen"]
     out = tmp_path / "v1.exr"
-    argv = ["render", str(Path(__file__).resolve().parents[1] / "models" / "akashi92.yaml"),
+    argv = ["render", str(Path(__file__).resolve().parents[2] / "models" / "akashi92.yaml"),
             "--scene", str(VECTORS / "vector1.yaml"), "-o", str(out), "--json",
             "--set", f"volume.n={exp['volume_n']}", "--set", f"screen.width={w}",
             "--set", f"screen.height={h}"]

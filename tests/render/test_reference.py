@@ -16,18 +16,16 @@ from dse.render.reference import render_reference
 from dse.render.transfer import build_transfer
 from dse.render.volumes import Volume
 
-from conftest import SCENES
-
-
-def _load(name):
-    path = SCENES / f"{name}.yaml"
+def _load(scenes_dir, name):
+    """(scene, volume) of the shipped scene ``name``."""
+    path = scenes_dir / f"{name}.yaml"
     scene = load_scene(path)
     return scene, read_scene_volume(scene, str(path), path.parent)
 
 
 @pytest.mark.parametrize("name", ["sphere", "blobs", "marschner-lobb"])
-def test_reference_step_is_converged_to_60_db(name):
-    scene, vol = _load(name)
+def test_reference_step_is_converged_to_60_db(scenes_dir, name):
+    scene, vol = _load(scenes_dir, name)
     h = scene.render.reference_step
     a = render_reference(scene, vol, 96, 72, step=h).rgb
     b = render_reference(scene, vol, 96, 72, step=h / 2).rgb
@@ -78,9 +76,9 @@ def test_transfer_functions_are_the_control_points_not_a_table():
 @pytest.mark.slow
 @pytest.mark.parametrize("name, sample_distance", [("sphere", 0.5), ("blobs", 0.5),
                                                    ("marschner-lobb", 0.25)])
-def test_reference_agrees_with_vtk_gpu_ray_caster(name, sample_distance):
+def test_reference_agrees_with_vtk_gpu_ray_caster(scenes_dir, name, sample_distance):
     from dse.render.vtkref import render_vtk
-    scene, vol = _load(name)
+    scene, vol = _load(scenes_dir, name)
     w, h = 160, 120
     ref = render_reference(scene, vol, w, h).rgb
     vtk_img = render_vtk(vol.data, build_transfer(scene.transfer),

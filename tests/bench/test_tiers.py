@@ -10,12 +10,10 @@ from dse.bench import tiers as bench_tiers
 from dse.bench.report import REPORT_FILES, bench_markdown
 from dse.cli import main
 
-from conftest import MODELS, ROOT
-
-SWEEP = f"""\
+SWEEP = """\
 schema_version: 1
 name: tiny-bench
-model: {MODELS / 'akashi92.yaml'}
+model: {model}
 scenes: [standard]
 design: zip
 fidelity: event
@@ -35,10 +33,10 @@ def fast_side_benches(monkeypatch):
     monkeypatch.setattr(bench_tiers, "renderer_figures", lambda quick: None)
 
 
-def test_bench_runs_every_tier_on_every_point_and_writes_the_report(tmp_path, capsys,
+def test_bench_runs_every_tier_on_every_point_and_writes_the_report(tmp_path, models_dir,
                                                                      fast_side_benches):
     sweep = tmp_path / "bench.yaml"
-    sweep.write_text(SWEEP)
+    sweep.write_text(SWEEP.format(model=models_dir / "akashi92.yaml"))
     out = tmp_path / "report"
     assert main(["bench", "--sweep", str(sweep), "--out", str(out), "--quiet"]) == 0
     assert sorted(p.name for p in out.iterdir()) == sorted(REPORT_FILES)
@@ -58,9 +56,9 @@ def test_bench_runs_every_tier_on_every_point_and_writes_the_report(tmp_path, ca
     assert "| vector |" in md and "No renderer benchmark" in md
 
 
-def test_committed_bench_sweeps_expand_to_their_points():
-    assert len(bench_tiers.load_points(ROOT / "sweeps/bench/tiers.yaml")) == 14
-    quick = bench_tiers.load_points(ROOT / "sweeps/bench/quick.yaml")
+def test_committed_bench_sweeps_expand_to_their_points(sweeps_dir):
+    assert len(bench_tiers.load_points(sweeps_dir / "bench/tiers.yaml")) == 14
+    quick = bench_tiers.load_points(sweeps_dir / "bench/quick.yaml")
     assert len(quick) == 6 and quick[0].label == "base model"
 
 
@@ -70,10 +68,13 @@ def test_missing_sweep_file_is_an_input_error(tmp_path, capsys):
     assert "sweep file not found" in capsys.readouterr().err
 
 
-def test_renderer_figures_only_when_the_renderer_bench_offers_a_callable(monkeypatch):
+def test_renderer_figures_keep_each_renderers_rate_or_say_why_the_run_failed(monkeypatch):
     import dse.bench.render as render
-    monkeypatch.setattr(render, "run_benchmark", None)
-    assert bench_tiers.renderer_figures(True) is None
+
+    def broken(**kw):
+        raise RuntimeError("no VTK")
+    monkeypatch.setattr(render, "run_benchmark", broken)
+    assert bench_tiers.renderer_figures(True) == {"failed": "RuntimeError: no VTK"}
     monkeypatch.setattr(render, "run_benchmark", lambda **kw: {
         "size": 8, "screen": 8, "repeat": 1,
         "rows": {"emulator discrete": {"frame_s": 0.5, "samples_per_s": 2e6, "samples": 1}}})

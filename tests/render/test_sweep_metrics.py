@@ -9,21 +9,20 @@ from dse.config import load_machine, load_scene
 from dse.errors import InputError
 from dse.sweep.images import image_key, renderer_problem
 
-from conftest import SCENES
-
 
 def test_the_sweep_finds_the_entry_point():
     assert renderer_problem() is None
 
 
-def test_image_metrics_of_a_scene_with_its_error():
+def test_image_metrics_of_a_scene_with_its_error(scenes_dir):
     cfg = load_machine(None, [("screen.width", 24), ("screen.height", 20), ("volume.n", 64)])
-    scene = load_scene(SCENES / "sphere.yaml")
-    m = dse.render.image_metrics(cfg, scene, base_dir=SCENES, outputs=("image", "image_error"))
+    scene = load_scene(scenes_dir / "sphere.yaml")
+    m = dse.render.image_metrics(cfg, scene, base_dir=scenes_dir,
+                                 outputs=("image", "image_error"))
     assert m["rays_dispatched"] > 0 and m["samples"] > 0 and 0 < m["image_mean"] < m["image_max"]
     assert 20 < m["psnr_db"] < 90 and m["rms"] > 0 and m["nan_count"] == 0
     assert "wall_s" not in m                      # the sweep drops a bare wall_s
-    only = dse.render.image_metrics(cfg, scene, base_dir=SCENES, outputs=("image",))
+    only = dse.render.image_metrics(cfg, scene, base_dir=scenes_dir, outputs=("image",))
     assert "psnr_db" not in only and only["image_mean"] == m["image_mean"]
 
 

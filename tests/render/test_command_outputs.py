@@ -8,36 +8,31 @@ import json
 import numpy as np
 import pytest
 
-from dse.cli import build_parser, main
+from dse.cli import build_parser
 from dse.io.images import BAR_PX, read_image
 from dse.io.volume import read_volume_file
 
-from conftest import MODELS, SCENES
 
-SMALL = ["--set", "screen.width=48", "--set", "screen.height=40", "--set", "volume.n=64"]
-
-
-def _run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    cap = capsys.readouterr()
-    return code, cap.out, cap.err
-
-
-def _render(capsys, out, *extra):
-    code, stdout, err = _run(capsys, "render", MODELS / "akashi92.yaml", "--scene",
-                             SCENES / "sphere.yaml", "-o", out, "--compare", "--json",
-                             *SMALL, *extra)
-    assert code == 0, err
-    return json.loads(stdout)
+@pytest.fixture
+def render_sphere(dse_render, scenes_dir, small_render_args):
+    """``render_sphere(out)``: the sphere scene rendered with --compare --json into ``out``;
+    the JSON report."""
+    def run(out):
+        code, stdout, err = dse_render("--scene", scenes_dir / "sphere.yaml", "-o", out,
+                                       "--compare", "--json", *small_render_args)
+        assert code == 0, err
+        return json.loads(stdout)
+    return run
 
 
-def test_png_and_tiff_by_extension_with_both_images_and_a_scaled_error_map(tmp_path, capsys):
+def test_png_and_tiff_by_extension_with_both_images_and_a_scaled_error_map(tmp_path,
+                                                                           render_sphere):
     from matplotlib import colormaps
-    exr = _render(capsys, tmp_path / "s.exr")
+    exr = render_sphere(tmp_path / "s.exr")
     machine, ref = read_image(tmp_path / "s.exr"), read_image(exr["reference_image"])
     # the scale is the largest error of any channel of any pixel
     assert exr["error_scale"] == pytest.approx(float(np.abs(machine - ref).max()), rel=1e-6)
-    png = _render(capsys, tmp_path / "s.png")
+    png = render_sphere(tmp_path / "s.png")
     assert png["reference_image"] == str(tmp_path / "s-reference.png")
     img, rref = read_image(tmp_path / "s.png"), read_image(tmp_path / "s-reference.png")
     assert img.shape == rref.shape == (40, 48, 3)
@@ -51,16 +46,17 @@ def test_png_and_tiff_by_extension_with_both_images_and_a_scaled_error_map(tmp_p
                                                                        atol=1 / 255)
     # scaled to its maximum: the worst pixel is the top of the bar, not nearly black
     assert np.all(np.abs(err[:, :48] - top) <= 1 / 255, axis=-1).any()
-    tif = _render(capsys, tmp_path / "s.tif")
+    tif = render_sphere(tmp_path / "s.tif")
     assert tif["machine_wall_s"] > 0
     t = read_image(tmp_path / "s.tif")
     assert np.abs(t - machine).max() <= 0.5 / 65535 + 1e-6       # 16-bit
     assert (tmp_path / "s-reference.tif").is_file() and (tmp_path / "s-error.tif").is_file()
 
 
-def test_the_text_output_says_the_error_map_scale(tmp_path, capsys):
-    code, out, err = _run(capsys, "render", MODELS / "akashi92.yaml", "--scene",
-                          SCENES / "sphere.yaml", "-o", tmp_path / "s.png", "--compare", *SMALL)
+def test_the_text_output_says_the_error_map_scale(tmp_path, dse_render, scenes_dir,
+                                                  small_render_args):
+    code, out, err = dse_render("--scene", scenes_dir / "sphere.yaml", "-o", tmp_path / "s.png",
+                                "--compare", *small_render_args)
     assert code == 0
     assert "reference image -> " in out and "scaled to its maximum" in out
     assert "colour bar on the right edge" in out
@@ -93,7 +89,7 @@ def test_cell_data_becomes_point_data_by_the_mean_of_the_cells(tmp_path):
     assert "holds cell data (channel) and no point data" in vol.info["note"]
 
 
-def test_a_cell_data_volume_renders_with_a_note(tmp_path, capsys):
+def test_a_cell_data_volume_renders_with_a_note(tmp_path, dse_render, small_render_args):
     import yaml
     rng = np.random.default_rng(0)
     _cell_vti(tmp_path / "channels.vti", rng.integers(0, 256, 15 ** 3), (16, 16, 16))
@@ -102,36 +98,7 @@ def test_a_cell_data_volume_renders_with_a_note(tmp_path, capsys):
         "camera": {"eye": [60, -40, 30], "look_at": [7.5, 7.5, 7.5]},
         "volume": {"path": "channels.vti"},
         "transfer": {"opacity": [[0, 0.0], [255, 0.5]]}}))
-    code, out, err = _run(capsys, "render", MODELS / "akashi92.yaml", "--scene", scene,
-                          "-o", tmp_path / "c.exr", *SMALL)
+    code, out, err = dse_render("--scene", scene, "-o", tmp_path / "c.exr", *small_render_args)
     assert code == 0, err
     assert err.startswith("note: channels.vti holds cell data (channel)")
     assert read_image(tmp_path / "c.exr").max() > 0.05
-
-
-def test_validate_reads_the_scene_volume_as_simulate_does(tmp_path, capsys):
-    import yaml
-    cam = {"eye": [60, -40, 30], "look_at": [7.5, 7.5, 7.5]}
-    (tmp_path / "missing.yaml").write_text(yaml.safe_dump({"camera": cam,
-                                                          "volume": {"path": "gone.vti"}}))
-    (tmp_path / "bad.vti").write_bytes(b"<?xml version='1.0'?><VTKFile type=" + b"\0" * 64)
-    (tmp_path / "corrupt.yaml").write_text(yaml.safe_dump({"camera": cam,
-                                                          "volume": {"path": "bad.vti"}}))
-    for name, needle in (("missing.yaml", "volume file not found"),
-                         ("corrupt.yaml", "bad.vti")):
-        code, out, err = _run(capsys, "validate", tmp_path / name)
-        sim = _run(capsys, "simulate", MODELS / "akashi92.yaml", "--scene", tmp_path / name)
-        assert code == sim[0] == 2 and needle in err and err == sim[2], (err, sim[2])
-
-
-@pytest.mark.parametrize("n, needle", [
-    (100, "volume.n = 100 is not a power of two (the paper's machine has n = 2^k); the VCP "
-          "tree over its 100 VMU nodes (arity 2) is padded to 128 leaves, 7 levels"),
-    (1, "volume.n = 1: the volume is one voxel"),
-])
-def test_strange_but_valid_machines_get_a_warning_and_run(capsys, n, needle):
-    code, out, err = _run(capsys, "simulate", MODELS / "akashi92.yaml", "--set",
-                          f"volume.n={n}", "--set", "screen.width=16", "--set",
-                          "screen.height=16", "--fidelity", "auto", "--json")
-    assert code == 0 and json.loads(out)["rays_total"] == 256
-    assert err.startswith("warning: ") and needle in err

@@ -1,0 +1,45 @@
+"""Fixtures of the register-transfer twin's tests: the twin of a shipped scene, and
+``dse rtl`` run in this process."""
+
+from __future__ import annotations
+
+import pytest
+
+#: The twin's fixed point, and the per-pixel RDP unless a test asks for spans.
+FIXED = [("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
+         ("lut.delta_d_levels", 4), ("rdp.cull_mode", "pixels")]
+
+
+@pytest.fixture(scope="session")
+def twin(models_dir, scenes_dir):
+    """``twin(scene_name, over)``: (cfg, scene, scene path, emulator, RtlParams) of the twin
+    of models/akashi92.yaml with the twin's fixed point and ``over`` (a list of (key,
+    value)) rendering models/scenes/SCENE_NAME.yaml."""
+    from dse.config import load_machine, load_scene
+    from dse.geometry.camera import camera_from_config
+    from dse.io.volume import read_scene_volume
+    from dse.render.emulator import MachineEmulator
+    from dse.rtl.params import rtl_params
+
+    def build(scene_name: str, over: list):
+        path = scenes_dir / f"{scene_name}.yaml"
+        scene = load_scene(path)
+        vol = read_scene_volume(scene, str(path), path.parent)
+        cfg = load_machine(models_dir / "akashi92.yaml", FIXED + over)
+        emu = MachineEmulator(cfg, scene, vol)
+        p = rtl_params(cfg, scene, emu, camera_from_config(scene.camera))
+        return cfg, scene, path, emu, p
+    return build
+
+
+@pytest.fixture
+def dse_rtl(capsys, models_dir):
+    """``dse_rtl(*args)``: ``dse rtl models/akashi92.yaml ARGS`` in this process; returns
+    (exit status, stdout, stderr).  Paths may be given as Path objects."""
+    from dse.cli import main
+
+    def run(*args):
+        code = main(["rtl", str(models_dir / "akashi92.yaml"), *(str(a) for a in args)])
+        out = capsys.readouterr()
+        return code, out.out, out.err
+    return run
