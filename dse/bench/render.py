@@ -41,6 +41,8 @@ BENCH_TRANSFER = {
 
 
 def _scene(volume: str, size: int):
+    """The benchmark's scene: a synthetic ``volume`` of ``size``^3 with its BENCH_TRANSFER,
+    seen from the standard view."""
     from ..config.scene import SceneConfig
     from ..geometry.view import standard_scene
     std = standard_scene(size)
@@ -103,6 +105,7 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
         info[name] = {"load_s": time.perf_counter() - t0}
 
         def frame(em=em, name=name):
+            """One timed frame of this emulator; its wall time."""
             img = em.render()
             info[name].update(samples=img.samples, rays=img.rays_dispatched)
             return img.wall_s
@@ -143,7 +146,8 @@ def run_benchmark(volume: str = "blobs", size: int = 256, screen: int = 512,
 
 
 def format_table(res: dict) -> str:
-    """The benchmark as a small text table."""
+    """A :func:`run_benchmark` result as a small text table: a row per renderer (frame
+    time, samples, samples per second) and the speed-ups."""
     dims = "x".join(str(d) for d in res.get("dims", [res["size"]] * 3))
     lines = [f"{dims} {res['volume']} -> {res['screen']}x{res['screen']}, best of "
              f"{res['repeat']} interleaved frames ({res.get('view', 'standard oblique view')})",
@@ -159,6 +163,8 @@ def format_table(res: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """``python -m dse.bench.render`` (the module docstring): prints a table per volume or
+    scene (JSON with --json); exit status 0, 2 for an input error."""
     p = argparse.ArgumentParser(prog="python -m dse.bench.render", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--size", type=int, default=256, help="volume edge (default 256)")

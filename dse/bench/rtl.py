@@ -7,6 +7,26 @@ reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minu
     python -m dse.bench.rtl --n 16 32       # some of them
     python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
     python -m dse.bench.rtl --check         # every committed design's Verilog hash again
+
+The committed designs are models/akashi92.yaml at volume.n = n on a 32 x 32 screen (the
+scene per n in SCENES), the RDP testing every pixel in scanline order (PINNED), the
+twin's fixed-point defaults; ``--variants`` simulates the VARIANTS at n = 8 and 16 into
+reports/rtl/variants.json.  One mode a run, then the fit is refreshed (but for --check):
+
+* (none) -- simulate, synthesise and place and route each n (``--no-synth``: simulate
+  only, keeping the committed synthesis of the same Verilog; ``--pnr-n``: route only
+  these n);
+* ``--synth-only`` (``--nodsp``: multipliers in LUTs) -- synthesis beside the committed
+  simulation;
+* ``--collect WORK`` / ``--restat WORK`` -- results of runs in WORK/ (a simulation whose
+  synthesis had not finished; the Yosys statistics read again) into reports/rtl/;
+* ``--ecp5-model`` -- rewrite models/akashi92-ecp5.yaml from n32.json's unit cycles and
+  the routed Fmax;
+* ``--markdown`` -- print docs/rtl.md's tables.
+
+Every n<N>.json and variants.json row carries ``verilog_sha256``
+(:func:`dse.rtl.run.verilog_sha256`), which ties a synthesis to its simulation: a change
+of the hardware, or of the names Amaranth gives its signals, changes it.
 """
 
 from __future__ import annotations
@@ -53,6 +73,8 @@ VARIANT_N = (8, 16)
 
 
 def _inputs(n: int, screen: int, extra: tuple = ()):
+    """(cfg, defaults applied, scene path, scene, volume) of the committed design at ``n``
+    on a ``screen`` x ``screen`` screen, with the PINNED RDP and ``extra`` --set values."""
     # Of two --set values of one key the last wins: a variant's rdp.cull_mode
     # replaces the pinned one.
     over = parse_overrides([f"volume.n={n}", f"screen.width={screen}",
@@ -83,6 +105,8 @@ def synth_one(n: int, screen: int, work: Path, pnr: bool = True, nodsp: bool = F
 
 
 def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> dict:
+    """``dse rtl`` (with ``synth``: --synth; ``pnr``: place and route too) of the committed
+    design at ``n`` in work/n<N>/: its rtl.json object with the wall time and the command."""
     cfg, applied, path, scene, vol = _inputs(n, screen)
     t0 = time.perf_counter()
     res = run_twin(cfg, scene, vol, f"models/scenes/{SCENES[n]}", path.parent, work / f"n{n}",
@@ -94,7 +118,9 @@ def run_one(n: int, screen: int, synth: bool, work: Path, pnr: bool = True) -> d
 
 
 def run_variant(n: int, screen: int, name: str, extra: tuple, work: Path) -> dict:
-    """One of VARIANTS simulated: the summary reports/rtl/variants.json keeps."""
+    """The variant ``name`` of VARIANTS (``extra``: its --set values at ``n``) simulated in
+    work/variants/: the part of its rtl.json that reports/rtl/variants.json keeps, with
+    its name and command."""
     cfg, applied, path, scene, vol = _inputs(n, screen, extra)
     slug = "".join(ch if ch.isalnum() else "-" for ch in name).strip("-")
     folder = work / "variants" / f"n{n}-{slug}"
@@ -189,7 +215,8 @@ sp:
 
 
 def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
-    """The tables of docs/rtl.md from the committed results."""
+    """The tables of docs/rtl.md from the committed results: ``runs`` (n<N>.json), the
+    resource ``fit`` (fit.json, or None) and the ``variants`` (variants.json), as Markdown."""
     f = lambda x, spec="{:,}": "–" if x is None else spec.format(x)   # noqa: E731
     out = ["| n | scene | screen | RTL cycles | model cycles | image max diff | rays "
            "| simulation (clocks/s) |", "|---:|---|---|---:|---:|---:|---:|---:|"]
@@ -255,7 +282,8 @@ def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
 
 
 def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
-    """The ``dse rtl`` command that gives the same result."""
+    """The ``dse rtl`` command that gives the result of the design at ``n`` on a
+    ``screen`` x ``screen`` screen (with ``extra`` --set values; ``synth``: --synth)."""
     return (f"dse rtl models/akashi92.yaml --scene models/scenes/{SCENES[n]} "
             f"--set volume.n={n} --set screen.width={screen} "
             f"--set screen.height={screen} "
@@ -264,10 +292,12 @@ def command(n: int, screen: int, synth: bool, extra: tuple = ()) -> str:
 
 
 def _write(n: int, r: dict) -> None:
+    """Write ``r`` as reports/rtl/n<N>.json."""
     write_json(OUT / f"n{n}.json", r)
 
 
 def _read(n: int) -> dict:
+    """reports/rtl/n<N>.json, or {} when there is none."""
     f = OUT / f"n{n}.json"
     return json.loads(f.read_text()) if f.exists() else {}
 
@@ -282,6 +312,7 @@ def _keep_synthesis(r: dict, prev: dict) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m dse.bench.rtl`` (one mode a run; see main)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[4, 8, 16, 32])
     ap.add_argument("--screen", type=int, default=SCREEN)
@@ -320,7 +351,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def collect(works) -> None:
-    """Runs whose synthesis was still going: their simulation's rtl.json (and the Yosys
+    """Runs whose synthesis had not finished: their simulation's rtl.json (and the Yosys
     statistics when they are there) from WORK/n<N>/ into reports/rtl/n<N>.json, beside
     the committed synthesis of the same design."""
     from ..rtl.synth import parse_stat

@@ -39,7 +39,7 @@ from ..config.scene import SceneConfig
 
 __all__ = ["BenchPoint", "load_points", "bench_point", "run_bench", "TARGETS"]
 
-#: The issue's targets (measured here, 2 cores).
+#: The benchmark's targets (summary.md says which are met; measured on 2 cores).
 TARGETS = {
     "analytic_points_per_s": 10_000,
     "vector_frame_s": 0.020,
@@ -55,7 +55,13 @@ TARGETS = {
 
 @dataclass(frozen=True)
 class BenchPoint:
-    """One design point: a validated machine and a scene (None: the standard view)."""
+    """One design point of the benchmark's sweep file.
+
+    index, label: its place in the sweep and the keys it changes from the base model
+    cfg: the validated machine;  scene: its scene (None: the standard view)
+    scene_source, base_dir: the scene's name in messages and the folder its volume file
+    is read from
+    """
     index: int
     label: str
     cfg: MachineConfig
@@ -72,7 +78,9 @@ def _label(values: dict, base: dict) -> str:
 
 
 def load_points(path: str | Path) -> list[BenchPoint]:
-    """The design points of a sweep file, expanded by the sweep module (dse.sweep)."""
+    """The design points of the sweep file at ``path``, expanded by :mod:`dse.sweep` (its
+    axes, design and constraints), as :class:`BenchPoint` s in the sweep's order.  Raises
+    InputError for a bad sweep file."""
     from ..sweep.spec import load_sweep, plan_points
     spec = load_sweep(path)
     base = dict(spec.default_flat, **spec.base_flat)
@@ -87,12 +95,17 @@ def load_points(path: str | Path) -> list[BenchPoint]:
 
 
 def _rel(a: float, ref: float) -> float:
+    """|a - ref| / ref (0 or 1 when ``ref`` is 0: equal or not)."""
     return abs(a - ref) / ref if ref else float(a != ref)
 
 
 def bench_point(point: BenchPoint, *, sampled_seeds: int = 3, analytic_min_s: float = 0.1,
                 vector_repeats: int = 3) -> dict:
-    """Every tier on one design point: wall times and errors against the event tier."""
+    """Every tier on ``point``: per tier its wall time given the ray stream and its error
+    against the event tier's frame time.  ``sampled_seeds``: runs of the sampled tier
+    (its interval's coverage and half-width over them); ``analytic_min_s``: how long the
+    analytic tier is repeated to time it; ``vector_repeats``: timed runs of the vector
+    tier after a warm-up.  Returns a JSON-safe dict (a row of summary.json's points)."""
     from ..geometry.view import resolve_geometry
     from ..machine.dispatch import ray_stream
     from ..tiers.dispatch import run_tier
@@ -166,7 +179,9 @@ def bench_point(point: BenchPoint, *, sampled_seeds: int = 3, analytic_min_s: fl
 
 
 def _summary(rows: list[dict]) -> dict:
-    """Per tier: wall time and error against event, median and worst."""
+    """Per tier over ``rows`` (:func:`bench_point`'s): wall time and error against the
+    event tier, median and worst; the analytic tier's points per second and the sampled
+    tier's coverage and half-widths over all its runs."""
     out = {}
     for tier in ("analytic", "vector", "sampled", "auto", "event"):
         walls = [r[tier]["wall_s"] for r in rows]
@@ -186,7 +201,9 @@ def _summary(rows: list[dict]) -> dict:
 
 
 def kernel_figures(quick: bool) -> dict:
-    """Events per second of dse.sim against SimPy: the kernel benchmark and the machine."""
+    """Events per second of dse.sim against SimPy: on ``dse.bench.kernel``'s tandem model
+    ("tandem") and on the machine's standard view, 256^2 with ``quick`` else 512^2
+    ("machine"); each ``{"skipped": why}`` without SimPy (a test extra)."""
     out: dict[str, Any] = {}
     try:
         from .kernel import compare_kernels
@@ -243,7 +260,11 @@ def renderer_figures(quick: bool) -> dict:
 
 def run_bench(sweep: str | Path, *, quick: bool = False,
               progress: Callable[[str], None] | None = None) -> dict:
-    """The whole benchmark as one JSON-safe dict."""
+    """The whole benchmark on the sweep file ``sweep``: every point's tiers
+    (:func:`bench_point`; 3 sampled seeds with ``quick``, else 10), the event kernel
+    against SimPy, the renderer against VTK, the summary and each target's check.
+    ``progress`` is called with a message per step.  Returns one JSON-safe dict (what
+    summary.json holds); InputError when the sweep has no points."""
     say = progress or (lambda msg: None)
     t_start = time.perf_counter()
     points = load_points(sweep)
@@ -275,7 +296,9 @@ def run_bench(sweep: str | Path, *, quick: bool = False,
 
 
 def _checks(result: dict) -> dict:
-    """Each target against its measured figure (the single-frame 512 x 512 points)."""
+    """Each of :data:`TARGETS` against its measured figure in ``result`` (the tier figures
+    of the single-frame 512 x 512 points, or the first point without them): {name: {value,
+    target, op, met}}, ``met`` None where the figure is missing."""
     rows = result["points"]
     big = [r for r in rows if r["screen"] == [512, 512] and r["frames"] == 1]
     base = big[0] if big else rows[0]

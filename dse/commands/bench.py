@@ -14,6 +14,7 @@ SWEEPS = {False: sweeps_dir() / "bench/tiers.yaml", True: sweeps_dir() / "bench/
 
 
 def register(sub) -> None:
+    """Add ``dse bench`` and its options to the subcommand parsers ``sub``."""
     p = sub.add_parser("bench", help="benchmark the fidelity tiers: run time against error",
                        description="Run every tier (analytic, vector, sampled, auto, event) on "
                                    "the design points of a sweep file, compare each with the "
@@ -36,6 +37,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """``dse bench``: run the benchmark (:func:`dse.bench.tiers.run_bench`), write its
+    report, print the files (or JSON); exit status 1 with --strict when a target is missed,
+    else 0."""
     from ..bench.report import write_report
     from ..bench.tiers import run_bench
     from ..errors import InputError

@@ -9,6 +9,7 @@ from .common import add_model_args, load_model_and_scene
 
 
 def register(sub) -> None:
+    """Add ``dse render`` and its options to the subcommand parsers ``sub``."""
     p = sub.add_parser(
         "render", help="render a scene as the machine would (and compare with a reference)",
         description="Render the scene's volume as the machine's datapath computes it "
@@ -42,6 +43,8 @@ def register(sub) -> None:
 
 
 def _check_output(path: str | None, suffixes: tuple, flag: str) -> Path | None:
+    """``path`` as a Path (None stays None); InputError, naming ``flag``, when its suffix is
+    not one of ``suffixes`` or its folder does not exist (checked before any rendering)."""
     from ..errors import InputError
     if path is None:
         return None
@@ -55,6 +58,8 @@ def _check_output(path: str | None, suffixes: tuple, flag: str) -> Path | None:
 
 
 def run(args) -> int:
+    """``dse render``: check the outputs, load model, scene and volume, render and write
+    (:mod:`dse.render.compare`), print the report; exit status 0."""
     import sys
 
     from ..errors import InputError

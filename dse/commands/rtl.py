@@ -11,6 +11,7 @@ from .common import add_model_args
 
 
 def register(sub) -> None:
+    """Add ``dse rtl`` and its options to the subcommand parsers ``sub``."""
     p = sub.add_parser(
         "rtl", help="build the machine as RTL (Amaranth), simulate a frame, check the model",
         description="Elaborate the machine's register-transfer twin for this config (n <= 32, "
@@ -35,6 +36,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    """``dse rtl``: refuse what the twin does not build, load the scene and its volume,
+    run the twin (:func:`dse.rtl.run.run_twin`), print rtl.json or a summary; exit status
+    0 (2 for an input error, raised)."""
     from ..config import load_machine, load_scene, parse_overrides
     from ..errors import InputError
     from ..rtl import require_amaranth

@@ -1,4 +1,11 @@
-"""Resolving a scene for the timing question: the camera and the volume's box, nothing more."""
+"""A scene as the timing tiers see it: a camera and the volume's box, no voxels.
+
+:func:`resolve_geometry` is the one way from a scene (or none: the standard view of
+:data:`STANDARD_VIEW`) to a :class:`SceneGeometry`, checked against the machine's volume
+memory; :func:`scene_dims` reads the volume's size (given, generated or from a file's
+header), which ``dse validate`` reads the same way; :func:`check_volume_fits` is the
+memory check the renderer makes too.
+"""
 
 from __future__ import annotations
 
@@ -23,7 +30,8 @@ STANDARD_VIEW = {"direction": (1.0, -0.75, 0.5), "distance_per_n": 3.2, "fov_deg
 
 
 def standard_scene(n: int) -> SceneConfig:
-    """The documented standard view of an n^3 volume."""
+    """The documented standard view (:data:`STANDARD_VIEW`) of an n^3 volume, as a
+    SceneConfig named ``standard-N`` with dims only."""
     c = (n - 1) / 2.0
     d = np.asarray(STANDARD_VIEW["direction"], dtype=float)
     d /= np.linalg.norm(d)
@@ -67,7 +75,8 @@ def scene_dims(scene: SceneConfig, source: str = "(scene)",
 
 
 def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
-    """A scene volume larger than the machine's volume memory (``volume.n``) is an input error."""
+    """Raise InputError when a scene volume of ``dims`` is larger than the machine's volume
+    memory (n = ``volume.n``) along any axis (``source`` names the scene)."""
     if max(dims) > n:
         axis = "xyz"[int(np.argmax(dims))]
         raise InputError(f"the scene's volume is {dims[0]}x{dims[1]}x{dims[2]} voxels, larger "
@@ -78,7 +87,9 @@ def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:
 
 def scene_geometry(scene: SceneConfig, machine: MachineConfig, source: str = "(scene)",
                    base_dir: Path | None = None) -> SceneGeometry:
-    """The scene's camera and volume box, checked against the machine's volume memory."""
+    """The :class:`SceneGeometry` of ``scene`` (its camera and volume size, a volume file's
+    header read from ``base_dir``) for ``machine``; InputError when the volume does not fit
+    the machine's volume memory or its size cannot be read."""
     dims = scene_dims(scene, source, base_dir)
     check_volume_fits(dims, machine.volume.n, source)
     return SceneGeometry(name=scene.name, camera=camera_from_config(scene.camera), dims=dims)

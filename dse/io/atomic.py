@@ -13,6 +13,7 @@ __all__ = ["atomic_write", "atomic_path"]
 
 
 def _usual_mode() -> int:
+    """The permission bits an ordinary new file gets here: 0o666 less the umask."""
     mask = os.umask(0)
     os.umask(mask)
     return 0o666 & ~mask

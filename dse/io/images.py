@@ -33,11 +33,14 @@ IMAGE_SUFFIXES = (".exr", ".png", ".tif", ".tiff")
 
 
 def _oiio():
+    """The OpenImageIO module, imported on first use (``import dse`` does not load it)."""
     import OpenImageIO as oiio
     return oiio
 
 
 def _atomic_write(buf, path: Path, fmt) -> None:
+    """Write ImageBuf ``buf`` to ``path`` as pixel type ``fmt``, atomically and with the
+    same bytes for the same image; InputError when the folder is missing or OIIO fails."""
     oiio = _oiio()
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
@@ -54,6 +57,7 @@ def _atomic_write(buf, path: Path, fmt) -> None:
 
 
 def _buf(rgb: np.ndarray):
+    """An ImageBuf of ``rgb`` as float32 ((h, w) gets one channel)."""
     oiio = _oiio()
     arr = np.ascontiguousarray(np.asarray(rgb, dtype=np.float32))
     if arr.ndim == 2:
@@ -62,12 +66,14 @@ def _buf(rgb: np.ndarray):
 
 
 def write_exr(path, rgb: np.ndarray) -> None:
-    """Write a float EXR (linear, float32 channels)."""
+    """Write ``rgb`` ((h, w, channels) or (h, w)) to ``path`` as a float EXR (linear,
+    float32 channels)."""
     _atomic_write(_buf(rgb), Path(path), _oiio().FLOAT)
 
 
 def write_png(path, rgb: np.ndarray) -> None:
-    """Write an 8-bit PNG of the linear values (round(255 x), clipped)."""
+    """Write ``rgb`` to ``path`` as an 8-bit PNG of the linear values (round(255 x) of the
+    values clipped to [0, 1]; NaN as 0)."""
     oiio = _oiio()
     q = np.clip(np.floor(np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0) * 255.0 + 0.5), 0, 255)
     arr = np.ascontiguousarray(q.astype(np.uint8))
@@ -77,7 +83,8 @@ def write_png(path, rgb: np.ndarray) -> None:
 
 
 def write_tiff(path, rgb: np.ndarray) -> None:
-    """Write a 16-bit TIFF of the linear values (round(65535 x), clipped)."""
+    """Write ``rgb`` to ``path`` as a 16-bit TIFF of the linear values (round(65535 x) of
+    the values clipped to [0, 1]; NaN as 0)."""
     oiio = _oiio()
     q = np.floor(np.clip(np.nan_to_num(rgb, nan=0.0), 0.0, 1.0) * 65535.0 + 0.5)
     arr = np.ascontiguousarray(q.astype(np.uint16))
@@ -87,7 +94,8 @@ def write_tiff(path, rgb: np.ndarray) -> None:
 
 
 def write_image(path, rgb: np.ndarray) -> None:
-    """EXR, PNG or TIFF by the file's suffix."""
+    """Write ``rgb`` to ``path`` as EXR, PNG or TIFF by the file's suffix
+    (:data:`IMAGE_SUFFIXES`); InputError for another suffix."""
     suffix = Path(path).suffix.lower()
     if suffix == ".exr":
         write_exr(path, rgb)
@@ -123,7 +131,8 @@ def error_display(errors: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def read_image(path) -> np.ndarray:
-    """An image file as float64 (height, width, channels)."""
+    """The image file at ``path`` as float64 (height, width, channels), 8- and 16-bit files
+    scaled to [0, 1]; InputError when it is missing or unreadable."""
     oiio = _oiio()
     p = Path(path)
     if not p.is_file():
@@ -147,6 +156,8 @@ class ImageError:
     flip_mean: float
 
     def to_json(self) -> dict:
+        """The figures as a JSON-safe dict: the pixel as a list, inf and NaN as None (but
+        the PSNR of identical images, which stays inf)."""
         d = asdict(self)
         d["max_pixel"] = list(self.max_pixel)
         return {k: (None if isinstance(v, float) and not np.isfinite(v) and k != "psnr_db"
@@ -154,7 +165,9 @@ class ImageError:
 
 
 def compare_images(test: np.ndarray, ref: np.ndarray, flip: bool = True) -> ImageError:
-    """RMS, PSNR, max error, NaN count (and FLIP) of ``test`` against ``ref`` (RGB only)."""
+    """The :class:`ImageError` of ``test`` against ``ref`` (arrays of the same (h, w, c),
+    RGB compared, any alpha ignored): RMS, PSNR, max error and its pixel, mean error,
+    NaN count and, with ``flip``, the mean FLIP error.  InputError when the sizes differ."""
     oiio = _oiio()
     test = np.asarray(test, dtype=np.float64)[..., :3]
     ref = np.asarray(ref, dtype=np.float64)[..., :3]
@@ -181,5 +194,5 @@ def compare_images(test: np.ndarray, ref: np.ndarray, flip: bool = True) -> Imag
 
 
 def error_map(test: np.ndarray, ref: np.ndarray) -> np.ndarray:
-    """Per-pixel absolute error |test - ref| (RGB), as an image."""
+    """Per-pixel absolute error |test - ref| of the RGB channels, as an (h, w, 3) image."""
     return np.abs(np.asarray(test, np.float64)[..., :3] - np.asarray(ref, np.float64)[..., :3])

@@ -11,7 +11,9 @@ __all__ = ["git_revision"]
 
 @lru_cache(maxsize=1)
 def git_revision() -> str | None:
-    """The git commit of the dse source tree (with "+dirty" if modified), or None."""
+    """The git commit of the dse source tree (with "+dirty" when a tracked file is
+    modified), or None when the package is not in a git checkout or git is missing.
+    Asked once per process (the answer is cached)."""
     here = Path(__file__).resolve().parent
     try:
         rev = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,

@@ -21,6 +21,7 @@ _PKG = Path(__file__).resolve().parents[1]     # the dse package
 
 
 def _find(name: str) -> Path:
+    """The folder ``name`` (models, sweeps) of the installed wheel, else of the checkout."""
     packaged = _PKG / name                 # installed wheel: dse/models, dse/sweeps
     if packaged.is_dir():
         return packaged

@@ -29,7 +29,8 @@ KEY = "volume.path"
 
 
 def resolve_volume_path(path: str, base_dir: Path | None) -> Path:
-    """The file a ``volume.path`` names (relative to ``base_dir``, or a pyvista example)."""
+    """The file a ``volume.path`` names: relative to ``base_dir`` (the scene file's folder)
+    unless absolute, or ``pyvista-examples:NAME`` in pyvista's examples folder."""
     if path.startswith(PYVISTA_EXAMPLES_PREFIX):
         import pyvista.examples
         return Path(pyvista.examples.__file__).resolve().parent / path[len(PYVISTA_EXAMPLES_PREFIX):]
@@ -40,6 +41,9 @@ def resolve_volume_path(path: str, base_dir: Path | None) -> Path:
 
 
 def _read_dataset(path: Path, source: str, shown: str):
+    """The pyvista ImageData of ``path`` (``shown``: the path as the scene gives it, for
+    messages), VTK's and pyvista's warnings kept quiet; InputError for a missing file, one
+    pyvista cannot read, a multi-block file or a data set that is not an image grid."""
     import pyvista
     from vtkmodules.vtkCommonCore import vtkObject
 
@@ -75,6 +79,9 @@ def _read_dataset(path: Path, source: str, shown: str):
 
 def _pick_array(mesh, name: str | None, source: str, shown: str,
                 kind: str = "point") -> np.ndarray:
+    """The point array ``name`` of ``mesh`` (the only one when ``name`` is None) as a flat
+    array; InputError when there is none, several and no name, an unknown name, or a
+    vector array.  ``kind``: what the file's arrays are called in messages."""
     names = list(mesh.point_data.keys())
     if name is None:
         if len(names) == 1:
@@ -98,6 +105,9 @@ def _pick_array(mesh, name: str | None, source: str, shown: str,
 
 
 def _to_voxels(arr: np.ndarray, window, source: str, shown: str):
+    """(uint8 voxels, the window used or None): ``arr`` as it is when uint8 or integers in
+    0 ... 255, else mapped by ``window`` or the data's own range; InputError for values
+    that are not real numbers, NaN or infinite values, or a constant float array."""
     if not np.issubdtype(arr.dtype, np.number) or np.issubdtype(arr.dtype, np.complexfloating):
         raise InputError(f"the voxel array has type {arr.dtype}, not real numbers",
                          source=source, key=KEY, value=shown)
@@ -160,7 +170,11 @@ def _check_nrrd_payload(path: Path, source: str, shown: str) -> None:
 
 def read_volume_file(path: Path, array: str | None = None, window=None,
                      source: str = "(scene)", shown: str | None = None) -> Volume:
-    """Read one volume file into uint8 voxels indexed [x, y, z]."""
+    """Read the volume file ``path`` into a ``Volume`` of uint8 voxels indexed [x, y, z]:
+    point array ``array`` (the only one when None), mapped to 0 ... 255 by ``window`` when
+    needed (the module docstring); a file of cell values becomes point values (the mean of
+    the cells around each point) with a note in ``info``.  ``source`` and ``shown`` name
+    the scene and the path in messages.  Every problem is an InputError."""
     shown = shown if shown is not None else str(path)
     mesh = _read_dataset(Path(path), source, shown)
     if Path(path).suffix.lower() == ".nrrd":
@@ -205,7 +219,10 @@ def read_volume_file(path: Path, array: str | None = None, window=None,
 
 def read_scene_volume(scene: SceneConfig, source: str = "(scene)",
                       base_dir: Path | None = None) -> Volume:
-    """The voxels of a scene's ``volume`` section (a file or a synthetic generator)."""
+    """The voxels of ``scene``'s ``volume`` section as a ``Volume``: a synthetic
+    generator's, or the file's (``base_dir``: where a relative path is read from), checked
+    against ``volume.dims`` when given.  ``source`` names the scene in messages;
+    InputError for a section with dims only, or any problem with the file."""
     vol = scene.volume
     if vol.synthetic is not None:
         return synthetic_volume(vol, source)

@@ -25,7 +25,10 @@ READERS = {
 
 
 def volume_dims_from_header(path: str | Path, source: str, key: str = "volume.path"):
-    """(nx, ny, nz) of a volume file, read from its header; errors name ``source``/``key``."""
+    """(nx, ny, nz) of the volume file ``path``, read from its header by VTK's reader for
+    its suffix (:data:`READERS`) without its voxels.  InputError, naming ``source`` and
+    ``key``, for a missing file, an unknown suffix, an unreadable header or impossible
+    dimensions."""
     import importlib
 
     p = Path(path)

@@ -70,6 +70,7 @@ class _SetupCache:
         self._frames = frames
 
     def get(self, key):
+        """The set-up stored under ``key`` (made most recent), or None."""
         with self._lock:
             hit = self._items.get(key)
             if hit is not None:
@@ -77,6 +78,7 @@ class _SetupCache:
             return hit
 
     def put(self, key, value) -> None:
+        """Store a band's set-up; the oldest go beyond ``frames`` frames' worth of bands."""
         with self._lock:
             self._items[key] = value
             bands_per_frame = max(1, -(-key[8] // BAND_ROWS))
@@ -84,6 +86,7 @@ class _SetupCache:
                 self._items.popitem(last=False)
 
     def clear(self) -> None:
+        """Forget every stored set-up."""
         with self._lock:
             self._items.clear()
 
@@ -92,8 +95,9 @@ _SETUPS = _SetupCache()
 
 
 def check_fits(dims, cfg: MachineConfig, source: str = "(scene)") -> None:
-    """A volume larger than the machine's volume memory, or a screen too large to render in
-    this computer's memory (checked before anything is allocated), is an input error."""
+    """Raise InputError when a volume of ``dims`` is larger than machine ``cfg``'s volume
+    memory, or its screen too large to render in this computer's memory (checked before
+    anything is allocated); ``source`` names the scene."""
     from .budget import check_image_memory
     check_image_memory(cfg.screen.width, cfg.screen.height, "screen")
     check_volume_fits(dims, cfg.volume.n, source)
@@ -108,6 +112,7 @@ _IN_POOL = threading.local()
 
 
 def _mark_pool_thread() -> None:
+    """Mark the calling thread as one of the renderer's pool threads."""
     _IN_POOL.on = True
 
 
@@ -122,6 +127,7 @@ os.register_at_fork(after_in_child=_forget_pools_in_child)
 
 
 def _pool(threads: int) -> ThreadPoolExecutor:
+    """The process's pool of ``threads`` render threads (started on first use)."""
     with _POOLS_LOCK:
         pool = _POOLS.get(threads)
         if pool is None:
@@ -132,6 +138,7 @@ def _pool(threads: int) -> ThreadPoolExecutor:
 
 
 def _threads() -> int:
+    """Threads a render uses by default: one per core, at most 64."""
     return max(1, min(os.cpu_count() or 1, 64))
 
 
@@ -212,6 +219,8 @@ class MachineEmulator:
         return self._skips
 
     def _level_tables(self, t: TransferTables):
+        """The Delta-d tables of ``t``: (levels or None in exact mode, each table's Delta-d,
+        its alpha', its K and alpha' as LUT words); one-entry placeholders in exact mode."""
         lut = self.cfg.lut
         if lut.delta_d_levels == "exact":
             return None, np.ones(1), np.ones((1, 256)), np.zeros((1, 256, 3)), np.ones((1, 256))
@@ -420,5 +429,7 @@ def _frame_outputs(pixels: int):
 def render_machine(cfg: MachineConfig, scene: SceneConfig, volume: Volume,
                    camera: Camera | None = None, source: str = "(scene)",
                    composite: str = "auto") -> RenderImage:
-    """One frame of machine ``cfg`` on ``scene`` with ``volume``'s voxels."""
+    """One frame (a RenderImage) of machine ``cfg`` on ``scene`` with ``volume``'s voxels,
+    through ``camera`` (the scene's by default); ``composite`` as for
+    :class:`MachineEmulator`."""
     return MachineEmulator(cfg, scene, volume, source, composite).render(camera)

@@ -2,7 +2,7 @@
 
 Float64 ray casting through the same camera and pixel rays as the machine, over
 the closed box [0, n-1]^3 only, with trilinear interpolation (voxels outside the
-volume count as 0), a uniform step per ray no longer than ``render.reference_step``
+volume count as 0), a uniform step per ray of at most ``render.reference_step``
 (each ray's interval is cut into equal steps sampled at their midpoints), the
 exact opacity correction (1 - opacity)^h per step and the control-point transfer
 functions evaluated at the interpolated value.  It shares no code with the
@@ -29,7 +29,10 @@ __all__ = ["render_reference"]
 
 def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int,
                      camera: Camera | None = None, step: float | None = None) -> RenderImage:
-    """The reference image of ``scene`` on a ``width`` x ``height`` screen."""
+    """The reference image (a RenderImage) of ``scene`` with ``volume``'s voxels on a
+    ``width`` x ``height`` screen, through ``camera`` (the scene's by default), with steps
+    at most ``step`` long (``render.reference_step`` by default).  InputError when the
+    screen is too large for this computer's memory."""
     from .compiled import reference_rays
     from .budget import check_image_memory
     from .sp import apply_screen_filters

@@ -51,11 +51,14 @@ _SCENES = {
 
 
 def _psnr(a: np.ndarray, b: np.ndarray) -> float | None:
+    """PSNR of ``a`` against ``b`` in dB (peak 1), rounded to 0.01; None when identical."""
     rms = float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
     return None if rms == 0.0 else round(20.0 * math.log10(1.0 / rms), 2)
 
 
 def _scene(name: str, angle_deg: float, s: dict):
+    """The study's scene ``name`` (of _SCENES) seen from ``angle_deg`` about the z axis
+    through the volume's centre, with the settings ``s``."""
     from ..config.scene import SceneConfig
     n = s["size"]
     c = (n - 1) / 2.0
@@ -73,6 +76,8 @@ def _scene(name: str, angle_deg: float, s: dict):
 
 
 def _machine(s: dict, **over):
+    """The study's machine (volume.n = size, the study's screen) with overrides
+    ``a__b=value`` for key a.b."""
     from ..config import load_machine
     base = [("volume.n", s["size"]), ("screen.width", s["screen"]),
             ("screen.height", s["screen"])]
@@ -80,7 +85,11 @@ def _machine(s: dict, **over):
 
 
 def run_image_study(progress=None) -> dict:
-    """Measure the machine's image error against the reference (see the module docstring)."""
+    """Measure the machine's image error against the reference (the module docstring's four
+    parts); ``progress`` is called with a message per step.  Returns a JSON-safe dict:
+    ``settings`` (:data:`STUDY_SETTINGS`), ``views`` (a row per scene and angle: PSNR of
+    each sampling model), ``delta_d_tables``, ``bit_widths``, ``reference_convergence``
+    and ``notes``; PSNRs in dB, None where two images are identical."""
     from .emulator import MachineEmulator
     from .reference import render_reference
     from .volumes import synthetic_volume
@@ -148,13 +157,16 @@ def run_image_study(progress=None) -> dict:
 
 
 def _cell(x) -> str:
+    """A table cell: "identical" for None, a float to 0.01."""
     if x is None:
         return "identical"
     return f"{x:.2f}" if isinstance(x, float) else str(x)
 
 
 def study_markdown(result: dict) -> str:
-    """The study's result as Markdown tables."""
+    """The Markdown tables of a :func:`run_image_study` result: the sampling models against
+    the view angle, the number of Delta-d tables, the word lengths, and the reference's
+    convergence."""
     s = result["settings"]
     out = [f"Volumes {s['size']}^3 (machine volume.n = {s['size']}), screen "
            f"{s['screen']}x{s['screen']}, perspective ({s['fov_deg']} degree field of view, eye "

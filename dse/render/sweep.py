@@ -17,7 +17,7 @@ __all__ = ["image_metrics", "TIMING_ONLY_KEYS"]
 
 #: Config keys that never change the machine's image (dotted; a section covers all its
 #: keys).  ``rdp.culling`` is not among them: a dispatched ray that misses the box can
-#: still read a border voxel or a visible value 0 (see docs/renderer.md).  ``vmu.nodes``
+#: read a border voxel or a visible value 0 (see docs/renderer.md).  ``vmu.nodes``
 #: is not among them either: in tree order a folded VMU composites pass by pass.
 TIMING_ONLY_KEYS = ("memory", "vmu.split_banks", "rdp.pixel_test_ns", "rdp.cull_mode",
                     "rdp.span_setup_ns", "rdp.order", "rdp.tile_px",
@@ -33,6 +33,8 @@ _KEEP = 4
 
 
 def _cached(store, key, make):
+    """``store[key]``, made by ``make()`` when missing; the last _KEEP are kept (thread-safe;
+    two threads may both make a missing value, the same one)."""
     with _lock:
         if key in store:
             store.move_to_end(key)

@@ -23,6 +23,8 @@ __all__ = ["VtkVolumeRender", "render_vtk"]
 
 
 def _vtk():
+    """The vtk module with its volume and OpenGL back ends registered (EGL off screen when
+    there is no X display)."""
     if not os.environ.get("DISPLAY"):
         # Without this VTK first tries X and prints a warning before falling back to EGL.
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
@@ -33,6 +35,7 @@ def _vtk():
 
 
 def _image_data(vtk, data: np.ndarray):
+    """``data`` ([x, y, z] uint8) as vtkImageData with unit spacing from the origin."""
     from vtkmodules.util import numpy_support
     img = vtk.vtkImageData()
     img.SetDimensions(*data.shape)
@@ -46,6 +49,8 @@ def _image_data(vtk, data: np.ndarray):
 
 
 def _property(vtk, tables: TransferTables, linear: bool):
+    """(volume property, colour function, opacity function) of the transfer function's
+    control points: opacity per unit distance, no shading, trilinear or nearest."""
     ctf = vtk.vtkColorTransferFunction()
     for v, r, g, b in tables.color_points:
         ctf.AddRGBPoint(float(v), float(r), float(g), float(b))
@@ -151,13 +156,17 @@ class VtkVolumeRender:
         return img.astype(np.float64) / 255.0
 
     def close(self) -> None:
+        """Release the render window (and its GL context)."""
         self.win.Finalize()
 
 
 def render_vtk(data: np.ndarray, tables: TransferTables, camera, width: int, height: int,
                mapper: str = "gpu", sample_distance: float = 1.0,
                linear: bool = True) -> np.ndarray:
-    """One VTK frame of the volume, as linear RGB."""
+    """One VTK frame of ``data`` ([x, y, z] uint8) with ``tables``' transfer function
+    through ``camera`` on a ``width`` x ``height`` screen, as float64 linear RGB
+    (height, width, 3) from the 8-bit frame buffer (``mapper``, ``sample_distance``,
+    ``linear``: as :class:`VtkVolumeRender`)."""
     r = VtkVolumeRender(data, tables, camera, width, height, mapper, sample_distance, linear)
     try:
         r.render()

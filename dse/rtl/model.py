@@ -34,7 +34,7 @@ def model_config(cfg, unit_cycles: dict):
     over = timing_overrides(unit_cycles)
     u = unit_cycles["rdp"]
     if not cfg.rdp.culling or cfg.rdp.cull_mode == "spans":
-        # The model tests no pixel without culling, nor inside a span; the RTL's RDP still
+        # The model tests no pixel without culling, nor inside a span; the RTL's RDP
         # computes every visited pixel's set-up in the same clocks (its test included):
         # they are the ray's set-up then.
         over.append(("rdp.ray_setup_ns", u["pixel_test"] + u["ray_setup"]))

@@ -2,7 +2,7 @@
 own cycle counts (measured from their handshakes), and the Verilog.
 
 Time: clock k's handshakes complete at edge k + 1; the RDP's first pixel test starts at
-edge 0.  ``cycles`` is the frame's end as the event model defines it: the later of the
+edge 0.  ``cycles`` is the frame's end as the event model defines it: the larger of the
 last pixel stored (its write's edge) and the RDP's end of scan (its last pixel tested).
 """
 

@@ -85,7 +85,7 @@ def parse_stat(stat: dict) -> dict:
 
 
 #: nextpnr's router: router2 converges on the twin (at n = 4 in 43 iterations, 85 s);
-#: router1 was still 547 wires overused after 52,000 iterations (46 minutes).
+#: router1 left 547 wires overused after 52,000 iterations (46 minutes).
 ROUTER = "router2"
 #: The frequency nextpnr is asked for (MHz); the Fmax reported is what the routed design
 #: reaches whatever this is (``--timing-allow-fail``).
