@@ -33,7 +33,8 @@ INSTALL_HINT = "pip install -e '.[rtl]'"
 
 
 def require_amaranth() -> None:
-    """Raise InputError (exit 2) naming the install command when Amaranth is missing."""
+    """Raise InputError (exit 2) naming the install command (:data:`INSTALL_HINT`) when
+    Amaranth or its Verilog back end cannot be imported; None otherwise."""
     from ..errors import InputError
     try:
         import amaranth  # noqa: F401

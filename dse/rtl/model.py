@@ -46,7 +46,9 @@ def model_config(cfg, unit_cycles: dict):
 
 
 def model_cycles(cfg, scene, unit_cycles: dict, source: str = "(scene)", base_dir=None):
-    """(clocks of the event model's frame, its TimingResult)."""
+    """(clocks of the event model's frame, its TimingResult): machine ``cfg`` with the
+    RTL's ``unit_cycles`` (:func:`model_config`) on ``scene`` in the event tier
+    (``source``, ``base_dir``: the scene's name and folder).  One clock is 1 ns."""
     from ..api import simulate
     res = simulate(model_config(cfg, unit_cycles), scene, fidelity="event", source=source,
                    base_dir=base_dir)

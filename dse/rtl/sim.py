@@ -72,7 +72,11 @@ def _min_or_none(xs):
 
 
 def _measure(p, tr) -> dict:
-    """Unit cycle counts from the handshake traces (clock indices of each event)."""
+    """Unit cycle counts of the twin ``p`` from the handshake traces ``tr`` (the clock of
+    each event, per stream): the shape of :func:`structural_unit_cycles`, None where the
+    frame shows no instance (no culled pixel, say).  A unit's latency is the least clocks
+    from an item's take to its leave; the RDP's pixel test the least gap between the
+    starts of two pixels with no ray sent between."""
     struct = structural_unit_cycles(p)
     starts, sends = np.asarray(tr["pixel_start"]), np.asarray(tr["rdp_out"])
     # A pixel whose test was followed by the next pixel's with no ray sent between: T.
