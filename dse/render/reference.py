@@ -2,7 +2,7 @@
 
 Float64 ray casting through the same camera and pixel rays as the machine, over
 the closed box [0, n-1]^3 only, with trilinear interpolation (voxels outside the
-volume count as 0), a uniform step per ray no longer than ``render.reference_step``
+volume count as 0), a uniform step per ray of at most ``render.reference_step``
 (each ray's interval is cut into equal steps sampled at their midpoints), the
 exact opacity correction (1 - opacity)^h per step and the control-point transfer
 functions evaluated at the interpolated value.  It shares no code with the
@@ -29,8 +29,11 @@ __all__ = ["render_reference"]
 
 def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int,
                      camera: Camera | None = None, step: float | None = None) -> RenderImage:
-    """The reference image of ``scene`` on a ``width`` x ``height`` screen."""
-    from .compiled import reference_kernel
+    """The reference image (a RenderImage) of ``scene`` with ``volume``'s voxels on a
+    ``width`` x ``height`` screen, through ``camera`` (the scene's by default), with steps
+    at most ``step`` long (``render.reference_step`` by default).  InputError when the
+    screen is too large for this computer's memory."""
+    from .compiled import reference_rays
     from .budget import check_image_memory
     from .sp import apply_screen_filters
 
@@ -53,7 +56,7 @@ def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int
     out_z = np.full(n, np.inf)
     out_samples = np.zeros(n, dtype=np.int64)
     cp, op = t.color_points, t.opacity_points
-    reference_kernel(np.ascontiguousarray(data), o, d, np.ascontiguousarray(t_near[pix]),
+    reference_rays(np.ascontiguousarray(data), o, d, np.ascontiguousarray(t_near[pix]),
                      np.ascontiguousarray(t_far[pix]), h_max, delta_d,
                      np.ascontiguousarray(cp[:, 0]), np.ascontiguousarray(cp[:, 1]),
                      np.ascontiguousarray(cp[:, 2]), np.ascontiguousarray(cp[:, 3]),

@@ -10,6 +10,7 @@ relative residual over the measured points.  ``fit_resources`` is pure; the comm
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -45,14 +46,18 @@ def pvm_bram_law(n: int) -> float:
 
 
 def _law(unit: str, res: str):
+    """(the law's words, x(n)) of ``unit``'s resource ``res``: :data:`LAWS`, but the PVM's
+    block RAMs follow :func:`pvm_bram_law`."""
     if unit == "pvm" and res == "brams":
         return "3n ceil(n^2 / 2048) blocks from n = 16", pvm_bram_law
     return LAWS[unit]
 
 
 def fit_resources(points: dict) -> dict:
-    """``points``: {n: synth dict with "units"}; returns per unit and resource the fitted
-    (a, b), the law, and the largest relative residual."""
+    """``points``: {n: synth dict with "units"} (``synth.synthesize``'s result); returns
+    {"n": the measured n, "units": {unit: {"law", resource: {"a", "b", "max_rel_error",
+    "law"}}}}: per unit and resource the least-squares a + b x(n), the law, and the
+    largest relative residual (a constant law's a is the mean)."""
     ns = sorted(int(n) for n in points)
     out = {}
     for unit in LAWS:
@@ -94,7 +99,9 @@ def fpga_cost(n: int, fit: dict) -> dict:
 
 
 def holdout(points: dict) -> dict:
-    """The extrapolation's error measured: fit without the largest n, predict its totals."""
+    """The extrapolation's error measured: fit ``points`` (as :func:`fit_resources`) without
+    the largest n and predict its totals.  Returns {"n", "fit_n", "predicted", "measured",
+    "rel_error"} (per resource; rel_error = predicted / measured - 1)."""
     top = max(points)
     sub = fit_resources({n: v for n, v in points.items() if n != top})
     pred = fpga_cost(top, sub)
@@ -106,9 +113,23 @@ def holdout(points: dict) -> dict:
 
 
 def load_fit(path: Path = FIT_PATH) -> dict | None:
-    """The committed fit, or None when there is none."""
+    """The fit stored at ``path`` (the committed one by default), or None when there is
+    none or it is not JSON.  Read once per path and modification time: every
+    ``dse.api.simulate`` asks for it, and the same dict is given to every caller (do not
+    change it)."""
+    p = Path(path).resolve()
     try:
-        return json.loads(Path(path).read_text())
+        stamp = p.stat().st_mtime_ns
+    except OSError:
+        return None
+    return _read_fit(p, stamp)
+
+
+@functools.lru_cache(maxsize=8)
+def _read_fit(path: Path, stamp: int) -> dict | None:
+    """``path``'s JSON (``stamp``, its modification time, keys the cache)."""
+    try:
+        return json.loads(path.read_text())
     except (OSError, ValueError):
         return None
 

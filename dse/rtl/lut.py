@@ -18,21 +18,27 @@ from amaranth import Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from .hold import hold_ray
 from .layouts import leaves_layout, samples_layout
 
 __all__ = ["Lut", "pack_entry", "lut_tables"]
 
 
 def pack_entry(k0: int, k1: int, k2: int, a: int, bits: int) -> int:
+    """One table word: K0, K1, K2 and alpha' (``bits``-bit words) packed low to high."""
     return k0 | (k1 << bits) | (k2 << (2 * bits)) | (a << (3 * bits))
 
 
 def lut_tables(p) -> int:
-    """Tables: one per node (one per plane when every plane has its node)."""
+    """The number of tables of the twin ``p``: one per node (one per plane when every
+    plane has its node)."""
     return p.nodes if p.passes > 1 else p.n
 
 
 class Lut(wiring.Component):
+    """The LUTs of the twin ``p`` (``params.RtlParams``): stream ports ``i`` (the PVM's
+    samples) and ``o`` (the leaves), and the SCU's table write port ``load_*``."""
+
     def __init__(self, p) -> None:
         self.p = p
         super().__init__({"i": In(stream.Signature(samples_layout(p))),
@@ -43,27 +49,17 @@ class Lut(wiring.Component):
                           "load_data": In(4 * p.bits)})
 
     def elaborate(self, platform):
+        """The hold (one ray, P passes), one table memory per node read at table * 256 +
+        value, the collected words of passes 0 ... P-2, and the leaves (identity behind
+        the eye)."""
         p = self.p
         m = Module()
         b, P, n = p.bits, p.passes, p.n
         K = lut_tables(p)
-        inp, out = self.i, self.o
-        busy = Signal()
-        ph = Signal(range(max(P, 2)))
-        last = ph == P - 1
-        ready = ~busy | (last & out.ready)
-        accept = inp.valid & ready
-        m.d.comb += [inp.ready.eq(ready), out.valid.eq(busy & last)]
-        held = Signal(samples_layout(p))
-        with m.If(accept):
-            m.d.sync += [held.eq(inp.payload), busy.eq(1), ph.eq(0)]
-        with m.Elif(busy & ~last):
-            m.d.sync += ph.eq(ph + 1)
-        with m.Elif(busy & last & out.ready):
-            m.d.sync += busy.eq(0)
-        src = samples_layout(p)(Mux(accept, inp.payload.as_value(), held.as_value()))
-        pass_no = Mux(accept, 0, ph + 1)
-        issue = accept | (busy & ~last)
+        out = self.o
+        hold = hold_ray(m, self.i, out, P, samples_layout(p), "held")
+        busy, ph, held, src = hold.busy, hold.ph, hold.held, hold.src
+        pass_no, issue = hold.step, hold.issue
         init = [pack_entry(*[int(x) for x in p.lut[lv, v]], b)
                 for lv in range(p.delta_levels) for v in range(256)]
         words = []
