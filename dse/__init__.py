@@ -27,20 +27,20 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-#: Public name -> (module, attribute), imported on first access.
-_SURFACE = {
-    "simulate": ("dse.api", "simulate"),
-    "load_machine": ("dse.config.load", "load_machine"),
-    "load_scene": ("dse.config.load", "load_scene"),
-    "MachineConfig": ("dse.config.machine", "MachineConfig"),
-    "SceneConfig": ("dse.config.scene", "SceneConfig"),
-    "TimingResult": ("dse.tiers.result", "TimingResult"),
-    "FIDELITIES": ("dse.tiers.dispatch", "FIDELITIES"),
-    "render_image": ("dse.render.compare", "render_image"),
-    "run_sweep": ("dse.sweep.run", "run_sweep"),
-    "run_search": ("dse.optimize.engine", "run_search"),
-    "InputError": ("dse.errors", "InputError"),
+#: The surface, by the module each name comes from; a name is imported on first access.
+_SOURCES = {
+    "dse.api": ("simulate",),
+    "dse.config.load": ("load_machine", "load_scene"),
+    "dse.config.machine": ("MachineConfig",),
+    "dse.config.scene": ("SceneConfig",),
+    "dse.tiers.result": ("TimingResult",),
+    "dse.tiers.dispatch": ("FIDELITIES",),
+    "dse.render.compare": ("render_image",),
+    "dse.sweep.run": ("run_sweep",),
+    "dse.optimize.engine": ("run_search",),
+    "dse.errors": ("InputError",),
 }
+_SURFACE = {name: module for module, names in _SOURCES.items() for name in names}
 
 __all__ = sorted(_SURFACE) + ["__version__"]
 
@@ -48,11 +48,11 @@ __all__ = sorted(_SURFACE) + ["__version__"]
 def __getattr__(name: str):
     """Import a name of the surface on first access (PEP 562)."""
     try:
-        module, attr = _SURFACE[name]
+        module = _SURFACE[name]
     except KeyError:
         raise AttributeError(f"module 'dse' has no attribute {name!r}") from None
     import importlib
-    value = getattr(importlib.import_module(module), attr)
+    value = getattr(importlib.import_module(module), name)
     globals()[name] = value
     return value
 

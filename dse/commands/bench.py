@@ -13,14 +13,15 @@ from .common import add_json_arg, print_json
 SWEEPS = {False: sweeps_dir() / "bench/tiers.yaml", True: sweeps_dir() / "bench/quick.yaml"}
 
 
-def register(sub) -> None:
-    """Add ``dse bench`` and its options to the subcommand parsers ``sub``."""
-    p = sub.add_parser("bench", help="benchmark the fidelity tiers: run time against error",
-                       description="Run every tier (analytic, vector, sampled, auto, event) on "
-                                   "the design points of a sweep file, compare each with the "
-                                   "event tier, time the event kernel against SimPy and the "
-                                   "renderer against VTK, and write summary.md, summary.json "
-                                   "and runtime_vs_error.png under --out.")
+HELP = "benchmark the fidelity tiers: run time against error"
+DESCRIPTION = ("Run every tier (analytic, vector, sampled, auto, event) on the design points of a "
+               "sweep file, compare each with the event tier, time the event kernel against SimPy "
+               "and the renderer against VTK, and write summary.md, summary.json and "
+               "runtime_vs_error.png under --out.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse bench`` on the parser ``p``."""
     p.add_argument("--quick", action="store_true",
                    help="the 6-point set (sweeps/bench/quick.yaml), 3 seeds of the sampled "
                         "tier, small kernel and renderer runs: about a minute")
@@ -33,7 +34,6 @@ def register(sub) -> None:
                    help="exit 1 when a target of the benchmark is missed (the targets are "
                         "in summary.md); by default a missed target is reported, exit 0")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

@@ -11,16 +11,16 @@ from .common import add_json_arg, print_json
 EXIT_NOT_CONVERGED = 3
 
 
-def register(sub) -> None:
-    """Add the ``calibrate`` subcommand to the subparsers ``sub``."""
-    p = sub.add_parser(
-        "calibrate", help="fit model parameters to measurements (Bayesian, emcee)",
-        description="Sample the posterior of the free parameters of a calibration file "
-                    "(priors, observations, fidelity, walkers, steps, seed) with emcee, check "
-                    "convergence and write the chain, summary.json, summary.md, a corner plot "
-                    "and posterior-predictive bands under --out. Exit status: 0 converged; "
-                    "2 bad input; 3 not converged (no summary is written; the message says "
-                    "what to change).")
+HELP = "fit model parameters to measurements (Bayesian, emcee)"
+DESCRIPTION = ("Sample the posterior of the free parameters of a calibration file (priors, "
+               "observations, fidelity, walkers, steps, seed) with emcee, check convergence and "
+               "write the chain, summary.json, summary.md, a corner plot and posterior-predictive "
+               "bands under --out. Exit status: 0 converged; 2 bad input; 3 not converged (no "
+               "summary is written; the message says what to change).")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse calibrate`` on the parser ``p``."""
     p.add_argument("file", help="calibration YAML file (e.g. sweeps/calibrate/*.yaml)")
     p.add_argument("--out", default=None,
                    help="output folder (default: reports/calibrate/NAME, NAME the file's name)")
@@ -31,7 +31,6 @@ def register(sub) -> None:
                    help="evaluate on a Dask scheduler (tcp://HOST:PORT) instead")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

@@ -11,16 +11,17 @@ from .common import add_json_arg, print_json
 EXIT_OK, EXIT_MOVED = 0, 1
 
 
-def register(sub) -> None:
-    """Add the ``check`` subcommand to the subparsers ``sub``."""
+HELP = "check modelled figures against an expectations file"
+DESCRIPTION = ("Run every case of an expectations file (models, scenes, --set overrides and the "
+               "result fields to pin, each with an absolute or relative tolerance; docs/check.md) "
+               "and print what moved, by how much and in which unit. Exit status: 0 all within "
+               "tolerance, 1 something moved, 2 bad input. --update rewrites the expected values "
+               "instead.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse check`` on the parser ``p``."""
     from ..tiers.dispatch import FIDELITIES
-    p = sub.add_parser("check", help="check modelled figures against an expectations file",
-                       description="Run every case of an expectations file (models, scenes, "
-                                   "--set overrides and the result fields to pin, each with "
-                                   "an absolute or relative tolerance; docs/check.md) and "
-                                   "print what moved, by how much and in which unit. Exit "
-                                   "status: 0 all within tolerance, 1 something moved, 2 bad "
-                                   "input. --update rewrites the expected values instead.")
     p.add_argument("file", help="expectations file (YAML or JSON), e.g. "
                                 "tests/golden/timing.json")
     p.add_argument("--update", action="store_true",
@@ -32,7 +33,6 @@ def register(sub) -> None:
     p.add_argument("--all", action="store_true", help="list every field, not only those "
                                                       "that moved")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

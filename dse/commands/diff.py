@@ -5,14 +5,15 @@ from __future__ import annotations
 from .common import add_json_arg, print_json
 
 
-def register(sub) -> None:
-    """Add the ``diff`` subcommand to the subparsers ``sub``."""
+HELP = "compare two machine models on the same scenes"
+DESCRIPTION = ("Simulate two machine models on the same scenes and print, per scene and field, A, B, "
+               "the change B - A in the field's unit and relative to A.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse diff`` on the parser ``p``."""
     from ..expect.run import DIFF_FIELDS
     from ..tiers.dispatch import FIDELITIES
-    p = sub.add_parser("diff", help="compare two machine models on the same scenes",
-                       description="Simulate two machine models on the same scenes and print, "
-                                   "per scene and field, A, B, the change B - A in the "
-                                   "field's unit and relative to A.")
     p.add_argument("model_a", metavar="MODEL_A", help="machine model YAML file")
     p.add_argument("model_b", metavar="MODEL_B", help="machine model YAML file")
     p.add_argument("--scene", action="append", default=None, metavar="FILE",
@@ -26,7 +27,6 @@ def register(sub) -> None:
                    help="a field of dse simulate --json, dotted into objects "
                         f"(repeatable; default: {', '.join(DIFF_FIELDS)})")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

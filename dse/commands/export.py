@@ -5,16 +5,17 @@ from __future__ import annotations
 from .common import add_json_arg, print_json
 
 
-def register(sub) -> None:
-    """Add the ``export`` subcommand to the subparsers ``sub``."""
-    p = sub.add_parser("export", help="export sweep results to CSV or Parquet",
-                       description="Write the points table of a sweep's DIR/results.sqlite, "
-                                   "one row per point in index order, for pandas and friends.")
+HELP = "export sweep results to CSV or Parquet"
+DESCRIPTION = ("Write the points table of a sweep's DIR/results.sqlite, one row per point in index "
+               "order, for pandas and friends.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse export`` on the parser ``p``."""
     p.add_argument("dir", metavar="DIR", help="a sweep's results folder (or its results.sqlite)")
     p.add_argument("--csv", metavar="FILE", help="write CSV here")
     p.add_argument("--parquet", metavar="FILE", help="write Parquet here (needs pyarrow)")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

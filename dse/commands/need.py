@@ -9,18 +9,18 @@ from __future__ import annotations
 from .common import add_model_args, format_value, load_model_and_scene, print_json
 
 
-def register(sub) -> None:
-    """Add the ``need`` subcommand to the subparsers ``sub``."""
+HELP = "what a machine needs for a target frame rate"
+DESCRIPTION = ("Solve the inverse question: for each knob on its own (the others held), the loosest "
+               "value that renders the scene at --fps, timed by an exact tier. With two or more "
+               "--vary keys, a multi-objective search names the cheapest designs (in --cost) that "
+               "meet --fps. Examples: dse need --fps 60 --set volume.n=512; dse need --fps 30 --vary "
+               "memory.cycle_ns=20:200 --vary vmu.nodes=64,128,256 --cost cost.vcp_nodes --set "
+               "volume.n=256")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse need`` on the parser ``p``."""
     from ..optimize.need_bisect import DEFAULT_KNOBS, KNOBS
-    p = sub.add_parser("need", help="what a machine needs for a target frame rate",
-                       description="Solve the inverse question: for each knob on its own "
-                                   "(the others held), the loosest value that renders the "
-                                   "scene at --fps, timed by an exact tier. With two or more "
-                                   "--vary keys, a multi-objective search names the cheapest "
-                                   "designs (in --cost) that meet --fps. Examples: "
-                                   "dse need --fps 60 --set volume.n=512; dse need --fps 30 "
-                                   "--vary memory.cycle_ns=20:200 --vary vmu.nodes=64,128,256 "
-                                   "--cost cost.vcp_nodes --set volume.n=256")
     p.add_argument("model", nargs="?", default=None,
                    help="machine model YAML file (default: the built-in paper machine)")
     add_model_args(p, model_required=False)
@@ -45,7 +45,6 @@ def register(sub) -> None:
     p.add_argument("--jobs", type=int, default=None, metavar="K",
                    help="with --vary: local worker processes")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=run)
 
 
 def _by_search(args):

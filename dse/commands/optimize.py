@@ -7,18 +7,16 @@ import json
 from .common import format_value
 
 
-def register(sub) -> None:
-    """Add the ``optimize`` subcommand to the subparsers ``sub``."""
-    p = sub.add_parser("optimize", help="multi-objective search over a design space "
-                                        "(resumable)",
-                       description="Search the design space of a search file for the "
-                                   "non-dominated designs of each workload (Optuna's "
-                                   "multi-objective TPE). Points go to DIR/results.sqlite "
-                                   "(the sweep store: a point stored by a sweep or an earlier "
-                                   "search is not evaluated again); the fronts to "
-                                   "DIR/front.json and the hypervolume after each evaluation "
-                                   "to DIR/history.json. Rerunning resumes. See "
-                                   "docs/optimize.md.")
+HELP = "multi-objective search over a design space (resumable)"
+DESCRIPTION = ("Search the design space of a search file for the non-dominated designs of each "
+               "workload (Optuna's multi-objective TPE). Points go to DIR/results.sqlite (the sweep "
+               "store: a point stored by a sweep or an earlier search is not evaluated again); the "
+               "fronts to DIR/front.json and the hypervolume after each evaluation to "
+               "DIR/history.json. Rerunning resumes. See docs/optimize.md.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse optimize`` on the parser ``p``."""
     p.add_argument("file", help="search YAML file (e.g. sweeps/search-paper.yaml)")
     p.add_argument("--out", metavar="DIR", required=True, help="results folder")
     p.add_argument("--jobs", type=int, default=None, metavar="K",
@@ -28,7 +26,6 @@ def register(sub) -> None:
                    help="evaluate on a dask.distributed scheduler, e.g. tcp://10.0.0.5:8786")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--json", action="store_true", help="print one JSON object (the fronts)")
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

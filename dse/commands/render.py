@@ -8,16 +8,16 @@ from pathlib import Path
 from .common import add_model_args, load_model_and_scene
 
 
-def register(sub) -> None:
-    """Add ``dse render`` and its options to the subcommand parsers ``sub``."""
-    p = sub.add_parser(
-        "render", help="render a scene as the machine would (and compare with a reference)",
-        description="Render the scene's volume as the machine's datapath computes it "
-                    "(or with the float64 reference ray caster) and write it in the format of "
-                    "the output's extension (EXR float, PNG 8-bit, TIFF 16-bit; linear RGB). "
-                    "With --compare both are rendered, both images are written and the "
-                    "machine image's error against the reference is reported and written as "
-                    "an error map. --scene is required: the standard view has no voxels.")
+HELP = "render a scene as the machine would (and compare with a reference)"
+DESCRIPTION = ("Render the scene's volume as the machine's datapath computes it (or with the float64 "
+               "reference ray caster) and write it in the format of the output's extension (EXR "
+               "float, PNG 8-bit, TIFF 16-bit; linear RGB). With --compare both are rendered, both "
+               "images are written and the machine image's error against the reference is reported "
+               "and written as an error map. --scene is required: the standard view has no voxels.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse render`` on the parser ``p``."""
     add_model_args(p)
     for action in p._actions:          # render has no default view: say so in --help
         if action.dest == "scene":
@@ -39,7 +39,6 @@ def register(sub) -> None:
                    help="also write the Z image (depth of the first non-transparent sample "
                         "along the ray; 0 where there is none)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=run)
 
 
 def _check_output(path: str | None, suffixes: tuple, flag: str) -> Path | None:

@@ -8,11 +8,13 @@ from pathlib import Path
 from .common import add_json_arg
 
 
-def register(sub) -> None:
-    p = sub.add_parser("report", help="write a report (HTML and Markdown) of a sweep's results",
-                       description="Read DIR/results.sqlite and write index.html "
-                                   "(self-contained) and report.md with figures under "
-                                   "--out. The same results give the same files.")
+HELP = "write a report (HTML and Markdown) of a sweep's results"
+DESCRIPTION = ("Read DIR/results.sqlite and write index.html (self-contained) and report.md with "
+               "figures under --out. The same results give the same files.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse report`` on the parser ``p``."""
     p.add_argument("dir", metavar="DIR", help="a sweep's results folder")
     p.add_argument("--out", default=None, help="report folder (default: DIR/report)")
     p.add_argument("--format", default="png", choices=("png", "svg"),
@@ -34,7 +36,6 @@ def register(sub) -> None:
                         "timeline (default: the path the store records)")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

@@ -7,15 +7,16 @@ import sys
 from pathlib import Path
 
 
-def register(sub) -> None:
-    p = sub.add_parser("reproduce", help="reproduce the paper's figures as a report",
-                       description="Derive the paper's 25 ms/frame and its other claims with "
-                                   "the model (event model for the headline, exact tiers for "
-                                   "the grids) and write reproduce.md, index.html, figures/ "
-                                   "and results.json under --out, then print the headline. "
-                                   "Deterministic: the same model gives the same files. "
-                                   "--out is relative to the current folder, in a checkout "
-                                   "or not.")
+HELP = "reproduce the paper's figures as a report"
+DESCRIPTION = ("Derive the paper's 25 ms/frame and its other claims with the model (event model for "
+               "the headline, exact tiers for the grids) and write reproduce.md, index.html, "
+               "figures/ and results.json under --out, then print the headline. Deterministic: the "
+               "same model gives the same files. --out is relative to the current folder, in a "
+               "checkout or not.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse reproduce`` on the parser ``p``."""
     p.add_argument("--out", default="reports/reproduce",
                    help="output folder (default: reports/reproduce under the current folder)")
     p.add_argument("--model", default=None,
@@ -31,7 +32,6 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true",
                    help="print one JSON object (the headline, the files written) instead "
                         "of text")
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

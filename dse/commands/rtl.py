@@ -10,21 +10,20 @@ from pathlib import Path
 from .common import add_model_args
 
 
-def register(sub) -> None:
-    """Add ``dse rtl`` and its options to the subcommand parsers ``sub``."""
-    p = sub.add_parser(
-        "rtl", help="build the machine as RTL (Amaranth), simulate a frame, check the model",
-        description="Elaborate the machine's register-transfer twin for this config (n <= 32, "
-                    "screens up to 64x64), write DIR/machine.v, simulate one frame, write "
-                    "DIR/frame.exr, DIR/frame.png and DIR/rtl.json: the RTL's cycles against "
-                    "the event model run with the RTL's unit times (model_cycles), and the "
-                    "image against the machine emulator in the same fixed-point "
-                    "configuration. Unset fixed-point keys get the twin's defaults "
-                    "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, "
-                    "lut.delta_d_levels 4). It builds the discrete and continuous models "
-                    "(single-ported or split banks), culling per pixel or by spans, in "
-                    "scanline order; what it does not build is refused with the key named "
-                    "(docs/rtl.md). Needs the extra: pip install -e '.[rtl]'.")
+HELP = "build the machine as RTL (Amaranth), simulate a frame, check the model"
+DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (n <= 32, screens up "
+               "to 64x64), write DIR/machine.v, simulate one frame, write DIR/frame.exr, "
+               "DIR/frame.png and DIR/rtl.json: the RTL's cycles against the event model run with "
+               "the RTL's unit times (model_cycles), and the image against the machine emulator in "
+               "the same fixed-point configuration. Unset fixed-point keys get the twin's defaults "
+               "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, lut.delta_d_levels 4). "
+               "It builds the discrete and continuous models (single-ported or split banks), culling "
+               "per pixel or by spans, in scanline order; what it does not build is refused with the "
+               "key named (docs/rtl.md). Needs the extra: pip install -e '.[rtl]'.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse rtl`` on the parser ``p``."""
     add_model_args(p)
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the results "
                    "(created if missing)")
@@ -32,7 +31,6 @@ def register(sub) -> None:
     p.add_argument("--synth", action="store_true",
                    help="also synthesise (yosys synth_ecp5: LUTs, FFs, BRAMs, DSPs per unit) "
                         "and place and route (nextpnr-ecp5: Fmax); minutes at n = 32")
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

@@ -8,12 +8,14 @@ import sys
 from .common import add_model_args, load_model_and_scene
 
 
-def register(sub) -> None:
+HELP = "frame time of a machine on a scene"
+DESCRIPTION = ("Frame timing of one machine model on one scene. Times in the JSON are in seconds; "
+               "the event model runs in integer picoseconds.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse simulate`` on the parser ``p``."""
     from ..tiers.dispatch import FIDELITIES, TIERS
-    p = sub.add_parser("simulate", help="frame time of a machine on a scene",
-                       description="Frame timing of one machine model on one scene. Times in "
-                                   "the JSON are in seconds; the event model runs in integer "
-                                   "picoseconds.")
     add_model_args(p)
     p.add_argument("--fidelity", choices=list(FIDELITIES), default="event",
                    help="event: the discrete-event model (the reference); analytic: closed "
@@ -27,7 +29,6 @@ def register(sub) -> None:
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the sampled tier's draw (default: 0)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=run)
 
 
 #: An event-model run longer than this (wall seconds) gets a note on stderr that an

@@ -8,16 +8,16 @@ from pathlib import Path
 from .common import add_json_arg, print_json
 
 
-def register(sub) -> None:
-    """Add the ``stress`` subcommand to the subparsers ``sub``."""
+HELP = "run the stress matrix (extreme and hostile input) and write reports/stress/"
+DESCRIPTION = ("Run a fixed matrix of extreme and hostile inputs (opacities 0 ... 1, odd n, thin "
+               "volumes, fixed-point words, huge screens, hostile YAML and volume files) and a "
+               "100,000-point analytic sweep; write README.md and stress.json under --out.  Exit 1 "
+               "if any case broke.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse stress`` on the parser ``p``."""
     from ..stress.matrix import CATEGORIES
-    p = sub.add_parser("stress", help="run the stress matrix (extreme and hostile input) and "
-                                      "write reports/stress/",
-                       description="Run a fixed matrix of extreme and hostile inputs (opacities "
-                                   "0 ... 1, odd n, thin volumes, fixed-point words, huge "
-                                   "screens, hostile YAML and volume files) and a "
-                                   "100,000-point analytic sweep; write README.md and "
-                                   "stress.json under --out.  Exit 1 if any case broke.")
     p.add_argument("--out", default="reports/stress", help="output folder (default: "
                                                            "reports/stress)")
     p.add_argument("--only", action="append", choices=sorted(CATEGORIES), default=None,
@@ -25,7 +25,6 @@ def register(sub) -> None:
     p.add_argument("--no-load", action="store_true", help="skip the 100,000-point sweep")
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

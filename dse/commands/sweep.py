@@ -11,13 +11,14 @@ from .common import add_json_arg, print_json
 EXIT_OK, EXIT_FAILED_POINTS = 0, 1
 
 
-def register(sub) -> None:
-    """Add the ``sweep`` subcommand to the subparsers ``sub``."""
-    p = sub.add_parser("sweep", help="run a parameter sweep (resumable)",
-                       description="Expand and validate every point of a sweep file, then "
-                                   "evaluate the points not yet stored in DIR/results.sqlite. "
-                                   "Rerunning (or --resume) skips stored points. Exit status: "
-                                   "0 all points done, 1 some points failed, 2 bad input.")
+HELP = "run a parameter sweep (resumable)"
+DESCRIPTION = ("Expand and validate every point of a sweep file, then evaluate the points not yet "
+               "stored in DIR/results.sqlite. Rerunning (or --resume) skips stored points. Exit "
+               "status: 0 all points done, 1 some points failed, 2 bad input.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse sweep`` on the parser ``p``."""
     p.add_argument("file", help="sweep YAML file (e.g. sweeps/paper-axes.yaml)")
     p.add_argument("--out", metavar="DIR", default=None,
                    help="results folder (default: out/<sweep file name>)")
@@ -34,7 +35,6 @@ def register(sub) -> None:
                         "them, so the table stays the same)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def _report(s) -> str:

@@ -8,15 +8,16 @@ from ..errors import InputError
 from .common import add_json_arg, print_json
 
 
-def register(sub) -> None:
-    """Add the ``validate`` subcommand to the subparsers ``sub``."""
-    p = sub.add_parser("validate", help="check config files (models, scenes, sweeps, ...)",
-                       description="Check config files by their kind (machine models, scenes, "
-                                   "sweeps, searches, calibrations, expectations files); "
-                                   "prints what is wrong and exits 2 if any file is bad.")
+HELP = "check config files (models, scenes, sweeps, ...)"
+DESCRIPTION = ("Check config files by their kind (machine models, scenes, sweeps, searches, "
+               "calibrations, expectations files); prints what is wrong and exits 2 if any file is "
+               "bad.")
+
+
+def add_arguments(p) -> None:
+    """The arguments of ``dse validate`` on the parser ``p``."""
     p.add_argument("files", nargs="+", help="YAML files")
     add_json_arg(p)
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:
