@@ -48,6 +48,7 @@ def print_json(obj) -> None:
     import json
 
     def plain(o):
+        """A NumPy scalar as its Python value; anything else JSON cannot hold as a string."""
         return o.item() if hasattr(o, "item") and not isinstance(o, (list, dict)) else str(o)
     print(json.dumps(obj, sort_keys=True, default=plain))
 

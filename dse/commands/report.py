@@ -39,6 +39,8 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    """Write the report of the results folder ``args.dir`` and print where it is (or the
+    JSON of the files written); exit status 0 (bad input raises InputError: status 2)."""
     from ..report.exploration.build import report_sweep
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     paths = report_sweep(Path(args.dir), Path(args.out) if args.out else None,

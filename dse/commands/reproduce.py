@@ -35,6 +35,8 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    """Reproduce the paper into ``args.out`` and print the headline (or its JSON); exit
+    status 0 (bad input raises InputError: status 2)."""
     from ..errors import InputError
     from ..report.reproduce.run import run_reproduce
     if args.bench and not Path(args.bench).exists():

@@ -46,6 +46,10 @@ def _cheaper_tier_note(result) -> str | None:
 
 
 def run(args) -> int:
+    """Time the model of ``args`` on its scene with :func:`dse.api.simulate` and print the
+    result: ``result.to_json()`` with ``--json``, else a readable summary; a note on stderr
+    when a long event run has an exact cheaper tier.  Exit status 0 (bad input raises
+    InputError, which the CLI turns into status 2)."""
     from ..api import simulate
     from ..errors import InputError
     cfg, scene, source, base = load_model_and_scene(args)

@@ -1,7 +1,7 @@
 """What a machine config takes to build: volume memory bytes and part counts.
 
 The model has no price list; cost is counted in parts that grow with the
-design (the same names ``dse.report.cost`` uses, so a report prefers these).
+design (the names ``dse.report.data.cost`` reads from a stored result).
 ``memory_bytes`` is reported beside the part counts (``TimingResult.memory_bytes``),
 the others in ``TimingResult.cost``:
 

@@ -21,7 +21,8 @@ addresses of the next ray go out while the last data is on its way):
     e_j     = take_j + the ray's reads (refresh-aware)
     leave_j = max(e_j + access - cycle, room in the FIFO to the LUT)
 
-With access = cycle (the default) this is blocking after service, as before.
+With access = cycle (the default) the PVM blocks after service: a ray leaves its slot only
+when the FIFO to the LUT has room.
 """
 
 from __future__ import annotations
