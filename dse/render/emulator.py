@@ -152,7 +152,7 @@ class MachineEmulator:
     fixed point; near-to-far sequential in float64, where the two agree to rounding),
     ``"tree"`` or ``"sequential"`` (to compare the two).  ``cache_setup``: reuse the RDP
     set-up of a view rendered just before (by any machine; the fused float64 loop sets
-    up its own rays and needs none); False times it every frame.  ``kernel``: ``"auto"``
+    up its own rays and needs none); False times it every frame.  ``loop``: ``"auto"``
     (the fused float64 loop wherever it applies, else the general one) or
     ``"general"`` (always the general loop, to cross-check the fused one).
     """
@@ -160,13 +160,13 @@ class MachineEmulator:
     def __init__(self, cfg: MachineConfig, scene: SceneConfig, volume: Volume,
                  source: str = "(scene)", composite: str = "auto",
                  threads: int | None = None, cache_setup: bool = True,
-                 kernel: str = "auto") -> None:
+                 loop: str = "auto") -> None:
         check_fits(volume.dims, cfg, source)
         if composite not in ("auto", "tree", "sequential"):
             raise ValueError(f"composite must be auto, tree or sequential, not {composite!r}")
-        if kernel not in ("auto", "general"):
-            raise ValueError(f"kernel must be auto or general, not {kernel!r}")
-        self.kernel = kernel
+        if loop not in ("auto", "general"):
+            raise ValueError(f"loop must be auto or general, not {loop!r}")
+        self.loop = loop
         self.cfg = cfg
         self.scene = scene
         self.volume = volume
@@ -247,7 +247,7 @@ class MachineEmulator:
     def _fast(self, tree: bool) -> bool:
         """Whether the fused float64 loop applies (value model, near to far, no rounding)."""
         cfg, opts = self.cfg, self.scene.render
-        return (self.kernel == "auto" and not tree and not self.tables.difference
+        return (self.loop == "auto" and not tree and not self.tables.difference
                 and cfg.rdp.setup_bits is None
                 and cfg.lut.output_bits is None and cfg.vcp.datapath_bits is None
                 and opts.early_ray_termination is None and opts.empty_space_skipping is None
@@ -389,7 +389,7 @@ class MachineEmulator:
                   "interpolation": cfg.vmu.interpolation,
                   "delta_d_levels": cfg.lut.delta_d_levels, "lut_bits": cfg.lut.output_bits,
                   "vcp_bits": cfg.vcp.datapath_bits, "threads": self.threads,
-                  "kernel": "fused float64" if fused else "general",
+                  "loop": "fused float64" if fused else "general",
                   "compositing": ((f"tree (arity {cfg.vcp.arity}, {depth} levels)"
                                    + (f", {-(-cfg.volume.n // cfg.vmu_nodes)} passes "
                                       "accumulated near to far" if folded else ""))

@@ -378,8 +378,8 @@ def test_fused_loop_equals_the_general_loop(eye, over, opacity):
                      "opacity": opacity}}, strict=False)
     cfg = _cfg(n=20, w=37, h=29, **over)
     fused = MachineEmulator(cfg, scene, vol, threads=2).render()
-    general = MachineEmulator(cfg, scene, vol, kernel="general").render()
-    assert fused.info["kernel"] == "fused float64" and general.info["kernel"] == "general"
+    general = MachineEmulator(cfg, scene, vol, loop="general").render()
+    assert fused.info["loop"] == "fused float64" and general.info["loop"] == "general"
     assert fused.rays_dispatched == general.rays_dispatched
     assert fused.samples == general.samples
     tol = 0.0 if "lut__delta_d_levels" in over else 1e-13   # exact mode: series vs exp
@@ -406,6 +406,6 @@ def test_rays_with_a_vanishing_in_plane_step_are_sampled(model):
     cfg = _cfg(w=21, h=15, vmu__interpolation=model)
     want = reference_machine(cfg, scene, vol)
     assert np.count_nonzero(want[:, 10]) > 5                 # the centre column shows
-    for kernel in ("auto", "general"):
-        got = MachineEmulator(cfg, scene, vol, kernel=kernel).render().rgb
+    for loop in ("auto", "general"):
+        got = MachineEmulator(cfg, scene, vol, loop=loop).render().rgb
         assert np.max(np.abs(got - want)) < 1e-12
