@@ -45,7 +45,7 @@ def beam_cycles(extent: int, modules: int) -> int:
     consecutive residues mod ``modules``: each module gets floor or ceil of
     extent / modules of them, the busiest ceil(extent / modules) (one cycle when
     modules >= extent: conflict-free).  ``skewed_ray_cycles`` on a beam gives the
-    same (tests/test_variants_skewed.py); this is its closed form, for beams only.
+    same (tests/machine/test_skewed_memory.py); this is its closed form, for beams only.
     """
     return max(1, -(-extent // modules))
 

@@ -1,7 +1,7 @@
 """The sampled tier: its 99 % interval covers the event model on a seeded benchmark set.
 
 The reference for the coverage set is the vector tier, which equals the event
-model to the picosecond (tests/test_tiers_agreement.py); a few points are also
+model to the picosecond (tests/tiers/test_agreement.py); a few points are also
 checked against the event model itself.
 """
 
