@@ -9,9 +9,10 @@ timeline (see docs/event-kernel.md)::
     store = sim.Store(env, capacity=2)
 """
 
-from .core import (NORMAL, PENDING, URGENT, AllOf, AnyOf, Condition,
-                   ConditionValue, EmptySchedule, Environment, Event, Infinity,
-                   Initialize, Interrupt, Process, StopSimulation, Timeout)
+from .core import Environment, Infinity
+from .events import (NORMAL, PENDING, URGENT, AllOf, AnyOf, Condition,
+                     ConditionValue, Event, Initialize, Process, Timeout)
+from .exceptions import EmptySchedule, Interrupt, StopSimulation
 from .resources import (Release, Request, Resource, Store, StoreGet,
                         StorePut)
 

@@ -1,17 +1,23 @@
-"""Store and Resource with SimPy's semantics, specialised for speed.
+"""Store and Resource with SimPy's semantics (``simpy.resources``).
 
-SimPy implements both on a generic base: a request joins a queue and the
-*head* of that queue is tried once, at creation; when a request event is
-processed it tries the head of the opposite queue (a processed get lets a
-blocked putter in, a processed put feeds a waiting getter, a processed
-release grants a waiting request).  Only the head is ever tried, once per
-trigger, so blocked requests are served in FIFO order.  The code below does
-the same steps at the same moments, inlined; the trigger on processing is run
-by the event loop from the request's kind (see ``core``).  ``items`` and the
-queues are deques so that FIFO pops are O(1).
+SimPy builds both on one rule: a request joins its queue, and the *head* of a
+queue is tried once at a time -- when a request joins, and when a request of
+the other side is processed (a processed get lets the oldest blocked putter
+in, a processed put feeds the oldest waiting getter, a processed release
+grants the oldest waiting request).  Only the head is tried, so waiting
+requests are served in FIFO order.
 
-Requests are plain kernel events (one class, for speed); ``StorePut``,
-``StoreGet``, ``Request`` and ``Release`` are their kinds, for ``isinstance``.
+Here that rule is each resource's ``_trigger_put`` and ``_trigger_get``: the
+event loop (:mod:`dse.sim.loop`) calls the one due when it processes a
+request (its invariant S1), ``put()``, ``get()`` and ``request()`` call
+theirs when the new request joins behind others.  A request that finds its
+queue empty and can be served is served at once, without joining it (the
+same step: it would be the head).  ``items`` and the queues are deques, so
+that FIFO pops are O(1).
+
+Requests are kernel events (the one event class of :mod:`dse.sim.events`);
+``StorePut``, ``StoreGet``, ``Request`` and ``Release`` are their kinds, for
+``isinstance``.
 """
 
 from __future__ import annotations
@@ -19,52 +25,44 @@ from __future__ import annotations
 from collections import deque
 from typing import Any
 
-from .core import (_NOCB, K_GET, K_PUT, K_RELEASE, K_REQUEST, PENDING,
-                   Environment, Event, Infinity, _Event, _Kind)
+from .core import Environment, Infinity
+from .events import (_NOCB, K_GET, K_PUT, K_RELEASE, K_REQUEST, PENDING,
+                     Event, _Event, _Kind)
 
 __all__ = ["Store", "StorePut", "StoreGet", "Resource", "Request", "Release"]
 
 
 class _RequestKind(_Kind):
-    """Kinds made only by their resource's methods."""
+    """Kinds made only by their resource's methods: calling one raises
+    TypeError naming the method."""
 
     def __call__(cls, *args: Any, **kwargs: Any) -> Any:
         raise TypeError(f"{cls.__name__} events are made by {cls._maker}")
 
 
-class StorePut(metaclass=_RequestKind):
-    """Kind of ``Store.put(item)`` events; they trigger once ``item`` is in."""
-
-    _code = K_PUT
-    _maker = "Store.put(item)"
+def _request_kind(name: str, code: int, maker: str, doc: str) -> type:
+    return _RequestKind(name, (), {"_code": code, "_maker": maker, "__doc__": doc,
+                                   "__module__": __name__})
 
 
-class StoreGet(metaclass=_RequestKind):
-    """Kind of ``Store.get()`` events; their value is the item taken."""
-
-    _code = K_GET
-    _maker = "Store.get()"
-
-
-class Request(metaclass=_RequestKind):
-    """Kind of ``Resource.request()`` events; they trigger when granted."""
-
-    _code = K_REQUEST
-    _maker = "Resource.request()"
-
-
-class Release(metaclass=_RequestKind):
-    """Kind of ``Resource.release(req)`` events; they trigger at once."""
-
-    _code = K_RELEASE
-    _maker = "Resource.release(request)"
+StorePut = _request_kind("StorePut", K_PUT, "Store.put(item)",
+                         "Kind of ``Store.put(item)`` events; they trigger once ``item`` is in.")
+StoreGet = _request_kind("StoreGet", K_GET, "Store.get()",
+                         "Kind of ``Store.get()`` events; their value is the item taken.")
+Request = _request_kind("Request", K_REQUEST, "Resource.request()",
+                        "Kind of ``Resource.request()`` events; they trigger when granted.")
+Release = _request_kind("Release", K_RELEASE, "Resource.release(request)",
+                        "Kind of ``Resource.release(request)`` events; they trigger at once.")
 
 
 class Store:
-    """FIFO store of up to *capacity* items (unbounded by default).
+    """FIFO store of up to *capacity* items (default unbounded; ValueError
+    unless > 0).
 
-    ``put(item)`` and ``get()`` return events; a put waits while the store is
-    full, a get while it is empty; waiting requests are served in FIFO order.
+    ``put(item)`` and ``get()`` return events: a put waits while the store
+    is full, a get while it is empty, and waiting requests are served in
+    FIFO order.  ``items``, ``put_queue`` and ``get_queue`` are deques, oldest
+    first.
     """
 
     __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue", "_sched",
@@ -86,7 +84,8 @@ class Store:
         return self._capacity
 
     def put(self, item: Any) -> Event:
-        """Request to put *item*; the event triggers once it is stored."""
+        """Request to put *item*; return the event, which triggers (value
+        None) once the item is in the store."""
         ev = _Event()
         ev.env = env = self._env
         ev.proc = env._active_proc
@@ -95,11 +94,7 @@ class Store:
         ev.resource = self
         ev.item = item
         pq = self.put_queue
-        if pq:
-            ev._value = PENDING
-            pq.append(ev)
-            self._trigger_put()
-        elif len(self.items) < self._capacity:
+        if not pq and len(self.items) < self._capacity:
             self.items.append(item)
             ev._ok = True
             ev._value = None
@@ -107,10 +102,13 @@ class Store:
         else:
             ev._value = PENDING
             pq.append(ev)
+            if len(self.items) < self._capacity:
+                self._trigger_put()
         return ev
 
     def get(self) -> Event:
-        """Request the oldest item; the event's value is the item."""
+        """Request the oldest item; return the event, whose value is the
+        item once taken."""
         ev = _Event()
         ev.env = env = self._env
         ev.proc = env._active_proc
@@ -118,21 +116,20 @@ class Store:
         ev._kind = K_GET
         ev.resource = self
         gq = self.get_queue
-        if gq:
-            ev._value = PENDING
-            gq.append(ev)
-            self._trigger_get()
-        elif self.items:
+        if not gq and self.items:
             ev._ok = True
             ev._value = self.items.popleft()
             self._sched(ev)
         else:
             ev._value = PENDING
             gq.append(ev)
+            if self.items:
+                self._trigger_get()
         return ev
 
     def _trigger_put(self) -> None:
-        """SimPy's _trigger_put: try the head of the put queue, once."""
+        """Try the head of the put queue, once: store its item if there is
+        room, and trigger it."""
         pq = self.put_queue
         if pq and len(self.items) < self._capacity:
             ev = pq.popleft()
@@ -142,7 +139,8 @@ class Store:
             self._sched(ev)
 
     def _trigger_get(self) -> None:
-        """SimPy's _trigger_get: try the head of the get queue, once."""
+        """Try the head of the get queue, once: give it the oldest item if
+        there is one, and trigger it."""
         gq = self.get_queue
         if gq and self.items:
             ev = gq.popleft()
@@ -152,9 +150,14 @@ class Store:
 
 
 class Resource:
-    """*capacity* usage slots shared by processes, granted in FIFO order.
+    """*capacity* usage slots (default 1; ValueError unless > 0) shared by
+    processes, granted in FIFO order.
 
-    ``with res.request() as req: yield req`` holds a slot for the block.
+    ``with res.request() as req: yield req`` holds a slot for the block;
+    ``res.release(req)`` gives it back explicitly.  ``users`` lists the
+    granted requests, ``queue`` (``put_queue``) the waiting ones, oldest
+    first.  A release is done at once, so ``get_queue`` (SimPy's queue of
+    releases) is always empty.
     """
 
     __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue", "_sched",
@@ -186,7 +189,8 @@ class Resource:
         return len(self.users)
 
     def request(self) -> Event:
-        """Ask for a slot; the event triggers when it is granted."""
+        """Ask for a slot; return the event, which triggers (value None)
+        when the slot is granted; its ``usage_since`` is the grant time."""
         ev = _Event()
         ev.env = env = self._env
         ev.proc = env._active_proc
@@ -196,7 +200,6 @@ class Resource:
         ev.resource = self
         pq = self.put_queue
         if not pq and len(self.users) < self._capacity:
-            # Joining the empty queue and being granted as its head, inlined.
             self.users.append(ev)
             ev.usage_since = env.now
             ev._ok = True
@@ -205,30 +208,28 @@ class Resource:
         else:
             ev.usage_since = None
             pq.append(ev)
-            self._trigger_put()
+            if len(self.users) < self._capacity:
+                self._trigger_put()
         return ev
 
     def release(self, request: Event) -> Event:
-        """Give back *request*'s slot (a no-op if it holds none)."""
+        """Give back *request*'s slot (a no-op if it holds none: released
+        twice, or never granted); return the release event, triggered at
+        once.  Processing it grants the oldest waiting request."""
         ev = _Event()
         ev.env = env = self._env
         ev.proc = env._active_proc
         ev._cbs = _NOCB
-        ev._value = PENDING
         ev._kind = K_RELEASE
         ev.resource = self
         ev.item = request
-        if self.get_queue:
-            self.get_queue.append(ev)
-            self._trigger_get()
-        else:  # joining the empty queue and done as its head, inlined
-            try:
-                self.users.remove(request)
-            except ValueError:
-                pass  # releasing twice, or a request never granted: allowed
-            ev._ok = True
-            ev._value = None
-            self._sched(ev)
+        try:
+            self.users.remove(request)
+        except ValueError:
+            pass
+        ev._ok = True
+        ev._value = None
+        self._sched(ev)
         return ev
 
     def _trigger_put(self) -> None:
@@ -238,19 +239,6 @@ class Resource:
             ev = pq.popleft()
             self.users.append(ev)
             ev.usage_since = self._env.now
-            ev._ok = True
-            ev._value = None
-            self._sched(ev)
-
-    def _trigger_get(self) -> None:
-        """Perform the oldest pending release (always succeeds)."""
-        gq = self.get_queue
-        if gq:
-            ev = gq.popleft()
-            try:
-                self.users.remove(ev.item)
-            except ValueError:
-                pass  # releasing twice, or a request never granted: allowed
             ev._ok = True
             ev._value = None
             self._sched(ev)

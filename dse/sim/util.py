@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Generator
 
-from .core import Environment, Event, Process
+from .core import Environment
+from .events import Event, Process
 
 __all__ = ["start_delayed", "subscribe_at"]
 
