@@ -9,7 +9,7 @@ subset both kernels share and run on each.
 Events are counted the same way on both kernels: the number of events
 processed, i.e. whose callbacks were run.  SimPy processes every event it
 schedules by one heap pop, so its count is the number of sequence numbers it
-handed out (``next(env._eid)``) minus the entries still queued (none after a
+handed out (``next(env._eid)``) minus the entries queued (none after a
 full run).  dse.sim counts each processed event in
 ``Environment.events_processed``, whether the loop popped it or its fast
 path handled it.  The two counts must be equal (the kernels process the same

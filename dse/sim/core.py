@@ -1,17 +1,12 @@
-"""The environment: the clock and the schedule of the discrete-event kernel.
+"""The environment: the clock and the schedule (SimPy's ``simpy.core``).
 
-SimPy's ``simpy.core`` for the subset implemented here.  Every scheduled
-event has the key ``(time, priority, sequence number)`` and events are
-processed in increasing key order, as in SimPy 4, so a model gives the same
-timeline on both kernels.  Time is an int in the caller's unit.
-
-Pending events are kept in a heap of ``(time, priority, seq, event)`` and in
-two FIFOs for the events scheduled at ``now`` with delay 0 and priority
-URGENT or NORMAL (most of them: ``succeed()``, grants, process starts and
-ends), which then cost a deque append and pop instead of a heap push and
-pop.  :meth:`Environment.step` processes one event the general way;
-:meth:`Environment.run` hands the schedule to :func:`dse.sim.loop.run_events`,
-whose module doc states the invariants of the schedule that it relies on.
+Every scheduled event has the key ``(time, priority, sequence number)`` and
+events are processed in increasing key order, as in SimPy 4, so a model
+gives the same timeline on both kernels.  Time is an int in the caller's
+unit.  The schedule is a heap of ``(time, priority, seq, event)`` and two
+FIFOs for the events scheduled at ``now`` with delay 0 and priority URGENT
+or NORMAL; :func:`dse.sim.loop.run_events` processes it, and its module doc
+states what it relies on.
 """
 
 from __future__ import annotations
@@ -21,8 +16,8 @@ from heapq import heappush
 from operator import index as _as_index
 from typing import Any, Generator, Iterable, Optional
 
-from .events import (_NOCB, K_EVENT, K_TIMEOUT, NORMAL, PENDING,
-                     URGENT, AllOf, AnyOf, Event, Process, Timeout, _Event, _initialize)
+from .events import (_NOCB, K_EVENT, K_TIMEOUT, NORMAL, PENDING, URGENT,
+                     AllOf, AnyOf, Event, Process, Timeout, _Event, _initialize)
 from .exceptions import EmptySchedule, StopSimulation
 from .loop import run_events
 
@@ -35,7 +30,9 @@ _new = object.__new__
 
 
 def _check_delay(delay: Any, what: str = "delay") -> int:
-    """Return *delay* as an int, or raise ValueError: time is integral."""
+    """Return *delay* (an int, an int subclass or a numpy integer) as an int
+    >= 0; ValueError for anything else, floats and bools included, naming
+    *what* was given."""
     if isinstance(delay, (bool, float)):
         # 5.0 is rejected too: accepting it would let fractional times creep
         # in through arithmetic elsewhere in a model.
@@ -56,9 +53,11 @@ def _check_delay(delay: Any, what: str = "delay") -> int:
 class Environment:
     """The simulation clock and the schedule of pending events.
 
-    Time is an int (the caller's unit), starting at *initial_time*.  Pending
-    events are in a heap of ``(time, priority, seq, event)`` and in two FIFOs
-    for events scheduled at ``now`` with delay 0 (URGENT and NORMAL).
+    ``Environment(initial_time=0)``: time is an int in the caller's unit,
+    starting at *initial_time* (ValueError if it is not an int >= 0).
+    ``now`` is the clock, a plain attribute that only the kernel may set
+    (the event loop raises RuntimeError if something else did).  Models may
+    set their own attributes on an environment.
     """
 
     __slots__ = ("now", "_queue", "_urgent", "_normal", "_seq", "_hot",
@@ -75,7 +74,7 @@ class Environment:
         self._urgent: deque = deque()
         self._normal: deque = deque()
         self._seq = 0  # sequence number of the last heap entry
-        # True whenever the heap may hold an entry at time ``now`` (see _pop).
+        # True whenever the heap may hold an entry at time ``now`` (loop.py, H3).
         self._hot = False
         self._active_proc: Optional[Process] = None
         self._processed = 0
@@ -87,12 +86,14 @@ class Environment:
 
     @property
     def events_processed(self) -> int:
-        """Number of events processed so far (each one's callbacks ran once)."""
+        """Number of events processed so far, by run() and step()."""
         return self._processed
 
     def process(self, generator: Generator) -> Process:
-        """Start a :class:`Process` running *generator*, now (URGENT)."""
-        # Process.__init__ and Initialize inlined (three calls fewer).
+        """Start a :class:`Process` running *generator* now, before the
+        NORMAL events already due now (its start is URGENT); return it.
+        ValueError if *generator* is not a generator."""
+        # Process.__init__ inlined (two calls fewer).
         try:
             send = generator.send
             generator.throw
@@ -109,7 +110,8 @@ class Environment:
         return p
 
     def timeout(self, delay: int = 0, value: Any = None) -> Timeout:
-        """An event processed *delay* (an int >= 0) units from now."""
+        """Return a :class:`Timeout` event, triggered with *value* and
+        processed *delay* (an int >= 0, else ValueError) units from now."""
         ev = _Event()
         ev.env = self
         ev._cbs = _NOCB
@@ -124,7 +126,8 @@ class Environment:
         return ev
 
     def event(self) -> Event:
-        """A new pending :class:`Event`, for ``succeed``/``fail`` later."""
+        """Return a new pending :class:`Event`, to be triggered with
+        ``succeed()`` or ``fail()``; the same as ``Event(env)``, faster."""
         ev = _Event()
         ev.env = self
         ev._cbs = _NOCB
@@ -133,15 +136,19 @@ class Environment:
         return ev
 
     def all_of(self, events: Iterable[Event]) -> AllOf:
-        """Condition waiting for all *events*."""
+        """Return an :class:`AllOf` condition: it succeeds once all *events*
+        have succeeded, and fails as soon as one fails."""
         return AllOf(self, events)
 
     def any_of(self, events: Iterable[Event]) -> AnyOf:
-        """Condition waiting for one of *events*."""
+        """Return an :class:`AnyOf` condition: it succeeds once one of
+        *events* has succeeded, and fails as soon as one fails."""
         return AnyOf(self, events)
 
     def schedule(self, event: Event, priority: int = NORMAL, delay: int = 0) -> None:
-        """Schedule *event* for processing at ``now + delay`` with *priority*."""
+        """Schedule *event* (already triggered) for processing at
+        ``now + delay`` with *priority* (URGENT, NORMAL or any int: lower
+        goes first at equal times).  ValueError unless *delay* is an int >= 0."""
         if delay.__class__ is not int or delay < 0:
             delay = _check_delay(delay)
         if delay == 0 and priority == NORMAL:
@@ -155,21 +162,29 @@ class Environment:
             heappush(self._queue, (self.now + delay, priority, seq, event))
 
     def peek(self) -> Any:
-        """Time of the next scheduled event, or :data:`Infinity`."""
+        """Return the time of the next scheduled event, or :data:`Infinity`
+        if nothing is scheduled."""
         if self._urgent or self._normal:
             return self.now
         return self._queue[0][0] if self._queue else Infinity
 
     def step(self) -> None:
-        """Process the next event (only that one); EmptySchedule if none."""
+        """Process the next event, only that one; EmptySchedule if nothing
+        is scheduled.  An undefused failure of the event is raised."""
         if not (self._urgent or self._normal or self._queue):
             raise EmptySchedule()
         run_events(self, once=True)
 
     def run(self, until: Any = None) -> Any:
-        """Process events until none is left, or until time *until* (events
-        at that time are not processed), or until event *until* has been
-        processed (then its value is returned)."""
+        """Process events until none is left (return None), until time
+        *until* (an int > now, else ValueError; the events at that time are
+        left scheduled; return None), or until event *until* has been
+        processed (return its value, or raise its exception).
+
+        An undefused failure of any event is raised out of ``run()``;
+        RuntimeError if the schedule runs out before event *until* is
+        processed.
+        """
         if until is not None:
             if not isinstance(until, Event):
                 at = until if until.__class__ is int else _check_delay(until, "run(until=...)")

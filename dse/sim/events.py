@@ -1,25 +1,24 @@
-"""Events, processes and conditions of the discrete-event kernel.
+"""Events, processes and conditions (SimPy's ``simpy.events``).
 
-SimPy's ``simpy.events`` for the subset implemented here, with SimPy's
-semantics: an event is *pending* until triggered (``succeed``, ``fail``, or
-by its creator), then *triggered*, scheduled for processing, and *processed*
-once its callbacks have run.  A :class:`Process` runs a generator that
-yields events; a :class:`Condition` waits for several.
+An event is *pending* until triggered (by ``succeed()``, ``fail()`` or its
+maker), which schedules it; it is *processed* when the event loop takes it
+from the schedule and calls its callbacks.  A :class:`Process` runs a
+generator that yields events and is resumed when each is processed; a
+:class:`Condition` waits for several events.
 
 Two layout choices serve the event loop (:mod:`dse.sim.loop`), which reads
 these fields directly:
 
 * every event the kernel makes is an instance of one class, ``_Event``:
-  CPython 3.11 specialises attribute access per type, so a loop that sees
-  five event classes at one bytecode runs its attribute accesses
-  unspecialised, about 15 % slower overall.  ``Timeout``, ``Initialize`` and
-  the request kinds of :mod:`dse.sim.resources` are therefore *kinds*
-  (``isinstance`` works through a metaclass that compares ``_kind``), not
-  classes;
+  CPython 3.11 specialises attribute access per type, and a loop that sees
+  five event classes at one bytecode runs unspecialised, about 15 % slower
+  overall.  ``Timeout``, ``Initialize`` and the request kinds of
+  :mod:`dse.sim.resources` are therefore *kinds*, not classes: ``isinstance``
+  works through a metaclass that compares the event's ``_kind``;
 * ``Event._cbs`` holds the callbacks compactly (see ``_NOCB``), and
-  ``Event._kind`` says what processing the event runs before its callbacks
-  (SimPy's first callback: a request's resource trigger, a condition's
-  value builder).
+  ``Event._kind`` says what processing runs before the callbacks (SimPy's
+  first callback: a request's resource trigger, a condition's value
+  builder).
 """
 
 from __future__ import annotations
@@ -47,15 +46,16 @@ NORMAL = 1
 # (the single waiter, by far the common case: no list to build, append to or
 # iterate), another single callable (a Condition waiting on the event, a
 # carrier's function), a list of callables, or None once processed.
+# ``Event.callbacks`` turns the single forms into a list when a model asks.
 _NOCB: Any = ()
 
-# Event kinds (``Event._kind``).  Odd kinds >= 3 are put-like requests: when
-# processed, ``resource._trigger_get()`` is due if ``resource.get_queue`` is
-# non-empty; even kinds >= 4 are get-like: ``resource._trigger_put()`` if
-# ``resource.put_queue`` is non-empty.  SimPy keeps that trigger as the
-# request's first callback; running it first is the same order.  K_COND: a
-# Condition, whose value is built first when it is processed (SimPy's
-# ``_build_value``, its first callback).
+# Event kinds (``Event._kind``).  Odd kinds from K_PUT up to K_RELEASE are
+# put-like requests: processing one tries the head of its resource's get
+# queue (``resource._trigger_get()``); even ones are get-like and try the
+# head of the put queue (``resource._trigger_put()``).  SimPy makes that
+# trigger the request's first callback.  K_COND: a Condition, whose value is
+# built first when it is processed (SimPy's ``_build_value``, its first
+# callback).
 K_EVENT, K_TIMEOUT, K_INIT, K_PUT, K_GET, K_REQUEST, K_RELEASE, K_COND = range(8)
 _KIND_NAMES = ("Event", "Timeout", "Initialize", "StorePut", "StoreGet",
                "Request", "Release", "Condition")
@@ -84,11 +84,14 @@ def _remove_callback(ev: "Event", cb: Any) -> None:
 class Event:
     """An event that may happen at some point in simulated time.
 
-    It is *pending* until :meth:`succeed` or :meth:`fail` triggers it, which
-    schedules it for processing; when processed, its :attr:`callbacks` are
-    called with the event and set to ``None``.  Store and resource requests
-    are events too (``resource``, ``item`` and ``usage_since`` are theirs);
-    they can be cancelled, and used in ``with`` (a Request is released then).
+    ``Event(env)`` is pending until :meth:`succeed` or :meth:`fail` triggers
+    it, which schedules it for processing at the current time; when it is
+    processed, its :attr:`callbacks` are called with the event and then set
+    to None.  Store and resource requests are events too: ``resource``,
+    ``item`` (a put's item; a release's request) and ``usage_since`` (a
+    granted request's grant time) are theirs, ``proc`` is the process that
+    made them (None outside one); they can be cancelled, and used in
+    ``with`` (a Request is released at the end of the block).
     """
 
     # ``__dict__`` lets models set their own attributes, as on SimPy's
@@ -108,7 +111,8 @@ class Event:
 
     @property
     def callbacks(self) -> Optional[list]:
-        """Callables to call with the event when processed; None afterwards."""
+        """The list of callables called with the event when it is processed,
+        in order; None once processed.  Models may append to it."""
         cbs = self._cbs
         if cbs is None or cbs.__class__ is list:
             return cbs
@@ -122,12 +126,12 @@ class Event:
 
     @property
     def triggered(self) -> bool:
-        """True once triggered (it may not have been processed yet)."""
+        """True once triggered (scheduled, perhaps not processed yet)."""
         return self._value is not PENDING
 
     @property
     def processed(self) -> bool:
-        """True once the callbacks have been called."""
+        """True once processed (its callbacks have been called)."""
         return self._cbs is None
 
     @property
@@ -137,7 +141,9 @@ class Event:
 
     @property
     def defused(self) -> bool:
-        """True if a failure was handled, so it will not crash the run."""
+        """True if the event's failure was handled (a process it was thrown
+        into, a condition, or a model that set it), so that it is not raised
+        out of ``run()``.  Setting it (to anything) defuses the event."""
         return getattr(self, "_defused", False)
 
     @defused.setter
@@ -157,7 +163,9 @@ class Event:
         return self.item
 
     def succeed(self, value: Any = None) -> "Event":
-        """Trigger the event successfully with *value*; it is processed now."""
+        """Trigger the event with *value* and schedule it at the current
+        time (NORMAL); return the event.  RuntimeError if it is triggered
+        already."""
         if self._value is not PENDING:
             raise RuntimeError(f"{self!r} has already been triggered")
         self._ok = True
@@ -166,7 +174,9 @@ class Event:
         return self
 
     def fail(self, exception: BaseException) -> "Event":
-        """Trigger the event as failed with *exception*; processed now."""
+        """Trigger the event as failed with *exception* and schedule it at
+        the current time (NORMAL); return the event.  RuntimeError if it is
+        triggered already, TypeError if *exception* is not one."""
         if self._value is not PENDING:
             raise RuntimeError(f"{self!r} has already been triggered")
         if not isinstance(exception, BaseException):
@@ -178,14 +188,16 @@ class Event:
         return self
 
     def trigger(self, event: "Event") -> None:
-        """Trigger with *event*'s outcome (usable as a callback)."""
+        """Trigger the event with *event*'s outcome (success and value, or
+        failure and exception) and schedule it now; usable as a callback."""
         self._ok = event._ok
         self._value = event._value
         self._defused = False
         self.env._normal.append(self)
 
     def cancel(self) -> None:
-        """Withdraw a store/resource request that is not granted yet."""
+        """Withdraw a store put/get or resource request that is waiting
+        (not granted); no effect on one granted, or on any other event."""
         if self._value is PENDING:
             kind = self._kind
             if kind == K_PUT or kind == K_REQUEST:
@@ -204,9 +216,11 @@ class Event:
             self.resource.release(self)
 
     def __and__(self, other: "Event") -> "Condition":
+        """``a & b``: a condition met when both events have succeeded."""
         return Condition(self.env, Condition.all_events, (self, other))
 
     def __or__(self, other: "Event") -> "Condition":
+        """``a | b``: a condition met when one of the events has succeeded."""
         return Condition(self.env, Condition.any_events, (self, other))
 
 
@@ -219,7 +233,6 @@ class _Event(Event):
 
     __slots__ = ()
     __init__ = object.__init__  # type: ignore[assignment]
-
 
 
 class _Kind(type):
@@ -243,7 +256,8 @@ class Timeout(metaclass=_Kind):
 
 
 class Initialize(metaclass=_Kind):
-    """Kind of the event that starts a process (URGENT, at creation)."""
+    """Kind of the event that starts a process: scheduled URGENT when the
+    process is made.  ``Initialize(env, process)`` makes and schedules one."""
 
     _code = K_INIT
 
@@ -265,7 +279,10 @@ def _initialize(env: "Environment", process: "Process") -> "Event":
 
 
 class _Interruption(Event):
-    """Throws an :class:`Interrupt` into a process (URGENT, at once)."""
+    """The event of :meth:`Process.interrupt`: scheduled URGENT now, it
+    throws an :class:`Interrupt` into the process when processed (unless the
+    process has ended by then).  RuntimeError for a process that has ended,
+    or for one interrupting itself."""
 
     __slots__ = ("process",)
 
@@ -276,7 +293,7 @@ class _Interruption(Event):
         if process is env._active_proc:
             raise RuntimeError("a process is not allowed to interrupt itself")
         Event.__init__(self, env)
-        self._cbs = [self._interrupt]
+        self._cbs = self._interrupt
         self._value = Interrupt(cause)
         self._ok = False
         self._defused = True
@@ -286,16 +303,21 @@ class _Interruption(Event):
     def _interrupt(self, event: Event) -> None:
         proc = self.process
         if proc._value is not PENDING:
-            return  # it died handling an earlier interrupt
+            return  # it ended handling another interrupt
         _remove_callback(proc._target, proc)
         proc._resume(self)
 
 
 class Process(Event):
-    """Runs a generator that yields events; itself an event, which triggers
-    with the generator's return value (or fails with its exception).
+    """``Process(env, generator)`` runs *generator*, which yields events: it
+    starts now (URGENT) and is resumed with each yielded event's value once
+    that event is processed (a failed event's exception is thrown into it).
+    The process is an event itself, triggered with the generator's return
+    value, or failed with the exception that left it.  ValueError if
+    *generator* is not a generator.  ``env.process(generator)`` is the same,
+    faster.  Subclasses may pass their own generator to ``__init__``.
 
-    A process is its own callback on the events it waits for (calling it
+    A process is its own callback on the event it waits for (calling it
     resumes it), so the loop can recognise it and resume it inline.
     """
 
@@ -314,7 +336,7 @@ class Process(Event):
 
     @property
     def name(self) -> str:
-        """Name of the generator function."""
+        """The name of the generator's function."""
         return getattr(self._generator, "__name__", repr(self._generator))
 
     @property
@@ -328,14 +350,18 @@ class Process(Event):
         return self._value is PENDING
 
     def interrupt(self, cause: Any = None) -> None:
-        """Throw :class:`Interrupt` (*cause*) into the process, at once."""
+        """Throw ``Interrupt(cause)`` into the process, now (URGENT, before
+        the NORMAL events due now); it stops waiting on its target.
+        RuntimeError if the process has ended or is the one running."""
         _Interruption(self, cause)
 
     def _resume(self, event: Event) -> None:
-        """Send *event*'s outcome into the generator; wait on what it yields.
+        """Send *event*'s outcome into the generator and wait on what it
+        yields (at once again for an event processed already).
 
-        The generic path (``step()``, interrupts, several waiters on one
-        event); ``Environment._loop`` inlines a copy with the fast path.
+        The general path: interrupts, a process among several callbacks of
+        one event, subclasses of Process.  The event loop inlines it for the
+        single waiting process (:func:`dse.sim.loop.run_events`).
         """
         env = self.env
         env._active_proc = self
@@ -378,8 +404,11 @@ def _bad_yield(proc: Process, obj: Any) -> str:
 
 
 class ConditionValue:
-    """Result of a condition: its processed events in order, with dict-like
-    access to their values."""
+    """The value of a condition: the events processed by the time it was,
+    in the order of the condition's events (nested conditions flattened), with
+    dict-like access to their values (``value[ev]``, ``keys()``, ``values()``,
+    ``items()``, ``todict()``); equal to a ConditionValue with the same
+    events or to the dict ``todict()`` gives."""
 
     __slots__ = ("events",)
 
@@ -407,19 +436,19 @@ class ConditionValue:
         return iter(self.events)
 
     def keys(self):
-        """The events."""
+        """The events, in order."""
         return iter(self.events)
 
     def values(self):
-        """Their values."""
+        """The events' values, in order."""
         return (e._value for e in self.events)
 
     def items(self):
-        """(event, value) pairs."""
+        """``(event, value)`` pairs, in order."""
         return ((e, e._value) for e in self.events)
 
     def todict(self) -> dict:
-        """A plain dict event -> value."""
+        """A dict event -> value."""
         return {e: e._value for e in self.events}
 
     def __repr__(self) -> str:
@@ -427,15 +456,19 @@ class ConditionValue:
 
 
 class Condition(Event):
-    """Triggers once ``evaluate(events, processed_count)`` is true; fails as
-    soon as one of *events* fails.  SimPy's algorithm.
+    """``Condition(env, evaluate, events)`` succeeds once
+    ``evaluate(events, count)`` is true, *count* being the number of its
+    events processed so far, and fails as soon as one of them fails (with
+    that event's exception, which it defuses).  Its value is a
+    :class:`ConditionValue`.  ValueError if *events* belong to another
+    environment.  SimPy's algorithm.
 
     Two shortcuts, neither changing the order: the condition itself is the
     callback it puts on its events (``__call__`` is SimPy's ``_check``),
     stored like a single waiting process when it is an event's only one; and
-    SimPy's ``_build_value``, always the condition's first callback, is run by
-    the loop from the event's kind (K_COND), so that a process waiting on the
-    condition stays a single waiter (resumed inline, fast path and all).
+    SimPy's ``_build_value``, the condition's first callback, is run by the
+    loop from the event's kind (K_COND), so that a process waiting on the
+    condition stays a single waiter, resumed inline.
     """
 
     __slots__ = ("_evaluate", "_events", "_count", "_need", "_nested")
@@ -485,26 +518,24 @@ class Condition(Event):
         # No nested condition: both loops in one.
         value = ConditionValue() if event._ok else None
         for ev in self._events:
-            cbs = ev._cbs
-            if cbs is None:
-                if value is not None:
-                    value.events.append(ev)
-            elif cbs is self:
-                ev._cbs = _NOCB
-            elif cbs.__class__ is list and self in cbs:
-                cbs.remove(self)
+            if ev._cbs is not None:
+                _remove_callback(ev, self)
+            elif value is not None:
+                value.events.append(ev)
         if value is not None:
             self._value = value
 
     def _remove_check_callbacks(self) -> None:
-        # Break the reference cycle with events that are still pending.
+        """Stop waiting on the events not processed (and break the
+        reference cycle with them), in nested conditions too."""
         for ev in self._events:
             _remove_callback(ev, self)
             if ev._kind == K_COND and isinstance(ev, Condition):
                 ev._remove_check_callbacks()
 
     def __call__(self, event: Event) -> None:
-        """SimPy's ``_check``: count *event*; fail or succeed if due."""
+        """SimPy's ``_check``, called when one of the events is processed:
+        count *event*; fail or succeed the condition if that is due."""
         if self._value is not PENDING:
             return
         self._count = count = self._count + 1
@@ -535,7 +566,7 @@ class Condition(Event):
 
 
 class AllOf(Condition):
-    """Condition met when all *events* have succeeded."""
+    """``AllOf(env, events)``: a condition met when all *events* have succeeded."""
 
     __slots__ = ()
 
@@ -544,7 +575,7 @@ class AllOf(Condition):
 
 
 class AnyOf(Condition):
-    """Condition met when one of *events* has succeeded."""
+    """``AnyOf(env, events)``: a condition met when one of *events* has succeeded."""
 
     __slots__ = ()
 

@@ -1,75 +1,75 @@
-"""The event loop of :meth:`Environment.run <dse.sim.core.Environment.run>`.
+"""The event loop: :func:`run_events` processes the events of an
+:class:`~dse.sim.core.Environment` in SimPy's order.
 
-:func:`run_events` processes events until the schedule is empty: the same
-events, in the same order, with the same effects as calling
-:meth:`Environment.step <dse.sim.core.Environment.step>` (the general path:
-pick the next event, run its trigger, run its callbacks) until it raises
-EmptySchedule, only faster.  It is equal to the general path because of the
-invariants below; code that changes one of them must change this loop too.
+SimPy's rule (``simpy.core.Environment.step``): take the scheduled event
+with the smallest key ``(time, priority, seq)``, set the clock to its time,
+mark it processed and call its callbacks in order, the first of which is a
+request's resource trigger or a condition's value builder.
+``Environment.run`` calls :func:`run_events` for the whole schedule,
+``Environment.step`` for one event.  The loop keeps SimPy's order while
+doing less work per event; it relies on these invariants, and code that
+breaks one must change the loop too.
 
-The heap and the two FIFOs (``env._queue``, ``env._urgent``, ``env._normal``)
+The schedule (``env._queue``, ``env._urgent``, ``env._normal``)
 
-H1. Every scheduled event has the key ``(time, priority, seq)`` and is
-    processed in increasing key order.  The heap holds
-    ``(time, priority, seq, event)`` entries; the FIFOs hold the events
-    scheduled at ``now`` with delay 0 and priority URGENT (``_urgent``) or
-    NORMAL (``_normal``), in the order they were scheduled.
-H2. A FIFO event's seq is larger than that of every heap entry with the same
-    time and priority: those were scheduled at an earlier simulated time.  So
-    the head of a FIFO comes first unless the heap's head is at ``now`` with
-    a priority not above the FIFO's.
+H1. The heap holds ``(time, priority, seq, event)`` entries.  The URGENT and
+    NORMAL FIFOs hold, in the order scheduled, the events scheduled at
+    ``now`` with delay 0 and priority URGENT or NORMAL: most events
+    (``succeed()``, grants, process starts and ends), which then cost a
+    deque append and pop instead of a heap push and pop.
+H2. In key order, a FIFO event comes after every heap entry with the same
+    time and priority: the FIFOs take every delay-0 event of priority URGENT
+    and NORMAL, so such a heap entry was pushed before the clock reached its
+    time, and the FIFO event after.  So a FIFO's head is the next event
+    unless the heap's head is at ``now`` with a priority not above the
+    FIFO's (the pick checks exactly that).
 H3. ``env._hot`` is True whenever the heap may hold an entry at ``now``.
-    Such entries come only from a time advance that leaves more entries at
-    the new time (the pick sets ``_hot`` then), from ``schedule(ev, p, 0)``
-    with a priority other than URGENT and NORMAL, and from a carrier
-    (:func:`stopped_in_callbacks`); the last two set ``_hot`` themselves.
-    A timeout has delay > 0 and never adds an entry at ``now``.
-H4. ``env.now`` is written only here and by ``Environment._pop``: the loop
-    keeps the time in a local and checks, at every time advance, that the
-    attribute still equals it (RuntimeError otherwise).
+    Such entries come from a time advance that leaves more entries at the
+    new time (the pick sets ``_hot`` then), from ``schedule(ev, p, 0)`` with
+    a priority other than URGENT and NORMAL, and from a carrier (see
+    :func:`stopped_in_callbacks`); the last two set ``_hot`` themselves.  A
+    timeout has delay > 0, so it never adds an entry at ``now``.
+H4. Only the loop writes ``env.now`` after the environment is made: it
+    keeps the time in a local and, at every time advance, checks that the
+    attribute equals it (RuntimeError otherwise).
 
 The events
 
-E1. Every event in a queue is triggered (``_ok`` and ``_value`` set) and not
-    yet processed; the loop and ``step()`` alone set ``_cbs`` to None.
-E2. ``ev._cbs`` is ``_NOCB`` (no callback yet), an instance of exactly
-    :class:`Process` (the event's single waiter), another single callable (a
-    Condition, a carrier's function, an instance of a subclass of Process),
-    a list of callables, or None once processed.  A process waits on one
-    event at a time and is then that event's ``_target``; an interrupt takes
-    it out of that event's ``_cbs`` before resuming it.
-E3. ``ev._kind`` says what runs before the callbacks, SimPy's first
-    callback: a Condition's value builder (K_COND), a request's resource
-    trigger (K_PUT ... K_RELEASE, see S1), nothing otherwise.
+E1. Every event in the schedule is triggered (``_ok`` and ``_value`` set)
+    and not processed; processing sets its ``_cbs`` to None.
+E2. ``ev._cbs`` is ``_NOCB`` (no callback), an instance of exactly
+    :class:`~dse.sim.events.Process` (the only waiter, the common case),
+    another single callable (a Condition, a carrier's function, an instance
+    of a subclass of Process), a list of callables, or None once processed.
+    A waiting process is the callback of one event, its ``_target``; an
+    interrupt takes it out of there before resuming it.
+E3. ``ev._kind`` says what SimPy runs as the first callback: a condition's
+    value builder (K_COND), a request's resource trigger (K_PUT, K_GET,
+    K_REQUEST, K_RELEASE; S1), nothing for the other kinds.  The loop runs
+    it from the kind, before the callbacks, so a process waiting on a
+    request or a condition stays a single waiter.
 
 The stores and resources
 
-S1. A request event's ``resource`` has ``put_queue``, ``get_queue``,
-    ``_trigger_put()`` and ``_trigger_get()``.  A processed put-like request
-    (odd kind: K_PUT, K_REQUEST) tries the head of the get queue
-    (``_trigger_get``), a get-like one (even kind: K_GET, K_RELEASE) the head
-    of the put queue (``_trigger_put``).  A trigger does nothing when its
-    queue is empty, so the loop calls it only when the queue is not.
-S2. Triggers and value builders schedule only with ``env._normal.append``
-    (NORMAL, delay 0) and do not read ``env.active_process``.
+S1. A request's ``resource`` has ``put_queue`` and ``get_queue``.  A
+    processed put-like request (odd kind: K_PUT, K_REQUEST) tries the head
+    of the get queue (``resource._trigger_get()``), a get-like one (even
+    kind: K_GET, K_RELEASE) the head of the put queue
+    (``resource._trigger_put()``).  Neither does anything when its queue is
+    empty, so the loop calls it only when that queue is not.
+S2. Triggers and value builders schedule only into the NORMAL FIFO and do
+    not read ``env.active_process``.
 
-The fast paths, each equal to the general path under the invariants:
+What the loop does differently from the rule, each the same by the above:
 
-F1. The pick (``Environment._pop``) inlined, with ``now`` in a local (H1-H4).
-F2. A single waiting process (E2) is resumed inline rather than called.
-F3. When that process yields an event that is certainly the next one to be
-    processed, the loop processes it at once and goes on with the generator,
-    instead of queueing the process and picking the event.  "Certainly":
-    (a) the process was the only callback of the event that resumed it, so
-    nothing else runs before the next pick; (b) the yielded event has no
-    callbacks (its trigger, E3, runs here as the pick would run it); (c) it
-    is the head of the NORMAL FIFO, the URGENT FIFO is empty and no heap
-    entry is at ``now`` with priority <= NORMAL (H2, H3), or it is the head
-    of the heap and both FIFOs are empty.  The pick would take this very
-    event next and run the same code in the same order.
-F4. ``env.active_process`` is reset only where code other than the resumed
-    process could read it: before a callback runs and when the loop exits
-    (S2: triggers do not read it).
+* the pick looks at the FIFOs' heads and the heap's head (H1-H3) and keeps
+  ``now`` in a local (H4);
+* a single waiting process (E2) is resumed here (``Process._resume``
+  inlined) rather than called;
+* ``env.active_process`` is reset only where code other than the resumed
+  process could read it: before callbacks run and when the loop exits, not
+  after every resume (S2);
+* the trigger and the value builder run from the kind (E3, S1).
 """
 
 from __future__ import annotations
@@ -118,7 +118,7 @@ def _process_again(carrier: Event) -> None:
 
 def _run_callbacks(ev: Event, cbs: list) -> None:
     """Call each of *cbs* with *ev*, in order; if one raises StopSimulation
-    (the end of ``run(until=ev)``), keep the rest for later and re-raise."""
+    (the end of ``run(until=ev)``), keep the rest to run when the run resumes, and re-raise."""
     try:
         for cb in cbs:
             cb(ev)
@@ -133,30 +133,22 @@ def _clock_moved(seen: Any, kept: int) -> str:
 
 
 def run_events(env: Any, once: bool = False) -> None:
-    """Process the events of *env* in key order until none is left, or,
-    with *once*, only the next one.
-
-    Exceptions from the model (a failed event nobody defused, a callback's
-    StopSimulation) go out of this function; ``env.events_processed`` and
-    ``env.active_process`` are right on every way out.
-    """
-    queue = env._queue
-    urgent = env._urgent
-    normal = env._normal
-    upop = urgent.popleft
-    npop = normal.popleft
-    nappend = normal.append
-    now = env.now
+    """Process the events of *env* (an Environment) in key order until none
+    is left, or with *once* only the next one (there must be one).  What the
+    model raises (a failure nobody defused, run(until=...)'s StopSimulation)
+    goes out, with ``env.events_processed`` counted and no active process."""
+    queue, urgent, normal, now = env._queue, env._urgent, env._normal, env.now
+    npop, nappend = normal.popleft, normal.append
     n = 0  # events processed here; added to env._processed on the way out
     k_put, k_cond, nocb, process = K_PUT, K_COND, _NOCB, Process  # locals: faster
     try:
         while True:
-            # The next event by key (H1-H3).
+            # The next event: a FIFO's head unless the heap's goes first (H2, H3).
             if urgent:
                 if env._hot and queue and queue[0][0] == now and queue[0][1] <= URGENT:
                     ev = heappop(queue)[3]
                 else:
-                    ev = upop()
+                    ev = urgent.popleft()
             elif normal:
                 if not env._hot:
                     ev = npop()
@@ -165,7 +157,7 @@ def run_events(env: Any, once: bool = False) -> None:
                 else:
                     env._hot = queue[0][0] == now if queue else False
                     ev = npop()
-            elif queue:
+            elif queue:  # the heap's head, and time advances to it (H4)
                 if env.now != now:
                     raise RuntimeError(_clock_moved(env.now, now))
                 now, _, _, ev = heappop(queue)
@@ -177,7 +169,7 @@ def run_events(env: Any, once: bool = False) -> None:
             proc = ev._cbs
             ev._cbs = None
             kind = ev._kind
-            if kind >= k_put:  # E3, S1
+            if kind >= k_put:  # SimPy's first callback, from the kind (E3, S1)
                 if kind == k_cond:
                     ev._build_value(ev)
                 elif kind & 1:
@@ -187,7 +179,7 @@ def run_events(env: Any, once: bool = False) -> None:
                     ev.resource._trigger_put()
             if proc.__class__ is not process:
                 if proc is not nocb:
-                    env._active_proc = None  # F3
+                    env._active_proc = None  # a callback may read it
                     if proc.__class__ is list:
                         _run_callbacks(ev, proc)
                     else:
@@ -197,8 +189,8 @@ def run_events(env: Any, once: bool = False) -> None:
                 if once:
                     return
                 continue
-            # F2: Process._resume(proc, ev) inlined.  No failure check
-            # afterwards: a process defuses what it is sent.
+            # The single waiter: Process._resume(proc, ev) inlined.  No failure
+            # check afterwards: a process defuses the failure it is sent.
             env._active_proc = proc
             send = proc._send
             while True:
@@ -209,15 +201,12 @@ def run_events(env: Any, once: bool = False) -> None:
                         ev._defused = True
                         ev = proc._generator.throw(ev._value)
                 except StopIteration as stop:
-                    proc._ok = True
-                    proc._value = stop.value
+                    proc._ok, proc._value = True, stop.value
                     nappend(proc)
                     ev = None  # an ended process has no target
                     break
                 except BaseException as exc:
-                    proc._ok = False
-                    proc._defused = False
-                    proc._value = exc
+                    proc._ok, proc._defused, proc._value = False, False, exc
                     nappend(proc)
                     ev = None
                     break
@@ -233,7 +222,7 @@ def run_events(env: Any, once: bool = False) -> None:
                     break
                 # Processed already: send its outcome at once, as SimPy does.
             proc._target = ev
-            # env.active_process stays proc until other code runs (F3).
+            # env.active_process stays proc until code other than a process runs.
             if once:
                 return
     finally:

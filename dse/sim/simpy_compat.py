@@ -40,7 +40,7 @@ NAMES = {
 }
 
 # SimPy names that dse.sim does not provide: they map to a marker that fails
-# when used (so that a module naming one still imports and only the tests
+# when used (so that a module naming one imports and only the tests
 # using it fail), not to an implementation.
 MISSING = {
     "simpy": ["Container", "PriorityResource", "PreemptiveResource",

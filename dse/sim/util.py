@@ -25,7 +25,7 @@ def start_delayed(env: Environment, generator: Generator, delay: int) -> Process
 
 def subscribe_at(event: Event) -> None:
     """Interrupt the active process with ``(event, value)`` when *event* is
-    processed (if the process is still alive then).  RuntimeError if *event*
+    processed (if the process is alive then).  RuntimeError if *event*
     has already been processed."""
     env = event.env
     subscriber = env.active_process
