@@ -141,6 +141,10 @@ def _alternate(run_simpy, run_dse, repeats: int) -> tuple:
 
 
 def _row(name: str, a: list, b: list, check: str) -> dict:
+    """A table row from the (seconds, outcome) lists *a* (SimPy) and *b*
+    (dse.sim): ``{"model", "simpy_s", "dse_sim_s", "ratio", "runs", "same"}``
+    with medians and their ratio; RuntimeError naming *check* unless every
+    outcome is the same."""
     outs = {repr(o) for _, o in a} | {repr(o) for _, o in b}
     if len(outs) != 1:
         raise RuntimeError(f"{name}: the kernels (or runs) disagree on {check}")
@@ -150,7 +154,9 @@ def _row(name: str, a: list, b: list, check: str) -> dict:
 
 
 def bench_tandem(repeats: int, n_jobs: int = 20000, stages: int = 5) -> dict:
-    """The tandem pipeline: medians of alternating runs; same events/end/order."""
+    """Time the tandem pipeline (*n_jobs*, *stages*) on both kernels,
+    *repeats* alternating runs each; return the row (as :func:`_row`).
+    RuntimeError unless the runs agree on events, end time and sink order."""
     import simpy
 
     from dse import sim
@@ -164,9 +170,11 @@ def bench_tandem(repeats: int, n_jobs: int = 20000, stages: int = 5) -> dict:
 
 
 def bench_examples(repeats: int, sdist_dir: str | None = None) -> list:
-    """SimPy's own examples (integer versions, made bigger; ``print`` only
-    collects its arguments) on both kernels; what they print must be
-    identical."""
+    """Time SimPy's own examples (integer versions, made bigger; ``print``
+    only collects its arguments) on both kernels, *repeats* alternating
+    runs each; return one row per example (as :func:`_row`).  The sdist is
+    read from *sdist_dir*, or downloaded into the temporary folder.
+    RuntimeError unless every run prints the same."""
     import tempfile
     from pathlib import Path
 
@@ -215,9 +223,10 @@ def _machine_inputs(width: int):
 
 
 def bench_machine(repeats: int, width: int = 128) -> dict:
-    """The machine model (models/akashi92.yaml, standard view, width^2
-    pixels), event tier, on both kernels: ``simulate_event`` timed; the frame
-    time, unit statistics and FIFO occupancies must be identical."""
+    """Time the event tier's ``simulate_event`` of models/akashi92.yaml
+    (standard view, *width* x *width* pixels) on both kernels, *repeats*
+    alternating runs each; return the row (as :func:`_row`).  RuntimeError
+    unless the frame time, unit statistics and FIFO occupancies agree."""
     import simpy
 
     from dse import sim
@@ -236,9 +245,13 @@ def bench_machine(repeats: int, width: int = 128) -> dict:
 
 
 def bench_frame(repeats: int, width: int = 512) -> dict:
-    """A standard-view frame of the event tier on dse.sim: median seconds of
-    ``simulate_event`` in-process, and of the whole command
-    ``python -m dse simulate models/akashi92.yaml --fidelity event --json``."""
+    """Time a standard-view frame (*width* x *width*) of the event tier on
+    dse.sim: ``simulate_event`` in-process, and (at 512 only) the whole
+    command ``python -m dse simulate models/akashi92.yaml --fidelity event
+    --json``.  Return ``{"width", "events", "simulate_event_s",
+    "simulate_event_cpu_s", "cli_s", "cli_cpu_s", "runs"}``: medians of
+    *repeats* runs in seconds (wall and CPU; the command's None at other
+    widths)."""
     import subprocess
     import sys
     from pathlib import Path
@@ -275,7 +288,8 @@ def _children_cpu() -> float:
 
 
 def main(argv: list | None = None) -> None:
-    """Print the comparison tables."""
+    """The command ``python -m dse.bench.kernel`` (options in *argv*, or
+    sys.argv): print the comparison table and the frame timing."""
     ap = argparse.ArgumentParser(prog="python -m dse.bench.kernel", description=__doc__.split("\n")[0])
     ap.add_argument("--jobs", type=int, default=20000, help="jobs through the pipeline (default 20000)")
     ap.add_argument("--stages", type=int, default=5, help="pipeline stages (default 5)")

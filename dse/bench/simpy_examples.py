@@ -113,7 +113,8 @@ class _Integerise(ast.NodeTransformer):
 def integer_version(source: str, scale: int, overrides: dict | None = None,
                     filename: str = "<example>") -> Any:
     """Compile *source* with its delays and run limits scaled to integers
-    (``round(x * scale)``) and *overrides* of module-level constants."""
+    (``round(x * scale)``) and *overrides* of module-level constants; return
+    the code object (for :func:`run_example`)."""
     tree = ast.parse(source, filename)
     tree = _Integerise(scale, dict(overrides or {})).visit(tree)
     ast.fix_missing_locations(tree)

@@ -27,7 +27,7 @@ H3. ``env._hot`` is True whenever the heap may hold an entry at ``now``.
     Such entries come from a time advance that leaves more entries at the
     new time (the pick sets ``_hot`` then), from ``schedule(ev, p, 0)`` with
     a priority other than URGENT and NORMAL, and from a carrier (see
-    :func:`stopped_in_callbacks`); the last two set ``_hot`` themselves.  A
+    :func:`_stopped_in_callbacks`); the last two set ``_hot`` themselves.  A
     timeout has delay > 0, so it never adds an entry at ``now``.
 H4. Only the loop writes ``env.now`` after the environment is made: it
     keeps the time in a local and, at every time advance, checks that the
@@ -84,7 +84,7 @@ from .exceptions import StopSimulation
 __all__ = ["run_events"]
 
 
-def stopped_in_callbacks(ev: Event, cbs: list, cb: Any) -> None:
+def _stopped_in_callbacks(ev: Event, cbs: list, cb: Any) -> None:
     """Callback *cb* of *ev*'s list *cbs* raised StopSimulation: keep the
     callbacks after it, to run first when the run resumes.
 
@@ -118,12 +118,13 @@ def _process_again(carrier: Event) -> None:
 
 def _run_callbacks(ev: Event, cbs: list) -> None:
     """Call each of *cbs* with *ev*, in order; if one raises StopSimulation
-    (the end of ``run(until=ev)``), keep the rest to run when the run resumes, and re-raise."""
+    (the end of ``run(until=ev)``), keep the others for when the run
+    resumes, and re-raise."""
     try:
         for cb in cbs:
             cb(ev)
     except StopSimulation:
-        stopped_in_callbacks(ev, cbs, cb)
+        _stopped_in_callbacks(ev, cbs, cb)
         raise
 
 

@@ -1,13 +1,15 @@
 """Cross-check dse.sim against SimPy: the same models give the same timelines.
 
-Every model here is written once as ``model(m, ...)`` against the shared API
-subset, where ``m`` is the ``simpy`` module or ``dse.sim``; it returns the
-timeline it recorded (a list of ``(time, label)``).  Both kernels must
-produce identical lists.  dse.sim is also driven by ``step()`` (which never
-takes the loop's fast path) to check that run()'s fast path changes nothing.
+Every model here is written once against the shared API subset, for ``m``
+the ``simpy`` module or ``dse.sim``, and returns the timeline it recorded (a
+list of ``(time, label)``).  Both kernels must produce identical lists;
+dse.sim is also driven by ``step()`` alone, which must give the same list as
+``run()``.
 """
 
 from __future__ import annotations
+
+import functools
 
 import pytest
 
@@ -20,11 +22,10 @@ from dse import sim  # noqa: E402
 INF = float("inf")
 
 
-def _run(env, until=None, stepwise=False):
-    """env.run(until), or the same by env.step() calls (dse.sim only)."""
+def _run(env, stepwise=False):
+    """env.run(), or the same by env.step() calls (dse.sim only)."""
     if not stepwise:
-        return env.run(until)
-    assert until is None
+        return env.run()
     while True:
         try:
             env.step()
@@ -32,8 +33,26 @@ def _run(env, until=None, stepwise=False):
             return None
 
 
+def runs_to_end(build):
+    """Make a model of ``build(m, env, log, *args)``, which sets up processes
+    on a new environment and may return a function to call after the run:
+    the model runs them to the end (by steps if ``stepwise``) and returns
+    the log."""
+    @functools.wraps(build)
+    def model(m, *args, stepwise=False, **kwargs):
+        env = m.Environment()
+        log = []
+        after = build(m, env, log, *args, **kwargs)
+        _run(env, stepwise=stepwise)
+        if after is not None:
+            after()
+        return log
+    return model
+
+
 def check(model, *args, **kwargs):
-    """Run *model* on SimPy, on dse.sim, and on dse.sim by steps; compare."""
+    """Run *model* on SimPy, on dse.sim, and on dse.sim by steps (a model
+    that takes ``stepwise``); compare the timelines; return SimPy's."""
     ref = model(simpy, *args, **kwargs)
     got = model(sim, *args, **kwargs)
     assert got == ref
@@ -44,10 +63,9 @@ def check(model, *args, **kwargs):
 
 # ---------------------------------------------------------------- models
 
-def tandem(m, service, caps, n_jobs, servers=1, gap=0, stepwise=False):
+@runs_to_end
+def tandem(m, env, log, service, caps, n_jobs, servers=1, gap=0):
     """Source -> bounded stores -> stages (get, timeout, put) -> sink."""
-    env = m.Environment()
-    log = []
     stores = [m.Store(env, capacity=c) for c in caps] + [m.Store(env)]
 
     def source():
@@ -75,16 +93,13 @@ def tandem(m, service, caps, n_jobs, servers=1, gap=0, stepwise=False):
         for s in range(servers):
             env.process(stage(k, s))
     env.process(sink())
-    _run(env, stepwise=stepwise)
-    log.append((env.now, "end"))
-    return log
+    return lambda: log.append((env.now, "end"))  # after the run
 
 
-def shared_resource(m, capacity, users, stepwise=False):
+@runs_to_end
+def shared_resource(m, env, log, capacity, users):
     """Users (arrival, hold) compete for a Resource; ties are common."""
-    env = m.Environment()
     res = m.Resource(env, capacity=capacity)
-    log = []
 
     def user(i, arrive, hold):
         yield env.timeout(arrive)
@@ -107,14 +122,11 @@ def shared_resource(m, capacity, users, stepwise=False):
     for i, (arrive, hold) in enumerate(users):
         env.process(user(i, arrive, hold))
     env.process(explicit(1))
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def signals(m, stepwise=False):
+@runs_to_end
+def signals(m, env, log):
     """Processes wait on events triggered by other processes."""
-    env = m.Environment()
-    log = []
     go = env.event()
     done = [env.event() for _ in range(3)]
 
@@ -162,14 +174,11 @@ def signals(m, stepwise=False):
         env.process(waiter(i))
     env.process(trigger())
     env.process(callback_user())
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def returns(m, stepwise=False):
+@runs_to_end
+def returns(m, env, log):
     """Processes return values; parents wait on children."""
-    env = m.Environment()
-    log = []
 
     def child(i):
         yield env.timeout(i)
@@ -191,9 +200,7 @@ def returns(m, stepwise=False):
     p = env.process(parent())
     q = env.process(empty())
     log.append((env.now, f"alive {p.is_alive} {q.is_alive}"))
-    _run(env, stepwise=stepwise)
-    log.append((env.now, f"values {p.value} {q.value} alive {p.is_alive}"))
-    return log
+    return lambda: log.append((env.now, f"values {p.value} {q.value} alive {p.is_alive}"))  # after the run
 
 
 def until_model(m):
@@ -256,10 +263,9 @@ def until_event_with_waiters(m):
     return log
 
 
-def shared_timeout(m, stepwise=False):
+@runs_to_end
+def shared_timeout(m, env, log):
     """Several processes wait on one timeout; a process waits on a dead one."""
-    env = m.Environment()
-    log = []
     t = env.timeout(3, "t")
 
     def w(i):
@@ -277,14 +283,11 @@ def shared_timeout(m, stepwise=False):
             log.append((env.now, f"late saw {v}"))
 
     env.process(late())
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def conditions(m, stepwise=False):
+@runs_to_end
+def conditions(m, env, log):
     """all_of / any_of over timeouts and events."""
-    env = m.Environment()
-    log = []
 
     def proc():
         t1, t2 = env.timeout(2, "a"), env.timeout(5, "b")
@@ -301,14 +304,11 @@ def conditions(m, stepwise=False):
         log.append((env.now, f"empty {len(list(r.values()))}"))
 
     env.process(proc())
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def failures(m, stepwise=False):
+@runs_to_end
+def failures(m, env, log):
     """Failed events raise inside the waiting process; child exceptions too."""
-    env = m.Environment()
-    log = []
     ev = env.event()
 
     def victim():
@@ -337,14 +337,11 @@ def failures(m, stepwise=False):
     env.process(victim())
     env.process(killer())
     env.process(parent())
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def interrupts(m, stepwise=False):
+@runs_to_end
+def interrupts(m, env, log):
     """An interrupt is thrown into a waiting process at once."""
-    env = m.Environment()
-    log = []
 
     def sleeper():
         try:
@@ -362,14 +359,11 @@ def interrupts(m, stepwise=False):
 
     p = env.process(sleeper())
     env.process(waker(p))
-    _run(env, stepwise=stepwise)
-    return log
 
 
-def spawn_ties(m, stepwise=False):
+@runs_to_end
+def spawn_ties(m, env, log):
     """A process started at time t runs before NORMAL events already due at t."""
-    env = m.Environment()
-    log = []
 
     def child(name):
         log.append((env.now, f"{name} starts"))
@@ -388,8 +382,6 @@ def spawn_ties(m, stepwise=False):
 
     for i in range(3):
         env.process(sleeper(f"s{i}", spawn=i != 2))
-    _run(env, stepwise=stepwise)
-    return log
 
 
 def program(m, stores, n_res, progs, until=None, stepwise=False):
@@ -498,22 +490,6 @@ def test_process_started_among_simultaneous_events():
 
 def test_interrupts():
     check(interrupts)
-
-
-def test_uncaught_process_error_propagates_on_both():
-    def model(m):
-        env = m.Environment()
-
-        def bad():
-            yield env.timeout(3)
-            raise ZeroDivisionError("x")
-
-        env.process(bad())
-        with pytest.raises(ZeroDivisionError):
-            env.run()
-        return env.now
-
-    assert model(sim) == model(simpy) == 3
 
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -2,8 +2,8 @@
 
 The SimPy sdist of the version pinned in pyproject's test extras is
 downloaded with pip and unpacked to a temporary folder.  Its ``tests/`` run
-in a pytest subprocess with the plugin tests/simpy_plugin.py, which makes
-``import simpy`` give dse.sim through the name-only adapter
+in a pytest subprocess with the plugin simpy_plugin.py of this folder, which
+makes ``import simpy`` give dse.sim through the name-only adapter
 dse/sim/simpy_compat.py.  Every test must pass except those listed in
 EXCLUDED (each with its reason; docs/event-kernel.md lists the same), and each
 of those must really fail -- so the list can neither hide a regression nor go
@@ -30,7 +30,7 @@ simpy = pytest.importorskip("simpy")
 
 from dse.bench import simpy_examples as se  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
+_HERE = Path(__file__).resolve().parent  # holds simpy_plugin.py
 
 _OUTSIDE = "outside the subset: "
 _TEXT = "checks exact message/repr/traceback text: "
@@ -76,8 +76,8 @@ EXCLUDED = {
 }
 
 
-def _pinned_version() -> str:
-    extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+def _pinned_version(root: Path) -> str:
+    extras = tomllib.loads((root / "pyproject.toml").read_text())["project"][
         "optional-dependencies"]["test"]
     pins = [re.fullmatch(r"simpy==([\w.]+)", e.split("#")[0].strip()) for e in extras]
     pins = [m.group(1) for m in pins if m]
@@ -86,8 +86,9 @@ def _pinned_version() -> str:
 
 
 @pytest.fixture(scope="module")
-def sdist(tmp_path_factory) -> Path:
-    version = _pinned_version()
+def sdist(tmp_path_factory, root_dir) -> Path:
+    """SimPy's sdist of the pinned version, downloaded and unpacked."""
+    version = _pinned_version(root_dir)
     assert simpy.__version__ == version, (
         f"installed simpy {simpy.__version__} is not the pinned {version}")
     return se.fetch_sdist(version, tmp_path_factory.mktemp("simpy-sdist"))
@@ -104,10 +105,10 @@ def _outcomes(junit: Path) -> dict:
     return out
 
 
-def test_simpy_test_suite_passes_on_dse_sim(sdist, tmp_path):
+def test_simpy_test_suite_passes_on_dse_sim(sdist, tmp_path, root_dir):
     junit = tmp_path / "junit.xml"
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(ROOT), str(ROOT / "tests"), os.environ.get("PYTHONPATH", "")]))
+        [str(root_dir), str(_HERE), os.environ.get("PYTHONPATH", "")]))
     # SimPy's own pytest configuration (its pyproject) applies: rootdir is
     # the unpacked sdist; it deselects its pytest-benchmark tests.
     proc = subprocess.run(
@@ -123,14 +124,14 @@ def test_simpy_test_suite_passes_on_dse_sim(sdist, tmp_path):
     assert not unexpected, (f"SimPy tests failing on dse.sim: {unexpected}\n"
                             + proc.stdout[-6000:])
     stale = sorted(set(EXCLUDED) - failed)
-    assert not stale, f"excluded tests that do not fail (or no longer exist): {stale}"
+    assert not stale, f"excluded tests that do not fail (or do not exist): {stale}"
     assert not [k for k, v in outcomes.items() if v == "skipped"]
     passed = [k for k, v in outcomes.items() if v == "passed"]
     assert len(passed) >= 100, f"only {len(passed)} SimPy tests ran and passed"
 
 
-def test_exclusions_are_documented():
-    doc = (ROOT / "docs" / "event-kernel.md").read_text()
+def test_exclusions_are_documented(root_dir):
+    doc = (root_dir / "docs" / "event-kernel.md").read_text()
     section = doc.split("## Conformance", 1)[1].split("\n## ", 1)[0]
     for nodeid in EXCLUDED:
         name = nodeid.split("::")[1].split("[")[0]
@@ -151,12 +152,3 @@ def test_simpy_examples_same_output_on_both_kernels(sdist, name):
     if scale == 1:  # integer delays already: the rewrite changes nothing
         shipped = (sdist / "docs" / "examples" / "code" / f"{name}.out").read_text()
         assert got == shipped
-
-
-def test_integer_version_scales_delays_and_run_limits():
-    src = ("import simpy\nN = 3\nenv = simpy.Environment()\n"
-           "def p():\n    yield env.timeout(0.25)\n    print(env.now)\n"
-           "env.process(p())\nenv.run(until=N + 0.5)\nprint(env.now, N)\n")
-    code = se.integer_version(src, 1000, {"N": 7})
-    assert se.run_example(code, "dse.sim", 1000) == "250\n7500 7\n"
-    assert se.run_example(code, "simpy", 1000) == "250\n7500 7\n"

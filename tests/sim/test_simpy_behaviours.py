@@ -1,23 +1,16 @@
-"""Regression tests for bugs found by running SimPy's semantics against
-dse.sim; each runs on real SimPy too (``m`` is the kernel module), so the
-expected values are SimPy's, not ours."""
+"""SimPy behaviours that the kernel's shortcuts could miss (the list in
+docs/event-kernel.md, "Conformance"): each test runs on both kernels
+(``m``, the kernel module), so the expected values are SimPy's."""
 
 from __future__ import annotations
 
 import pytest
-
-simpy = pytest.importorskip("simpy")
-
-from dse import sim  # noqa: E402
-
-KERNELS = pytest.mark.parametrize("m", [simpy, sim], ids=["simpy", "dse.sim"])
 
 
 # 1. run(until=ev) with ev a request event must not run the request's
 #    resource trigger again when the next run() processes ev's remaining
 #    callbacks.
 
-@KERNELS
 def test_run_until_store_put_then_run_keeps_getter_order(m):
     env = m.Environment()
     store = m.Store(env)
@@ -39,7 +32,6 @@ def test_run_until_store_put_then_run_keeps_getter_order(m):
     assert log == ["G1 a", "G1 later", "G2 b", "G2 later"]
 
 
-@KERNELS
 def test_run_until_store_get_then_run_keeps_putter_order(m):
     env = m.Environment()
     store = m.Store(env, capacity=1)
@@ -64,7 +56,6 @@ def test_run_until_store_get_then_run_keeps_putter_order(m):
                    (1, "P2 later"), (1, "x a ['b']")]
 
 
-@KERNELS
 def test_run_until_release_then_run_keeps_grant_order(m):
     env = m.Environment()
     res = m.Resource(env, capacity=2)
@@ -93,7 +84,6 @@ def test_run_until_release_then_run_keeps_grant_order(m):
                    (3, "U2 granted"), (3, "U2 later"), (5, "U2 done")]
 
 
-@KERNELS
 def test_run_until_event_with_later_callbacks_and_failure(m):
     """The callbacks after the stop run, in order, when the run resumes; a
     failed until event raises out of run(); processed only after resuming."""
@@ -121,9 +111,8 @@ def test_run_until_event_with_later_callbacks_and_failure(m):
 
 
 # 2. proc.target, read by the process itself, is the event it was resumed by
-#    (the fast path must update it).
+#    (the loop sets it at every inline resume).
 
-@KERNELS
 def test_target_seen_by_the_process_itself(m):
     env = m.Environment()
     store = m.Store(env)
@@ -150,7 +139,6 @@ def test_target_seen_by_the_process_itself(m):
 
 # 3. A subclass of Process runs.
 
-@KERNELS
 def test_process_subclass(m):
     env = m.Environment()
     log = []
@@ -179,7 +167,6 @@ def test_process_subclass(m):
 
 # 4. Requests and store events know the process that made them.
 
-@KERNELS
 def test_requests_have_proc(m):
     env = m.Environment()
     store = m.Store(env)
@@ -206,7 +193,6 @@ def test_requests_have_proc(m):
 
 # 5. Models may set their own attributes on the kernel's objects.
 
-@KERNELS
 def test_user_attributes(m):
     env = m.Environment()
     env.label = "env"
@@ -235,7 +221,6 @@ def test_user_attributes(m):
 
 # 6. str(Interrupt(cause)) is SimPy's.
 
-@KERNELS
 def test_interrupt_str_and_cause(m):
     assert str(m.Interrupt("boom")) == "Interrupt('boom')"
     assert str(m.Interrupt(None)) == "Interrupt(None)"

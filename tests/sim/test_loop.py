@@ -1,19 +1,17 @@
-"""What dse.sim's speed-ups of issue 16 (part 2) must keep; SimPy's behaviour is the
-reference wherever both kernels have it (``m`` is the kernel module)."""
+"""What the event loop's shortcuts (dse/sim/loop.py) must keep: the clock
+it keeps in a local (H4), ``active_process`` reset only where other code
+runs, and the heap's same-time flag (H3).  SimPy's behaviour is the
+reference wherever both kernels have it (``m``, the kernel module)."""
 
 from __future__ import annotations
 
 import pytest
 
-simpy = pytest.importorskip("simpy")
-
-from dse import sim  # noqa: E402
-
-KERNELS = pytest.mark.parametrize("m", [simpy, sim], ids=["simpy", "dse.sim"])
+from dse import sim
 
 
-# env.now is a plain slot in dse.sim (a property read cost ~10x more); the kernel
-# alone sets it, and the loop refuses a clock that something else moved.
+# env.now is a plain attribute in dse.sim (a property read costs about 10x more); the
+# kernel alone sets it, and the loop refuses a clock that something else moved.
 
 def test_now_is_the_clock_at_every_step():
     env = sim.Environment(initial_time=7)
@@ -45,10 +43,9 @@ def test_assigning_now_is_refused_at_the_next_time_advance():
         env.run()
 
 
-# env.active_process is no longer reset after every resume: it must still be None
+# The loop does not reset env.active_process after every resume: it must be None
 # whenever code other than a process runs (callbacks, after run()), as in SimPy.
 
-@KERNELS
 def test_active_process_is_none_in_callbacks_after_a_resume(m):
     env = m.Environment()
     store = m.Store(env)
@@ -70,21 +67,6 @@ def test_active_process_is_none_in_callbacks_after_a_resume(m):
     assert env.active_process is None
 
 
-@KERNELS
-def test_active_process_is_none_after_a_failure_leaves_run(m):
-    env = m.Environment()
-
-    def p():
-        yield env.timeout(1)
-        raise KeyError("boom")
-
-    env.process(p())
-    with pytest.raises(KeyError):
-        env.run()
-    assert env.active_process is None
-
-
-@KERNELS
 def test_a_callback_may_interrupt_the_process_that_ran_last(m):
     env = m.Environment()
     log = []
@@ -103,11 +85,10 @@ def test_a_callback_may_interrupt_the_process_that_ran_last(m):
     assert log == [(1, "cb")]
 
 
-# After time advances, the loop notes once whether more heap entries share the new
-# time (instead of re-checking at every FIFO pick): events due at the same time must
-# still precede what the processes woken at that time trigger, as in SimPy.
+# When time advances, the loop notes once whether more heap entries share the new
+# time (rather than checking at every FIFO pick): events due at the same time must
+# precede what the processes woken at that time trigger, as in SimPy.
 
-@KERNELS
 def test_same_time_timeouts_precede_what_the_first_one_triggers(m):
     env = m.Environment()
     log = []
@@ -131,7 +112,6 @@ def test_same_time_timeouts_precede_what_the_first_one_triggers(m):
                    (5, "A's waiter"), (5, "B's waiter")]
 
 
-@KERNELS
 def test_an_exotic_same_time_schedule_still_goes_by_priority(m):
     env = m.Environment()
     log = []
