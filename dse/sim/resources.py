@@ -55,7 +55,30 @@ Release = _request_kind("Release", K_RELEASE, "Resource.release(request)",
                         "Kind of ``Resource.release(request)`` events; they trigger at once.")
 
 
-class Store:
+class _BaseResource:
+    """What Store and Resource share (SimPy's ``BaseResource``): the
+    environment, a capacity (ValueError unless > 0), the queues of waiting
+    put-like and get-like requests, and scheduling in the NORMAL FIFO."""
+
+    __slots__ = ("_env", "_capacity", "put_queue", "get_queue", "_sched",
+                 "__dict__")  # __dict__: models' own attributes, as on SimPy's
+
+    def __init__(self, env: Environment, capacity: Any) -> None:
+        if capacity <= 0:
+            raise ValueError(f'"capacity" must be > 0, got {capacity!r}')
+        self._env = env
+        self._capacity = capacity
+        self.put_queue: deque = deque()
+        self.get_queue: deque = deque()
+        self._sched = env._normal.append  # == env.schedule(ev, NORMAL, 0)
+
+    @property
+    def capacity(self) -> Any:
+        """Maximum number of items (Store) or of users (Resource)."""
+        return self._capacity
+
+
+class Store(_BaseResource):
     """FIFO store of up to *capacity* items (default unbounded; ValueError
     unless > 0).
 
@@ -65,23 +88,11 @@ class Store:
     first.
     """
 
-    __slots__ = ("_env", "_capacity", "items", "put_queue", "get_queue", "_sched",
-                 "__dict__")  # __dict__: models' own attributes, as on SimPy's
+    __slots__ = ("items",)
 
     def __init__(self, env: Environment, capacity: Any = Infinity) -> None:
-        if capacity <= 0:
-            raise ValueError(f'"capacity" must be > 0, got {capacity!r}')
-        self._env = env
-        self._capacity = capacity
+        _BaseResource.__init__(self, env, capacity)
         self.items: deque = deque()
-        self.put_queue: deque = deque()
-        self.get_queue: deque = deque()
-        self._sched = env._normal.append  # == env.schedule(ev, NORMAL, 0)
-
-    @property
-    def capacity(self) -> Any:
-        """Maximum number of items."""
-        return self._capacity
 
     def put(self, item: Any) -> Event:
         """Request to put *item*; return the event, which triggers (value
@@ -149,7 +160,7 @@ class Store:
             self._sched(ev)
 
 
-class Resource:
+class Resource(_BaseResource):
     """*capacity* usage slots (default 1; ValueError unless > 0) shared by
     processes, granted in FIFO order.
 
@@ -160,23 +171,11 @@ class Resource:
     releases) is always empty.
     """
 
-    __slots__ = ("_env", "_capacity", "users", "put_queue", "get_queue", "_sched",
-                 "__dict__")
+    __slots__ = ("users",)
 
     def __init__(self, env: Environment, capacity: int = 1) -> None:
-        if capacity <= 0:
-            raise ValueError(f'"capacity" must be > 0, got {capacity!r}')
-        self._env = env
-        self._capacity = capacity
+        _BaseResource.__init__(self, env, capacity)
         self.users: list = []
-        self.put_queue: deque = deque()
-        self.get_queue: deque = deque()
-        self._sched = env._normal.append
-
-    @property
-    def capacity(self) -> int:
-        """Number of slots."""
-        return self._capacity
 
     @property
     def queue(self) -> deque:

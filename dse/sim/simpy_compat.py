@@ -9,8 +9,8 @@ every attribute is the ``dse.sim`` object itself.  A SimPy name that dse.sim
 does not provide (``Container``, ``PriorityStore``, ``simpy.rt``, ...) is
 simply absent, so code using it fails with AttributeError or ImportError.
 
-Used by tests/simpy_plugin.py (a pytest plugin that calls ``install()``) to
-run SimPy's own test suite against dse.sim (tests/test_sim_simpy_suite.py),
+Used by tests/sim/simpy_plugin.py (a pytest plugin that calls ``install()``) to
+run SimPy's own test suite against dse.sim (tests/sim/test_simpy_suite.py),
 and by dse/bench/simpy_examples.py to run SimPy's examples on dse.sim.
 Importing this module changes nothing; only ``install()`` does.
 """
