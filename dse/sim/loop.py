@@ -56,7 +56,8 @@ S1. A request's ``resource`` has ``put_queue`` and ``get_queue``.  A
     of the get queue (``resource._trigger_get()``), a get-like one (even
     kind: K_GET, K_RELEASE) the head of the put queue
     (``resource._trigger_put()``).  Neither does anything when its queue is
-    empty, so the loop calls it only when that queue is not.
+    empty, so the loop calls it only when that queue is not (a Resource's
+    get queue is always empty: it has no ``_trigger_get``).
 S2. Triggers and value builders schedule only into the NORMAL FIFO and do
     not read ``env.active_process``.
 
