@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Generator
 
-from .core import Environment, Event, Process
+from .core import Environment
+from .events import Event, Process
 
 __all__ = ["start_delayed", "subscribe_at"]
 
@@ -24,7 +25,7 @@ def start_delayed(env: Environment, generator: Generator, delay: int) -> Process
 
 def subscribe_at(event: Event) -> None:
     """Interrupt the active process with ``(event, value)`` when *event* is
-    processed (if the process is still alive then).  RuntimeError if *event*
+    processed (if the process is alive then).  RuntimeError if *event*
     has already been processed."""
     env = event.env
     subscriber = env.active_process
