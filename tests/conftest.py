@@ -3,7 +3,8 @@ golden files.
 
 Tests take these as fixtures (``def test_x(models_dir): ...``); nothing imports this
 module.  A test module that needs a path at collection time (to parametrize over the
-shipped models, say) builds it from its own ``__file__``.
+shipped models, say) builds it from its own ``__file__``.  Each folder's own
+``conftest.py`` adds the fixtures its tests share.
 """
 
 from __future__ import annotations
@@ -110,7 +111,7 @@ _MODEL = _ROOT / "models" / "akashi92.yaml"
 _CLOSE = _ROOT / "models" / "scenes" / "close-oblique.yaml"
 
 #: A small analytic sweep over the paper's axes on two scenes (60 points).
-SMALL_SWEEP = f"""
+_SMALL_SWEEP = f"""
 name: small
 scenes: [standard, {_CLOSE}]
 axes:
@@ -123,11 +124,11 @@ constraints:
   - max(scene.nx, scene.ny, scene.nz) <= volume.n
 fidelity: analytic
 """
-#: SMALL_SWEEP on 48 x 40 screens (the same 60 points, each a few times faster).
-TINY_SWEEP = SMALL_SWEEP.replace("  vmu.nodes: volume.n\n",
+#: The small sweep on 48 x 40 screens (the same 60 points, each a few times faster).
+_TINY_SWEEP = _SMALL_SWEEP.replace("  vmu.nodes: volume.n\n",
                                  "  vmu.nodes: volume.n\n  screen.width: 48\n  screen.height: 40\n")
 #: A small search: 24 designs on the standard view of a 32^3 volume, budget 12.
-SMALL_SEARCH = f"""
+_SMALL_SEARCH = f"""
 schema_version: 1
 name: t
 model: {_MODEL}
@@ -182,35 +183,24 @@ def write_search():
 
 @pytest.fixture(scope="session")
 def small_sweep() -> str:
-    """:data:`SMALL_SWEEP`, a 60-point analytic sweep on the standard view and
+    """the small sweep, a 60-point analytic sweep on the standard view and
     ``close-oblique.yaml``."""
-    return SMALL_SWEEP
+    return _SMALL_SWEEP
 
 
 @pytest.fixture(scope="session")
 def tiny_sweep() -> str:
-    """:data:`TINY_SWEEP`, the small sweep's 60 points on 48 x 40 screens."""
-    return TINY_SWEEP
+    """the tiny sweep, the small sweep's 60 points on 48 x 40 screens."""
+    return _TINY_SWEEP
 
 
 @pytest.fixture(scope="session")
 def small_search() -> str:
-    """:data:`SMALL_SEARCH`, a 24-design analytic search with budget 12."""
-    return SMALL_SEARCH
+    """the small search, a 24-design analytic search with budget 12."""
+    return _SMALL_SEARCH
 
 
 @pytest.fixture(scope="session")
 def close_scene() -> Path:
     """``models/scenes/close-oblique.yaml``, the second scene of the small sweep."""
     return _CLOSE
-
-
-# Module-level names still imported by test modules not yet moved into their folders.
-ROOT, MODELS, SCENES, GOLDEN, DATA = _ROOT, _ROOT / "models", _ROOT / "models" / "scenes", \
-    _TESTS / "golden", _TESTS / "data"
-machine = _machine
-CLOSE, write_sweep_file, write_search_file = _CLOSE, _write_sweep, _write_search
-
-
-def golden_compare_file(name: str, actual: dict, update: bool, rel: float = 1e-9) -> None:
-    _golden_compare(GOLDEN / name, actual, update, rel)

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-__all__ = ["add_model_args", "load_model_and_scene"]
+__all__ = ["add_model_args", "load_model_and_scene", "print_warnings", "add_json_arg", "print_json",
+           "format_value"]
 
 
 def add_model_args(p: argparse.ArgumentParser, model_required: bool = True) -> None:

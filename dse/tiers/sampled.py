@@ -131,7 +131,6 @@ class _Runner:
         load and the true refresh phase); otherwise the refreshes have ``phase``
         (``MachineTiming.refresh_phase_ps``), or a random one when None.
         """
-        q = self.q
         stream = self.piece(pieces)
         pos = stream.positions
         spans = stream.span_starts
