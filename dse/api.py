@@ -41,7 +41,7 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
     predicts (``cost_fpga_fit`` says how far that fit is trusted; docs/rtl.md).
     Raises :class:`dse.errors.InputError` for bad input.
     """
-    check_fidelity(fidelity)
+    check_fidelity(fidelity)             # before the geometry and the stream are built
     allow = check_allow(allow)
     t0 = time.perf_counter()
     geom = resolve_geometry(cfg, scene, source, base_dir)

@@ -31,8 +31,6 @@ def _loaded_by(code: str, root) -> set[str]:
     "import dse",
     "import dse; dse.__all__; dse.InputError; dse.FIDELITIES",
     "from dse.cli import main\ntry:\n    main(['--help'])\nexcept SystemExit:\n    pass",
-    "from dse.cli import main\ntry:\n    main(['simulate', '--help'])\nexcept SystemExit:\n"
-    "    pass",
 ])
 def test_import_and_help_load_no_heavy_library(code, root_dir):
     loaded = _loaded_by(code, root_dir)

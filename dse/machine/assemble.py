@@ -25,7 +25,7 @@ from .frames import FrameSignals
 from .lanes import lane_plan
 from .lut import Lut
 from .pvm import Pvm
-from .raycost import pvm_slots, rdp_extra_by_rdp, require_stream_timing
+from .raycost import for_stream, pvm_slots, rdp_extra_by_rdp
 from .raystream import RayStream
 from .rdp import RayLog, Rdp, rdp_frames
 from .scu import Scu
@@ -102,12 +102,13 @@ def run_event(timing: MachineTiming, stream: RayStream, kernel=None,
 
     Every frame scans ``stream``, unless ``frame_streams`` gives one stream per
     frame (the sampled tier runs pieces of two frames that way; ``stream`` is then
-    None).  ``timing`` must be the stream's (:func:`dse.machine.raycost.for_stream`);
-    ``kernel`` is the event kernel (default :mod:`dse.sim`).  Returns the finished run,
-    whose units hold their counters (:func:`dse.tiers.event.collect` reads them).
+    None).  ``timing`` is adapted to ``stream`` (:func:`dse.machine.raycost.for_stream`,
+    no work when it already is); ``kernel`` is the event kernel (default :mod:`dse.sim`).
+    Returns the finished run, whose units hold their counters (:func:`dse.tiers.event.
+    collect` reads them).
     """
-    require_stream_timing(timing, stream)
     kernel = kernel or default_kernel()
+    timing = for_stream(timing, stream)       # (None: the pieces of frame_streams, done)
     env = kernel.Environment()
     streams = tuple(frame_streams) if frame_streams is not None else (stream,) * timing.frames
     if len(streams) != timing.frames:

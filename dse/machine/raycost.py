@@ -20,7 +20,7 @@ import numpy as np
 from .raystream import RayStream
 from .timing import MachineTiming, with_passes
 
-__all__ = ["rdp_extra", "rdp_extra_by_rdp", "pvm_slots", "for_stream", "require_stream_timing"]
+__all__ = ["rdp_extra", "rdp_extra_by_rdp", "pvm_slots", "for_stream"]
 
 
 def rdp_extra(timing: MachineTiming, stream: RayStream) -> tuple[np.ndarray, int]:
@@ -69,13 +69,6 @@ def pvm_slots(timing: MachineTiming, stream: RayStream) -> tuple[np.ndarray, np.
     return cycles, np.full(d, timing.memory_cycle_ps, dtype=np.int64)
 
 
-def _segments(timing: MachineTiming, stream: RayStream) -> int:
-    """Span set-ups the RDP makes in ``stream`` (none without a span cost)."""
-    if stream.span_starts is None or not timing.rdp_span_ps:
-        return 0
-    return int(stream.span_starts.shape[0])
-
-
 def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming:
     """``timing`` with the span set-ups the stream really has (a stream built by hand
     has none) and the passes its rays make (``RayStream.passes``: beams of a volume
@@ -85,23 +78,11 @@ def for_stream(timing: MachineTiming, stream: RayStream | None) -> MachineTiming
     each: ``pvm_slots``.)"""
     if stream is None:
         return timing
-    segs = _segments(timing, stream)
+    segs = 0 if (stream.span_starts is None or not timing.rdp_span_ps) \
+        else int(stream.span_starts.shape[0])
     if segs != timing.span_segments:
         timing = replace(timing, span_segments=segs)
     if stream.passes is not None:
         timing = with_passes(timing, stream.passes)
     return timing
 
-
-def require_stream_timing(timing: MachineTiming, stream: RayStream | None) -> None:
-    """Raise ValueError unless ``timing`` is already the stream's (``for_stream`` would
-    leave it unchanged): a tier given a machine's timing for a stream with other span
-    set-ups or passes would charge the rays wrongly."""
-    if stream is None:
-        return
-    passes_differ = (stream.passes is not None and stream.passes != timing.passes
-                     and bool(timing.pass_params))
-    spans_differ = bool(timing.rdp_span_ps) and _segments(timing, stream) != timing.span_segments
-    if spans_differ or passes_differ:
-        raise ValueError("the timing is not the stream's: adapt it with "
-                         "dse.machine.raycost.for_stream, or call dse.tiers.run_tier")

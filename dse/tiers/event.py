@@ -9,7 +9,6 @@ from __future__ import annotations
 import time
 
 from ..machine.assemble import EventRun, run_event
-from ..machine.raycost import for_stream
 from ..machine.raystream import RayStream
 from ..machine.timing import UNIT_ORDER, MachineTiming
 from .result import TimingResult, UnitStats, hardware_fields, per_instance_busy, pick_bottleneck
@@ -19,10 +18,9 @@ __all__ = ["simulate_event", "collect"]
 
 def simulate_event(timing: MachineTiming, stream: RayStream, kernel=None) -> TimingResult:
     """The event model's result for ``stream`` on the machine ``timing``, on ``kernel``
-    (default :mod:`dse.sim`).  ``timing`` is adapted to the stream
-    (:func:`dse.machine.raycost.for_stream`; no work when it already is)."""
+    (default :mod:`dse.sim`)."""
     t_wall = time.perf_counter()
-    run = run_event(for_stream(timing, stream), stream, kernel)
+    run = run_event(timing, stream, kernel)
     return collect(run, time.perf_counter() - t_wall)
 
 

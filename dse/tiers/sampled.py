@@ -141,7 +141,7 @@ class _Runner:
             if phase is None:
                 phase = int(self.rng.integers(0, timing.refresh_interval_ps))
             timing = replace(timing, refresh_phase_ps=phase)
-        run = run_event(for_stream(timing, stream), stream, self.kernel)
+        run = run_event(timing, stream, self.kernel)
         self.rays += stream.dispatched
         sent, done = run.rdp.sent_ps, run.units[-1].done_ps
         start = timing.load_ps
@@ -318,7 +318,7 @@ def simulate_sampled(timing: MachineTiming, stream: RayStream, rng: np.random.Ge
     d = stream.dispatched
     st = timing
     if stream.pvm_ps is not None:
-        st = replace(st, memory_cycle_ps=1, memory_access_ps=1 + st.pvm_offset_ps)
+        st = replace(timing, memory_cycle_ps=1, memory_access_ps=1 + timing.pvm_offset_ps)
     interval, per = _stretched_interval(st, cycle_stats(stream), d)
     busy = {name: per[name] * d for name in per}          # per unit instance
     rdp_total = rdp_work_ps(st, stream.pixels, d)

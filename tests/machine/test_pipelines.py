@@ -158,7 +158,6 @@ def test_a_fifos_copies_read_as_one_in_scan_order(make_machine):
 
     from dse.machine.fifo import LaneFifos
     from dse.machine import run_event
-    from dse.machine.raycost import for_stream
     copies = [SimpleNamespace(depth=4, max_len=m, mean_occupancy=lambda h, m=m: m / 10,
                               store=SimpleNamespace(put_ps=list(v), items=()))
               for m, v in ((2, [10, 30]), (3, [20]))]
@@ -169,8 +168,7 @@ def test_a_fifos_copies_read_as_one_in_scan_order(make_machine):
         view.store.items
     # An event run with several pipelines shows one FIFO per unit boundary.
     cfg = make_machine(volume__n=16, screen__width=5, screen__height=5, pvm__count=3)
-    stream = stream_from_mask(np.ones(25, bool))
-    run = run_event(for_stream(machine_timing(cfg), stream), stream)
+    run = run_event(machine_timing(cfg), stream_from_mask(np.ones(25, bool)))
     assert [f.name for f in run.fifos] == ["rdp->pvm", "pvm->lut", "lut->vcp", "vcp->sp"]
     assert all(len(v) == 3 for v in run.all_fifos.values())
 
