@@ -117,7 +117,7 @@ def load_fit(path: Path = FIT_PATH) -> dict | None:
     none or it is not JSON.  Read once per path and modification time: every
     ``dse.api.simulate`` asks for it, and the same dict is given to every caller (do not
     change it)."""
-    p = Path(path).resolve()
+    p = Path(path)
     try:
         stamp = p.stat().st_mtime_ns
     except OSError:
@@ -127,7 +127,8 @@ def load_fit(path: Path = FIT_PATH) -> dict | None:
 
 @functools.lru_cache(maxsize=8)
 def _read_fit(path: Path, stamp: int) -> dict | None:
-    """``path``'s JSON (``stamp``, its modification time, keys the cache)."""
+    """``path``'s JSON, cached by the path as given and ``stamp``, its modification time
+    (a stat a call; resolving the path as well would cost about as much as reading it)."""
     try:
         return json.loads(path.read_text())
     except (OSError, ValueError):
