@@ -21,15 +21,13 @@ class Hold:
     """The hold's signals.
 
     busy:   a ray is held;  ph: the step whose data is on the unit's outputs
-    last:   ``ph`` is the last step;  accept: a ray is taken this clock
-    issue:  a step is issued this clock (the first with ``accept``, the others while busy)
+    issue:  a step is issued this clock (the first when a ray is taken, the others while
+            busy)
     held:   the ray register;  src: the ray the step issued this clock belongs to
-    step:   the step issued this clock (0 with ``accept``, else ph + 1)
+    step:   the step issued this clock (0 when a ray is taken, else ph + 1)
     """
     busy: object
     ph: object
-    last: object
-    accept: object
     issue: object
     held: object
     src: object
@@ -54,5 +52,5 @@ def hold_ray(m, inp, out, steps: int, layout, name: str) -> Hold:
     with m.Elif(busy & last & out.ready):
         m.d.sync += busy.eq(0)
     src = layout(Mux(accept, inp.payload.as_value(), held.as_value()))
-    return Hold(busy=busy, ph=ph, last=last, accept=accept, issue=accept | (busy & ~last),
-                held=held, src=src, step=Mux(accept, 0, ph + 1))
+    return Hold(busy=busy, ph=ph, issue=accept | (busy & ~last), held=held, src=src,
+                step=Mux(accept, 0, ph + 1))
