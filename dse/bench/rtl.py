@@ -400,16 +400,22 @@ def write_ecp5_model() -> bool:
     return True
 
 
+def _variant_designs() -> list:
+    """(n, name, the --set values beyond the pinned ones) of every one of VARIANTS at each
+    of VARIANT_N, in the order variants.json holds them."""
+    return [(n, name, (*sets, *per_n.get(n, ()))) for n in VARIANT_N
+            for name, sets, per_n in VARIANTS]
+
+
 def run_variants(screen: int, work: Path) -> None:
     """Every one of VARIANTS at each of VARIANT_N simulated, into reports/rtl/variants.json."""
     rows = []
-    for n in VARIANT_N:
-        for name, sets, per_n in VARIANTS:
-            r = run_variant(n, screen, name, (*sets, *per_n.get(n, ())), work)
-            rows.append(r)
-            print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
-                  f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
-                  f"sim {r['sim_wall_s']:.0f} s", flush=True)
+    for n, name, extra in _variant_designs():
+        r = run_variant(n, screen, name, extra, work)
+        rows.append(r)
+        print(f"n={n:3d} {name:52s} cycles {r['cycles']:7d} model "
+              f"{r['model_cycles']:9.0f} diff {r['image_max_abs_diff']:g} "
+              f"sim {r['sim_wall_s']:.0f} s", flush=True)
     write_json(OUT / "variants.json", rows)
 
 
@@ -480,21 +486,15 @@ def refit(markdown: bool) -> None:
 
 
 def committed_designs() -> list:
-    """Every design of the committed results: (label, n, extra --set values, its
-    verilog_sha256) for reports/rtl/n<N>.json and each row of variants.json."""
-    out = []
-    for n in sorted(SCENES):
-        r = _read(n)
-        if r.get("verilog_sha256"):
-            out.append((f"n{n}", n, (), r["verilog_sha256"]))
-    f = OUT / "variants.json"
-    rows = json.loads(f.read_text()) if f.exists() else []
-    extras = {(n, name): (*sets, *per_n.get(n, ())) for n in VARIANT_N
-              for name, sets, per_n in VARIANTS}
-    for v in rows:
-        out.append((f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
-                    v["verilog_sha256"]))
-    return out
+    """Every design of the committed results (:func:`load_rtl_results`): (label, n, extra
+    --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash and each
+    row of variants.json."""
+    committed = load_rtl_results(OUT)
+    extras = {(n, name): extra for n, name, extra in _variant_designs()}
+    return ([(f"n{r['n']}", r["n"], (), r["verilog_sha256"])
+             for r in committed["runs"] if r.get("verilog_sha256")]
+            + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
+                v["verilog_sha256"]) for v in committed["variants"]])
 
 
 def check_designs(screen: int = SCREEN) -> bool:
