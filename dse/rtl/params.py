@@ -16,6 +16,7 @@ import numpy as np
 from ..errors import InputError
 from ..geometry.rdpfixed import (COORD_LIMIT_BITS, FixedCamera, fixed_camera, fixed_setup,
                                  level_thresholds)
+from ..geometry.raysetup import IN_PLANE_AXES
 from ..machine.timing import vcp_depth
 
 __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
@@ -76,8 +77,7 @@ class RtlParams:
 
     def bank_shape(self, a: int) -> tuple:
         """(n_b, n_c): the sizes of axis a's planes along its in-plane axes b and c."""
-        b, c = ((1, 2), (0, 2), (0, 1))[a]
-        return self.dims[b], self.dims[c]
+        return _shape(self.dims, a)
 
 
 def _refuse(key: str, value, rule: str, fix: str | None = None):
@@ -249,5 +249,5 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
 
 def _shape(dims, a) -> tuple:
     """(n_b, n_c): the in-plane sizes of axis a's planes."""
-    b, c = ((1, 2), (0, 2), (0, 1))[a]
+    b, c = IN_PLANE_AXES[a]
     return dims[b], dims[c]

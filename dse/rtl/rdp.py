@@ -38,6 +38,7 @@ from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import Out
 
+from ..geometry.raysetup import IN_PLANE_AXES
 from .layouts import ray_layout
 
 __all__ = ["Rdp", "pixel_test_cycles", "RAY_SETUP_CYCLES", "SPAN_SETUP_CYCLES"]
@@ -59,8 +60,6 @@ def pixel_test_cycles(p) -> int:
     return divide_clocks(p) + 4
 
 
-#: In-plane axes (b, c) of each principal axis a (as ``dse.geometry.raysetup``).
-IN_PLANE = ((1, 2), (0, 2), (0, 1))
 
 
 class Rdp(wiring.Component):
@@ -169,8 +168,8 @@ class Rdp(wiring.Component):
         W, F = p.word_bits, p.frac_bits
         dims = p.dims
         na = Array(C(dims[k] - 1, 8) for k in range(3))[r.ax]
-        r.nb = Array(C(dims[IN_PLANE[k][0]] - 1, 8) for k in range(3))[r.ax]
-        r.nc = Array(C(dims[IN_PLANE[k][1]] - 1, 8) for k in range(3))[r.ax]
+        r.nb = Array(C(dims[IN_PLANE_AXES[k][0]] - 1, 8) for k in range(3))[r.ax]
+        r.nc = Array(C(dims[IN_PLANE_AXES[k][1]] - 1, 8) for k in range(3))[r.ax]
         r.one = one = 1 << F
         ha = na * one
         far_b = r.eb + na * r.sb
@@ -357,5 +356,6 @@ class Rdp(wiring.Component):
 
 
 def _pick(vals, a, idx):
-    """vals[a] (``idx`` None) or vals[IN_PLANE[a][idx]], for the signal ``a`` (an axis)."""
-    return Array(vals[IN_PLANE[k][idx]] if idx is not None else vals[k] for k in range(3))[a]
+    """vals[a] (``idx`` None) or vals[IN_PLANE_AXES[a][idx]], for the signal ``a`` (an axis)."""
+    return Array(vals[IN_PLANE_AXES[k][idx]] if idx is not None else vals[k]
+                 for k in range(3))[a]
