@@ -13,11 +13,13 @@
   maximum absolute error and its pixel, from ``ImageBufAlgo.compare``; NaN pixels are
   counted separately (OIIO drops them from the mean and RMS); and the mean NVIDIA
   FLIP error (``ImageBufAlgo.FLIP_diff``, LDR mode) as the perceptual metric.
+  :func:`psnr_db` is the same PSNR in float64 NumPy, without OpenImageIO (the image
+  study's and the reproduction's figures).
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -26,7 +28,8 @@ from ..errors import InputError
 from .atomic import atomic_path
 
 __all__ = ["write_exr", "write_png", "write_tiff", "read_image", "compare_images",
-           "ImageError", "error_map", "write_image", "IMAGE_SUFFIXES", "error_display"]
+           "ImageError", "error_map", "write_image", "IMAGE_SUFFIXES", "error_display",
+           "psnr_db"]
 
 #: Output formats by file suffix.
 IMAGE_SUFFIXES = (".exr", ".png", ".tif", ".tiff")
@@ -155,14 +158,6 @@ class ImageError:
     nan_count: int
     flip_mean: float
 
-    def to_json(self) -> dict:
-        """The figures as a JSON-safe dict: the pixel as a list, inf and NaN as None (but
-        the PSNR of identical images, which stays inf)."""
-        d = asdict(self)
-        d["max_pixel"] = list(self.max_pixel)
-        return {k: (None if isinstance(v, float) and not np.isfinite(v) and k != "psnr_db"
-                    else v) for k, v in d.items()}
-
 
 def compare_images(test: np.ndarray, ref: np.ndarray, flip: bool = True) -> ImageError:
     """The :class:`ImageError` of ``test`` against ``ref`` (arrays of the same (h, w, c),
@@ -191,6 +186,13 @@ def compare_images(test: np.ndarray, ref: np.ndarray, flip: bool = True) -> Imag
     return ImageError(rms=rms, psnr_db=psnr, max_error=float(cr.maxerror),
                       max_pixel=(int(cr.maxx), int(cr.maxy)), mean_error=float(cr.meanerror),
                       nan_count=nan_count, flip_mean=flip_mean)
+
+
+def psnr_db(test: np.ndarray, ref: np.ndarray) -> float | None:
+    """20 log10(1 / RMS) of ``test`` against ``ref`` (arrays of one shape, every channel
+    compared) in float64, in dB with peak 1; None when they are identical."""
+    rms = float(np.sqrt(np.mean((np.asarray(test, float) - np.asarray(ref, float)) ** 2)))
+    return None if rms == 0 else float(20 * np.log10(1.0 / rms))
 
 
 def error_map(test: np.ndarray, ref: np.ndarray) -> np.ndarray:

@@ -21,6 +21,8 @@ import math
 
 import numpy as np
 
+from ..io.images import psnr_db
+
 __all__ = ["run_image_study", "study_markdown", "STUDY_SETTINGS"]
 
 #: The study's fixed settings (recorded in its result).
@@ -51,9 +53,10 @@ _SCENES = {
 
 
 def _psnr(a: np.ndarray, b: np.ndarray) -> float | None:
-    """PSNR of ``a`` against ``b`` in dB (peak 1), rounded to 0.01; None when identical."""
-    rms = float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
-    return None if rms == 0.0 else round(20.0 * math.log10(1.0 / rms), 2)
+    """PSNR of ``a`` against ``b`` in dB (:func:`dse.io.images.psnr_db`) rounded to 0.01;
+    None when identical."""
+    db = psnr_db(a, b)
+    return None if db is None else round(db, 2)
 
 
 def _scene(name: str, angle_deg: float, s: dict):
