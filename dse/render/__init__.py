@@ -15,16 +15,11 @@
 * :mod:`.vtkref` -- VTK renderings (validation and the speed benchmark).
 
 No module here opens a file: volumes are read by :mod:`dse.io.volume`, images are
-written and compared by :mod:`dse.io.images` (:mod:`.compare` calls both).  Importing this package is cheap; the numba code compiles (or loads from its
-cache) on first use.
+written and compared by :mod:`dse.io.images` (:mod:`.compare` calls both).  Importing
+this package is cheap (:mod:`.sweep` imports nothing heavy before it is called); the
+numba code compiles (or loads from its cache) on first use.
 """
 
 __all__ = ["image_metrics", "TIMING_ONLY_KEYS"]
 
-from .sweep import TIMING_ONLY_KEYS  # noqa: E402  (a tuple: importing it is cheap)
-
-
-def image_metrics(cfg, scene, *, base_dir=None, outputs=("image",)):
-    """The sweep's entry point: see :func:`dse.render.sweep.image_metrics`."""
-    from .sweep import image_metrics as _image_metrics
-    return _image_metrics(cfg, scene, base_dir=base_dir, outputs=outputs)
+from .sweep import TIMING_ONLY_KEYS, image_metrics
