@@ -3,8 +3,9 @@
 :func:`resolve_geometry` is the one way from a scene (or none: the standard view of
 :data:`STANDARD_VIEW`) to a :class:`SceneGeometry`, checked against the machine's volume
 memory; :func:`scene_dims` reads the volume's size (given, generated or from a file's
-header), which ``dse validate`` reads the same way; :func:`check_volume_fits` is the
-memory check the renderer makes too.
+header), which ``dse validate`` reads the same way, and :func:`synthetic_dims` a generated
+volume's, the size the renderer generates; :func:`check_volume_fits` is the memory check
+the renderer makes too.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from ..errors import InputError
 from .camera import Camera, camera_from_config
 
 __all__ = ["SceneGeometry", "standard_scene", "scene_geometry", "resolve_geometry",
-           "check_volume_fits", "scene_dims", "STANDARD_VIEW"]
+           "check_volume_fits", "scene_dims", "synthetic_dims", "STANDARD_VIEW"]
 
 #: The standard view (used when no scene is given): the whole n^3 volume seen
 #: obliquely from eye = centre + 3.2 n * normalize(1, -0.75, 0.5), z up,
@@ -63,15 +64,21 @@ def scene_dims(scene: SceneConfig, source: str = "(scene)",
     if vol.dims is not None:
         return tuple(vol.dims)
     if vol.synthetic is not None:
-        size = vol.size
-        if size is None:
-            raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
-                             source=source, key="volume.size")
-        return (size,) * 3 if isinstance(size, int) else tuple(size)
+        return synthetic_dims(vol, source)
     from ..io.volume import resolve_volume_path
     from ..io.volume_header import volume_dims_from_header
     path = resolve_volume_path(vol.path, base_dir)       # also pyvista-examples:NAME
     return volume_dims_from_header(path, source)
+
+
+def synthetic_dims(vol, source: str = "(scene)") -> tuple[int, int, int]:
+    """(nx, ny, nz) of the generated volume of ``vol`` (a scene's ``volume`` section with
+    ``synthetic``): its ``size``, one edge or three.  InputError when there is no size."""
+    size = vol.size
+    if size is None:
+        raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
+                         source=source, key="volume.size")
+    return (size,) * 3 if isinstance(size, int) else tuple(size)
 
 
 def check_volume_fits(dims, n: int, source: str = "(scene)") -> None:

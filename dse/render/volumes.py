@@ -11,8 +11,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import InputError
-
 __all__ = ["Volume", "window_to_uint8", "synthetic_volume", "machine_banks", "machine_banks_flat",
            "stack_flat", "MIN_EDGE"]
 
@@ -46,14 +44,13 @@ def window_to_uint8(values: np.ndarray, window) -> np.ndarray:
 
 
 def synthetic_volume(vol_cfg, source: str = "(scene)") -> Volume:
-    """The volume of a ``volume.synthetic`` source (validated VolumeSource)."""
-    from .synthetic import generate
-    size = vol_cfg.size
-    if size is None:
-        raise InputError("is required with volume.synthetic (voxels per edge, or [nx, ny, nz])",
-                         source=source, key="volume.size")
-    dims = (size,) * 3 if isinstance(size, int) else tuple(size)
+    """The volume of a ``volume.synthetic`` source (validated VolumeSource) of the size
+    :func:`dse.geometry.view.synthetic_dims` reads; InputError without a size or when it
+    does not fit this computer's memory."""
+    from ..geometry.view import synthetic_dims
     from .budget import check_volume_memory
+    from .synthetic import generate
+    dims = synthetic_dims(vol_cfg, source)
     check_volume_memory(dims, source)
     params = vol_cfg.generator_params()
     data = generate(vol_cfg.synthetic, dims, params)
