@@ -77,6 +77,19 @@ def make_machine():
     return _machine
 
 
+@pytest.fixture
+def run_dse(capsys):
+    """``run_dse(*argv)``: ``dse ARGV`` in this process (paths may be Path objects);
+    returns (exit status, stdout, stderr)."""
+    from dse.cli import main
+
+    def run(*argv):
+        code = main([str(a) for a in argv])
+        out = capsys.readouterr()
+        return code, out.out, out.err
+    return run
+
+
 def _golden_compare(path: Path, actual: dict, update: bool, rel: float = 1e-9) -> None:
     if update:
         path.parent.mkdir(parents=True, exist_ok=True)

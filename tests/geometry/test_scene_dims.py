@@ -4,14 +4,7 @@ file's header as ``dse simulate`` does, with the same errors."""
 from __future__ import annotations
 
 
-def _run(capsys, *argv):
-    from dse.cli import main
-    code = main([str(a) for a in argv])
-    cap = capsys.readouterr()
-    return code, cap.out, cap.err
-
-
-def test_validate_reads_the_scene_volume_as_simulate_does(tmp_path, capsys, models_dir):
+def test_validate_reads_the_scene_volume_as_simulate_does(tmp_path, run_dse, models_dir):
     import yaml
     cam = {"eye": [60, -40, 30], "look_at": [7.5, 7.5, 7.5]}
     (tmp_path / "missing.yaml").write_text(yaml.safe_dump({"camera": cam,
@@ -21,6 +14,6 @@ def test_validate_reads_the_scene_volume_as_simulate_does(tmp_path, capsys, mode
                                                           "volume": {"path": "bad.vti"}}))
     for name, needle in (("missing.yaml", "volume file not found"),
                          ("corrupt.yaml", "bad.vti")):
-        code, out, err = _run(capsys, "validate", tmp_path / name)
-        sim = _run(capsys, "simulate", models_dir / "akashi92.yaml", "--scene", tmp_path / name)
+        code, out, err = run_dse("validate", tmp_path / name)
+        sim = run_dse("simulate", models_dir / "akashi92.yaml", "--scene", tmp_path / name)
         assert code == sim[0] == 2 and needle in err and err == sim[2], (err, sim[2])

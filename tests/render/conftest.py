@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import pytest
 
 #: A small screen and machine for the command's runs (the shipped scenes are 64^3 or less).
@@ -9,16 +11,10 @@ SMALL = ("--set", "screen.width=48", "--set", "screen.height=40", "--set", "volu
 
 
 @pytest.fixture
-def dse_render(capsys, models_dir):
-    """``dse_render(*args)``: ``dse render models/akashi92.yaml ARGS`` in this process;
-    returns (exit status, stdout, stderr).  Paths may be given as Path objects."""
-    from dse.cli import main
-
-    def run(*args):
-        code = main(["render", str(models_dir / "akashi92.yaml"), *(str(a) for a in args)])
-        out = capsys.readouterr()
-        return code, out.out, out.err
-    return run
+def dse_render(run_dse, models_dir):
+    """``dse_render(*args)``: ``dse render models/akashi92.yaml ARGS`` by ``run_dse``;
+    returns (exit status, stdout, stderr)."""
+    return functools.partial(run_dse, "render", models_dir / "akashi92.yaml")
 
 
 @pytest.fixture

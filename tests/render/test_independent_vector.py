@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dse.cli import main
 from dse.config import load_machine, load_scene
 from dse.io.images import read_image
 from dse.io.volume import read_scene_volume
@@ -41,18 +40,18 @@ def test_vector1_discrete_machine_image_matches_to_float_rounding():
     assert np.count_nonzero(ref) > 1000          # the vector is not a blank image
 
 
-def test_vector1_through_the_command_line(tmp_path, capsys):
+def test_vector1_through_the_command_line(tmp_path, dse_render):
     exp = _expected()
     w, h = exp["screen"]
     out = tmp_path / "v1.exr"
-    argv = ["render", str(Path(__file__).resolve().parents[2] / "models" / "akashi92.yaml"),
-            "--scene", str(VECTORS / "vector1.yaml"), "-o", str(out), "--json",
+    argv = ["--scene", VECTORS / "vector1.yaml", "-o", out, "--json",
             "--set", f"volume.n={exp['volume_n']}", "--set", f"screen.width={w}",
             "--set", f"screen.height={h}"]
     for k, v in exp["settings"].items():
         argv += ["--set", f"{k}={json.dumps(v) if isinstance(v, bool) else v}"]
-    assert main(argv) == 0
-    report = json.loads(capsys.readouterr().out)
+    code, stdout, err = dse_render(*argv)
+    assert code == 0, err
+    report = json.loads(stdout)
     assert report["rays_dispatched"] == exp["rays_meeting_volume"]
     assert np.max(np.abs(read_image(out) - read_image(VECTORS / exp["image"]))) < 1e-6
 

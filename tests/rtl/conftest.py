@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import pytest
 
 #: The twin's fixed point, and the per-pixel RDP unless a test asks for spans.
@@ -33,13 +35,7 @@ def twin(models_dir, scenes_dir):
 
 
 @pytest.fixture
-def dse_rtl(capsys, models_dir):
-    """``dse_rtl(*args)``: ``dse rtl models/akashi92.yaml ARGS`` in this process; returns
-    (exit status, stdout, stderr).  Paths may be given as Path objects."""
-    from dse.cli import main
-
-    def run(*args):
-        code = main(["rtl", str(models_dir / "akashi92.yaml"), *(str(a) for a in args)])
-        out = capsys.readouterr()
-        return code, out.out, out.err
-    return run
+def dse_rtl(run_dse, models_dir):
+    """``dse_rtl(*args)``: ``dse rtl models/akashi92.yaml ARGS`` by ``run_dse``; returns
+    (exit status, stdout, stderr)."""
+    return functools.partial(run_dse, "rtl", models_dir / "akashi92.yaml")
