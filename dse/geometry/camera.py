@@ -58,5 +58,5 @@ def pixel_rays(camera: Camera, width: int, height: int, rows: slice | None = Non
     origins = np.empty((max(q1 - q0, 0), width, 3))
     dirs = np.empty_like(origins)
     pixel_rays_into(width, height, q0, q1, camera.eye, camera.f, camera.r, camera.u,
-                      camera.tan_half_fov, camera.parallel, camera.parallel_scale, origins, dirs)
+                    camera.tan_half_fov, camera.parallel, camera.parallel_scale, origins, dirs)
     return origins, dirs

@@ -165,7 +165,6 @@ class RaySetup:
         return int(self.pixel.shape[0])
 
 
-
 def setup_rays(camera: Camera, width: int, height: int, dims, culling: bool = True,
                rows: slice | None = None) -> RaySetup:
     """Ray set-up for every dispatched pixel of the screen, in scan order.

@@ -57,11 +57,11 @@ def render_reference(scene: SceneConfig, volume: Volume, width: int, height: int
     out_samples = np.zeros(n, dtype=np.int64)
     cp, op = t.color_points, t.opacity_points
     reference_rays(np.ascontiguousarray(data), o, d, np.ascontiguousarray(t_near[pix]),
-                     np.ascontiguousarray(t_far[pix]), h_max, delta_d,
-                     np.ascontiguousarray(cp[:, 0]), np.ascontiguousarray(cp[:, 1]),
-                     np.ascontiguousarray(cp[:, 2]), np.ascontiguousarray(cp[:, 3]),
-                     np.ascontiguousarray(op[:, 0]), np.ascontiguousarray(op[:, 1]),
-                     t.difference, t.premultiplied, out_rgb, out_z, out_samples)
+                   np.ascontiguousarray(t_far[pix]), h_max, delta_d,
+                   np.ascontiguousarray(cp[:, 0]), np.ascontiguousarray(cp[:, 1]),
+                   np.ascontiguousarray(cp[:, 2]), np.ascontiguousarray(cp[:, 3]),
+                   np.ascontiguousarray(op[:, 0]), np.ascontiguousarray(op[:, 1]),
+                   t.difference, t.premultiplied, out_rgb, out_z, out_samples)
     rgb = np.zeros((height * width, 3))
     z = np.full(height * width, np.inf)
     rgb[pix] = out_rgb

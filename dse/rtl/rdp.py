@@ -60,8 +60,6 @@ def pixel_test_cycles(p) -> int:
     return divide_clocks(p) + 4
 
 
-
-
 class Rdp(wiring.Component):
     """The RDP of the twin ``p`` (``params.RtlParams``): stream port ``o`` (the rays), and
     the flags ``pixel_start``, ``scan_end`` (and ``span_start`` when it culls by spans)."""
