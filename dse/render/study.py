@@ -21,8 +21,6 @@ import math
 
 import numpy as np
 
-from ..io.images import psnr_db
-
 __all__ = ["run_image_study", "study_markdown", "STUDY_SETTINGS"]
 
 #: The study's fixed settings (recorded in its result).
@@ -55,6 +53,7 @@ _SCENES = {
 def _psnr(a: np.ndarray, b: np.ndarray) -> float | None:
     """PSNR of ``a`` against ``b`` in dB (:func:`dse.io.images.psnr_db`) rounded to 0.01;
     None when identical."""
+    from ..io.images import psnr_db
     db = psnr_db(a, b)
     return None if db is None else round(db, 2)
 
