@@ -51,9 +51,11 @@ _SCENES = {
 
 
 def _psnr(a: np.ndarray, b: np.ndarray) -> float | None:
-    """PSNR of ``a`` against ``b`` in dB (peak 1), rounded to 0.01; None when identical."""
-    rms = float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
-    return None if rms == 0.0 else round(20.0 * math.log10(1.0 / rms), 2)
+    """PSNR of ``a`` against ``b`` in dB (:func:`dse.io.images.psnr_db`) rounded to 0.01;
+    None when identical."""
+    from ..io.images import psnr_db
+    db = psnr_db(a, b)
+    return None if db is None else round(db, 2)
 
 
 def _scene(name: str, angle_deg: float, s: dict):
