@@ -10,7 +10,7 @@ stays small (``docs/reports.md``).
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+from typing import Optional
 
 from ..data.cost import COST_MEASURES, point_cost, speed_cost_front
 from ..data.results import SweepResults
@@ -46,11 +46,10 @@ def _thin(rows: list, keep: set, budget: int) -> list:
     return [rows[i] for i in sorted(chosen)]
 
 
-def _sweep_measures(res_list: Sequence[SweepResults]) -> tuple[list[dict], list[str]]:
-    """``(measures, cost keys)`` of the view: frame time (ms), every cost measure that
-    varies over the points of ``res_list`` and PSNR when stored."""
-    rows = [r for res in res_list for r in res.done]
-    costs = [point_cost(r) for r in rows]
+def _sweep_measures(rows: list[dict], costs: list[dict]) -> tuple[list[dict], list[str]]:
+    """``(measures, cost keys)`` of the view over the done ``rows`` and their ``costs``
+    (:func:`~dse.report.data.cost.point_cost` of each): frame time (ms), every cost
+    measure that varies and PSNR when stored."""
     labels = dict(COST_MEASURES)
     keys = [k for k, _ in COST_MEASURES if len({c.get(k) for c in costs}) > 1]
     measures = [{"key": "frame_time_ms", "label": "frame time (ms)", "sense": "min"}]
@@ -61,10 +60,10 @@ def _sweep_measures(res_list: Sequence[SweepResults]) -> tuple[list[dict], list[
     return measures, keys
 
 
-def _point(row: dict, params: list[str], axes_by_key: dict, cost_keys: list[str]) -> dict:
+def _point(row: dict, cost: dict, params: list[str], axes_by_key: dict,
+           cost_keys: list[str]) -> dict:
     """One point of the view: its index, its parameters as written (``params``), its
-    measures (frame time in ms, the ``cost_keys``, PSNR)."""
-    cost = point_cost(row)
+    measures (frame time in ms, the ``cost_keys`` of its ``cost``, PSNR)."""
     v = {"frame_time_ms": row["frame_time_s"] * 1e3}
     for k in cost_keys:
         if k in cost:
@@ -89,36 +88,36 @@ def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -
     ``workloads`` (or of every point of ``res`` when None), each workload's front and
     an even selection of its other points (at most :data:`MAX_POINTS` in all).  Nothing
     when no cost measure varies or no point is done."""
-    groups = [(w.label, w.results) for w in workloads] if workloads else [("all points", res)]
-    measures, cost_keys = _sweep_measures([g for _, g in groups])
-    if not cost_keys or not any(g.done for _, g in groups):
+    groups = [(w.label, w.results.done) for w in workloads] if workloads else \
+        [("all points", res.done)]
+    costs = [[point_cost(r) for r in done] for _, done in groups]
+    measures, cost_keys = _sweep_measures([r for _, done in groups for r in done],
+                                          [c for cs in costs for c in cs])
+    if not cost_keys or not any(done for _, done in groups):
         return
     params = [a.key for a in res.axes if a.key != "scene"]
     axes_by_key = {a.key: a for a in res.axes}
     per = max(50, MAX_POINTS // len(groups))
     out = []
-    for label, g in groups:
-        done = g.done
+    for (label, done), cs in zip(groups, costs):
         if not done:
             continue
-        costs = [point_cost(r) for r in done]
         front = set(speed_cost_front([r["frame_time_s"] for r in done],
-                                 [float(c.get(cost_keys[0], 0)) for c in costs]))
-        rows = _thin(done, front, per)
-        out.append({"label": label, "points": [_point(r, params, axes_by_key, cost_keys)
-                                               for r in rows]})
+                                     [float(c.get(cost_keys[0], 0)) for c in cs]))
+        kept = _thin(list(range(len(done))), front, per)
+        out.append({"label": label, "points": [_point(done[i], cs[i], params, axes_by_key,
+                                                      cost_keys) for i in kept]})
     data = {"workloads": out, "measures": measures, "params": params,
             "x": "frame_time_ms", "y": cost_keys[0], "filter": "frame_time_ms"}
+    drawn = sum(len(w["points"]) for w in out)
+    total = sum(len(done) for _, done in groups)
     doc.h2("Explore the front")
     doc.p("Each point is a design; the red points joined by the step line are the designs "
           "no other is both faster and cheaper than, in the measures chosen, among the points "
           "that pass the filter. One workload at a time: fronts are never drawn across "
-          "workloads." + (f" {sum(len(w['points']) for w in out):,} of "
-                          f"{sum(len(g.done) for _, g in groups):,} done points are drawn "
-                          "(every front point, and an even selection of the others)."
-                          if sum(len(w['points']) for w in out) < sum(len(g.done)
-                                                                      for _, g in groups)
-                          else ""))
+          "workloads." + (f" {drawn:,} of {total:,} done points are drawn (every front "
+                          "point, and an even selection of the others)."
+                          if drawn < total else ""))
     doc.add(_view_block("front-view", data))
 
 
