@@ -18,7 +18,7 @@ from ..document.blocks import Document, Interactive
 from ..figures import axis_label
 from ..text import fmt_num
 
-__all__ = ["front_section", "search_front_section", "MAX_POINTS"]
+__all__ = ["front_section", "search_front_section", "ordered_objectives", "MAX_POINTS"]
 
 #: Points embedded in the page at most (all workloads together).
 MAX_POINTS = 3000
@@ -121,17 +121,24 @@ def front_section(doc: Document, workloads: Optional[list], res: SweepResults) -
     doc.add(_view_block("front-view", data))
 
 
+def ordered_objectives(front: dict) -> dict[str, str]:
+    """The objectives of a parsed ``front.json`` (name -> "min" or "max"), those its
+    ``objective_order`` names first, in that order, then the others in file order."""
+    objectives = front.get("objectives") or {}
+    order = [k for k in front.get("objective_order") or [] if k in objectives]
+    order += [k for k in objectives if k not in order]
+    return {k: objectives[k] for k in order}
+
+
 def search_front_section(doc: Document, front: dict, rows_by_hash: dict,
                          evaluated: dict) -> None:
     """A search's interactive front: every evaluated point of each workload of
     ``front.json`` (``evaluated``: workload -> history evaluations), its objectives
     (and frame time from its stored row, ``rows_by_hash``), feasible or not by the
     search's constraints."""
-    objectives = front.get("objectives") or {}
-    order = [k for k in front.get("objective_order") or [] if k in objectives]
-    order += [k for k in objectives if k not in order]
-    measures = [{"key": k, "label": axis_label(k) if "." in k else k, "sense": objectives[k]}
-                for k in order]
+    objectives = ordered_objectives(front)
+    measures = [{"key": k, "label": axis_label(k) if "." in k else k, "sense": sense}
+                for k, sense in objectives.items()]
     if "frame_time_s" not in objectives:
         measures.append({"key": "frame_time_s", "label": "frame_time_s", "sense": "min"})
     params: list[str] = []

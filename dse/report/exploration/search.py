@@ -11,7 +11,7 @@ from __future__ import annotations
 from ..document.blocks import Document
 from ..figures import history_figure
 from ..text import fmt_num
-from .front import search_front_section
+from .front import ordered_objectives, search_front_section
 
 __all__ = ["search_section"]
 
@@ -26,9 +26,7 @@ def search_section(doc: Document, search: dict, rows_by_hash: dict, fmt: str) ->
     :func:`dse.report.data.inputs.read_search`'s dict, ``rows_by_hash`` the stored rows
     by config hash, ``fmt`` the figure format."""
     front, history = search["front"], search["history"]
-    objectives = front.get("objectives") or {}
-    order = [k for k in front.get("objective_order") or [] if k in objectives]
-    objectives = {k: objectives[k] for k in order + [k for k in objectives if k not in order]}
+    objectives = ordered_objectives(front)
     doc.h2("Search: the fronts")
     cons = front.get("constraints") or []
     doc.p(f"Search **{front.get('search', '?')}** (`dse optimize`): objectives "
