@@ -115,25 +115,28 @@ def trace_chosen_point(res: SweepResults, point: Optional[int], sweep_file: Opti
     one :func:`choose_point` picks among those whose scene can be rebuilt) traced, and
     "" as the problem; or None and a sentence saying why no point can be traced.
     ``say`` gets a progress line."""
-    known: dict[int, bool] = {}
+    resolved: dict[int, object] = {}
+
+    def scene_of(row):
+        """:func:`resolve_scene` of ``row``, or the error that stops it, tried once per
+        scene (every point of a scene shares its file)."""
+        if row["scene_index"] not in resolved:
+            try:
+                resolved[row["scene_index"]] = resolve_scene(res, row, sweep_file)
+            except (LookupError, InputError) as exc:
+                resolved[row["scene_index"]] = exc
+        return resolved[row["scene_index"]]
 
     def resolvable(row) -> bool:
-        # One attempt per scene: every point of a scene shares its file.
-        """True when ``row``'s scene can be rebuilt (tried once per scene)."""
-        if row["scene_index"] not in known:
-            try:
-                resolve_scene(res, row, sweep_file)
-                known[row["scene_index"]] = True
-            except (LookupError, InputError):
-                known[row["scene_index"]] = False
-        return known[row["scene_index"]]
+        """True when ``row``'s scene can be rebuilt."""
+        return not isinstance(scene_of(row), Exception)
     row = choose_point(res, point, resolvable if point is None else None)
     if row is None:
         return None, "no finished point whose scene can be rebuilt (the sweep file is needed "\
                      "for scene files)"
-    try:
-        scene, base = resolve_scene(res, row, sweep_file)
-    except (LookupError, InputError) as exc:
-        return None, f"point {row['point_index']}'s scene cannot be rebuilt ({exc})"
+    found = scene_of(row)
+    if isinstance(found, Exception):
+        return None, f"point {row['point_index']}'s scene cannot be rebuilt ({found})"
+    scene, base = found
     say(f"tracing point {row['point_index']} with the event model ...")
     return replay_point(row, scene, base), ""
