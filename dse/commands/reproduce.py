@@ -37,10 +37,7 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """Reproduce the paper into ``args.out`` and print the headline (or its JSON); exit
     status 0 (bad input raises InputError: status 2)."""
-    from ..errors import InputError
     from ..report.reproduce.run import run_reproduce
-    if args.bench and not Path(args.bench).exists():
-        raise InputError("not found", source="--bench", value=args.bench)
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress,
                           fmt=args.format, bench=Path(args.bench) if args.bench else None,

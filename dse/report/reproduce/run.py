@@ -338,15 +338,16 @@ def run_reproduce(out_dir: Path, model: str | None = None,
     """Compute the reproduction of ``model`` (a machine file; None: the built-in
     defaults) and write it under ``out_dir``: figures in ``fmt``, the benchmark of
     ``bench`` (default ``reports/bench`` when it exists) and the renderer's images
-    unless ``study`` is False.  Returns the files written (``index.html`` last)."""
+    unless ``study`` is False.  Returns the files written (``index.html`` last).
+    InputError (before anything runs) when a given ``bench`` does not exist."""
     from ..data.inputs import find_bench
     from ..document.write import write_report
     from .compose import reproduction_document
+    records, files = find_bench(bench)       # a missing --bench fails before the run
     base = load_machine(model)
     result = compute_reproduction(base, progress, study=study)
     result["model_source"] = (f"`{model}`" if model else
                               "the built-in defaults (equal to `models/akashi92.yaml`)")
-    records, files = find_bench(bench)
     doc = reproduction_document(result, bench=records, bench_files=files, fmt=fmt)
     payload = json.dumps(results_payload(result), indent=1, sort_keys=True) + "\n"
     return write_report(doc, Path(out_dir), "reproduce.md", extra={"results.json": payload})
