@@ -51,10 +51,6 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
     say(f"reading {folder} ...")
     res = load_results(folder, MAX_POINTS)
     inp = ReportInputs(fmt=fmt)
-    if timeline:
-        inp.replay, inp.replay_problem = trace_chosen_point(res, point, sweep_file, say)
-    else:
-        inp.replay_problem = "left out (--no-timeline)"
     inp.bench, inp.bench_files = find_bench(bench)
     found = [folder / "predictive.json"] if (folder / "predictive.json").is_file() else []
     for c in list(calibrations) + found:
@@ -65,6 +61,11 @@ def report_sweep(folder: Path, out_dir: Optional[Path] = None, *, fmt: str = "pn
         if doc is not None:
             inp.predictive.append(doc)
     inp.search = read_search(folder)
+    # Every input is read (and a bad one refused) before the one computation.
+    if timeline:
+        inp.replay, inp.replay_problem = trace_chosen_point(res, point, sweep_file, say)
+    else:
+        inp.replay_problem = "left out (--no-timeline)"
     say("drawing ...")
     doc = sweep_document(res, inp)
     return write_report(doc, out, "report.md")
