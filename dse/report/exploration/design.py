@@ -23,6 +23,11 @@ from .shared import ReportInputs, describe, ms
 __all__ = ["cost_section", "sensitivity_section", "images_section"]
 
 
+def _cost_text(key: str, value) -> str:
+    """A cost measure's value for a table: memory in MiB, a count as it is."""
+    return f"{value / 2 ** 20:,.6g}" if key == "memory_bytes" else fmt_num(value)
+
+
 def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
     """Cost against speed: a table of each cost measure's range (the model's further
     counts where they vary), the cost figure and the Pareto front in the first varying
@@ -47,9 +52,8 @@ def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
             (k in labels or len({c.get(k) for c in costs}) > 1)]
     for k in keys:
         vals = sorted(c[k] for c in costs if k in c)
-        show = (lambda v: f"{v / 2 ** 20:,.6g}") if k == "memory_bytes" else fmt_num
-        rows.append((labels.get(k, axis_label(k.removeprefix("cost_"))), show(vals[0]),
-                     show(vals[-1]),
+        rows.append((labels.get(k, axis_label(k.removeprefix("cost_"))),
+                     _cost_text(k, vals[0]), _cost_text(k, vals[-1]),
                      "yes" if vals[0] != vals[-1] else "no"))
     doc.table(("measure", "lowest", "highest", "varies"), rows)
     varying = [k for k in keys if len({c.get(k) for c in costs}) > 1]
@@ -69,10 +73,8 @@ def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
     trows = []
     for i in front[:20]:
         c = costs[i]
-        cells = [ms(done[i]["frame_time_s"])]
-        for k in varying:
-            cells.append(f"{c[k] / 2 ** 20:,.6g}" if k == "memory_bytes" else fmt_num(c[k]))
-        trows.append(cells + [describe(done[i], res)])
+        trows.append([ms(done[i]["frame_time_s"])] + [_cost_text(k, c[k]) for k in varying]
+                     + [describe(done[i], res)])
     doc.table(head, trows, caption=f"The Pareto front in {labels.get(key, key)} against frame "
                                    f"time ({len(front)} points"
                                    + (", the first 20 shown" if len(front) > 20 else "") + ").")
@@ -115,7 +117,6 @@ MAX_IMAGE_FIGURES = 3
 
 
 def images_section(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs) -> None:
-    # Render wall times and speeds measure the run, not the image.
     """Image quality, when the renderer stored image metrics (run times and speeds left
     out): their ranges, and up to :data:`MAX_IMAGE_FIGURES` of them (in the order of
     :data:`FIGURE_METRICS`) against each axis and over pairs of axes."""
