@@ -37,12 +37,11 @@ class _Scoped:
         self.doc, self.label, self.number = doc, label, number
 
     def h2(self, text: str):
-        """A section heading of the workload's: level 3, with the workload's name."""
+        """A section or subsection heading of the workload's: level 3, with the
+        workload's name."""
         return self.doc.h3(f"{text} — {self.label}")
 
-    def h3(self, text: str):
-        """A subsection heading of the workload's: level 3, with the workload's name."""
-        return self.doc.h3(f"{text} — {self.label}")
+    h3 = h2
 
     def figure(self, fig):
         """Add ``fig`` (when not None) renamed for the workload, a PNG with a palette."""

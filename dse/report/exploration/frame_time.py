@@ -83,12 +83,12 @@ def frame_time_section(doc: Document, res: SweepResults, axes: list[Axis],
                                "median over the other axes; bands: their range. Horizontal "
                                "lines: the paper's 25 ms, 30 and 60 frames/s.", inp.fmt))
     _level_table(doc, res, axes)
-    maps_section(doc, res, axes, "frame_time_s", "frame-time-maps", "Frame time (ms)", MAX_PAIRS,
-          inp)
+    maps_section(doc, res, axes, "frame_time_s", "frame-time-maps", "Frame time (ms)",
+                 MAX_PAIRS, inp)
 
 
 def maps_section(doc: Document, res: SweepResults, axes: list[Axis], metric: str, name: str,
-          what: str, limit: int, inp: ReportInputs) -> None:
+                 what: str, limit: int, inp: ReportInputs) -> None:
     """Heat maps of ``metric`` over pairs of ``axes`` (at most ``limit`` pairs, most
     influential first), one figure ``name``; with categorical axes of few level
     combinations, one map per combination over the two most influential numeric axes

@@ -20,7 +20,7 @@ __all__ = ["limits_section"]
 
 
 def limits_section(doc: Document, res: SweepResults, axes: list[Axis], inp: ReportInputs,
-            timeline: bool = True) -> None:
+                   timeline: bool = True) -> None:
     """What limits each point: the points per bottleneck unit, the bottleneck map over
     the two most influential axes, utilisation per unit (table and figure) and, when
     ``timeline``, the pipeline timeline of the traced point."""

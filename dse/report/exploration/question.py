@@ -74,7 +74,7 @@ def question_section(doc: Document, res: SweepResults) -> None:
 
 
 def workloads_section(doc: Document, res: SweepResults, workloads: list[Workload],
-                       follows: bool) -> None:
+                      follows: bool) -> None:
     """The workloads (:func:`dse.report.data.workloads.split_workloads`) and why points
     of different ones are never compared; ``follows`` says that ``volume.n`` changes
     the standard view's workload."""

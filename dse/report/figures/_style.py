@@ -169,7 +169,6 @@ def reference_lines(ax, values_ms: Sequence[float], legend: bool = True,
     if not vals:
         return None
     lo, hi = min(vals), max(vals)
-    refs = [r for r in REFERENCE_LINES_MS]
     if hi < 1e3 / 60 / 20 or lo > _PAPER_MS * 20:
         where = "above" if hi < 1e3 / 60 / 20 else "below"
         note = (f"25 ms, 30 and 60 frames/s lie far {where} the data "
@@ -179,7 +178,7 @@ def reference_lines(ax, values_ms: Sequence[float], legend: bool = True,
                 color="#555555")
         return note
     line = ax.axhline if horizontal else ax.axvline
-    for ms, label, color, style in refs:
+    for ms, label, color, style in REFERENCE_LINES_MS:
         line(ms, color=color, linestyle=style, linewidth=1.0, label=label if legend else None,
              zorder=1)
     return None

@@ -42,7 +42,6 @@ def reproduction_document(r: dict, bench: Optional[list] = None,
 
 
 def _against_rtl_section(doc: Document, r: dict, fmt: str) -> None:
-    # From the committed reports/rtl/ results (docs/rtl.md), unless the dict carries them.
     """The "Against RTL" section of ``r["rtl"]``, else of the committed results (docs/rtl.md)."""
     against_rtl(doc, r["rtl"] if "rtl" in r else load_rtl_results())
 
