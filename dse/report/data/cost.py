@@ -18,6 +18,8 @@ from __future__ import annotations
 
 from typing import Any, Mapping, Sequence
 
+from .results import is_number
+
 __all__ = ["COST_MEASURES", "point_cost", "speed_cost_front"]
 
 #: (key, label with unit) of every measure, in the order reports show them.
@@ -25,11 +27,6 @@ COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
                  ("vmu_nodes", "VMU nodes"),
                  ("vcp_nodes", "VCP nodes"),
                  ("luts", "c/α LUTs"))
-
-
-def _number(v: Any) -> bool:
-    """True for an int or a float that is not a bool."""
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _model_cost(config_json: str) -> dict[str, int]:
@@ -51,12 +48,12 @@ def point_cost(row: Mapping[str, Any]) -> dict:
     stored = {}
     for key, _ in COST_MEASURES:
         for col in (key, f"cost_{key}"):
-            if _number(row.get(col)):
+            if is_number(row.get(col)):
                 stored[key] = row[col]
     model = _model_cost(row["config_json"]) if len(stored) < len(COST_MEASURES) else {}
     out = {key: stored[key] if key in stored else model[key] for key, _ in COST_MEASURES}
     for col, v in row.items():
-        if col.startswith("cost_") and col[5:] not in out and _number(v):
+        if col.startswith("cost_") and col[5:] not in out and is_number(v):
             out[col] = v
     return out
 

@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any, Optional
+from typing import Optional
 
 from ...errors import InputError
+from .results import is_number
 
 __all__ = ["DEFAULT_BENCH", "bench_records", "read_bench", "find_bench", "read_predictive",
            "read_search"]
@@ -27,11 +28,6 @@ __all__ = ["DEFAULT_BENCH", "bench_records", "read_bench", "find_bench", "read_p
 BENCH_FILE = "summary.json"
 #: Where ``dse bench`` writes, under the current folder; read when no benchmark is given.
 DEFAULT_BENCH = Path("reports/bench")
-
-
-def _num(v: Any) -> bool:
-    """True for an int or a float that is not a bool."""
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def bench_records(summary: dict) -> list[dict]:
@@ -46,7 +42,7 @@ def bench_records(summary: dict) -> list[dict]:
                 continue
             run = r.get("wall_s")
             err = 0.0 if tier == "event" else r.get("rel_error")
-            if _num(run) and run > 0 and _num(err):
+            if is_number(run) and run > 0 and is_number(err):
                 out.append({"tier": tier, "run_s": float(run), "error": float(err),
                             "label": str(point.get("label", ""))})
     return out

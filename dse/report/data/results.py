@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 __all__ = ["Axis", "SweepResults", "load_results", "results_from_rows", "find_axes",
-           "CONTINUOUS_LEVELS"]
+           "is_number", "CONTINUOUS_LEVELS"]
 
 #: Above this many distinct values a numeric axis is treated as continuous (binned in maps).
 CONTINUOUS_LEVELS = 12
@@ -40,6 +40,11 @@ TIMING_PREFIXES = ("units_", "utilization_", "fifo_", "frames_per_s", "rays_", "
                    "ci_", "frames", "run_s", "frame_ends_s", "why", "tier", "bottleneck",
                    "refresh_stall_s", "filter_busy_s", "requested_fidelity", "memory_bytes",
                    "cost", "hardware", "metric_", "volume_dims", "scene", "frame_")
+
+
+def is_number(v: Any) -> bool:
+    """True for an int or a float that is not a bool (a stored number, not a flag)."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 @dataclass(frozen=True)
@@ -141,8 +146,7 @@ class SweepResults:
             if c in skip or c.startswith(TIMING_PREFIXES):
                 continue
             vals = [r.get(c) for r in self.done if r.get(c) is not None]
-            if vals and all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                            for v in vals):
+            if vals and all(is_number(v) for v in vals):
                 out.append(c)
         return out
 
@@ -192,8 +196,7 @@ def _make_axis(key: str, values: list, derived: tuple[str, ...] = ()) -> Axis:
             distinct.append(v)
     kind = _kind(key) if key != "scene" else "str"
     numeric = kind in ("int", "float") or (
-        kind == "other" and all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                                for v in distinct))
+        kind == "other" and all(is_number(v) for v in distinct))
     if numeric:
         distinct.sort(key=float)
         labels = tuple(_label(v) for v in distinct)

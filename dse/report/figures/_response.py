@@ -15,7 +15,7 @@ import math
 from typing import Optional, Sequence
 
 from ...machine.timing import UNIT_ORDER
-from ..data.results import Axis, SweepResults
+from ..data.results import Axis, SweepResults, is_number
 from ._style import (
     UNIT_COLORS,
     axis_label,
@@ -41,7 +41,7 @@ def response_values(results: SweepResults, metric: str) -> tuple[list[dict], lis
     scale = 1e3 if metric == "frame_time_s" else 1.0
     for r in results.done:
         v = r.get(metric)
-        if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v):
+        if is_number(v) and math.isfinite(v):
             rows.append(r)
             ys.append(float(v) * scale)
     return rows, ys
