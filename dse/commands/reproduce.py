@@ -47,8 +47,9 @@ def run(args) -> int:
     data = json.loads((out / "results.json").read_text())
     page = out / "index.html"
     if args.json:
-        print(json.dumps({"headline": headline(data), "report": str(page),
-                          "files": [str(p) for p in paths]}, sort_keys=True))
+        from .common import print_json
+        print_json({"headline": headline(data), "report": str(page),
+                    "files": [str(p) for p in paths]})
         return 0
     for p in paths:
         if p.parent.name != "figures":
