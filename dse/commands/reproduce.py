@@ -37,10 +37,7 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """Reproduce the paper into ``args.out`` and print the headline (or its JSON); exit
     status 0 (bad input raises InputError: status 2)."""
-    from ..errors import InputError
     from ..report.reproduce.run import run_reproduce
-    if args.bench and not Path(args.bench).exists():
-        raise InputError("not found", source="--bench", value=args.bench)
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     paths = run_reproduce(out_dir=Path(args.out), model=args.model, progress=progress,
                           fmt=args.format, bench=Path(args.bench) if args.bench else None,
@@ -50,8 +47,9 @@ def run(args) -> int:
     data = json.loads((out / "results.json").read_text())
     page = out / "index.html"
     if args.json:
-        print(json.dumps({"headline": headline(data), "report": str(page),
-                          "files": [str(p) for p in paths]}, sort_keys=True))
+        from .common import print_json
+        print_json({"headline": headline(data), "report": str(page),
+                    "files": [str(p) for p in paths]})
         return 0
     for p in paths:
         if p.parent.name != "figures":
