@@ -13,9 +13,10 @@ vector only the config nodes holding a parameter are re-validated (their field
 rules and validators run; the nodes above them are copied), which is about 10x
 cheaper than re-validating the whole machine.  The analytic tier then needs the
 unit timings and the two counts; any other tier runs through
-:func:`dse.tiers.run_tier` on the point's ray stream, built once per distinct
-stream key (:func:`dse.machine.dispatch.stream_key`: a page-mode DRAM's stream
-carries its cycle times, so a parameter can change it there).
+:func:`dse.tiers.run_tier` on the point's ray stream from :func:`dse.sweep.cache.stream`
+(the sweeps' cache, in each process: built once per scene, screen, culling, n and
+:func:`dse.machine.dispatch.stream_key`, the most recent few kept; a page-mode DRAM's
+stream carries its cycle times, so a parameter can change it there).
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from pydantic import ValidationError
 from ..config.calibration import SceneRef
 from ..config.machine import MachineConfig
 from ..machine.timing import machine_timing
+from ..sweep import cache
 from ..tiers.result import PS
 from ..tiers.analytic import analytic_frame_ps
 
@@ -68,7 +70,6 @@ class Forward:
             *parent, leaf = key.split(".")
             groups.setdefault(tuple(parent), []).append((i, leaf))
         self._groups = tuple((parent, tuple(leaves)) for parent, leaves in groups.items())
-        self._streams: dict[tuple, object] = {}
 
     def configure(self, base: MachineConfig, values: Sequence[float]) -> Optional[MachineConfig]:
         """``base`` with each key set to its value; None when the machine schema refuses one."""
@@ -111,20 +112,6 @@ class Forward:
             return None
         return cfg, machine_timing(cfg)
 
-    def _stream(self, point: Point, cfg: MachineConfig):
-        """The point's ray stream, built once per scene, screen, culling, n and stream key."""
-        from ..machine.dispatch import stream_key
-        key = (point.scene.source, cfg.screen.width, cfg.screen.height, cfg.rdp.culling,
-               cfg.volume.n) + stream_key(cfg)
-        stream = self._streams.get(key)
-        if stream is None:
-            from ..geometry.view import resolve_geometry
-            from ..machine.dispatch import ray_stream
-            ref = point.scene
-            geom = resolve_geometry(cfg, ref.scene, ref.source, ref.base_dir)
-            stream = self._streams[key] = ray_stream(cfg, geom)
-        return stream
-
     def evaluate(self, point: Point, prepared) -> float:
         """The point's quantity from :meth:`prepare`'s result (s, or frames/s)."""
         cfg, timing = prepared
@@ -134,7 +121,7 @@ class Forward:
             frame_ps = analytic_frame_ps(timing, point.pixels, point.dispatched)[0]
         else:
             from ..tiers.dispatch import run_tier   # on the cached stream: no geometry per call
-            result = run_tier(self.fidelity, timing, self._stream(point, cfg))
+            result = run_tier(self.fidelity, timing, cache.stream(point.scene, cfg))
             if point.quantity == "unit_time_s":
                 return result.units[point.unit].interval_ps * PS
             frame_ps = result.frame_time_ps

@@ -16,6 +16,7 @@ from typing import Any, Optional
 from ..config.calibration import CalibrationFile
 from ..config.load import machine_from_dict
 from ..errors import InputError
+from ..sweep import cache
 from .forward import Forward, Point
 from .likelihood import GaussianLikelihood, LogPosterior, Observation
 from .priors import Prior, prior_from_cfg
@@ -38,26 +39,6 @@ class Problem:
     published: tuple[Optional[float], ...]
     insensitive: tuple[str, ...]          # parameters no observation depends on
     inexact: tuple[tuple[str, str], ...] = ()   # (observation, why) where analytic is not exact
-
-
-class _Counts:
-    """Ray counts per (scene, screen, culling, n): parameters never change them."""
-
-    def __init__(self) -> None:
-        self._cache: dict[tuple, tuple[int, int]] = {}
-
-    def get(self, cfg, ref, written: str) -> tuple[int, int]:
-        """(pixels, dispatched rays) of machine ``cfg`` on scene ``ref`` (``written``:
-        the scene as the file names it), computed once per key."""
-        key = (written, cfg.screen.width, cfg.screen.height, cfg.rdp.culling, cfg.volume.n)
-        if key not in self._cache:
-            from ..geometry.view import resolve_geometry
-            from ..geometry import count_dispatched
-            geom = resolve_geometry(cfg, ref.scene, ref.source, ref.base_dir)
-            w, h = cfg.screen.width, cfg.screen.height
-            self._cache[key] = (w * h, count_dispatched(geom.camera, w, h, geom.dims,
-                                                        cfg.rdp.culling))
-        return self._cache[key]
 
 
 def _machine(cal: CalibrationFile, where: str, overrides: dict, keys, values):
@@ -83,23 +64,22 @@ def _machine(cal: CalibrationFile, where: str, overrides: dict, keys, values):
                          source=exc.source, key=exc.key, value=exc.value, fix=exc.fix) from None
 
 
-def build_points(cal: CalibrationFile, specs: list[dict[str, Any]], keys, reference,
-                 counts: Optional[_Counts] = None) -> list[Point]:
+def build_points(cal: CalibrationFile, specs: list[dict[str, Any]], keys,
+                 reference) -> list[Point]:
     """One :class:`Point` per spec (a dict of ``where``, ``label``, ``set``, ``scene``,
     ``quantity``, ``unit``): its machine is the model with the file's and the spec's
     overrides and the parameters ``keys`` at ``reference``; equal machines are one
-    object (so :meth:`Forward.predict_many` prepares each once).  ``counts`` shares the
-    ray counts between calls.  A bad machine or scene raises InputError at ``where``."""
-    counts = counts or _Counts()
+    object (so :meth:`Forward.predict_many` prepares each once).  The ray counts come
+    from :func:`dse.sweep.cache.counts` (once per scene, screen, culling and n).  A bad
+    machine or scene raises InputError at ``where``."""
     machines: dict[str, object] = {}   # equal machines become one object: see predict_many
     out = []
     for spec in specs:
         cfg = _machine(cal, spec["where"] + ".set", spec["set"], keys, reference)
         cfg = machines.setdefault(cfg.model_dump_json(), cfg)
-        written = spec["scene"] or cal.cfg.scene or "standard"
         ref = cal.scene_for(spec["scene"])
         try:
-            pixels, dispatched = counts.get(cfg, ref, written)
+            pixels, dispatched = cache.counts(ref, cfg)
         except InputError as exc:
             raise InputError(f"{exc.rule} (used by {spec['where']})", source=exc.source,
                              key=exc.key, value=exc.value, fix=exc.fix) from None
@@ -155,11 +135,10 @@ def build_problem(cal: CalibrationFile, evaluate: bool = True) -> Problem:
     keys = tuple(cfg.parameters)
     priors = tuple(prior_from_cfg(p) for p in cfg.parameters.values())
     reference = tuple(p.median for p in priors)
-    counts = _Counts()
     specs = [{"where": f"observations[{i}]", "label": o.label or f"obs {i}: {_set_text(o.set_)}",
               "set": o.set_, "scene": o.scene, "quantity": o.quantity, "unit": o.unit}
              for i, o in enumerate(cfg.observations)]
-    points = build_points(cal, specs, keys, reference, counts)
+    points = build_points(cal, specs, keys, reference)
     _check_bounds(cal, keys, priors, reference, cfg.observations[0].set_)
     forward = Forward(keys, cfg.fidelity)
     observations = []
@@ -195,7 +174,7 @@ def build_problem(cal: CalibrationFile, evaluate: bool = True) -> Problem:
                            "label": pt.label or _set_text({**pc.set_, **pt.set_}),
                            "set": {**pc.set_, **pt.set_}, "scene": pt.scene or pc.scene,
                            "quantity": pc.quantity, "unit": pc.unit, "published": pt.published})
-        pred_points = tuple(build_points(cal, pspecs, keys, reference, counts))
+        pred_points = tuple(build_points(cal, pspecs, keys, reference))
         published = tuple(s["published"] for s in pspecs)
         pred_forward = Forward(keys, pc.fidelity or cfg.fidelity)
     return Problem(cal=cal, keys=keys, priors=priors, reference=reference, forward=forward,

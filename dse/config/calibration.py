@@ -21,7 +21,7 @@ from typing import Any, Literal, Optional, Union
 from pydantic import Field, field_validator, model_validator
 
 from ..errors import InputError
-from .base import Node, Rule, validate
+from .base import Node, Rule, dump, validate
 from .keys import machine_leaf, machine_leaves, unknown_key_rule
 from .scene import SceneConfig
 
@@ -421,12 +421,25 @@ class CalibrationConfig(Node):
 
 @dataclass(frozen=True)
 class SceneRef:
-    """A resolved scene reference: ``scene`` None for the standard view, else the loaded
+    """A resolved scene reference: ``config`` None for the standard view, else the loaded
     scene; ``source`` names it in messages; ``base_dir`` is the scene file's folder
-    (relative volume paths are read from there; None for the standard view)."""
-    scene: Optional[SceneConfig]
+    (relative volume paths are read from there; None for the standard view); ``key``
+    (SHA-256 hex of the scene and its folder) is equal only for equal geometry, so it
+    keys the geometry cache of :mod:`dse.sweep.cache`."""
+    config: Optional[SceneConfig]
     source: str
     base_dir: Optional[Path]
+    key: str
+
+
+def _scene_ref(config: Optional[SceneConfig], source: str, base_dir: Optional[Path]) -> SceneRef:
+    """The :class:`SceneRef` of ``config`` read from ``source`` in ``base_dir``, with its key."""
+    import hashlib
+    import json
+    payload = {"scene": dump(config) if config is not None else STANDARD_SCENE,
+               "base_dir": str(base_dir) if base_dir is not None else None}
+    key = hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
+    return SceneRef(config, source, base_dir, key)
 
 
 @dataclass(frozen=True)
@@ -488,7 +501,7 @@ def calibration_from_data(data: Any, source: str, path: str | Path) -> Calibrati
         if not isinstance(model_data, dict):
             raise InputError("the top level must be a mapping of keys to values",
                              source=model_source, value=model_data)
-    scenes = {STANDARD_SCENE: SceneRef(None, "(standard view)", None)}
+    scenes = {STANDARD_SCENE: _scene_ref(None, "(standard view)", None)}
     for key, written in _scene_strings(cfg):
         if written in scenes:
             continue
@@ -498,7 +511,7 @@ def calibration_from_data(data: Any, source: str, path: str | Path) -> Calibrati
             raise InputError(f"file not found (paths are relative to the calibration file; "
                              f"'{STANDARD_SCENE}' is the built-in view)", source=source,
                              key=key, value=written)
-        scenes[written] = SceneRef(load_scene(spath), str(spath), spath.resolve().parent)
+        scenes[written] = _scene_ref(load_scene(spath), str(spath), spath.resolve().parent)
     name = cfg.name or path.name.removesuffix(".yaml").removesuffix(".yml")
     return CalibrationFile(cfg=cfg, source=source, name=name, model_data=model_data,
                            model_source=model_source, scenes=scenes)

@@ -1,4 +1,5 @@
-"""Geometry shared by the points of a sweep, computed once per distinct key in a process.
+"""Geometry shared by the points of a sweep (and of a calibration), computed once per
+distinct key in a process.
 
 A frame's rays depend on the scene, the screen, culling and the machine's n
 (which sizes the standard view and bounds the scene), and on nothing else a
@@ -11,6 +12,12 @@ whose volume is a file gives only its header's dimensions.
 
 The cache lives in each worker process (and is locked for thread workers), so
 with P worker processes a key is computed at most P times.
+
+A scene here is anything with ``key`` (equal only for equal geometry), ``config``
+(a SceneConfig, None for the standard view), ``source`` (its name in messages) and
+``base_dir`` (the folder relative volume paths are read from, or None): a sweep's
+:class:`dse.sweep.spec.SceneEntry` or a calibration's
+:class:`dse.config.calibration.SceneRef`.
 """
 
 from __future__ import annotations
