@@ -33,7 +33,8 @@ from ..config.machine import MachineConfig
 from ..config.scene import SceneConfig
 from ..errors import InputError
 
-__all__ = ["Requirement", "NeedReport", "requirements", "DEFAULT_KNOBS", "KNOBS", "MAX_COUNT"]
+__all__ = ["Requirement", "NeedReport", "requirements", "check_fps", "DEFAULT_KNOBS", "KNOBS",
+           "MAX_COUNT"]
 
 #: Knob -> (kind, least value).  Times are in ns (solved in whole ps).
 KNOBS = {"memory.cycle_ns": ("time", 0.001), "rdp.ray_setup_ns": ("time", 0.0),
@@ -91,6 +92,15 @@ class NeedReport:
                                   "frame_time_s": r.frame_time_s, "bottleneck": r.bottleneck,
                                   "memory_bytes": r.memory_bytes, "note": r.note}
                                  for r in self.requirements]}
+
+
+def check_fps(fps: float) -> float:
+    """``fps`` when it is a finite number > 0 (a target frame rate); else an InputError
+    from ``--fps``."""
+    if not 0 < fps < float("inf"):
+        raise InputError("must be a number > 0 (frames per second)", source="--fps",
+                         value=fps)
+    return fps
 
 
 def _with(cfg: MachineConfig, items) -> MachineConfig:
@@ -251,9 +261,7 @@ def requirements(cfg: MachineConfig, scene: SceneConfig | None = None, *, fps: f
     from ..machine.dispatch import ray_stream
     from ..tiers.dispatch import run_tier
     from ..machine.timing import machine_timing
-    if not fps > 0 or fps != fps or fps == float("inf"):
-        raise InputError("must be a number > 0 (frames per second)", source="--fps",
-                         value=fps)
+    check_fps(fps)
     for k in knobs:
         if k not in KNOBS:
             raise InputError(f"unknown knob; known: {', '.join(KNOBS)}", source="--knob",

@@ -91,10 +91,9 @@ def need_by_search(model: Optional[str], overrides: list, scene: Optional[str], 
     store is kept in ``out`` when given (resumable), else in a temporary folder
     removed afterwards.  Raises InputError for a bad target, knob or cost."""
     from .engine import run_search
+    from .need_bisect import check_fps
     from .spec import search_from_data
-    if not fps > 0 or fps != fps or fps == float("inf"):
-        raise InputError("must be a number > 0 (frames per second)", source="--fps",
-                         value=fps)
+    check_fps(fps)
     if len(vary) < 2:
         raise InputError("needs at least two knobs to search; for one knob use --knob KEY "
                          "(solved exactly by bisection)", source="--vary",
