@@ -33,10 +33,7 @@ from ..sweep import cache
 from ..tiers.result import PS
 from ..tiers.analytic import analytic_frame_ps
 
-__all__ = ["Point", "Forward", "ANALYTIC"]
-
-#: The tier computed from the unit timings and the ray counts alone (no ray stream).
-ANALYTIC = "analytic"
+__all__ = ["Point", "Forward"]
 
 
 @dataclass(frozen=True)
@@ -115,7 +112,7 @@ class Forward:
     def evaluate(self, point: Point, prepared) -> float:
         """The point's quantity from :meth:`prepare`'s result (s, or frames/s)."""
         cfg, timing = prepared
-        if self.fidelity == ANALYTIC:
+        if self.fidelity == "analytic":    # from the unit timings and the ray counts alone
             if point.quantity == "unit_time_s":
                 return timing.unit(point.unit).interval_ps * PS
             frame_ps = analytic_frame_ps(timing, point.pixels, point.dispatched)[0]
