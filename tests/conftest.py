@@ -127,25 +127,10 @@ fidelity: analytic
 #: The small sweep on 48 x 40 screens (the same 60 points, each a few times faster).
 _TINY_SWEEP = _SMALL_SWEEP.replace("  vmu.nodes: volume.n\n",
                                  "  vmu.nodes: volume.n\n  screen.width: 48\n  screen.height: 40\n")
-#: A small search: 24 designs on the standard view of a 32^3 volume, budget 12.
-_SMALL_SEARCH = f"""
-schema_version: 1
-name: t
-model: {_MODEL}
-scenes: [standard]
-parameters:
-  memory.cycle_ns: {{choices: [25, 50, 100]}}
-  vmu.nodes: {{choices: [4, 8, 16, 32]}}
-  vcp.node_pipeline_stages: {{low: 1, high: 2, integer: true}}
-derived:
-  volume.n: 32
-constraints: ["frame_time_s <= 0.05"]
-objectives: {{frame_time_s: min, cost.vcp_nodes: min}}
-budget: 12
-batch: 4
-seed: 3
-fidelity: analytic
-"""
+#: A small search: 24 designs on the standard view of a 32^3 volume, budget 12 (the docs'
+#: quick example, tests/data/search-small.yaml, with its model's path made absolute).
+_SMALL_SEARCH = (_TESTS / "data" / "search-small.yaml").read_text().replace(
+    "model: ../../models/akashi92.yaml", f"model: {_MODEL}")
 
 
 def _write_sweep(folder: Path, body: str, name: str = "s.yaml",
