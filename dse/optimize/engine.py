@@ -334,17 +334,17 @@ class _Search:
             self.executor = self._make_executor()
             self.summary.executor = self.executor.describe()
         ex = self.executor
-        per = max(1, -(-len(points) // max(1, ex.capacity)))
-        chunks = [points[k:k + per] for k in range(0, len(points), per)]
-        futs = {ex.submit(evaluate_chunk, self.ctx,
-                          [(p.index, p.config_hash, p.scene_index, p.seed, p.config_json)
-                           for p in c]): c for c in chunks}
+        rows = [plan_row(p) for p in points]
+        per = max(1, -(-len(rows) // max(1, ex.capacity)))
+        chunks = [rows[k:k + per] for k in range(0, len(rows), per)]
+        # A plan row's first five fields are the task a worker evaluates (as in a sweep).
+        futs = {ex.submit(evaluate_chunk, self.ctx, [r[:5] for r in c]): c for c in chunks}
         pending = set(futs)
         while pending:
             done, pending = ex.wait(pending)
-            for fut in sorted(done, key=lambda f: futs[f][0].index):
-                for p, outcome in zip(futs[fut], ex.result(fut)):
-                    self.store.add_point(store_row(self.spec.sweep, plan_row(p), outcome))
+            for fut in sorted(done, key=lambda f: futs[f][0][0]):
+                for row, outcome in zip(futs[fut], ex.result(fut)):
+                    self.store.add_point(store_row(self.spec.sweep, row, outcome))
                     self.summary.evaluated_now += 1
                     if outcome.status == "failed":
                         self.summary.failed_now += 1
