@@ -15,8 +15,8 @@ from typing import Any, Literal, Union
 from .base import Node, Rule, _node_classes
 from .machine import MachineConfig
 
-__all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "unknown_key_rule", "check_derived",
-           "check_executor"]
+__all__ = ["machine_leaf", "machine_leaves", "leaf_kind", "close_to", "unknown_key_rule",
+           "check_derived", "check_executor"]
 
 
 def machine_leaf(path: str) -> Any:
@@ -68,12 +68,17 @@ def leaf_kind(annotation: Any) -> str:
     return "other"
 
 
+def close_to(name: str, names: list[str]) -> str:
+    """A "; did you mean ...?" hint with up to three of ``names`` close to ``name``
+    (empty when none is)."""
+    close = difflib.get_close_matches(name, names, n=3, cutoff=0.6)
+    return f"; did you mean {', '.join(close)}?" if close else ""
+
+
 def unknown_key_rule(key: str, candidates: list[str] | None = None) -> str:
     """The rule for a ``key`` that is not a machine config leaf, with up to three close
     matches among ``candidates`` (default: every leaf) as a "did you mean" hint."""
-    close = difflib.get_close_matches(key, candidates if candidates is not None
-                                      else machine_leaves(), n=3, cutoff=0.6)
-    hint = f"; did you mean {', '.join(close)}?" if close else ""
+    hint = close_to(key, candidates if candidates is not None else machine_leaves())
     return f"is not a machine config key{hint} (keys are dotted, e.g. memory.cycle_ns)"
 
 

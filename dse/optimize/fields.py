@@ -20,7 +20,6 @@ name to its column.
 from __future__ import annotations
 
 import ast
-import difflib
 import json
 from typing import Any, Optional
 
@@ -29,7 +28,7 @@ from ..sweep.metrics import column_name
 from ..sweep.store import FIXED_COLUMNS
 
 __all__ = ["IMAGE_FIELDS", "TEXT_FIELDS", "result_fields", "column_of", "value_of", "violation",
-           "objective_value", "close_to"]
+           "objective_value"]
 
 #: Image fields: a point renders when one of these is asked for.
 IMAGE_FIELDS = ("psnr_db",)
@@ -49,13 +48,6 @@ def result_fields(cost_keys) -> list[str]:
     out += [f"utilization.{u}" for u in _UNITS]
     out += [f"units.{u}.{f}" for u in _UNITS for f in _UNIT_FIELDS]
     return out + list(IMAGE_FIELDS) + list(TEXT_FIELDS)
-
-
-def close_to(name: str, names: list[str]) -> str:
-    """A "; did you mean ...?" hint with up to three of ``names`` close to ``name``
-    (empty when none is)."""
-    close = difflib.get_close_matches(name, names, n=3, cutoff=0.6)
-    return f"; did you mean {', '.join(close)}?" if close else ""
 
 
 def column_of(name: str) -> str:

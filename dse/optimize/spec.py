@@ -19,13 +19,13 @@ from pathlib import Path
 from typing import Any, Optional
 
 from ..config.base import validate
-from ..config.keys import leaf_kind, machine_leaf, machine_leaves
+from ..config.keys import close_to, leaf_kind, machine_leaf, machine_leaves
 from ..config.load import read_yaml_file
 from ..config.search import SearchConfig
 from ..errors import InputError
-from ..sweep.expr import Expr, ExprError
-from ..sweep.spec import SCENE_NAMES, SweepSpec, spec_identity, sweep_from_data
-from .fields import IMAGE_FIELDS, TEXT_FIELDS, close_to, result_fields
+from ..sweep.expr import Expr
+from ..sweep.spec import SCENE_NAMES, SweepSpec, parse_expr, spec_identity, sweep_from_data
+from .fields import IMAGE_FIELDS, TEXT_FIELDS, result_fields
 
 __all__ = ["SearchSpec", "load_search", "search_from_data", "Objective"]
 
@@ -61,14 +61,6 @@ class SearchSpec:
         return self.sweep.scenes
 
 
-def _parse(text: str, source: str, key: str) -> Expr:
-    """``text`` as an expression; a syntax error is an InputError at ``key``."""
-    try:
-        return Expr(text)
-    except ExprError as exc:
-        raise InputError(str(exc), source=source, key=key, value=text) from None
-
-
 @dataclass(frozen=True)
 class _Names:
     """What an objective or a constraint may name: machine keys and result fields."""
@@ -102,7 +94,7 @@ def _split_constraints(cfg: SearchConfig, names: _Names, source: str):
     that reads a result field is checked on the result, any other before evaluating."""
     param_texts, param_index, result_cons = [], [], []
     for i, text in enumerate(cfg.constraints):
-        expr = _parse(text, source, f"constraints[{i}]")
+        expr = parse_expr(text, source, f"constraints[{i}]")
         unknown = [n for n in sorted(expr.names)
                    if n not in names.leaves and n not in names.fields and n not in SCENE_NAMES]
         if unknown:

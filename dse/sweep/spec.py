@@ -36,7 +36,8 @@ from .expr import Expr, ExprError
 from .identity import canonical_json, point_hash, point_seed, sha256_hex
 
 __all__ = ["SweepSpec", "SceneEntry", "PlannedPoint", "load_sweep", "sweep_from_data",
-           "plan_points", "check_sweep_data", "STANDARD", "SCENE_NAMES"]
+           "plan_points", "resolve_point", "check_sweep_data", "spec_identity", "parse_expr",
+           "STANDARD", "SCENE_NAMES"]
 
 #: The word that names the built-in standard view in ``scenes``.
 STANDARD = "standard"
@@ -167,7 +168,7 @@ def _relative(path: Path, start: Path) -> str:
         return path.resolve().as_posix()
 
 
-def _parse_expr(text: str, source: str, key: str) -> Expr:
+def parse_expr(text: str, source: str, key: str) -> Expr:
     """``text`` as an :class:`Expr`; a syntax error is an InputError at ``key``."""
     try:
         return Expr(text)
@@ -229,7 +230,7 @@ def _derived(cfg: SweepConfig, source: str) -> list[tuple[str, str, Any]]:
         # A string is an expression, except a plain word for a string-valued key
         # (``vmu.interpolation: continuous``), which is that value.
         if isinstance(value, str) and (kind not in ("str", "choice") or _looks_like_expr(value)):
-            expr = _parse_expr(value, source, f"derived.{key}")
+            expr = parse_expr(value, source, f"derived.{key}")
             _check_names(expr, source, f"derived.{key}", set(keys[pos:]))
             out.append((key, kind, expr))
         else:
@@ -241,7 +242,7 @@ def _constraints(cfg: SweepConfig, source: str) -> list[Expr]:
     """The constraints, parsed, every name in them checked."""
     out = []
     for i, text in enumerate(cfg.constraints):
-        expr = _parse_expr(text, source, f"constraints[{i}]")
+        expr = parse_expr(text, source, f"constraints[{i}]")
         _check_names(expr, source, f"constraints[{i}]", set())
         out.append(expr)
     return out
