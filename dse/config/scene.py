@@ -169,8 +169,8 @@ class VolumeSource(Node):
 
     def generator_params(self):
         """The generator's parameters as its typed schema (a :data:`GENERATOR_PARAMS` node,
-    defaults filled in), or None without a generator.  A bad parameter raises
-    :class:`Rule` at ``params.KEY``."""
+        defaults filled in), or None without a generator.  A bad parameter raises
+        :class:`Rule` at ``params.KEY``."""
         if self.synthetic is None:
             return None
         import json

@@ -76,8 +76,6 @@ def _range_values(r: RangeAxis, kind: str) -> tuple:
 def _list_value(v: Any, kind: str) -> Any:
     """A listed value as its key stores it: an int for a float key becomes a float,
     so that 100 and 100.0 give one point (and one hash)."""
-    # An integer written for a float key is the same value: store it as float so that
-    # "100" and "100.0" give one point (and one hash).
     if kind == "float" and isinstance(v, int) and not isinstance(v, bool):
         return float(v)
     return v

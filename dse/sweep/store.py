@@ -79,7 +79,7 @@ class Store:
         self.path = path
         self.conn = conn
         self.created = created
-        self._columns = self._read_columns()
+        self._columns = set(self.columns())
         self._insert_sql: dict[tuple, str] = {}
 
     # -- opening --------------------------------------------------------------------------
@@ -210,10 +210,6 @@ class Store:
             last = rows[-1][0]
 
     # -- points ---------------------------------------------------------------------------
-    def _read_columns(self) -> set[str]:
-        """The points table's column names."""
-        return {r[1] for r in self.conn.execute("PRAGMA table_info(points)")}
-
     def columns(self) -> list[str]:
         """The points table's columns, in table order."""
         return [r[1] for r in self.conn.execute("PRAGMA table_info(points)")]
