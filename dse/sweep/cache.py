@@ -73,14 +73,13 @@ def geometry(scene_entry, cfg: MachineConfig) -> SceneGeometry:
 
 
 def counts(scene_entry, cfg: MachineConfig) -> tuple[int, int]:
-    """(pixels tested, rays dispatched) of the frame, computed in bounded memory."""
+    """(pixels tested, rays dispatched) of the frame, computed in bounded memory and never
+    taken from a cached stream (a beam stream counts beams, not pixels), so the answer does
+    not depend on what the process computed before."""
     from ..geometry.raysetup import count_dispatched
     key = geometry_key(scene_entry, cfg)
     with _lock:
         hit = _counts.get(key)
-        if hit is None and key in _streams:
-            s = _streams[key]
-            hit = _counts[key] = (s.pixels, s.dispatched)
     if hit is not None:
         return hit
     geom = geometry(scene_entry, cfg)
@@ -102,7 +101,6 @@ def stream(scene_entry, cfg: MachineConfig) -> RayStream:
     with _lock:
         _stats["streams"] += 1
         _streams[key] = s
-        _counts.setdefault(key, (s.pixels, s.dispatched))
         while len(_streams) > _STREAMS_KEPT:
             _streams.popitem(last=False)
     return s
