@@ -1,4 +1,5 @@
-"""Geometry shared by the points of a sweep, computed once per distinct key in a process.
+"""Geometry shared by the points of a sweep (and of a calibration), computed once per
+distinct key in a process.
 
 A frame's rays depend on the scene, the screen, culling and the machine's n
 (which sizes the standard view and bounds the scene), and on nothing else a
@@ -11,6 +12,12 @@ whose volume is a file gives only its header's dimensions.
 
 The cache lives in each worker process (and is locked for thread workers), so
 with P worker processes a key is computed at most P times.
+
+A scene here is anything with ``key`` (equal only for equal geometry), ``config``
+(a SceneConfig, None for the standard view), ``source`` (its name in messages) and
+``base_dir`` (the folder relative volume paths are read from, or None): a sweep's
+:class:`dse.sweep.spec.SceneEntry` or a calibration's
+:class:`dse.config.calibration.SceneRef`.
 """
 
 from __future__ import annotations
@@ -66,14 +73,13 @@ def geometry(scene_entry, cfg: MachineConfig) -> SceneGeometry:
 
 
 def counts(scene_entry, cfg: MachineConfig) -> tuple[int, int]:
-    """(pixels tested, rays dispatched) of the frame, computed in bounded memory."""
+    """(pixels tested, rays dispatched) of the frame, computed in bounded memory and never
+    taken from a cached stream (a beam stream counts beams, not pixels), so the answer does
+    not depend on what the process computed before."""
     from ..geometry.raysetup import count_dispatched
     key = geometry_key(scene_entry, cfg)
     with _lock:
         hit = _counts.get(key)
-        if hit is None and key in _streams:
-            s = _streams[key]
-            hit = _counts[key] = (s.pixels, s.dispatched)
     if hit is not None:
         return hit
     geom = geometry(scene_entry, cfg)
@@ -95,7 +101,6 @@ def stream(scene_entry, cfg: MachineConfig) -> RayStream:
     with _lock:
         _stats["streams"] += 1
         _streams[key] = s
-        _counts.setdefault(key, (s.pixels, s.dispatched))
         while len(_streams) > _STREAMS_KEPT:
             _streams.popitem(last=False)
     return s
