@@ -12,11 +12,13 @@ import json
 from pathlib import Path
 
 from ..io.atomic import atomic_write
+from ..tiers.dispatch import FIDELITIES
 
 __all__ = ["bench_markdown", "runtime_error_png", "write_report", "REPORT_FILES"]
 
 REPORT_FILES = ("summary.md", "summary.json", "runtime_vs_error.png")
-_TIERS = ("analytic", "vector", "sampled", "auto")
+#: Every tier, the event model (the reference) drawn last.
+_PLOTTED = tuple(f for f in FIDELITIES if f != "event") + ("event",)
 _ERROR_FLOOR = 1e-12   # exact results are drawn here on the log axis
 
 
@@ -146,7 +148,7 @@ def runtime_error_png(r: dict) -> bytes:
     fig = Figure(figsize=(6.4, 4.0), dpi=100)
     ax = fig.add_subplot()
     markers = {"analytic": "o", "vector": "s", "sampled": "^", "auto": "x", "event": "D"}
-    for tier in _TIERS + ("event",):
+    for tier in _PLOTTED:
         xs = [p[tier]["wall_s"] for p in r["points"]]
         ys = [max(p[tier].get("rel_error", 0.0), _ERROR_FLOOR) for p in r["points"]]
         ax.scatter(xs, ys, marker=markers[tier], label=tier, alpha=0.75)

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 from ..errors import InputError
+from ..tiers.dispatch import check_fidelity
 
 __all__ = ["Tolerance", "Case", "Expectations", "load_expectations", "expectations_from_data"]
 
@@ -119,15 +120,6 @@ def _path(value: Any, base: Path, source: str, key: str) -> Optional[Path]:
     return base / p
 
 
-def _fidelity(value: Any, source: str, key: str) -> str:
-    """``value`` when it is a tier name; else an InputError at ``key``."""
-    from ..tiers.dispatch import FIDELITIES
-    if value not in FIDELITIES:
-        raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source, key=key,
-                         value=value)
-    return value
-
-
 def _seed(value: Any, source: str, key: str) -> int:
     """``value`` when it is an integer >= 0; else an InputError at ``key``."""
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
@@ -147,7 +139,7 @@ def expectations_from_data(data: Any, source: str, path: Path) -> Expectations:
         raise InputError("must be 1", source=source, key="schema_version",
                          value=top["schema_version"])
     model = _path(top.get("model"), base, source, "model")
-    fid = _fidelity(top.get("fidelity", "auto"), source, "fidelity")
+    fid = check_fidelity(top.get("fidelity", "auto"), source, "fidelity")
     seed = _seed(top.get("seed", 0), source, "seed")
     tols = _tolerances(top.get("tolerances") or {}, source, "tolerances")
     cases = _need_mapping(top.get("cases"), source, "cases")
@@ -171,7 +163,7 @@ def expectations_from_data(data: Any, source: str, path: Path) -> Expectations:
             model=_path(c["model"], base, source, pre + ".model") if "model" in c else model,
             scene=_path(c.get("scene"), base, source, pre + ".scene"),
             overrides=tuple((str(k), v) for k, v in over.items()),
-            fidelity=_fidelity(c.get("fidelity", fid), source, pre + ".fidelity"),
+            fidelity=check_fidelity(c.get("fidelity", fid), source, pre + ".fidelity"),
             seed=_seed(c.get("seed", seed), source, pre + ".seed"),
             expect={str(k): v for k, v in expect.items()},
             tolerances={**tols, **_tolerances(c.get("tolerances") or {}, source,

@@ -126,7 +126,8 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
     sweep file (``standard``, or a path relative to ``sweep_dir``).  Its payload
     holds the resolved scene and, for a volume file, its path relative to the
     sweep (portable across machines), never the voxels."""
-    from ..geometry.view import STANDARD_VIEW, scene_geometry
+    from ..geometry.camera import camera_from_config
+    from ..geometry.view import STANDARD_VIEW, scene_dims
     if label == STANDARD:
         payload = {"builtin": STANDARD, "view": STANDARD_VIEW}
         text = canonical_json(payload)
@@ -150,10 +151,10 @@ def _scene_entry(index: int, label: str, sweep_dir: Path, source: str) -> SceneE
         vol = Path(scene.volume.path)
         vol = vol if vol.is_absolute() else base_dir / vol
         payload["volume_file"] = _relative(vol, sweep_dir)
-    # The volume's size is read once per scene (from its header for a file), with a
-    # machine large enough to hold it; each point then checks it against its own n.
-    big = MachineConfig.model_validate_json('{"volume": {"n": 1000000}}')
-    dims = tuple(scene_geometry(scene, big, str(path), base_dir).dims)
+    # The volume's size is read (from its header for a file) and the camera checked once
+    # per scene; each point then checks the size against its own n.
+    dims = tuple(scene_dims(scene, str(path), base_dir))
+    camera_from_config(scene.camera)
     text = canonical_json(payload)
     return SceneEntry(index, label, scene.name, scene, str(path), str(base_dir), text,
                       sha256_hex(text), dims)
@@ -189,14 +190,6 @@ def _check_names(expr: Expr, source: str, key: str, later_derived: set[str]) -> 
             raise InputError(f"refers to {name}, which {unknown_key_rule(name)}; scene "
                              f"variables: {', '.join(SCENE_NAMES)}", source=source, key=key,
                              value=expr.text)
-
-
-def _check_fidelity(fidelity: str, source: str) -> None:
-    """``fidelity`` is a tier name; else an InputError at ``fidelity``."""
-    from ..tiers.dispatch import FIDELITIES
-    if fidelity not in FIDELITIES:
-        raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source,
-                         key="fidelity", value=fidelity)
 
 
 def _base_model(cfg: SweepConfig, sweep_dir: Path, source: str) -> tuple[dict, str]:
@@ -254,7 +247,8 @@ def sweep_from_data(data: Any, source: str, path: Optional[Path] = None) -> Swee
     folder).  Raises :class:`InputError` naming ``source`` and the key."""
     cfg = validate(SweepConfig, data, source)
     sweep_dir = path.resolve().parent if path is not None else Path.cwd()
-    _check_fidelity(cfg.fidelity, source)
+    from ..tiers.dispatch import check_fidelity
+    check_fidelity(cfg.fidelity, source, key="fidelity")
     base_data, base_source = _base_model(cfg, sweep_dir, source)
     axes = build_axes(cfg)
     swept = {a.key for a in axes} | set(cfg.derived)
@@ -398,10 +392,9 @@ def resolve_point(spec: SweepSpec, index: int, values: dict,
 
 def _check_scene(spec: SweepSpec, cfg: MachineConfig, scene: SceneEntry) -> None:
     """The scene fits the machine, and a ray stream of the screen can be built if needed."""
-    if scene.dims is not None and max(scene.dims) > cfg.volume.n:
-        from ..geometry.view import scene_geometry
-        scene_geometry(scene.config, cfg, scene.source,
-                       Path(scene.base_dir) if scene.base_dir else None)   # raises the message
+    if scene.dims is not None:
+        from ..geometry.view import check_volume_fits
+        check_volume_fits(scene.dims, cfg.volume.n, scene.source)
     if spec.fidelity not in _COUNT_ONLY_TIERS:
         from ..machine.dispatch import MAX_SCREEN_PIXELS
         w, h = cfg.screen.width, cfg.screen.height

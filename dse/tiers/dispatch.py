@@ -24,10 +24,11 @@ TIERS = ("analytic", "vector", "sampled", "event")
 FIDELITIES = ("event", "analytic", "vector", "sampled", "auto")
 
 
-def check_fidelity(fidelity: str, source: str = "--fidelity") -> str:
-    """``fidelity`` when it is one of FIDELITIES; otherwise an InputError naming them."""
+def check_fidelity(fidelity: str, source: str = "--fidelity", key: str = "") -> str:
+    """``fidelity`` when it is one of FIDELITIES; otherwise an InputError naming them, at
+    ``key`` of ``source`` (a file's key, or a command-line option with no key)."""
     if fidelity not in FIDELITIES:
-        raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source,
+        raise InputError(f"must be one of {', '.join(FIDELITIES)}", source=source, key=key,
                          value=fidelity)
     return fidelity
 

@@ -8,18 +8,10 @@ import sys
 
 import pytest
 
-from dse.cli import main
 
 
-
-def _run(capsys, *argv):
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_simulate_json_has_the_promised_fields(capsys, models_dir):
-    code, out, err = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--set",
+def test_simulate_json_has_the_promised_fields(models_dir, run_dse):
+    code, out, err = run_dse("simulate", str(models_dir / "akashi92.yaml"), "--set",
                           "rdp.culling=false", "--fidelity", "analytic", "--json")
     assert code == 0
     r = json.loads(out)
@@ -31,16 +23,16 @@ def test_simulate_json_has_the_promised_fields(capsys, models_dir):
     assert r["fidelity"] == "analytic"
 
 
-def test_simulate_summary_is_readable(capsys, models_dir, scenes_dir):
-    code, out, _ = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--scene",
+def test_simulate_summary_is_readable(models_dir, scenes_dir, run_dse):
+    code, out, _ = run_dse("simulate", str(models_dir / "akashi92.yaml"), "--scene",
                         str(scenes_dir / "close-oblique.yaml"), "--set", "screen.width=64",
                         "--set", "screen.height=64")
     assert code == 0
     assert "frame time:" in out and "bottleneck:" in out and "fidelity:            event" in out
 
 
-def test_repeated_set_overrides_apply(capsys, models_dir):
-    code, out, _ = _run(capsys, "simulate", str(models_dir / "akashi92.yaml"), "--set",
+def test_repeated_set_overrides_apply(models_dir, run_dse):
+    code, out, _ = run_dse("simulate", str(models_dir / "akashi92.yaml"), "--set",
                         "vcp.node_latency_ns=250", "--set", "screen.width=32",
                         "--set", "screen.height=32", "--json")
     r = json.loads(out)
@@ -56,7 +48,7 @@ def test_repeated_set_overrides_apply(capsys, models_dir):
     (["simulate", "{model}", "--set", "memory.cycle_ns"], "KEY=VALUE"),
     (["validate", "{bad_scene}"], "camera.eye"),
 ])
-def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle, models_dir):
+def test_bad_input_exits_2_with_one_clear_line(tmp_path, argv, needle, models_dir, run_dse):
     bad_scene = tmp_path / "bad.yaml"
     bad_scene.write_text("camera: {eye: [1, 1, 1], look_at: [1, 1, 1]}\nvolume: {dims: [4, 4, 4]}\n")
     big_scene = tmp_path / "big.yaml"
@@ -64,16 +56,16 @@ def test_bad_input_exits_2_with_one_clear_line(tmp_path, capsys, argv, needle, m
                          "volume: {dims: [1024, 16, 16]}\n")
     argv = [a.format(model=models_dir / "akashi92.yaml", bad_scene=bad_scene, big_scene=big_scene)
             for a in argv]
-    code, out, err = _run(capsys, *argv)
+    code, out, err = run_dse(*argv)
     assert code == 2
     assert needle in err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
-def test_validate_accepts_the_committed_files(capsys, models_dir, scenes_dir):
+def test_validate_accepts_the_committed_files(models_dir, scenes_dir, run_dse):
     files = [str(models_dir / "akashi92.yaml")] + [str(p) for p in
                                                      sorted(scenes_dir.glob("*.yaml"))]
-    code, out, err = _run(capsys, "validate", *files)
+    code, out, err = run_dse("validate", *files)
     assert code == 0, err
     assert out.count(": ok") == len(files)
 
@@ -84,11 +76,11 @@ def test_console_script_runs_as_a_module(models_dir, root_dir):
     assert r.returncode == 2 and "Traceback" not in r.stderr
 
 
-def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
+def test_reproduce_writes_the_headline(tmp_path, monkeypatch, run_dse):
     import dse.report.reproduce.run as rep
     monkeypatch.setattr(rep, "SIZES_N", (64, 512))
     monkeypatch.setattr(rep, "CYCLES_NS", (25, 100))
-    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--quiet",
+    code, out, err = run_dse("reproduce", "--out", str(tmp_path), "--quiet",
                           "--no-images")
     assert code == 0
     md = (tmp_path / "reproduce.md").read_text()
@@ -105,7 +97,7 @@ def test_reproduce_writes_the_headline(tmp_path, capsys, monkeypatch):
     # --json: one object with the same headline (the files are already written)
     paths = sorted(tmp_path.rglob("*"))
     monkeypatch.setattr(rep, "run_reproduce", lambda **kw: paths)
-    code, out, err = _run(capsys, "reproduce", "--out", str(tmp_path), "--json")
+    code, out, err = run_dse("reproduce", "--out", str(tmp_path), "--json")
     j = json.loads(out)
     assert code == 0 and j["headline"]["full_screen_frame_s"] == pytest.approx(0.026215255)
     assert j["headline"]["paper_frame_s"] == 0.025 and j["report"].endswith("index.html")

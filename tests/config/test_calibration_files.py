@@ -8,7 +8,6 @@ from pathlib import Path
 import pytest
 import yaml
 
-from dse.cli import main
 
 #: The repository (the shipped examples are listed at collection time).
 _ROOT = Path(__file__).resolve().parents[2]
@@ -54,17 +53,11 @@ def _edit(good: dict, **changes):
     return data
 
 
-def _run(capsys, argv):
-    code = main(argv)
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def _err_of(tmp_path, capsys, data, command="validate"):
+def _err_of(tmp_path, run_dse, data, command="validate"):
     path = _write(tmp_path, data)
     argv = [command, str(path)] + (["--out", str(tmp_path / "out"), "--quiet"]
                                    if command == "calibrate" else [])
-    code, out, err = _run(capsys, argv)
+    code, out, err = run_dse(*argv)
     return code, err
 
 
@@ -134,50 +127,50 @@ UR = "parameters__rdp.ray_setup_ns"
     ({"predict": {"quantity": "unit_time_s", "points": [{"set": {}}]}}, "predict.unit"),
 ])
 @pytest.mark.parametrize("command", ["validate", "calibrate"])
-def test_bad_calibration_exits_2_with_one_clear_line(tmp_path, capsys, changes, needle, command,
-                                                     good):
-    code, err = _err_of(tmp_path, capsys, _edit(good, **changes), command)
+def test_bad_calibration_exits_2_with_one_clear_line(tmp_path, changes, needle, command, good,
+                                                     run_dse):
+    code, err = _err_of(tmp_path, run_dse, _edit(good, **changes), command)
     assert code == 2, err
     assert needle in err, err
     assert err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "out").exists()   # nothing written for bad input
 
 
-def test_fidelity_accepts_whatever_the_tiers_define(tmp_path, capsys, monkeypatch, good):
+def test_fidelity_accepts_whatever_the_tiers_define(tmp_path, monkeypatch, good, run_dse):
     import dse.tiers.dispatch as dispatch
     monkeypatch.setattr(dispatch, "FIDELITIES", dispatch.FIDELITIES + ("future-tier",))
-    code, err = _err_of(tmp_path, capsys, _edit(good, fidelity="future-tier"))
+    code, err = _err_of(tmp_path, run_dse, _edit(good, fidelity="future-tier"))
     assert code == 0, err
 
 
-def test_good_file_validates_as_a_calibration(tmp_path, capsys, good):
-    code, out, err = _run(capsys, ["validate", str(_write(tmp_path, good))])
+def test_good_file_validates_as_a_calibration(tmp_path, good, run_dse):
+    code, out, err = run_dse("validate", str(_write(tmp_path, good)))
     assert code == 0, err
     assert "ok (calibration)" in out
 
 
-def test_open_bound_at_the_edge_of_a_keys_range_is_accepted(tmp_path, capsys, good):
+def test_open_bound_at_the_edge_of_a_keys_range_is_accepted(tmp_path, good, run_dse):
     # vcp.node_latency_ns must be > 0: a uniform prior from 0 has zero mass at 0 exactly.
     data = _edit(good, **{"parameters__vcp.node_latency_ns": {"prior": "uniform", "low": 0,
                                                               "high": 100}})
-    code, _, err = _run(capsys, ["validate", str(_write(tmp_path, data))])
+    code, _, err = run_dse("validate", str(_write(tmp_path, data)))
     assert code == 0, err
 
 
-def test_predict_list_and_scenes_relative_to_the_file(tmp_path, capsys, good, scenes_dir):
+def test_predict_list_and_scenes_relative_to_the_file(tmp_path, good, scenes_dir, run_dse):
     (tmp_path / "scenes").mkdir()
     (tmp_path / "scenes" / "s.yaml").write_text((scenes_dir / "close-oblique.yaml").read_text())
     data = _edit(good, scene="scenes/s.yaml",
                  observations__0__set={"screen.width": 32, "screen.height": 32})
     data["predict"] = [{"set": {"memory.cycle_ns": 50}, "label": "fast", "published": 0.01},
                        {"set": {}, "scene": "standard"}]
-    code, _, err = _run(capsys, ["validate", str(_write(tmp_path, data))])
+    code, _, err = run_dse("validate", str(_write(tmp_path, data)))
     assert code == 0, err
 
 
 @pytest.mark.parametrize("path", sorted((_ROOT / "sweeps" / "calibrate").glob("*.yaml")),
                          ids=lambda p: p.name)
-def test_shipped_examples_validate(capsys, path):
-    code, out, err = _run(capsys, ["validate", str(path)])
+def test_shipped_examples_validate(path, run_dse):
+    code, out, err = run_dse("validate", str(path))
     assert code == 0, err
     assert "(calibration)" in out

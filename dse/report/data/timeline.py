@@ -22,7 +22,6 @@ from types import SimpleNamespace
 import numpy as np
 
 from ...machine.assemble import run_event
-from ...machine.raycost import for_stream
 from ...machine.raystream import RayStream
 from ...machine.timing import UNIT_ORDER, MachineTiming
 
@@ -122,7 +121,7 @@ def trace_window(timing: MachineTiming, stream: RayStream, first: int, count: in
         start, exact = max(0, first - warmup), False
         one = replace(one, load_ps=0)
     sub = prefix_stream(stream, start, first + count)
-    run = run_event(for_stream(one, sub), sub, kernel=tracing_kernel())
+    run = run_event(one, sub, kernel=tracing_kernel())
     lo, hi = first - start, first - start + count
     fifos = [f.store for f in run.fifos]
     rdp, sp = run.rdp, run.units[-1]

@@ -217,7 +217,7 @@ def _frames(variant, say) -> dict:
         from ...render.emulator import MachineEmulator
         from ...render.reference import render_reference
         from ...render.volumes import synthetic_volume
-        from .study import psnr_db
+        from ...io.images import psnr_db
         say(f"frames of models/scenes/{FRAME_SCENE}: reference and machine ...")
         scene = load_scene(path)
         volume = synthetic_volume(scene.volume, str(path))

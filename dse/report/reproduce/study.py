@@ -5,31 +5,25 @@
   length); a part the result lacks is left out.
 * :func:`frames_figure` shows the machine's frames beside the reference, with
   maps of the error, from RGB arrays the renderer made.
-* :func:`psnr_db` is the image error the reproduction reports, over linear RGB
-  with peak 1.
+* the image error they show is :func:`dse.io.images.psnr_db`, over linear RGB with
+  peak 1.
 
 Images are linear RGB in [0, 1]; they are sRGB-encoded (:func:`to_display`)
 only to be looked at, never to be compared."""
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+from typing import Sequence
 
 import numpy as np
 
+from ...io.images import psnr_db
 from ..figures import figure, finish
 
-__all__ = ["study_figures", "frames_figure", "psnr_db"]
+__all__ = ["study_figures", "frames_figure"]
 
 _MODEL_STYLE = {"discrete": ("#0072B2", "o"), "continuous": ("#D55E00", "s"),
                 "literal": ("#009E73", "^")}
-
-
-def psnr_db(img: np.ndarray, ref: np.ndarray) -> Optional[float]:
-    """20 log10(1 / RMS) of ``img`` against ``ref`` over linear RGB (peak 1), in dB; None when
-    identical."""
-    rms = float(np.sqrt(np.mean((np.asarray(img, float) - np.asarray(ref, float)) ** 2)))
-    return None if rms == 0 else float(20 * np.log10(1.0 / rms))
 
 
 def to_display(rgb: np.ndarray) -> np.ndarray:

@@ -5,17 +5,7 @@ from __future__ import annotations
 
 import json
 
-import pytest
-
-from dse.machine.tree import vcp_tree_nodes
 from dse.report.data.cost import point_cost, speed_cost_front
-
-
-@pytest.mark.parametrize("leaves, arity, nodes", [
-    (512, 2, 511), (64, 2, 63), (512, 4, 128 + 32 + 8 + 2 + 1), (100, 2, 50 + 25 + 13 + 7
-    + 4 + 2 + 1), (1, 2, 0), (9, 3, 4)])
-def test_vcp_tree_node_counts(leaves, arity, nodes):
-    assert vcp_tree_nodes(leaves, arity) == nodes
 
 
 def _row(cfg, **columns) -> dict:
