@@ -140,8 +140,6 @@ def run_example(code: Any, kernel: str, scale: int, printed: list | None = None,
     out = io.StringIO()
     old = simpy_compat.install() if kernel == "dse.sim" else None
     try:
-        if kernel == "simpy":
-            import simpy  # noqa: F401  (the real one, for the example's import)
         for _ in range(times):
             glb = {"__name__": "__main__", "_tick": _tick_for(scale)}
             if printed is not None:
