@@ -11,10 +11,9 @@ processed, i.e. whose callbacks were run.  SimPy processes every event it
 schedules by one heap pop, so its count is the number of sequence numbers it
 handed out (``next(env._eid)``) minus the entries queued (none after a
 full run).  dse.sim counts each processed event in
-``Environment.events_processed``, whether the loop popped it or its fast
-path handled it.  The two counts must be equal (the kernels process the same
-events in the same order); ``compare_kernels`` checks that, and that both
-runs end at the same time with the same sink order.
+``Environment.events_processed``.  The two counts must be equal (the kernels
+process the same events in the same order); ``compare_kernels`` checks that,
+and that both runs end at the same time with the same sink order.
 
 ``compare_kernels`` times ``env.run()`` with :data:`CLOCK` (the process's
 CPU time), best of *repeats* (the kernels take turns, so that a shared
