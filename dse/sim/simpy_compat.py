@@ -2,12 +2,14 @@
 
 ``install()`` puts module objects named ``simpy``, ``simpy.core``,
 ``simpy.events``, ``simpy.exceptions``, ``simpy.resources``,
-``simpy.resources.resource`` and ``simpy.resources.store`` into
-``sys.modules``; each holds the ``dse.sim`` objects that SimPy defines under
-the same name in that module.  No behaviour is added, wrapped or changed:
-every attribute is the ``dse.sim`` object itself.  A SimPy name that dse.sim
-does not provide (``Container``, ``PriorityStore``, ``simpy.rt``, ...) is
-simply absent, so code using it fails with AttributeError or ImportError.
+``simpy.resources.resource``, ``simpy.resources.store``, ``simpy.util`` and
+``simpy.rt`` into ``sys.modules`` (:data:`NAMES`); each holds the
+``dse.sim`` objects that SimPy defines under the same name in that module.
+No behaviour is added, wrapped or changed: every attribute is the
+``dse.sim`` object itself.  A SimPy name that dse.sim does not provide
+(``Container``, ``PriorityStore``, ``RealtimeEnvironment``, ...;
+:data:`MISSING`) is a :class:`NotProvided` marker, so that a module naming
+it imports and code using it raises NotImplementedError.
 
 Used by tests/sim/simpy_plugin.py (a pytest plugin that calls ``install()``) to
 run SimPy's own test suite against dse.sim (tests/sim/test_simpy_suite.py),
