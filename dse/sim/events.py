@@ -549,8 +549,6 @@ class Condition(Event):
             self._value = None
             self.env._normal.append(self)  # == succeed()
 
-    _check = __call__
-
     def __repr__(self) -> str:
         return f"<Condition({self._evaluate.__name__}, {self._events!r}) object at {id(self):#x}>"
 
