@@ -17,13 +17,15 @@ from pathlib import Path
 
 from .config.machine import MachineConfig
 from .config.scene import SceneConfig
+from .cost import cost_fields, machine_parts
 from .geometry.view import resolve_geometry
 from .machine.dispatch import ray_stream
 from .machine.timing import machine_timing
 from .tiers.dispatch import check_allow, check_fidelity, run_tier
 from .tiers.result import TimingResult
 
-__all__ = ["simulate", "resolve_geometry", "ray_stream", "run_tier"]
+__all__ = ["simulate", "resolve_geometry", "ray_stream", "run_tier", "with_design_cost",
+           "logic_resources"]
 
 
 def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: str = "event",
@@ -38,11 +40,14 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
     event kernel (default :mod:`dse.sim`); ``seed`` drives the sampled tier's draw (the
     same seed gives the same result).  The result also carries the scene's name and
     volume size, and, in ``cost``, the FPGA resources the register-transfer twin's fit
-    predicts (``cost_fpga_fit`` says how far that fit is trusted; docs/rtl.md).
-    Raises :class:`dse.errors.InputError` for bad input.
+    predicts (``cost_fpga_fit`` says how far that fit is trusted; docs/rtl.md), and what
+    the design costs on the parts it names (:func:`with_design_cost`; docs/cost.md).
+    Raises :class:`dse.errors.InputError` for bad input, a part that cannot meet the
+    config included.
     """
     check_fidelity(fidelity)             # before the geometry and the stream are built
     allow = check_allow(allow)
+    parts = machine_parts(cfg, source="(machine)")     # a part that cannot meet cfg: refused
     t0 = time.perf_counter()
     geom = resolve_geometry(cfg, scene, source, base_dir)
     result = run_tier(fidelity, machine_timing(cfg), ray_stream(cfg, geom), kernel=kernel,
@@ -54,4 +59,38 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
     if fpga is not None and cost:
         cost.update(fpga[0])
         extra["cost_fpga_fit"] = fpga[1]
-    return replace(result, wall_s=time.perf_counter() - t0, cost=cost, extra=extra)
+    result = with_design_cost(cfg, replace(result, cost=cost, extra=extra), geom.dims, parts)
+    return replace(result, wall_s=time.perf_counter() - t0)
+
+
+def logic_resources(cfg: MachineConfig) -> dict | None:
+    """The FPGA resources (luts, ffs, brams, dsps) of ``cfg``'s logic from the twin's
+    committed fit (``dse.rtl.fit``, per pipeline times ``pvm.count``), or None without a
+    fit.  With a memory part the volume is in memory chips, so the PVM's bank block RAMs
+    are left out; without one the banks are the FPGA's block RAMs and stay in."""
+    from .rtl.fit import RESOURCES, fpga_cost, load_fit
+    fit = load_fit()
+    if fit is None:
+        return None
+    if cfg.memory.part is not None:
+        units = dict(fit["units"])
+        pvm = dict(units["pvm"])
+        pvm["brams"] = {**pvm["brams"], "a": 0.0, "b": 0.0}
+        units["pvm"] = pvm
+        fit = {**fit, "units": units}
+    c = fpga_cost(cfg.volume.n, fit)
+    return {r: c[f"fpga_{r}"] * cfg.pvm.count for r in RESOURCES}
+
+
+def with_design_cost(cfg: MachineConfig, result: TimingResult, dims, parts=None,
+                     source: str = "(machine)") -> TimingResult:
+    """``result`` with what the design costs (:func:`dse.cost.cost_fields`): in ``cost``
+    memory_chips, logic_devices, price_usd, price_year; beside it memory_reads, energy_j,
+    power_w, cost_sources.  ``dims``: the scene's volume; ``parts``: the config's parts
+    when already read (else read and checked here, an InputError naming ``source``)."""
+    parts = parts if parts is not None else machine_parts(cfg, source)
+    resources = logic_resources(cfg) if parts.logic is not None else None
+    cost, beside = cost_fields(cfg, parts, rays_dispatched=result.rays_dispatched,
+                               frame_time_s=result.frame_time_s, dims=dims,
+                               resources=resources)
+    return replace(result, cost={**result.cost, **cost}, extra={**result.extra, **beside})

@@ -13,7 +13,7 @@ from pathlib import Path
 import dse
 
 #: The rooms of dse, lowest first (a top-level module is a room of its own).
-LAYERS = ("errors", "sim", "config", "geometry", "machine", "tiers", "render", "io", "api",
+LAYERS = ("errors", "sim", "config", "geometry", "machine", "tiers", "cost", "render", "io", "api",
           "sweep", "optimize", "expect", "rtl", "report", "calibrate", "bench", "commands",
           "cli", "stress", "__main__")
 

@@ -19,7 +19,7 @@ from .scene import SceneConfig
 from .yamlsafe import parse_yaml
 
 __all__ = ["read_yaml_file", "parse_overrides", "apply_overrides", "load_machine",
-           "load_scene", "machine_from_dict", "detect_kind"]
+           "load_scene", "machine_from_dict", "detect_kind", "anchor_parts"]
 
 
 #: The largest config file read (bytes): a larger one, or an endless one such as a device
@@ -127,9 +127,36 @@ def load_machine(path: str | Path | None, overrides: Iterable[tuple[str, Any]] =
     when ``path`` is None) with ``overrides`` (``(dotted key, value)`` pairs, as from
     :func:`parse_overrides`) applied.  Raises InputError for a bad file or key."""
     if path is None:
-        return machine_from_dict({}, "(built-in defaults)", overrides)
+        return _checked(machine_from_dict({}, "(built-in defaults)", overrides),
+                        "(built-in defaults)")
     # An empty file is a mistake, not a request for the defaults.
-    return machine_from_dict(read_yaml_file(path), str(path), overrides)
+    from ..io.shipped import shipped_path
+    data = anchor_parts(read_yaml_file(path), shipped_path(path).resolve().parent)
+    return _checked(machine_from_dict(data, str(path), overrides), str(path))
+
+
+def anchor_parts(data: Any, base_dir: Path) -> Any:
+    """Machine ``data`` with each part path it names (``memory.part``, ``logic.part``)
+    made absolute against ``base_dir``, the folder of the file that wrote it (a part's
+    name and an absolute path stay as they are); other data unchanged."""
+    from .part import PART_KEYS, anchor_part_ref
+    if not isinstance(data, dict):
+        return data
+    out = dict(data)
+    for key in PART_KEYS:
+        section, leaf = key.split(".")
+        node = out.get(section)
+        if isinstance(node, dict) and leaf in node:
+            out[section] = {**node, leaf: anchor_part_ref(node[leaf], base_dir)}
+    return out
+
+
+def _checked(cfg: MachineConfig, source: str) -> MachineConfig:
+    """``cfg`` once the parts it names are read and fit it (an InputError naming
+    ``source`` and both the key and the part otherwise; docs/cost.md)."""
+    from ..cost.design import machine_parts
+    machine_parts(cfg, source)
+    return cfg
 
 
 def load_scene(path: str | Path) -> SceneConfig:

@@ -8,8 +8,8 @@ The sections follow the machine's units along a ray: ``volume`` and ``screen`` (
 problem's size), ``memory`` and ``vmu`` (the parallel volume memory), ``rdp`` (ray
 dispatch), ``pvm`` (the pipelines), ``lut``, ``vcp`` (the compositing tree), ``sp``
 (the screen processor), ``fifo`` (the queues between them), ``host`` (loading the
-volume) and ``run`` (how many frames).  Times are in ns here and become integer
-picoseconds in :mod:`dse.machine.timing`.
+volume), ``logic`` (the FPGA the logic is costed on) and ``run`` (how many frames).
+Times are in ns here and become integer picoseconds in :mod:`dse.machine.timing`.
 """
 
 from __future__ import annotations
@@ -73,6 +73,11 @@ class MemoryCfg(Node):
         0.0, ge=0, le=1e12, description="time between DRAM refresh requests; 0 = no refresh")
     refresh_ns: float = Field(0.0, ge=0, le=1e9,
                               description="time the banks are busy for one refresh; 0 = off")
+    part: Optional[str] = Field(
+        None, min_length=1, max_length=4096,
+        description="the memory chip the banks are built of: a shipped part's name "
+                    "(models/parts/NAME.yaml) or a path to a part file (relative to the "
+                    "machine file); null = not costed (docs/cost.md)")
 
     @model_validator(mode="after")
     def _refresh(self) -> "MemoryCfg":
@@ -225,6 +230,15 @@ class HostCfg(Node):
                                              "frame renders (a second volume buffer)")
 
 
+class LogicCfg(Node):
+    """The device the machine's logic (RDP, PVM control, LUTs, VCP tree, SP, FIFOs) is
+    costed on: an FPGA part, fitted with the register-transfer twin's resources."""
+    part: Optional[str] = Field(
+        None, min_length=1, max_length=4096,
+        description="an FPGA part: a shipped part's name or a path to a part file "
+                    "(relative to the machine file); null = logic not costed")
+
+
 class RunCfg(Node):
     """What one simulation covers: ``frames`` frames back to back (more than one gives the
     steady-state period as the frame time)."""
@@ -256,6 +270,7 @@ class MachineConfig(Node):
     sp: SpCfg = SpCfg()
     fifo: FifoCfg = FifoCfg()
     host: HostCfg = HostCfg()
+    logic: LogicCfg = LogicCfg()
     run: RunCfg = RunCfg()
 
     @model_validator(mode="after")
