@@ -8,3 +8,6 @@ volume:
   n: 128                 # voxels per edge (paper: a 128^3 prototype is planned)
 vmu:
   nodes: 128             # one node per plane, as in the paper's design (assumption)
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

@@ -9,3 +9,6 @@ volume:
   n: 256                 # voxels per edge (variant)
 vmu:
   nodes: 32              # VMU nodes (variant: 32 processors); ceil(n / nodes) planes each
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

@@ -8,3 +8,6 @@ pvm:
   count: 4               # ray pipelines, each with its own copy of the volume (variant)
 rdp:
   count: 4               # one RDP per pipeline; pixel q belongs to RDP q mod 4 (variant)
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

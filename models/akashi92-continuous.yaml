@@ -7,3 +7,6 @@ description: akashi92 with the continuous model on single-ported banks (4 cycles
 vmu:
   interpolation: continuous  # paper: bilinear of the 4 voxels on the sample's plane
   split_banks: false     # assumption (the paper is silent): single-ported banks, 4 reads in turn
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

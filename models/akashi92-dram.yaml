@@ -10,6 +10,7 @@ name: akashi92-dram
 description: akashi92 on TI TMS44C256-10 fast-page-mode DRAM (tRC 190 ns, tPC 55 ns)
 
 memory:
+  part: tms44c256-10         # the chip the banks are built of (models/parts/; docs/cost.md): TI TMS44C256-10, the DRAM above
   kind: page_dram        # fast-page-mode DRAM: open-row hits at page_hit_ns, misses at cycle_ns
   cycle_ns: 190          # ns; tRC, random read cycle of the TMS44C256-10 (data sheet)
   access_ns: 100         # ns; tRAC, access time from RAS low, TMS44C256-10 (data sheet)

@@ -17,6 +17,7 @@ screen:
   height: 64             # pixels
 
 memory:
+  part: null                 # null: the banks are the FPGA's block RAMs, costed with the logic (logic.part; docs/cost.md)
   cycle_ns: 48.15          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
 
 rdp:
@@ -39,3 +40,6 @@ vcp:
 
 sp:
   pixel_ns: 48.15          # 1 clock: the pixel is written the clock after it arrives (unit_cycles.sp)
+
+logic:
+  part: lfe5u-85f        # the FPGA the twin is synthesised for (dse/rtl/synth.py; models/parts/lfe5u-85f.yaml)

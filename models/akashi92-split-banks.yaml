@@ -9,3 +9,6 @@ description: akashi92, continuous model, banks split by coordinate parity (1 cyc
 vmu:
   interpolation: continuous  # paper: bilinear of the 4 voxels on the sample's plane
   split_banks: true      # variant: 4 parity banks per bank, the 4 reads in one cycle
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

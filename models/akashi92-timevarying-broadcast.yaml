@@ -11,3 +11,6 @@ host:
   overlap: false         # one volume buffer
 run:
   frames: 3              # frames back to back; the frame time is the steady-state period
+
+memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time

@@ -2,7 +2,8 @@
 # (Kyoto University, early 1990s), as the paper describes it.
 # Every value is either from the paper ("paper") or a documented assumption where the
 # paper is silent ("assumption"; the reasons are in docs/machine-model.md).
-# Units are in the key names. These values are also the built-in defaults.
+# Units are in the key names. These values are also the built-in defaults, but for
+# memory.part (the built-in machine names no part, so it is not costed).
 schema_version: 1
 name: akashi92
 description: Akashi et al.'s triplicated-memory ray-casting machine, 512^3, 512x512
@@ -16,6 +17,7 @@ screen:
   height: 512            # pixels (paper)
 
 memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): Hitachi 128K x 8 SRAM, 100 ns, of the paper's time
   cycle_ns: 100          # ns per memory cycle (paper: 100 ns memory access)
   access_ns: null        # ns from address to data; null = cycle_ns (paper: one 100 ns figure)
   organisation: triplicated  # triplicated: node i holds the planes x=i, y=i, z=i (paper);
@@ -103,3 +105,6 @@ host:
 run:
   frames: 1              # frames simulated back to back; > 1 reports the steady-state frame
                          # period (end of the last frame minus the end of the one before)
+
+logic:
+  part: null             # the FPGA the logic is costed on (models/parts/); null = not costed: the paper's logic is its own boards

@@ -16,6 +16,7 @@ volume:
   n: 512                 # voxels per edge (Pfister et al. 1994: 512^3, seen)
   voxel_bytes: 2         # 16-bit voxels (Pfister et al. 1994, seen)
 memory:
+  part: hm628128-10          # the chip the modules are built of (models/parts/; docs/cost.md): an SRAM of the era that meets the 127 ns cycle (assumption: Cube-3's chips are not named here)
   cycle_ns: 127          # ns per beam read (Pfister et al. 1994: ~127 ns per 512-voxel beam, derived)
   organisation: skewed   # Cube's skewed memory (Pfister et al. 1994, seen)
   copies: 1              # the volume is stored once

@@ -20,6 +20,7 @@ volume:
   n: 128                 # voxels per edge (Kanus et al. 1997: 128^3, seen)
   voxel_bytes: 1         # bytes per voxel (assumption: 8-bit data sets)
 memory:
+  part: hm628128-10          # the chip the modules are built of (models/parts/; docs/cost.md): an SRAM that meets the cycle (assumption: Teramac's memory is not costed as built)
   cycle_ns: 1041.667     # ns; one voxel per module per clock at 0.96 MHz (Kanus et al. 1997, seen)
   organisation: skewed   # Cube's skewed memory: (x + y + z) mod p (Kanus et al. 1997, seen)
   copies: 1              # the volume is stored once

@@ -6,4 +6,5 @@ name: tech-dram190
 description: akashi92 on late-1980s random-access DRAM (190 ns cycle)
 
 memory:
+  part: hm628128-10          # the chip the banks are built of (models/parts/; docs/cost.md): an SRAM, as memory.kind is sram (a DRAM part needs memory.kind: page_dram)
   cycle_ns: 190          # ns; late-1980s 1 Mbit DRAM random cycle 150-260 ns (assumption, see above)

@@ -6,4 +6,5 @@ name: tech-sram10
 description: akashi92 on 10 ns SRAM (the other units as in the base model)
 
 memory:
+  part: is61wv12816dbll-10   # the chip the banks are built of (models/parts/; docs/cost.md): ISSI 128K x 16 SRAM, 10 ns, of today
   cycle_ns: 10           # ns; fast SRAM (assumption: SRAM of the era 12-35 ns; about 10 ns later)

@@ -7,6 +7,7 @@ name: tech-wide
 description: modern on-chip wide SRAM at 500 MHz, continuous model in one cycle, pipelined units
 
 memory:
+  part: null                 # null: no discrete chip has a 2 ns cycle; the banks are on-chip SRAM, not costed (docs/cost.md)
   cycle_ns: 2            # ns; an on-chip SRAM block at 500 MHz (assumption)
 vmu:
   interpolation: continuous  # the 4-voxel bilinear model of the paper

@@ -14,6 +14,7 @@ volume:
   n: 512                 # voxels per edge (Wu et al. 2003: 512^3 example, derived)
   voxel_bytes: 2         # 12-bit voxels in 16-bit words (assumption)
 memory:
+  part: is61wv12816dbll-8    # the chip the modules are built of (models/parts/; docs/cost.md): ISSI 128K x 16 SRAM, 8 ns, of today (assumption: the product's own memory is not costed as built)
   cycle_ns: 8            # ns; 125 MHz (assumption)
   organisation: skewed   # one copy across the modules (assumption)
   copies: 1              # the volume is stored once

@@ -20,6 +20,7 @@ volume:
   n: 256                 # voxels per edge (Pfister et al. 1999: 256^3, seen)
   voxel_bytes: 2         # 12-bit voxels stored in 16 bits (Pfister et al. 1999: 12-bit, seen; 16-bit words assumed)
 memory:
+  part: is61wv12816dbll-8    # the chip the modules are built of (models/parts/; docs/cost.md): ISSI 128K x 16 SRAM, 8 ns, of today (assumption: the product's own memory is not costed as built)
   cycle_ns: 8            # ns; one voxel per module per 125 MHz clock (Pfister et al. 1999: 125 MHz)
   organisation: skewed   # one copy across the pipelines' modules, beams conflict-free (assumption)
   copies: 1              # the volume is stored once

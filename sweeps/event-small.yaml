@@ -12,6 +12,7 @@ axes:
   fifo.rdp_pvm: [1, 4]
   vcp.node_pipeline_stages: [1, 4]
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   screen.width: 64
   screen.height: 64
   volume.n: 256

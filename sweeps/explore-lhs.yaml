@@ -17,6 +17,7 @@ axes:
   rdp.ray_setup_ns: {from: 10, to: 200}
   vmu.interpolation: [discrete, continuous]
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   vmu.nodes: volume.n
   vmu.split_banks: "vmu.interpolation == 'continuous' and memory.cycle_ns > 100"
 constraints:

@@ -10,6 +10,7 @@ axes:
   volume.n: {from: 64, to: 512, steps: 4, scale: log}       # 64, 128, 256, 512
   memory.cycle_ns: {from: 25, to: 190, steps: 12, scale: linear}  # every 15 ns
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   vmu.nodes: volume.n
   # Units the paper leaves open are tied to the memory cycle (docs/machine-model.md):
   rdp.ray_setup_ns: memory.cycle_ns / 2

@@ -18,6 +18,7 @@ axes:
   rdp.culling: [true, false]
   vmu.interpolation: [discrete, continuous]
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   vmu.nodes: volume.n                     # the paper's machine: one VMU node per plane
 constraints:
   # The scene's volume must fit in the volume memory: drops close-oblique at n = 64 and 128.

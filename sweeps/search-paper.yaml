@@ -13,6 +13,7 @@ parameters:                        # the design space
   vcp.node_pipeline_stages: {low: 1, high: 4, integer: true}
   pvm.count: {choices: [1, 2, 4]}
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   volume.n: 256                    # the workload's volume: 256^3 (the standard view)
   rdp.count: pvm.count             # one RDP per pipeline
 constraints: ["frame_time_s <= 1/30"]   # on parameters and on results

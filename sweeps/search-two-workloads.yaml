@@ -15,6 +15,7 @@ parameters:
   pvm.count: {choices: [1, 2, 4]}
   rdp.culling: {choices: [true, false]}
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   volume.n: 256                           # the machine holds 256^3 voxels
   rdp.count: pvm.count                    # one RDP per pipeline
 constraints:

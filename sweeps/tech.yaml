@@ -17,3 +17,5 @@ constraints:
   - rdp.count == 1 or rdp.count == pvm.count          # one RDP, or one per pipeline
 fidelity: auto
 outputs: [timing]
+derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)

@@ -121,6 +121,9 @@ def golden_compare(golden_dir, update_golden):
 # -- Small sweep and search files: the tests of sweeps, searches, reports and the CLI ------------
 
 _MODEL = _ROOT / "models" / "akashi92.yaml"
+#: The paper's machine without a memory part (not costed), for sweeps whose memory cycle
+#: runs below its chip's (tests/data/akashi92-uncosted.yaml).
+_TIMING_MODEL = _TESTS / "data" / "akashi92-uncosted.yaml"
 _CLOSE = _ROOT / "models" / "scenes" / "close-oblique.yaml"
 
 #: A small analytic sweep over the paper's axes on two scenes (60 points).
@@ -147,7 +150,7 @@ _SMALL_SEARCH = (_TESTS / "data" / "search-small.yaml").read_text().replace(
 
 
 def _write_sweep(folder: Path, body: str, name: str = "s.yaml",
-                 model: Path | None = _MODEL) -> Path:
+                 model: Path | None = _TIMING_MODEL) -> Path:
     import textwrap
     text = textwrap.dedent(body)
     if model is not None and "model:" not in text:
@@ -166,7 +169,8 @@ def _write_search(folder: Path, text: str, name: str = "s.yaml") -> Path:
 
 @pytest.fixture(scope="session")
 def write_sweep():
-    """``write_sweep(folder, body, name="s.yaml", model=models/akashi92.yaml)``: write a
+    """``write_sweep(folder, body, name="s.yaml", model=tests/data/akashi92-uncosted.yaml)``:
+    write a
     sweep file (``body`` dedented; ``model:`` filled in unless the body sets it or
     ``model`` is None) and return its path."""
     return _write_sweep

@@ -9,6 +9,7 @@ import pytest
 
 from dse.api import simulate
 from dse.config import load_machine, load_scene
+from dse.cost import COST_KEYS
 
 MODEL_FILES = sorted((Path(__file__).resolve().parents[1] / "models").glob("*.yaml"))
 #: Peers are timed on the scene they are meant for; the others on the standard view.
@@ -48,8 +49,9 @@ def _case(path, scenes_dir):
             "frame_bottleneck": j["frame_bottleneck"], "memory_bytes": j["memory_bytes"],
             "rays_dispatched": j["rays_dispatched"],
             # the part counts; the twin's fitted FPGA resources (fpga_*) are pinned by the
-            # RTL tests against the fit's laws
-            "cost": {k: v for k, v in j["cost"].items() if not k.startswith("fpga_")},
+            # RTL tests against the fit's laws, what the parts cost by tests/cost
+            "cost": {k: v for k, v in j["cost"].items()
+                     if not k.startswith("fpga_") and k not in COST_KEYS},
             "scene": j["scene"], "tier": r.fidelity}
 
 

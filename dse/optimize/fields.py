@@ -35,7 +35,10 @@ IMAGE_FIELDS = ("psnr_db",)
 _TOP = ("frame_time_s", "frames_per_s", "rays_total", "rays_dispatched", "rays_culled",
         "latency_s", "initiation_interval_s", "load_s", "ray_latency_mean_s",
         "ray_latency_max_s", "events", "error_bound_s", "ci_low_s", "ci_high_s", "frames",
-        "run_s", "memory_bytes", "refresh_stall_s", "filter_busy_s", "rays_simulated")
+        "run_s", "memory_bytes", "refresh_stall_s", "filter_busy_s", "rays_simulated",
+        "memory_reads", "energy_j", "power_w")
+#: What a design costs on its parts (dse.cost): ``cost.memory_chips`` ...
+_PART_COSTS = ("memory_chips", "logic_devices", "price_usd", "price_year")
 #: Text fields: usable in constraints (``bottleneck != "vcp"``), not as objectives.
 TEXT_FIELDS = ("bottleneck", "frame_bottleneck")
 _UNITS = ("rdp", "pvm", "lut", "vcp", "sp")
@@ -44,7 +47,7 @@ _UNIT_FIELDS = ("busy_s", "blocked_s", "rays", "interval_s", "latency_s", "insta
 
 def result_fields(cost_keys) -> list[str]:
     """Every numeric result name (``cost_keys``: the machine's cost measures)."""
-    out = list(_TOP) + [f"cost.{k}" for k in cost_keys]
+    out = list(_TOP) + [f"cost.{k}" for k in (*cost_keys, *_PART_COSTS)]
     out += [f"utilization.{u}" for u in _UNITS]
     out += [f"units.{u}.{f}" for u in _UNITS for f in _UNIT_FIELDS]
     return out + list(IMAGE_FIELDS) + list(TEXT_FIELDS)

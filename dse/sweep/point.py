@@ -4,7 +4,9 @@ A worker gets a :class:`ChunkContext` (the tier, outputs and scenes, the same
 for a whole sweep) and a list of tasks ``(point_index, config_hash,
 scene_index, seed, config_json)``; it returns one :class:`Outcome` per task.
 A point that raises becomes a ``failed`` outcome carrying the message: one
-bad point never stops the chunk.
+bad point never stops the chunk.  A point whose parts cannot meet its config (a
+memory part slower than ``memory.cycle_ns`` or of another kind) is infeasible: a
+``failed`` outcome whose message begins ``infeasible:`` and names the key and the part.
 
 How a point reaches its tier:
 
@@ -49,17 +51,38 @@ class Outcome:
     wall_s: float = 0.0
 
 
+class Infeasible(Exception):
+    """A point whose parts cannot meet its config (stored as failed, ``infeasible: ...``)."""
+
+
+def _parts(cfg):
+    """The point's parts, read and checked (:class:`Infeasible` when they do not fit)."""
+    from ..cost import machine_parts
+    from ..errors import InputError
+    try:
+        return machine_parts(cfg)
+    except InputError as exc:
+        raise Infeasible(str(exc)) from None
+
+
 def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
-    """The point's timing result: the analytic tier from the cached counts when they
-    describe the frame, else :func:`dse.tiers.run_tier` on the cached ray stream."""
+    """The point's timing result, with what it costs on its parts: the analytic tier from
+    the cached counts when they describe the frame, else :func:`dse.tiers.run_tier` on the
+    cached ray stream."""
+    from ..api import with_design_cost
     from ..machine.dispatch import needs_stream
     from ..machine.timing import machine_timing
+    parts = _parts(cfg)
+    dims = scene_entry.dims if scene_entry.dims is not None else (cfg.volume.n,) * 3
     if fidelity == "analytic" and not needs_stream(cfg):
         from ..tiers.analytic import simulate_analytic
         pixels, dispatched = cache.counts(scene_entry, cfg)
-        return simulate_analytic(machine_timing(cfg), pixels=pixels, dispatched=dispatched)
-    from ..tiers.dispatch import run_tier
-    return run_tier(fidelity, machine_timing(cfg), cache.stream(scene_entry, cfg), seed=seed)
+        result = simulate_analytic(machine_timing(cfg), pixels=pixels, dispatched=dispatched)
+    else:
+        from ..tiers.dispatch import run_tier
+        result = run_tier(fidelity, machine_timing(cfg), cache.stream(scene_entry, cfg),
+                          seed=seed)
+    return with_design_cost(cfg, result, dims, parts)
 
 
 def evaluate_point(ctx: ChunkContext, task: tuple) -> Outcome:
@@ -78,6 +101,9 @@ def evaluate_point(ctx: ChunkContext, task: tuple) -> Outcome:
             metrics.update(flatten_metrics(image_metrics(
                 cfg, json.loads(config_json), scene_entry, ctx.outputs)))
         return Outcome(index, config_hash, "done", metrics, None, time.perf_counter() - t0)
+    except Infeasible as exc:
+        return Outcome(index, config_hash, "failed", {}, f"infeasible: {exc}",
+                       time.perf_counter() - t0)
     except Exception as exc:   # broad on purpose: a failing point is stored, the sweep goes on
         last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
         where = f" (at {Path(last[0].filename).name}:{last[0].lineno})" if last else ""

@@ -210,7 +210,8 @@ def _base_model(cfg: SweepConfig, sweep_dir: Path, source: str) -> tuple[dict, s
     if not isinstance(data, dict):
         raise InputError("the top level must be a mapping of keys to values",
                          source=str(mpath), value=data)
-    return data, str(mpath)
+    from ..config.load import anchor_parts
+    return anchor_parts(data, mpath.resolve().parent), str(mpath)
 
 
 def _derived(cfg: SweepConfig, source: str) -> list[tuple[str, str, Any]]:
@@ -377,6 +378,7 @@ def resolve_point(spec: SweepSpec, index: int, values: dict,
                              key=f"constraints[{i}]", value=expr.text)
         if not keep:
             return None
+    _anchor_part_values(spec, env_values)
     try:
         cfg = machine_from_dict(spec.base_data, spec.base_source, env_values.items())
         _check_scene(spec, cfg, scene)
@@ -388,6 +390,16 @@ def resolve_point(spec: SweepSpec, index: int, values: dict,
     h = point_hash(config_json, scene.scene_json, spec.fidelity, spec.outputs, spec.seed)
     return PlannedPoint(index=index, config_hash=h, scene_index=scene.index,
                         seed=point_seed(h), config_json=config_json, values=env_values)
+
+
+def _anchor_part_values(spec: SweepSpec, values: dict) -> None:
+    """A part path a point takes from the sweep file (``memory.part``, ``logic.part``)
+    made absolute against the sweep file's folder, in place."""
+    from ..config.part import PART_KEYS, anchor_part_ref
+    base = spec.path.resolve().parent if spec.path is not None else Path.cwd()
+    for key in PART_KEYS:
+        if key in values:
+            values[key] = anchor_part_ref(values[key], base)
 
 
 def _check_scene(spec: SweepSpec, cfg: MachineConfig, scene: SceneEntry) -> None:

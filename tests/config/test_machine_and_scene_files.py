@@ -28,6 +28,9 @@ def test_builtin_defaults_equal_the_paper_model_file(models_dir):
     builtin = MachineConfig().model_dump()
     for key in ("name", "description"):
         from_file.pop(key), builtin.pop(key)
+    # The paper's file names the chips it is costed on; the built-in machine names none.
+    assert from_file["memory"].pop("part") == "hm628128-10"
+    assert builtin["memory"].pop("part") is None
     assert from_file == builtin
 
 

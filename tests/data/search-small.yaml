@@ -8,6 +8,7 @@ parameters:
   vmu.nodes: {choices: [4, 8, 16, 32]}
   vcp.node_pipeline_stages: {low: 1, high: 2, integer: true}
 derived:
+  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)
   volume.n: 32
 constraints: ["frame_time_s <= 0.05"]
 objectives: {frame_time_s: min, cost.vcp_nodes: min}

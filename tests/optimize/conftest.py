@@ -17,6 +17,7 @@ axes:
   vmu.nodes: [4, 8, 16, 32]
   vcp.node_pipeline_stages: [1, 2]
 derived:
+  memory.part: null   # a technology axis, not a chip (docs/cost.md)
   volume.n: 32
 fidelity: analytic
 """
