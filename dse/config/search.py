@@ -87,7 +87,7 @@ class SearchConfig(Node):
     model: Optional[str] = None
     scenes: list[str] = Field(default_factory=lambda: ["standard"], min_length=1)
     parameters: dict[str, Parameter] = Field(min_length=1)
-    derived: dict[str, Union[bool, int, float, str]] = Field(default_factory=dict)
+    derived: dict[str, Union[bool, int, float, str, None]] = Field(default_factory=dict)
     constraints: list[str] = Field(default_factory=list)
     objectives: dict[str, Literal["min", "max"]] = Field(min_length=1)
     budget: int = Field(ge=1, le=MAX_BUDGET)

@@ -91,8 +91,8 @@ class SweepConfig(Node):
                                    description="points drawn by random, lhs and sobol")
     seed: Optional[int] = Field(None, ge=0, le=2**63 - 1)
     axes: dict[str, AxisSpec]
-    derived: dict[str, Union[bool, int, float, str]] = Field(
-        default_factory=dict, description="key -> expression (or constant), in order")
+    derived: dict[str, Union[bool, int, float, str, None]] = Field(
+        default_factory=dict, description="key -> expression (or constant, null too), in order")
     constraints: list[str] = Field(default_factory=list,
                                    description="expressions; a point is kept when all are true")
     fidelity: str = "analytic"

@@ -10,8 +10,8 @@ standby_power_w: 0.04         # one chip precharged, idle (clock running)
 price_usd: 3.0                # one chip
 year: 2024                    # of the price
 sources:
-  capacity_bits: "Micron 8Gb DDR4 SDRAM data sheet (MT40A2G4/1G8/512M16), addressing table: 512 Meg x 16"
-  width_bits: "Micron 8Gb DDR4 SDRAM data sheet, addressing table: x16"
+  capacity_bits: "assumption: the part number MT40A512M16 reads 512 Meg x 16 (Micron's naming), 8 Gbit; the data sheet's addressing table not seen here"
+  width_bits: "assumption: x16 from the part number, as capacity_bits"
   cycle_ns: "assumption: tRC of DDR4-2666 is about 46 ns (tRAS 32 ns + tRP 14 ns); the speed-bin table not seen here"
   active_power_w: "assumption: IDD0 about 58 mA at VDD 1.2 V for an 8 Gbit x16 part; the IDD table not seen here"
   standby_power_w: "assumption: IDD2N about 34 mA at VDD 1.2 V (precharge standby); the IDD table not seen here"

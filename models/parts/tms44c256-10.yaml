@@ -13,7 +13,7 @@ year: 1990                    # of the price
 sources:
   capacity_bits: "TI TMS44C256 data sheet SGMS034C (May 1989), title: 262,144-word by 4-bit"
   width_bits: "TI TMS44C256 data sheet SGMS034C, title: by 4-bit"
-  cycle_ns: "TI TMS44C256 data sheet SGMS034C, timing requirements: tRC 190 ns (-10), as docs/machine-model.md"
+  cycle_ns: "TI TMS44C256 data sheet SGMS034C, timing requirements table: tRC 190 ns (-10), as docs/machine-model.md"
   active_power_w: "assumption: the data sheet's ICC1 not seen here; a 5 V CMOS 1 Mbit DRAM of 1989 draws about 70 mA at minimum cycle (TI's TMS44409-80 of 1995, data sheet SMHS563 p. 6: ICC1 80 mA max), 70 mA x 5 V"
   standby_power_w: "assumption: TTL-level standby ICC2 2 mA at 5 V, as TI's TMS44409 data sheet SMHS563 p. 6"
   price_usd: "J. C. McCallum's memory price series (jcmit.net/memoryprice.htm): DRAM $46 a MB in 1990 (as quoted in E. Conway, Material World, 2023), x 0.125 MB a chip"

@@ -51,6 +51,12 @@ sources:
 
 
 @pytest.fixture
+def sram_text():
+    """:data:`SRAM`, the round-number SRAM part's text ({name}, {kind}, {cycle} to fill)."""
+    return SRAM
+
+
+@pytest.fixture
 def parts(tmp_path):
     """{name: path} of four part files in tmp_path/parts: ``sram100`` (as :data:`SRAM`),
     ``sram50`` (its 50 ns twin), ``dram100`` (the same figures as a DRAM) and ``fpga``."""

@@ -1,0 +1,104 @@
+"""What a design costs in sweep and search rows, and parts as a design parameter.
+
+The machine and parts are tests/cost/conftest.py's (n = 16, 256 rays, a 1024 x 8 SRAM):
+48 chips, 4096 reads, 2.173064e-4 J a frame at 100 ns, $480 (tests/cost/test_cost_by_hand.py
+works them)."""
+
+from __future__ import annotations
+
+import sqlite3
+import textwrap
+
+import pytest
+
+from dse.optimize.engine import run_search
+from dse.sweep import run_sweep
+
+FRAME_S = 255 * 100e-9 + 555e-9
+ENERGY_J = 4096 * 0.5 * 100e-9 + 48 * 0.01 * FRAME_S
+
+
+def _rows(db):
+    conn = sqlite3.connect(db)
+    conn.row_factory = sqlite3.Row
+    rows = [dict(r) for r in conn.execute("SELECT * FROM points ORDER BY point_index")]
+    conn.close()
+    return rows
+
+
+def test_a_sweep_over_parts_stores_their_cost_and_a_part_too_slow_as_infeasible(
+        tmp_path, small_machine, parts):
+    model = small_machine()
+    sweep = tmp_path / "s.yaml"
+    # memory.part as a design parameter: three parts (paths relative to the sweep file) at
+    # two memory cycles; the 100 ns part cannot run a 50 ns memory, the DRAM part is of
+    # the wrong kind for an sram memory.
+    sweep.write_text(textwrap.dedent(f"""\
+        schema_version: 1
+        model: {model}
+        axes:
+          memory.part: [parts/sram100.yaml, parts/sram50.yaml, parts/dram100.yaml]
+          memory.cycle_ns: [100, 50]
+        fidelity: analytic
+        """))
+    s = run_sweep(sweep, tmp_path / "out", jobs=1, progress=False)
+    rows = _rows(s.db_path)
+    by = {(r["memory.part"].rsplit("/", 1)[-1], r["memory.cycle_ns"]): r for r in rows}
+    assert len(by) == 6
+    ok = by[("sram100.yaml", 100.0)]
+    assert ok["status"] == "done"
+    assert ok["cost_memory_chips"] == 48 and ok["memory_reads"] == 4096
+    assert ok["energy_j"] == pytest.approx(ENERGY_J, rel=1e-12)
+    assert ok["power_w"] == pytest.approx(ENERGY_J / FRAME_S, rel=1e-12)
+    assert ok["cost_price_usd"] == 480.0 and ok["cost_price_year"] == 2000
+    assert ok["cost_logic_devices"] is None
+    fast = by[("sram50.yaml", 50.0)]
+    # At 50 ns the VCP node (80 ns a ray) limits: 255 x 80 + (50 + 50 + 35 + 320 + 50) =
+    # 20,905 ns; reads x 0.5 W x the part's own 50 ns cycle, plus standby over that frame.
+    frame50 = 255 * 80e-9 + 505e-9
+    assert fast["status"] == "done" and fast["frame_time_s"] == pytest.approx(frame50)
+    assert fast["energy_j"] == pytest.approx(4096 * 0.5 * 50e-9 + 48 * 0.01 * frame50)
+    slow = by[("sram100.yaml", 50.0)]
+    assert slow["status"] == "failed" and slow["error"].startswith("infeasible: ")
+    assert "memory.cycle_ns = 50" in slow["error"] and "sram100" in slow["error"]
+    for c in (100.0, 50.0):
+        wrong = by[("dram100.yaml", c)]
+        assert wrong["status"] == "failed" and wrong["error"].startswith("infeasible: ")
+        assert "memory.kind = sram" in wrong["error"] and "dram100" in wrong["error"]
+
+
+def test_a_search_minimises_price_under_a_power_limit_choosing_parts(tmp_path, small_machine,
+                                                                     parts):
+    model = small_machine()
+    search = tmp_path / "q.yaml"
+    # Power: 100 ns part at 100 ns = 8.34 W (2.173064e-4 J / 26.055 us); the 50 ns part
+    # at 50 ns (VCP-limited, 20.905 us) = (1.024e-4 + 48 x 0.01 x 20.905e-6) J / 20.905 us
+    # = 5.378 W; both cost $480 (same chips, same price), so the faster is the best.
+    search.write_text(textwrap.dedent(f"""\
+        schema_version: 1
+        model: {model}
+        parameters:
+          memory.part: {{choices: [parts/sram100.yaml, parts/sram50.yaml]}}
+          memory.cycle_ns: {{choices: [50, 100]}}
+        constraints: ["power_w <= 9"]
+        objectives: {{cost.price_usd: min, frame_time_s: min}}
+        budget: 4
+        batch: 4
+        seed: 1
+        fidelity: analytic
+        """))
+    s = run_search(search, tmp_path / "o", jobs=1, progress=False)
+    rows = _rows(s.db_path)
+    assert len(rows) == 4
+    done = [r for r in rows if r["status"] == "done"]
+    assert len(done) == 3                      # sram100 at 50 ns is infeasible
+    assert all(r["cost_price_usd"] == 480.0 for r in done)
+    power = {(r["memory.part"].rsplit("/", 1)[-1], r["memory.cycle_ns"]): r["power_w"]
+             for r in done}
+    assert power[("sram100.yaml", 100)] == pytest.approx(ENERGY_J / FRAME_S)
+    assert power[("sram50.yaml", 50)] == pytest.approx(
+        (4096 * 0.5 * 50e-9 + 48 * 0.01 * 20.905e-6) / 20.905e-6)
+    w = s.workloads[0]
+    front = [e for e in w.evaluations if e.objectives is not None and e.violation == 0]
+    best = min(front, key=lambda e: tuple(e.objectives.values()))
+    assert list(best.objectives.values()) == [480.0, pytest.approx(20.905e-6)]
