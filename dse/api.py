@@ -78,7 +78,7 @@ def logic_resources(cfg: MachineConfig) -> dict | None:
         pvm["brams"] = {**pvm["brams"], "a": 0.0, "b": 0.0}
         units["pvm"] = pvm
         fit = {**fit, "units": units}
-    c = fpga_cost(cfg.volume.n, fit)
+    c = fpga_cost(cfg.vmu_nodes if cfg.memory.part is not None else cfg.volume.n, fit)
     return {r: c[f"fpga_{r}"] * cfg.pvm.count for r in RESOURCES}
 
 

@@ -8,8 +8,9 @@ without them (a store written by hand, a test's) is counted by the same
 model functions from its ``config_json``.
 
 :data:`COST_MEASURES` are the measures every report shows; the model's
-further counts (memory banks, pipelines, the FPGA fit, ...) come along as
-``cost_<part>`` keys and are shown where they vary.  :func:`speed_cost_front` is
+further counts (memory banks, pipelines, the FPGA fit, memory chips, price in US$, ...)
+come along as ``cost_<part>`` keys, and ``power_w`` and ``energy_j`` of a row costed on
+its parts (docs/cost.md), and are shown where they vary.  :func:`speed_cost_front` is
 the optimizer's non-dominated filter (:func:`dse.optimize.hypervolume.non_dominated`)
 over frame time and one cost measure, in the order a report lists a front.
 """
@@ -20,8 +21,13 @@ from typing import Any, Mapping, Sequence
 
 from .results import is_number
 
-__all__ = ["COST_MEASURES", "point_cost", "speed_cost_front"]
+__all__ = ["COST_MEASURES", "PART_MEASURES", "point_cost", "speed_cost_front"]
 
+#: Measures of what a design costs on its parts (dse.cost) beside ``cost_price_usd`` and
+#: ``cost_memory_chips``: shown where a row has them.
+PART_MEASURES = ("power_w", "energy_j")
+#: Stored ``cost_`` columns that are not a measure to minimise.
+_NOT_MEASURES = ("cost_price_year",)
 #: (key, label with unit) of every measure, in the order reports show them.
 COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
                  ("vmu_nodes", "VMU nodes"),
@@ -53,8 +59,12 @@ def point_cost(row: Mapping[str, Any]) -> dict:
     model = _model_cost(row["config_json"]) if len(stored) < len(COST_MEASURES) else {}
     out = {key: stored[key] if key in stored else model[key] for key, _ in COST_MEASURES}
     for col, v in row.items():
-        if col.startswith("cost_") and col[5:] not in out and is_number(v):
+        if col.startswith("cost_") and col[5:] not in out and col not in _NOT_MEASURES \
+                and is_number(v):
             out[col] = v
+    for col in PART_MEASURES:            # what the design costs on its parts, where stored
+        if is_number(row.get(col)):
+            out[col] = row[col]
     return out
 
 

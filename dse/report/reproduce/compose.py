@@ -13,6 +13,7 @@ from ..document import Document
 from ..text import fmt_time
 from .against_rtl import against_rtl, load_rtl_results
 from .assumptions import assumptions_section
+from .cost import cost_section
 from .grid import grid_section
 from .interpolation import interpolation_section
 from .paper import PAPER_FRAME_S, PAPER_PIXELS
@@ -52,7 +53,7 @@ def _against_rtl_section(doc: Document, r: dict, fmt: str) -> None:
 #: write such a function and insert it here; compute its data with a step in
 #: :data:`dse.report.reproduce.run.STEPS` (the result's key is the step's key).
 SECTIONS = [headline_section, culling_section, assumptions_section, interpolation_section,
-            grid_section, bench_section, _against_rtl_section, claims_section]
+            grid_section, cost_section, bench_section, _against_rtl_section, claims_section]
 
 
 def headline(r: dict) -> dict:

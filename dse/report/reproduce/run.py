@@ -43,6 +43,7 @@ from ...sweep.metrics import flatten_metrics
 from ...tiers.analytic import analytic_exact
 from ...tiers.dispatch import run_tier
 from .assumptions import compute_assumptions
+from .cost import compute_cost
 from .paper import CYCLES_NS, FINE_CYCLES_NS, SIZES_N
 
 __all__ = ["compute_reproduction", "run_reproduce", "results_payload", "STEPS"]
@@ -256,6 +257,7 @@ def _study(say) -> dict:
 #: :data:`dse.report.reproduce.compose.SECTIONS` reports it.
 STEPS: list[tuple[str, Callable]] = [
     ("assumptions", lambda base, variant, say: compute_assumptions(variant, say)),
+    ("cost", compute_cost),
 ]
 
 
