@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 from ..config.machine import MachineConfig
+from ..cost import COST_KEYS
 from ..tiers.result import TimingResult
 
 __all__ = ["timing_summary", "fmt_time", "fmt_num"]
@@ -72,10 +73,30 @@ def timing_summary(cfg: MachineConfig, r: TimingResult) -> str:
     if j.get("memory_bytes") is not None:
         cost = j.get("cost") or {}
         parts = ", ".join(f"{k} {v:,}" for k, v in sorted(cost.items())
-                          if isinstance(v, (int, float)) and k != "memory_bytes")
+                          if isinstance(v, (int, float)) and k != "memory_bytes"
+                          and k not in COST_KEYS)
         lines.append(f"volume memory:       {j['memory_bytes']:,} bytes"
                      f" ({j['memory_bytes'] / 2**20:,.0f} MiB)" + (f"; {parts}" if parts else ""))
+    priced = _priced(j)
+    if priced:
+        lines.append(f"what it costs:       {priced}")
     if r.load_ps:
         lines.append(f"volume load:         {fmt_time(j['load_s'])}")
     lines.append(f"wall time:           {r.wall_s:.3f} s")
     return "\n".join(lines)
+
+
+def _priced(j: dict) -> str:
+    """What the design costs on its parts, in one line (docs/cost.md); "" without parts."""
+    cost = j.get("cost") or {}
+    if cost.get("price_usd") is None:
+        return ""
+    out = []
+    if cost.get("memory_chips") is not None:
+        out.append(f"{cost['memory_chips']:,} memory chips")
+    if cost.get("logic_devices") is not None:
+        out.append(f"{cost['logic_devices']:,} FPGAs")
+    out.append(f"{j['power_w']:.4g} W, {j['energy_j']:.4g} J a frame "
+               f"({j['memory_reads']:,} bank reads)")
+    out.append(f"${cost['price_usd']:,.2f} ({cost['price_year']} prices)")
+    return ", ".join(out)

@@ -78,7 +78,7 @@ def small_machine(tmp_path, parts):
     """``small_machine(**sections)``: a machine file of n = 16 on a 16 x 16 screen, culling
     off (every one of the 256 pixels a ray), 100 ns memory on ``parts/sram100.yaml``
     (relative to the machine file), with extra YAML ``sections`` text; returns its path."""
-    def make(extra: str = "", name: str = "m") -> "Path":
+    def make(extra: str = "", name: str = "m"):
         text = textwrap.dedent(f"""\
             schema_version: 1
             name: {name}

@@ -26,21 +26,24 @@ def _rows(db):
     return rows
 
 
+def _write(path, model, body: str):
+    """A sweep or search file at ``path`` on machine file ``model``: ``body`` below the
+    schema version and the model."""
+    path.write_text(f"schema_version: 1\nmodel: {model}\n" + textwrap.dedent(body))
+    return path
+
+
 def test_a_sweep_over_parts_stores_their_cost_and_a_part_too_slow_as_infeasible(
         tmp_path, small_machine, parts):
-    model = small_machine()
-    sweep = tmp_path / "s.yaml"
     # memory.part as a design parameter: three parts (paths relative to the sweep file) at
     # two memory cycles; the 100 ns part cannot run a 50 ns memory, the DRAM part is of
     # the wrong kind for an sram memory.
-    sweep.write_text(textwrap.dedent(f"""\
-        schema_version: 1
-        model: {model}
+    sweep = _write(tmp_path / "s.yaml", small_machine(), """\
         axes:
           memory.part: [parts/sram100.yaml, parts/sram50.yaml, parts/dram100.yaml]
           memory.cycle_ns: [100, 50]
         fidelity: analytic
-        """))
+        """)
     s = run_sweep(sweep, tmp_path / "out", jobs=1, progress=False)
     rows = _rows(s.db_path)
     by = {(r["memory.part"].rsplit("/", 1)[-1], r["memory.cycle_ns"]): r for r in rows}
@@ -69,24 +72,21 @@ def test_a_sweep_over_parts_stores_their_cost_and_a_part_too_slow_as_infeasible(
 
 def test_a_search_minimises_price_under_a_power_limit_choosing_parts(tmp_path, small_machine,
                                                                      parts):
-    model = small_machine()
-    search = tmp_path / "q.yaml"
-    # Power: 100 ns part at 100 ns = 8.34 W (2.173064e-4 J / 26.055 us); the 50 ns part
-    # at 50 ns (VCP-limited, 20.905 us) = (1.024e-4 + 48 x 0.01 x 20.905e-6) J / 20.905 us
-    # = 5.378 W; both cost $480 (same chips, same price), so the faster is the best.
-    search.write_text(textwrap.dedent(f"""\
-        schema_version: 1
-        model: {model}
+    # Power: the 100 ns part at 100 ns = 8.34 W (2.173064e-4 J / 26.055 us): over the limit;
+    # the 50 ns part at 100 ns = (1.024e-4 + 48 x 0.01 x 26.055e-6) J / 26.055 us = 4.41 W
+    # and at 50 ns (VCP-limited, 20.905 us) = (1.024e-4 + 0.48 x 20.905e-6) / 20.905e-6 =
+    # 5.378 W; all cost $480 (same chips, same price), so the faster feasible one is best.
+    search = _write(tmp_path / "q.yaml", small_machine(), """\
         parameters:
-          memory.part: {{choices: [parts/sram100.yaml, parts/sram50.yaml]}}
-          memory.cycle_ns: {{choices: [50, 100]}}
-        constraints: ["power_w <= 9"]
-        objectives: {{cost.price_usd: min, frame_time_s: min}}
+          memory.part: {choices: [parts/sram100.yaml, parts/sram50.yaml]}
+          memory.cycle_ns: {choices: [50, 100]}
+        constraints: ["power_w <= 6"]
+        objectives: {cost.price_usd: min, frame_time_s: min}
         budget: 4
         batch: 4
         seed: 1
         fidelity: analytic
-        """))
+        """)
     s = run_search(search, tmp_path / "o", jobs=1, progress=False)
     rows = _rows(s.db_path)
     assert len(rows) == 4
@@ -98,7 +98,11 @@ def test_a_search_minimises_price_under_a_power_limit_choosing_parts(tmp_path, s
     assert power[("sram100.yaml", 100)] == pytest.approx(ENERGY_J / FRAME_S)
     assert power[("sram50.yaml", 50)] == pytest.approx(
         (4096 * 0.5 * 50e-9 + 48 * 0.01 * 20.905e-6) / 20.905e-6)
+    assert power[("sram50.yaml", 100)] == pytest.approx(
+        (4096 * 0.5 * 50e-9 + 48 * 0.01 * FRAME_S) / FRAME_S)
     w = s.workloads[0]
+    over = [e for e in w.evaluations if e.objectives is not None and e.violation > 0]
+    assert len(over) == 1 and over[0].parameters["memory.part"].endswith("sram100.yaml")
     front = [e for e in w.evaluations if e.objectives is not None and e.violation == 0]
     best = min(front, key=lambda e: tuple(e.objectives.values()))
     assert list(best.objectives.values()) == [480.0, pytest.approx(20.905e-6)]

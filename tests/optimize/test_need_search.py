@@ -9,7 +9,8 @@ from dse.api import simulate
 from dse.cli import main
 from dse.config import load_machine
 
-SETS = ["volume.n=16", "screen.width=32", "screen.height=32"]
+# memory.part=null: the memory cycle is varied below the paper's chip's (docs/cost.md)
+SETS = ["volume.n=16", "screen.width=32", "screen.height=32", "memory.part=null"]
 CYCLES = (25.0, 50.0, 100.0, 200.0)
 NODES = (2, 4, 8, 16)
 
@@ -30,6 +31,7 @@ def test_the_cheapest_designs_named_are_the_exhaustive_cheapest(tmp_path, capsys
         for k in NODES:
             cfg = load_machine(model, [("volume.n", 16), ("screen.width", 32),
                                        ("screen.height", 32), ("memory.cycle_ns", c),
+                                       ("memory.part", None),
                                        ("vmu.nodes", k)])
             times[(c, k)] = simulate(cfg, None, fidelity="auto").frame_time_s
     target = sorted(times.values())[len(times) // 2]     # about half the designs meet it

@@ -21,13 +21,18 @@ from typing import Any, Mapping, Sequence
 
 from .results import is_number
 
-__all__ = ["COST_MEASURES", "PART_MEASURES", "point_cost", "speed_cost_front"]
+__all__ = ["COST_MEASURES", "PART_MEASURES", "PART_COST_LABELS", "point_cost",
+           "speed_cost_front"]
 
 #: Measures of what a design costs on its parts (dse.cost) beside ``cost_price_usd`` and
 #: ``cost_memory_chips``: shown where a row has them.
 PART_MEASURES = ("power_w", "energy_j")
 #: Stored ``cost_`` columns that are not a measure to minimise.
 _NOT_MEASURES = ("cost_price_year",)
+#: Labels of what a design costs on its parts, as :func:`point_cost` names them.
+PART_COST_LABELS = {"cost_price_usd": "price (US$)", "cost_memory_chips": "memory chips",
+                    "cost_logic_devices": "FPGAs", "power_w": "power (W)",
+                    "energy_j": "energy a frame (J)"}
 #: (key, label with unit) of every measure, in the order reports show them.
 COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
                  ("vmu_nodes", "VMU nodes"),
