@@ -170,8 +170,8 @@ def detect_kind(data: Any) -> str:
     """What a config file is, from its parsed ``data``'s top-level keys: ``scene``
     (``camera``), ``sweep`` (``axes`` or ``design``), ``search`` (``objectives``, for
     ``dse optimize``), ``calibration`` (``observations`` or ``parameters``),
-    ``expectations`` (``cases``, for ``dse check``), else ``machine``; ``unknown`` when
-    the data is not a mapping."""
+    ``expectations`` (``cases``, for ``dse check``), ``part`` (``kind`` and ``sources``,
+    a part file), else ``machine``; ``unknown`` when the data is not a mapping."""
     if not isinstance(data, dict):
         return "unknown"
     keys = set(data)
@@ -185,4 +185,6 @@ def detect_kind(data: Any) -> str:
         return "calibration"
     if "cases" in keys:
         return "expectations"          # dse check (docs/check.md)
+    if "sources" in keys and "kind" in keys:
+        return "part"                  # models/parts/ (docs/cost.md)
     return "machine"

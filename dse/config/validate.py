@@ -1,8 +1,8 @@
 """``dse validate``: check any config file by its kind, as the command that reads it would.
 
 The kind comes from the file's top-level keys (:func:`dse.config.load.detect_kind`):
-machine, scene, sweep, search, calibration or expectations.  A machine or scene is
-checked here; the other kinds are checked by the package that runs them (every
+machine, scene, sweep, search, calibration, expectations or part.  A machine, scene or
+part is checked here; the other kinds are checked by the package that runs them (every
 sweep point expanded by :mod:`dse.sweep.spec`, a search's names by
 :mod:`dse.optimize.spec`, a calibration's observations by :mod:`dse.calibrate.problem`,
 an expectations file by :mod:`dse.expect.spec`).  Those packages build on this one,
@@ -22,9 +22,20 @@ __all__ = ["validate_file", "VALIDATORS"]
 
 
 def _machine(data, source: str, path: Path) -> list[str]:
-    """A machine model; its warnings (:func:`dse.config.notes.machine_warnings`)."""
+    """A machine model, the parts it names read and fitted to it (docs/cost.md); its
+    warnings (:func:`dse.config.notes.machine_warnings`)."""
+    from ..cost.design import machine_parts
+    from .load import anchor_parts
     from .notes import machine_warnings
-    return machine_warnings(machine_from_dict(data, source), source)
+    cfg = machine_from_dict(anchor_parts(data, path.resolve().parent), source)
+    machine_parts(cfg, source)
+    return machine_warnings(cfg, source)
+
+
+def _part(data, source: str, path: Path) -> None:
+    """A part file (``models/parts/``): its figures, their sources, its name."""
+    from .part import load_part
+    load_part(str(path), source)
 
 
 def _scene(data, source: str, path: Path) -> None:
@@ -73,7 +84,7 @@ def _expectations(data, source: str, path: Path) -> None:
 #: kind -> validator(data, source, path), returning the file's warnings (or None).
 VALIDATORS = {"machine": _machine, "scene": _scene, "sweep": _sweep,
               "calibration": _calibration, "search": _search,
-              "expectations": _expectations}
+              "expectations": _expectations, "part": _part}
 
 
 def validate_file(path: str | Path, warnings: list | None = None) -> str:

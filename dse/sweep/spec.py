@@ -382,6 +382,7 @@ def resolve_point(spec: SweepSpec, index: int, values: dict,
     try:
         cfg = machine_from_dict(spec.base_data, spec.base_source, env_values.items())
         _check_scene(spec, cfg, scene)
+        _read_parts(cfg)
     except InputError as exc:
         kwargs = {} if exc.value is InputError._MISSING else {"value": exc.value}
         raise InputError(exc.rule, source=where, key=exc.key, **kwargs,
@@ -400,6 +401,17 @@ def _anchor_part_values(spec: SweepSpec, values: dict) -> None:
     for key in PART_KEYS:
         if key in values:
             values[key] = anchor_part_ref(values[key], base)
+
+
+def _read_parts(cfg: MachineConfig) -> None:
+    """The part files the point names exist and are valid (an InputError otherwise);
+    whether a part fits the point is the point's own question (``infeasible`` when not)."""
+    from ..config.part import PART_KEYS, load_part
+    for key in PART_KEYS:
+        section, leaf = key.split(".")
+        ref = getattr(getattr(cfg, section), leaf)
+        if ref is not None:
+            load_part(ref, key=key)
 
 
 def _check_scene(spec: SweepSpec, cfg: MachineConfig, scene: SceneEntry) -> None:

@@ -106,3 +106,18 @@ def test_a_search_minimises_price_under_a_power_limit_choosing_parts(tmp_path, s
     front = [e for e in w.evaluations if e.objectives is not None and e.violation == 0]
     best = min(front, key=lambda e: tuple(e.objectives.values()))
     assert list(best.objectives.values()) == [480.0, pytest.approx(20.905e-6)]
+
+
+def test_a_sweep_naming_a_missing_or_bad_part_file_stops_before_it_runs(
+        tmp_path, small_machine, parts, run_dse):
+    parts["sram50"].write_text(parts["sram50"].read_text().replace("width_bits: 8\n", ""))
+    for ref, words in (("parts/nowhere.yaml", ["part file not found", "memory.part"]),
+                       ("parts/sram50.yaml", ["sram50.yaml", "width_bits", "is required"])):
+        sweep = _write(tmp_path / "s.yaml", small_machine(), f"""\
+            axes:
+              memory.part: [{ref}]
+            """)
+        code, _, err = run_dse("sweep", sweep, "--out", tmp_path / "o")
+        assert code == 2 and "Traceback" not in err
+        assert "point 0" in err and all(w in err for w in words), err
+        assert not (tmp_path / "o" / "results.sqlite").exists()
