@@ -1,7 +1,8 @@
 """What a machine config takes to build: volume memory bytes and part counts.
 
-The model has no price list; cost is counted in parts that grow with the
-design (the names ``dse.report.data.cost`` reads from a stored result).
+Cost is counted here in parts that grow with the design (the names
+``dse.report.data.cost`` reads from a stored result); what they come to in chips, watts
+and dollars on real parts is :mod:`dse.cost`'s (docs/cost.md).
 ``memory_bytes`` is reported beside the part counts (``TimingResult.memory_bytes``),
 the others in ``TimingResult.cost``:
 

@@ -23,6 +23,9 @@ DESIGNS = (
      {"memory__part": "is61wv12816dbll-10", "logic__part": "lfe5u-85f"}),
     ("skewed, one copy, 1991 SRAM (HM628128-10)",
      {"memory__part": "hm628128-10", "memory__organisation": "skewed", "memory__copies": 1}),
+    ("skewed, one copy, today's SRAM + ECP5 logic and shifters",
+     {"memory__part": "is61wv12816dbll-10", "logic__part": "lfe5u-85f",
+      "memory__organisation": "skewed", "memory__copies": 1}),
     ("page-mode DRAM, 1990 (TMS44C256-10)",
      {"memory__part": "tms44c256-10", "memory__kind": "page_dram", "memory__cycle_ns": 190,
       "memory__access_ns": 100, "memory__page_hit_ns": 55}),
@@ -41,11 +44,13 @@ _KEEP = ("frame_time_s", "bottleneck", "memory_reads", "energy_j", "power_w")
 def _point(cfg) -> dict:
     """The cost fields of ``cfg`` on the standard view (the cheapest exact tier)."""
     from ...api import simulate
+    from ...cost.rules import shifter_luts
     j = simulate(cfg, fidelity="auto").to_json()
     out = {k: j[k] for k in _KEEP}
     out.update({k: j["cost"][k] for k in ("memory_chips", "logic_devices", "price_usd",
                                           "price_year", "memory_banks")})
     out["tier"] = j["fidelity"]
+    out["shifter_luts"] = shifter_luts(cfg)
     return out
 
 
@@ -96,13 +101,16 @@ def cost_section(doc: Document, r: dict, fmt: str) -> None:
               align=("l", "r", "r", "r", "r", "r", "r", "r"))
     by = {(x["design"], x["n"]): x for x in data["table"]}
     tri, skew = DESIGNS[0][0], DESIGNS[2][0]
-    if (tri, 512) in by and (skew, 512) in by:
-        t, s = by[(tri, 512)], by[(skew, 512)]
-        doc.p(f"At n = 512 the triplicated memory is {t['memory_chips']:,} chips "
-              f"({t['memory_banks']:,} banks of 256 KiB, two 128K x 8 chips each); the skewed "
-              f"memory keeps one copy, {s['memory_chips']:,} chips, a third, and pays with its "
-              "barrel shifters (costed as logic: voxel bits x modules x ceil(log2 modules) "
-              "LUTs, docs/cost.md) and with bank conflicts on oblique rays.")
+    n = max(x["n"] for x in data["table"])
+    if (tri, n) in by and (skew, n) in by:
+        t, s = by[(tri, n)], by[(skew, n)]
+        doc.p(f"At n = {n} the triplicated memory is {t['memory_chips']:,} chips in "
+              f"{t['memory_banks']:,} banks; the skewed memory keeps one copy, "
+              f"{s['memory_chips']:,} chips, and pays with its barrel shifters, "
+              f"{s['shifter_luts']:,} LUTs (voxel bits x modules x ceil(log2 modules), "
+              "costed with the logic where the logic is on ECP5s; docs/cost.md), and with "
+              f"bank conflicts on oblique rays: {fmt_ms(s['frame_time_s'])} a frame against "
+              f"{fmt_ms(t['frame_time_s'])}.")
     pts = data["front"]
     times = [p["frame_time_s"] * 1e3 for p in pts]
     doc.figure(cost_figure(

@@ -26,13 +26,17 @@ def small_cost():
 def test_the_step_is_registered_and_the_designs_cost_what_the_rules_say(small_cost):
     assert ("cost", cost.compute_cost) in STEPS
     by = {x["design"]: x for x in small_cost["table"]}
-    tri, today, skew, dram, _ = (label for label, _ in cost.DESIGNS)
+    tri, today, skew, skew_today, dram, _ = (label for label, _ in cost.DESIGNS)
     # n = 128: 3 x 128 banks of one 128 x 128 plane (16,384 voxels); a 131,072-word x 8
     # chip holds a bank: 384 chips at $30 (1991) = $11,520.
     assert by[tri]["memory_chips"] == 384 and by[tri]["price_usd"] == 384 * 30.0
     assert by[tri]["price_year"] == 1991 and by[tri]["logic_devices"] is None
     # The skewed memory: one copy, 128 modules of 128^3 / 128 voxels: a third of the chips.
     assert by[skew]["memory_chips"] == 128 == by[tri]["memory_chips"] // 3
+    # Today's skewed memory: the same 128 chips, and its shifters in the logic: 8 bits x 128
+    # modules x 7 stages = 7,168 LUTs on top of the twin's.
+    assert by[skew_today]["memory_chips"] == 128 and by[skew_today]["shifter_luts"] == 7168
+    assert by[skew]["shifter_luts"] == 7168 and by[tri]["shifter_luts"] == 0
     # 256K x 4 DRAM: two chips side by side for an 8-bit voxel, one deep: 768 at $5.75.
     assert by[dram]["memory_chips"] == 768 and by[dram]["price_usd"] == 768 * 5.75
     # Today's SRAM (16 pins, 131,072 words): one chip a bank, 384, plus ECP5s for the logic.
