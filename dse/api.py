@@ -17,7 +17,7 @@ from pathlib import Path
 
 from .config.machine import MachineConfig
 from .config.scene import SceneConfig
-from .cost import cost_fields, machine_parts
+from .cost import NO_PARTS, PartMismatch, cost_fields, machine_parts
 from .geometry.view import resolve_geometry
 from .machine.dispatch import ray_stream
 from .machine.timing import machine_timing
@@ -41,13 +41,17 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
     same seed gives the same result).  The result also carries the scene's name and
     volume size, and, in ``cost``, the FPGA resources the register-transfer twin's fit
     predicts (``cost_fpga_fit`` says how far that fit is trusted; docs/rtl.md), and what
-    the design costs on the parts it names (:func:`with_design_cost`; docs/cost.md).
-    Raises :class:`dse.errors.InputError` for bad input, a part that cannot meet the
-    config included.
+    the design costs on the parts it names (:func:`with_design_cost`; docs/cost.md).  A
+    part that cannot meet ``cfg`` (:class:`dse.cost.PartMismatch`) leaves the cost fields
+    null and says why in ``cost_infeasible`` (``dse simulate`` and sweeps refuse such a
+    design).  Raises :class:`dse.errors.InputError` for bad input.
     """
     check_fidelity(fidelity)             # before the geometry and the stream are built
     allow = check_allow(allow)
-    parts = machine_parts(cfg, source="(machine)")     # a part that cannot meet cfg: refused
+    try:
+        parts, infeasible = machine_parts(cfg, source="(machine)"), None
+    except PartMismatch as exc:          # timed all the same; not costed on that part
+        parts, infeasible = NO_PARTS, str(exc)
     t0 = time.perf_counter()
     geom = resolve_geometry(cfg, scene, source, base_dir)
     result = run_tier(fidelity, machine_timing(cfg), ray_stream(cfg, geom), kernel=kernel,
@@ -60,6 +64,8 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
         cost.update(fpga[0])
         extra["cost_fpga_fit"] = fpga[1]
     result = with_design_cost(cfg, replace(result, cost=cost, extra=extra), geom.dims, parts)
+    if infeasible:
+        result = replace(result, extra={**result.extra, "cost_infeasible": infeasible})
     return replace(result, wall_s=time.perf_counter() - t0)
 
 

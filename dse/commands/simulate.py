@@ -48,11 +48,16 @@ def _cheaper_tier_note(result) -> str | None:
 def run(args) -> int:
     """Time the model of ``args`` on its scene with :func:`dse.api.simulate` and print the
     result: ``result.to_json()`` with ``--json``, else a readable summary; a note on stderr
-    when a long event run has an exact cheaper tier.  Exit status 0 (bad input raises
-    InputError, which the CLI turns into status 2)."""
+    when a long event run has an exact cheaper tier.  Exit status 0 (bad input, a part
+    that cannot meet the machine included, raises InputError, which the CLI turns into
+    status 2)."""
     from ..api import simulate
+    from ..cost import machine_parts
     from ..errors import InputError
     cfg, scene, source, base = load_model_and_scene(args)
+    # A part that cannot meet the machine is refused, naming both (docs/cost.md).
+    machine_parts(cfg, (args.model + (" with --set" if args.overrides else ""))
+                  if args.model else "(built-in defaults)")
     allow = None
     if args.allow is not None:
         allow = tuple(t.strip() for t in args.allow.split(",") if t.strip())

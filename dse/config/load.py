@@ -125,14 +125,15 @@ def machine_from_dict(data: Any, source: str,
 def load_machine(path: str | Path | None, overrides: Iterable[tuple[str, Any]] = ()) -> MachineConfig:
     """Load the machine model file at ``path`` (the built-in defaults, the paper's machine,
     when ``path`` is None) with ``overrides`` (``(dotted key, value)`` pairs, as from
-    :func:`parse_overrides`) applied.  Raises InputError for a bad file or key."""
+    :func:`parse_overrides`) applied; a part path the file names (``memory.part``,
+    ``logic.part``) is made absolute against the file's folder (whether the part fits is
+    :func:`dse.cost.machine_parts`'s question).  Raises InputError for a bad file or key."""
     if path is None:
-        return _checked(machine_from_dict({}, "(built-in defaults)", overrides),
-                        "(built-in defaults)")
+        return machine_from_dict({}, "(built-in defaults)", overrides)
     # An empty file is a mistake, not a request for the defaults.
     from ..io.shipped import shipped_path
     data = anchor_parts(read_yaml_file(path), shipped_path(path).resolve().parent)
-    return _checked(machine_from_dict(data, str(path), overrides), str(path))
+    return machine_from_dict(data, str(path), overrides)
 
 
 def anchor_parts(data: Any, base_dir: Path) -> Any:
@@ -149,14 +150,6 @@ def anchor_parts(data: Any, base_dir: Path) -> Any:
         if isinstance(node, dict) and leaf in node:
             out[section] = {**node, leaf: anchor_part_ref(node[leaf], base_dir)}
     return out
-
-
-def _checked(cfg: MachineConfig, source: str) -> MachineConfig:
-    """``cfg`` once the parts it names are read and fit it (an InputError naming
-    ``source`` and both the key and the part otherwise; docs/cost.md)."""
-    from ..cost.design import machine_parts
-    machine_parts(cfg, source)
-    return cfg
 
 
 def load_scene(path: str | Path) -> SceneConfig:

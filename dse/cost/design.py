@@ -20,8 +20,8 @@ from ..errors import InputError
 from .rules import (bank_shapes, frame_energy_j, logic_devices, memory_chips,
                     memory_reads, reads_per_sample, shifter_luts)
 
-__all__ = ["Parts", "machine_parts", "cost_fields", "COST_KEYS", "RESULT_KEYS",
-           "part_label"]
+__all__ = ["Parts", "PartMismatch", "machine_parts", "cost_fields", "COST_KEYS",
+           "RESULT_KEYS", "part_label", "NO_PARTS"]
 
 #: The keys this module adds to a result's ``cost``.
 COST_KEYS = ("memory_chips", "logic_devices", "price_usd", "price_year")
@@ -29,6 +29,10 @@ COST_KEYS = ("memory_chips", "logic_devices", "price_usd", "price_year")
 RESULT_KEYS = ("memory_reads", "energy_j", "power_w")
 #: The kind of memory part each ``memory.kind`` needs.
 _PART_KIND = {"sram": "sram", "page_dram": "dram"}
+
+
+class PartMismatch(InputError):
+    """A part that cannot meet the config: of another kind, or slower than its cycle."""
 
 
 @dataclass(frozen=True)
@@ -52,35 +56,41 @@ def _memory_fit(cfg, part: MemoryPart, ref: str, source: str) -> None:
     label = part_label(part, ref)
     want = _PART_KIND[m.kind]
     if part.kind != want:
-        raise InputError(f"memory.kind = {m.kind} needs a {want} part, and part {label} is "
+        raise PartMismatch(f"memory.kind = {m.kind} needs a {want} part, and part {label} is "
                          f"kind {part.kind}", source=source, key="memory.part", value=ref,
                          fix=f"name a {want} part, or set memory.kind to match the part")
     if m.cycle_ns < part.cycle_ns:
-        raise InputError(f"memory.cycle_ns = {m.cycle_ns:g} is shorter than the read cycle "
+        raise PartMismatch(f"memory.cycle_ns = {m.cycle_ns:g} is shorter than the read cycle "
                          f"of part {label}, cycle_ns = {part.cycle_ns:g}", source=source,
                          key="memory.part", value=ref,
                          fix=f"set memory.cycle_ns >= {part.cycle_ns:g} or name a faster part")
 
 
 def machine_parts(cfg, source: str = "") -> Parts:
-    """The parts ``cfg`` names, read and checked against it (see the module docstring);
-    an InputError naming ``source`` (the machine), the key and the part file."""
+    """The parts ``cfg`` names, read and checked against it (see the module docstring):
+    an InputError naming ``source`` (the machine), the key and the part file for a part
+    file that is missing or bad, a :class:`PartMismatch` for a part that cannot meet
+    ``cfg``."""
     mem_ref, logic_ref = cfg.memory.part, cfg.logic.part
     mem = logic = None
     if mem_ref is not None:
         mem = load_part(mem_ref, source, "memory.part")
         if not isinstance(mem, MemoryPart):
-            raise InputError(f"must be a memory part (sram or dram); part "
+            raise PartMismatch(f"must be a memory part (sram or dram); part "
                              f"{part_label(mem, mem_ref)} is kind {mem.kind}",
                              source=source, key="memory.part", value=mem_ref)
         _memory_fit(cfg, mem, mem_ref, source)
     if logic_ref is not None:
         logic = load_part(logic_ref, source, "logic.part")
         if not isinstance(logic, FpgaPart):
-            raise InputError(f"must be an fpga part; part {part_label(logic, logic_ref)} is "
+            raise PartMismatch(f"must be an fpga part; part {part_label(logic, logic_ref)} is "
                              f"kind {logic.kind}", source=source, key="logic.part",
                              value=logic_ref)
     return Parts(mem, mem_ref, logic, logic_ref)
+
+
+#: A config costed on no part.
+NO_PARTS = Parts(None, None, None, None)
 
 
 def _devices(cfg, parts: Parts, resources: Optional[Mapping[str, float]]) -> Optional[int]:

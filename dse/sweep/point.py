@@ -57,11 +57,10 @@ class Infeasible(Exception):
 
 def _parts(cfg):
     """The point's parts, read and checked (:class:`Infeasible` when they do not fit)."""
-    from ..cost import machine_parts
-    from ..errors import InputError
+    from ..cost import PartMismatch, machine_parts
     try:
         return machine_parts(cfg)
-    except InputError as exc:
+    except PartMismatch as exc:
         raise Infeasible(str(exc)) from None
 
 

@@ -36,5 +36,3 @@ axes:
   host.broadcast:             [false, false, false, false, false, true]
   host.overlap:               [false, false, false, false, false, true]
   host.link_mb_per_s:         [10.0, 10.0, 10.0, 10.0, 10.0, 10000.0]
-derived:
-  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)

@@ -49,5 +49,3 @@ axes:
   host.broadcast:             [false, false, false, false, false, false, false, false, false, false, false, true, false, false]
   host.overlap:               [false, false, false, false, false, false, false, false, false, false, false, true, false, false]
   host.link_mb_per_s:         [10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10000.0, 1.0e+5, 10.0]
-derived:
-  memory.part: null   # the memory cycle is a technology axis here, not a chip's: not costed (docs/cost.md)

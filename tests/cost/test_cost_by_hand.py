@@ -152,3 +152,20 @@ def test_a_slower_machine_on_a_faster_part_is_accepted(run_dse, small_machine):
     j = _json(run_dse, small_machine("memory: {cycle_ns: 100, part: parts/sram50.yaml}\n",
                                      name="fast"))
     assert j["cost"]["memory_chips"] == CHIPS
+
+
+def test_the_library_times_a_design_its_part_cannot_meet_and_says_why(small_machine):
+    # dse simulate refuses it (above); dse.simulate times it and leaves the cost out.
+    path = small_machine("memory: {cycle_ns: 50, part: parts/sram100.yaml}\n", name="lib")
+    j = simulate(load_machine(path), fidelity="analytic").to_json()
+    assert j["frame_time_s"] > 0 and j["memory_reads"] == READS
+    assert j["cost"]["memory_chips"] is None and j["energy_j"] is None
+    assert "memory.cycle_ns = 50" in j["cost_infeasible"] and "sram100" in j["cost_infeasible"]
+
+
+def test_dse_validate_refuses_a_machine_whose_part_cannot_meet_it(run_dse, small_machine):
+    path = small_machine("memory: {cycle_ns: 50, part: parts/sram100.yaml}\n", name="val")
+    code, _, err = run_dse("validate", path)
+    assert code == 2 and "memory.cycle_ns = 50" in err and "sram100" in err
+    code, out, _ = run_dse("validate", small_machine(name="good"))
+    assert code == 0 and "ok (machine)" in out

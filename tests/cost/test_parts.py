@@ -62,8 +62,10 @@ def test_every_shipped_part_validates_and_sources_every_figure():
 
 
 def test_every_shipped_model_names_parts_that_fit_it():
+    from dse.cost import machine_parts
     for f in sorted((ROOT / "models").glob("*.yaml")):
-        cfg = load_machine(f)                   # refuses a part that does not fit
+        cfg = load_machine(f)
+        machine_parts(cfg, str(f))              # refuses a part that does not fit
         if cfg.memory.part is not None:
             part = load_part(cfg.memory.part)
             assert cfg.memory.cycle_ns >= part.cycle_ns
@@ -76,3 +78,19 @@ def test_the_papers_machine_on_128k_x_8_srams_is_3072_chips():
     j = simulate(load_machine(ROOT / "models" / "akashi92.yaml"), fidelity="analytic").to_json()
     # 3 x 512 banks of one 512 x 512 plane (256 KiB); a 131,072-word chip holds half a bank.
     assert j["cost"]["memory_chips"] == 3 * 512 * 2 == 3072
+
+
+def test_the_banks_of_every_shipped_model_hold_what_memory_bytes_counts():
+    # The banks the chips are counted over are those memory_bytes counts: every pipeline,
+    # buffer, node and copy (split banks in four, skewed modules by their residues); when
+    # the nodes divide n they hold exactly n^3 voxels a copy.
+    from dse.cost.rules import bank_shapes
+    from dse.machine.hardware import memory_bytes
+    for f in sorted((ROOT / "models").glob("*.yaml")):
+        cfg = load_machine(f)
+        held = sum(count * voxels for count, voxels in bank_shapes(cfg))
+        if cfg.volume.n % cfg.vmu_nodes == 0 and not (
+                cfg.vmu.split_banks and cfg.memory.organisation == "skewed"):
+            assert held * cfg.volume.voxel_bytes == memory_bytes(cfg), f.stem
+        else:
+            assert held * cfg.volume.voxel_bytes >= memory_bytes(cfg), f.stem
