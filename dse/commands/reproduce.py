@@ -21,7 +21,7 @@ def add_arguments(p) -> None:
                    help="output folder (default: reports/reproduce under the current folder)")
     p.add_argument("--model", default=None,
                    help="machine model (default: the built-in defaults, which equal "
-                        "models/akashi92.yaml)")
+                        "models/akashi92.yaml but for its memory part)")
     p.add_argument("--format", default="png", choices=("png", "svg"),
                    help="figure format (default: png)")
     p.add_argument("--bench", default=None, metavar="PATH",

@@ -349,7 +349,8 @@ def run_reproduce(out_dir: Path, model: str | None = None,
     base = load_machine(model)
     result = compute_reproduction(base, progress, study=study)
     result["model_source"] = (f"`{model}`" if model else
-                              "the built-in defaults (equal to `models/akashi92.yaml`)")
+                              "the built-in defaults (equal to `models/akashi92.yaml` but for its "
+                              "memory part: the cost section names its own parts)")
     doc = reproduction_document(result, bench=records, bench_files=files, fmt=fmt)
     payload = json.dumps(results_payload(result), indent=1, sort_keys=True) + "\n"
     return write_report(doc, Path(out_dir), "reproduce.md", extra={"results.json": payload})
