@@ -121,9 +121,28 @@ def golden_compare(golden_dir, update_golden):
 # -- Small sweep and search files: the tests of sweeps, searches, reports and the CLI ------------
 
 _MODEL = _ROOT / "models" / "akashi92.yaml"
-#: The paper's machine without a memory part (not costed), for sweeps whose memory cycle
-#: runs below its chip's (tests/data/akashi92-uncosted.yaml).
-_TIMING_MODEL = _TESTS / "data" / "akashi92-uncosted.yaml"
+
+
+def _timing_model() -> Path:
+    """models/akashi92.yaml without its memory part (not costed, docs/cost.md), for the
+    sweeps of the tests whose memory cycle runs below the paper's chip's: written once to
+    a temporary folder."""
+    import atexit
+    import re
+    import shutil
+    import tempfile
+    text = _MODEL.read_text()
+    text, n = re.subn(r"(?m)^  part: hm628128-10 .*$", "  part: null", text)
+    assert n == 1, "models/akashi92.yaml names its memory part once"
+    folder = Path(tempfile.mkdtemp(prefix="dse-tests-"))
+    atexit.register(shutil.rmtree, folder, True)
+    path = folder / "akashi92.yaml"
+    path.write_text(text)
+    return path
+
+
+#: The paper's machine without a memory part: the default model of ``write_sweep``.
+_TIMING_MODEL = _timing_model()
 _CLOSE = _ROOT / "models" / "scenes" / "close-oblique.yaml"
 
 #: A small analytic sweep over the paper's axes on two scenes (60 points).
@@ -169,8 +188,8 @@ def _write_search(folder: Path, text: str, name: str = "s.yaml") -> Path:
 
 @pytest.fixture(scope="session")
 def write_sweep():
-    """``write_sweep(folder, body, name="s.yaml", model=tests/data/akashi92-uncosted.yaml)``:
-    write a
+    """``write_sweep(folder, body, name="s.yaml", model=models/akashi92.yaml without its
+    memory part)``: write a
     sweep file (``body`` dedented; ``model:`` filled in unless the body sets it or
     ``model`` is None) and return its path."""
     return _write_sweep

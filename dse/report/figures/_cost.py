@@ -63,7 +63,9 @@ def cost_figure(times_ms: Sequence[float], costs: dict[str, Sequence[float]],
                 handles.append(Line2D([], [], marker="o", linestyle="none",
                                       color=UNIT_COLORS[u], markersize=5))
                 names.append(f"limited by {unit_label(u)}")
-        fig.legend(handles, names, loc="lower center", ncol=min(5, len(handles)),
-                   frameon=False)
-        fig.tight_layout(rect=(0, 0.08 if nrows == 1 else 0.05, 1, 1))
+        ncol = min(5 if cols > 1 else 3, len(handles))     # one panel: a narrower legend
+        fig.legend(handles, names, loc="lower center", ncol=ncol, frameon=False)
+        legend_rows = -(-len(handles) // ncol)
+        bottom = (0.05 if nrows == 1 else 0.03) * (legend_rows + 0.6)
+        fig.tight_layout(rect=(0, bottom, 1, 1))
         return finish(fig, name, caption, fmt, alt="cost against frame time")
