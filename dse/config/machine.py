@@ -8,8 +8,8 @@ The sections follow the machine's units along a ray: ``volume`` and ``screen`` (
 problem's size), ``memory`` and ``vmu`` (the parallel volume memory), ``rdp`` (ray
 dispatch), ``pvm`` (the pipelines), ``lut``, ``vcp`` (the compositing tree), ``sp``
 (the screen processor), ``fifo`` (the queues between them), ``host`` (loading the
-volume) and ``run`` (how many frames).  Times are in ns here and become integer
-picoseconds in :mod:`dse.machine.timing`.
+volume), ``run`` (how many frames) and ``rtl`` (the register-transfer twin's clock).
+Times are in ns here and become integer picoseconds in :mod:`dse.machine.timing`.
 """
 
 from __future__ import annotations
@@ -233,6 +233,15 @@ class RunCfg(Node):
                                     "frame time is the steady-state period")
 
 
+class RtlCfg(Node):
+    """The register-transfer twin (``dse rtl``, docs/rtl.md): its clock.  The event model
+    ignores this section."""
+    clock_ns: Optional[float] = Field(
+        None, gt=0, le=1e6, description="the twin's clock period; every unit time must be a "
+                                        "whole number of clocks (null: not set, dse rtl "
+                                        "refuses to run)")
+
+
 class MachineConfig(Node):
     """A whole machine model: the sections below, each with its own rules.
 
@@ -257,6 +266,7 @@ class MachineConfig(Node):
     fifo: FifoCfg = FifoCfg()
     host: HostCfg = HostCfg()
     run: RunCfg = RunCfg()
+    rtl: RtlCfg = RtlCfg()
 
     @model_validator(mode="after")
     def _nodes_fit(self) -> "MachineConfig":

@@ -1,56 +1,94 @@
-"""The event model run with the twin's own unit times (one clock = 1 ns = 1000 ps).
+"""The event model of the same config and scene, in the twin's clock: what ``dse
+simulate`` gives, nothing read back from the twin's simulation.
 
-``model_config`` sets every timing key of the machine from the RTL's cycle counts per unit
-(``sim.RtlFrame.unit_cycles``); ``model_cycles`` runs the event tier on the same scene
-(its ray stream from the same fixed-point RDP, ``rdp.setup_bits``) and gives the frame in
-clocks.  That the two agree exactly is the check: the RTL is the ground truth, and every
-difference is a mechanism the model lacks (docs/rtl.md).
+``model_frame`` runs :func:`dse.api.simulate` (the event tier) on the machine config as
+the user wrote it (with the fixed-point keys ``dse rtl`` fills in, ``defaults_applied``)
+and converts its frame and its counters to clocks of ``rtl.clock_ns``: per unit busy,
+blocked and rays (the TimingResult's), starved where the model's counters give it (an
+unpipelined unit's frame less its busy and blocked time; 0 for the RDP, a source; none
+for a unit holding several rays), and each FIFO's largest occupancy.
 """
 
 from __future__ import annotations
 
-__all__ = ["model_config", "model_cycles", "timing_overrides"]
+__all__ = ["model_frame", "ModelFrame", "compare_counters"]
+
+from dataclasses import dataclass
 
 
-def timing_overrides(unit_cycles: dict) -> list[tuple[str, object]]:
-    """The model keys that carry the RTL's unit times, in clocks (as ns)."""
-    u = unit_cycles
-    stages = u["vcp"]["stages_per_level"]
-    return [("rdp.pixel_test_ns", u["rdp"]["pixel_test"]),
-            ("rdp.ray_setup_ns", u["rdp"]["ray_setup"]),
-            ("memory.cycle_ns", 1), ("memory.refresh_ns", 0), ("memory.refresh_interval_ns", 0),
-            # Per pass (folded nodes pay per pass in the LUT and VCP: docs/machine-model.md).
-            ("lut.latency_ns", u["lut"]["latency"] - (u["lut"]["interval"] - 1)),
-            ("lut.pipeline_stages", 1),
-            ("vcp.node_latency_ns", stages), ("vcp.node_pipeline_stages", stages),
-            ("sp.pixel_ns", u["sp"]["interval"]), ("sp.frame_filter_ns", 0),
-            ("host.load_volume", False), ("host.reload_per_frame", False)]
+@dataclass(frozen=True)
+class ModelFrame:
+    """The event model's frame in clocks.  cycles: the frame; units: per unit busy,
+    starved, blocked, rays_in, rays_out (None where the model has no such counter);
+    fifos: per FIFO {"max_occupancy"}; bottleneck: the unit the model names; result:
+    the TimingResult."""
+    cycles: float
+    units: dict
+    fifos: dict
+    bottleneck: str
+    result: object
 
 
-def model_config(cfg, unit_cycles: dict):
-    """``cfg`` with the RTL's unit times.  The RDP culls as ``cfg`` says (the twin builds
-    both ``rdp.cull_mode``s), in scanline order (the only order it builds)."""
-    from ..config.load import machine_from_dict
-    over = timing_overrides(unit_cycles)
-    u = unit_cycles["rdp"]
-    if not cfg.rdp.culling or cfg.rdp.cull_mode == "spans":
-        # The model tests no pixel without culling, nor inside a span; the RTL's RDP
-        # computes every visited pixel's set-up in the same clocks (its test included):
-        # they are the ray's set-up then.
-        over.append(("rdp.ray_setup_ns", u["pixel_test"] + u["ray_setup"]))
-    if cfg.rdp.culling and cfg.rdp.cull_mode == "spans":
-        over.append(("rdp.span_setup_ns", u["span_setup"]))
-    # The twin's banks deliver a read in the clock after its address: access = cycle.
-    over.append(("memory.access_ns", 1))
-    return machine_from_dict(cfg.model_dump(mode="json"), "(rtl unit times)", over)
+def _clocks(ps: int, clock_ps: int) -> float:
+    """``ps`` in clocks (an int when whole)."""
+    q, r = divmod(ps, clock_ps)
+    return q if r == 0 else ps / clock_ps
 
 
-def model_cycles(cfg, scene, unit_cycles: dict, source: str = "(scene)", base_dir=None):
-    """(clocks of the event model's frame, its TimingResult): machine ``cfg`` with the
-    RTL's ``unit_cycles`` (:func:`model_config`) on ``scene`` in the event tier
-    (``source``, ``base_dir``: the scene's name and folder).  One clock is 1 ns."""
+def model_frame(cfg, scene, source: str = "(scene)", base_dir=None) -> ModelFrame:
+    """The event model's frame of machine ``cfg`` on ``scene`` (``source``, ``base_dir``:
+    the scene's name and folder) in clocks of ``cfg.rtl.clock_ns``."""
     from ..api import simulate
-    res = simulate(model_config(cfg, unit_cycles), scene, fidelity="event", source=source,
-                   base_dir=base_dir)
-    ps = res.frame_time_ps
-    return ps / 1000.0, res
+    from ..machine.timing import ns_to_ps
+    res = simulate(cfg, scene, fidelity="event", source=source, base_dir=base_dir)
+    clock_ps = ns_to_ps(cfg.rtl.clock_ns)
+    frame = res.frame_time_ps
+    units = {}
+    visited = (res.rays_dispatched if cfg.rdp.culling and cfg.rdp.cull_mode == "spans"
+               else res.rays_total)
+    for name, u in res.units.items():
+        capacity = -(-u.latency_ps // u.interval_ps) if u.interval_ps else 1
+        if name == "rdp":
+            starved = 0
+        elif capacity == 1:
+            starved = _clocks(frame - u.busy_ps - u.blocked_ps, clock_ps)
+        else:
+            starved = None
+        units[name] = {"busy": _clocks(u.busy_ps, clock_ps), "starved": starved,
+                       "blocked": _clocks(u.blocked_ps, clock_ps),
+                       "rays_in": visited if name == "rdp" else u.rays, "rays_out": u.rays}
+    fifos = {k: {"max_occupancy": v} for k, v in _fifo_max(cfg, scene, source, base_dir,
+                                                            res).items()}
+    return ModelFrame(cycles=_clocks(frame, clock_ps), units=units, fifos=fifos,
+                      bottleneck=res.bottleneck, result=res)
+
+
+def _fifo_max(cfg, scene, source, base_dir, res) -> dict:
+    """Each FIFO's largest occupancy over a time of positive length: the vector tier's
+    (exact, its units the event tier's), since the event tier's counter also counts a
+    ray taken at the very instant it entered when the kernel runs the put before the
+    get (docs/rtl.md, mechanisms); the event tier's when the vector tier cannot run the
+    config or its units differ."""
+    from ..api import simulate
+    try:
+        vec = simulate(cfg, scene, fidelity="vector", source=source, base_dir=base_dir)
+    except (ValueError, NotImplementedError):
+        return res.fifo_max_occupancy
+    if vec.units != res.units or vec.frame_time_ps != res.frame_time_ps:
+        return res.fifo_max_occupancy
+    return vec.fifo_max_occupancy
+
+
+def compare_counters(rtl: dict, model: dict) -> list[str]:
+    """The counters that differ between the twin's ``rtl`` and the model's ``model``
+    ({name: {field: value}}; a field the model has as None is not compared), as
+    ``"unit.field rtl R model M"`` strings."""
+    out = []
+    for name, fields in model.items():
+        for f, mv in fields.items():
+            if mv is None:
+                continue
+            rv = rtl.get(name, {}).get(f)
+            if rv != mv:
+                out.append(f"{name}.{f} rtl {rv} model {mv}")
+    return out

@@ -18,6 +18,7 @@ from ..geometry.rdpfixed import (COORD_LIMIT_BITS, FixedCamera, fixed_camera, fi
                                  level_thresholds)
 from ..geometry.raysetup import IN_PLANE_AXES
 from ..machine.timing import vcp_depth
+from .clocks import rtl_clocks
 
 __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
            "round_div"]
@@ -64,6 +65,7 @@ class RtlParams:
     split: tuple = ()           # split[k][a][2 qb + qc]: node k's axis-a bank of parity (qb, qc)
     spans: bool = False         # rdp.cull_mode: spans (with culling): the RDP visits spans only
     span_table: tuple = ()      # per row (first, last) column dispatched, or None (none is)
+    clocks: object = None       # the unit times in clocks (clocks.RtlClocks)
 
     @property
     def scale(self) -> int:
@@ -142,6 +144,7 @@ def check_supported(cfg, scene) -> None:
     for key in ("depth_shading", "histogram_equalization"):
         if getattr(sp, key):
             _refuse(f"sp.{key}", True, "must be off for the twin (its SP stores pixels only)")
+    rtl_clocks(cfg)                  # every unit time a whole number of clocks
 
 
 def _node_banks(data: np.ndarray, n: int, nodes: int, passes: int) -> tuple:
@@ -242,7 +245,7 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
         fifo_depths=(f.rdp_pvm, f.pvm_lut, f.lut_vcp, f.vcp_sp),
         vcp_stages=int(cfg.vcp.node_pipeline_stages),
         continuous=continuous, reads=4 if continuous and not split else 1,
-        split_banks=split, spans=spans, span_table=table,
+        split_banks=split, spans=spans, span_table=table, clocks=rtl_clocks(cfg),
         split=split_banks(banks, tuple(_shape(dims, a) for a in range(3)), passes)
         if split else ())
 

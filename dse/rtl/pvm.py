@@ -21,8 +21,10 @@ the emulator's float64 lerps give, which are exact on these multiples of 2^-F.  
 4 voxels outside the volume reads 0.
 
 Timing: the ray is taken in the clock the first plane's address goes to the banks
-(synchronous read), so a ray takes P · R clocks (the model's ceil(n / nodes) · reads memory
-cycles of one clock; R = 4 reads a plane for the continuous model, 1 for the discrete) and
+(synchronous read); each read is a memory cycle of C = memory.cycle_ns clocks (the bank
+controller's wait states: the address is issued in the cycle's first clock and the data
+held until the next read), so a ray takes P · R · C clocks (the model's ceil(n / nodes) ·
+reads memory cycles; R = 4 reads a plane for the continuous model, 1 for the discrete) and
 the PVM holds one ray (blocking after service: the next ray is taken in the clock the
 samples leave).
 """
@@ -33,6 +35,7 @@ from amaranth import Array, C, Cat, Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from .counters import activity
 from .hold import hold_ray
 from .layouts import ray_layout, samples_layout
 
@@ -54,6 +57,7 @@ class Pvm(wiring.Component):
                           "load_en": In(1),
                           "load_sel": In(range((12 if p.split_banks else 3) * p.nodes)),
                           "load_addr": In(range(max(depth, 2))), "load_data": In(8)})
+        self.act = activity("pvm")
 
     def elaborate(self, platform):
         """The hold (one ray, P passes of R reads), each node's address, banks and value
@@ -62,7 +66,12 @@ class Pvm(wiring.Component):
         p = self.p
         m = Module()
         F, P, K, R = p.frac_bits, p.passes, p.nodes, p.reads
-        hold = hold_ray(m, self.i, self.o, P * R, ray_layout(p), "ray")
+        hold = hold_ray(m, self.i, self.o, P * R, ray_layout(p), "ray",
+                        wait=p.clocks.memory_cycle)
+        act = self.act
+        m.d.comb += [act.busy.eq(hold.busy & ~hold.blocked), act.starved.eq(~hold.busy),
+                     act.blocked.eq(hold.blocked), act.take.eq(hold.take),
+                     act.leave.eq(self.o.valid & self.o.ready)]
         # Address generation from the incoming ray (first pass) or the held one.
         src, issue = hold.src, hold.issue
         if R == 1:

@@ -1,356 +1,358 @@
 """The RDP: scans the screen, sets up each pixel's ray in fixed point, sends those that
 meet the volume (the arithmetic of ``dse.geometry.rdpfixed``, bit for bit).
 
-One pixel at a time, as the event model's RDP (one set-up register):
+Three parts, joined by elastic registers (a register loads when it is empty or its item
+moves on):
 
-    SETUP   1 clock   principal axis and sign of d; the divider is loaded
-    DIVIDE  ceil((F+1)/4)  restoring division, four quotient bits a clock (s_b, s_c in
-                      parallel; the last clock's extra bits are dropped: floor of a floor)
-    ENTRY   1         s = +-quotient; entry e = o_b - round(o_a s / 2^F)
-    TEST1   1         segment end points, e_b hc, e_c hb and the two cross products
-    TEST2   1         bounding boxes, corner signs, Delta-d table: dispatch or next pixel
-    SEND    1 (+ wait) the ray is offered to the FIFO; the next pixel starts once it is taken
+* the **feeder** walks the screen in scan order and offers one item a clock: a pixel
+  (its o, d and number), and with culling by spans a row mark before each row (the
+  row's span table entry is read in the mark's clock and positions o, d on x_first in
+  the next), and an end mark after the last;
+* the **test pipeline** computes each pixel's ray in D = ceil((F+1)/4) + 4 stages, one
+  pixel a clock: SETUP (principal axis, sign, the divider's operands), ceil((F+1)/4)
+  DIVIDE stages (a restoring division, four quotient bits a stage), ENTRY
+  (s = +-quotient, e = o_b - round(o_a s / 2^F)), TEST1 (segment end points and cross
+  products) and TEST2 (bounding boxes, corner signs, the Delta-d table: hit or not);
+* the **sequencer** takes the items from the pipeline's last stage in order and spends
+  the config's times on them, as the event model's RDP does (one set-up register): a
+  tested pixel T = ``rdp.pixel_test_ns`` clocks, then, when it hits, S =
+  ``rdp.ray_setup_ns`` clocks with the ray offered in the last (and held there while
+  the FIFO is full); a row mark U = ``rdp.span_setup_ns`` clocks; with culling by spans
+  or without culling a pixel costs no test, only its S.  The end mark ends the scan
+  (``scan_end``).
 
-so a pixel costs ``pixel_test_cycles`` = ceil((F+1)/4) + 4 clocks and a dispatched ray
-``ray_setup_cycles`` = 1 more (plus any wait for room).  ``pixel_start`` is high in a
-pixel's first clock, ``scan_end`` once the last pixel is done.
-
-Culling by spans (``rdp.cull_mode: spans``, with culling on): each row starts with its span
-set-up,
-
-    SPAN    1 clock   the row's entry of the span table is read (synchronous memory)
-    SPAN2   1         (x_first, x_last): o, d and the pixel number of x_first (constant
-                      multiplies); an empty row goes on to the next row's SPAN
-
-so ``SPAN_SETUP_CYCLES`` = 2 a row, and then only the pixels x_first ... x_last are visited,
-each through the same clocks as above (the test is kept: it computes the Delta-d table,
-and a pixel inside the span that failed it would not be sent).  The span table is the
-SCU's, computed per frame as it rounds the camera: for each row the first and last pixel
-whose ray passes the box test (the exact rule of docs/machine-model.md, "The RDP's
-culling"); ``span_start`` is high in a row's SPAN clock.
+The feeder needs 1 clock a pixel and 2 a row, never more than the sequencer spends on
+them (T, S >= 1 and U >= 2: ``clocks.MIN_SPAN_SETUP_CLOCKS``), so once the first item has
+crossed the pipeline the sequencer never waits on it.  The frame's clock 0 is the
+sequencer's first clock (``started``): the D clocks in which the pipeline fills after
+reset are the RDP's start-up, outside the frame, as the SCU's camera load is (the event
+model has neither).  ``rdp_extra`` (tests only, never from a config) idles the sequencer
+that many clocks before each ray: a deliberately broken twin.
 """
 
 from __future__ import annotations
-
-from types import SimpleNamespace
 
 from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import Out
 
 from ..geometry.raysetup import IN_PLANE_AXES
+from .counters import activity
 from .layouts import ray_layout
 
-__all__ = ["Rdp", "pixel_test_cycles", "RAY_SETUP_CYCLES", "SPAN_SETUP_CYCLES"]
+__all__ = ["Rdp", "pipeline_depth", "divide_clocks", "KIND_PIXEL", "KIND_ROW", "KIND_END"]
 
-RAY_SETUP_CYCLES = 1
-#: Clocks of a row's span set-up (table read, then the row's first pixel).
-SPAN_SETUP_CYCLES = 2
-#: Quotient bits the divider produces per clock (a chain of that many subtract-compares).
+#: Quotient bits the divider produces per stage (a chain of that many subtract-compares).
 DIV_BITS_PER_CLOCK = 4
+#: The items the feeder sends down the pipeline.
+KIND_PIXEL, KIND_ROW, KIND_END = 0, 1, 2
 
 
 def divide_clocks(p) -> int:
-    """Clocks of the divider: ceil((F + 1) / 4) for the F + 1 quotient bits of a step."""
+    """Stages of the divider: ceil((F + 1) / 4) for the F + 1 quotient bits of a step."""
     return -(-(p.frac_bits + 1) // DIV_BITS_PER_CLOCK)
 
 
-def pixel_test_cycles(p) -> int:
-    """Clocks of one pixel's test: set-up, the division, entry, two test clocks."""
+def pipeline_depth(p) -> int:
+    """Stages of the test pipeline: SETUP, the divider, ENTRY, TEST1, TEST2."""
     return divide_clocks(p) + 4
 
 
 class Rdp(wiring.Component):
-    """The RDP of the twin ``p`` (``params.RtlParams``): stream port ``o`` (the rays), and
-    the flags ``pixel_start``, ``scan_end`` (and ``span_start`` when it culls by spans)."""
+    """The RDP of the twin ``p`` (``params.RtlParams``): stream port ``o`` (the rays),
+    ``started`` (the sequencer works: the frame has begun) and ``scan_end``."""
 
     def __init__(self, p) -> None:
         self.p = p
-        ports = {"o": Out(stream.Signature(ray_layout(p))),
-                 "pixel_start": Out(1), "scan_end": Out(1)}
-        if p.spans:
-            ports["span_start"] = Out(1)
-        super().__init__(ports)
+        super().__init__({"o": Out(stream.Signature(ray_layout(p))),
+                          "started": Out(1), "scan_end": Out(1)})
+        self.act = activity("rdp")
 
     def elaborate(self, platform):
-        """The scan's registers, the datapath of each clock of a pixel (and of a row's
-        span set-up), and the FSM that steps through them."""
-        # The datapath is built in the order of the clocks above, one method a stage; the
-        # registers keep the names of the variables they are assigned to (Amaranth names
-        # signals after them), which the committed designs' verilog_sha256 depends on.
+        """The feeder, the test pipeline's stages and the sequencer."""
         m = Module()
-        r = SimpleNamespace()
-        self._scan_registers(r)
-        self._setup_stage(r)
-        self._entry_stage(r)
-        self._test_stages(r)
-        pay = self.o.payload
-        m.d.comb += [
-            pay.pixel.eq(r.pix), pay.axis.eq(r.ax), pay.sign.eq(r.sgn), pay.oa.eq(r.oa),
-            pay.eb.eq(r.eb), pay.ec.eq(r.ec), pay.sb.eq(r.sb), pay.sc.eq(r.sc),
-            pay.level.eq(r.level),
-        ]
-        if self.p.spans:
-            next_pixel, spans = self._span_scanner(m, r)
-        else:
-            next_pixel, spans = self._pixel_scanner(m, r), None
-        with m.FSM(init="SPAN" if spans else "SETUP"):
-            if spans:
-                self._span_states(m, r, *spans)
-            self._pixel_states(m, r, next_pixel)
+        p = self.p
+        W, F = p.word_bits, p.frac_bits
+        self._comb = []
+        self._shapes = {
+            "kind": unsigned(2), "pix": self.o.payload.pixel.shape(), "ax": unsigned(2),
+            "sgn": unsigned(1), "divisor": unsigned(W), "rb": unsigned(W + 2),
+            "rc": unsigned(W + 2), "qb": unsigned(divide_clocks(p) * DIV_BITS_PER_CLOCK),
+            "qc": unsigned(divide_clocks(p) * DIV_BITS_PER_CLOCK), "negb": unsigned(1),
+            "negc": unsigned(1), "oa": signed(W), "ob": signed(W), "oc": signed(W),
+            "sb": signed(F + 2), "sc": signed(F + 2), "eb": signed(W), "ec": signed(W),
+            "p0b": signed(W + 2), "p0c": signed(W + 2), "p1b": signed(W + 2),
+            "p1c": signed(W + 2), "c0": signed(2 * W + 6), "ebhc": signed(2 * W + 6),
+            "echb": signed(2 * W + 6), "nonempty": unsigned(1),
+            "sq": unsigned(2 * F + 4), "hit": unsigned(1),
+            "level": self.o.payload.level.shape()}
+        item = self._feeder_item(m)
+        stages = [("setup", self._setup(item))]
+        for k in range(divide_clocks(p)):
+            stages.append((f"div{k}", None))
+        stages += [("entry", None), ("test1", None), ("test2", None)]
+        regs = []
+        prev = item
+        for name, vals in stages:
+            if vals is None:
+                vals = getattr(self, "_" + name.rstrip("0123456789"))(prev)
+            r = {k: Signal(self._shapes[k], name=f"{name}_{k}") for k in vals}
+            r["v"] = Signal(name=f"{name}_v")
+            regs.append((r, vals, prev))
+            prev = r
+        for sig, val in self._comb:
+            m.d.comb += sig.eq(val)
+        pop = self._sequencer(m, prev)
+        # A stage loads when it is empty or its item moves on (the last: is popped).
+        nxt = pop
+        readies = []
+        for r, _vals, _src in reversed(regs):
+            nxt = ~r["v"] | nxt
+            readies.append(nxt)
+        readies = readies[::-1]
+        feed_ready = Signal()
+        m.d.comb += feed_ready.eq(nxt)
+        for (r, vals, src), rdy in zip(regs, readies):
+            with m.If(rdy):
+                m.d.sync += [r["v"].eq(src["v"])] + [r[k].eq(v) for k, v in vals.items()]
+        self._feeder(m, item, feed_ready)
         return m
 
-    def _scan_registers(self, r) -> None:
-        """The scan's registers: o and d of the pixel and of its row's first pixel, the
-        column, the row and the pixel number."""
+    # The feeder -------------------------------------------------------------------
+
+    def _feeder_item(self, m) -> dict:
+        """The feeder's registers (o, d and the pixel number it offers, its row's first
+        pixel's o and d, the column and row) and its item: {v, kind, pix, o, d}."""
         p, sw = self.p, signed(self.p.word_bits)
         cam = p.cam
-        r.o = [Signal(sw, init=cam.o0[i], name=f"o{i}") for i in range(3)]
-        r.d = [Signal(sw, init=cam.d0[i], name=f"d{i}") for i in range(3)]
-        r.orow = [Signal(sw, init=cam.o0[i], name=f"orow{i}") for i in range(3)]
-        r.drow = [Signal(sw, init=cam.d0[i], name=f"drow{i}") for i in range(3)]
-        r.col = Signal(range(max(p.width, 2)))
-        r.row = Signal(range(max(p.height, 2)))
-        r.pix = Signal(self.o.payload.pixel.shape())
+        f = {"o": [Signal(sw, init=cam.o0[i], name=f"o{i}") for i in range(3)],
+             "d": [Signal(sw, init=cam.d0[i], name=f"d{i}") for i in range(3)],
+             "orow": [Signal(sw, init=cam.o0[i], name=f"orow{i}") for i in range(3)],
+             "drow": [Signal(sw, init=cam.d0[i], name=f"drow{i}") for i in range(3)],
+             "col": Signal(range(max(p.width, 2)), name="col"),
+             "row": Signal(range(max(p.height, 2)), name="row"),
+             "pix": Signal(self._shapes["pix"], name="pix"),
+             "state": Signal(3, init=1 if p.spans else 0, name="feed_state"),
+             "v": Signal(name="feed_v"), "kind": Signal(2, name="feed_kind")}
+        self._f = f
+        return f
 
-    def _setup_stage(self, r) -> None:
-        """SETUP's registers (axis, sign, the divider's operands and quotients) and its
-        combinational inputs from o and d."""
-        p = self.p
-        W, F = p.word_bits, p.frac_bits
-        sw = signed(W)
-        ad = [abs(x) for x in r.d]
+    def _feeder(self, m, f, accept_ready) -> None:
+        """The feeder's walk: pixel by pixel (testing, or without culling), or row mark,
+        span positioning and the span's pixels (culling by spans); then the end mark."""
+        p, cam = self.p, self.p.cam
+        w, h = p.width, p.height
+        PIX, ROW, FIRST, END, STOP = 0, 1, 2, 3, 4
+        st = f["state"]                  # starts at PIX (ROW with spans)
+        take = f["v"] & accept_ready
+        m.d.comb += [f["v"].eq((st == PIX) | (st == ROW) | (st == END)),
+                     f["kind"].eq(Mux(st == ROW, KIND_ROW,
+                                      Mux(st == END, KIND_END, KIND_PIXEL)))]
+
+        def step_col():
+            m.d.sync += [f["col"].eq(f["col"] + 1), f["pix"].eq(f["pix"] + 1)]
+            for k in range(3):
+                m.d.sync += [f["o"][k].eq(f["o"][k] + cam.oc[k]),
+                             f["d"][k].eq(f["d"][k] + cam.dc[k])]
+
+        def next_row(to_pixel: bool):
+            with m.If(f["row"] == h - 1):
+                m.d.sync += st.eq(END)
+            with m.Else():
+                m.d.sync += [f["row"].eq(f["row"] + 1), st.eq(PIX if to_pixel else ROW)]
+                if to_pixel:
+                    m.d.sync += [f["col"].eq(0), f["pix"].eq(f["pix"] + 1)]
+                for k in range(3):
+                    nxt_o = f["orow"][k] + cam.oq[k]
+                    nxt_d = f["drow"][k] + cam.dq[k]
+                    m.d.sync += [f["orow"][k].eq(nxt_o), f["drow"][k].eq(nxt_d)]
+                    if to_pixel:
+                        m.d.sync += [f["o"][k].eq(nxt_o), f["d"][k].eq(nxt_d)]
+
+        with m.If(take & (st == END)):
+            m.d.sync += st.eq(STOP)
+        if not p.spans:
+            with m.If(take & (st == PIX)):
+                with m.If(f["col"] == w - 1):
+                    next_row(True)
+                with m.Else():
+                    step_col()
+            return
+        cb = max(1, (w - 1).bit_length())
+        init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1] for e in p.span_table]
+        tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
+        m.submodules.spans = tab
+        trp = tab.read_port()
+        m.d.comb += trp.addr.eq(f["row"])
+        span_last = Signal(range(max(w, 2)))
+        first = trp.data[cb:2 * cb]
+        with m.If(take & (st == ROW)):
+            m.d.sync += st.eq(FIRST)
+        with m.If(st == FIRST):
+            with m.If(trp.data[2 * cb]):
+                m.d.sync += [f["col"].eq(first), span_last.eq(trp.data[:cb]),
+                             f["pix"].eq(f["row"] * w + first), st.eq(PIX)]
+                for k in range(3):
+                    m.d.sync += [f["o"][k].eq(f["orow"][k] + first * cam.oc[k]),
+                                 f["d"][k].eq(f["drow"][k] + first * cam.dc[k])]
+            with m.Else():
+                next_row(False)
+        with m.If(take & (st == PIX)):
+            with m.If(f["col"] == span_last):
+                next_row(False)
+            with m.Else():
+                step_col()
+
+    # The test pipeline's stages: each returns its registers' next values -----------
+
+    def _setup(self, f) -> dict:
+        """SETUP: the principal axis, sign and the divider's operands from o and d."""
+        ad = [abs(x) for x in f["d"]]
         a1 = ad[1] > ad[0]
         amax01 = Mux(a1, ad[1], ad[0])
-        r.axis_c = Mux(ad[2] > amax01, 2, Mux(a1, 1, 0))
-        r.ax = Signal(2)
-        r.sgn = Signal()
-        r.divisor = Signal(W)
-        r.rb = Signal(W + 2)
-        r.rc = Signal(W + 2)
-        r.n_div = divide_clocks(p)
-        q_bits = r.n_div * DIV_BITS_PER_CLOCK
-        r.extra = q_bits - (F + 1)
-        r.qb = Signal(q_bits)
-        r.qc = Signal(q_bits)
-        r.negb = Signal()
-        r.negc = Signal()
-        r.oa = Signal(sw)
-        r.ob = Signal(sw)
-        r.oc = Signal(sw)
-        r.step_no = Signal(range(r.n_div + 1))
-        r.sb = Signal(signed(F + 2))
-        r.sc = Signal(signed(F + 2))
-        r.eb = Signal(sw)
-        r.ec = Signal(sw)
-        r.level = Signal(self.o.payload.level.shape())
-        r.da_c = _pick(r.d, r.axis_c, None)
-        r.db_c = _pick(r.d, r.axis_c, 0)
-        r.dc_c = _pick(r.d, r.axis_c, 1)
+        axis = Mux(ad[2] > amax01, 2, Mux(a1, 1, 0))
+        da, db, dc = _pick(f["d"], axis, None), _pick(f["d"], axis, 0), _pick(f["d"], axis, 1)
+        return {"kind": f["kind"], "pix": f["pix"], "ax": axis, "sgn": da > 0,
+                "divisor": abs(da), "rb": abs(db), "rc": abs(dc), "qb": 0, "qc": 0,
+                "negb": (db >= 0) != (da > 0), "negc": (dc >= 0) != (da > 0),
+                "oa": _pick(f["o"], axis, None), "ob": _pick(f["o"], axis, 0),
+                "oc": _pick(f["o"], axis, 1)}
 
-    def _entry_stage(self, r) -> None:
-        """ENTRY's combinational values from the divider: the signed steps and the entry."""
-        F = self.p.frac_bits
-        qbs = Cat(r.qb[r.extra:], C(0, 1)).as_signed()
-        qcs = Cat(r.qc[r.extra:], C(0, 1)).as_signed()
-        r.sb_c = Mux(r.negb, -qbs, qbs)
-        r.sc_c = Mux(r.negc, -qcs, qcs)
-        half = C(1 << (F - 1), F + 1)
-        r.eb_c = r.ob - ((r.oa * r.sb_c + half) >> F)
-        r.ec_c = r.oc - ((r.oa * r.sc_c + half) >> F)
+    def _div(self, r) -> dict:
+        """DIVIDE: four more quotient bits of s_b and s_c."""
+        W = self.p.word_bits
+        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "divisor", "negb", "negc",
+                                 "oa", "ob", "oc")}
+        for rem, q in (("rb", "qb"), ("rc", "qc")):
+            rv, qv = r[rem], r[q]
+            for _ in range(DIV_BITS_PER_CLOCK):
+                ge = rv >= r["divisor"]
+                rv = (Mux(ge, rv - r["divisor"], rv) << 1)[:W + 2]
+                qv = Cat(ge, qv[:-1])
+            out[rem], out[q] = rv, qv
+        return out
 
-    def _test_stages(self, r) -> None:
-        """TEST1's registers and their combinational inputs (segment end points, cross
-        products), and TEST2's decision from them (``hit``) and Delta-d table (``lvl``)."""
+    def _entry(self, r) -> dict:
+        """ENTRY: the signed steps and the entry on plane 0."""
         p = self.p
-        W, F = p.word_bits, p.frac_bits
-        dims = p.dims
-        na = Array(C(dims[k] - 1, 8) for k in range(3))[r.ax]
-        r.nb = Array(C(dims[IN_PLANE_AXES[k][0]] - 1, 8) for k in range(3))[r.ax]
-        r.nc = Array(C(dims[IN_PLANE_AXES[k][1]] - 1, 8) for k in range(3))[r.ax]
-        r.one = one = 1 << F
+        F = p.frac_bits
+        extra = divide_clocks(p) * DIV_BITS_PER_CLOCK - (F + 1)
+        qbs = Cat(r["qb"][extra:], C(0, 1)).as_signed()
+        qcs = Cat(r["qc"][extra:], C(0, 1)).as_signed()
+        sb = Mux(r["negb"], -qbs, qbs)
+        sc = Mux(r["negc"], -qcs, qcs)
+        half = C(1 << (F - 1), F + 1)
+        sbv = Signal(signed(F + 2), name="sb_c")
+        scv = Signal(signed(F + 2), name="sc_c")
+        self._comb.append((sbv, sb))
+        self._comb.append((scv, sc))
+        return {"kind": r["kind"], "pix": r["pix"], "ax": r["ax"], "sgn": r["sgn"],
+                "oa": r["oa"], "ob": r["ob"], "oc": r["oc"], "sb": sbv, "sc": scv,
+                "eb": r["ob"] - ((r["oa"] * sbv + half) >> F),
+                "ec": r["oc"] - ((r["oa"] * scv + half) >> F)}
+
+    def _dims(self, ax):
+        """(n_a - 1, n_b - 1, n_c - 1) of axis ``ax`` (a signal), as 8-bit constants."""
+        dims = self.p.dims
+        na = Array(C(dims[k] - 1, 8) for k in range(3))[ax]
+        nb = Array(C(dims[IN_PLANE_AXES[k][0]] - 1, 8) for k in range(3))[ax]
+        nc = Array(C(dims[IN_PLANE_AXES[k][1]] - 1, 8) for k in range(3))[ax]
+        return na, nb, nc
+
+    def _test(self, r) -> dict:
+        """TEST1 (from ENTRY) or TEST2 (from TEST1), told apart by the fields of ``r``."""
+        return self._test2(r) if "c0" in r else self._test1(r)
+
+    def _test1(self, r) -> dict:
+        """TEST1: the segment's end points and the cross products."""
+        one = 1 << self.p.frac_bits
+        na, nb, nc = self._dims(r["ax"])
+        oa, ob, oc, eb, ec, sb, sc, sgn = (r[k] for k in ("oa", "ob", "oc", "eb", "ec", "sb",
+                                                           "sc", "sgn"))
         ha = na * one
-        far_b = r.eb + na * r.sb
-        far_c = r.ec + na * r.sc
-        eye_lo = r.sgn & (r.oa > 0)
-        eye_hi = ~r.sgn & (r.oa < ha)
-        r.nonempty_c = Mux(r.sgn, r.oa < ha, r.oa > 0)
-        ew = W + 2
-        r.p0b, r.p0c, r.p1b, r.p1c = (Signal(signed(ew), name=nm)
-                                      for nm in ("p0b", "p0c", "p1b", "p1c"))
-        pw = 2 * ew + 2
-        r.c0 = Signal(signed(pw))
-        r.ebhc = Signal(signed(pw))
-        r.echb = Signal(signed(pw))
-        r.nonempty = Signal()
-        r.sq = Signal(unsigned(2 * F + 4))
-        r.p0b_c = Mux(eye_lo, r.ob, r.eb)
-        r.p0c_c = Mux(eye_lo, r.oc, r.ec)
-        r.p1b_c = Mux(eye_hi, r.ob, far_b)
-        r.p1c_c = Mux(eye_hi, r.oc, far_c)
-        r.e_b_c = r.p1b_c - r.p0b_c
-        r.e_c_c = r.p1c_c - r.p0c_c
-        # TEST2, from TEST1's registers.
-        hb = r.nb * one
-        hc = r.nc * one
-        p0b, p0c, p1b, p1c, c0 = r.p0b, r.p0c, r.p1b, r.p1c, r.c0
+        eye_lo = sgn & (oa > 0)
+        eye_hi = ~sgn & (oa < ha)
+        p0b, p0c = Mux(eye_lo, ob, eb), Mux(eye_lo, oc, ec)
+        p1b, p1c = Mux(eye_hi, ob, eb + na * sb), Mux(eye_hi, oc, ec + na * sc)
+        e_b, e_c = p1b - p0b, p1c - p0c
+        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c,
+                    "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
+                    "echb": e_c * (nb * one), "nonempty": Mux(sgn, oa < ha, oa > 0),
+                    "sq": sb * sb + sc * sc})
+        return out
+
+    def _test2(self, r) -> dict:
+        """TEST2: the bounding boxes, the corners' signs and the Delta-d table."""
+        p = self.p
+        F = p.frac_bits
+        one = 1 << F
+        _na, nb, nc = self._dims(r["ax"])
+        hb, hc = nb * one, nc * one
+        p0b, p0c, p1b, p1c, c0 = (r[k] for k in ("p0b", "p0c", "p1b", "p1c", "c0"))
         bbox = ((Mux(p0b < p1b, p0b, p1b) <= hb) & (Mux(p0b > p1b, p0b, p1b) >= 0)
                 & (Mux(p0c < p1c, p0c, p1c) <= hc) & (Mux(p0c > p1c, p0c, p1c) >= 0))
-        # corners (0,0) (hb,0) (0,hc) (hb,hc)
-        crs = [-c0, r.ebhc - c0, -r.echb - c0, r.ebhc - r.echb - c0]
+        crs = [-c0, r["ebhc"] - c0, -r["echb"] - c0, r["ebhc"] - r["echb"] - c0]
         all_pos = crs[0] > 0
         all_neg = crs[0] < 0
         for cr in crs[1:]:
             all_pos = all_pos & (cr > 0)
             all_neg = all_neg & (cr < 0)
-        r.hit = r.nonempty & bbox & ~all_pos & ~all_neg if p.culling else C(1, 1)
-        dd2 = r.sq + (1 << (2 * F))
-        lvl = C(0, self.o.payload.level.shape().width)
+        hit = r["nonempty"] & bbox & ~all_pos & ~all_neg if p.culling else C(1, 1)
+        dd2 = r["sq"] + (1 << (2 * F))
+        lvl = C(0, self._shapes["level"].width)
         for t in p.thresholds:
             lvl = lvl + (dd2 >= t)
-        r.lvl = lvl
+        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        out.update({"hit": hit, "level": lvl})
+        return out
 
-    def _pixel_scanner(self, m, r):
-        """``next_pixel()`` of the RDP that visits every pixel: the next column, or the
-        next row's first pixel, or DONE after the last."""
-        p, cam = self.p, self.p.cam
+    # The sequencer ------------------------------------------------------------------
 
-        def next_pixel():
-            """The statements of leaving a pixel: its successor's o and d, or DONE."""
-            with m.If(r.col == p.width - 1):
-                m.d.sync += r.col.eq(0)
-                with m.If(r.row == p.height - 1):
-                    m.next = "DONE"
-                with m.Else():
-                    m.d.sync += r.row.eq(r.row + 1)
-                    m.next = "SETUP"
-                self._next_row_vectors(m, r, True)
-            with m.Else():
-                m.d.sync += r.col.eq(r.col + 1)
-                m.next = "SETUP"
-                for k in range(3):
-                    m.d.sync += [r.o[k].eq(r.o[k] + cam.oc[k]), r.d[k].eq(r.d[k] + cam.dc[k])]
-            m.d.sync += r.pix.eq(r.pix + 1)
-
-        return next_pixel
-
-    def _next_row_vectors(self, m, r, to_pixel: bool) -> None:
-        """Step orow and drow to the next row (and o, d with them when ``to_pixel``: the
-        row's first pixel is visited next)."""
-        cam = self.p.cam
-        for k in range(3):
-            if to_pixel:
-                m.d.sync += [r.orow[k].eq(r.orow[k] + cam.oq[k]), r.o[k].eq(r.orow[k] + cam.oq[k]),
-                             r.drow[k].eq(r.drow[k] + cam.dq[k]), r.d[k].eq(r.drow[k] + cam.dq[k])]
-            else:
-                m.d.sync += [r.orow[k].eq(r.orow[k] + cam.oq[k]),
-                             r.drow[k].eq(r.drow[k] + cam.dq[k])]
-
-    def _span_scanner(self, m, r):
-        """The span table and ``next_pixel()`` of the RDP that visits spans only: the next
-        column up to the span's last, else the next row's SPAN (or DONE).  Returns
-        (next_pixel, (table read port, table column bits, next_row, span_last))."""
-        p, cam = self.p, self.p.cam
-        w, h = p.width, p.height
-        # The span table: per row valid, x_first, x_last (the SCU's, per frame).
-        cb = max(1, (w - 1).bit_length())
-        init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1]
-                for e in p.span_table]
-        tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
-        m.submodules.spans = tab
-        trp = tab.read_port()
-        m.d.comb += trp.addr.eq(r.row)
-        span_last = Signal(range(max(w, 2)))
-
-        def next_row():
-            """The statements of leaving a row: the next row's SPAN (orow, drow stepped),
-            or DONE after the last."""
-            with m.If(r.row == h - 1):
-                m.next = "DONE"
-            with m.Else():
-                m.d.sync += r.row.eq(r.row + 1)
-                m.next = "SPAN"
-                self._next_row_vectors(m, r, False)
-
-        def next_pixel():
-            """The statements of leaving a pixel: the next column of the span, or the
-            next row."""
-            with m.If(r.col == span_last):
-                next_row()
-            with m.Else():
-                m.d.sync += [r.col.eq(r.col + 1), r.pix.eq(r.pix + 1)]
-                m.next = "SETUP"
-                for k in range(3):
-                    m.d.sync += [r.o[k].eq(r.o[k] + cam.oc[k]), r.d[k].eq(r.d[k] + cam.dc[k])]
-
-        return next_pixel, (trp, cb, next_row, span_last)
-
-    def _span_states(self, m, r, trp, cb, next_row, span_last) -> None:
-        """SPAN (the table read) and SPAN2 (the row's first pixel, or the next row)."""
-        p, cam = self.p, self.p.cam
-        first = trp.data[cb:2 * cb]
-        with m.State("SPAN"):
-            m.d.comb += self.span_start.eq(1)
-            m.next = "SPAN2"
-        with m.State("SPAN2"):
-            with m.If(trp.data[2 * cb]):
-                m.d.sync += [r.col.eq(first), span_last.eq(trp.data[:cb]),
-                             r.pix.eq(r.row * p.width + first)]
-                for k in range(3):
-                    m.d.sync += [r.o[k].eq(r.orow[k] + first * cam.oc[k]),
-                                 r.d[k].eq(r.drow[k] + first * cam.dc[k])]
-                m.next = "SETUP"
-            with m.Else():
-                next_row()
-
-    def _pixel_states(self, m, r, next_pixel) -> None:
-        """A pixel's states: SETUP, DIVIDE, ENTRY, TEST1, TEST2, SEND; and DONE."""
-        W = self.p.word_bits
-        with m.State("SETUP"):
-            m.d.comb += self.pixel_start.eq(1)
-            da_c, db_c, dc_c = r.da_c, r.db_c, r.dc_c
-            m.d.sync += [
-                r.ax.eq(r.axis_c), r.sgn.eq(da_c > 0), r.divisor.eq(abs(da_c)),
-                r.rb.eq(abs(db_c)), r.rc.eq(abs(dc_c)), r.qb.eq(0), r.qc.eq(0),
-                r.negb.eq((db_c >= 0) != (da_c > 0)), r.negc.eq((dc_c >= 0) != (da_c > 0)),
-                r.oa.eq(_pick(r.o, r.axis_c, None)), r.ob.eq(_pick(r.o, r.axis_c, 0)),
-                r.oc.eq(_pick(r.o, r.axis_c, 1)), r.step_no.eq(0),
-            ]
-            m.next = "DIVIDE"
-        with m.State("DIVIDE"):
-            for rem, q in ((r.rb, r.qb), (r.rc, r.qc)):
-                rv, qv = rem, q
-                for _ in range(DIV_BITS_PER_CLOCK):
-                    ge = rv >= r.divisor
-                    rv = (Mux(ge, rv - r.divisor, rv) << 1)[:W + 2]
-                    qv = Cat(ge, qv[:-1])
-                m.d.sync += [rem.eq(rv), q.eq(qv)]
-            m.d.sync += r.step_no.eq(r.step_no + 1)
-            with m.If(r.step_no == r.n_div - 1):
-                m.next = "ENTRY"
-        with m.State("ENTRY"):
-            m.d.sync += [r.sb.eq(r.sb_c), r.sc.eq(r.sc_c), r.eb.eq(r.eb_c), r.ec.eq(r.ec_c)]
-            m.next = "TEST1"
-        with m.State("TEST1"):
-            m.d.sync += [r.p0b.eq(r.p0b_c), r.p0c.eq(r.p0c_c), r.p1b.eq(r.p1b_c),
-                         r.p1c.eq(r.p1c_c),
-                         r.c0.eq(r.e_b_c * r.p0c_c - r.e_c_c * r.p0b_c),
-                         r.ebhc.eq(r.e_b_c * (r.nc * r.one)),
-                         r.echb.eq(r.e_c_c * (r.nb * r.one)),
-                         r.nonempty.eq(r.nonempty_c), r.sq.eq(r.sb * r.sb + r.sc * r.sc)]
-            m.next = "TEST2"
-        with m.State("TEST2"):
-            m.d.sync += r.level.eq(r.lvl)
-            with m.If(r.hit):
-                m.next = "SEND"
-            with m.Else():
-                next_pixel()
-        with m.State("SEND"):
-            m.d.comb += self.o.valid.eq(1)
-            with m.If(self.o.ready):
-                next_pixel()
-        with m.State("DONE"):
-            m.d.comb += self.scan_end.eq(1)
+    def _sequencer(self, m, h):
+        """The sequencer on the pipeline's last stage ``h``: the config's clocks per item
+        (module docstring), the ray offered to ``o``, ``started``, ``scan_end`` and the
+        RDP's counters.  Returns the clock's pop (the head item is done)."""
+        p = self.p
+        ck = p.clocks
+        T, S, U, X = ck.pixel_test, ck.ray_setup, ck.span_setup, ck.rdp_extra
+        testing = p.culling and not p.spans
+        pre = T if testing else 0
+        send_at = pre + X + S - 1
+        top = max(send_at, U - 1, T - 1)
+        tc = Signal(range(top + 1), name="seq_clock")
+        hv = h["v"]
+        is_pix = h["kind"] == KIND_PIXEL
+        is_row = h["kind"] == KIND_ROW
+        is_end = h["kind"] == KIND_END
+        hit = h["hit"]
+        offer = hv & is_pix & hit & (tc == send_at)
+        o = self.o
+        sent = offer & o.ready
+        done_pix = (((tc == T - 1) if testing else (tc == pre + X + S - 1)) & ~hit)
+        pop = Signal(name="seq_pop")
+        m.d.comb += pop.eq(hv & ((is_row & (tc == U - 1)) | (is_pix & done_pix) | sent))
+        with m.If(pop):
+            m.d.sync += tc.eq(0)
+        with m.Elif(hv & ~is_end & ~(is_pix & (tc == send_at)) & (tc != top)):
+            m.d.sync += tc.eq(tc + 1)
+        pay = o.payload
+        m.d.comb += [o.valid.eq(offer), pay.pixel.eq(h["pix"]), pay.axis.eq(h["ax"]),
+                     pay.sign.eq(h["sgn"]), pay.oa.eq(h["oa"]), pay.eb.eq(h["eb"]),
+                     pay.ec.eq(h["ec"]), pay.sb.eq(h["sb"]), pay.sc.eq(h["sc"]),
+                     pay.level.eq(h["level"])]
+        started = Signal(name="seq_started")
+        ended = Signal(name="seq_ended")
+        with m.If(hv):
+            m.d.sync += started.eq(1)
+        with m.If(hv & is_end):
+            m.d.sync += ended.eq(1)
+        m.d.comb += [self.started.eq(started | hv), self.scan_end.eq(ended | (hv & is_end))]
+        act = self.act
+        blocked = offer & ~o.ready
+        m.d.comb += [act.busy.eq(hv & ~is_end & ~blocked), act.blocked.eq(blocked),
+                     act.starved.eq(0), act.take.eq(pop & is_pix), act.leave.eq(sent)]
+        return pop
 
 
 def _pick(vals, a, idx):

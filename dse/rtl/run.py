@@ -63,18 +63,48 @@ def elaborate(cfg, scene, volume, source: str):
     return p, emu, cam, verilog(p)
 
 
+def bottleneck_from_counters(units: dict) -> str:
+    """The bottleneck the counters show: the unit furthest down the pipeline with no
+    starved clock between its first take and its latest (``starved_active`` 0; the
+    RDP, a source, has none), which nothing upstream kept waiting."""
+    from .top import UNITS
+    best = "rdp"
+    for name in UNITS:
+        if units.get(name, {}).get("starved_active") == 0 and units[name]["rays_in"]:
+            best = name
+    return best
+
+
+def _differences(cycles, mf, frame, diff) -> list[str]:
+    """What differs between the twin's frame and the model's: the cycles, the counters
+    one for one, the FIFOs' largest occupancies, the image."""
+    from .model import compare_counters
+    out = []
+    if cycles != mf.cycles:
+        out.append(f"cycles rtl {cycles} model {mf.cycles}")
+    out += compare_counters(frame.units, mf.units)
+    out += [f"fifo {d}" for d in compare_counters(frame.fifos, mf.fifos)]
+    if diff != 0:
+        out.append(f"image max abs diff {diff:g}")
+    return out
+
+
 def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
              applied=(), progress=None, place_and_route: bool = True) -> dict:
     """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
     (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
-    (frame.exr, frame.png), run the event model with the RTL's unit times, and with
-    ``synth`` synthesise (and with ``place_and_route`` place and route) it.  ``applied``:
-    the defaults :func:`twin_defaults` applied; ``progress``: called with a message per
-    step.  Returns the rtl.json object (also written to out_dir/rtl.json, before the
-    synthesis too)."""
+    (frame.exr, frame.png), run the event model of the same config and scene in the
+    twin's clock (nothing from the simulation goes into it), compare the two, and with
+    ``synth`` synthesise (and with ``place_and_route`` place and route) it.
+    ``applied``: the defaults :func:`twin_defaults` applied; ``progress``: called with a
+    message per step.  Returns the rtl.json object (also written to out_dir/rtl.json,
+    before the synthesis too); its ``differences`` list what differs (empty when the
+    twin and the model agree)."""
     from ..io.images import write_exr, write_png
-    from .model import model_cycles
-    from .sim import simulate_frame, structural_unit_cycles
+    from .model import model_frame
+    from .rdp import pipeline_depth
+    from .sim import simulate_frame
+    from .top import UNITS
     say = progress or (lambda msg: None)
     say("elaborating and writing machine.v")
     p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
@@ -87,24 +117,30 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
     diff = float(np.max(np.abs(rgb - image.rgb))) if rgb.size else 0.0
     write_exr(out_dir / "frame.exr", rgb)
     write_png(out_dir / "frame.png", rgb)
-    design = structural_unit_cycles(p)
-    measured = frame.unit_cycles
-    # The model takes each unit's time from the RTL: measured where the frame shows it
-    # (the design's own count otherwise, which the measurement must equal).
-    unit = json.loads(json.dumps(design))
-    for u, vals in measured.items():
-        for k, v in vals.items():
-            if v is not None:
-                unit[u][k] = v
-                if u in ("pvm",) and k == "latency":
-                    unit[u]["interval"] = v
-    say("running the event model with the RTL's unit times")
-    mc, res = model_cycles(cfg, scene, unit, source, base_dir)
+    say("running the event model of the same config (dse simulate)")
+    mf = model_frame(cfg, scene, source, base_dir)
+    c = p.clocks
+    differences = _differences(frame.cycles, mf, frame, diff)
     out = {
-        "cycles": frame.cycles, "model_cycles": mc, "cycles_match": mc == frame.cycles,
-        "unit_cycles": unit, "unit_cycles_measured": measured, "unit_cycles_design": design,
+        "cycles": frame.cycles, "model_cycles": mf.cycles,
+        "cycles_match": mf.cycles == frame.cycles,
+        "units": frame.units, "model_units": mf.units, "fifos": frame.fifos,
+        "model_fifos": mf.fifos,
+        "units_equal": not any(d.startswith(UNITS) for d in differences),
+        "fifos_equal": not any(d.startswith("fifo") for d in differences),
+        "differences": differences, "equal": not differences,
+        "bottleneck_model": mf.bottleneck,
+        "bottleneck_rtl": bottleneck_from_counters(frame.units),
+        "clock_ns": cfg.rtl.clock_ns,
+        "unit_clocks": {"memory.cycle_ns": c.memory_cycle, "rdp.pixel_test_ns": c.pixel_test,
+                        "rdp.ray_setup_ns": c.ray_setup, "rdp.span_setup_ns": c.span_setup,
+                        "lut.latency_ns": c.lut_latency, "lut.pass": c.lut_pass,
+                        "vcp.node_latency_ns": c.vcp_node_latency,
+                        "vcp.node_interval": c.vcp_node_interval, "sp.pixel_ns": c.sp_pixel},
+        "rdp_pipeline_stages": pipeline_depth(p), "fill_clocks": frame.fill_clocks,
         "image_max_abs_diff": diff, "rays_dispatched": frame.rays,
-        "model_rays_dispatched": res.rays_dispatched, "emulator_rays": image.rays_dispatched,
+        "model_rays_dispatched": mf.result.rays_dispatched,
+        "emulator_rays": image.rays_dispatched,
         "pixels": p.width * p.height, "n": p.n, "nodes": p.nodes, "passes": p.passes,
         "vcp_levels": p.levels, "screen": [p.width, p.height], "volume_dims": list(p.dims),
         "scene": source, "fixed_point": {"rdp.setup_bits": p.frac_bits,

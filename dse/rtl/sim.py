@@ -1,9 +1,11 @@
-"""One frame of the twin in Amaranth's simulator: the image, the cycle count, the units'
-own cycle counts (measured from their handshakes), and the Verilog.
+"""One frame of the twin in Amaranth's simulator: the image, the frame's clocks and the
+counters, read through the top module's ports at the frame's end; and the Verilog.
 
-Time: clock k's handshakes complete at edge k + 1; the RDP's first pixel test starts at
-edge 0.  ``cycles`` is the frame's end as the event model defines it: the larger of the
-last pixel stored (its write's edge) and the RDP's end of scan (its last pixel tested).
+Time: clock k's handshakes complete at edge k + 1.  The frame's clock 0 is the RDP's
+first (``started``; the clocks before are its pipeline's start-up, ``fill_clocks``), its
+end the first clock in which ``done`` is high: the scan has ended and every ray sent is
+stored (the event model's frame: the larger of the last pixel stored and the RDP's last
+pixel tested).
 """
 
 from __future__ import annotations
@@ -13,43 +15,28 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["RtlFrame", "simulate_frame", "verilog", "structural_unit_cycles"]
+__all__ = ["RtlFrame", "simulate_frame", "verilog", "read_counters"]
 
 
 @dataclass
 class RtlFrame:
     """One simulated frame (:func:`simulate_frame`).
 
-    cycles: the frame's end in clocks (the module docstring);  rays: rays the RDP sent
-    unit_cycles: each unit's times measured from its handshakes (None where the frame
-    shows none);  wall_s: the simulation's wall time;  sim_cycles: clocks simulated
-    traces: the clock of every handshake, per stream (``rdp_out``, ``pvm_in`` ...)
+    cycles: the frame's clocks (the hardware's count);  rays: rays the RDP sent
+    units: per unit its counters (``counters.UNIT_FIELDS``);  fifos: per FIFO
+    {"max_occupancy"};  fill_clocks: clocks from reset to the frame's clock 0
+    wall_s: the simulation's wall time;  sim_cycles: clocks simulated
+    traces: the frame clock of every ray sent (``rdp_out``) and pixel stored (``store``)
     """
     cycles: int
     image_words: np.ndarray          # (h, w, 3) VCP words
     rays: int
-    unit_cycles: dict                # measured from the handshakes
+    units: dict
+    fifos: dict
+    fill_clocks: int
     wall_s: float
     sim_cycles: int
     traces: dict = field(default_factory=dict)
-
-
-def structural_unit_cycles(p) -> dict:
-    """The units' cycle counts of the twin ``p`` by construction (what the measurement must
-    find): {unit: {"interval"/"latency"/...: clocks}}, the shape of
-    ``RtlFrame.unit_cycles``."""
-    from .rdp import RAY_SETUP_CYCLES, SPAN_SETUP_CYCLES, pixel_test_cycles
-    from .vcp import tree_levels, vcp_interval_cycles, vcp_latency_cycles
-    rdp = {"pixel_test": pixel_test_cycles(p), "ray_setup": RAY_SETUP_CYCLES}
-    if p.spans:
-        rdp["span_setup"] = SPAN_SETUP_CYCLES
-    return {"rdp": rdp,
-            "pvm": {"interval": p.passes * p.reads, "latency": p.passes * p.reads},
-            "lut": {"interval": p.passes, "latency": p.passes},
-            "vcp": {"interval": vcp_interval_cycles(p), "latency": vcp_latency_cycles(p),
-                    "stages_per_level": p.vcp_stages, "levels": tree_levels(p),
-                    "passes": p.passes},
-            "sp": {"interval": 1, "latency": 1}}
 
 
 def verilog(p) -> str:
@@ -66,52 +53,29 @@ def verilog(p) -> str:
     return text.replace(f'(* src = "{root}', '(* src = "')
 
 
-def _min_or_none(xs):
-    """The least of ``xs`` as an int, or None when there is none."""
-    return int(min(xs)) if len(xs) else None
+def read_counters(names, values) -> tuple:
+    """(cycles, units, fifos) from the counter port's ``names`` and their ``values``."""
+    units, fifos, cycles = {}, {}, None
+    for name, v in zip(names, values):
+        if name == "cycles":
+            cycles = int(v)
+            continue
+        what, f = name.split(".")
+        if f == "max_occupancy":
+            fifos[what] = {"max_occupancy": int(v)}
+        else:
+            units.setdefault(what, {})[f] = int(v)
+    return cycles, units, fifos
 
 
-def _measure(p, tr) -> dict:
-    """Unit cycle counts of the twin ``p`` from the handshake traces ``tr`` (the clock of
-    each event, per stream): the shape of :func:`structural_unit_cycles`, None where the
-    frame shows no instance (no culled pixel, say).  A unit's latency is the least clocks
-    from an item's take to its leave; the RDP's pixel test the least gap between the
-    starts of two pixels with no ray sent between."""
-    struct = structural_unit_cycles(p)
-    starts, sends = np.asarray(tr["pixel_start"]), np.asarray(tr["rdp_out"])
-    # A pixel whose test was followed by the next pixel's with no ray sent between: T.
-    culled = []
-    si = 0
-    for a, b in zip(starts[:-1], starts[1:]):
-        while si < len(sends) and sends[si] < a:
-            si += 1
-        if not (si < len(sends) and sends[si] < b):
-            culled.append(b - a)
-    test = _min_or_none(culled)
-    t_used = test if test is not None else struct["rdp"]["pixel_test"]
-    # Each ray's send after its own pixel's test start: T + set-up (+ any wait).
-    own = np.searchsorted(starts, sends, side="right") - 1
-    setup = _min_or_none(sends + 1 - starts[own] - t_used) if len(sends) else None
-
-    def lat(a, b):
-        """The least clocks from an item's handshake on stream ``a`` to its handshake on
-        ``b`` (None unless both saw the same items)."""
-        x, y = np.asarray(tr[a]), np.asarray(tr[b])
-        return _min_or_none(y - x) if len(x) and len(y) == len(x) else None
-
-    rdp = {"pixel_test": test, "ray_setup": setup}
-    if p.spans:
-        # A row's span set-up: from its SPAN clock to the next row's, when no pixel of the
-        # row is visited (an empty span).
-        spans = np.asarray(tr["span_start"])
-        empty = [b - a for a, b in zip(spans[:-1], spans[1:])
-                 if not np.any((starts >= a) & (starts < b))]
-        rdp["span_setup"] = _min_or_none(empty)
-    return {"rdp": rdp,
-            "pvm": {"latency": lat("pvm_in", "pvm_out")},
-            "lut": {"latency": lat("lut_in", "lut_out")},
-            "vcp": {"latency": lat("vcp_in", "vcp_out")},
-            "sp": {"latency": lat("sp_in", "store")}}
+def _limit(p) -> int:
+    """A bound on the clocks of a frame of the twin ``p`` (its slowest unit on every
+    pixel, plus start-up and drain)."""
+    c = p.clocks
+    per_pixel = (c.pixel_test + c.ray_setup + c.span_setup + c.rdp_extra
+                 + p.passes * p.reads * c.memory_cycle + p.passes * c.lut_latency
+                 + p.passes * c.vcp_node_latency + c.sp_pixel)
+    return p.width * p.height * per_pixel + 64 * (p.levels + 2) * (c.vcp_node_latency + 8) + 256
 
 
 def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> RtlFrame:
@@ -126,41 +90,36 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
     top = Machine(p)
     sim = Simulator(top)
     sim.add_clock(1e-8)
-    limit = max_cycles or (p.width * p.height * (p.frac_bits + 8 + p.passes * p.reads)
-                           + 64 * (p.passes * p.reads + 8)
-                           + 10 * (p.levels * p.vcp_stages + 16))
-    tr = {k: [] for k in ("pixel_start", "span_start", "rdp_out", "pvm_in", "pvm_out",
-                          "lut_in", "lut_out", "vcp_in", "vcp_out", "sp_in", "store")}
+    limit = max_cycles or _limit(p)
+    tr = {"rdp_out": [], "store": []}
     state = {}
-    streams = [("rdp_out", top.rdp.o), ("pvm_in", top.pvm.i), ("pvm_out", top.pvm.o),
-               ("lut_in", top.lut.i), ("lut_out", top.lut.o), ("vcp_in", top.vcp.i),
-               ("vcp_out", top.vcp.o), ("sp_in", top.sp.i)]
     pixels = p.width * p.height
+    rdp_o = top.rdp.o
 
     async def bench(ctx):
-        """Record the clock of every handshake and flag until the scan has ended and every
-        ray sent is stored, then read the screen memory."""
+        """Run until ``done``, recording the frame clock of every ray sent and pixel
+        stored; then read the counters and the screen memory."""
         k = 0
-        scan_end = None
+        start = None
         while k < limit:
-            if ctx.get(top.rdp.pixel_start):
-                tr["pixel_start"].append(k)
-            if p.spans and ctx.get(top.rdp.span_start):
-                tr["span_start"].append(k)
-            for name, s in streams:
-                if ctx.get(s.valid) and ctx.get(s.ready):
-                    tr[name].append(k)
-            if ctx.get(top.sp.store):
-                tr["store"].append(k)
-            if scan_end is None and ctx.get(top.scan_end):
-                scan_end = k
-            if scan_end is not None and len(tr["store"]) == len(tr["rdp_out"]):
+            if start is None and ctx.get(top.rdp.started):
+                start = k
+            if ctx.get(top.done):
                 break
+            if start is not None:
+                if ctx.get(rdp_o.valid) and ctx.get(rdp_o.ready):
+                    tr["rdp_out"].append(k - start)
+                if ctx.get(top.sp.store):
+                    tr["store"].append(k - start)
             await ctx.tick()
             k += 1
-        state["scan_end"] = scan_end
-        state["k"] = k
-        await ctx.tick()                      # the last write lands at this edge
+        state["k"], state["start"] = k, start
+        state["done"] = bool(ctx.get(top.done))
+        vals = []
+        for i in range(len(top.counter_names)):
+            ctx.set(top.ctr_sel, i)
+            vals.append(ctx.get(top.ctr_data))
+        state["counters"] = vals
         state["screen"] = [ctx.get(top.sp.screen.data[i]) for i in range(pixels)]
 
     sim.add_testbench(bench)
@@ -171,13 +130,14 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
     else:
         sim.run()
     wall = time.perf_counter() - t0
-    if state.get("scan_end") is None or len(tr["store"]) != len(tr["rdp_out"]):
+    if not state.get("done"):
         raise RuntimeError(f"the twin did not finish its frame in {limit} clocks")
-    end = max(state["scan_end"], (tr["store"][-1] + 1) if tr["store"] else 0)
+    cycles, units, fifos = read_counters(top.counter_names, state["counters"])
     b = p.bits
     mask = (1 << b) - 1
     words = np.array(state["screen"], dtype=np.int64)
     img = np.stack([(words >> (c * b)) & mask for c in range(3)], axis=1)
-    return RtlFrame(cycles=int(end), image_words=img.reshape(p.height, p.width, 3),
-                    rays=len(tr["rdp_out"]), unit_cycles=_measure(p, tr), wall_s=wall,
-                    sim_cycles=state["k"], traces=tr)
+    return RtlFrame(cycles=cycles, image_words=img.reshape(p.height, p.width, 3),
+                    rays=units["rdp"]["rays_out"], units=units, fifos=fifos,
+                    fill_clocks=int(state["start"]), wall_s=wall, sim_cycles=state["k"],
+                    traces=tr)

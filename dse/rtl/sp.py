@@ -1,9 +1,10 @@
-"""The SP: stores each pixel's K in the screen memory, one pixel a clock.
+"""The SP: stores each pixel's K in the screen memory, ``sp.pixel_ns`` = K clocks a pixel.
 
-The pixel is taken into a register and written in the next clock (the model's SP with
-``sp.pixel_ns`` = 1 clock); the SP is always ready.  ``store`` is high in the clock a
-pixel is written.  A read port (``rd_addr`` / ``rd_data``) lets the host fetch the frame
-(it also keeps synthesis from removing the machine).
+A pixel is taken into a register and written K clocks later (the write in the last of
+its K clocks); the SP takes the next pixel in that clock (the model's SP: busy K clocks
+a pixel, never blocked).  ``store`` is high in the clock a pixel is written.  A read
+port (``rd_addr`` / ``rd_data``) lets the host fetch the frame (it also keeps synthesis
+from removing the machine).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from amaranth import Cat, Module, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
+from .counters import activity
 from .layouts import pixel_layout
 
 __all__ = ["Sp"]
@@ -28,23 +30,32 @@ class Sp(wiring.Component):
                           "store": Out(1), "rd_addr": In(range(max(pixels, 2))),
                           "rd_data": Out(3 * p.bits)})
         self.screen = memory.Memory(shape=unsigned(3 * p.bits), depth=pixels, init=[])
+        self.act = activity("sp")
 
     def elaborate(self, platform):
-        """The pixel register and the screen memory's write and read ports."""
+        """The pixel register, its clock count, and the screen memory's write and read
+        ports."""
         p = self.p
+        K = p.clocks.sp_pixel
         m = Module()
         inp = self.i
-        m.d.comb += inp.ready.eq(1)
-        valid = Signal()
+        left = Signal(range(K + 1))          # clocks of the pixel in service still to go
+        m.d.comb += inp.ready.eq(left <= 1)
+        take = inp.valid & inp.ready
         addr = Signal(inp.payload.pixel.shape())
         rgb = Signal(3 * p.bits)
-        m.d.sync += valid.eq(inp.valid)
-        with m.If(inp.valid):
-            m.d.sync += [addr.eq(inp.payload.pixel),
+        with m.If(take):
+            m.d.sync += [left.eq(K), addr.eq(inp.payload.pixel),
                          rgb.eq(Cat(inp.payload.k0, inp.payload.k1, inp.payload.k2))]
+        with m.Elif(left != 0):
+            m.d.sync += left.eq(left - 1)
+        write = left == 1
         m.submodules.screen = mem = self.screen
         wp = mem.write_port()
         rp = mem.read_port()
-        m.d.comb += [wp.addr.eq(addr), wp.data.eq(rgb), wp.en.eq(valid), self.store.eq(valid),
+        m.d.comb += [wp.addr.eq(addr), wp.data.eq(rgb), wp.en.eq(write), self.store.eq(write),
                      rp.addr.eq(self.rd_addr), self.rd_data.eq(rp.data)]
+        act = self.act
+        m.d.comb += [act.busy.eq(left != 0), act.starved.eq(left == 0), act.blocked.eq(0),
+                     act.take.eq(take), act.leave.eq(write)]
         return m
