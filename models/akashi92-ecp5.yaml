@@ -1,13 +1,12 @@
-# The machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
+# The paper's machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
 # n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
-# docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
-# RTL's clocks per unit (reports/rtl/n32.json, unit_cycles: dse rtl models/akashi92.yaml --scene models/scenes/rtl-sphere.yaml --set volume.n=32 --set screen.width=32 --set screen.height=32 --set rdp.cull_mode=pixels --set rdp.order=scanline --out DIR --synth)
-# x one clock at the routed Fmax of n = 32 with its multipliers in LUTs (synth_ecp5 -nodsp: as built it needs 224 DSP blocks, the device has 156), 20.77 MHz (reports/rtl/n32.json, synth_nodsp.fmax_mhz: python -m dse.bench.rtl --synth-only --nodsp --n 32).
-# One clock = 48.15 ns. Keys not set here are the paper's (models/akashi92.yaml).
-# Written by python -m dse.bench.rtl --ecp5-model (do not edit by hand).
+# docs/rtl.md, in the paper's regime: a memory slower than the logic, the PVM the bottleneck,
+# one ray per memory cycle.  `dse simulate models/akashi92-ecp5.yaml` and
+# `dse rtl models/akashi92-ecp5.yaml --out DIR` agree to the clock (with any --set the twin
+# accepts).  Keys not set here are the paper's (models/akashi92.yaml).
 schema_version: 1
 name: akashi92-ecp5
-description: Akashi et al.'s machine as the RTL twin on an ECP5, 32^3, 64x64, unit times from RTL clocks
+description: Akashi et al.'s machine as the RTL twin on an ECP5 at 20 MHz, 32^3, 64x64, the paper's 100 ns memory
 
 volume:
   n: 32                  # voxels per edge: the largest machine dse rtl builds (docs/rtl.md)
@@ -16,26 +15,39 @@ screen:
   width: 64              # pixels: the largest screen dse rtl simulates
   height: 64             # pixels
 
+rtl:
+  clock_ns: 50           # 20 MHz: a clock the twin meets, below every routed Fmax committed in
+                         # reports/rtl/ (n8.json synth.fmax_mhz 20.40, n16.json 21.02, n32.json
+                         # synth_nodsp.fmax_mhz 20.77: python -m dse.bench.rtl --synth-only);
+                         # measured on the design before its RDP was pipelined (docs/rtl.md)
+
 memory:
-  cycle_ns: 48.15          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
+  cycle_ns: 100          # 2 clocks: the paper's 100 ns memory (paper: 100 ns memory access),
+                         # realised by wait states in the twin's bank controllers
+  access_ns: 100         # the paper's one 100 ns figure (the twin delivers a read at the end
+                         # of its cycle)
 
 rdp:
-  cull_mode: pixels        # the twin's RDP tests every pixel (as the committed runs, docs/rtl.md)
-  order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
-  pixel_test_ns: 433.35    # 9 clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
-  ray_setup_ns: 48.15      # 1 clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
+  cull_mode: spans       # the model's default (docs/machine-model.md, "The RDP's culling")
+  order: scanline        # pixels row by row, as the twin visits them (docs/rtl.md)
+  pixel_test_ns: 50      # 1 clock: the paper's 50 ns assumption (models/akashi92.yaml); the
+                         # twin's pipelined test takes one pixel a clock
+  span_setup_ns: 100     # 2 clocks: models/akashi92.yaml's assumption; the twin's minimum
+  ray_setup_ns: 50       # 1 clock: models/akashi92.yaml's assumption (half a memory cycle)
   setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
 
 lut:
-  latency_ns: 48.15        # 1 clock: one synchronous table read (unit_cycles.lut)
-  pipeline_stages: 1     # one register (unit_cycles.lut: interval = latency)
+  latency_ns: 50         # 1 clock: one synchronous table read in block RAM (assumption: the
+                         # paper's 35 ns SRAM rounded up to the twin's clock)
+  pipeline_stages: 1     # one register
   delta_d_levels: 4      # Delta-d tables per LUT (the twin's default)
   output_bits: 8         # bits of K and alpha' (the twin's default)
 
 vcp:
-  node_latency_ns: 48.15   # 1 clock per tree level (unit_cycles.vcp: latency = levels)
+  node_latency_ns: 50    # 1 clock per tree level: the twin's node (assumption: the paper's
+                         # 80 ns "one multiply-add" done in one 50 ns clock, as the twin does)
   node_pipeline_stages: 1  # register stages per level
   datapath_bits: 8       # bits of K and alpha in the nodes (the twin's default)
 
 sp:
-  pixel_ns: 48.15          # 1 clock: the pixel is written the clock after it arrives (unit_cycles.sp)
+  pixel_ns: 50           # 1 clock: models/akashi92.yaml's 50 ns assumption

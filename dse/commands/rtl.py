@@ -12,10 +12,12 @@ from .common import add_model_args
 
 HELP = "build the machine as RTL (Amaranth), simulate a frame, check the model"
 DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (n <= 32, screens up "
-               "to 64x64), write DIR/machine.v, simulate one frame, write DIR/frame.exr, "
-               "DIR/frame.png and DIR/rtl.json: the RTL's cycles against the event model run with "
-               "the RTL's unit times (model_cycles), and the image against the machine emulator in "
-               "the same fixed-point configuration. Unset fixed-point keys get the twin's defaults "
+               "to 64x64) in the clock rtl.clock_ns (every unit time a whole number of clocks), "
+               "write DIR/machine.v, simulate one frame, write DIR/frame.exr, DIR/frame.png and "
+               "DIR/rtl.json: the RTL's cycles and counters against those of dse simulate of the "
+               "same config and scene (model_cycles, model_units, model_fifos), and the image "
+               "against the machine emulator in the same fixed-point configuration; exit status "
+               "1 when any of them differ. Unset fixed-point keys get the twin's defaults "
                "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, lut.delta_d_levels 4). "
                "It builds the discrete and continuous models (single-ported or split banks), culling "
                "per pixel or by spans, in scanline order; what it does not build is refused with the "
@@ -36,7 +38,8 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """``dse rtl``: refuse what the twin does not build, load the scene and its volume,
     run the twin (:func:`dse.rtl.run.run_twin`), print rtl.json or a summary; exit status
-    0 (2 for an input error, raised)."""
+    0 when the twin's cycles, counters and image equal the model's and the emulator's, 1
+    when any differ (each named on stderr), 2 for an input error (raised)."""
     from ..config import load_machine, load_scene, parse_overrides
     from ..errors import InputError
     from ..rtl import require_amaranth
@@ -70,10 +73,15 @@ def run(args) -> int:
     else:
         print(f"cycles {res['cycles']}  model_cycles {res['model_cycles']:g}  "
               f"({'equal' if res['cycles_match'] else 'DIFFERENT'})  "
-              f"image_max_abs_diff {res['image_max_abs_diff']:g}  rays {res['rays_dispatched']}")
+              f"counters {'equal' if res['units_equal'] and res['fifos_equal'] else 'DIFFERENT'}"
+              f"  image_max_abs_diff {res['image_max_abs_diff']:g}  "
+              f"rays {res['rays_dispatched']}  bottleneck {res['bottleneck_model']} (model), "
+              f"{res['bottleneck_rtl']} (counters)")
         if "synth" in res:
             t = res["synth"]["total"]
             print(f"synth: {t['luts']} LUTs, {t['ffs']} FFs, {t['brams']} BRAMs, "
                   f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz")
         print(f"wrote {out_dir}/machine.v, frame.exr, frame.png, rtl.json")
-    return 0
+    for d in res["differences"]:
+        print(f"dse rtl: DIFFERENT: {d}", file=sys.stderr)
+    return 0 if res["equal"] else 1

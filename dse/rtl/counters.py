@@ -3,8 +3,8 @@
 
 Each unit drives an :class:`Activity`: per clock, whether it is ``busy`` (serving a ray
 for its interval), ``blocked`` (a finished ray waits for room downstream), ``starved``
-(it holds no ray and waits for one), and whether it takes (``take``) or hands on
-(``leave``) a ray.  :func:`count` builds the counters over the frame's clocks (``run``):
+(past its interval with a place free: it waits for a ray), and whether it takes
+(``take``) or hands on (``leave``) a ray.  :func:`count` builds the counters over the frame's clocks (``run``):
 busy, starved and blocked clocks, rays in and out, and the starved clocks between the
 unit's first and its latest take (``starved_active``, for the bottleneck the counters
 show).  A pipelined unit's blocked time is, as in the model, the sum over its rays of

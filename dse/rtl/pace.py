@@ -65,7 +65,10 @@ class Paced(wiring.Component):
         m.d.sync += inside.eq(inside + take - leave)
         self._delay_line(m, u.o)
         act = self.act
-        m.d.comb += [act.busy.eq((since >= 1) & (since <= I)), act.starved.eq(inside == 0),
+        # Starved: out of its interval with a place free, so it would take a ray that came
+        # (a ray taken in this clock arrives, in the model's time, at its end).
+        m.d.comb += [act.busy.eq((since >= 1) & (since <= I)),
+                     act.starved.eq((since > I) & (inside < C)),
                      act.blocked.eq(0), act.take.eq(take), act.leave.eq(leave)]
         return m
 

@@ -7,9 +7,12 @@ import functools
 
 import pytest
 
-#: The twin's fixed point, and the per-pixel RDP unless a test asks for spans.
+#: The twin's fixed point, its clock (50 ns: the paper's 100 ns memory is 2 clocks, its
+#: 50 ns RDP and SP times 1; the LUT and a VCP node 1 clock), and the per-pixel RDP
+#: unless a test asks for spans.
 FIXED = [("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
-         ("lut.delta_d_levels", 4), ("rdp.cull_mode", "pixels")]
+         ("lut.delta_d_levels", 4), ("rdp.cull_mode", "pixels"), ("rtl.clock_ns", 50),
+         ("lut.latency_ns", 50), ("vcp.node_latency_ns", 50)]
 
 
 @pytest.fixture(scope="session")
@@ -36,6 +39,6 @@ def twin(models_dir, scenes_dir):
 
 @pytest.fixture
 def dse_rtl(run_dse, models_dir):
-    """``dse_rtl(*args)``: ``dse rtl models/akashi92.yaml ARGS`` by ``run_dse``; returns
-    (exit status, stdout, stderr)."""
-    return functools.partial(run_dse, "rtl", models_dir / "akashi92.yaml")
+    """``dse_rtl(*args)``: ``dse rtl models/akashi92-ecp5.yaml ARGS`` by ``run_dse``;
+    returns (exit status, stdout, stderr)."""
+    return functools.partial(run_dse, "rtl", models_dir / "akashi92-ecp5.yaml")

@@ -1,7 +1,9 @@
-"""``dse rtl``: its files and JSON, and the inputs it refuses (exit status 2)."""
+"""``dse rtl``: its files and JSON, its agreement with ``dse simulate`` of the same
+config, the exit status 1 of a twin that differs, and the inputs it refuses (exit 2)."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 
@@ -9,25 +11,37 @@ import pytest
 
 from dse.io.images import read_image
 
+SMALL = ["--set", "volume.n=8", "--set", "screen.width=10", "--set", "screen.height=10"]
 
-def test_rtl_writes_verilog_frame_and_json(tmp_path, dse_rtl, scenes_dir):
+
+def test_rtl_writes_verilog_frame_and_json(tmp_path, run_dse, models_dir, scenes_dir):
+    # models/akashi92.yaml with the twin's clock: the paper's 50 ns RDP and SP times are 1
+    # clock, its 100 ns memory 2; the LUT and a VCP node set to 1 clock.
     out = tmp_path / "twin"
-    code, stdout, err = dse_rtl("--scene", scenes_dir / "rtl-parallel.yaml", "--set", "volume.n=4",
-                             "--set", "screen.width=6", "--set", "screen.height=5",
-                             "--out", out, "--json")
+    code, stdout, err = run_dse(
+        "rtl", models_dir / "akashi92.yaml", "--scene", scenes_dir / "rtl-parallel.yaml",
+        "--set", "volume.n=4", "--set", "screen.width=6", "--set", "screen.height=5",
+        "--set", "rtl.clock_ns=50", "--set", "lut.latency_ns=50",
+        "--set", "vcp.node_latency_ns=50", "--out", out, "--json")
     assert code == 0, err
     r = json.loads(stdout)
     assert r == json.loads((out / "rtl.json").read_text())
-    assert r["cycles"] == r["model_cycles"] and r["cycles_match"]
-    assert r["image_max_abs_diff"] == 0.0 and r["rays_dispatched"] > 0
+    assert r["cycles"] == r["model_cycles"] and r["cycles_match"] and r["equal"]
+    assert r["units_equal"] and r["fifos_equal"] and r["differences"] == []
+    assert set(r["units"]) == set(r["model_units"]) == {"rdp", "pvm", "lut", "vcp", "sp"}
+    assert set(r["units"]["pvm"]) >= {"busy", "starved", "blocked", "rays_in", "rays_out"}
+    assert r["units"]["pvm"]["rays_in"] == r["rays_dispatched"] > 0
+    assert set(r["fifos"]) == set(r["model_fifos"]) == {"rdp->pvm", "pvm->lut", "lut->vcp",
+                                                        "vcp->sp"}
+    assert r["clock_ns"] == 50 and r["unit_clocks"]["memory.cycle_ns"] == 2
+    assert r["image_max_abs_diff"] == 0.0
     assert r["defaults_applied"] == {"rdp.setup_bits": 16, "lut.output_bits": 8,
                                      "vcp.datapath_bits": 8, "lut.delta_d_levels": 4}
-    assert r["unit_cycles"]["rdp"]["pixel_test"] == 9 and r["unit_cycles"]["vcp"]["latency"] == 2
     text = (out / "machine.v").read_text()
     assert "module machine(" in text and "machine.vcp" in text
     # akashi92.yaml culls by spans: the twin's RDP has its span table (5 rows: valid,
-    # x_first, x_last in 3 bits each) and set-up.
-    assert r["unit_cycles"]["rdp"]["span_setup"] == 2 and "reg [6:0] spans [4:0];" in text
+    # x_first, x_last in 3 bits each).
+    assert "reg [6:0] spans [4:0];" in text
     # The source locations are the project's own paths, not this checkout's.
     from pathlib import Path
     import dse
@@ -35,7 +49,6 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, dse_rtl, scenes_dir):
     assert '(* src = "dse/rtl/' in text and root not in text
     from dse.rtl.run import verilog_sha256
     assert r["verilog_sha256"] == verilog_sha256(text)
-    # The hash ignores where the source lines are: a moved line keeps the design's hash.
     moved = text.replace('(* src = "dse/rtl/pvm.py:', '(* src = "dse/rtl/pvm.py:9')
     assert moved != text and verilog_sha256(moved) == r["verilog_sha256"]
     img = read_image(out / "frame.exr")
@@ -43,25 +56,73 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, dse_rtl, scenes_dir):
     assert read_image(out / "frame.png").shape == (5, 6, 3)
 
 
-@pytest.mark.parametrize("over, key", [
-    (["volume.n=64"], "volume.n"),
-    (["screen.width=65"], "screen.width"),
-    (["vmu.interpolation=bilinear_literal"], "vmu.interpolation"),
-    (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind"),
-    (["rdp.order=tiles"], "rdp.order"),
-    (["vcp.datapath_bits=16"], "vcp.datapath_bits"),
+def test_rtl_agrees_with_dse_simulate_of_the_same_file(tmp_path, dse_rtl, run_dse, models_dir,
+                                                       scenes_dir):
+    # models/akashi92-ecp5.yaml: the paper's 100 ns memory is 2 clocks of 50 ns; every ray
+    # costs the RDP 1 clock, so the frame is the PVM's.  dse simulate of the same file and
+    # --set gives the twin's cycles times 50 ns.
+    sets = ["--set", "volume.n=8", "--set", "screen.width=12", "--set", "screen.height=12",
+            "--scene", scenes_dir / "rtl-blobs.yaml"]
+    code, stdout, err = dse_rtl(*sets, "--out", tmp_path / "a", "--json")
+    assert code == 0, err
+    r = json.loads(stdout)
+    code, sim_out, err = run_dse("simulate", models_dir / "akashi92-ecp5.yaml", *sets, "--json")
+    assert code == 0, err
+    s = json.loads(sim_out)
+    assert r["cycles"] * 50e-9 == pytest.approx(s["frame_time_s"], rel=1e-12)
+    assert r["bottleneck_model"] == s["bottleneck"] == "pvm" == r["bottleneck_rtl"]
+    assert r["units"]["pvm"]["busy"] == 2 * r["rays_dispatched"]
+    assert r["units"]["pvm"]["busy"] * 50e-9 == pytest.approx(s["units"]["pvm"]["busy_s"])
+
+
+def test_a_broken_twin_makes_dse_rtl_exit_1_and_say_different(tmp_path, dse_rtl, monkeypatch):
+    # One idle clock before each ray the RDP sends, injected into the twin only: the
+    # comparison fails, says DIFFERENT and names the cycles and the RDP's busy clocks.
+    import dse.rtl.params as params
+    real = params.rtl_params
+
+    def broken(*a, **k):
+        p = real(*a, **k)
+        return dataclasses.replace(p, clocks=dataclasses.replace(p.clocks, rdp_extra=1))
+    monkeypatch.setattr(params, "rtl_params", broken)
+    code, stdout, err = dse_rtl(*SMALL, "--out", tmp_path / "b")
+    assert code == 1
+    assert "DIFFERENT" in stdout and "DIFFERENT: cycles rtl" in err and "rdp.busy" in err
+    r = json.loads((tmp_path / "b" / "rtl.json").read_text())
+    assert not r["equal"] and not r["cycles_match"] and not r["units_equal"]
+
+
+@pytest.mark.parametrize("over, key, words", [
+    (["volume.n=64"], "volume.n", "2 ... 32"),
+    (["screen.width=65"], "screen.width", "64"),
+    (["vmu.interpolation=bilinear_literal"], "vmu.interpolation", "discrete or continuous"),
+    (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind", "sram"),
+    (["rdp.order=tiles"], "rdp.order", "scanline"),
+    (["vcp.datapath_bits=16"], "vcp.datapath_bits", "2 ..."),
+    # 48.15 ns clocks: 100 ns is 2.08 of them; the nearest valid values are 2 and 3.
+    (["rtl.clock_ns=48.15"], "memory.cycle_ns", "nearest valid values: 96.3 or 144.45 ns"),
+    (["rdp.span_setup_ns=50"], "rdp.span_setup_ns", "needs at least 2 clocks"),
+    (["rdp.ray_setup_ns=0"], "rdp.ray_setup_ns", "needs at least 1 clocks"),
+    (["vcp.node_pipeline_stages=2"], "vcp.node_latency_ns", "times 2 clocks"),
+    (["memory.access_ns=50"], "memory.access_ns", "equal memory.cycle_ns"),
+    (["memory.refresh_ns=100", "memory.refresh_interval_ns=15600"], "memory.refresh_ns",
+     "no refresh"),
 ])
-def test_rtl_refuses_what_it_does_not_build(tmp_path, dse_rtl, scenes_dir, over, key):
-    base = ["volume.n=8", "screen.width=8", "screen.height=8"]
-    sets = [a for o in base + over for a in ("--set", o)]
-    code, stdout, err = dse_rtl("--scene", scenes_dir / "rtl-parallel.yaml", *sets,
+def test_rtl_refuses_what_it_does_not_build(tmp_path, dse_rtl, scenes_dir, over, key, words):
+    sets = [a for o in over for a in ("--set", o)]
+    code, stdout, err = dse_rtl("--scene", scenes_dir / "rtl-parallel.yaml", *SMALL, *sets,
                                 "--out", tmp_path / "x")
-    assert code == 2 and key in err and "Traceback" not in err
+    assert code == 2 and key in err and words in err and "Traceback" not in err, err
     assert not (tmp_path / "x" / "rtl.json").exists()
+
+
+def test_rtl_needs_a_clock(tmp_path, run_dse, models_dir):
+    code, stdout, err = run_dse("rtl", models_dir / "akashi92.yaml", *SMALL, "--out",
+                                tmp_path / "x")
+    assert code == 2 and "rtl.clock_ns" in err and "must be set" in err
 
 
 def test_rtl_without_amaranth_names_the_install_command(tmp_path, dse_rtl, monkeypatch):
     monkeypatch.setitem(sys.modules, "amaranth", None)
-    code, stdout, err = dse_rtl("--set", "volume.n=8", "--set", "screen.width=8",
-                                "--set", "screen.height=8", "--out", tmp_path / "x")
+    code, stdout, err = dse_rtl(*SMALL, "--out", tmp_path / "x")
     assert code == 2 and "pip install -e '.[rtl]'" in err

@@ -33,21 +33,26 @@ def test_against_rtl_section_reads_the_committed_results():
     assert "No register-transfer results" in to_markdown(empty, contents=False)
 
 
-def test_ecp5_model_runs_on_the_twins_clock_by_hand(models_dir):
-    # models/akashi92-ecp5.yaml (python -m dse.bench.rtl --ecp5-model): every unit time is
-    # the twin's clocks times one clock.  Its standard 64 x 64 view is RDP-bound: 4,096
-    # pixels tested at 9 clocks and 2,213 rays handed over at 1 clock, 39,077 clocks.
+def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
+    # models/akashi92-ecp5.yaml: a 50 ns clock (20 MHz, below the committed routed Fmax
+    # of n = 8, 16 and 32), the paper's 100 ns memory as 2 clocks, every other unit time a
+    # whole number of clocks.  Its standard 64 x 64 view of the 32^3 volume is PVM-bound:
+    # 2,213 rays of 2 clocks keep the memory busy 4,426 clocks, and the RDP (1 clock a
+    # ray, 2 a row) waits on it.
     from dse.api import simulate
     from dse.config import load_machine
+    from dse.rtl.clocks import rtl_clocks
     cfg = load_machine(models_dir / "akashi92-ecp5.yaml")
-    clock_ns = cfg.memory.cycle_ns
-    assert cfg.rdp.pixel_test_ns == pytest.approx(9 * clock_ns)
-    assert cfg.rdp.ray_setup_ns == cfg.lut.latency_ns == cfg.sp.pixel_ns == clock_ns
+    c = rtl_clocks(cfg)
+    assert (c.clock_ps, c.memory_cycle, c.ray_setup, c.span_setup) == (50_000, 2, 1, 2)
     r = simulate(cfg, None, fidelity="event")
-    assert r.rays_dispatched == 2213 and r.bottleneck == "rdp"
-    assert r.frame_time_ps == (64 * 64 * 9 + 2213) * round(clock_ns * 1000)
-    # The clock is the routed Fmax the committed results give (reports/rtl/).
-    from dse.bench.rtl import ecp5_clock
+    assert r.rays_dispatched == 2213 and r.bottleneck == "pvm"
+    assert r.units["pvm"].busy_ps == 2213 * 2 * 50_000
+    assert r.units["rdp"].blocked_ps > 0
+    assert r.frame_time_ps % 50_000 == 0
+    # The clock is below every routed Fmax committed in reports/rtl/.
     from dse.report.reproduce.against_rtl import load_rtl_results
-    fmax, _where = ecp5_clock({r_["n"]: r_ for r_ in load_rtl_results()["runs"]})
-    assert clock_ns == round(1000.0 / fmax, 2)
+    routed = [x for run in load_rtl_results()["runs"]
+              for x in ((run.get("synth") or {}).get("fmax_mhz"),
+                        (run.get("synth_nodsp") or {}).get("fmax_mhz")) if x]
+    assert routed and 1000.0 / cfg.rtl.clock_ns <= min(routed)

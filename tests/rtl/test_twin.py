@@ -1,14 +1,17 @@
 """The register-transfer twin (dse/rtl): its image against the emulator bit for bit, its
-cycles against the event model run with its unit times, and hand-worked figures."""
+cycles and counters against the event model of the same config (nothing read back from
+the simulation), and frames worked by hand."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
 
-from dse.rtl.model import model_cycles
+from dse.rtl.model import compare_counters, model_frame
 from dse.rtl.params import MAX_WORD_BITS, round_div
-from dse.rtl.sim import simulate_frame, structural_unit_cycles
+from dse.rtl.sim import simulate_frame
 
 
 def test_round_div_is_exact_rounding_for_every_product_of_two_words():
@@ -21,76 +24,110 @@ def test_round_div_is_exact_rounding_for_every_product_of_two_words():
 
 
 def _check(twin, scene_name, over):
-    """Simulate the twin's frame; check its image against the emulator's bit for bit, its
-    measured unit times against the design's and its rays against the model's; return
-    (frame, model clocks)."""
+    """Simulate the twin's frame; check its image against the emulator's bit for bit, and
+    its cycles, unit counters and FIFO maxima against the event model's of the same
+    config; return (frame, model frame)."""
     cfg, scene, path, emu, p = twin(scene_name, over)
     frame = simulate_frame(p)
     image = emu.render()
-    assert frame.rays == image.rays_dispatched > 0
+    assert frame.rays == image.rays_dispatched
     # Bit for bit: the RTL's words are the emulator's values times 2^b - 1.
     assert np.array_equal(frame.image_words, np.rint(image.rgb * p.scale).astype(np.int64))
-    assert np.array_equal(frame.image_words / p.scale, image.rgb)
-    design = structural_unit_cycles(p)
-    for unit, vals in frame.unit_cycles.items():
-        for key, v in vals.items():
-            if v is not None:
-                assert v == design[unit][key], (unit, key)
-    mc, res = model_cycles(cfg, scene, design, str(path), path.parent)
-    assert res.rays_dispatched == frame.rays
-    return frame, mc
+    # The hardware's frame counter is the clocks the testbench ran after the start-up.
+    assert frame.cycles == frame.sim_cycles - frame.fill_clocks
+    mf = model_frame(cfg, scene, str(path), path.parent)
+    assert mf.result.rays_dispatched == frame.rays
+    assert frame.cycles == mf.cycles
+    assert compare_counters(frame.units, mf.units) == []
+    assert compare_counters(frame.fifos, mf.fifos) == []
+    return frame, mf
 
 
-@pytest.mark.parametrize("scene_name, over", [
-    ("rtl-parallel", [("volume.n", 4), ("screen.width", 12), ("screen.height", 10)]),
-    ("rtl-blobs", [("volume.n", 8), ("screen.width", 16), ("screen.height", 14)]),
-    ("rtl-blobs", [("volume.n", 8), ("screen.width", 12), ("screen.height", 12),
-                   ("vcp.node_pipeline_stages", 3), ("fifo.vcp_sp", 1), ("fifo.lut_vcp", 2)]),
-    ("rtl-parallel", [("volume.n", 8), ("screen.width", 10), ("screen.height", 10),
+SMALL = [("volume.n", 8), ("screen.width", 10), ("screen.height", 10)]
+
+
+@pytest.mark.parametrize("scene_name, over, bottleneck", [
+    # The RDP tests every pixel in 1 clock and sets up a ray in 1: RDP-bound.
+    ("rtl-blobs", SMALL, "rdp"),
+    # Spans, a 3-clock memory against 1 clock a ray and 2 a row: PVM-bound.
+    ("rtl-blobs", SMALL + [("rdp.cull_mode", "spans"), ("memory.cycle_ns", 150),
+                           ("memory.access_ns", 150)], "pvm"),
+    # A VCP node of 6 clocks in 2 stages: 3 clocks a ray against a 1-clock memory.
+    ("rtl-blobs", SMALL + [("rdp.cull_mode", "spans"), ("memory.cycle_ns", 50),
+                           ("memory.access_ns", 50), ("vcp.node_latency_ns", 300),
+                           ("vcp.node_pipeline_stages", 2)], "vcp"),
+    # One-ray FIFOs and a 4-clock SP: back-pressure up to the RDP.
+    ("rtl-parallel", [("volume.n", 4), ("screen.width", 8), ("screen.height", 6),
+                      ("rdp.cull_mode", "spans"), ("sp.pixel_ns", 200), ("fifo.rdp_pvm", 1),
+                      ("fifo.pvm_lut", 1), ("fifo.lut_vcp", 1), ("fifo.vcp_sp", 1)], "sp"),
+    # A slow RDP (3 clocks a test, 2 a set-up), a 2-clock LUT in 2 stages, other words.
+    ("rtl-parallel", [("volume.n", 8), ("screen.width", 8), ("screen.height", 8),
+                      ("rdp.pixel_test_ns", 150), ("rdp.ray_setup_ns", 100),
+                      ("lut.latency_ns", 100), ("lut.pipeline_stages", 2),
                       ("lut.delta_d_levels", 2), ("vcp.datapath_bits", 10),
-                      ("lut.output_bits", 6), ("fifo.rdp_pvm", 1)]),
+                      ("lut.output_bits", 6)], "rdp"),
 ])
-def test_twin_image_is_the_emulators_and_cycles_are_the_models(twin, scene_name, over):
-    frame, mc = _check(twin, scene_name, over)
-    assert frame.cycles == mc
+def test_twin_equals_emulator_and_model_in_each_regime(twin, scene_name, over, bottleneck):
+    frame, mf = _check(twin, scene_name, over)
+    assert mf.bottleneck == bottleneck
 
 
-def test_twin_cycles_by_hand_on_a_two_by_two_screen_without_culling(twin):
-    # Every pixel is dispatched: the RDP takes 9 + 1 clocks a ray (F = 16: 5 division
-    # clocks), so the 4th ray enters the FIFO at 40; then PVM 1 + LUT 1 + VCP 2 levels
-    # + SP 1 = 45 clocks.
+@pytest.mark.parametrize("over", [
+    # Folded nodes, culling off, 2-stage VCP nodes: the tail (passes, accumulator) shows.
+    SMALL[:1] + [("vmu.nodes", 2), ("vcp.node_pipeline_stages", 2), ("vcp.node_latency_ns", 100),
+                 ("rdp.culling", False), ("screen.width", 6), ("screen.height", 6)],
+    # Continuous, single-ported banks (4 reads of 2 clocks a plane), spans.
+    SMALL + [("vmu.interpolation", "continuous"), ("rdp.cull_mode", "spans")],
+    # Continuous on split banks, 3 folded nodes.
+    SMALL + [("vmu.interpolation", "continuous"), ("vmu.split_banks", True), ("vmu.nodes", 3)],
+])
+def test_twin_folded_continuous_and_spans_match_emulator_and_model(twin, over):
+    _check(twin, "rtl-blobs", over)
+
+
+def test_twin_by_hand_on_a_two_by_two_screen_without_culling(twin):
+    # Without culling the RDP sets up a ray a clock (rdp.ray_setup_ns = 1 clock): rays
+    # enter the FIFO at 1, 2, 3, 4.  The PVM (2 clocks a read) takes them at 1, 3, 5, 7
+    # and hands them on at 3, 5, 7, 9; the last: LUT 9-10, VCP (2 levels) 10-12, SP 12-13.
+    # Frame 13 clocks; PVM busy 8, starved 13 - 8 = 5; the FIFO to the PVM holds 2 (at 4).
     cfg, scene, path, emu, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2),
                                                       ("screen.height", 2),
                                                       ("rdp.culling", False)])
     frame = simulate_frame(p)
-    assert frame.rays == 4 and frame.cycles == 45
-    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-    assert mc == 45
+    assert frame.rays == 4 and frame.cycles == 13
+    assert frame.traces["rdp_out"] == [0, 1, 2, 3]          # handshake clocks: k + 1
+    assert frame.traces["store"] == [6, 8, 10, 12]
+    u = frame.units
+    assert (u["pvm"]["busy"], u["pvm"]["starved"], u["pvm"]["blocked"]) == (8, 5, 0)
+    assert (u["rdp"]["busy"], u["rdp"]["blocked"]) == (4, 0)
+    assert frame.fifos["rdp->pvm"]["max_occupancy"] == 2
+    mf = model_frame(cfg, scene, str(path), path.parent)
+    assert mf.cycles == 13 and mf.units["pvm"]["busy"] == 8
 
 
-@pytest.mark.parametrize("over", [
-    [("volume.n", 8), ("vmu.nodes", 3), ("screen.width", 12), ("screen.height", 12)],
-    [("volume.n", 8), ("vmu.nodes", 2), ("vcp.node_pipeline_stages", 2), ("rdp.culling", False),
-     ("screen.width", 8), ("screen.height", 8)],
-])
-def test_folded_nodes_pay_per_pass_in_the_twin_as_in_the_model(twin, over):
-    # Folded nodes (docs/machine-model.md, "Folded nodes"): the PVM, the LUT and the VCP
-    # take P = ceil(8 / nodes) clocks a ray; the tree has one leaf per node and a pass
-    # accumulator.  Image and cycles as the emulator's and the model's.
-    frame, mc = _check(twin, "rtl-blobs", over)
-    assert frame.cycles == mc
+def test_twin_empty_frame_spans_against_pixels_by_hand(twin):
+    # A 2 x 2 view that misses the volume: spans pay 2 clocks a row (4), a 3-clock pixel
+    # test 3 a pixel (12); the model agrees on both.
+    for mode, clocks in (("spans", 4), ("pixels", 12)):
+        cfg, scene, path, emu, p = twin("rtl-parallel", [
+            ("volume.n", 4), ("screen.width", 2), ("screen.height", 2),
+            ("rdp.cull_mode", mode), ("rdp.pixel_test_ns", 150)])
+        frame = simulate_frame(p)
+        assert frame.rays == 0 and frame.cycles == clocks, mode
+        assert model_frame(cfg, scene, str(path), path.parent).cycles == clocks, mode
 
 
-def test_twin_backpressure_from_a_slow_memory_matches_the_model(twin):
-    # 16 planes on one node: the PVM needs 16 clocks a ray, more than the RDP's 10, so the
-    # one-ray FIFO fills and the RDP waits with its ray (the model's blocking put).
-    frame, mc = _check(twin, "rtl-parallel", [("volume.n", 16), ("vmu.nodes", 1),
-                                        ("screen.width", 8), ("screen.height", 8),
-                                        ("rdp.culling", False), ("fifo.rdp_pvm", 1)])
-    # 64 rays, the PVM busy 16 clocks each from the first ray's arrival at 10: 10 + 64 x 16
-    # then the LUT's last pass-group (16), the VCP (15 more passes, 1 accumulator) and the
-    # SP... computed by the model; here the hand figure is the memory-bound part.
-    assert frame.cycles == mc and frame.cycles >= 10 + 64 * 16
+def test_a_broken_twin_differs_from_the_model(twin):
+    # One idle clock before each ray sent (a test-only parameter of the RDP): the frame,
+    # the RDP's busy clocks and the comparison all show it.
+    cfg, scene, path, emu, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2),
+                                                      ("screen.height", 2),
+                                                      ("rdp.culling", False)])
+    bad = dataclasses.replace(p, clocks=dataclasses.replace(p.clocks, rdp_extra=1))
+    frame = simulate_frame(bad)
+    mf = model_frame(cfg, scene, str(path), path.parent)
+    assert frame.cycles != mf.cycles
+    assert any(d.startswith("rdp.busy") for d in compare_counters(frame.units, mf.units))
 
 
 def _float_lerps(v0, v1, v2, v3, x, w):
@@ -136,31 +173,6 @@ def test_split_banks_by_hand():
     assert out[0][0] == ([0, 2, 6, 8], [1, 0, 7, 0], [3, 5, 0, 0], [4, 0, 0, 0])
 
 
-@pytest.mark.parametrize("scene_name, over", [
-    # Continuous, single-ported: 4 reads a plane (the PVM 4 clocks a ray).
-    ("rtl-blobs", [("volume.n", 8), ("screen.width", 12), ("screen.height", 12),
-                   ("vmu.interpolation", "continuous")]),
-    # ... folded (2 nodes: 4 passes x 4 reads = 16 clocks a ray) and memory-bound: the
-    # RDP's 10 clocks a ray wait on a one-ray FIFO.
-    ("rtl-blobs", [("volume.n", 8), ("vmu.nodes", 2), ("screen.width", 6),
-                   ("screen.height", 6), ("rdp.culling", False), ("fifo.rdp_pvm", 1),
-                   ("vmu.interpolation", "continuous")]),
-    # Split banks: the 4 voxels from 4 parity banks in one clock; folded, 3 nodes.
-    ("rtl-blobs", [("volume.n", 8), ("vmu.nodes", 3), ("screen.width", 10),
-                   ("screen.height", 10), ("vmu.interpolation", "continuous"),
-                   ("vmu.split_banks", True), ("vcp.node_pipeline_stages", 2)]),
-    # Culling by spans, discrete and continuous.
-    ("rtl-blobs", [("volume.n", 8), ("screen.width", 12), ("screen.height", 12),
-                   ("rdp.cull_mode", "spans")]),
-    ("rtl-parallel", [("volume.n", 4), ("screen.width", 10), ("screen.height", 8),
-                      ("rdp.cull_mode", "spans"), ("fifo.rdp_pvm", 1),
-                      ("vmu.interpolation", "continuous"), ("vmu.split_banks", True)]),
-])
-def test_twin_continuous_model_and_spans_match_emulator_and_model(twin, scene_name, over):
-    frame, mc = _check(twin, scene_name, over)
-    assert frame.cycles == mc
-
-
 def test_twin_continuous_image_is_not_the_discrete_one(twin):
     # The interpolation is really exercised: the same view's discrete image differs.
     base = [("volume.n", 8), ("screen.width", 12), ("screen.height", 12)]
@@ -174,31 +186,17 @@ def test_twin_continuous_image_is_not_the_discrete_one(twin):
 
 
 def test_twin_spans_by_hand(twin):
-    # 4 x 4 view of rtl-parallel: rows 1 and 2 meet the volume in columns 1 ... 2.
-    # Row 0: span set-up, clocks 0-1 (empty).  Row 1: set-up 2-3; pixel (1, 1) 4-12 (9
-    # clocks), offered in 13; pixel (2, 1) 14-22, sent 23.  Row 2: 24-25, rays sent in 35
-    # and 45.  Row 3: 46-47; the scan ends at 48.  The last ray: PVM 46, LUT 47, VCP
-    # 48-49, SP 50, stored at edge 51.
+    # 4 x 4 view of rtl-parallel: rows 1 and 2 meet the volume in columns 1 ... 2.  Row
+    # set-ups 2 clocks, rays 1 clock: row 0 0-1; row 1 2-3, rays sent in clocks 4 and 5
+    # (model times 5, 6); row 2 6-7, rays in 8 and 9; row 3 10-11: the scan ends at 12.
+    # The PVM (2 clocks) takes the rays at 5, 7, 9, 11 and hands the last on at 13: LUT
+    # 13-14, VCP 14-16, SP 16-17.  Frame 17 clocks.
     cfg, scene, path, emu, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 4),
                                                       ("screen.height", 4),
                                                       ("rdp.cull_mode", "spans")])
     assert p.span_table == (None, (1, 2), (1, 2), None)
     frame = simulate_frame(p)
-    assert frame.traces["rdp_out"] == [13, 23, 35, 45]
-    assert frame.traces["span_start"] == [0, 2, 24, 46]
-    assert frame.rays == 4 and frame.cycles == 51
-    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-    assert mc == 51
-
-
-def test_twin_empty_frame_spans_against_pixels_by_hand(twin):
-    # 2 x 2 view that misses the volume: spans pay 2 clocks a row (4), pixel tests 9 a
-    # pixel (36); the model agrees on both.
-    for mode, clocks in (("spans", 4), ("pixels", 36)):
-        cfg, scene, path, emu, p = twin("rtl-parallel", [
-            ("volume.n", 4), ("screen.width", 2), ("screen.height", 2),
-            ("rdp.cull_mode", mode)])
-        frame = simulate_frame(p)
-        assert frame.rays == 0 and frame.cycles == clocks, mode
-        mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-        assert mc == clocks, mode
+    assert frame.traces["rdp_out"] == [4, 5, 8, 9]
+    assert frame.rays == 4 and frame.cycles == 17
+    assert frame.units["rdp"]["busy"] == 12 and frame.units["pvm"]["busy"] == 8
+    assert model_frame(cfg, scene, str(path), path.parent).cycles == 17
