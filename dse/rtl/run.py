@@ -13,8 +13,8 @@ import numpy as np
 
 from ..io.atomic import atomic_write
 
-__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS", "elaborate", "verilog_sha256",
-           "write_json"]
+__all__ = ["twin_defaults", "run_twin", "compare_twin", "RTL_DEFAULTS", "elaborate",
+           "verilog_sha256", "write_json", "bottleneck_from_counters"]
 
 #: Fixed-point settings the twin needs, used where the model leaves them unset.
 RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
@@ -89,35 +89,27 @@ def _differences(cycles, mf, frame, diff) -> list[str]:
     return out
 
 
-def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
-             applied=(), progress=None, place_and_route: bool = True) -> dict:
-    """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
-    (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
-    (frame.exr, frame.png), run the event model of the same config and scene in the
-    twin's clock (nothing from the simulation goes into it), compare the two, and with
-    ``synth`` synthesise (and with ``place_and_route`` place and route) it.
-    ``applied``: the defaults :func:`twin_defaults` applied; ``progress``: called with a
-    message per step.  Returns the rtl.json object (also written to out_dir/rtl.json,
-    before the synthesis too); its ``differences`` list what differs (empty when the
-    twin and the model agree)."""
-    from ..io.images import write_exr, write_png
+def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, cam=None):
+    """(the comparison fields of rtl.json, the frame, the emulator's RGB image) of one
+    simulated frame of the twin for ``cfg``, ``scene`` and ``volume`` (``source``,
+    ``base_dir``: the scene's name and folder; ``p``, ``emu``, ``cam``: the elaborated
+    twin, built here when None) against the event model of the same config and scene in
+    the twin's clock (nothing from the simulation goes into it) and the emulator."""
+    from ..geometry.camera import camera_from_config
+    from ..render.emulator import MachineEmulator
     from .model import model_frame
+    from .params import rtl_params
     from .rdp import pipeline_depth
     from .sim import simulate_frame
     from .top import UNITS
-    say = progress or (lambda msg: None)
-    say("elaborating and writing machine.v")
-    p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write(out_dir / "machine.v", vtext)
-    say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes)")
+    if p is None:
+        emu = MachineEmulator(cfg, scene, volume, source)
+        cam = camera_from_config(scene.camera)
+        p = rtl_params(cfg, scene, emu, cam)
     frame = simulate_frame(p)
     image = emu.render(cam)
     rgb = frame.image_words / float(p.scale)
     diff = float(np.max(np.abs(rgb - image.rgb))) if rgb.size else 0.0
-    write_exr(out_dir / "frame.exr", rgb)
-    write_png(out_dir / "frame.png", rgb)
-    say("running the event model of the same config (dse simulate)")
     mf = model_frame(cfg, scene, source, base_dir)
     c = p.clocks
     differences = _differences(frame.cycles, mf, frame, diff)
@@ -147,13 +139,37 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
                                          "lut.output_bits": cfg.lut.output_bits,
                                          "vcp.datapath_bits": p.bits,
                                          "lut.delta_d_levels": p.delta_levels},
-        "defaults_applied": {k: v for k, v in applied},
         "fifo_depths": list(p.fifo_depths), "vcp_stages_per_level": p.vcp_stages,
         "sim_wall_s": round(frame.wall_s, 3),
         "sim_clocks_per_s": round(frame.sim_cycles / frame.wall_s, 1) if frame.wall_s else None,
-        "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
-        "verilog_sha256": verilog_sha256(vtext),
     }
+    return out, frame, rgb
+
+
+def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
+             applied=(), progress=None, place_and_route: bool = True) -> dict:
+    """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
+    (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
+    (frame.exr, frame.png) and compare it with the model and the emulator
+    (:func:`compare_twin`), and with ``synth`` synthesise (and with ``place_and_route``
+    place and route) it.  ``applied``: the defaults :func:`twin_defaults` applied;
+    ``progress``: called with a message per step.  Returns the rtl.json object (also
+    written to out_dir/rtl.json, before the synthesis too); its ``differences`` list what
+    differs (empty when the twin and the model agree)."""
+    from ..io.images import write_exr, write_png
+    say = progress or (lambda msg: None)
+    say("elaborating and writing machine.v")
+    p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write(out_dir / "machine.v", vtext)
+    say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes) and "
+        "running the event model of the same config (dse simulate)")
+    out, frame, rgb = compare_twin(cfg, scene, volume, source, base_dir, p, emu, cam)
+    write_exr(out_dir / "frame.exr", rgb)
+    write_png(out_dir / "frame.png", rgb)
+    out.update({"defaults_applied": {k: v for k, v in applied},
+                "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
+                "verilog_sha256": verilog_sha256(vtext)})
     if synth:
         write_json(out_dir / "rtl.json", out)     # the simulation's results first
         from .synth import synthesize

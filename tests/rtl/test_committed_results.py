@@ -4,7 +4,6 @@ and the ECP5 model built on their clock."""
 
 from __future__ import annotations
 
-import pytest
 
 
 def test_against_rtl_section_reads_the_committed_results():

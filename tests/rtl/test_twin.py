@@ -46,30 +46,18 @@ def _check(twin, scene_name, over):
 SMALL = [("volume.n", 8), ("screen.width", 10), ("screen.height", 10)]
 
 
-@pytest.mark.parametrize("scene_name, over, bottleneck", [
-    # The RDP tests every pixel in 1 clock and sets up a ray in 1: RDP-bound.
-    ("rtl-blobs", SMALL, "rdp"),
-    # Spans, a 3-clock memory against 1 clock a ray and 2 a row: PVM-bound.
-    ("rtl-blobs", SMALL + [("rdp.cull_mode", "spans"), ("memory.cycle_ns", 150),
-                           ("memory.access_ns", 150)], "pvm"),
-    # A VCP node of 6 clocks in 2 stages: 3 clocks a ray against a 1-clock memory.
-    ("rtl-blobs", SMALL + [("rdp.cull_mode", "spans"), ("memory.cycle_ns", 50),
-                           ("memory.access_ns", 50), ("vcp.node_latency_ns", 300),
-                           ("vcp.node_pipeline_stages", 2)], "vcp"),
-    # One-ray FIFOs and a 4-clock SP: back-pressure up to the RDP.
-    ("rtl-parallel", [("volume.n", 4), ("screen.width", 8), ("screen.height", 6),
-                      ("rdp.cull_mode", "spans"), ("sp.pixel_ns", 200), ("fifo.rdp_pvm", 1),
-                      ("fifo.pvm_lut", 1), ("fifo.lut_vcp", 1), ("fifo.vcp_sp", 1)], "sp"),
-    # A slow RDP (3 clocks a test, 2 a set-up), a 2-clock LUT in 2 stages, other words.
-    ("rtl-parallel", [("volume.n", 8), ("screen.width", 8), ("screen.height", 8),
-                      ("rdp.pixel_test_ns", 150), ("rdp.ray_setup_ns", 100),
-                      ("lut.latency_ns", 100), ("lut.pipeline_stages", 2),
-                      ("lut.delta_d_levels", 2), ("vcp.datapath_bits", 10),
-                      ("lut.output_bits", 6)], "rdp"),
-])
-def test_twin_equals_emulator_and_model_in_each_regime(twin, scene_name, over, bottleneck):
-    frame, mf = _check(twin, scene_name, over)
-    assert mf.bottleneck == bottleneck
+def test_twin_with_a_slow_rdp_a_pipelined_lut_and_other_words(twin):
+    # A 3-clock pixel test, a 2-clock ray set-up, a 2-clock LUT in 2 stages (1 clock a
+    # pass), two Delta-d tables, 10-bit VCP words from 6-bit LUT words (the regimes,
+    # tests/rtl/test_regimes.py, cover the other bottlenecks).
+    frame, mf = _check(twin, "rtl-parallel", [
+        ("volume.n", 8), ("screen.width", 8), ("screen.height", 8),
+        ("rdp.pixel_test_ns", 150), ("rdp.ray_setup_ns", 100), ("lut.latency_ns", 100),
+        ("lut.pipeline_stages", 2), ("lut.delta_d_levels", 2), ("vcp.datapath_bits", 10),
+        ("lut.output_bits", 6)])
+    assert mf.bottleneck == "rdp"
+    # 64 pixels tested at 3 clocks and every ray set up in 2: the RDP's busy clocks.
+    assert frame.units["rdp"]["busy"] == 64 * 3 + 2 * frame.rays
 
 
 @pytest.mark.parametrize("over", [
