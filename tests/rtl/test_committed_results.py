@@ -26,10 +26,32 @@ def test_against_rtl_section_reads_the_committed_results():
     against_rtl(doc, res)
     md = to_markdown(doc, contents=False)
     assert "## Against RTL" in md
-    assert md.count("| yes |") == len(res["runs"]) + len(res["variants"])
+    assert md.count("| yes |") == (len(res["runs"]) + len(res["variants"])
+                                   + len(res["regimes"]["regimes"]))
     empty = Document("t")
     against_rtl(empty, {"runs": [], "fit": None})
     assert "No register-transfer results" in to_markdown(empty, contents=False)
+
+
+def test_committed_regimes_are_exact_and_shown_in_the_report():
+    # reports/rtl/regimes.json (python -m dse.rtl.regimes): every regime at n = 8 and 16,
+    # discrete and continuous; each frame's cycles, counters and image the model's and
+    # the emulator's, and the model's bottleneck the one the regime is built to have.
+    from dse.report.document import Document, to_markdown
+    from dse.report.reproduce.against_rtl import against_rtl, load_rtl_results
+    from dse.rtl.regimes import REGIMES
+    res = load_rtl_results()
+    entries = res["regimes"]["regimes"]
+    want = {name: b for name, _over, b in REGIMES}
+    assert {(e["n"], e["interpolation"], e["name"]) for e in entries} == {
+        (n, i, name) for n in (8, 16) for i in ("discrete", "continuous") for name in want}
+    for e in entries:
+        assert e["cycles"] == e["model_cycles"] and e["units_equal"], e
+        assert e["image_max_abs_diff"] == 0 and e["bottleneck_model"] == want[e["name"]], e
+    doc = Document("t")
+    against_rtl(doc, res)
+    md = to_markdown(doc, contents=False)
+    assert md.count("| yes | equal | 0 |") == len(entries) and "regimes.json" in md
 
 
 def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):

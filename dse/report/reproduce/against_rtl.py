@@ -4,7 +4,9 @@ committed results beside the event model.
 The results are ``reports/rtl/n<N>.json`` (one simulated frame per n, with
 Yosys ``synth_ecp5`` resources and the nextpnr-ecp5 Fmax), ``variants.json``
 (other configurations, simulated only) and ``fit.json`` (resources fitted per
-unit to the part counts), written by ``python -m dse.bench.rtl``.  No
+unit to the part counts), written by ``python -m dse.bench.rtl``, and
+``regimes.json`` (the twin against ``dse simulate`` of the same config in each
+regime, counters included), written by ``python -m dse.rtl.regimes``.  No
 simulation or synthesis runs here, so ``dse reproduce`` stays fast; an
 "equal" column says whether the RTL's cycle count is the model's."""
 
@@ -22,10 +24,10 @@ RTL_DIR = rtl_results_dir()
 
 
 def load_rtl_results(folder: Path = RTL_DIR) -> dict:
-    """``{"runs", "fit", "variants"}`` of the committed register-transfer results in
-    ``folder`` (default ``reports/rtl/``, or the wheel's copy): every readable
-    ``n<N>.json`` by n, ``fit.json`` (None when missing or unreadable) and
-    ``variants.json`` ([] likewise)."""
+    """``{"runs", "fit", "variants", "regimes"}`` of the committed register-transfer
+    results in ``folder`` (default ``reports/rtl/``, or the wheel's copy): every
+    readable ``n<N>.json`` by n, ``fit.json`` (None when missing or unreadable),
+    ``variants.json`` ([] likewise) and ``regimes.json`` (None likewise)."""
     runs = []
     for f in sorted(Path(folder).glob("n*.json")):
         try:
@@ -43,7 +45,12 @@ def load_rtl_results(folder: Path = RTL_DIR) -> dict:
         variants = json.loads((Path(folder) / "variants.json").read_text())
     except (OSError, ValueError):
         pass
-    return {"runs": runs, "fit": fit, "variants": variants}
+    regimes = None
+    try:
+        regimes = json.loads((Path(folder) / "regimes.json").read_text())
+    except (OSError, ValueError):
+        pass
+    return {"runs": runs, "fit": fit, "variants": variants, "regimes": regimes}
 
 
 def _num(x, fmt="{:,}"):
@@ -79,20 +86,44 @@ def _run_row(r: dict) -> tuple:
             _num(t.get("brams")), _num(t.get("dsps")), fcell, _num(frame_ms, "{:.3f}"))
 
 
+def _regimes(doc: Document, reg) -> None:
+    """The regimes' table from the committed ``regimes.json`` object ``reg`` (nothing
+    when None)."""
+    if not reg or not reg.get("regimes"):
+        return
+    doc.p(f"The twin in each regime against `dse simulate` of the same config "
+          f"(`{reg['model']}` with the overrides of each regime, "
+          f"{reg['screen'][0]} x {reg['screen'][1]} screens; `{reg['command']}`, "
+          "`reports/rtl/regimes.json`): the model is the user's model in the twin's clock, "
+          "nothing read back from the simulation; \"counters\" compares every unit's busy, "
+          "starved and blocked clocks, rays in and out and each FIFO's largest occupancy; "
+          "the bottleneck the model names (the busiest unit) and the one the counters show "
+          "(the unit furthest downstream with no starved clock after its first ray).")
+    doc.table(("n", "model", "regime", "RTL cycles", "model cycles", "equal", "counters",
+               "image max diff", "bottleneck (model)", "bottleneck (counters)"),
+              [(str(e["n"]), e["interpolation"], e["name"], _num(e["cycles"]),
+                _num(e["model_cycles"], "{:,.0f}"),
+                "yes" if e["cycles"] == e["model_cycles"] else "NO",
+                "equal" if e["units_equal"] else "DIFFERENT",
+                f"{e['image_max_abs_diff']:g}", e["bottleneck_model"], e["bottleneck_rtl"])
+               for e in reg["regimes"]])
+
+
 def against_rtl(doc: Document, res: dict) -> None:
     """Append the section "Against RTL" to ``doc`` from :func:`load_rtl_results`'s dict
-    ``res``: a table of each run (cycles against the model's, image difference,
-    resources and Fmax), the simulated variants, and the resource fit with its
-    hold-out error; a sentence when there is no run."""
+    ``res``: the regimes' table, a table of each run (cycles against the model's,
+    image difference, resources and Fmax), the simulated variants, and the resource fit
+    with its hold-out error; a sentence when there is no run."""
     doc.h2("Against RTL")
+    _regimes(doc, res.get("regimes"))
     runs = res.get("runs") or []
     if not runs:
         doc.p("No register-transfer results were found (`python -m dse.bench.rtl` writes "
               "them to `reports/rtl/`; docs/rtl.md).")
         return
     doc.p("The machine built as register-transfer logic (Amaranth, `dse/rtl/`), one frame "
-          "simulated per n with the fixed-point settings of docs/rtl.md, beside the event "
-          "model run with the RTL's own unit times (one clock per time unit); the image "
+          "simulated per n with the fixed-point settings of docs/rtl.md, beside the model "
+          "cycles each result file records; the image "
           "against the emulator in the same fixed-point configuration; resources from Yosys "
           "`synth_ecp5` and Fmax from nextpnr-ecp5 (LFE5U-85F). From the committed "
           "`reports/rtl/n<N>.json`.")
