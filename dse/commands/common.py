@@ -8,11 +8,17 @@ __all__ = ["add_model_args", "load_model_and_scene", "print_warnings", "add_json
            "format_value"]
 
 
-def add_model_args(p: argparse.ArgumentParser, model_required: bool = True) -> None:
-    """MODEL, --scene and repeatable --set KEY=VALUE."""
+def add_model_args(p: argparse.ArgumentParser, model_required: bool = True,
+                   scenes: bool = False) -> None:
+    """MODEL, --scene (repeatable with ``scenes``: a list) and repeatable --set KEY=VALUE."""
     if model_required:
         p.add_argument("model", help="machine model YAML file (e.g. models/akashi92.yaml)")
-    p.add_argument("--scene", help="scene YAML file (default: the standard view of an n^3 volume)")
+    if scenes:
+        p.add_argument("--scene", action="append", default=None,
+                       help="scene YAML file (repeatable: the views, rendered back to back)")
+    else:
+        p.add_argument("--scene",
+                       help="scene YAML file (default: the standard view of an n^3 volume)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a model key, e.g. --set vcp.node_latency_ns=250 (repeatable)")
 

@@ -26,7 +26,7 @@ DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (
 
 def add_arguments(p) -> None:
     """The arguments of ``dse rtl`` on the parser ``p``."""
-    add_model_args(p)
+    add_model_args(p, scenes=True)
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the results "
                    "(created if missing)")
     p.add_argument("--json", action="store_true", help="print rtl.json")
@@ -52,22 +52,26 @@ def run(args) -> int:
     from ..render.emulator import check_fits
     from ..rtl import SCENES_DIR
     from ..rtl.run import run_twin, twin_defaults
-    scene_path = args.scene or str(SCENES_DIR / "rtl-blobs.yaml")
-    scene = load_scene(scene_path)
-    if scene.volume.synthetic is None and scene.volume.path is None:
-        raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
-                         source=scene_path, key="volume")
+    paths = args.scene or [str(SCENES_DIR / "rtl-blobs.yaml")]
+    scenes = [load_scene(sp) for sp in paths]
+    for sp, scene in zip(paths, scenes):
+        if scene.volume.synthetic is None and scene.volume.path is None:
+            raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
+                             source=sp, key="volume")
     cfg, applied = twin_defaults(cfg, {k for k, _ in overrides})
-    check_supported(cfg, scene)
-    base = Path(scene_path).resolve().parent
-    volume = read_scene_volume(scene, scene_path, base)
-    check_fits(volume.dims, cfg, scene_path)
+    views = []
+    for sp, scene in zip(paths, scenes):
+        check_supported(cfg, scene)
+        base = Path(sp).resolve().parent
+        volume = read_scene_volume(scene, sp, base)
+        check_fits(volume.dims, cfg, sp)
+        views.append((scene, volume, sp, base))
     out_dir = Path(args.out)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError("must be a folder", source="--out", value=args.out)
     progress = None if args.json else (lambda m: print(f"dse rtl: {m}", file=sys.stderr))
-    res = run_twin(cfg, scene, volume, scene_path, base, out_dir, synth=args.synth,
-                   applied=applied, progress=progress)
+    res = run_twin(cfg, *views[0], out_dir, synth=args.synth, applied=applied,
+                   progress=progress, more_views=views[1:])
     if args.json:
         print(json.dumps(res, indent=2, sort_keys=True))
     else:
@@ -81,7 +85,10 @@ def run(args) -> int:
             t = res["synth"]["total"]
             print(f"synth: {t['luts']} LUTs, {t['ffs']} FFs, {t['brams']} BRAMs, "
                   f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz")
-        print(f"wrote {out_dir}/machine.v, frame.exr, frame.png, rtl.json")
+        for k, f in enumerate(res.get("frames", [])[1:], start=1):
+            print(f"frame {k} ({f['scene']}): cycles {f['cycles']}  model_cycles "
+                  f"{f['model_cycles']:g}  {'equal' if f['equal'] else 'DIFFERENT'}")
+        print(f"wrote {out_dir}/{', '.join(res['files'])}")
     for d in res["differences"]:
         print(f"dse rtl: DIFFERENT: {d}", file=sys.stderr)
     return 0 if res["equal"] else 1

@@ -45,9 +45,9 @@ def activity(name: str) -> Activity:
                       ("busy", "starved", "blocked", "take", "leave")))
 
 
-def count(m, run, act: Activity, name: str) -> dict:
-    """The counters of :data:`UNIT_FIELDS` for ``act`` over the clocks with ``run`` high:
-    {field: value} (values are signals or expressions of them)."""
+def count(m, run, act: Activity, name: str, clear=None) -> dict:
+    """The counters of :data:`UNIT_FIELDS` for ``act`` over the clocks with ``run`` high,
+    set to 0 by ``clear``: {field: value} (values are signals or expressions of them)."""
     W = COUNTER_BITS
     ctr = {f: Signal(W, name=f"{name}_n_{f}") for f in
            ("busy", "starved", "blocked", "rays_in", "rays_out")}
@@ -73,13 +73,17 @@ def count(m, run, act: Activity, name: str) -> dict:
         with m.If(~seen):
             m.d.sync += s_first.eq(now)
     out["starved_active"] = (s_last - s_first)[:W]
+    if clear is not None:
+        with m.If(clear):
+            m.d.sync += [c.eq(0) for c in ctr.values()] + [seen.eq(0), s_first.eq(0),
+                                                          s_last.eq(0)]
     return out
 
 
-def fifo_level(m, fifo, name: str):
+def fifo_level(m, fifo, name: str, clear=None):
     """The largest occupancy of ``fifo`` (a FIFO with stream ports ``i`` and ``o``),
     followed from its handshakes: +1 for a ray in, -1 for a ray out (a ray passed through
-    an empty FIFO in one clock never occupies it)."""
+    an empty FIFO in one clock never occupies it); ``clear`` sets the largest to 0."""
     D = fifo.depth
     level = Signal(range(D + 1), name=f"{name}_level")
     top = Signal(range(D + 1), name=f"{name}_max")
@@ -89,4 +93,7 @@ def fifo_level(m, fifo, name: str):
     m.d.sync += level.eq(nxt)
     with m.If(nxt > top):
         m.d.sync += top.eq(nxt)
+    if clear is not None:
+        with m.If(clear):
+            m.d.sync += top.eq(0)
     return top

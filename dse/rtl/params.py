@@ -21,7 +21,7 @@ from ..machine.timing import vcp_depth
 from .clocks import rtl_clocks
 
 __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
-           "round_div"]
+           "round_div", "design_params", "view_loads"]
 
 #: Largest machine the twin builds (volume.n), and screen edge (pixels).
 MAX_N = 32
@@ -248,6 +248,46 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
         split_banks=split, spans=spans, span_table=table, clocks=rtl_clocks(cfg),
         split=split_banks(banks, tuple(_shape(dims, a) for a in range(3)), passes)
         if split else ())
+
+
+def design_params(p: RtlParams) -> RtlParams:
+    """The twin ``p`` without its view: what the hardware is built from (the config
+    only).  The camera, the volume and its edges, the tables' contents and the span table
+    are the view's, loaded at run time (:func:`view_loads`); the tables' and banks'
+    initial contents are zeros."""
+    import dataclasses
+    return dataclasses.replace(p, cam=None, dims=None, lut=np.zeros_like(p.lut), banks=None,
+                               split=(), span_table=())
+
+
+def view_loads(p: RtlParams) -> dict:
+    """What the SCU loads for the view of the twin ``p``: ``cam`` (the 18 camera words
+    o0, oc, oq, d0, dc, dq), ``dims`` (the volume's edges), ``banks`` ([(bank number,
+    words)] in the design's layout: planes of n x n voxels, of ceil(n/2) x ceil(n/2) with
+    split banks) and ``tables`` ([(table number, words)]: K0, K1, K2, alpha' packed)."""
+    from .lut import lut_tables, pack_entry
+    n = p.n
+    full = []
+    for node in p.banks:
+        per = []
+        for a, words in enumerate(node):
+            nb, nc = p.bank_shape(a)
+            w = np.zeros((p.passes, n, n), dtype=np.int64)
+            w[:, :nb, :nc] = np.asarray(words, dtype=np.int64).reshape(p.passes, nb, nc)
+            per.append(w.reshape(-1).tolist())
+        full.append(tuple(per))
+    if p.split_banks:
+        q = split_banks(tuple(full), ((n, n),) * 3, p.passes)
+        banks = [(12 * k + 4 * a + j, q[k][a][j]) for k in range(p.nodes) for a in range(3)
+                 for j in range(4)]
+    else:
+        banks = [(3 * k + a, full[k][a]) for k in range(p.nodes) for a in range(3)]
+    words = [pack_entry(*[int(x) for x in p.lut[lv, v]], p.bits)
+             for lv in range(p.delta_levels) for v in range(256)]
+    c = p.cam
+    cam = [*c.o0, *c.oc, *c.oq, *c.d0, *c.dc, *c.dq] if c is not None else []
+    return {"cam": cam, "dims": list(p.dims),
+            "banks": banks, "tables": [(k, words) for k in range(lut_tables(p))]}
 
 
 def _shape(dims, a) -> tuple:

@@ -7,9 +7,10 @@ axis (``rdpfixed``: entry and step are multiples of 2^-F), and all nodes read in
 same clock; a folded node reads its planes in turn, one a clock.  A sample outside the
 volume reads 0; a plane behind the eye is flagged (the LUT makes it an identity leaf).
 
-The banks start with the scene's volume (the simulation's initial contents) and have a
-write port for the SCU (``load_*``, one bank at a time), so synthesis keeps them as RAMs
-whatever the volume.
+The banks start empty in the design (a simulation may start them with its first view's
+volume, the state the SCU's load leaves) and have a write port for the SCU (``load_*``,
+one bank at a time); each holds ceil(n / nodes) planes of n x n voxels whatever the
+scene's volume, whose edges come in ``dims`` at each frame's start.
 
 Continuous model (``vmu.interpolation: continuous``, single-ported banks): a node reads the
 4 voxels around its sample, (fb, fc), (fb + 1, fc), (fb, fc + 1), (fb + 1, fc + 1) with
@@ -32,14 +33,23 @@ samples leave).
 from __future__ import annotations
 
 from amaranth import Array, C, Cat, Module, Mux, Signal, unsigned
-from amaranth.lib import memory, stream, wiring
+from amaranth.lib import data, memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
 from .counters import activity
+from ..geometry.raysetup import IN_PLANE_AXES
 from .hold import hold_ray
 from .layouts import ray_layout, samples_layout
 
-__all__ = ["Pvm"]
+__all__ = ["Pvm", "bank_depth"]
+
+
+def bank_depth(p) -> int:
+    """Words of each bank of the twin ``p``: its planes (ceil(n / nodes)) of n x n voxels,
+    or of ceil(n/2) x ceil(n/2) with split banks (whatever the scene's volume: the SCU
+    loads it through ``load_*``, and the volume's edges come in ``dims``)."""
+    side = (p.n + 1) // 2 if p.split_banks else p.n
+    return p.passes * side * side
 
 
 class Pvm(wiring.Component):
@@ -48,15 +58,15 @@ class Pvm(wiring.Component):
 
     def __init__(self, p) -> None:
         self.p = p
-        depth = max(len(b) for node in p.banks for b in node)
-        if p.split_banks:
-            depth = max(len(q) for node in p.split for axis in node for q in axis)
+        depth = bank_depth(p)
         super().__init__({"i": In(stream.Signature(ray_layout(p))),
                           "o": Out(stream.Signature(samples_layout(p))),
                           # The SCU's write port: bank load_sel = 3 node + axis.
                           "load_en": In(1),
                           "load_sel": In(range((12 if p.split_banks else 3) * p.nodes)),
-                          "load_addr": In(range(max(depth, 2))), "load_data": In(8)})
+                          "load_addr": In(range(max(depth, 2))), "load_data": In(8),
+                          # The volume's edges (nx, ny, nz), from the RDP (loaded per frame).
+                          "dims": In(data.ArrayLayout(unsigned(8), 3))})
         self.act = activity("pvm")
 
     def elaborate(self, platform):
@@ -80,11 +90,11 @@ class Pvm(wiring.Component):
             step = hold.step
             pass_no = step >> 2               # R = 4
             rd = step[0], step[1]             # read r: voxel (fb + r % 2, fc + r // 2)
-        shapes = [p.bank_shape(a) for a in range(3)]
-        sizes = (Array(C(shapes[a][0], 8) for a in range(3))[src.axis],
-                 Array(C(shapes[a][1], 8) for a in range(3))[src.axis],
-                 Array(C(p.dims[a], 8) for a in range(3))[src.axis])
-        plane_words = Array(C(shapes[a][0] * shapes[a][1], 16) for a in range(3))[src.axis]
+        dims = self.dims
+        sizes = (Array(dims[IN_PLANE_AXES[a][0]] for a in range(3))[src.axis],
+                 Array(dims[IN_PLANE_AXES[a][1]] for a in range(3))[src.axis],
+                 Array(dims[a] for a in range(3))[src.axis])
+        plane_words = C(p.n * p.n, 16)
         axis_r = Signal(2)
         with m.If(issue):
             m.d.sync += axis_r.eq(src.axis)
@@ -128,9 +138,9 @@ class Pvm(wiring.Component):
             with m.If(issue):
                 m.d.sync += [frac_b.eq(pos_b[:F]), frac_c.eq(pos_c[:F])]
         inb = ((ib >= 0) & (ib < nb_s) & (ic >= 0) & (ic < nc_s) & (i < na_s))
-        depth = max(len(p.banks[k][a]) for a in range(3))
+        depth = bank_depth(p)
         addr = Signal(range(max(depth, 2)), name=f"addr{k}")
-        m.d.comb += addr.eq(Mux(inb, pass_no * plane_words + ib.as_unsigned() * nc_s
+        m.d.comb += addr.eq(Mux(inb, pass_no * plane_words + ib.as_unsigned() * p.n
                                 + ic.as_unsigned(), 0))
         inb_r = Signal(name=f"inb{k}")
         front_r = Signal(name=f"front{k}")
@@ -138,14 +148,23 @@ class Pvm(wiring.Component):
             m.d.sync += [inb_r.eq(inb), front_r.eq(front)]
         datas = []
         for a in range(3):
-            mem = memory.Memory(shape=unsigned(8), depth=len(p.banks[k][a]),
-                                init=p.banks[k][a])
+            mem = memory.Memory(shape=unsigned(8), depth=depth, init=self._init(3 * k + a))
             m.submodules[f"bank{k}_{'xyz'[a]}"] = mem
             datas.append(self._bank_ports(m, mem, addr, issue, 3 * k + a))
         v = Mux(inb_r, Array(datas)[axis_r], 0)
         if R > 1:
             v = self._bilinear(m, k, v, hold.busy, hold.ph, frac_b, frac_c, F)
         return v, front_r
+
+    def _init(self, sel: int) -> list:
+        """Bank ``sel``'s initial words: none (zeros) in the design; in a simulation
+        whose ``p`` carries a view, the words the SCU's load of that view leaves there."""
+        if self.p.banks is None:
+            return []
+        if not hasattr(self, "_loads"):
+            from .params import view_loads
+            self._loads = dict(view_loads(self.p)["banks"])
+        return self._loads[sel]
 
     def _bank_ports(self, m, mem, addr, issue, sel: int):
         """Bank ``mem``'s read port at ``addr`` (enabled by ``issue``) and its write port
@@ -191,12 +210,12 @@ class Pvm(wiring.Component):
         with m.If(issue):
             m.d.sync += [xb.eq(pos_b[:F]), xc.eq(pos_c[:F]), pb.eq(fb[0]), pc.eq(fc[0]),
                          front_r.eq(front)]
-        shapes = [p.bank_shape(a) for a in range(3)]
-        half_shape = [((nb + 1) // 2, (nc + 1) // 2) for nb, nc in shapes]
-        nb_s = Array(C(shapes[a][0], 8) for a in range(3))[axis]
-        nc_s = Array(C(shapes[a][1], 8) for a in range(3))[axis]
-        hc_s = Array(C(half_shape[a][1], 8) for a in range(3))[axis]
-        plane_q = Array(C(hb * hc, 16) for hb, hc in half_shape)[axis]
+        dims = self.dims
+        half = (p.n + 1) // 2
+        nb_s = Array(dims[IN_PLANE_AXES[a][0]] for a in range(3))[axis]
+        nc_s = Array(dims[IN_PLANE_AXES[a][1]] for a in range(3))[axis]
+        hc_s = C(half, 8)
+        plane_q = C(half * half, 16)
         got = {}                    # (qb, qc) -> the in-bounds-masked word of that bank
         for qb in (0, 1):
             for qc in (0, 1):
@@ -204,7 +223,7 @@ class Pvm(wiring.Component):
                 b = fb + (qb ^ fb[0])
                 c = fc + (qc ^ fc[0])
                 inb = (b >= 0) & (b < nb_s) & (c >= 0) & (c < nc_s) & (i < na_s)
-                depth = max(len(p.split[k][a][2 * qb + qc]) for a in range(3))
+                depth = bank_depth(p)
                 addr = Signal(range(max(depth, 2)), name=f"addr{k}_{qb}{qc}")
                 m.d.comb += addr.eq(Mux(inb, pass_no * plane_q
                                         + (b.as_unsigned() >> 1) * hc_s
@@ -214,9 +233,8 @@ class Pvm(wiring.Component):
                     m.d.sync += inb_r.eq(inb)
                 datas = []
                 for a in range(3):
-                    words = p.split[k][a][2 * qb + qc]
-                    mem = memory.Memory(shape=unsigned(8), depth=max(len(words), 1),
-                                        init=words)
+                    mem = memory.Memory(shape=unsigned(8), depth=depth,
+                                        init=self._init(12 * k + 4 * a + 2 * qb + qc))
                     m.submodules[f"bank{k}_{'xyz'[a]}{qb}{qc}"] = mem
                     # Ports made unnamed (a tuple assignment), unlike _bank_ports' "rp"
                     # and "wp": the names of the Verilog's wires, and so the committed

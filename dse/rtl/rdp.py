@@ -33,8 +33,8 @@ that many clocks before each ray: a deliberately broken twin.
 from __future__ import annotations
 
 from amaranth import Array, C, Cat, Module, Mux, Signal, signed, unsigned
-from amaranth.lib import memory, stream, wiring
-from amaranth.lib.wiring import Out
+from amaranth.lib import data, memory, stream, wiring
+from amaranth.lib.wiring import In, Out
 
 from ..geometry.raysetup import IN_PLANE_AXES
 from .counters import activity
@@ -46,6 +46,8 @@ __all__ = ["Rdp", "pipeline_depth", "divide_clocks", "KIND_PIXEL", "KIND_ROW", "
 DIV_BITS_PER_CLOCK = 4
 #: The items the feeder sends down the pipeline.
 KIND_PIXEL, KIND_ROW, KIND_END = 0, 1, 2
+#: The feeder's states.
+PIX, ROW, FIRST, END, STOP, PRE, PREWAIT, IDLE = range(8)
 
 
 def divide_clocks(p) -> int:
@@ -64,8 +66,12 @@ class Rdp(wiring.Component):
 
     def __init__(self, p) -> None:
         self.p = p
+        W = p.word_bits
         super().__init__({"o": Out(stream.Signature(ray_layout(p))),
-                          "started": Out(1), "scan_end": Out(1)})
+                          "started": Out(1), "scan_end": Out(1), "start": In(1),
+                          "cam": In(data.ArrayLayout(signed(W), 18)),
+                          "dims": In(data.ArrayLayout(unsigned(8), 3)),
+                          "dims_r": Out(data.ArrayLayout(unsigned(8), 3))})
         self.act = activity("rdp")
 
     def elaborate(self, platform):
@@ -85,8 +91,11 @@ class Rdp(wiring.Component):
             "p1c": signed(W + 2), "c0": signed(2 * W + 6), "ebhc": signed(2 * W + 6),
             "echb": signed(2 * W + 6), "nonempty": unsigned(1),
             "sq": unsigned(2 * F + 4), "hit": unsigned(1),
-            "level": self.o.payload.level.shape()}
+            "level": self.o.payload.level.shape(), "pre": unsigned(1),
+            "col": unsigned(max(1, (p.width - 1).bit_length()))}
+        self._carried = ("kind", "pix", "pre") + (("col",) if p.spans else ())
         item = self._feeder_item(m)
+        self._camera(m, item)
         stages = [("setup", self._setup(item))]
         for k in range(divide_clocks(p)):
             stages.append((f"div{k}", None))
@@ -102,6 +111,11 @@ class Rdp(wiring.Component):
             prev = r
         for sig, val in self._comb:
             m.d.comb += sig.eq(val)
+        if p.spans:
+            tab = memory.Memory(shape=unsigned(2 * self._shapes["col"].width + 1),
+                                depth=p.height, init=[])
+            m.submodules.spans = tab
+            self._span_rp, self._span_wp = tab.read_port(), tab.write_port()
         pop = self._sequencer(m, prev)
         # A stage loads when it is empty or its item moves on (the last: is popped).
         nxt = pop
@@ -115,6 +129,8 @@ class Rdp(wiring.Component):
         for (r, vals, src), rdy in zip(regs, readies):
             with m.If(rdy):
                 m.d.sync += [r["v"].eq(src["v"])] + [r[k].eq(v) for k, v in vals.items()]
+            with m.If(self.start):
+                m.d.sync += r["v"].eq(0)
         self._feeder(m, item, feed_ready)
         return m
 
@@ -122,49 +138,75 @@ class Rdp(wiring.Component):
 
     def _feeder_item(self, m) -> dict:
         """The feeder's registers (o, d and the pixel number it offers, its row's first
-        pixel's o and d, the column and row) and its item: {v, kind, pix, o, d}."""
+        pixel's o and d, the column and row) and its item: {v, kind, pix, pre, col, o, d}."""
         p, sw = self.p, signed(self.p.word_bits)
-        cam = p.cam
-        f = {"o": [Signal(sw, init=cam.o0[i], name=f"o{i}") for i in range(3)],
-             "d": [Signal(sw, init=cam.d0[i], name=f"d{i}") for i in range(3)],
-             "orow": [Signal(sw, init=cam.o0[i], name=f"orow{i}") for i in range(3)],
-             "drow": [Signal(sw, init=cam.d0[i], name=f"drow{i}") for i in range(3)],
-             "col": Signal(range(max(p.width, 2)), name="col"),
+        f = {"o": [Signal(sw, name=f"o{i}") for i in range(3)],
+             "d": [Signal(sw, name=f"d{i}") for i in range(3)],
+             "orow": [Signal(sw, name=f"orow{i}") for i in range(3)],
+             "drow": [Signal(sw, name=f"drow{i}") for i in range(3)],
+             "col": Signal(self._shapes["col"], name="col"),
              "row": Signal(range(max(p.height, 2)), name="row"),
              "pix": Signal(self._shapes["pix"], name="pix"),
-             "state": Signal(3, init=1 if p.spans else 0, name="feed_state"),
-             "v": Signal(name="feed_v"), "kind": Signal(2, name="feed_kind")}
-        self._f = f
+             "state": Signal(3, init=IDLE, name="feed_state"),
+             "v": Signal(name="feed_v"), "kind": Signal(2, name="feed_kind"),
+             "pre": Signal(name="feed_pre")}
         return f
 
+    def _camera(self, m, f) -> None:
+        """The camera and the volume's edges, registered from the ports at ``start``;
+        ``start`` also puts the feeder on the first pixel (the span pre-pass first when
+        the RDP culls by spans)."""
+        W = self.p.word_bits
+        self._cam_r = [Signal(signed(W), name=f"cam{k}") for k in range(18)]
+        self._dims_r = [Signal(8, name=f"dims{k}") for k in range(3)]
+        m.d.comb += [self.dims_r[k].eq(self._dims_r[k]) for k in range(3)]
+        with m.If(self.start):
+            m.d.sync += [r.eq(self.cam[k]) for k, r in enumerate(self._cam_r)]
+            m.d.sync += [r.eq(self.dims[k]) for k, r in enumerate(self._dims_r)]
+            self._first_pixel(m, f, self.cam)
+            m.d.sync += f["state"].eq(PRE if self.p.spans else PIX)
+
+    def _vec(self, which: str, k: int):
+        """Component k of camera vector ``which`` (o0, oc, oq, d0, dc, dq), registered."""
+        return self._cam_r[3 * ("o0", "oc", "oq", "d0", "dc", "dq").index(which) + k]
+
+    def _first_pixel(self, m, f, cam) -> None:
+        """Put the feeder on pixel (0, 0) of camera ``cam`` (18 words: o0, oc, oq, d0, dc,
+        dq)."""
+        for k in range(3):
+            m.d.sync += [f["o"][k].eq(cam[k]), f["orow"][k].eq(cam[k]),
+                         f["d"][k].eq(cam[9 + k]), f["drow"][k].eq(cam[9 + k])]
+        m.d.sync += [f["col"].eq(0), f["row"].eq(0), f["pix"].eq(0)]
+
     def _feeder(self, m, f, accept_ready) -> None:
-        """The feeder's walk: pixel by pixel (testing, or without culling), or row mark,
-        span positioning and the span's pixels (culling by spans); then the end mark."""
-        p, cam = self.p, self.p.cam
+        """The feeder's walk: pixel by pixel (testing, or without culling), or, culling
+        by spans, a pre-pass over every pixel that fills the span table (``_pre_pass``),
+        then row mark, span positioning and the span's pixels; then the end mark."""
+        p = self.p
         w, h = p.width, p.height
-        PIX, ROW, FIRST, END, STOP = 0, 1, 2, 3, 4
-        st = f["state"]                  # starts at PIX (ROW with spans)
+        st = f["state"]
         take = f["v"] & accept_ready
-        m.d.comb += [f["v"].eq((st == PIX) | (st == ROW) | (st == END)),
+        m.d.comb += [f["v"].eq((st == PIX) | (st == ROW) | (st == END) | (st == PRE)),
+                     f["pre"].eq(st == PRE),
                      f["kind"].eq(Mux(st == ROW, KIND_ROW,
                                       Mux(st == END, KIND_END, KIND_PIXEL)))]
 
         def step_col():
             m.d.sync += [f["col"].eq(f["col"] + 1), f["pix"].eq(f["pix"] + 1)]
             for k in range(3):
-                m.d.sync += [f["o"][k].eq(f["o"][k] + cam.oc[k]),
-                             f["d"][k].eq(f["d"][k] + cam.dc[k])]
+                m.d.sync += [f["o"][k].eq(f["o"][k] + self._vec("oc", k)),
+                             f["d"][k].eq(f["d"][k] + self._vec("dc", k))]
 
-        def next_row(to_pixel: bool):
+        def next_row(to_pixel: bool, last_state):
             with m.If(f["row"] == h - 1):
-                m.d.sync += st.eq(END)
+                m.d.sync += st.eq(last_state)
             with m.Else():
                 m.d.sync += [f["row"].eq(f["row"] + 1), st.eq(PIX if to_pixel else ROW)]
                 if to_pixel:
                     m.d.sync += [f["col"].eq(0), f["pix"].eq(f["pix"] + 1)]
                 for k in range(3):
-                    nxt_o = f["orow"][k] + cam.oq[k]
-                    nxt_d = f["drow"][k] + cam.dq[k]
+                    nxt_o = f["orow"][k] + self._vec("oq", k)
+                    nxt_d = f["drow"][k] + self._vec("dq", k)
                     m.d.sync += [f["orow"][k].eq(nxt_o), f["drow"][k].eq(nxt_d)]
                     if to_pixel:
                         m.d.sync += [f["o"][k].eq(nxt_o), f["d"][k].eq(nxt_d)]
@@ -174,16 +216,25 @@ class Rdp(wiring.Component):
         if not p.spans:
             with m.If(take & (st == PIX)):
                 with m.If(f["col"] == w - 1):
-                    next_row(True)
+                    next_row(True, END)
                 with m.Else():
                     step_col()
             return
-        cb = max(1, (w - 1).bit_length())
-        init = [0 if e is None else (1 << 2 * cb) | (e[0] << cb) | e[1] for e in p.span_table]
-        tab = memory.Memory(shape=unsigned(2 * cb + 1), depth=h, init=init)
-        m.submodules.spans = tab
-        trp = tab.read_port()
+        with m.If(take & (st == PRE)):
+            with m.If(f["col"] == w - 1):
+                with m.If(f["row"] == h - 1):
+                    m.d.sync += st.eq(PREWAIT)
+                with m.Else():
+                    next_row(True, PREWAIT)
+                    m.d.sync += st.eq(PRE)
+            with m.Else():
+                step_col()
+        cb = self._shapes["col"].width
+        trp = self._span_rp
         m.d.comb += trp.addr.eq(f["row"])
+        with m.If((st == PREWAIT) & self._pre_done):
+            self._first_pixel(m, f, [self._cam_r[k] for k in range(18)])
+            m.d.sync += st.eq(ROW)
         span_last = Signal(range(max(w, 2)))
         first = trp.data[cb:2 * cb]
         with m.If(take & (st == ROW)):
@@ -193,15 +244,46 @@ class Rdp(wiring.Component):
                 m.d.sync += [f["col"].eq(first), span_last.eq(trp.data[:cb]),
                              f["pix"].eq(f["row"] * w + first), st.eq(PIX)]
                 for k in range(3):
-                    m.d.sync += [f["o"][k].eq(f["orow"][k] + first * cam.oc[k]),
-                                 f["d"][k].eq(f["drow"][k] + first * cam.dc[k])]
+                    m.d.sync += [f["o"][k].eq(f["orow"][k] + first * self._vec("oc", k)),
+                                 f["d"][k].eq(f["drow"][k] + first * self._vec("dc", k))]
             with m.Else():
-                next_row(False)
+                next_row(False, END)
         with m.If(take & (st == PIX)):
             with m.If(f["col"] == span_last):
-                next_row(False)
+                next_row(False, END)
             with m.Else():
                 step_col()
+
+    def _pre_pass(self, m, h, pop) -> None:
+        """The span pre-pass at the pipeline's last stage ``h``: per row, the first and
+        last column whose ray hits, written to the span table at the row's last pixel
+        (valid, x_first, x_last); ``_pre_done`` once the last row is written."""
+        p = self.p
+        cb = self._shapes["col"].width
+        seen = Signal(name="pre_seen")
+        lo = Signal(cb, name="pre_first")
+        hi = Signal(cb, name="pre_last")
+        row = Signal(range(max(p.height, 2)), name="pre_row")
+        done = Signal(name="pre_done_r")
+        self._pre_done = done
+        item = h["v"] & h["pre"]
+        hit = item & h["hit"]
+        first = Mux(seen, lo, h["col"])
+        last = Mux(hit, h["col"], hi)
+        valid = seen | hit
+        wp = self._span_wp
+        row_end = item & (h["col"] == p.width - 1)
+        m.d.comb += [wp.addr.eq(row), wp.data.eq(Cat(last, first, valid)), wp.en.eq(row_end)]
+        with m.If(hit):
+            m.d.sync += [hi.eq(h["col"]), seen.eq(1)]
+            with m.If(~seen):
+                m.d.sync += lo.eq(h["col"])
+        with m.If(row_end):
+            m.d.sync += [seen.eq(0), row.eq(row + 1)]
+            with m.If(row == p.height - 1):
+                m.d.sync += done.eq(1)
+        with m.If(self.start):
+            m.d.sync += [seen.eq(0), row.eq(0), done.eq(0)]
 
     # The test pipeline's stages: each returns its registers' next values -----------
 
@@ -212,7 +294,7 @@ class Rdp(wiring.Component):
         amax01 = Mux(a1, ad[1], ad[0])
         axis = Mux(ad[2] > amax01, 2, Mux(a1, 1, 0))
         da, db, dc = _pick(f["d"], axis, None), _pick(f["d"], axis, 0), _pick(f["d"], axis, 1)
-        return {"kind": f["kind"], "pix": f["pix"], "ax": axis, "sgn": da > 0,
+        return {**{k: f[k] for k in self._carried}, "ax": axis, "sgn": da > 0,
                 "divisor": abs(da), "rb": abs(db), "rc": abs(dc), "qb": 0, "qc": 0,
                 "negb": (db >= 0) != (da > 0), "negc": (dc >= 0) != (da > 0),
                 "oa": _pick(f["o"], axis, None), "ob": _pick(f["o"], axis, 0),
@@ -221,8 +303,8 @@ class Rdp(wiring.Component):
     def _div(self, r) -> dict:
         """DIVIDE: four more quotient bits of s_b and s_c."""
         W = self.p.word_bits
-        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "divisor", "negb", "negc",
-                                 "oa", "ob", "oc")}
+        out = {k: r[k] for k in self._carried + ("ax", "sgn", "divisor", "negb", "negc",
+                                                 "oa", "ob", "oc")}
         for rem, q in (("rb", "qb"), ("rc", "qc")):
             rv, qv = r[rem], r[q]
             for _ in range(DIV_BITS_PER_CLOCK):
@@ -246,17 +328,18 @@ class Rdp(wiring.Component):
         scv = Signal(signed(F + 2), name="sc_c")
         self._comb.append((sbv, sb))
         self._comb.append((scv, sc))
-        return {"kind": r["kind"], "pix": r["pix"], "ax": r["ax"], "sgn": r["sgn"],
+        return {**{k: r[k] for k in self._carried}, "ax": r["ax"], "sgn": r["sgn"],
                 "oa": r["oa"], "ob": r["ob"], "oc": r["oc"], "sb": sbv, "sc": scv,
                 "eb": r["ob"] - ((r["oa"] * sbv + half) >> F),
                 "ec": r["oc"] - ((r["oa"] * scv + half) >> F)}
 
     def _dims(self, ax):
-        """(n_a - 1, n_b - 1, n_c - 1) of axis ``ax`` (a signal), as 8-bit constants."""
-        dims = self.p.dims
-        na = Array(C(dims[k] - 1, 8) for k in range(3))[ax]
-        nb = Array(C(dims[IN_PLANE_AXES[k][0]] - 1, 8) for k in range(3))[ax]
-        nc = Array(C(dims[IN_PLANE_AXES[k][1]] - 1, 8) for k in range(3))[ax]
+        """(n_a - 1, n_b - 1, n_c - 1) of axis ``ax`` (a signal), from the volume's edges
+        loaded at the frame's start."""
+        d = self._dims_r
+        na = Array(d[k] - 1 for k in range(3))[ax]
+        nb = Array(d[IN_PLANE_AXES[k][0]] - 1 for k in range(3))[ax]
+        nc = Array(d[IN_PLANE_AXES[k][1]] - 1 for k in range(3))[ax]
         return na, nb, nc
 
     def _test(self, r) -> dict:
@@ -275,7 +358,7 @@ class Rdp(wiring.Component):
         p0b, p0c = Mux(eye_lo, ob, eb), Mux(eye_lo, oc, ec)
         p1b, p1c = Mux(eye_hi, ob, eb + na * sb), Mux(eye_hi, oc, ec + na * sc)
         e_b, e_c = p1b - p0b, p1c - p0c
-        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
         out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c,
                     "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
                     "echb": e_c * (nb * one), "nonempty": Mux(sgn, oa < ha, oa > 0),
@@ -303,7 +386,7 @@ class Rdp(wiring.Component):
         lvl = C(0, self._shapes["level"].width)
         for t in p.thresholds:
             lvl = lvl + (dd2 >= t)
-        out = {k: r[k] for k in ("kind", "pix", "ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
         out.update({"hit": hit, "level": lvl})
         return out
 
@@ -321,7 +404,10 @@ class Rdp(wiring.Component):
         send_at = pre + X + S - 1
         top = max(send_at, U - 1, T - 1)
         tc = Signal(range(top + 1), name="seq_clock")
-        hv = h["v"]
+        pre = h["pre"] if p.spans else C(0, 1)
+        if p.spans:
+            self._pre_pass(m, h, None)
+        hv = h["v"] & ~pre
         is_pix = h["kind"] == KIND_PIXEL
         is_row = h["kind"] == KIND_ROW
         is_end = h["kind"] == KIND_END
@@ -331,7 +417,8 @@ class Rdp(wiring.Component):
         sent = offer & o.ready
         done_pix = (((tc == T - 1) if testing else (tc == pre + X + S - 1)) & ~hit)
         pop = Signal(name="seq_pop")
-        m.d.comb += pop.eq(hv & ((is_row & (tc == U - 1)) | (is_pix & done_pix) | sent))
+        m.d.comb += pop.eq((h["v"] & pre)
+                           | (hv & ((is_row & (tc == U - 1)) | (is_pix & done_pix) | sent)))
         with m.If(pop):
             m.d.sync += tc.eq(0)
         with m.Elif(hv & ~is_end & ~(is_pix & (tc == send_at)) & (tc != top)):
@@ -347,6 +434,8 @@ class Rdp(wiring.Component):
             m.d.sync += started.eq(1)
         with m.If(hv & is_end):
             m.d.sync += ended.eq(1)
+        with m.If(self.start):
+            m.d.sync += [started.eq(0), ended.eq(0), tc.eq(0)]
         m.d.comb += [self.started.eq(started | hv), self.scan_end.eq(ended | (hv & is_end))]
         act = self.act
         blocked = offer & ~o.ready

@@ -89,12 +89,14 @@ def _differences(cycles, mf, frame, diff) -> list[str]:
     return out
 
 
-def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, cam=None):
-    """(the comparison fields of rtl.json, the frame, the emulator's RGB image) of one
+def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, cam=None,
+                 frame=None):
+    """(the comparison fields of rtl.json, the frame, the twin's RGB image) of one
     simulated frame of the twin for ``cfg``, ``scene`` and ``volume`` (``source``,
     ``base_dir``: the scene's name and folder; ``p``, ``emu``, ``cam``: the elaborated
-    twin, built here when None) against the event model of the same config and scene in
-    the twin's clock (nothing from the simulation goes into it) and the emulator."""
+    twin, built here when None; ``frame``: its simulated frame, simulated here when None)
+    against the event model of the same config and scene in the twin's clock (nothing
+    from the simulation goes into it) and the emulator."""
     from ..geometry.camera import camera_from_config
     from ..render.emulator import MachineEmulator
     from .model import model_frame
@@ -106,7 +108,8 @@ def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, ca
         emu = MachineEmulator(cfg, scene, volume, source)
         cam = camera_from_config(scene.camera)
         p = rtl_params(cfg, scene, emu, cam)
-    frame = simulate_frame(p)
+    if frame is None:
+        frame = simulate_frame(p)
     image = emu.render(cam)
     rgb = frame.image_words / float(p.scale)
     diff = float(np.max(np.abs(rgb - image.rgb))) if rgb.size else 0.0
@@ -146,30 +149,64 @@ def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, ca
     return out, frame, rgb
 
 
+def _view(cfg, scene, volume, source: str):
+    """(params, emulator, camera) of the twin for one view."""
+    from ..geometry.camera import camera_from_config
+    from ..render.emulator import MachineEmulator
+    from .params import rtl_params
+    emu = MachineEmulator(cfg, scene, volume, source)
+    cam = camera_from_config(scene.camera)
+    return rtl_params(cfg, scene, emu, cam), emu, cam
+
+
 def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
-             applied=(), progress=None, place_and_route: bool = True) -> dict:
-    """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
-    (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
-    (frame.exr, frame.png) and compare it with the model and the emulator
-    (:func:`compare_twin`), and with ``synth`` synthesise (and with ``place_and_route``
-    place and route) it.  ``applied``: the defaults :func:`twin_defaults` applied;
-    ``progress``: called with a message per step.  Returns the rtl.json object (also
-    written to out_dir/rtl.json, before the synthesis too); its ``differences`` list what
-    differs (empty when the twin and the model agree)."""
+             applied=(), progress=None, place_and_route: bool = True, more_views=()) -> dict:
+    """Everything ``dse rtl`` does: elaborate the twin for ``cfg`` (the design depends on
+    the config only), write out_dir/machine.v, simulate the frame of ``scene`` and
+    ``volume`` (read from ``base_dir``, named ``source``) and those of ``more_views``
+    ((scene, volume, source, base_dir) each) back to back on that one design
+    (frame.exr, frame.png; frame-<k>.exr, .png for the k-th further view), compare each
+    with the model and the emulator (:func:`compare_twin`), and with ``synth`` synthesise
+    (and with ``place_and_route`` place and route) it.  ``applied``: the defaults
+    :func:`twin_defaults` applied; ``progress``: called with a message per step.  Returns
+    the rtl.json object (also written to out_dir/rtl.json, before the synthesis too):
+    the first frame's fields, ``frames`` (one entry per view), and ``differences`` (what
+    differs in any frame; empty when the twin and the model agree)."""
     from ..io.images import write_exr, write_png
+    from .sim import simulate_frames, verilog
     say = progress or (lambda msg: None)
     say("elaborating and writing machine.v")
-    p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
+    views = [(scene, volume, source, base_dir), *more_views]
+    built = [_view(cfg, sc, vol, src) for sc, vol, src, _b in views]
+    vtext = verilog(built[0][0])
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write(out_dir / "machine.v", vtext)
-    say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes) and "
-        "running the event model of the same config (dse simulate)")
-    out, frame, rgb = compare_twin(cfg, scene, volume, source, base_dir, p, emu, cam)
-    write_exr(out_dir / "frame.exr", rgb)
-    write_png(out_dir / "frame.png", rgb)
+    p0 = built[0][0]
+    say(f"simulating {len(views)} frame(s) ({p0.width}x{p0.height}, n = {p0.n}, "
+        f"{p0.nodes} nodes) and running the event model of the same config (dse simulate)")
+    frames = simulate_frames(p0, [b[0] for b in built])
+    entries = []
+    for k, ((sc, vol, src, base), (p, emu, cam), fr) in enumerate(zip(views, built, frames)):
+        e, _fr, rgb = compare_twin(cfg, sc, vol, src, base, p, emu, cam, frame=fr)
+        stem = "frame" if k == 0 else f"frame-{k}"
+        write_exr(out_dir / f"{stem}.exr", rgb)
+        write_png(out_dir / f"{stem}.png", rgb)
+        entries.append(e)
+    out = dict(entries[0])
+    if len(entries) > 1:
+        keep = ("scene", "cycles", "model_cycles", "cycles_match", "units", "model_units",
+                "fifos", "model_fifos", "units_equal", "fifos_equal", "differences",
+                "equal", "bottleneck_model", "bottleneck_rtl", "image_max_abs_diff",
+                "rays_dispatched", "model_rays_dispatched", "emulator_rays", "fill_clocks",
+                "volume_dims")
+        out["frames"] = [{k: e[k] for k in keep} for e in entries]
+        out["differences"] = [f"frame {k}: {d}" for k, e in enumerate(entries)
+                              for d in e["differences"]]
+        out["equal"] = not out["differences"]
+    files = ["machine.v"] + [f"{'frame' if k == 0 else f'frame-{k}'}.{x}"
+                             for k in range(len(entries)) for x in ("exr", "png")]
     out.update({"defaults_applied": {k: v for k, v in applied},
-                "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
-                "verilog_sha256": verilog_sha256(vtext)})
+                "files": files + ["rtl.json"], "verilog_sha256": verilog_sha256(vtext)})
     if synth:
         write_json(out_dir / "rtl.json", out)     # the simulation's results first
         from .synth import synthesize

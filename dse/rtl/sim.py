@@ -1,21 +1,24 @@
 """One frame of the twin in Amaranth's simulator: the image, the frame's clocks and the
 counters, read through the top module's ports at the frame's end; and the Verilog.
 
-Time: clock k's handshakes complete at edge k + 1.  The frame's clock 0 is the RDP's
-first (``started``; the clocks before are its pipeline's start-up, ``fill_clocks``), its
-end the first clock in which ``done`` is high: the scan has ended and every ray sent is
+Time: clock k's handshakes complete at edge k + 1.  A frame begins with ``start``; its
+clock 0 is the RDP sequencer's first (``started``; the clocks from ``start`` are the RDP's
+start-up, ``fill_clocks``: its pipeline filling, and with culling by spans its pre-pass
+over the screen that fills the span table), its end the first clock in which ``done`` is
+high: the scan has ended and every ray sent is
 stored (the event model's frame: the larger of the last pixel stored and the RDP's last
 pixel tested).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["RtlFrame", "simulate_frame", "verilog", "read_counters"]
+__all__ = ["RtlFrame", "simulate_frame", "simulate_frames", "verilog", "read_counters"]
 
 
 @dataclass
@@ -46,8 +49,9 @@ def verilog(p) -> str:
     from pathlib import Path
 
     from amaranth.back import verilog as back
+    from .params import design_params
     from .top import Machine
-    top = Machine(p)
+    top = Machine(design_params(p))
     text = back.convert(top, name="machine", ports=None)
     root = str(Path(__file__).resolve().parents[2]) + "/"
     return text.replace(f'(* src = "{root}', '(* src = "')
@@ -79,28 +83,68 @@ def _limit(p) -> int:
 
 
 def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> RtlFrame:
-    """Run one frame of the twin for ``p`` (``params.RtlParams``) in Amaranth's simulator
-    and return its :class:`RtlFrame`.  ``max_cycles``: the limit (default: a bound from the
-    screen and the units' times); ``vcd``: a file to write the waveforms to.  Raises
-    RuntimeError when the frame does not finish within the limit."""
+    """One frame of the twin ``p`` (``params.RtlParams``: the design and its view) in
+    Amaranth's simulator (:func:`simulate_frames` with one view)."""
+    return simulate_frames(p, [p], max_cycles, vcd)[0]
+
+
+def simulate_frames(p, views, max_cycles: int | None = None, vcd: str | None = None) -> list:
+    """Run the frames of ``views`` (``params.RtlParams`` of the same design as ``p``,
+    each with its scene) back to back on one elaboration of the design
+    (``params.design_params(p)``: nothing of any view is built in) and return each
+    frame's :class:`RtlFrame`.  Before each frame the testbench, as the SCU, writes the
+    banks' and tables' words that differ from what they hold through the load ports, sets
+    the camera and the volume's edges on their ports and pulses ``start``.  ``max_cycles``:
+    the limit per frame (default: a bound from the screen and the units' times); ``vcd``:
+    a file to write the waveforms to.  Raises RuntimeError when a frame does not finish
+    within the limit."""
     from amaranth.sim import Simulator
 
+    from .params import design_params, view_loads
     from .top import Machine
 
-    top = Machine(p)
+    # The memories start as the first view's load leaves them (the design's start empty:
+    # verilog()); the other views are loaded through the ports.
+    first = dataclasses.replace(design_params(p), lut=views[0].lut, banks=views[0].banks,
+                                dims=views[0].dims, split=views[0].split)
+    top = Machine(first)
     sim = Simulator(top)
     sim.add_clock(1e-8)
     limit = max_cycles or _limit(p)
-    tr = {"rdp_out": [], "store": []}
-    state = {}
+    loads = [view_loads(v) for v in views]
+    results = []
     pixels = p.width * p.height
     rdp_o = top.rdp.o
 
-    async def bench(ctx):
-        """Run until ``done``, recording the frame clock of every ray sent and pixel
-        stored; then read the counters and the screen memory."""
-        k = 0
-        start = None
+    async def load(ctx, port, held, items):
+        """Write the words of ``items`` ([(unit, words)]) that differ from ``held``
+        through the load port ``port`` (prefix of its signals), one a clock."""
+        en, sel, addr, dat = (getattr(top, f"{port}_{x}") for x in
+                              ("load_en", "load_sel", "load_addr", "load_data"))
+        for unit, words in items:
+            old = held.setdefault(unit, {})
+            for a, w in enumerate(words):
+                if old.get(a, 0) != w:
+                    ctx.set(en, 1)
+                    ctx.set(sel, unit)
+                    ctx.set(addr, a)
+                    ctx.set(dat, w)
+                    await ctx.tick()
+                    old[a] = w
+        ctx.set(en, 0)
+
+    async def frame(ctx, view):
+        """Load ``view``, start the frame and run it to ``done``; its counters, screen
+        and the frame clock of every ray sent and pixel stored."""
+        for k, w in enumerate(view["cam"]):
+            ctx.set(top.cam[k], w)
+        for k, w in enumerate(view["dims"]):
+            ctx.set(top.dims[k], w)
+        ctx.set(top.start, 1)
+        await ctx.tick()
+        ctx.set(top.start, 0)
+        tr = {"rdp_out": [], "store": []}
+        k, start = 0, None
         while k < limit:
             if start is None and ctx.get(top.rdp.started):
                 start = k
@@ -113,31 +157,47 @@ def simulate_frame(p, max_cycles: int | None = None, vcd: str | None = None) -> 
                     tr["store"].append(k - start)
             await ctx.tick()
             k += 1
-        state["k"], state["start"] = k, start
-        state["done"] = bool(ctx.get(top.done))
+        if not ctx.get(top.done):
+            raise RuntimeError(f"the twin did not finish its frame in {limit} clocks")
         vals = []
         for i in range(len(top.counter_names)):
             ctx.set(top.ctr_sel, i)
             vals.append(ctx.get(top.ctr_data))
-        state["counters"] = vals
-        state["screen"] = [ctx.get(top.sp.screen.data[i]) for i in range(pixels)]
+        b3 = 3 * p.bits
+        parity = len(results) % 2 == 0          # toggled by each start, from 0
+        screen = [w & ((1 << b3) - 1) if (w >> b3) == parity else 0
+                  for w in (ctx.get(top.sp.screen.data[i]) for i in range(pixels))]
+        return {"k": k, "start": start, "counters": vals, "screen": screen, "traces": tr}
+
+    async def bench(ctx):
+        """Every view in turn: its loads, then its frame."""
+        banks = {u: dict(enumerate(w)) for u, w in loads[0]["banks"]}
+        tables = {u: dict(enumerate(w)) for u, w in loads[0]["tables"]}
+        for view in loads:
+            await load(ctx, "vol", banks, view["banks"])
+            await load(ctx, "tab", tables, view["tables"])
+            t0 = time.perf_counter()
+            st = await frame(ctx, view)
+            st["wall"] = time.perf_counter() - t0
+            results.append(st)
 
     sim.add_testbench(bench)
-    t0 = time.perf_counter()
     if vcd:
         with sim.write_vcd(vcd):
             sim.run()
     else:
         sim.run()
-    wall = time.perf_counter() - t0
-    if not state.get("done"):
-        raise RuntimeError(f"the twin did not finish its frame in {limit} clocks")
-    cycles, units, fifos = read_counters(top.counter_names, state["counters"])
+    return [_frame(p, top.counter_names, st) for st in results]
+
+
+def _frame(p, names, st) -> RtlFrame:
+    """The :class:`RtlFrame` of one frame's testbench state ``st``."""
+    cycles, units, fifos = read_counters(names, st["counters"])
     b = p.bits
     mask = (1 << b) - 1
-    words = np.array(state["screen"], dtype=np.int64)
+    words = np.array(st["screen"], dtype=np.int64)
     img = np.stack([(words >> (c * b)) & mask for c in range(3)], axis=1)
     return RtlFrame(cycles=cycles, image_words=img.reshape(p.height, p.width, 3),
                     rays=units["rdp"]["rays_out"], units=units, fifos=fifos,
-                    fill_clocks=int(state["start"]), wall_s=wall, sim_cycles=state["k"],
-                    traces=tr)
+                    fill_clocks=int(st["start"]), wall_s=st["wall"], sim_cycles=st["k"],
+                    traces=st["traces"])

@@ -9,7 +9,7 @@ from removing the machine).
 
 from __future__ import annotations
 
-from amaranth import Cat, Module, Signal, unsigned
+from amaranth import Cat, Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
 
@@ -28,8 +28,8 @@ class Sp(wiring.Component):
         pixels = p.width * p.height
         super().__init__({"i": In(stream.Signature(pixel_layout(p))),
                           "store": Out(1), "rd_addr": In(range(max(pixels, 2))),
-                          "rd_data": Out(3 * p.bits)})
-        self.screen = memory.Memory(shape=unsigned(3 * p.bits), depth=pixels, init=[])
+                          "rd_data": Out(3 * p.bits), "start": In(1)})
+        self.screen = memory.Memory(shape=unsigned(3 * p.bits + 1), depth=pixels, init=[])
         self.act = activity("sp")
 
     def elaborate(self, platform):
@@ -53,8 +53,15 @@ class Sp(wiring.Component):
         m.submodules.screen = mem = self.screen
         wp = mem.write_port()
         rp = mem.read_port()
-        m.d.comb += [wp.addr.eq(addr), wp.data.eq(rgb), wp.en.eq(write), self.store.eq(write),
-                     rp.addr.eq(self.rd_addr), self.rd_data.eq(rp.data)]
+        # Each word carries the frame's parity: a pixel not stored this frame (culled)
+        # reads as background, without clearing the screen between frames.
+        parity = Signal(name="frame_parity")
+        with m.If(self.start):
+            m.d.sync += parity.eq(~parity)
+        b3 = 3 * p.bits
+        m.d.comb += [wp.addr.eq(addr), wp.data.eq(Cat(rgb, parity)), wp.en.eq(write),
+                     self.store.eq(write), rp.addr.eq(self.rd_addr),
+                     self.rd_data.eq(Mux(rp.data[b3] == parity, rp.data[:b3], 0))]
         act = self.act
         m.d.comb += [act.busy.eq(left != 0), act.starved.eq(left == 0), act.blocked.eq(0),
                      act.take.eq(take), act.leave.eq(write)]

@@ -2,9 +2,12 @@
 on one clock, with the configured FIFO depths (``fifo.*``), the LUT and the VCP paced to
 the config's intervals and latencies (``pace.Paced``), and the frame's counters.
 
-Ports: the host's read port of the screen (``rd_*``), the SCU's write ports of the
-volume banks (``vol_load_*``) and the tables (``tab_load_*``), ``scan_end``, ``done``
-(the frame is over: the scan has ended and every ray sent is stored), and the counters'
+Ports: the SCU's write ports of the volume banks (``vol_load_*``) and the tables
+(``tab_load_*``), the view (``cam``: the 18 camera words o0, oc, oq, d0, dc, dq; ``dims``:
+the volume's edges), ``start`` (one clock: the view is taken, the counters cleared, the
+frame begins), ``scan_end``, ``done`` (the frame is over: the scan has ended and every ray
+sent is stored), the host's read port of the screen (``rd_*``: a word's top bit is the
+frame's parity, so a pixel not stored this frame reads as background), and the counters'
 read port: ``ctr_sel`` selects counter :data:`Machine.counter_names` [k], ``ctr_data``
 gives it (the frame's clocks, then per unit busy, starved, blocked, rays in, rays out
 and starved clocks between its first and latest take, then each FIFO's largest
@@ -14,8 +17,8 @@ to ``done``.
 
 from __future__ import annotations
 
-from amaranth import Array, Module, Signal
-from amaranth.lib import wiring
+from amaranth import Array, Module, Signal, signed, unsigned
+from amaranth.lib import data, wiring
 from amaranth.lib.wiring import In, Out
 
 from .clocks import paced_unit
@@ -64,7 +67,11 @@ class Machine(wiring.Component):
                          unit_latency=vcp_latency_cycles(p), name="vcp")
         self.counter_names = (["cycles"] + [f"{u}.{f}" for u in UNITS for f in UNIT_FIELDS]
                               + [f"{f}.max_occupancy" for f in FIFOS])
-        ports = {"scan_end": Out(1), "done": Out(1), "rd_addr": In(range(max(pixels, 2))),
+        W = p.word_bits
+        ports = {"scan_end": Out(1), "done": Out(1), "start": In(1),
+                 "cam": In(data.ArrayLayout(signed(W), 18)),
+                 "dims": In(data.ArrayLayout(unsigned(8), 3)),
+                 "rd_addr": In(range(max(pixels, 2))),
                  "rd_data": Out(3 * p.bits),
                  "ctr_sel": In(range(len(self.counter_names))), "ctr_data": Out(COUNTER_BITS)}
         for unit, pre in ((self.pvm, "vol"), (self.lut_core, "tab")):
@@ -86,7 +93,9 @@ class Machine(wiring.Component):
             wiring.connect(m, a.o, f.i)
             wiring.connect(m, f.o, b.i)
         m.d.comb += [self.scan_end.eq(self.rdp.scan_end), self.sp.rd_addr.eq(self.rd_addr),
-                     self.rd_data.eq(self.sp.rd_data)]
+                     self.rd_data.eq(self.sp.rd_data), self.rdp.start.eq(self.start),
+                     self.sp.start.eq(self.start), self.rdp.cam.eq(self.cam),
+                     self.rdp.dims.eq(self.dims), self.pvm.dims.eq(self.rdp.dims_r)]
         for unit, pre in ((self.pvm, "vol"), (self.lut_core, "tab")):
             for nm in ("load_en", "load_sel", "load_addr", "load_data"):
                 m.d.comb += getattr(unit, nm).eq(getattr(self, f"{pre}_{nm}"))
@@ -107,16 +116,20 @@ class Machine(wiring.Component):
         done_now = self.rdp.scan_end & (sent == stored)
         with m.If(done_now):
             m.d.sync += done_r.eq(1)
-        m.d.comb += self.done.eq(done_r | done_now)
+        with m.If(self.start):
+            m.d.sync += [done_r.eq(0), sent.eq(0), stored.eq(0)]
+        m.d.comb += self.done.eq(~self.start & (done_r | done_now))
         run = Signal(name="frame_run")
         m.d.comb += run.eq(self.rdp.started & ~self.done)
         cycles = Signal(W, name="frame_clocks")
         with m.If(run):
             m.d.sync += cycles.eq(cycles + 1)
+        with m.If(self.start):
+            m.d.sync += cycles.eq(0)
         values = [cycles]
         for name, u in zip(UNITS, units):
-            c = count(m, run, u.act, name)
+            c = count(m, run, u.act, name, self.start)
             values += [c[f] for f in UNIT_FIELDS]
         for name, f in zip(FIFOS, self.fifos):
-            values.append(fifo_level(m, f, name.replace("->", "_")))
+            values.append(fifo_level(m, f, name.replace("->", "_"), self.start))
         m.d.comb += self.ctr_data.eq(Array(values)[self.ctr_sel])

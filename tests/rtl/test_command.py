@@ -126,3 +126,30 @@ def test_rtl_without_amaranth_names_the_install_command(tmp_path, dse_rtl, monke
     monkeypatch.setitem(sys.modules, "amaranth", None)
     code, stdout, err = dse_rtl(*SMALL, "--out", tmp_path / "x")
     assert code == 2 and "pip install -e '.[rtl]'" in err
+
+
+def test_two_views_on_one_design_with_one_hash(tmp_path, dse_rtl, scenes_dir):
+    # Two scenes (different volumes, edges and cameras) rendered back to back on one
+    # elaborated design: each frame exact; the design's hash is that of either scene
+    # alone, so the Verilog does not depend on the scene.
+    a, b = scenes_dir / "rtl-blobs.yaml", scenes_dir / "rtl-parallel.yaml"
+    code, stdout, err = dse_rtl("--scene", a, "--scene", b, *SMALL, "--out", tmp_path / "ab",
+                                "--json")
+    assert code == 0, err
+    r = json.loads(stdout)
+    assert [f["scene"] for f in r["frames"]] == [str(a), str(b)]
+    assert all(f["equal"] and f["cycles"] == f["model_cycles"] for f in r["frames"])
+    assert r["frames"][0]["volume_dims"] != r["frames"][1]["volume_dims"]
+    assert r["frames"][0]["cycles"] != r["frames"][1]["cycles"]
+    assert (tmp_path / "ab" / "frame-1.exr").exists()
+    from dse.config import load_machine, load_scene
+    from dse.io.volume import read_scene_volume
+    from dse.rtl.run import _view, twin_defaults, verilog_sha256
+    from dse.rtl.sim import verilog
+    cfg = load_machine(scenes_dir.parent / "akashi92-ecp5.yaml",
+                       [("volume.n", 8), ("screen.width", 10), ("screen.height", 10)])
+    cfg, _ = twin_defaults(cfg, set())
+    for s in (a, b):
+        scene = load_scene(s)
+        p = _view(cfg, scene, read_scene_volume(scene, str(s), s.parent), str(s))[0]
+        assert verilog_sha256(verilog(p)) == r["verilog_sha256"]
