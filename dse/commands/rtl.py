@@ -12,10 +12,12 @@ from .common import add_model_args
 
 HELP = "build the machine as RTL (Amaranth), simulate a frame, check the model"
 DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (n <= 32, screens up "
-               "to 64x64), write DIR/machine.v, simulate one frame, write DIR/frame.exr, "
-               "DIR/frame.png and DIR/rtl.json: the RTL's cycles against the event model run with "
-               "the RTL's unit times (model_cycles), and the image against the machine emulator in "
-               "the same fixed-point configuration. Unset fixed-point keys get the twin's defaults "
+               "to 64x64) in the clock rtl.clock_ns (every unit time a whole number of clocks), "
+               "write DIR/machine.v, simulate one frame, write DIR/frame.exr, DIR/frame.png and "
+               "DIR/rtl.json: the RTL's cycles and counters against those of dse simulate of the "
+               "same config and scene (model_cycles, model_units, model_fifos), and the image "
+               "against the machine emulator in the same fixed-point configuration; exit status "
+               "1 when any of them differ. Unset fixed-point keys get the twin's defaults "
                "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, lut.delta_d_levels 4). "
                "It builds the discrete and continuous models (single-ported or split banks), culling "
                "per pixel or by spans, in scanline order; what it does not build is refused with the "
@@ -24,7 +26,7 @@ DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (
 
 def add_arguments(p) -> None:
     """The arguments of ``dse rtl`` on the parser ``p``."""
-    add_model_args(p)
+    add_model_args(p, scenes=True)
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the results "
                    "(created if missing)")
     p.add_argument("--json", action="store_true", help="print rtl.json")
@@ -36,7 +38,8 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """``dse rtl``: refuse what the twin does not build, load the scene and its volume,
     run the twin (:func:`dse.rtl.run.run_twin`), print rtl.json or a summary; exit status
-    0 (2 for an input error, raised)."""
+    0 when the twin's cycles, counters and image equal the model's and the emulator's, 1
+    when any differ (each named on stderr), 2 for an input error (raised)."""
     from ..config import load_machine, load_scene, parse_overrides
     from ..errors import InputError
     from ..rtl import require_amaranth
@@ -49,31 +52,43 @@ def run(args) -> int:
     from ..render.emulator import check_fits
     from ..rtl import SCENES_DIR
     from ..rtl.run import run_twin, twin_defaults
-    scene_path = args.scene or str(SCENES_DIR / "rtl-blobs.yaml")
-    scene = load_scene(scene_path)
-    if scene.volume.synthetic is None and scene.volume.path is None:
-        raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
-                         source=scene_path, key="volume")
+    paths = args.scene or [str(SCENES_DIR / "rtl-blobs.yaml")]
+    scenes = [load_scene(sp) for sp in paths]
+    for sp, scene in zip(paths, scenes):
+        if scene.volume.synthetic is None and scene.volume.path is None:
+            raise InputError("needs voxels (volume.synthetic or volume.path) for the twin",
+                             source=sp, key="volume")
     cfg, applied = twin_defaults(cfg, {k for k, _ in overrides})
-    check_supported(cfg, scene)
-    base = Path(scene_path).resolve().parent
-    volume = read_scene_volume(scene, scene_path, base)
-    check_fits(volume.dims, cfg, scene_path)
+    views = []
+    for sp, scene in zip(paths, scenes):
+        check_supported(cfg, scene)
+        base = Path(sp).resolve().parent
+        volume = read_scene_volume(scene, sp, base)
+        check_fits(volume.dims, cfg, sp)
+        views.append((scene, volume, sp, base))
     out_dir = Path(args.out)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError("must be a folder", source="--out", value=args.out)
     progress = None if args.json else (lambda m: print(f"dse rtl: {m}", file=sys.stderr))
-    res = run_twin(cfg, scene, volume, scene_path, base, out_dir, synth=args.synth,
-                   applied=applied, progress=progress)
+    res = run_twin(cfg, *views[0], out_dir, synth=args.synth, applied=applied,
+                   progress=progress, more_views=views[1:])
     if args.json:
         print(json.dumps(res, indent=2, sort_keys=True))
     else:
         print(f"cycles {res['cycles']}  model_cycles {res['model_cycles']:g}  "
               f"({'equal' if res['cycles_match'] else 'DIFFERENT'})  "
-              f"image_max_abs_diff {res['image_max_abs_diff']:g}  rays {res['rays_dispatched']}")
+              f"counters {'equal' if res['units_equal'] and res['fifos_equal'] else 'DIFFERENT'}"
+              f"  image_max_abs_diff {res['image_max_abs_diff']:g}  "
+              f"rays {res['rays_dispatched']}  bottleneck {res['bottleneck_model']} (model), "
+              f"{res['bottleneck_rtl']} (counters)")
         if "synth" in res:
             t = res["synth"]["total"]
             print(f"synth: {t['luts']} LUTs, {t['ffs']} FFs, {t['brams']} BRAMs, "
                   f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz")
-        print(f"wrote {out_dir}/machine.v, frame.exr, frame.png, rtl.json")
-    return 0
+        for k, f in enumerate(res.get("frames", [])[1:], start=1):
+            print(f"frame {k} ({f['scene']}): cycles {f['cycles']}  model_cycles "
+                  f"{f['model_cycles']:g}  {'equal' if f['equal'] else 'DIFFERENT'}")
+        print(f"wrote {out_dir}/{', '.join(res['files'])}")
+    for d in res["differences"]:
+        print(f"dse rtl: DIFFERENT: {d}", file=sys.stderr)
+    return 0 if res["equal"] else 1

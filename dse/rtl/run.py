@@ -13,8 +13,8 @@ import numpy as np
 
 from ..io.atomic import atomic_write
 
-__all__ = ["twin_defaults", "run_twin", "RTL_DEFAULTS", "elaborate", "verilog_sha256",
-           "write_json"]
+__all__ = ["twin_defaults", "run_twin", "compare_twin", "RTL_DEFAULTS", "elaborate",
+           "verilog_sha256", "write_json", "bottleneck_from_counters"]
 
 #: Fixed-point settings the twin needs, used where the model leaves them unset.
 RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
@@ -63,61 +63,150 @@ def elaborate(cfg, scene, volume, source: str):
     return p, emu, cam, verilog(p)
 
 
-def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
-             applied=(), progress=None, place_and_route: bool = True) -> dict:
-    """Everything ``dse rtl`` does: elaborate the twin for ``cfg``, ``scene`` and ``volume``
-    (read from ``base_dir``, named ``source``), write out_dir/machine.v, simulate one frame
-    (frame.exr, frame.png), run the event model with the RTL's unit times, and with
-    ``synth`` synthesise (and with ``place_and_route`` place and route) it.  ``applied``:
-    the defaults :func:`twin_defaults` applied; ``progress``: called with a message per
-    step.  Returns the rtl.json object (also written to out_dir/rtl.json, before the
-    synthesis too)."""
-    from ..io.images import write_exr, write_png
-    from .model import model_cycles
-    from .sim import simulate_frame, structural_unit_cycles
-    say = progress or (lambda msg: None)
-    say("elaborating and writing machine.v")
-    p, emu, cam, vtext = elaborate(cfg, scene, volume, source)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write(out_dir / "machine.v", vtext)
-    say(f"simulating one frame ({p.width}x{p.height}, n = {p.n}, {p.nodes} nodes)")
-    frame = simulate_frame(p)
+def bottleneck_from_counters(units: dict) -> str:
+    """The bottleneck the counters show: the unit furthest down the pipeline with no
+    starved clock between its first take and its latest (``starved_active`` 0; the
+    RDP, a source, has none), which nothing upstream kept waiting."""
+    from .top import UNITS
+    best = "rdp"
+    for name in UNITS:
+        if units.get(name, {}).get("starved_active") == 0 and units[name]["rays_in"]:
+            best = name
+    return best
+
+
+def _differences(cycles, mf, frame, diff) -> list[str]:
+    """What differs between the twin's frame and the model's: the cycles, the counters
+    one for one, the FIFOs' largest occupancies, the image."""
+    from .model import compare_counters
+    out = []
+    if cycles != mf.cycles:
+        out.append(f"cycles rtl {cycles} model {mf.cycles}")
+    out += compare_counters(frame.units, mf.units)
+    out += [f"fifo {d}" for d in compare_counters(frame.fifos, mf.fifos)]
+    if diff != 0:
+        out.append(f"image max abs diff {diff:g}")
+    return out
+
+
+def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, cam=None,
+                 frame=None):
+    """(the comparison fields of rtl.json, the frame, the twin's RGB image) of one
+    simulated frame of the twin for ``cfg``, ``scene`` and ``volume`` (``source``,
+    ``base_dir``: the scene's name and folder; ``p``, ``emu``, ``cam``: the elaborated
+    twin, built here when None; ``frame``: its simulated frame, simulated here when None)
+    against the event model of the same config and scene in the twin's clock (nothing
+    from the simulation goes into it) and the emulator."""
+    from ..geometry.camera import camera_from_config
+    from ..render.emulator import MachineEmulator
+    from .model import model_frame
+    from .params import rtl_params
+    from .rdp import pipeline_depth
+    from .sim import simulate_frame
+    from .top import UNITS
+    if p is None:
+        emu = MachineEmulator(cfg, scene, volume, source)
+        cam = camera_from_config(scene.camera)
+        p = rtl_params(cfg, scene, emu, cam)
+    if frame is None:
+        frame = simulate_frame(p)
     image = emu.render(cam)
     rgb = frame.image_words / float(p.scale)
     diff = float(np.max(np.abs(rgb - image.rgb))) if rgb.size else 0.0
-    write_exr(out_dir / "frame.exr", rgb)
-    write_png(out_dir / "frame.png", rgb)
-    design = structural_unit_cycles(p)
-    measured = frame.unit_cycles
-    # The model takes each unit's time from the RTL: measured where the frame shows it
-    # (the design's own count otherwise, which the measurement must equal).
-    unit = json.loads(json.dumps(design))
-    for u, vals in measured.items():
-        for k, v in vals.items():
-            if v is not None:
-                unit[u][k] = v
-                if u in ("pvm",) and k == "latency":
-                    unit[u]["interval"] = v
-    say("running the event model with the RTL's unit times")
-    mc, res = model_cycles(cfg, scene, unit, source, base_dir)
+    mf = model_frame(cfg, scene, source, base_dir)
+    c = p.clocks
+    differences = _differences(frame.cycles, mf, frame, diff)
     out = {
-        "cycles": frame.cycles, "model_cycles": mc, "cycles_match": mc == frame.cycles,
-        "unit_cycles": unit, "unit_cycles_measured": measured, "unit_cycles_design": design,
+        "cycles": frame.cycles, "model_cycles": mf.cycles,
+        "cycles_match": mf.cycles == frame.cycles,
+        "units": frame.units, "model_units": mf.units, "fifos": frame.fifos,
+        "model_fifos": mf.fifos,
+        "units_equal": not any(d.startswith(UNITS) for d in differences),
+        "fifos_equal": not any(d.startswith("fifo") for d in differences),
+        "differences": differences, "equal": not differences,
+        "bottleneck_model": mf.bottleneck,
+        "bottleneck_rtl": bottleneck_from_counters(frame.units),
+        "clock_ns": cfg.rtl.clock_ns,
+        "unit_clocks": {"memory.cycle_ns": c.memory_cycle, "rdp.pixel_test_ns": c.pixel_test,
+                        "rdp.ray_setup_ns": c.ray_setup, "rdp.span_setup_ns": c.span_setup,
+                        "lut.latency_ns": c.lut_latency, "lut.pass": c.lut_pass,
+                        "vcp.node_latency_ns": c.vcp_node_latency,
+                        "vcp.node_interval": c.vcp_node_interval, "sp.pixel_ns": c.sp_pixel},
+        "rdp_pipeline_stages": pipeline_depth(p), "fill_clocks": frame.fill_clocks,
         "image_max_abs_diff": diff, "rays_dispatched": frame.rays,
-        "model_rays_dispatched": res.rays_dispatched, "emulator_rays": image.rays_dispatched,
+        "model_rays_dispatched": mf.result.rays_dispatched,
+        "emulator_rays": image.rays_dispatched,
         "pixels": p.width * p.height, "n": p.n, "nodes": p.nodes, "passes": p.passes,
         "vcp_levels": p.levels, "screen": [p.width, p.height], "volume_dims": list(p.dims),
         "scene": source, "fixed_point": {"rdp.setup_bits": p.frac_bits,
                                          "lut.output_bits": cfg.lut.output_bits,
                                          "vcp.datapath_bits": p.bits,
                                          "lut.delta_d_levels": p.delta_levels},
-        "defaults_applied": {k: v for k, v in applied},
         "fifo_depths": list(p.fifo_depths), "vcp_stages_per_level": p.vcp_stages,
         "sim_wall_s": round(frame.wall_s, 3),
         "sim_clocks_per_s": round(frame.sim_cycles / frame.wall_s, 1) if frame.wall_s else None,
-        "files": ["machine.v", "frame.exr", "frame.png", "rtl.json"],
-        "verilog_sha256": verilog_sha256(vtext),
     }
+    return out, frame, rgb
+
+
+def _view(cfg, scene, volume, source: str):
+    """(params, emulator, camera) of the twin for one view."""
+    from ..geometry.camera import camera_from_config
+    from ..render.emulator import MachineEmulator
+    from .params import rtl_params
+    emu = MachineEmulator(cfg, scene, volume, source)
+    cam = camera_from_config(scene.camera)
+    return rtl_params(cfg, scene, emu, cam), emu, cam
+
+
+def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bool = False,
+             applied=(), progress=None, place_and_route: bool = True, more_views=()) -> dict:
+    """Everything ``dse rtl`` does: elaborate the twin for ``cfg`` (the design depends on
+    the config only), write out_dir/machine.v, simulate the frame of ``scene`` and
+    ``volume`` (read from ``base_dir``, named ``source``) and those of ``more_views``
+    ((scene, volume, source, base_dir) each) back to back on that one design
+    (frame.exr, frame.png; frame-<k>.exr, .png for the k-th further view), compare each
+    with the model and the emulator (:func:`compare_twin`), and with ``synth`` synthesise
+    (and with ``place_and_route`` place and route) it.  ``applied``: the defaults
+    :func:`twin_defaults` applied; ``progress``: called with a message per step.  Returns
+    the rtl.json object (also written to out_dir/rtl.json, before the synthesis too):
+    the first frame's fields, ``frames`` (one entry per view), and ``differences`` (what
+    differs in any frame; empty when the twin and the model agree)."""
+    from ..io.images import write_exr, write_png
+    from .sim import simulate_frames, verilog
+    say = progress or (lambda msg: None)
+    say("elaborating and writing machine.v")
+    views = [(scene, volume, source, base_dir), *more_views]
+    built = [_view(cfg, sc, vol, src) for sc, vol, src, _b in views]
+    vtext = verilog(built[0][0])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write(out_dir / "machine.v", vtext)
+    p0 = built[0][0]
+    say(f"simulating {len(views)} frame(s) ({p0.width}x{p0.height}, n = {p0.n}, "
+        f"{p0.nodes} nodes) and running the event model of the same config (dse simulate)")
+    frames = simulate_frames(p0, [b[0] for b in built])
+    entries = []
+    for k, ((sc, vol, src, base), (p, emu, cam), fr) in enumerate(zip(views, built, frames)):
+        e, _fr, rgb = compare_twin(cfg, sc, vol, src, base, p, emu, cam, frame=fr)
+        stem = "frame" if k == 0 else f"frame-{k}"
+        write_exr(out_dir / f"{stem}.exr", rgb)
+        write_png(out_dir / f"{stem}.png", rgb)
+        entries.append(e)
+    out = dict(entries[0])
+    if len(entries) > 1:
+        keep = ("scene", "cycles", "model_cycles", "cycles_match", "units", "model_units",
+                "fifos", "model_fifos", "units_equal", "fifos_equal", "differences",
+                "equal", "bottleneck_model", "bottleneck_rtl", "image_max_abs_diff",
+                "rays_dispatched", "model_rays_dispatched", "emulator_rays", "fill_clocks",
+                "volume_dims")
+        out["frames"] = [{k: e[k] for k in keep} for e in entries]
+        out["differences"] = [f"frame {k}: {d}" for k, e in enumerate(entries)
+                              for d in e["differences"]]
+        out["equal"] = not out["differences"]
+    files = ["machine.v"] + [f"{'frame' if k == 0 else f'frame-{k}'}.{x}"
+                             for k in range(len(entries)) for x in ("exr", "png")]
+    out.update({"defaults_applied": {k: v for k, v in applied},
+                "files": files + ["rtl.json"], "verilog_sha256": verilog_sha256(vtext)})
     if synth:
         write_json(out_dir / "rtl.json", out)     # the simulation's results first
         from .synth import synthesize
