@@ -21,12 +21,23 @@ from .base import Node, Rule
 from .keys import check_derived, check_executor, leaf_kind, machine_leaf, unknown_key_rule
 
 __all__ = ["SearchConfig", "Parameter", "SEARCH_SCHEMA_VERSION", "ALGORITHMS", "MAX_BUDGET",
-           "DEFAULT_BATCH"]
+           "DEFAULT_BATCH", "SCREEN_TIERS", "MAX_SCREEN", "DEFAULT_SCREEN_SAMPLES", "MAX_LEVELS"]
 
 #: The search file format's version; a file with a larger ``schema_version`` is refused.
 SEARCH_SCHEMA_VERSION = 1
-#: ``auto`` is Optuna's multi-objective TPE; ``random`` its random sampler (a baseline).
-ALGORITHMS = ("auto", "tpe", "random")
+#: ``auto`` is ``pareto-local`` on a finite space (every parameter a list of choices or a
+#: whole-number range of at most MAX_LEVELS values), ``tpe`` otherwise; ``pareto-local``
+#: is Pareto local search steered by a surrogate (dse.optimize.pareto_local); ``tpe``
+#: Optuna's multi-objective TPE; ``random`` Optuna's random sampler (a baseline).
+ALGORITHMS = ("auto", "pareto-local", "tpe", "random")
+#: The tiers a search may screen its space with (``screen:``).
+SCREEN_TIERS = ("analytic", "vector")
+#: The most designs a screen times (a finite space's every design, or a sample).
+MAX_SCREEN = 100_000
+#: The designs screened of an infinite space when ``screen_samples`` is not given.
+DEFAULT_SCREEN_SAMPLES = 1000
+#: A whole-number range of at most this many values counts as a list of levels.
+MAX_LEVELS = 64
 #: The most evaluations a search may ask for per workload.
 MAX_BUDGET = 100_000
 #: Proposals per round (the same whatever the executor, so results never depend on it).
@@ -96,6 +107,22 @@ class SearchConfig(Node):
     fidelity: str = "auto"
     batch: int = Field(DEFAULT_BATCH, ge=1, le=1024)
     executor: Optional[str] = None
+    screen: Optional[Literal[SCREEN_TIERS]] = None
+    screen_samples: Optional[int] = Field(None, ge=1, le=MAX_SCREEN)
+
+    def levels(self) -> Optional[list]:
+        """The values of each parameter when the space is a finite grid (every parameter
+        a list of choices or a whole-number range of at most MAX_LEVELS values), else
+        None."""
+        out = []
+        for p in self.parameters.values():
+            if p.choices is not None:
+                out.append(list(p.choices))
+            elif p.integer and not p.log and p.high - p.low + 1 <= MAX_LEVELS:
+                out.append(list(range(int(p.low), int(p.high) + 1)))
+            else:
+                return None
+        return out
 
     @model_validator(mode="before")
     @classmethod
@@ -126,4 +153,24 @@ class SearchConfig(Node):
         check_executor(self.executor)
         if len(set(self.scenes)) != len(self.scenes):
             raise Rule("scenes", list(self.scenes), "lists a workload twice")
+        self._check_screen()
         return self
+
+    def _check_screen(self) -> None:
+        """``screen_samples`` goes with ``screen`` on a space that is not a finite grid;
+        a finite grid screened has at most MAX_SCREEN designs."""
+        levels = self.levels()
+        if self.screen_samples is not None:
+            if self.screen is None:
+                raise Rule("screen_samples", self.screen_samples, "goes with screen: "
+                           "analytic | vector (the designs a screen times)")
+            if levels is not None:
+                raise Rule("screen_samples", self.screen_samples, "is for a space that is "
+                           "not a finite grid: every design of this one is screened")
+        if self.screen is not None and levels is not None:
+            size = 1
+            for lv in levels:
+                size *= len(lv)
+            if size > MAX_SCREEN:
+                raise Rule("screen", self.screen, f"would time all {size:,} designs of the "
+                           f"space, more than {MAX_SCREEN:,}: narrow the parameters")

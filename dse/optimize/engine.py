@@ -40,6 +40,7 @@ from ..sweep.spec import resolve_point
 from ..sweep.store import DB_NAME, Store
 from . import log
 from .fields import objective_value, violation
+from .proposers import GridProposer, algorithm_of, make_proposer, typed
 from .spec import SearchSpec, load_search
 
 __all__ = ["run_search", "SearchSummary", "WorkloadResult", "Evaluation",
@@ -74,6 +75,11 @@ class WorkloadResult:
     invalid: int = 0
     dropped: int = 0
     first_invalid: str = ""
+    algorithm: str = ""
+    excluded: int = 0                   # designs met and never proposed (no point)
+    screen: Optional[dict] = None       # what the screen did (screen: only)
+    screened: list = field(default_factory=list)    # exact screen results on the front's side
+    front_exact: bool = False
 
 
 @dataclass
@@ -85,53 +91,10 @@ class SearchSummary:
     executor: str = "none (nothing to evaluate)"
     workloads: list = field(default_factory=list)       # of WorkloadResult
     evaluated_now: int = 0
+    screened_now: int = 0
     reused: int = 0
     failed_now: int = 0
     wall_s: float = 0.0
-
-
-def _distributions(spec: SearchSpec) -> dict:
-    """The Optuna distribution of each parameter (categorical, int or float, log
-    or not), by key."""
-    import optuna.distributions as d
-    out = {}
-    for key, p in spec.config.parameters.items():
-        if p.choices is not None:
-            out[key] = d.CategoricalDistribution(tuple(p.choices))
-        elif p.integer:
-            out[key] = d.IntDistribution(int(p.low), int(p.high), log=p.log)
-        else:
-            out[key] = d.FloatDistribution(float(p.low), float(p.high), log=p.log)
-    return out
-
-
-def _round_seed(seed: int, workload: int, round_no: int) -> int:
-    """The sampler's seed for one round of one workload, from the search's seed."""
-    return int(np.random.SeedSequence([seed, workload, round_no]).generate_state(1)[0])
-
-
-def _sampler(spec: SearchSpec, seed: int):
-    """Optuna's sampler for the file's ``algorithm``: random, or multivariate TPE
-    with max(10, budget / 10) random start-up trials."""
-    import optuna
-    algo = spec.config.algorithm
-    if algo == "random":
-        return optuna.samplers.RandomSampler(seed=seed)
-    # Constraint violations reach TPE through Trial.set_constraint (Optuna >= 5).
-    return optuna.samplers.TPESampler(seed=seed, multivariate=True,
-                                      n_startup_trials=max(10, spec.config.budget // 10))
-
-
-def _typed(spec: SearchSpec, params: dict) -> dict:
-    """Parameter values as their config keys want them (a float key gets a float)."""
-    from ..config.keys import leaf_kind, machine_leaf
-    out = {}
-    for k, v in params.items():
-        kind = leaf_kind(machine_leaf(k))
-        if kind == "float" and isinstance(v, int) and not isinstance(v, bool):
-            v = float(v)
-        out[k] = v
-    return out
 
 
 class _Search:
@@ -145,7 +108,6 @@ class _Search:
         self.executor = None
         self.progress = progress
         self.ctx = ChunkContext(spec.sweep.fidelity, spec.sweep.outputs, spec.sweep.scenes)
-        self.dists = _distributions(spec)
         self._last_say = time.monotonic()
         key = f"search_base_index:{spec.identity}"
         meta = store.meta()
@@ -174,13 +136,6 @@ class _Search:
                              source=self.spec.source, key="constraints") from None
         return vals, cons or [0.0]
 
-    def _constraint_dict(self, cons: list) -> Optional[dict]:
-        """The violations as Optuna constraints (``c0``, ``c1``, ...); None without
-        result constraints."""
-        if not self.spec.result_constraints:
-            return None
-        return {f"c{k}": float(v) for k, v in enumerate(cons)}
-
     def _rows(self, hashes: list[str]) -> dict:
         """Stored rows by config hash, for those of ``hashes`` the store holds."""
         return log.lookup(self.store.conn, self.store.columns(), hashes)
@@ -188,14 +143,17 @@ class _Search:
     # -- one workload -------------------------------------------------------------------
     def run_workload(self, w) -> WorkloadResult:
         """Replay the trial log of workload ``w``, then run rounds until the budget
-        is met or MAX_PROPOSALS_PER_BUDGET x budget designs were proposed."""
-        import optuna
-        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        is met, the proposer has nothing left to propose, or
+        MAX_PROPOSALS_PER_BUDGET x budget designs were proposed."""
         spec, cfg = self.spec, self.spec.config
         names = [x.name for x in spec.workloads]
         label = w.name if names.count(w.name) == 1 else w.label
-        res = WorkloadResult(w.index, label, w.name)
-        study = optuna.create_study(directions=["minimize"] * len(spec.objectives))
+        res = WorkloadResult(w.index, label, w.name, algorithm=algorithm_of(spec))
+        if cfg.screen is not None:
+            from .screen import run_screen
+            run_screen(self, w, res)
+            return res
+        proposer = make_proposer(spec, w)
         seen: dict[str, tuple] = {}          # config_hash -> (values, cons) within this search
         counted_hashes: set[str] = set()
         past = log.trials(self.store.conn, spec.identity, w.index)
@@ -203,12 +161,17 @@ class _Search:
         round_no = 0
         for trial, rnd, params, h, state, counted, note in past:
             round_no = max(round_no, rnd + 1)
-            self._replay(study, params, h, state, rows, seen)
+            vals, cons = (None, [1.0])
+            if state == "complete" and h in rows:
+                vals, cons = self._judge(rows[h])
+                seen[h] = (vals, cons)
+            proposer.replay(params, state, vals, cons)
             self._account(res, params, h, state, counted, rows, counted_hashes, note,
                           reused=None)
         cap = MAX_PROPOSALS_PER_BUDGET * cfg.budget
         while len(counted_hashes) < cfg.budget and res.proposals < cap:
-            self._round(study, w, round_no, res, seen, counted_hashes)
+            if not self._round(proposer, w, round_no, res, seen, counted_hashes):
+                break
             round_no += 1
             self._say(res, force=False)
             if res.invalid == res.proposals >= max(2 * cfg.batch, 16):
@@ -217,21 +180,14 @@ class _Search:
                                  f"workload {res.label} is a valid machine; the first: "
                                  f"{res.first_invalid}", source=spec.source,
                                  key="parameters")
+        res.excluded = getattr(proposer, "excluded", 0)
+        if isinstance(proposer, GridProposer) and not res.proposals:
+            first = proposer.first_invalid
+            raise InputError(f"no design of workload {res.label} is a valid machine that "
+                             "meets the parameter constraints"
+                             + (f"; the first invalid one: {first}" if first else ""),
+                             source=spec.source, key="parameters")
         return res
-
-    def _replay(self, study, params, h, state, rows, seen) -> None:
-        """Tell ``study`` a logged trial again (its stored values, or failed)."""
-        from optuna.trial import TrialState, create_trial
-        if state == "complete" and h in rows:
-            vals, cons = self._judge(rows[h])
-            seen[h] = (vals, cons)
-            if vals is not None:
-                study.add_trial(create_trial(
-                    params=params, distributions=self.dists, values=vals,
-                    constraints=self._constraint_dict(cons)))
-                return
-        study.add_trial(create_trial(state=TrialState.FAIL, params=params,
-                                     distributions=self.dists))
 
     def _account(self, res, params, h, state, counted, rows, counted_hashes, note,
                  reused) -> None:
@@ -259,35 +215,35 @@ class _Search:
             objs, 0.0 if vals is None else max(cons), bool(reused) if reused is not None
             else (note == "reused")))
 
-    def _ask(self, study, w, round_no: int, want: int) -> list:
+    def _ask(self, proposer, w, round_no: int, want: int) -> list:
         """Ask ``want`` designs and resolve each as a sweep point of workload ``w``:
-        (trial, params, PlannedPoint or None, state, note) per design, state
+        (number, params, PlannedPoint or None, state, note) per design, state
         ``complete``, ``dropped`` (by a parameter constraint) or ``invalid`` (the note
         says why)."""
         spec = self.spec
-        study.sampler = _sampler(spec, _round_seed(spec.config.seed, w.index, round_no))
         planned = []
-        for _ in range(want):
-            trial = study.ask(self.dists)
-            params = {k: trial.params[k] for k in self.dists}
+        for number, params in proposer.ask(round_no, want):
             # A point's number: the search's first free number in the store (fixed when
             # the search first ran), then its proposals in order, so a resumed search
             # numbers its points as an uninterrupted one.
-            index = self.base + self.offset + trial.number
+            index = self.base + self.offset + number
             try:
-                p = resolve_point(spec.sweep, index, _typed(spec, params), w)
+                p = resolve_point(spec.sweep, index, typed(params), w)
             except InputError as exc:
-                planned.append((trial, params, None, "invalid", str(exc)))
+                planned.append((number, params, None, "invalid", str(exc)))
                 continue
-            planned.append((trial, params, p, "dropped" if p is None else "complete", None))
+            planned.append((number, params, p, "dropped" if p is None else "complete", None))
         return planned
 
-    def _round(self, study, w, round_no, res, seen, counted_hashes) -> None:
+    def _round(self, proposer, w, round_no, res, seen, counted_hashes) -> bool:
         """One round: ask ``batch`` designs, resolve them as sweep points, evaluate the
-        new ones, tell the sampler and commit the round's trial log."""
-        from optuna.trial import TrialState
+        new ones, tell the proposer and commit the round's trial log.  False when the
+        proposer proposed nothing."""
         spec, cfg = self.spec, self.spec.config
-        planned = self._ask(study, w, round_no, min(cfg.batch, cfg.budget - len(counted_hashes)))
+        planned = self._ask(proposer, w, round_no,
+                            min(cfg.batch, cfg.budget - len(counted_hashes)))
+        if not planned:
+            return False
         hashes = [p.config_hash for _t, _pa, p, _s, _n in planned if p is not None]
         stored = self._rows(hashes)
         new, new_hashes = [], set()
@@ -300,52 +256,54 @@ class _Search:
             self._evaluate(new)
             stored.update(self._rows([p.config_hash for p in new]))
         log_rows = []
-        for (trial, params, p, state, note) in planned:
+        for (number, params, p, state, note) in planned:
             if p is None:
-                study.tell(trial, state=TrialState.FAIL)
-                log_rows.append((trial.number, round_no, params, None, state, False,
+                proposer.tell(number, params, state, None, [1.0])
+                log_rows.append((number, round_no, params, None, state, False,
                                  (note or "")[:500] if state == "invalid" else None))
                 self._account(res, params, None, state, False, {}, counted_hashes, note, None)
                 continue
             h = p.config_hash
             counted = h not in seen and h not in counted_hashes
             reused = h not in new_hashes
-            row = stored[h]
-            vals, cons = self._judge(row)
+            vals, cons = self._judge(stored[h])
             seen[h] = (vals, cons)
-            if vals is None:
-                study.tell(trial, state=TrialState.FAIL)
-            else:
-                for key, v in (self._constraint_dict(cons) or {}).items():
-                    trial.set_constraint(key, v)
-                study.tell(trial, vals)
+            proposer.tell(number, params, "complete", vals, cons)
             note = "reused" if (counted and reused) else None
-            log_rows.append((trial.number, round_no, params, h, "complete", counted, note))
+            log_rows.append((number, round_no, params, h, "complete", counted, note))
             self._account(res, params, h, "complete", counted, stored, counted_hashes, note,
                           reused)
             if counted and reused:
                 self.summary.reused += 1
         log.add_round(self.store.conn, spec.identity, w.index, log_rows)
+        return True
 
-    def _evaluate(self, points) -> None:
+    def _evaluate(self, points, sweep=None, ctx=None, screen: bool = False) -> None:
         """Evaluate ``points`` on the executor (started on first use), in as many
-        chunks as it keeps in flight, committing each outcome."""
+        chunks as it keeps in flight, committing each outcome; ``sweep`` and ``ctx``
+        (the search's own by default) give the tier; ``screen``: counted as screened."""
         if self.executor is None:
             self.executor = self._make_executor()
             self.summary.executor = self.executor.describe()
         ex = self.executor
+        sweep, ctx = sweep or self.spec.sweep, ctx or self.ctx
         rows = [plan_row(p) for p in points]
         per = max(1, -(-len(rows) // max(1, ex.capacity)))
+        if screen:
+            per = min(per, 64)
         chunks = [rows[k:k + per] for k in range(0, len(rows), per)]
         # A plan row's first five fields are the task a worker evaluates (as in a sweep).
-        futs = {ex.submit(evaluate_chunk, self.ctx, [r[:5] for r in c]): c for c in chunks}
+        futs = {ex.submit(evaluate_chunk, ctx, [r[:5] for r in c]): c for c in chunks}
         pending = set(futs)
         while pending:
             done, pending = ex.wait(pending)
             for fut in sorted(done, key=lambda f: futs[f][0][0]):
                 for row, outcome in zip(futs[fut], ex.result(fut)):
-                    self.store.add_point(store_row(self.spec.sweep, row, outcome))
-                    self.summary.evaluated_now += 1
+                    self.store.add_point(store_row(sweep, row, outcome))
+                    if screen:
+                        self.summary.screened_now += 1
+                    else:
+                        self.summary.evaluated_now += 1
                     if outcome.status == "failed":
                         self.summary.failed_now += 1
 

@@ -53,10 +53,17 @@ def _feasible(res) -> list:
     return [e for e in res.evaluations if e.objectives is not None and e.violation == 0]
 
 
+def _known(res) -> list:
+    """The feasible evaluations and the feasible exact screen results (``screen:``)."""
+    return _feasible(res) + [e for e in res.screened
+                             if e.objectives is not None and e.violation == 0]
+
+
 def front_of(res, objectives) -> list:
-    """The front of workload result ``res``: its feasible evaluations that no other
-    dominates (of equal ones, the first), ordered by the objectives, then point index."""
-    feas = _feasible(res)
+    """The front of workload result ``res``: its feasible evaluations (and exact screen
+    results) that no other dominates (of equal ones, the first), ordered by the
+    objectives, then point index."""
+    feas = _known(res)
     idx = non_dominated([_minimised(e, objectives) for e in feas])
     front = [feas[i] for i in idx]
     front.sort(key=lambda e: (_minimised(e, objectives), e.point_index))
@@ -68,7 +75,10 @@ def front_data(spec, summary) -> dict:
     and its run ``summary``."""
     out = []
     for res in summary.workloads:
-        out.append({"workload": res.label, "scene": res.scene,
+        extra = {} if res.screen is None else {"screen": res.screen,
+                                               "front_exact": res.front_exact}
+        out.append({"workload": res.label, "scene": res.scene, "algorithm": res.algorithm,
+                    **extra,
                     "evaluations": len(res.evaluations), "feasible": len(_feasible(res)),
                     "front": [{"point_index": e.point_index, "config_hash": e.config_hash,
                                "parameters": e.parameters, "objectives": e.objectives}

@@ -198,6 +198,11 @@ def search_from_data(data: Any, source: str, path: Optional[Path] = None) -> Sea
     uses_image = any(o.name in IMAGE_FIELDS for o in objectives) or any(
         e.names & set(IMAGE_FIELDS) for _, e in result_cons)
     _check_standard_view(cfg, source)
+    if cfg.screen is not None and uses_image:
+        raise InputError(f"times designs only, but an objective or constraint needs an "
+                         f"image ({', '.join(IMAGE_FIELDS)}): a screen cannot rank on it",
+                         source=source, key="screen", value=cfg.screen,
+                         fix="drop screen:, or the image field")
     outputs = ["timing", "image_error"] if uses_image else ["timing"]
     sweep = _as_sweep(cfg, param_texts, param_index, outputs, source, path)
     _check_choices(cfg, source)
