@@ -22,7 +22,8 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["run_algorithm", "score", "exhaustive", "OPTUNA_SAMPLERS", "ALGORITHMS"]
+__all__ = ["run_algorithm", "score", "exhaustive", "OPTUNA_SAMPLERS", "PYMOO_ALGORITHMS",
+           "ALGORITHMS"]
 
 MAX_PROPOSALS_PER_BUDGET = 20
 
@@ -43,9 +44,10 @@ def _named(cls_name: str, **kw) -> Callable:
     def make(seed, budget):
         import optuna
         cls = getattr(optuna.samplers, cls_name)
+        args = dict(kw)
         if cls_name in ("NSGAIISampler", "NSGAIIISampler"):
-            kw.setdefault("population_size", max(8, min(50, budget // 4)))
-        return cls(seed=seed, **kw)
+            args.setdefault("population_size", max(8, min(50, budget // 4)))
+        return cls(seed=seed, **args)
     return make
 
 
@@ -61,7 +63,9 @@ OPTUNA_SAMPLERS = {
     "qmc": _named("QMCSampler", qmc_type="sobol", scramble=True),
     "random": _named("RandomSampler"),
 }
-ALGORITHMS = ("auto",) + tuple(OPTUNA_SAMPLERS) + ("random-numpy",)
+#: pymoo's algorithms (when pymoo is installed), on the level indices as integers.
+PYMOO_ALGORITHMS = ("pymoo-nsga2", "pymoo-nsga3", "pymoo-smsemoa")
+ALGORITHMS = ("auto",) + tuple(OPTUNA_SAMPLERS) + PYMOO_ALGORITHMS + ("random-numpy",)
 
 
 def _round_seed(seed: int, round_no: int) -> int:
@@ -116,8 +120,10 @@ def _run_auto(table, budget: int, seed: int, batch: int, **kw) -> list[int]:
     pv = violation_predictor(table.spec())
     predict = None if pv is None else (lambda des, objs: pv(
         {k: lv[i] for k, lv, i in zip(table.keys, table.levels, des)}, objs))
+    from ..optimize.proposers import workload_seed
     prop = ParetoLocal([len(lv) for lv in table.levels], len(table.objectives), known,
-                       seed, budget, predict_violation=predict, **kw)
+                       workload_seed(seed, 0), budget, predict_violation=predict,
+                       values=table.levels, **kw)
     done: list[int] = []
     round_no = 0
     while len(done) < budget:
@@ -130,6 +136,59 @@ def _run_auto(table, budget: int, seed: int, batch: int, **kw) -> list[int]:
             prop.observe(des, table.values[k], table.violation[k])
             done.append(k)
     return done
+
+
+def _pymoo_algorithm(name: str, n_obj: int, pop: int):
+    """A pymoo algorithm on integer variables (level indices), by name."""
+    from pymoo.operators.crossover.sbx import SBX
+    from pymoo.operators.mutation.pm import PM
+    from pymoo.operators.repair.rounding import RoundingRepair
+    from pymoo.operators.sampling.rnd import IntegerRandomSampling
+    ops = dict(sampling=IntegerRandomSampling(),
+               crossover=SBX(prob=1.0, eta=3.0, vtype=float, repair=RoundingRepair()),
+               mutation=PM(prob=1.0, eta=3.0, vtype=float, repair=RoundingRepair()),
+               eliminate_duplicates=True)
+    if name == "pymoo-nsga2":
+        from pymoo.algorithms.moo.nsga2 import NSGA2
+        return NSGA2(pop_size=pop, **ops)
+    if name == "pymoo-smsemoa":
+        from pymoo.algorithms.moo.sms import SMSEMOA
+        return SMSEMOA(pop_size=pop, **ops)
+    from pymoo.algorithms.moo.nsga3 import NSGA3
+    from pymoo.util.ref_dirs import get_reference_directions
+    dirs = get_reference_directions("das-dennis", n_obj, n_partitions=4 if n_obj > 3 else 6)
+    return NSGA3(ref_dirs=dirs, pop_size=pop, **ops)
+
+
+def _run_pymoo(table, name: str, budget: int, seed: int) -> list[int]:
+    """Evaluated design numbers of a pymoo algorithm (ask/tell) on ``table``."""
+    from pymoo.core.evaluator import Evaluator
+    from pymoo.core.problem import Problem
+    from pymoo.problems.static import StaticProblem
+    d = len(table.objectives)
+    problem = Problem(n_var=len(table.levels), n_obj=d, n_ieq_constr=1, xl=0,
+                      xu=np.array([len(lv) - 1 for lv in table.levels]), vtype=int)
+    algo = _pymoo_algorithm(name, d, max(8, min(40, budget // 4)))
+    algo.setup(problem, seed=seed, termination=("n_gen", 10 ** 6), verbose=False)
+    done, seen = [], set()
+    for _ in range(MAX_PROPOSALS_PER_BUDGET * budget):
+        if len(done) >= budget:
+            break
+        pop = algo.ask()
+        xs = np.asarray(pop.get("X")).round().astype(int)
+        f = np.full((len(xs), d), 1e6)
+        g = np.ones((len(xs), 1))
+        for i, x in enumerate(xs):
+            k = table.index(tuple(int(v) for v in x))
+            if table.status[k] in ("ok", "failed") and k not in seen:
+                seen.add(k)
+                done.append(k)
+            if table.status[k] == "ok":
+                f[i] = _log(table.values[k])
+                g[i, 0] = table.violation[k]
+        Evaluator().eval(StaticProblem(problem, F=f, G=g), pop)
+        algo.tell(infills=pop)
+    return done[:budget]
 
 
 def _run_random_numpy(table, budget: int, seed: int) -> list[int]:
@@ -146,6 +205,8 @@ def run_algorithm(table, algorithm: str, budget: int, seed: int, batch: int = 8,
         return _run_auto(table, budget, seed, batch, **kw)
     if algorithm == "random-numpy":
         return _run_random_numpy(table, budget, seed)
+    if algorithm.startswith("pymoo-"):
+        return _run_pymoo(table, algorithm, budget, seed)
     return _run_optuna(table, OPTUNA_SAMPLERS[algorithm], budget, seed, batch)
 
 

@@ -106,7 +106,10 @@ def build_table(data: dict, name: str, workload: int = 0, say=None) -> Table:
     from ..sweep.spec import resolve_point
     w = spec.workloads[workload]
     keys = list(spec.config.parameters)
-    levels = [list(spec.config.parameters[k].choices) for k in keys]
+    levels = spec.config.levels()
+    if levels is None:
+        raise InputError("must all be lists of choices (or short whole-number ranges) to "
+                         "be enumerated", source=name, key="parameters")
     size = 1
     for lv in levels:
         size *= len(lv)

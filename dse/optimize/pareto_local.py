@@ -57,6 +57,16 @@ def _log_scale(col: np.ndarray) -> np.ndarray:
     return col
 
 
+def _log_positions(values, n: int) -> np.ndarray:
+    """Per level, the log of its value scaled to [0, 1] when every value is a positive
+    number; else the level's position scaled to [0, 1]."""
+    if values is not None and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                  and v > 0 for v in values) and len(values) > 1:
+        x = np.log(np.asarray(values, dtype=float))
+        return (x - x.min()) / (x.max() - x.min()) if x.max() > x.min() else x * 0
+    return np.arange(n) / max(n - 1, 1)
+
+
 def _unscale(pred: np.ndarray, col: np.ndarray) -> np.ndarray:
     """Predictions on the scale :func:`_log_scale` chose for ``col``, back to values."""
     if np.all(col > 0):
@@ -89,13 +99,16 @@ class ParetoLocal:
 
     def __init__(self, levels: Sequence[int], n_objectives: int,
                  known: Callable[[tuple], Optional[list]], seed: int, budget: int,
-                 explore: float = 0.25, pool: int = 2048,
-                 predict_violation: Optional[Callable[[tuple, list], Optional[float]]] = None
-                 ) -> None:
+                 explore: float = 0.125, pool: int = 4096,
+                 predict_violation: Optional[Callable[[tuple, list], Optional[float]]] = None,
+                 values: Optional[Sequence[Sequence]] = None, local_k: int = 3,
+                 margin: float = 0.5) -> None:
         """A proposer with nothing observed yet.  ``predict_violation(design,
         objectives)``, when given, tells the result-constraint violation of a design
-        whose minimised objectives would be ``objectives`` (None: it cannot say)."""
+        whose minimised objectives would be ``objectives`` (None: it cannot say).
+        ``values``: each parameter's level values (numbers give the model a trend)."""
         self._predict_violation = predict_violation
+        self.local_k, self.margin = local_k, margin
         self.levels = [int(n) for n in levels]
         self.d = int(n_objectives)
         self._known_fn = known
@@ -108,6 +121,11 @@ class ParetoLocal:
         self.excluded: set = set()
         self.start = start_size(len(self.levels), budget)
         self._start_seq: Optional[list] = None
+        self._numeric = [_log_positions(values[j] if values is not None else None, n)
+                         for j, n in enumerate(self.levels)]
+        p = len(self.levels)
+        self._ridge = np.concatenate([np.full(2 * p, 1e-3), np.full(sum(self.levels), 0.3),
+                                      [1e-6]])
 
     # -- what it is told -----------------------------------------------------------------
     def observe(self, design: tuple, values: Optional[Sequence[float]], violation: float) -> None:
@@ -241,14 +259,21 @@ class ParetoLocal:
                     seen.add(des)
         return near + rest, near_set
 
-    def _onehot(self, designs: list) -> np.ndarray:
-        """One-hot rows of the designs' levels, with a constant column."""
-        width = sum(self.levels) + 1
-        x = np.zeros((len(designs), width))
+    def _features(self, designs: list) -> np.ndarray:
+        """Model rows of the designs: per parameter its level's position and the log of
+        its value when the levels are positive numbers (so a level not yet evaluated is
+        interpolated), one-hot levels (each level its own effect), and a constant."""
+        x = np.zeros((len(designs), len(self.levels) * 2 + sum(self.levels) + 1))
         x[:, -1] = 1.0
-        offsets = np.cumsum([0] + self.levels[:-1])
-        for i, des in enumerate(designs):
-            x[i, offsets + np.asarray(des)] = 1.0
+        if not designs:
+            return x
+        lv = np.asarray(designs)
+        offsets = len(self.levels) * 2 + np.cumsum([0] + self.levels[:-1])
+        for j, n in enumerate(self.levels):
+            pos = self._numeric[j][lv[:, j]]
+            x[:, 2 * j] = lv[:, j] / max(n - 1, 1)
+            x[:, 2 * j + 1] = pos
+            x[np.arange(len(designs)), offsets[j] + lv[:, j]] = 1.0
         return x
 
     def _predict(self, cands: list) -> tuple[np.ndarray, np.ndarray]:
@@ -262,7 +287,7 @@ class ParetoLocal:
                             for c in cands], dtype=float).reshape(len(cands), self.d)
         pred = np.empty((len(cands), self.d))
         raw = np.empty((len(cands), self.d))
-        x_ok, x_c = self._onehot(ok), self._onehot(cands)
+        x_ok, x_c = self._features(ok), self._features(cands)
         for j in range(self.d):
             col = vals[:, j]
             allv = np.concatenate([col, known_c[:, j][~np.isnan(known_c[:, j])]])
@@ -275,27 +300,50 @@ class ParetoLocal:
                 pred[:, j] = scale(known_c[:, j])
                 raw[:, j] = known_c[:, j]
                 continue
-            a = x_ok.T @ x_ok + 1e-2 * np.eye(x_ok.shape[1])
+            a = x_ok.T @ x_ok + np.diag(self._ridge)
             coef = np.linalg.solve(a, x_ok.T @ scaled[:, j])
-            pred[:, j] = x_c @ coef
-            raw[:, j] = _unscale(pred[:, j], col)
+            resid = scaled[:, j] - x_ok @ coef
+            pred[:, j] = x_c @ coef + self._local(cands, ok, resid)
+            # For the constraints, the prediction one model error towards the better
+            # side: a design the model places just beyond a constraint's boundary may
+            # still meet it (the front's ends often lie on that boundary).
+            sigma = float(np.sqrt(np.mean(resid ** 2))) if len(resid) else 0.0
+            raw[:, j] = _unscale(pred[:, j] - self.margin * sigma, col)
         return pred, scaled[feas], raw
 
-    def _feasible_share(self, cands: list, k: int = 3) -> np.ndarray:
-        """Per candidate, the share of feasible designs among its ``k`` nearest
-        evaluated ones (distance: level steps, each parameter scaled to [0, 1])."""
-        ev = self.order
-        if not ev:
-            return np.ones(len(cands))
+    def _local(self, cands: list, ok: list, resid: np.ndarray, power: int = 2) -> np.ndarray:
+        """The residuals of the ``local_k`` nearest evaluated designs ``ok``, averaged with
+        weights 1 / distance^power (level steps, each parameter scaled to [0, 1]), per
+        candidate: the model corrected where it is known to miss."""
+        if not self.local_k or not len(ok):
+            return np.zeros(len(cands))
         scale = np.array([max(n - 1, 1) for n in self.levels], dtype=float)
-        e = np.array(ev, dtype=float) / scale
-        good = np.array([self.evaluated[d][0] is not None and self.evaluated[d][1] == 0
-                         for d in ev], dtype=float)
+        e = np.array(ok, dtype=float) / scale
         c = np.array(cands, dtype=float) / scale
         dist = np.abs(c[:, None, :] - e[None, :, :]).sum(axis=2)
-        kk = min(k, len(ev))
+        kk = min(self.local_k, len(ok))
         nearest = np.argsort(dist, axis=1, kind="stable")[:, :kk]
-        return good[nearest].mean(axis=1)
+        w = 1.0 / (1e-9 + np.take_along_axis(dist, nearest, axis=1)) ** power
+        return (resid[nearest] * w).sum(axis=1) / w.sum(axis=1)
+
+    def _feasible_share(self, cands: list) -> np.ndarray:
+        """Per candidate, 1.0 when it is predicted to meet the result constraints, else
+        0.0: the violations of the evaluated designs (a failed evaluation counts 1)
+        modelled as the objectives are (additive model, corrected by the nearest
+        designs' residuals) and by the nearest evaluated designs' outcomes: a candidate
+        is infeasible when its predicted violation exceeds half the least violation
+        seen and most of its three nearest evaluated designs (weighted by 1 / distance)
+        are infeasible."""
+        ev = self.order
+        viol = np.array([self.evaluated[d][1] if self.evaluated[d][0] is not None else
+                         max(self.evaluated[d][1], 1.0) for d in ev], dtype=float)
+        if not len(ev) or not np.any(viol > 0):
+            return np.ones(len(cands))
+        x_ev, x_c = self._features(ev), self._features(cands)
+        coef = np.linalg.solve(x_ev.T @ x_ev + np.diag(self._ridge), x_ev.T @ viol)
+        pred = x_c @ coef + self._local(cands, ev, viol - x_ev @ coef)
+        bad = self._local(cands, ev, (viol > 0).astype(float), power=1)
+        return ((pred <= 0.5 * float(np.min(viol[viol > 0]))) | (bad < 0.5)).astype(float)
 
     def _guided(self, rng, want: int, taken: set) -> list:
         """The surrogate-guided part of a round (steps 2-4 of the module docstring)."""
@@ -328,7 +376,8 @@ class ParetoLocal:
                                                         for c in cands])
         out: list = []
         n_explore = int(round(self.explore * want))
-        near_list = [c for c in cands if c in near]
+        near_list = [c for c, ok_ in zip(cands, share >= 0.5) if c in near and ok_] or \
+            [c for c in cands if c in near]
         for k in rng.permutation(len(near_list))[:n_explore]:
             out.append(near_list[int(k)])
         chosen = {c for c in out}

@@ -25,12 +25,18 @@ from ..sweep.spec import resolve_point
 from .known import known_values, violation_predictor
 
 __all__ = ["OptunaProposer", "GridProposer", "make_proposer", "algorithm_of", "round_seed",
-           "typed"]
+           "typed",
+           "workload_seed"]
 
 
 def round_seed(seed: int, workload: int, round_no: int) -> int:
     """The sampler's seed for one round of one workload, from the search's seed."""
     return int(np.random.SeedSequence([seed, workload, round_no]).generate_state(1)[0])
+
+
+def workload_seed(seed: int, workload: int) -> int:
+    """The Pareto local search's seed for one workload, from the search's seed."""
+    return int(np.random.SeedSequence([seed, workload]).generate_state(1)[0])
 
 
 def typed(params: dict) -> dict:
@@ -147,13 +153,12 @@ class GridProposer:
         self._index = [{repr(v): i for i, v in enumerate(lv)} for lv in self.levels]
         self.excluded = 0
         self.first_invalid = ""
-        seed = int(np.random.SeedSequence([spec.config.seed, workload.index])
-                   .generate_state(1)[0])
+        seed = workload_seed(spec.config.seed, workload.index)
         pv = violation_predictor(spec)
         predict = None if pv is None else (lambda des, objs: pv(self.params(des), objs))
         self.pl = ParetoLocal([len(lv) for lv in self.levels], len(spec.objectives),
                               self._known, seed, spec.config.budget,
-                              predict_violation=predict)
+                              predict_violation=predict, values=self.levels)
         self._number = 0
 
     def params(self, design: tuple) -> dict:

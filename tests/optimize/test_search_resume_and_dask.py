@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 
+import pytest
 from distributed import LocalCluster
 
 from dse.errors import InputError
@@ -30,15 +31,20 @@ def _stored(out) -> int:
         store.close()
 
 
+@pytest.mark.parametrize("algorithm,runs", [("auto", "pareto-local"), ("tpe", "tpe")])
 def test_a_killed_search_resumes_to_the_uninterrupted_result(tmp_path, root_dir, small_search,
-                                                             write_search, replace_once):
+                                                             write_search, replace_once,
+                                                             algorithm, runs):
     bigger = replace_once(replace_once(replace_once(small_search, "budget: 12", "budget: 32"),
                                        "{choices: [25, 50, 100]}",
                                        "{choices: [20, 25, 30, 40, 50, 70, 100, 150]}"),
                           "{low: 1, high: 2, integer: true}", "{low: 1, high: 4, integer: true}")
-    path = write_search(tmp_path, bigger)
+    # A parameter constraint too: the grid search never proposes what it drops.
+    bigger = replace_once(bigger, '["frame_time_s <= 0.05"]',
+                          '["frame_time_s <= 0.05", "vmu.nodes * memory.cycle_ns >= 100"]')
+    path = write_search(tmp_path, bigger + f"algorithm: {algorithm}\n")
     ref = run_search(path, tmp_path / "ref", jobs=1, progress=False)
-    assert len(ref.workloads[0].evaluations) == 32
+    assert len(ref.workloads[0].evaluations) == 32 and ref.workloads[0].algorithm == runs
     out = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, "-m", "dse", "optimize", str(path), "--out",
                              str(out), "--quiet", "--jobs", "1"], cwd=root_dir,
