@@ -124,18 +124,10 @@ def _run_auto(table, budget: int, seed: int, batch: int, **kw) -> list[int]:
     prop = ParetoLocal([len(lv) for lv in table.levels], len(table.objectives), known,
                        workload_seed(seed, 0), budget, predict_violation=predict,
                        values=table.levels, **kw)
-    done: list[int] = []
-    round_no = 0
-    while len(done) < budget:
-        designs = prop.propose(round_no, min(batch, budget - len(done)))
-        round_no += 1
-        if not designs:
-            break
-        for des in designs:
-            k = table.index(des)
-            prop.observe(des, table.values[k], table.violation[k])
-            done.append(k)
-    return done
+    def evaluate(des):
+        k = table.index(des)
+        return table.values[k], table.violation[k]
+    return [table.index(des) for des in prop.run(evaluate, budget, batch)]
 
 
 def _pymoo_algorithm(name: str, n_obj: int, pop: int):

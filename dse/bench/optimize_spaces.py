@@ -90,13 +90,13 @@ SPACES = {
         "latency_s": "min"}),
     "oblique-latency": {
         "scenes": [_CLOSE],
-        "derived": {"volume.n": 256},
         "parameters": {
             "memory.cycle_ns": [20, 30, 40, 50, 70, 100, 130, 160],
             "vmu.nodes": [32, 64, 128, 256],
             "vcp.node_latency_ns": [20, 40, 80, 160],
             "vcp.node_pipeline_stages": [1, 2, 4, 8],
             "rdp.culling": [True, False]},
+        "derived": {"volume.n": 256},
         "objectives": {"frame_time_s": "min", "latency_s": "min", "cost.vcp_nodes": "min",
                        "memory.cycle_ns": "max"},
         "constraints": ["frame_time_s <= 0.05"]},

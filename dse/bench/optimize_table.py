@@ -138,16 +138,17 @@ def build_table(data: dict, name: str, workload: int = 0, say=None) -> Table:
                  values, violation, known, bound, data)
 
 
-def load_or_build(data: dict, name: str, cache: Optional[Path], say=None) -> Table:
-    """The table of the search ``data`` from the cache folder ``cache``, built and
-    cached when missing (``cache`` None: built, not cached)."""
+def load_or_build(data: dict, name: str, cache: Optional[Path], say=None,
+                  workload: int = 0) -> Table:
+    """The table of workload number ``workload`` of the search ``data`` from the cache
+    folder ``cache``, built and cached when missing (``cache`` None: built, not cached)."""
     from .. import __version__
-    text = json.dumps(data, sort_keys=True)
+    text = json.dumps({"search": data, "workload": workload}, sort_keys=True)
     key = hashlib.sha256((text + __version__).encode()).hexdigest()[:16]
     path = None if cache is None else Path(cache) / f"{name}-{key}.json"
     if path is not None and path.is_file():
         return Table(**json.loads(path.read_text()))
-    table = build_table(data, name, say=say)
+    table = build_table(data, name, workload=workload, say=say)
     if path is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(".tmp")

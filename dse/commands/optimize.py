@@ -9,7 +9,8 @@ from .common import format_value
 
 HELP = "multi-objective search over a design space (resumable)"
 DESCRIPTION = ("Search the design space of a search file for the non-dominated designs of each "
-               "workload (Optuna's multi-objective TPE). Points go to DIR/results.sqlite (the sweep "
+               "workload (auto: Pareto local search on a finite space, Optuna's TPE otherwise; "
+               "screen: analytic | vector times the whole space first). Points go to DIR/results.sqlite (the sweep "
                "store: a point stored by a sweep or an earlier search is not evaluated again); the "
                "fronts to DIR/front.json and the hypervolume after each evaluation to "
                "DIR/history.json. Rerunning resumes. See docs/optimize.md.")
@@ -46,9 +47,17 @@ def run(args) -> int:
     spec = load_search(args.file)
     for w in s.workloads:
         front = front_of(w, spec.objectives)
-        print(f"  workload {w.label}: {len(w.evaluations)} evaluations, {len(front)} on the "
-              f"front ({w.proposals} proposals: {w.repeats} repeats, {w.dropped} dropped by "
-              f"constraints, {w.invalid} not valid machines)")
+        if w.screen is not None:
+            sc = w.screen
+            print(f"  workload {w.label}: screened {sc['timed']} of {sc['designs']} designs "
+                  f"with the {sc['tier']} tier ({sc['exact']} exact; apart from the budget); "
+                  + ("the front is exact" if w.front_exact else "the front is not proven "
+                     "exact"))
+        print(f"  workload {w.label}: {len(w.evaluations)} evaluations ({w.algorithm}), "
+              f"{len(front)} on the front ({w.proposals} proposals: {w.repeats} repeats, "
+              f"{w.dropped} dropped by constraints, {w.invalid} not valid machines"
+              + (f"; {w.excluded} designs met that are no point, never proposed"
+                 if w.excluded else "") + ")")
         if w.first_invalid:
             print(f"    first invalid proposal: {w.first_invalid}")
         for e in front[:5]:

@@ -1,12 +1,13 @@
 """The search loop: propose a round of designs, evaluate the new ones, tell the sampler.
 
-Per workload, an Optuna study (in memory) is rebuilt from this search's trial
-log (:mod:`dse.optimize.log`), then rounds of ``batch`` proposals run until
+Per workload, a proposer (:mod:`dse.optimize.proposers`: Pareto local search on
+a finite grid, or an Optuna sampler) is rebuilt from this search's trial log
+(:mod:`dse.optimize.log`), then rounds of ``batch`` proposals run until
 ``budget`` distinct design points have been evaluated for it:
 
-1. the sampler (re-seeded every round from the search's seed, the workload
-   and the round number, so a resumed search proposes what an uninterrupted
-   one would) proposes ``batch`` designs;
+1. the proposer (a pure function of the history and of a seed drawn from the
+   search's seed, the workload and the round number, so a resumed search
+   proposes what an uninterrupted one would) proposes ``batch`` designs;
 2. each is resolved as a sweep point (derived keys, parameter constraints,
    validation) and hashed; a point this search met before, or that the store
    already holds (from a sweep or another search), is not evaluated again;
@@ -16,7 +17,9 @@ log (:mod:`dse.optimize.log`), then rounds of ``batch`` proposals run until
    told to the sampler; the round's trial log is committed.
 
 A design that is not a valid machine, or that a parameter constraint drops,
-is told as failed and costs nothing of the budget; proposals stop at
+is told as failed and costs nothing of the budget (Pareto local search finds
+such designs before proposing them and never proposes them); with ``screen:``
+the workload is screened instead (:mod:`dse.optimize.screen`); proposals stop at
 ``MAX_PROPOSALS_PER_BUDGET`` x budget (a small design space may hold fewer
 points than the budget).
 """

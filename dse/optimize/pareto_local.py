@@ -158,6 +158,22 @@ class ParetoLocal:
         """True when ``design`` may be proposed: not evaluated, and a point."""
         return design not in self.evaluated and self.known(design) is not None
 
+    def run(self, evaluate: Callable[[tuple], tuple], budget: int, batch: int = 8) -> list:
+        """Propose and observe in rounds of ``batch`` until ``budget`` designs are
+        evaluated or nothing is left to propose; ``evaluate(design)`` gives (minimised
+        objectives or None, violation).  The designs, in order."""
+        got: list = []
+        round_no = 0
+        while len(got) < budget:
+            designs = self.propose(round_no, min(batch, budget - len(got)))
+            round_no += 1
+            if not designs:
+                break
+            for des in designs:
+                self.observe(des, *evaluate(des))
+                got.append(des)
+        return got
+
     # -- the start ------------------------------------------------------------------------
     def _start_sequence(self) -> list:
         """A Latin hypercube over the levels, several blocks long (fixed by the seed)."""

@@ -10,20 +10,9 @@ import pytest
 from dse.optimize.pareto_local import ParetoLocal
 
 
-def _run(pl: ParetoLocal, evaluate, budget: int, batch: int = 4) -> list:
-    """The designs ``pl`` proposes, in order, told ``evaluate(design)`` each, until
-    ``budget`` are evaluated or it has nothing left to propose."""
-    got, round_no = [], 0
-    while len(got) < budget:
-        designs = pl.propose(round_no, min(batch, budget - len(got)))
-        round_no += 1
-        if not designs:
-            break
-        for d in designs:
-            values, violation = evaluate(d)
-            pl.observe(d, values, violation)
-            got.append(d)
-    return got
+def _run(pl: ParetoLocal, evaluate, budget: int) -> list:
+    """The designs ``pl`` evaluates, in order, in rounds of 4."""
+    return pl.run(evaluate, budget, batch=4)
 
 
 def _trade_off(design):
