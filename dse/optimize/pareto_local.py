@@ -24,12 +24,15 @@ How it proposes a round of ``want`` designs:
    of the evaluated non-dominated designs, and a seeded sample of the rest of the
    grid; a design a parameter constraint drops, or that is not a valid machine, is
    never a candidate once met (and costs no evaluation).
-4. **Choice.**  Each candidate is scored by how far its predicted objectives lie
-   beyond the current front (the additive epsilon indicator on the normalised log
-   scale: positive when no evaluated design dominates the prediction).  The best is
-   taken, its prediction joins the front (so the round spreads along it), and so on;
-   neighbours of the front win ties, and a share ``explore`` of each round goes to
-   neighbours of the front in seeded random order, whatever their score.
+4. **Choice.**  A share ``explore`` of each round goes first to classes of designs
+   (equal known objectives) none of which is evaluated yet, the best predicted of each
+   (the surrogate is least reliable where it has seen nothing of a class), then to
+   feasible-looking neighbours of the front in seeded random order.  The rest: each
+   candidate is scored by how far its predicted objectives lie beyond the current front
+   (the additive epsilon indicator on the normalised log scale: positive when no
+   evaluated design dominates the prediction).  The best is taken, its prediction joins
+   the front (so the round spreads along it), and so on; neighbours of the front win
+   ties.
 
 Every quantity is a pure function of the observations and the seed.
 """
@@ -99,7 +102,7 @@ class ParetoLocal:
 
     def __init__(self, levels: Sequence[int], n_objectives: int,
                  known: Callable[[tuple], Optional[list]], seed: int, budget: int,
-                 explore: float = 0.125, pool: int = 4096,
+                 explore: float = 0.375, pool: int = 4096,
                  predict_violation: Optional[Callable[[tuple, list], Optional[float]]] = None,
                  values: Optional[Sequence[Sequence]] = None, local_k: int = 3,
                  margin: float = 0.5) -> None:
@@ -361,6 +364,27 @@ class ParetoLocal:
         bad = self._local(cands, ev, (viol > 0).astype(float), power=1)
         return ((pred <= 0.5 * float(np.min(viol[viol > 0]))) | (bad < 0.5)).astype(float)
 
+    def _uncovered(self, cands: list, share, f, p, n: int) -> list:
+        """Up to ``n`` candidates from classes of designs (equal known objectives) none of
+        which is evaluated yet, the best predicted first: the surrogate's guess for a
+        class it has never seen is the least reliable."""
+        if n <= 0 or all(v is None for v in self.known(cands[0])):
+            return []
+        seen = {tuple(self.known(d)) for d in self.order if self.known(d) is not None}
+        eps = np.min(np.max(f[None, :, :] - p[:, None, :], axis=2), axis=1) if len(f) \
+            else np.zeros(len(cands))
+        out, classes = [], set()
+        for k in np.argsort(-eps, kind="stable"):
+            c = cands[int(k)]
+            key = tuple(self.known(c))
+            if key in seen or key in classes or share[int(k)] < 0.5 or eps[int(k)] < 0:
+                continue
+            out.append(c)
+            classes.add(key)
+            if len(out) >= n:
+                break
+        return out
+
     def _guided(self, rng, want: int, taken: set) -> list:
         """The surrogate-guided part of a round (steps 2-4 of the module docstring)."""
         ok = [d for d in self.order if self.evaluated[d][0] is not None]
@@ -392,9 +416,12 @@ class ParetoLocal:
                                                         for c in cands])
         out: list = []
         n_explore = int(round(self.explore * want))
-        near_list = [c for c, ok_ in zip(cands, share >= 0.5) if c in near and ok_] or \
-            [c for c in cands if c in near]
-        for k in rng.permutation(len(near_list))[:n_explore]:
+        cover = self._uncovered(cands, share, f, p, n_explore)
+        out += cover
+        near_list = [c for c, ok_ in zip(cands, share >= 0.5)
+                     if c in near and ok_ and c not in cover] or \
+            [c for c in cands if c in near and c not in cover]
+        for k in rng.permutation(len(near_list))[:n_explore - len(cover)]:
             out.append(near_list[int(k)])
         chosen = {c for c in out}
         alive = np.array([c not in chosen for c in cands])

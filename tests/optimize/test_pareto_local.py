@@ -69,11 +69,11 @@ def test_a_failed_result_constraint_steers_proposals_away_from_that_region():
     # y); the designs with y >= 4 look better on B but miss the constraint.
     told, hidden = 0, 0
     for seed in range(6):
-        pl = ParetoLocal([6, 6], 2, lambda d: [float(d[0]), None], seed=seed, budget=14)
-        got = _run(pl, _beyond_boundary, 14)
+        pl = ParetoLocal([6, 6], 2, lambda d: [float(d[0]), None], seed=seed, budget=16)
+        got = _run(pl, _beyond_boundary, 16)
         told += sum(y >= 4 for _x, y in got[pl.start:])
-        blind = ParetoLocal([6, 6], 2, lambda d: [float(d[0]), None], seed=seed, budget=14)
-        got_blind = _run(blind, lambda d: (_beyond_boundary(d)[0], 0.0), 14)
+        blind = ParetoLocal([6, 6], 2, lambda d: [float(d[0]), None], seed=seed, budget=16)
+        got_blind = _run(blind, lambda d: (_beyond_boundary(d)[0], 0.0), 16)
         hidden += sum(y >= 4 for _x, y in got_blind[blind.start:])
         assert len({(x, 3) for x in range(6)} & set(got)) >= 4
     # Told the violations, it proposes far fewer infeasible designs than when they are

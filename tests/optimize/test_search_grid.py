@@ -136,3 +136,18 @@ def test_a_screen_cannot_rank_on_an_image_and_pareto_local_needs_a_grid(
                    tmp_path / "r", jobs=1, progress=False)
     assert info.value.key == "algorithm" and "finite" in str(info.value)
     assert not (tmp_path / "r").exists()
+
+
+def test_a_space_that_is_no_grid_is_screened_on_a_stated_sample(tmp_path, replace_once,
+                                                                 small_search, write_search):
+    text = replace_once(small_search, "{choices: [25, 50, 100]}", "{low: 25, high: 100}")
+    text = replace_once(text, "fidelity: analytic", "fidelity: vector")
+    s = run_search(write_search(tmp_path, text + "screen: vector\nscreen_samples: 6\n"),
+                   tmp_path / "o", jobs=1, progress=False)
+    front, _ = _front_pairs(tmp_path / "o")
+    # Six designs drawn with the seed, timed exactly; a sample never proves a front exact.
+    assert s.screened_now == 6 and s.evaluated_now == 0
+    assert front["screen"]["designs"] == 6 and front["screen"]["sampled"] is True
+    assert front["front_exact"] is False and front["front"]
+    cycles = {p["parameters"]["memory.cycle_ns"] for p in front["front"]}
+    assert all(25 <= c <= 100 for c in cycles)
