@@ -16,8 +16,8 @@ parameters are all lists of choices, each workload compared on its own):
 2. random search is run 101 times per budget (a uniform sample without replacement of
    the designs that are points: Optuna's random sampler with repeats free), giving its
    median and 90th percentile;
-3. each algorithm (``auto``, the search's default, and ``tpe`` unless ``--algorithm``
-   says otherwise) runs with budgets of 5 % and 10 % of the space and seeds 0..4,
+3. each algorithm (``auto``, the search's default, unless ``--algorithm`` names others:
+   ``tpe`` takes minutes per space here, its categorical proposals repeating) runs with budgets of 5 % and 10 % of the space and seeds 0..4,
    proposing in rounds of 8 as ``dse optimize`` does and looking its evaluations up in
    the table (:mod:`dse.bench.optimize_runs`; the budget counts the distinct designs it
    evaluates).
@@ -50,7 +50,7 @@ RANDOM_REPEATS = 101
 #: Budgets as shares of the space.
 FRACTIONS = (0.05, 0.10)
 #: Algorithms compared by default.
-DEFAULT_ALGORITHMS = ("auto", "tpe")
+DEFAULT_ALGORITHMS = ("auto",)
 _FULL = 1 - 1e-9
 
 
@@ -168,7 +168,7 @@ def main(argv=None) -> int:
                     help="a search file whose parameters are all {choices: [...]} "
                          "(repeatable)")
     ap.add_argument("--algorithm", action="append", choices=ALGORITHMS, default=None,
-                    help="an algorithm to compare (repeatable; default: auto and tpe; "
+                    help="an algorithm to compare (repeatable; default: auto; "
                          "pymoo-* need pymoo installed)")
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--fraction", type=float, action="append", default=None,

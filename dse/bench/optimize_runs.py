@@ -31,6 +31,7 @@ MAX_PROPOSALS_PER_BUDGET = 20
 def _tpe(**kw) -> Callable:
     """A factory of Optuna's TPE sampler with ``kw`` (n_startup from the budget)."""
     def make(seed, budget):
+        """The sampler for one round."""
         import optuna
         args = dict(kw)
         if args.pop("startup_share", None) is not None:
@@ -42,6 +43,7 @@ def _tpe(**kw) -> Callable:
 def _named(cls_name: str, **kw) -> Callable:
     """A factory of the Optuna sampler ``cls_name`` with ``kw``."""
     def make(seed, budget):
+        """The sampler for one round."""
         import optuna
         cls = getattr(optuna.samplers, cls_name)
         args = dict(kw)
@@ -114,6 +116,7 @@ def _run_auto(table, budget: int, seed: int, batch: int, **kw) -> list[int]:
     from ..optimize.pareto_local import ParetoLocal
 
     def known(design):
+        """The table's known values of a design (None: no point)."""
         k = table.index(design)
         return None if table.status[k] in ("dropped", "invalid") else table.known[k]
     from ..optimize.known import violation_predictor
@@ -125,6 +128,7 @@ def _run_auto(table, budget: int, seed: int, batch: int, **kw) -> list[int]:
                        workload_seed(seed, 0), budget, predict_violation=predict,
                        values=table.levels, **kw)
     def evaluate(des):
+        """The table's values and violation of a design."""
         k = table.index(des)
         return table.values[k], table.violation[k]
     return [table.index(des) for des in prop.run(evaluate, budget, batch)]

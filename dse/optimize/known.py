@@ -72,6 +72,7 @@ def violation_predictor(spec):
         return None
 
     def predict(params: dict, objectives: list) -> Optional[float]:
+        """The largest violation of the result constraints on those values."""
         row = dict(params)
         for o, v in zip(spec.objectives, objectives):
             row[o.name if o.name in spec.leaves else column_of(o.name)] = \
