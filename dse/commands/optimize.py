@@ -41,8 +41,9 @@ def run(args) -> int:
         print(json.dumps(json.loads((Path(args.out) / "front.json").read_text()),
                          sort_keys=True))
         return 0
-    print(f"search {s.name}: {s.evaluated_now} points evaluated now ({s.failed_now} failed), "
-          f"{s.reused} reused from the store; {s.wall_s:.2f} s on {s.executor}")
+    screened = f", {s.screened_now} screened" if s.screened_now else ""
+    print(f"search {s.name}: {s.evaluated_now} points evaluated now{screened} ({s.failed_now} "
+          f"failed), {s.reused} reused from the store; {s.wall_s:.2f} s on {s.executor}")
     from ..optimize.spec import load_search
     spec = load_search(args.file)
     for w in s.workloads:
