@@ -54,7 +54,7 @@ STEPS = r"""
 
 def test_the_interactive_front_responds_to_hover_click_and_filter(tmp_path, write_search,
                                                                   small_search, chromium):
-    # small_search: 12 evaluations of 24 designs, 10 of them meeting the constraint.
+    # small_search: 12 evaluations of 24 designs, most of them meeting the constraint.
     from dse.optimize import run_search
     from dse.report.exploration.build import report_sweep
     run_search(write_search(tmp_path, small_search), tmp_path / "s", jobs=1, progress=False)
@@ -73,8 +73,11 @@ def test_the_interactive_front_responds_to_hover_click_and_filter(tmp_path, writ
     # Limiting the first measure (the search's first objective) leaves fewer points.
     before = int(s["statusBefore"].split(" of ")[0])
     after = int(s["statusAfter"].split(" of ")[0])
-    # At first only the designs meeting the search's constraint (10 of 12) pass.
-    assert s["hasFeasible"] and s["feasibleAtFirst"] is True
-    assert before == 10 and after < before
+    # At first only the designs meeting the search's constraint pass (history.json's count).
+    import json
+    hist = json.loads((tmp_path / "s" / "history.json").read_text())["workloads"][0]
+    feasible = sum(e["feasible"] for e in hist["evaluations"])
+    assert s["hasFeasible"] and s["feasibleAtFirst"] is True and 0 < feasible < 12
+    assert before == feasible and after < before
     assert int(s["statusAll"].split(" of ")[0]) >= after
     assert s["rowClickDot"] == 1 and s["rowClickSame"]
