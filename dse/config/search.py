@@ -90,7 +90,9 @@ class SearchConfig(Node):
 
     Rules between the keys: every parameter and derived key is a machine leaf; a range
     only for a numeric key, with ``integer: true`` for an integer key; a key is searched
-    or derived, not both; a workload is listed once.
+    or derived, not both; a workload is listed once; ``screen_samples`` only with
+    ``screen`` on a space that is not a finite grid, and a screened grid of at most
+    MAX_SCREEN designs.
     """
     schema_version: int = Field(SEARCH_SCHEMA_VERSION, ge=1, le=SEARCH_SCHEMA_VERSION)
     name: str = "search"
