@@ -339,11 +339,14 @@ class ParetoLocal:
         scale = np.array([max(n - 1, 1) for n in self.levels], dtype=float)
         e = np.array(ok, dtype=float) / scale
         c = np.array(cands, dtype=float) / scale
-        dist = np.abs(c[:, None, :] - e[None, :, :]).sum(axis=2)
         kk = min(self.local_k, len(ok))
-        nearest = np.argsort(dist, axis=1, kind="stable")[:, :kk]
-        w = 1.0 / (1e-9 + np.take_along_axis(dist, nearest, axis=1)) ** power
-        return (resid[nearest] * w).sum(axis=1) / w.sum(axis=1)
+        out = np.empty(len(cands))
+        for start in range(0, len(cands), 256):      # bounded memory on large grids
+            dist = np.abs(c[start:start + 256, None, :] - e[None, :, :]).sum(axis=2)
+            nearest = np.argsort(dist, axis=1, kind="stable")[:, :kk]
+            w = 1.0 / (1e-9 + np.take_along_axis(dist, nearest, axis=1)) ** power
+            out[start:start + 256] = (resid[nearest] * w).sum(axis=1) / w.sum(axis=1)
+        return out
 
     def _feasible_share(self, cands: list) -> np.ndarray:
         """Per candidate, 1.0 when it is predicted to meet the result constraints, else
