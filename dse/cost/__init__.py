@@ -2,7 +2,7 @@
 from the parts a machine names (``models/parts/``; docs/cost.md)."""
 
 from .design import (COST_KEYS, NO_PARTS, RESULT_KEYS, PartMismatch, Parts, cost_fields,
-                     machine_parts)
+                     design_cost, machine_parts)
 
 __all__ = ["COST_KEYS", "NO_PARTS", "RESULT_KEYS", "PartMismatch", "Parts", "cost_fields",
-           "machine_parts"]
+           "design_cost", "machine_parts"]

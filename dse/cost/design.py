@@ -20,7 +20,7 @@ from ..errors import InputError
 from .rules import (bank_shapes, frame_energy_j, logic_devices, memory_chips,
                     memory_reads, reads_per_sample, shifter_luts)
 
-__all__ = ["Parts", "PartMismatch", "machine_parts", "cost_fields", "COST_KEYS",
+__all__ = ["Parts", "PartMismatch", "machine_parts", "design_cost", "cost_fields", "COST_KEYS",
            "RESULT_KEYS", "part_label", "NO_PARTS"]
 
 #: The keys this module adds to a result's ``cost``.
@@ -129,6 +129,28 @@ def _sources(cfg, parts: Parts, resources_source: str) -> dict[str, str]:
     return out
 
 
+def design_cost(cfg, parts: Parts, resources: Optional[Mapping[str, float]] = None) -> dict:
+    """:data:`COST_KEYS` of ``cfg`` on its ``parts``, which the design alone decides (no
+    frame is timed): memory_chips (None without a memory part), logic_devices (None
+    without a logic part or a fit of the logic's ``resources``), price_usd and
+    price_year (None when neither is costed; the year is the latest of the parts
+    priced)."""
+    mem, dev = parts.memory, parts.logic
+    chips = None
+    if mem is not None:
+        chips = memory_chips(bank_shapes(cfg), 8 * cfg.volume.voxel_bytes, mem.width_bits,
+                             mem.words)
+    devices = _devices(cfg, parts, resources)
+    price = year = None
+    if mem is not None or devices is not None:
+        price = (chips or 0) * (mem.price_usd if mem is not None else 0.0) + \
+            (devices or 0) * (dev.price_usd if devices is not None else 0.0)
+        year = max(p.year for p in (mem, dev if devices is not None else None)
+                   if p is not None)
+    return {"memory_chips": chips, "logic_devices": devices, "price_usd": price,
+            "price_year": year}
+
+
 def cost_fields(cfg, parts: Parts, *, rays_dispatched: int, frame_time_s: float,
                 dims: Sequence[int], resources: Optional[Mapping[str, float]] = None,
                 resources_source: str = "reports/rtl/fit.json") -> tuple[dict, dict]:
@@ -140,11 +162,9 @@ def cost_fields(cfg, parts: Parts, *, rays_dispatched: int, frame_time_s: float,
     reads = memory_reads(cfg, rays_dispatched, dims)
     mem, dev = parts.memory, parts.logic
     voxel_bits = 8 * cfg.volume.voxel_bytes
-    chips = None
-    if mem is not None:
-        chips = memory_chips(bank_shapes(cfg), voxel_bits, mem.width_bits, mem.words)
-    devices = _devices(cfg, parts, resources)
-    energy = power = price = year = None
+    cost = design_cost(cfg, parts, resources)
+    chips, devices = cost["memory_chips"], cost["logic_devices"]
+    energy = power = None
     if mem is not None or devices is not None:
         energy = frame_energy_j(
             reads=reads if mem is not None else 0,
@@ -155,12 +175,6 @@ def cost_fields(cfg, parts: Parts, *, rays_dispatched: int, frame_time_s: float,
             frame_s=frame_time_s, devices=devices or 0,
             typical_w=dev.typical_power_w if devices is not None else 0.0)
         power = energy / frame_time_s if frame_time_s > 0 else None
-        price = (chips or 0) * (mem.price_usd if mem is not None else 0.0) + \
-            (devices or 0) * (dev.price_usd if devices is not None else 0.0)
-        year = max([p.year for p in (mem, dev if devices is not None else None)
-                    if p is not None])
-    cost = {"memory_chips": chips, "logic_devices": devices, "price_usd": price,
-            "price_year": year}
     beside: dict[str, Any] = {"memory_reads": reads, "energy_j": energy, "power_w": power,
                               "cost_sources": _sources(cfg, parts, resources_source)}
     return cost, beside

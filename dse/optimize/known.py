@@ -1,9 +1,10 @@
 """Objective values a design shows before it is evaluated: machine keys and model counts.
 
 A search's objectives are of two kinds.  Some are known from the design alone: a
-machine config key (``memory.cycle_ns``), and the counts the machine model derives
+machine config key (``memory.cycle_ns``), the counts the machine model derives
 from the configuration without timing a frame (``cost.*``, ``memory_bytes``,
-``latency_s``, the empty pipeline's latency).  The others (``frame_time_s``,
+``latency_s``, the empty pipeline's latency), and what the design costs on its parts
+(``cost.memory_chips``, ``cost.logic_devices``, ``cost.price_usd``: docs/cost.md).  The others (``frame_time_s``,
 ``psnr_db``, ...) need the point evaluated.  :func:`known_values` gives the first
 kind for a resolved point; a search uses them only to choose what to evaluate
 next, never as results (the evaluated point's own fields are).
@@ -20,10 +21,27 @@ __all__ = ["known_values", "violation_predictor", "MODEL_FIELDS"]
 MODEL_FIELDS = ("memory_bytes", "latency_s")
 
 
-def _model_value(timing, name: str) -> Optional[float]:
-    """``name`` from the machine model ``timing``, or None when it needs a tier."""
+def _design_cost(cfg) -> dict:
+    """What ``cfg`` costs on the parts it names (:func:`dse.cost.design_cost`: chips,
+    devices, price, year), or {} when a part cannot meet it (the point is infeasible,
+    which only its evaluation records)."""
+    from ..api import logic_resources
+    from ..cost import PartMismatch, design_cost, machine_parts
+    try:
+        parts = machine_parts(cfg)
+    except PartMismatch:
+        return {}
+    return design_cost(cfg, parts, logic_resources(cfg) if parts.logic is not None else None)
+
+
+def _model_value(timing, name: str, cfg=None) -> Optional[float]:
+    """``name`` from the machine model ``timing`` (or, for the part costs of
+    :data:`dse.cost.COST_KEYS`, from machine ``cfg``'s parts), or None when it needs a
+    tier."""
     if name.startswith("cost."):
-        v = timing.cost_dict.get(name[len("cost."):])
+        from ..cost import COST_KEYS
+        key = name[len("cost."):]
+        v = _design_cost(cfg).get(key) if key in COST_KEYS else timing.cost_dict.get(key)
         return None if v is None else float(v)
     if name == "memory_bytes":
         return float(timing.memory_bytes)
@@ -36,7 +54,7 @@ def known_values(objectives, leaves: frozenset, point) -> list[Optional[float]]:
     """Per objective (each with ``name`` and ``sense``), its value for the resolved
     point ``point`` (a :class:`dse.sweep.spec.PlannedPoint`) to minimise (``max``
     negated), or None when only an evaluation tells it."""
-    timing = None
+    timing = cfg = None
     out: list[Optional[float]] = []
     for o in objectives:
         v: Optional[float] = None
@@ -53,8 +71,9 @@ def known_values(objectives, leaves: frozenset, point) -> list[Optional[float]]:
             if timing is None:
                 from ..config.machine import MachineConfig
                 from ..machine.timing import machine_timing
-                timing = machine_timing(MachineConfig.model_validate_json(point.config_json))
-            v = _model_value(timing, o.name)
+                cfg = MachineConfig.model_validate_json(point.config_json)
+                timing = machine_timing(cfg)
+            v = _model_value(timing, o.name, cfg)
         out.append(None if v is None else (-v if o.sense == "max" else v))
     return out
 

@@ -121,3 +121,30 @@ def test_a_sweep_naming_a_missing_or_bad_part_file_stops_before_it_runs(
         assert code == 2 and "Traceback" not in err
         assert "point 0" in err and all(w in err for w in words), err
         assert not (tmp_path / "o" / "results.sqlite").exists()
+
+
+def test_a_search_knows_a_designs_chips_and_price_before_evaluating_it(tmp_path,
+                                                                       small_machine, parts):
+    # The part costs are the design's alone (docs/cost.md): on the 100 ns part 48 chips at
+    # $10 = $480; the grid search reads them off a design before evaluating it.  A part that cannot
+    # meet the design (the 100 ns part on a 50 ns memory) tells nothing before then.
+    from dse.optimize.known import known_values
+    from dse.optimize.spec import load_search
+    from dse.sweep.spec import resolve_point
+    search = _write(tmp_path / "q.yaml", small_machine(), """\
+        parameters:
+          memory.part: {choices: [parts/sram100.yaml]}
+          memory.cycle_ns: {choices: [50, 100]}
+        objectives: {cost.price_usd: min, cost.memory_chips: min, frame_time_s: min}
+        budget: 2
+        fidelity: analytic
+        """)
+    spec = load_search(search)
+
+    def known(cycle_ns, **more):
+        values = {"memory.part": str(parts["sram100"]), "memory.cycle_ns": cycle_ns, **more}
+        p = resolve_point(spec.sweep, 0, values, spec.workloads[0])
+        return known_values(spec.objectives, spec.leaves, p)
+
+    assert known(100) == [480.0, 48.0, None]
+    assert known(50) == [None, None, None]
