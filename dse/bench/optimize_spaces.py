@@ -33,6 +33,19 @@ _PAPER_512 = {
     # At most 10 voxels per ns from the volume memory.
     "constraints": ["frame_time_s <= 1/30", "vmu.nodes / memory.cycle_ns <= 10"]}
 
+_PARTS = {
+    "scenes": ["standard"],
+    "derived": {"volume.n": 256},
+    "parameters": {
+        "memory.part": ["hm628128-10", "lh52256c-70", "is61wv12816dbll-10",
+                        "is61wv12816dbll-8"],
+        "memory.cycle_ns": [10, 20, 35, 50, 70, 100, 150],
+        "vmu.nodes": [32, 64, 128, 256],
+        "vcp.node_latency_ns": [20, 40, 80, 160],
+        "pvm.count": [1, 2]},
+    "objectives": {"frame_time_s": "min", "cost.price_usd": "min", "power_w": "min"},
+    "constraints": ["frame_time_s <= 1/30"]}
+
 #: name -> space (see the module docstring).
 SPACES = {
     "paper-64": {
@@ -111,6 +124,11 @@ SPACES = {
         "objectives": {"frame_time_s": "min", "cost.luts": "min", "lut.latency_ns": "max",
                        "memory.cycle_ns": "max"},
         "constraints": ["frame_time_s <= 1/30"]},
+    # Cost on real parts (docs/cost.md): the memory chip a design parameter; a part slower
+    # than the memory cycle is stored infeasible.  Three objectives, then four.
+    "parts-price": _PARTS,
+    "parts-price-latency": dict(_PARTS, objectives={
+        "frame_time_s": "min", "cost.price_usd": "min", "power_w": "min", "latency_s": "min"}),
 }
 
 #: The spaces of ``--quick``: one of three objectives and one of four.
