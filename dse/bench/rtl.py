@@ -346,6 +346,13 @@ def _parser() -> argparse.ArgumentParser:
                     help="elaborate every committed design again and compare its "
                          "verilog_sha256 with reports/rtl's (exit 1 when one differs); "
                          "writes nothing")
+    ap.add_argument("--fmax", action="store_true",
+                    help="the Fmax study: --fmax-n machines x --fmax-stages VCP stages a "
+                         "level, one synthesis each, place and route per --seeds placer "
+                         "seed, into reports/rtl/fmax.json (no simulation, no refit)")
+    ap.add_argument("--fmax-n", type=int, nargs="+", default=list(FMAX_N))
+    ap.add_argument("--fmax-stages", type=int, nargs="+", default=list(FMAX_STAGES))
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(FMAX_SEEDS))
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     return ap
 
@@ -485,6 +492,94 @@ def refit(markdown: bool) -> None:
         print(markdown_tables(runs, fit, committed["variants"]))
 
 
+#: The Fmax study (``--fmax``): machines, VCP register stages a level and placer seeds.
+FMAX_N = (8, 16)
+FMAX_STAGES = (1, 2, 3)
+FMAX_SEEDS = (1, 2, 3)
+
+
+def _median(xs: list):
+    """The median of the numbers ``xs`` (None when there are none)."""
+    xs = sorted(xs)
+    if not xs:
+        return None
+    k = len(xs) // 2
+    return xs[k] if len(xs) % 2 else (xs[k - 1] + xs[k]) / 2
+
+
+def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> dict:
+    """The committed design at ``n`` with ``stages`` VCP register stages a level,
+    synthesised once (Yosys) and placed and routed once per placer seed of ``seeds``
+    (nextpnr-ecp5): its row of reports/rtl/fmax.json (each seed's routed Fmax, their
+    median, the resources, the wall times, the design hash).  ``done``: called with the
+    row after each seed (to file partial results)."""
+    from ..rtl.run import elaborate
+    from ..rtl.synth import place_and_route_fmax, synthesize
+    cfg, _applied, _path, scene, vol = _inputs(n, screen, (f"vcp.node_pipeline_stages={stages}",))
+    *_, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    folder = work / "fmax" / f"n{n}-s{stages}"
+    t0 = time.perf_counter()
+    s = synthesize(vtext, folder, place_and_route=False)
+    row = {"n": n, "stages": stages, "verilog_sha256": verilog_sha256(vtext),
+           "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
+           "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),
+           "seeds": [], "fmax_mhz": [], "fmax_mhz_after_placement": [], "pnr_wall_s": [],
+           "command": command(n, screen, True, (f"vcp.node_pipeline_stages={stages}",))}
+    for seed in seeds:
+        t1 = time.perf_counter()
+        r = place_and_route_fmax(folder, seed, f"nextpnr-seed{seed}.log")
+        row["seeds"].append(seed)
+        row["fmax_mhz"].append(r["fmax_mhz"])
+        row["fmax_mhz_after_placement"].append(r["fmax_mhz_after_placement"])
+        row["pnr_wall_s"].append(round(time.perf_counter() - t1, 1))
+        row["pnr"] = r["pnr"].replace(f"--seed {seed}", "--seed SEED")
+        if r.get("pnr_error"):
+            row["pnr_error"] = r["pnr_error"]
+        row["median_mhz"] = _median([x for x in row["fmax_mhz"] if x is not None])
+        print(f"n={n} stages={stages} seed={seed}: fmax {r['fmax_mhz']} MHz "
+              f"({row['pnr_wall_s'][-1]} s; synthesis {row['synth_wall_s']} s)", flush=True)
+        if done:
+            done(row)
+    return row
+
+
+def fmax_table(rows: list) -> str:
+    """docs/rtl.md's Fmax table from reports/rtl/fmax.json's rows, as Markdown."""
+    out = ["| n | VCP stages a level | Fmax routed, seeds (MHz) | median (MHz) | LUT4s | FFs "
+           "| DSPs | VCP LUT4s | VCP FFs |", "|---:|---:|---|---:|---:|---:|---:|---:|---:|"]
+    for r in sorted(rows, key=lambda r: (r["n"], r["stages"])):
+        seeds = ", ".join(f"{x:.2f} ({s})" if x is not None else f"– ({s})"
+                          for s, x in zip(r["seeds"], r["fmax_mhz"]))
+        med = "–" if r.get("median_mhz") is None else f"{r['median_mhz']:.2f}"
+        t, v = r["total"], r["vcp"]
+        out.append(f"| {r['n']} | {r['stages']} | {seeds} | {med} | {t['luts']:,} "
+                   f"| {t['ffs']:,} | {t['dsps']} | {v['luts']:,} | {v['ffs']:,} |")
+    return "\n".join(out) + "\n"
+
+
+def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
+    """The Fmax study into reports/rtl/fmax.json, filed after every seed (rows of other
+    (n, stages) already there are kept), then its table printed."""
+    path = OUT / "fmax.json"
+
+    def filed() -> dict:
+        old = json.loads(path.read_text()) if path.exists() else {"rows": []}
+        return {(r["n"], r["stages"]): r for r in old["rows"]}
+
+    def done(row):
+        # Read again before each write: another --fmax run may have filed rows meanwhile.
+        rows = filed()
+        rows[row["n"], row["stages"]] = row
+        write_json(path, {"rows": sorted(rows.values(), key=lambda r: (r["n"], r["stages"])),
+                          "note": "python -m dse.bench.rtl --fmax: per n and VCP stages a "
+                                  "level, one Yosys synthesis and one nextpnr-ecp5 place and "
+                                  "route a placer seed"})
+    for n in ns:
+        for st in stages:
+            fmax_row(n, st, seeds, screen, work, done)
+    print(fmax_table(list(filed().values())))
+
+
 def committed_designs() -> list:
     """Every design of the committed results (:func:`load_rtl_results`): (label, n, extra
     --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash and each
@@ -519,6 +614,9 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     if a.check:
         return 0 if check_designs(a.screen) else 1
+    if a.fmax:
+        run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work))
+        return 0
     OUT.mkdir(parents=True, exist_ok=True)
     work = Path(a.work)
     if a.collect:

@@ -9,11 +9,15 @@ composites its left (near) child over its right (far) one:
 
 on b-bit words k / (2^b - 1), each product rounded to the nearest word by
 round(x / (2^b - 1)) = (t + (t >> b)) >> b, t = x + 2^(b-1) (exact for every product of
-two words: ``params.round_div``, checked exhaustively up to 10 bits, the widest word the twin builds).  Each level has
-``vcp.node_pipeline_stages`` register stages; the stages are elastic (a stage loads when
-it is empty or its ray moves on), so a ray takes levels x stages clocks and the tree
-takes a ray a clock: the model's pipelined VCP (interval 1 clock, latency levels x stages,
-capacity levels x stages).
+two words: ``params.round_div``; docs/rtl.md proves it for every b).  Each level has
+``vcp.node_pipeline_stages`` = S register stages; the stages are elastic (a stage loads when
+it is empty or its ray moves on), so a ray takes levels x S clocks and the tree takes a
+ray a clock: the model's pipelined VCP (interval 1 clock, latency levels x S, capacity
+levels x S).  S = 1: the node is combinational, its result registered.  S >= 2 cuts the
+node's datapath: stage 1 registers the four products alpha_l K_r, alpha_l alpha_r (2b
+bits, with K_l); stage 2 rounds and sums (S = 2) or only rounds (S >= 3: b + 1 bits); stage
+3 sums and saturates; stages past 3 are delay registers behind the node (the node has no
+longer path left to cut).
 
 With folded nodes (m = vmu.nodes < n, P = ceil(n / m) passes) the tree has one leaf per
 node (levels = ceil(log2 m)) and takes the ray's passes one a clock, nearest first (pass 0
@@ -69,21 +73,52 @@ class Vcp(wiring.Component):
         super().__init__({"i": In(stream.Signature(leaves_layout(p))),
                           "o": Out(stream.Signature(pixel_layout(p)))})
 
+    def _rnd(self, x):
+        """x / (2^b - 1) rounded to the nearest word (``params.round_div``), b + 1 bits."""
+        b = self.p.bits
+        t = x + (1 << (b - 1))
+        return ((t + (t >> b)) >> b)[:b + 1]
+
+    def _sum(self, kl, r):
+        """A channel's K_l + round(alpha_l K_r) saturated at the word of 1."""
+        s = self.p.scale
+        k = kl + r
+        return Mux(k > s, s, k)[:self.p.bits]
+
     def _node(self, left, right):
         """(K0, K1, K2, alpha) of left composited over right (combinational)."""
-        p = self.p
-        b, s = p.bits, p.scale
+        ks = [self._sum(getattr(left, ch), self._rnd(left.a * getattr(right, ch)))
+              for ch in ("k0", "k1", "k2")]
+        return ks + [self._rnd(left.a * right.a)[:self.p.bits]]
 
-        def rnd(x):
-            """x / (2^b - 1) rounded to the nearest word (``params.round_div``)."""
-            t = x + (1 << (b - 1))
-            return ((t + (t >> b)) >> b)[:b + 1]
+    def _phases(self, S: int) -> list:
+        """A node's datapath cut into register stages (S >= 2), as a list of phases, each
+        (function of the previous stage's values, their widths): products (alpha_l K_r,
+        alpha_l alpha_r, 2b bits, with K_l carried); then the rounding and the sum; with
+        S >= 3 the rounding (b + 1 bits) and the sum each get their own stage.  Stages past
+        the phases are delay registers behind the last."""
+        b = self.p.bits
+        chs = ("k0", "k1", "k2")
 
-        ks = []
-        for ch in ("k0", "k1", "k2"):
-            k = getattr(left, ch) + rnd(left.a * getattr(right, ch))
-            ks.append(Mux(k > s, s, k)[:b])
-        return ks + [rnd(left.a * right.a)[:b]]
+        def products(lr):
+            left, right = lr
+            return ([getattr(left, ch) for ch in chs]
+                    + [left.a * getattr(right, ch) for ch in chs] + [left.a * right.a])
+
+        def round_sum(v):
+            return [self._sum(v[c], self._rnd(v[3 + c])) for c in range(3)] \
+                + [self._rnd(v[6])[:b]]
+
+        def rounding(v):
+            return v[:3] + [self._rnd(x) for x in v[3:]]
+
+        def sums(v):
+            return [self._sum(v[c], v[3 + c]) for c in range(3)] + [v[6][:b]]
+
+        if S == 2:
+            return [(products, [b] * 3 + [2 * b] * 4), (round_sum, None)]
+        return [(products, [b] * 3 + [2 * b] * 4), (rounding, [b] * 3 + [b + 1] * 4),
+                (sums, None)]
 
     def elaborate(self, platform):
         """The tree over the padded leaves in tree order (:meth:`_tree`); folded nodes
@@ -122,28 +157,42 @@ class Vcp(wiring.Component):
         stages = []
         width = len(cur)
         lv = 0
+        phases = self._phases(S) if S > 1 else []
         while width > 1:
             width //= 2
+            part = [(cur[2 * j], cur[2 * j + 1]) for j in range(width)]
             for st in range(S):
-                if st == 0:
-                    nodes = [tuple(self._node(cur[2 * j], cur[2 * j + 1])) for j in range(width)]
+                split = st < len(phases) - 1        # a stage that holds a partial node
+                if S == 1:
+                    nodes = [tuple(self._node(*lr)) for lr in part]
+                elif st < len(phases):
+                    nodes = [tuple(phases[st][0](x)) for x in part]
                 else:
                     nodes = [(c.k0, c.k1, c.k2, c.a) for c in cur]
-                regs = [Signal(ll, name=f"{prefix}{lv}s{st}n{j}") for j in range(width)]
+                if split:
+                    regs = [[Signal(w, name=f"{prefix}{lv}s{st}n{j}p{q}")
+                             for q, w in enumerate(phases[st][1])] for j in range(width)]
+                else:
+                    regs = [Signal(ll, name=f"{prefix}{lv}s{st}n{j}") for j in range(width)]
                 tag_r = Signal(len(tag), name=f"{tag_prefix}{lv}s{st}")
                 valid = Signal(name=f"v_{prefix}{lv}s{st}")
-                stages.append((valid, regs, nodes, tag_r, tag, valid_in))
+                stages.append((valid, regs, nodes, tag_r, tag, valid_in, split))
+                part = regs
                 cur, tag, valid_in = regs, tag_r, valid
             lv += 1
         readies = _readies([s[0] for s in stages], ready_out)
         ready_in = readies[0] if stages else ready_out
         if ready_into is not None:
             m.d.comb += ready_into.eq(ready_in)
-        for (valid, regs, nodes, tag_r, tag_src, valid_src), r in zip(stages, readies):
+        for (valid, regs, nodes, tag_r, tag_src, valid_src, split), r in zip(stages, readies):
             with m.If(r):
                 m.d.sync += [valid.eq(valid_src), tag_r.eq(tag_src)]
-                for reg, (k0, k1, k2, a) in zip(regs, nodes):
-                    m.d.sync += [reg.k0.eq(k0), reg.k1.eq(k1), reg.k2.eq(k2), reg.a.eq(a)]
+                for reg, vals in zip(regs, nodes):
+                    if split:
+                        m.d.sync += [q.eq(v) for q, v in zip(reg, vals)]
+                    else:
+                        k0, k1, k2, a = vals
+                        m.d.sync += [reg.k0.eq(k0), reg.k1.eq(k1), reg.k2.eq(k2), reg.a.eq(a)]
         return cur[0], tag, valid_in, ready_in
 
     def _pass_leaves(self, src, pass_idx, ident) -> list:
