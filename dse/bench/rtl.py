@@ -350,6 +350,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="the Fmax study: --fmax-n machines x --fmax-stages VCP stages a "
                          "level, one synthesis each, place and route per --seeds placer "
                          "seed, into reports/rtl/fmax.json (no simulation, no refit)")
+    ap.add_argument("--rounding", action="store_true",
+                    help="check the VCP node's rounding by 2^b - 1 exhaustively for every "
+                         "word width b = 1 ... 16 (exit 1 when it fails); writes nothing")
     ap.add_argument("--fmax-n", type=int, nargs="+", default=list(FMAX_N))
     ap.add_argument("--fmax-stages", type=int, nargs="+", default=list(FMAX_STAGES))
     ap.add_argument("--seeds", type=int, nargs="+", default=list(FMAX_SEEDS))
@@ -492,6 +495,38 @@ def refit(markdown: bool) -> None:
         print(markdown_tables(runs, fit, committed["variants"]))
 
 
+def round_div_errors(bits: int, chunk: int = 1 << 24) -> int:
+    """How many x in 0 ... (2^b - 1)^2 (every product of two b-bit words, the range a VCP
+    node rounds) the node's ``(t + (t >> b)) >> b``, t = x + 2^(b-1), does NOT round to
+    the nearest integer of x / (2^b - 1); checked exhaustively in chunks of ``chunk``
+    with numpy, by the defining inequality 2 s r <= 2 x + s < 2 s (r + 1), s = 2^b - 1
+    (no divisions; halves cannot occur, s being odd)."""
+    import numpy as np
+    s = (1 << bits) - 1
+    top = s * s
+    bad = 0
+    for lo in range(0, top + 1, chunk):
+        x = np.arange(lo, min(lo + chunk, top + 1), dtype=np.int64)
+        t = x + (1 << (bits - 1))
+        r = (t + (t >> bits)) >> bits
+        y = 2 * x + s
+        bad += int(np.count_nonzero((2 * s * r > y) | (y >= 2 * s * (r + 1))))
+    return bad
+
+
+def check_rounding(max_bits: int = 16) -> bool:
+    """The rounding identity for b = 1 ... ``max_bits`` exhaustively (:func:`round_div_errors`),
+    a line a width; True when it holds everywhere."""
+    ok = True
+    for b in range(1, max_bits + 1):
+        t0 = time.perf_counter()
+        bad = round_div_errors(b)
+        ok &= bad == 0
+        print(f"b = {b:2d}: {((1 << b) - 1) ** 2 + 1:>13,} products, {bad} wrong "
+              f"({time.perf_counter() - t0:.1f} s)", flush=True)
+    return ok
+
+
 #: The Fmax study (``--fmax``): machines, VCP register stages a level and placer seeds.
 FMAX_N = (8, 16)
 FMAX_STAGES = (1, 2, 3)
@@ -614,6 +649,8 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     if a.check:
         return 0 if check_designs(a.screen) else 1
+    if a.rounding:
+        return 0 if check_rounding() else 1
     if a.fmax:
         run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work))
         return 0

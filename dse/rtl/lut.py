@@ -1,7 +1,8 @@
 """The c/alpha LUTs: one per VMU node, each with a bank per Delta-d table.
 
-Entry (table, value) holds the VCP words of K (three channels) and alpha' that the
-emulator's tables give (``params.lut_words``).  A table is a synchronous memory read at
+Entry (table, value) holds the VCP words of K (three channels) and alpha', computed here
+from the scene's transfer function (:func:`lut_contents`, the twin's own code: the
+emulator's tables are not read, so an error in either shows as an image difference).  A table is a synchronous memory read at
 address table * 256 + value; the ray is taken in the clock its first addresses are
 presented.  With one node per plane a ray spends one clock here and the next may be taken
 as this one leaves (the model's LUT: latency = interval = 1 clock).  With folded nodes
@@ -14,6 +15,8 @@ it.  The tables start filled (the simulation) and have a write port for the SCU
 
 from __future__ import annotations
 
+import math
+
 from amaranth import Module, Mux, Signal, unsigned
 from amaranth.lib import memory, stream, wiring
 from amaranth.lib.wiring import In, Out
@@ -21,12 +24,64 @@ from amaranth.lib.wiring import In, Out
 from .hold import hold_ray
 from .layouts import leaves_layout, samples_layout
 
-__all__ = ["Lut", "pack_entry", "lut_tables"]
+__all__ = ["Lut", "pack_entry", "lut_tables", "lut_contents"]
 
 
 def pack_entry(k0: int, k1: int, k2: int, a: int, bits: int) -> int:
     """One table word: K0, K1, K2 and alpha' (``bits``-bit words) packed low to high."""
     return k0 | (k1 << bits) | (k2 << (2 * bits)) | (a << (3 * bits))
+
+
+def _piecewise(points, v: int, col: int) -> float:
+    """Column ``col`` of the control ``points`` ((value, ...) rows, increasing value) joined
+    linearly at the integer voxel value ``v`` and held beyond the end points (the
+    conventions of docs/renderer.md: slope (f1 - f0) / (x1 - x0), times v - x0, plus f0)."""
+    if v <= points[0][0]:
+        return float(points[0][col])
+    if v >= points[-1][0]:
+        return float(points[-1][col])
+    j = max(i for i in range(len(points)) if points[i][0] <= v)
+    (x0, f0), (x1, f1) = (points[j][0], points[j][col]), (points[j + 1][0], points[j + 1][col])
+    if v == x0:
+        return float(f0)
+    return (float(f1) - float(f0)) / (float(x1) - float(x0)) * (v - float(x0)) + float(f0)
+
+
+def _word(x: float, bits: int) -> int:
+    """``x`` as the nearest ``bits``-bit word k (the value k / (2^b - 1)), halves up,
+    saturated to 0 ... 2^b - 1."""
+    s = (1 << bits) - 1
+    return min(max(math.floor(x * s + 0.5), 0), s)
+
+
+def lut_contents(transfer, delta_d_levels: int, lut_bits: int, vcp_bits: int) -> list:
+    """The twin's c/alpha tables from a transfer function (``transfer``: the scene's
+    ``transfer`` section, value model) for ``delta_d_levels`` tables: ``[table][value]`` =
+    (K0, K1, K2, alpha') as ``vcp_bits``-bit VCP words.  Table k is made for
+    Delta-d = 1 + (sqrt 3 - 1)(k + 1/2) / L, the centre of its bin; alpha = 1 - opacity
+    (piecewise linear), alpha' = alpha^Delta-d, K = c (1 - alpha') (translucent) or
+    c Delta-d (premultiplied); each rounded to a ``lut_bits``-bit LUT word w (halves up,
+    saturated), which enters the VCP as round(w (2^v - 1) / (2^l - 1)), exact in integers
+    (2^l - 1 is odd, so there are no ties)."""
+    L = int(delta_d_levels)
+    sl, sv = (1 << lut_bits) - 1, (1 << vcp_bits) - 1
+    color, opacity = list(transfer.color), list(transfer.opacity)
+    premult = transfer.k_mode == "premultiplied"
+
+    def vcp(w: int) -> int:
+        return (2 * w * sv + sl) // (2 * sl)
+
+    tables = []
+    for k in range(L):
+        dd = 1.0 + (math.sqrt(3.0) - 1.0) * (k + 0.5) / L
+        rows = []
+        for v in range(256):
+            a = (1.0 - _piecewise(opacity, v, 1)) ** dd
+            fac = dd if premult else 1.0 - a
+            ks = [vcp(_word(_piecewise(color, v, c) * fac, lut_bits)) for c in (1, 2, 3)]
+            rows.append((*ks, vcp(_word(a, lut_bits))))
+        tables.append(rows)
+    return tables
 
 
 def lut_tables(p) -> int:

@@ -1,7 +1,7 @@
 """The integers the twin's hardware holds, from a machine config, scene and volume.
 
 Pure computation: the fixed-point camera (``dse.geometry.rdpfixed``), the VMU banks of
-every node, the c/alpha tables (as VCP words, exactly the emulator's), word widths and
+every node, the c/alpha tables (VCP words from the transfer function), word widths and
 the unit structure.  Refuses what the twin does not build (InputError, before anything is
 elaborated).
 """
@@ -25,8 +25,10 @@ __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS
 #: Largest machine the twin builds (volume.n), and screen edge (pixels).
 MAX_N = 32
 MAX_SCREEN_EDGE = 64
-#: Widest K / alpha word (the node's division by 2^b - 1 is checked exhaustively up to it in tests).
-MAX_WORD_BITS = 10
+#: Widest K / alpha word: a VCP product of two words fits an 18 x 18 DSP block; the node's
+#: division by 2^b - 1 is proved for every b in docs/rtl.md and checked exhaustively for
+#: b = 1 ... 16 by ``python -m dse.bench.rtl --rounding``.
+MAX_WORD_BITS = 16
 
 
 def round_div(p: int, bits: int) -> int:
@@ -108,7 +110,7 @@ def check_supported(cfg, scene) -> None:
                 "--set rdp.setup_bits=16")
     for key, v in (("lut.output_bits", cfg.lut.output_bits),
                    ("vcp.datapath_bits", cfg.vcp.datapath_bits)):
-        if v is None or v > MAX_WORD_BITS:
+        if v is None or not 2 <= v <= MAX_WORD_BITS:
             _refuse(key, v, f"must be an integer in 2 ... {MAX_WORD_BITS} for the twin "
                     "(its LUT and VCP words)", f"--set {key}=8")
     if cfg.lut.delta_d_levels == "exact":
@@ -199,15 +201,14 @@ def span_table(hit: np.ndarray) -> tuple:
 
 
 def lut_words(emulator, bits: int) -> np.ndarray:
-    """(levels, 256, 4) VCP words of the emulator's tables (its LUT words, then the VCP
-    word each becomes on entering the tree: the same float64 rounding as the emulator's
-    compiled loop, ``_q``)."""
-    n_levels, _dd, _la, lev_kq, lev_aq = emulator._levels
-    s = float((1 << bits) - 1)
-    vals = np.concatenate([lev_kq, lev_aq[:, :, None]], axis=2)
-    words = np.floor(np.clip(vals, 0.0, 1.0) * s + 0.5)
-    # _q saturates the value at 1 after rounding; a word above s cannot occur once clipped.
-    return np.clip(words, 0, s).astype(np.int64)
+    """(levels, 256, 4) VCP words of ``bits`` bits of the twin's tables, computed by the
+    twin's own code (``lut.lut_contents``) from the scene's transfer function and the
+    machine's ``lut`` section (``emulator``: read for its ``scene`` and ``cfg`` only, never
+    its tables, so an error in either table shows as an image difference)."""
+    from .lut import lut_contents
+    lut = emulator.cfg.lut
+    return np.asarray(lut_contents(emulator.scene.transfer, int(lut.delta_d_levels),
+                                   int(lut.output_bits), bits), dtype=np.int64)
 
 
 def rtl_params(cfg, scene, emulator, camera) -> RtlParams:

@@ -49,7 +49,7 @@ def test_rtl_writes_verilog_frame_and_json(tmp_path, dse_rtl, scenes_dir):
     (["vmu.interpolation=bilinear_literal"], "vmu.interpolation"),
     (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind"),
     (["rdp.order=tiles"], "rdp.order"),
-    (["vcp.datapath_bits=16"], "vcp.datapath_bits"),
+    (["vcp.datapath_bits=17"], "vcp.datapath_bits"),
 ])
 def test_rtl_refuses_what_it_does_not_build(tmp_path, dse_rtl, scenes_dir, over, key):
     base = ["volume.n=8", "screen.width=8", "screen.height=8"]

@@ -12,7 +12,9 @@ from dse.rtl.sim import simulate_frame, structural_unit_cycles
 
 
 def test_round_div_is_exact_rounding_for_every_product_of_two_words():
-    for b in range(2, MAX_WORD_BITS + 1):
+    # Exhaustive up to 12 bits (docs/rtl.md proves every width; python -m dse.bench.rtl
+    # --rounding checks all up to MAX_WORD_BITS).
+    for b in range(1, min(MAX_WORD_BITS, 12) + 1):
         s = (1 << b) - 1
         x = np.arange(s * s + 1, dtype=np.int64)
         t = x + (1 << (b - 1))
