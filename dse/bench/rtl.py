@@ -7,6 +7,8 @@ reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minu
     python -m dse.bench.rtl --n 16 32       # some of them
     python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
     python -m dse.bench.rtl --check         # every committed design's Verilog hash again
+    python -m dse.bench.rtl --fmax          # Fmax at n = 8, 16 x VCP stages 1, 2, 3 x 3 seeds
+    python -m dse.bench.rtl --rounding      # the node's rounding, b = 1 ... 16, exhaustively
 
 The committed designs are models/akashi92.yaml at volume.n = n on a 32 x 32 screen (the
 scene per n in SCENES), the RDP testing every pixel in scanline order (PINNED), the
@@ -346,13 +348,14 @@ def _parser() -> argparse.ArgumentParser:
                     help="elaborate every committed design again and compare its "
                          "verilog_sha256 with reports/rtl's (exit 1 when one differs); "
                          "writes nothing")
-    ap.add_argument("--fmax", action="store_true",
-                    help="the Fmax study: --fmax-n machines x --fmax-stages VCP stages a "
-                         "level, one synthesis each, place and route per --seeds placer "
-                         "seed, into reports/rtl/fmax.json (no simulation, no refit)")
-    ap.add_argument("--rounding", action="store_true",
-                    help="check the VCP node's rounding by 2^b - 1 exhaustively for every "
-                         "word width b = 1 ... 16 (exit 1 when it fails); writes nothing")
+    studies = {
+        "--fmax": "the Fmax study: --fmax-n machines x --fmax-stages VCP stages a level, one "
+                  "synthesis each, place and route per --seeds placer seed, into "
+                  "reports/rtl/fmax.json (no simulation, no refit)",
+        "--rounding": "check the VCP node's rounding by 2^b - 1 exhaustively for every word "
+                      "width b = 1 ... 16 (exit 1 when it fails); writes nothing"}
+    for flag, text in studies.items():
+        ap.add_argument(flag, action="store_true", help=text)
     ap.add_argument("--fmax-n", type=int, nargs="+", default=list(FMAX_N))
     ap.add_argument("--fmax-stages", type=int, nargs="+", default=list(FMAX_STAGES))
     ap.add_argument("--seeds", type=int, nargs="+", default=list(FMAX_SEEDS))
@@ -493,6 +496,9 @@ def refit(markdown: bool) -> None:
                 for r in ("luts", "ffs", "brams", "dsps")))
     if markdown:
         print(markdown_tables(runs, fit, committed["variants"]))
+        fmax = OUT / "fmax.json"
+        if fmax.exists():
+            print(fmax_table(json.loads(fmax.read_text())["rows"]))
 
 
 def round_div_errors(bits: int, chunk: int = 1 << 24) -> int:
@@ -617,14 +623,19 @@ def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
 
 def committed_designs() -> list:
     """Every design of the committed results (:func:`load_rtl_results`): (label, n, extra
-    --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash and each
-    row of variants.json."""
+    --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash, each
+    row of variants.json and each row of fmax.json."""
     committed = load_rtl_results(OUT)
     extras = {(n, name): extra for n, name, extra in _variant_designs()}
+    fmax = OUT / "fmax.json"
+    rows = json.loads(fmax.read_text())["rows"] if fmax.exists() else []
     return ([(f"n{r['n']}", r["n"], (), r["verilog_sha256"])
              for r in committed["runs"] if r.get("verilog_sha256")]
             + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
-                v["verilog_sha256"]) for v in committed["variants"]])
+                v["verilog_sha256"]) for v in committed["variants"]]
+            + [(f"n{r['n']} fmax, {r['stages']} VCP stages", r["n"],
+                (f"vcp.node_pipeline_stages={r['stages']}",), r["verilog_sha256"])
+               for r in rows])
 
 
 def check_designs(screen: int = SCREEN) -> bool:
