@@ -574,6 +574,7 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
         row["fmax_mhz_after_placement"].append(r["fmax_mhz_after_placement"])
         row["pnr_wall_s"].append(round(time.perf_counter() - t1, 1))
         row["pnr"] = r["pnr"].replace(f"--seed {seed}", "--seed SEED")
+        row.setdefault("critical_path", {})[str(seed)] = r.get("critical_path")
         if r.get("pnr_error"):
             row["pnr_error"] = r["pnr_error"]
         row["median_mhz"] = _median([x for x in row["fmax_mhz"] if x is not None])
@@ -582,6 +583,22 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
         if done:
             done(row)
     return row
+
+
+def merge_seeds(old: dict | None, row: dict) -> dict:
+    """``row`` of fmax.json with the seeds of ``old`` (the row filed before, None if
+    none) that it lacks, when ``old`` is of the same design; the seeds in order and the
+    median again."""
+    if not old or old.get("verilog_sha256") != row["verilog_sha256"]:
+        return row
+    keys = ("fmax_mhz", "fmax_mhz_after_placement", "pnr_wall_s")
+    per = {s: tuple(old[k][i] for k in keys) for i, s in enumerate(old["seeds"])}
+    per.update({s: tuple(row[k][i] for k in keys) for i, s in enumerate(row["seeds"])})
+    out = dict(row, seeds=sorted(per))
+    for j, k in enumerate(keys):
+        out[k] = [per[s][j] for s in out["seeds"]]
+    out["median_mhz"] = _median([x for x in out["fmax_mhz"] if x is not None])
+    return out
 
 
 def fmax_table(rows: list) -> str:
@@ -608,9 +625,10 @@ def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
         return {(r["n"], r["stages"]): r for r in old["rows"]}
 
     def done(row):
-        # Read again before each write: another --fmax run may have filed rows meanwhile.
+        # Read again before each write: another --fmax run may have filed rows meanwhile
+        # (of the same design: its seeds are kept beside these).
         rows = filed()
-        rows[row["n"], row["stages"]] = row
+        rows[row["n"], row["stages"]] = merge_seeds(rows.get((row["n"], row["stages"])), row)
         write_json(path, {"rows": sorted(rows.values(), key=lambda r: (r["n"], r["stages"])),
                           "note": "python -m dse.bench.rtl --fmax: per n and VCP stages a "
                                   "level, one Yosys synthesis and one nextpnr-ecp5 place and "
