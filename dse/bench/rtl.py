@@ -540,12 +540,13 @@ FMAX_SEEDS = (1, 2, 3)
 
 
 def _median(xs: list):
-    """The median of the numbers ``xs`` (None when there are none)."""
+    """The median of the numbers ``xs`` (None when there are none; the mean of the middle
+    two rounded to 3 decimals)."""
     xs = sorted(xs)
     if not xs:
         return None
     k = len(xs) // 2
-    return xs[k] if len(xs) % 2 else (xs[k - 1] + xs[k]) / 2
+    return xs[k] if len(xs) % 2 else round((xs[k - 1] + xs[k]) / 2, 3)
 
 
 def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> dict:
