@@ -652,7 +652,7 @@ def committed_designs() -> list:
              for r in committed["runs"] if r.get("verilog_sha256")]
             + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
                 v["verilog_sha256"]) for v in committed["variants"]]
-            + [(f"n{r['n']} fmax, {r['stages']} VCP stages", r["n"],
+            + [(f"n{r['n']} fmax, VCP stages {r['stages']}", r["n"],
                 (f"vcp.node_pipeline_stages={r['stages']}",), r["verilog_sha256"])
                for r in rows])
 
