@@ -7,6 +7,8 @@ reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minu
     python -m dse.bench.rtl --n 16 32       # some of them
     python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
     python -m dse.bench.rtl --check         # every committed design's Verilog hash again
+    python -m dse.bench.rtl --fmax          # Fmax at n = 8, 16 x VCP stages 1, 2, 3 x 3 seeds
+    python -m dse.bench.rtl --rounding      # the node's rounding, b = 1 ... 16, exhaustively
 
 The committed designs are models/akashi92.yaml at volume.n = n on a 32 x 32 screen (the
 scene per n in SCENES), the RDP testing every pixel in scanline order (PINNED), the
@@ -346,6 +348,17 @@ def _parser() -> argparse.ArgumentParser:
                     help="elaborate every committed design again and compare its "
                          "verilog_sha256 with reports/rtl's (exit 1 when one differs); "
                          "writes nothing")
+    studies = {
+        "--fmax": "the Fmax study: --fmax-n machines x --fmax-stages VCP stages a level, one "
+                  "synthesis each, place and route per --seeds placer seed, into "
+                  "reports/rtl/fmax.json (no simulation, no refit)",
+        "--rounding": "check the VCP node's rounding by 2^b - 1 exhaustively for every word "
+                      "width b = 1 ... 16 (exit 1 when it fails); writes nothing"}
+    for flag, text in studies.items():
+        ap.add_argument(flag, action="store_true", help=text)
+    ap.add_argument("--fmax-n", type=int, nargs="+", default=list(FMAX_N))
+    ap.add_argument("--fmax-stages", type=int, nargs="+", default=list(FMAX_STAGES))
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(FMAX_SEEDS))
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
     return ap
 
@@ -483,18 +496,165 @@ def refit(markdown: bool) -> None:
                 for r in ("luts", "ffs", "brams", "dsps")))
     if markdown:
         print(markdown_tables(runs, fit, committed["variants"]))
+        fmax = OUT / "fmax.json"
+        if fmax.exists():
+            print(fmax_table(json.loads(fmax.read_text())["rows"]))
+
+
+def round_div_errors(bits: int, chunk: int = 1 << 24) -> int:
+    """How many x in 0 ... (2^b - 1)^2 (every product of two b-bit words, the range a VCP
+    node rounds) the node's ``(t + (t >> b)) >> b``, t = x + 2^(b-1), does NOT round to
+    the nearest integer of x / (2^b - 1); checked exhaustively in chunks of ``chunk``
+    with numpy, by the defining inequality 2 s r <= 2 x + s < 2 s (r + 1), s = 2^b - 1
+    (no divisions; halves cannot occur, s being odd)."""
+    import numpy as np
+    s = (1 << bits) - 1
+    top = s * s
+    bad = 0
+    for lo in range(0, top + 1, chunk):
+        x = np.arange(lo, min(lo + chunk, top + 1), dtype=np.int64)
+        t = x + (1 << (bits - 1))
+        r = (t + (t >> bits)) >> bits
+        y = 2 * x + s
+        bad += int(np.count_nonzero((2 * s * r > y) | (y >= 2 * s * (r + 1))))
+    return bad
+
+
+def check_rounding(max_bits: int = 16) -> bool:
+    """The rounding identity for b = 1 ... ``max_bits`` exhaustively (:func:`round_div_errors`),
+    a line a width; True when it holds everywhere."""
+    ok = True
+    for b in range(1, max_bits + 1):
+        t0 = time.perf_counter()
+        bad = round_div_errors(b)
+        ok &= bad == 0
+        print(f"b = {b:2d}: {((1 << b) - 1) ** 2 + 1:>13,} products, {bad} wrong "
+              f"({time.perf_counter() - t0:.1f} s)", flush=True)
+    return ok
+
+
+#: The Fmax study (``--fmax``): machines, VCP register stages a level and placer seeds.
+FMAX_N = (8, 16)
+FMAX_STAGES = (1, 2, 3)
+FMAX_SEEDS = (1, 2, 3)
+
+
+def _median(xs: list):
+    """The median of the numbers ``xs`` (None when there are none; the mean of the middle
+    two rounded to 3 decimals)."""
+    xs = sorted(xs)
+    if not xs:
+        return None
+    k = len(xs) // 2
+    return xs[k] if len(xs) % 2 else round((xs[k - 1] + xs[k]) / 2, 3)
+
+
+def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> dict:
+    """The committed design at ``n`` with ``stages`` VCP register stages a level,
+    synthesised once (Yosys) and placed and routed once per placer seed of ``seeds``
+    (nextpnr-ecp5): its row of reports/rtl/fmax.json (each seed's routed Fmax, their
+    median, the resources, the wall times, the design hash).  ``done``: called with the
+    row after each seed (to file partial results)."""
+    from ..rtl.run import elaborate
+    from ..rtl.synth import place_and_route_fmax, synthesize
+    cfg, _applied, _path, scene, vol = _inputs(n, screen, (f"vcp.node_pipeline_stages={stages}",))
+    *_, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    folder = work / "fmax" / f"n{n}-s{stages}"
+    t0 = time.perf_counter()
+    s = synthesize(vtext, folder, place_and_route=False)
+    row = {"n": n, "stages": stages, "verilog_sha256": verilog_sha256(vtext),
+           "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
+           "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),
+           "seeds": [], "fmax_mhz": [], "fmax_mhz_after_placement": [], "pnr_wall_s": [],
+           "command": command(n, screen, True, (f"vcp.node_pipeline_stages={stages}",))}
+    for seed in seeds:
+        t1 = time.perf_counter()
+        r = place_and_route_fmax(folder, seed, f"nextpnr-seed{seed}.log")
+        row["seeds"].append(seed)
+        row["fmax_mhz"].append(r["fmax_mhz"])
+        row["fmax_mhz_after_placement"].append(r["fmax_mhz_after_placement"])
+        row["pnr_wall_s"].append(round(time.perf_counter() - t1, 1))
+        row["pnr"] = r["pnr"].replace(f"--seed {seed}", "--seed SEED")
+        row.setdefault("critical_path", {})[str(seed)] = r.get("critical_path")
+        if r.get("pnr_error"):
+            row["pnr_error"] = r["pnr_error"]
+        row["median_mhz"] = _median([x for x in row["fmax_mhz"] if x is not None])
+        print(f"n={n} stages={stages} seed={seed}: fmax {r['fmax_mhz']} MHz "
+              f"({row['pnr_wall_s'][-1]} s; synthesis {row['synth_wall_s']} s)", flush=True)
+        if done:
+            done(row)
+    return row
+
+
+def merge_seeds(old: dict | None, row: dict) -> dict:
+    """``row`` of fmax.json with the seeds of ``old`` (the row filed before, None if
+    none) that it lacks, when ``old`` is of the same design; the seeds in order and the
+    median again."""
+    if not old or old.get("verilog_sha256") != row["verilog_sha256"]:
+        return row
+    keys = ("fmax_mhz", "fmax_mhz_after_placement", "pnr_wall_s")
+    per = {s: tuple(old[k][i] for k in keys) for i, s in enumerate(old["seeds"])}
+    per.update({s: tuple(row[k][i] for k in keys) for i, s in enumerate(row["seeds"])})
+    out = dict(row, seeds=sorted(per))
+    for j, k in enumerate(keys):
+        out[k] = [per[s][j] for s in out["seeds"]]
+    out["median_mhz"] = _median([x for x in out["fmax_mhz"] if x is not None])
+    return out
+
+
+def fmax_table(rows: list) -> str:
+    """docs/rtl.md's Fmax table from reports/rtl/fmax.json's rows, as Markdown."""
+    out = ["| n | VCP stages a level | Fmax routed, seeds (MHz) | median (MHz) | LUT4s | FFs "
+           "| DSPs | VCP LUT4s | VCP FFs |", "|---:|---:|---|---:|---:|---:|---:|---:|---:|"]
+    for r in sorted(rows, key=lambda r: (r["n"], r["stages"])):
+        seeds = ", ".join(f"{x:.2f} ({s})" if x is not None else f"– ({s})"
+                          for s, x in zip(r["seeds"], r["fmax_mhz"]))
+        med = "–" if r.get("median_mhz") is None else f"{r['median_mhz']:.2f}"
+        t, v = r["total"], r["vcp"]
+        out.append(f"| {r['n']} | {r['stages']} | {seeds} | {med} | {t['luts']:,} "
+                   f"| {t['ffs']:,} | {t['dsps']} | {v['luts']:,} | {v['ffs']:,} |")
+    return "\n".join(out) + "\n"
+
+
+def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
+    """The Fmax study into reports/rtl/fmax.json, filed after every seed (rows of other
+    (n, stages) already there are kept), then its table printed."""
+    path = OUT / "fmax.json"
+
+    def filed() -> dict:
+        old = json.loads(path.read_text()) if path.exists() else {"rows": []}
+        return {(r["n"], r["stages"]): r for r in old["rows"]}
+
+    def done(row):
+        # Read again before each write: another --fmax run may have filed rows meanwhile
+        # (of the same design: its seeds are kept beside these).
+        rows = filed()
+        rows[row["n"], row["stages"]] = merge_seeds(rows.get((row["n"], row["stages"])), row)
+        write_json(path, {"rows": sorted(rows.values(), key=lambda r: (r["n"], r["stages"])),
+                          "note": "python -m dse.bench.rtl --fmax: per n and VCP stages a "
+                                  "level, one Yosys synthesis and one nextpnr-ecp5 place and "
+                                  "route a placer seed"})
+    for n in ns:
+        for st in stages:
+            fmax_row(n, st, seeds, screen, work, done)
+    print(fmax_table(list(filed().values())))
 
 
 def committed_designs() -> list:
     """Every design of the committed results (:func:`load_rtl_results`): (label, n, extra
-    --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash and each
-    row of variants.json."""
+    --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash, each
+    row of variants.json and each row of fmax.json."""
     committed = load_rtl_results(OUT)
     extras = {(n, name): extra for n, name, extra in _variant_designs()}
+    fmax = OUT / "fmax.json"
+    rows = json.loads(fmax.read_text())["rows"] if fmax.exists() else []
     return ([(f"n{r['n']}", r["n"], (), r["verilog_sha256"])
              for r in committed["runs"] if r.get("verilog_sha256")]
             + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
-                v["verilog_sha256"]) for v in committed["variants"]])
+                v["verilog_sha256"]) for v in committed["variants"]]
+            + [(f"n{r['n']} fmax, VCP stages {r['stages']}", r["n"],
+                (f"vcp.node_pipeline_stages={r['stages']}",), r["verilog_sha256"])
+               for r in rows])
 
 
 def check_designs(screen: int = SCREEN) -> bool:
@@ -519,6 +679,11 @@ def main(argv=None) -> int:
     a = _parser().parse_args(argv)
     if a.check:
         return 0 if check_designs(a.screen) else 1
+    if a.rounding:
+        return 0 if check_rounding() else 1
+    if a.fmax:
+        run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work))
+        return 0
     OUT.mkdir(parents=True, exist_ok=True)
     work = Path(a.work)
     if a.collect:

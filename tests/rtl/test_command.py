@@ -98,7 +98,7 @@ def test_a_broken_twin_makes_dse_rtl_exit_1_and_say_different(tmp_path, dse_rtl,
     (["vmu.interpolation=bilinear_literal"], "vmu.interpolation", "discrete or continuous"),
     (["memory.kind=page_dram", "memory.row_voxels=8"], "memory.kind", "sram"),
     (["rdp.order=tiles"], "rdp.order", "scanline"),
-    (["vcp.datapath_bits=16"], "vcp.datapath_bits", "2 ..."),
+    (["vcp.datapath_bits=17"], "vcp.datapath_bits", "2 ... 16"),
     # 48.15 ns clocks: 100 ns is 2.08 of them; the nearest valid values are 2 and 3.
     (["rtl.clock_ns=48.15"], "memory.cycle_ns", "nearest valid values: 96.3 or 144.45 ns"),
     (["rdp.span_setup_ns=50"], "rdp.span_setup_ns", "needs at least 2 clocks"),
