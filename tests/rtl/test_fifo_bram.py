@@ -68,18 +68,23 @@ def test_storage_by_depth():
 
 
 def test_twin_with_deep_fifos_keeps_image_and_model_cycles(twin):
-    from dse.rtl.model import model_cycles
-    from dse.rtl.sim import simulate_frame, structural_unit_cycles
-    # Deep FIFOs (block RAM) between every unit, the VCP slow to drain (3 stages a level)
-    # and culling off so that rays queue: the frame is the model's to the clock.
+    from dse.rtl.model import compare_counters, model_frame
+    from dse.rtl.sim import simulate_frame
+    # Deep FIFOs (block RAM) between every unit, 3-stage VCP nodes and culling off so that
+    # rays queue ahead of the PVM: the frame is the model's to the clock.
     cfg, scene, path, emu, p = twin("rtl-blobs", [
         ("volume.n", 8), ("screen.width", 8), ("screen.height", 8), ("rdp.culling", False),
         ("fifo.rdp_pvm", 8), ("fifo.pvm_lut", 6), ("fifo.lut_vcp", 16), ("fifo.vcp_sp", 5),
-        ("vcp.node_pipeline_stages", 3)])
+        ("vcp.node_pipeline_stages", 3), ("vcp.node_latency_ns", 150)])
     frame = simulate_frame(p)
     assert np.array_equal(frame.image_words, np.rint(emu.render().rgb * p.scale).astype(np.int64))
-    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-    assert frame.cycles == mc
+    mf = model_frame(cfg, scene, str(path), path.parent)
+    assert frame.cycles == mf.cycles
+    assert compare_counters(frame.units, mf.units) == []
+    assert compare_counters(frame.fifos, mf.fifos) == []
+    # The RDP sends a ray a clock and the PVM takes one every 2 (the 2-clock memory): the
+    # 8-deep block-RAM FIFO between them fills beyond a register FIFO's 4 entries.
+    assert frame.fifos["rdp->pvm"]["max_occupancy"] == 8
 
 
 def test_a_deep_fifo_synthesises_to_block_ram(tmp_path):

@@ -9,8 +9,18 @@ import re
 import numpy as np
 import pytest
 
-from dse.rtl.model import model_cycles
-from dse.rtl.sim import simulate_frame, structural_unit_cycles, verilog
+from dse.rtl.sim import simulate_frame, verilog
+
+
+def _model(cfg, scene, path, frame):
+    """The event model's clocks of the same config and scene (dse.rtl.model.model_frame:
+    nothing read back from ``frame``), its unit counters and FIFO maxima checked equal to
+    the twin's ``frame``'s."""
+    from dse.rtl.model import compare_counters, model_frame
+    mf = model_frame(cfg, scene, str(path), path.parent)
+    assert compare_counters(frame.units, mf.units) == []
+    assert compare_counters(frame.fifos, mf.fifos) == []
+    return mf.cycles
 
 
 def _frame(twin, over):
@@ -20,39 +30,39 @@ def _frame(twin, over):
     frame = simulate_frame(p)
     image = emu.render()
     assert np.array_equal(frame.image_words, np.rint(image.rgb * p.scale).astype(np.int64))
-    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-    return frame, mc, p
+    return frame, _model(cfg, scene, path, frame), p
 
 
 @pytest.mark.parametrize("stages", [2, 3, 4])
 def test_split_nodes_keep_the_image_and_the_models_cycles(twin, stages):
     # Culling off on a 6 x 6 screen: every ray goes through, so the tree's tail shows.
-    over = [("vcp.node_pipeline_stages", stages), ("rdp.culling", False),
-            ("screen.width", 6), ("screen.height", 6)]
-    frame, mc, p = _frame(twin, over)
-    base, _mc1, _p = _frame(twin, over[1:])
+    over = [("rdp.culling", False), ("screen.width", 6), ("screen.height", 6)]
+    # A level of S stages takes S clocks (vcp.node_latency_ns = S x 50 ns).
+    frame, mc, p = _frame(twin, over + [("vcp.node_pipeline_stages", stages),
+                                        ("vcp.node_latency_ns", 50 * stages)])
+    base, _mc1, _p = _frame(twin, over)
     assert frame.cycles == mc
     # 3 levels at n = 8: each extra stage a level adds 3 clocks to the frame's tail only.
     assert frame.cycles - base.cycles == 3 * (stages - 1)
 
 
 def test_two_by_two_frame_by_hand_with_two_stage_nodes(twin):
-    # As the one-stage frame of test_twin (45 clocks: RDP 4 x 10, PVM 1, LUT 1, VCP 2
-    # levels, SP 1) with 2 clocks a level: 45 + 2 = 47.
+    # As the one-stage frame of test_twin (13 clocks: the last ray leaves the PVM at 9,
+    # LUT 9-10, VCP 2 levels 10-12, SP 12-13) with 2 clocks a level: 13 + 2 = 15.
     cfg, scene, path, emu, p = twin("rtl-parallel", [
         ("volume.n", 4), ("screen.width", 2), ("screen.height", 2), ("rdp.culling", False),
-        ("vcp.node_pipeline_stages", 2)])
+        ("vcp.node_pipeline_stages", 2), ("vcp.node_latency_ns", 100)])
     frame = simulate_frame(p)
-    assert frame.rays == 4 and frame.cycles == 47
-    mc, _ = model_cycles(cfg, scene, structural_unit_cycles(p), str(path), path.parent)
-    assert mc == 47
+    assert frame.rays == 4 and frame.cycles == 15
+    assert _model(cfg, scene, path, frame) == 15
 
 
 def test_the_first_stage_registers_the_products(twin):
     # n = 4, 8-bit words, 3 stages: level 0's first stage holds each node's K_l (8 bits)
     # and its four products (16 bits); the second the rounded words (9 bits).
     *_, p = twin("rtl-parallel", [("volume.n", 4), ("screen.width", 2), ("screen.height", 2),
-                                  ("vcp.node_pipeline_stages", 3)])
+                                  ("vcp.node_pipeline_stages", 3),
+                                  ("vcp.node_latency_ns", 150)])
     text = verilog(p)
     for reg, w in (("l0s0n0p0", 8), ("l0s0n0p3", 16), ("l0s0n0p6", 16), ("l0s1n0p3", 9)):
         assert re.search(rf"reg \[{w - 1}:0\] {reg}\b", text), reg
