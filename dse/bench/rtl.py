@@ -22,8 +22,6 @@ reports/rtl/variants.json.  One mode a run, then the fit is refreshed (but for -
   simulation;
 * ``--collect WORK`` / ``--restat WORK`` -- results of runs in WORK/ (a simulation whose
   synthesis had not finished; the Yosys statistics read again) into reports/rtl/;
-* ``--ecp5-model`` -- rewrite models/akashi92-ecp5.yaml from n32.json's unit cycles and
-  the routed Fmax;
 * ``--markdown`` -- print docs/rtl.md's tables.
 
 Every n<N>.json and variants.json row carries ``verilog_sha256``
@@ -55,7 +53,10 @@ SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs16.yaml",
 SCREEN = 32
 #: The RDP the committed results are of: a test per pixel, in scanline order (the RDP of
 #: models/akashi92-ecp5.yaml; models/akashi92.yaml's default culls by spans).
-PINNED = ("rdp.cull_mode=pixels", "rdp.order=scanline")
+PINNED = ("rdp.cull_mode=pixels", "rdp.order=scanline",
+          # The twin's clock, 50 ns (models/akashi92-ecp5.yaml): the paper's 100 ns memory
+          # 2 clocks, its RDP and SP times 1; a LUT read and a VCP level 1 clock.
+          "rtl.clock_ns=50", "lut.latency_ns=50", "vcp.node_latency_ns=50")
 
 
 #: Other configurations simulated (no synthesis) at n = 8 and 16 by ``--variants``, into
@@ -64,7 +65,8 @@ VARIANTS = (
     ("spans", ("rdp.cull_mode=spans",), {}),
     ("continuous", ("vmu.interpolation=continuous",), {}),
     ("continuous, split banks", ("vmu.interpolation=continuous", "vmu.split_banks=true"), {}),
-    ("folded (n/4 nodes), 2-stage VCP nodes", ("vcp.node_pipeline_stages=2",),
+    ("folded (n/4 nodes), 2-stage VCP nodes", ("vcp.node_pipeline_stages=2",
+                                                "vcp.node_latency_ns=100"),
      {8: ("vmu.nodes=2",), 16: ("vmu.nodes=4",)}),
     ("continuous, folded (n/4 nodes), spans, 1-ray FIFOs",
      ("vmu.interpolation=continuous", "rdp.cull_mode=spans", "fifo.rdp_pvm=1",
@@ -130,90 +132,13 @@ def run_variant(n: int, screen: int, name: str, extra: tuple, work: Path) -> dic
                    applied=applied,
                    progress=lambda m: print(f"  n={n} {name}: {m}", file=sys.stderr, flush=True))
     keep = ("cycles", "model_cycles", "cycles_match", "image_max_abs_diff", "rays_dispatched",
-            "n", "nodes", "passes", "screen", "scene", "unit_cycles", "sim_wall_s",
+            "n", "nodes", "passes", "screen", "scene", "unit_clocks", "units_equal",
+            "fifos_equal", "equal", "bottleneck_model", "bottleneck_rtl", "sim_wall_s",
             "verilog_sha256")
     out = {k: res[k] for k in keep}
     out["name"] = name
     out["command"] = command(n, screen, False, extra)
     return out
-
-
-ECP5_MODEL = ROOT / "models" / "akashi92-ecp5.yaml"
-
-
-def ecp5_clock(runs: dict) -> tuple:
-    """(Fmax in MHz, where it comes from) for models/akashi92-ecp5.yaml: n = 32's routed
-    Fmax; else n = 32's with its multipliers in LUTs (``--nodsp``: the design as built needs
-    more DSP blocks than the device has); else the largest n that was routed."""
-    r32 = runs.get(32, {})
-    for key, how in (("synth", ""), ("synth_nodsp", " --nodsp")):
-        fmax = (r32.get(key) or {}).get("fmax_mhz")
-        if fmax:
-            extra = (" with its multipliers in LUTs (synth_ecp5 -nodsp: as built it needs "
-                     f"{r32['synth']['utilisation']['MULT18X18D'][0]} DSP blocks, the "
-                     "device has 156)") if key == "synth_nodsp" else ""
-            return fmax, (f"the routed Fmax of n = 32{extra}, {fmax:.2f} MHz "
-                          f"(reports/rtl/n32.json, {key}.fmax_mhz: python -m dse.bench.rtl "
-                          f"--synth-only{how} --n 32)")
-    routed = [r for r in runs.values() if (r.get("synth") or {}).get("fmax_mhz")]
-    if not routed:
-        return None, None
-    best = max(routed, key=lambda r: r["n"])
-    fmax = best["synth"]["fmax_mhz"]
-    return fmax, (f"the routed Fmax of n = {best['n']}, {fmax:.2f} MHz (n = 32 was not "
-                  f"routed; reports/rtl/n{best['n']}.json, synth.fmax_mhz: python -m "
-                  f"dse.bench.rtl --synth-only --n {best['n']})")
-
-
-def ecp5_model_text(run: dict, fmax: float, where: str) -> str:
-    """models/akashi92-ecp5.yaml: the machine of ``run`` (reports/rtl/n32.json, its
-    ``unit_cycles``) with one clock at ``fmax`` (MHz; ``where``: its source), every figure
-    with the command that produced it."""
-    u = run["unit_cycles"]
-    clk = round(1000.0 / fmax, 2)
-    ns = lambda k: f"{k * clk:.2f}"          # noqa: E731  clocks -> ns
-    return f"""# The machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
-# n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
-# docs/rtl.md, the RDP testing every pixel in scanline order, and every unit time = the
-# RTL's clocks per unit (reports/rtl/n{run['n']}.json, unit_cycles: {run['command']})
-# x one clock at {where}.
-# One clock = {clk:.2f} ns. Keys not set here are the paper's (models/akashi92.yaml).
-# Written by python -m dse.bench.rtl --ecp5-model (do not edit by hand).
-schema_version: 1
-name: akashi92-ecp5
-description: Akashi et al.'s machine as the RTL twin on an ECP5, 32^3, 64x64, unit times from RTL clocks
-
-volume:
-  n: 32                  # voxels per edge: the largest machine dse rtl builds (docs/rtl.md)
-
-screen:
-  width: 64              # pixels: the largest screen dse rtl simulates
-  height: 64             # pixels
-
-memory:
-  cycle_ns: {ns(1)}          # 1 clock: the banks are synchronous block RAMs (unit_cycles.pvm)
-
-rdp:
-  cull_mode: pixels        # the twin's RDP tests every pixel (as the committed runs, docs/rtl.md)
-  order: scanline         # pixels row by row, as the twin visits them (docs/rtl.md)
-  pixel_test_ns: {ns(u['rdp']['pixel_test'])}    # {u['rdp']['pixel_test']} clocks a pixel at setup_bits 16 (unit_cycles.rdp.pixel_test)
-  ray_setup_ns: {ns(u['rdp']['ray_setup'])}      # {u['rdp']['ray_setup']} clock to hand a ray to the FIFO (unit_cycles.rdp.ray_setup)
-  setup_bits: 16         # fraction bits of the fixed-point ray set-up (docs/rtl.md)
-
-lut:
-  latency_ns: {ns(u['lut']['latency'])}        # {u['lut']['latency']} clock: one synchronous table read (unit_cycles.lut)
-  pipeline_stages: 1     # one register (unit_cycles.lut: interval = latency)
-  delta_d_levels: 4      # Delta-d tables per LUT (the twin's default)
-  output_bits: 8         # bits of K and alpha' (the twin's default)
-
-vcp:
-  node_latency_ns: {ns(u['vcp']['stages_per_level'])}   # {u['vcp']['stages_per_level']} clock per tree level (unit_cycles.vcp: latency = levels)
-  node_pipeline_stages: {u['vcp']['stages_per_level']}  # register stages per level
-  datapath_bits: 8       # bits of K and alpha in the nodes (the twin's default)
-
-sp:
-  pixel_ns: {ns(u['sp']['interval'])}          # {u['sp']['interval']} clock: the pixel is written the clock after it arrives (unit_cycles.sp)
-"""
 
 
 def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
@@ -330,9 +255,6 @@ def _parser() -> argparse.ArgumentParser:
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
                          "(and the design hash of its machine.v) into reports/rtl/n<N>.json "
                          "(after a change of the parser)")
-    ap.add_argument("--ecp5-model", action="store_true",
-                    help="rewrite models/akashi92-ecp5.yaml from reports/rtl/n32.json's unit "
-                         "cycles and the routed Fmax of the largest n that has one")
     ap.add_argument("--variants", action="store_true",
                     help="simulate the other configurations (continuous, split banks, spans, "
                          "folded, pipelined, 1-ray FIFOs) at n = 8 and 16 into "
@@ -398,19 +320,6 @@ def restat(works) -> None:
                     r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
                 _write(n, r)
                 print(f"n={n}: re-read {stat}")
-
-
-def write_ecp5_model() -> bool:
-    """Rewrite models/akashi92-ecp5.yaml from the committed results; False (and a
-    message) without reports/rtl/n32.json or a routed Fmax."""
-    runs = {r["n"]: r for r in load_rtl_results(OUT)["runs"]}
-    fmax, where = ecp5_clock(runs)
-    if 32 not in runs or fmax is None:
-        print("need reports/rtl/n32.json and a routed Fmax", file=sys.stderr)
-        return False
-    ECP5_MODEL.write_text(ecp5_model_text(runs[32], fmax, where))
-    print(f"wrote {ECP5_MODEL}: one clock at {where}")
-    return True
 
 
 def _variant_designs() -> list:
@@ -674,7 +583,7 @@ def check_designs(screen: int = SCREEN) -> bool:
 
 def main(argv=None) -> int:
     """``python -m dse.bench.rtl`` (the module docstring); exit status 0, 1 when --check
-    finds a design changed, 2 when --ecp5-model lacks its inputs.  Every mode but --check
+    finds a design changed.  Every mode but --check
     ends with the fit refreshed."""
     a = _parser().parse_args(argv)
     if a.check:
@@ -690,9 +599,6 @@ def main(argv=None) -> int:
         collect(a.collect)
     elif a.restat:
         restat(a.restat)
-    elif a.ecp5_model:
-        if not write_ecp5_model():
-            return 2
     elif a.variants:
         run_variants(a.screen, work)
     elif a.synth_only:
