@@ -42,3 +42,18 @@ def dse_rtl(run_dse, models_dir):
     """``dse_rtl(*args)``: ``dse rtl models/akashi92-ecp5.yaml ARGS`` by ``run_dse``;
     returns (exit status, stdout, stderr)."""
     return functools.partial(run_dse, "rtl", models_dir / "akashi92-ecp5.yaml")
+
+
+@pytest.fixture
+def model_clocks():
+    """``model_clocks(cfg, scene, path, frame)``: the event model's clocks of the same config
+    and scene (:func:`dse.rtl.model.model_frame`: nothing read back from ``frame``), after
+    checking its unit counters and FIFO maxima equal to the twin's ``frame``'s."""
+    from dse.rtl.model import compare_counters, model_frame
+
+    def check(cfg, scene, path, frame):
+        mf = model_frame(cfg, scene, str(path), path.parent)
+        assert compare_counters(frame.units, mf.units) == []
+        assert compare_counters(frame.fifos, mf.fifos) == []
+        return mf.cycles
+    return check

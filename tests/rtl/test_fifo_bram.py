@@ -67,8 +67,7 @@ def test_storage_by_depth():
         Fragment.get(f, None)
 
 
-def test_twin_with_deep_fifos_keeps_image_and_model_cycles(twin):
-    from dse.rtl.model import compare_counters, model_frame
+def test_twin_with_deep_fifos_keeps_image_and_model_cycles(twin, model_clocks):
     from dse.rtl.sim import simulate_frame
     # Deep FIFOs (block RAM) between every unit, 3-stage VCP nodes and culling off so that
     # rays queue ahead of the PVM: the frame is the model's to the clock.
@@ -78,10 +77,7 @@ def test_twin_with_deep_fifos_keeps_image_and_model_cycles(twin):
         ("vcp.node_pipeline_stages", 3), ("vcp.node_latency_ns", 150)])
     frame = simulate_frame(p)
     assert np.array_equal(frame.image_words, np.rint(emu.render().rgb * p.scale).astype(np.int64))
-    mf = model_frame(cfg, scene, str(path), path.parent)
-    assert frame.cycles == mf.cycles
-    assert compare_counters(frame.units, mf.units) == []
-    assert compare_counters(frame.fifos, mf.fifos) == []
+    assert frame.cycles == model_clocks(cfg, scene, path, frame)
     # The RDP sends a ray a clock and the PVM takes one every 2 (the 2-clock memory): the
     # 8-deep block-RAM FIFO between them fills beyond a register FIFO's 4 entries.
     assert frame.fifos["rdp->pvm"]["max_occupancy"] == 8

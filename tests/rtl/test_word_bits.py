@@ -10,19 +10,9 @@ import pytest
 from dse.rtl.sim import simulate_frame
 
 
-def _model(cfg, scene, path, frame):
-    """The event model's clocks of the same config and scene (dse.rtl.model.model_frame:
-    nothing read back from ``frame``), its unit counters and FIFO maxima checked equal to
-    the twin's ``frame``'s."""
-    from dse.rtl.model import compare_counters, model_frame
-    mf = model_frame(cfg, scene, str(path), path.parent)
-    assert compare_counters(frame.units, mf.units) == []
-    assert compare_counters(frame.fifos, mf.fifos) == []
-    return mf.cycles
-
 
 @pytest.mark.parametrize("lut_bits, vcp_bits", [(16, 16), (12, 16), (16, 11), (2, 2)])
-def test_wide_words_keep_the_image_and_the_cycles(twin, lut_bits, vcp_bits):
+def test_wide_words_keep_the_image_and_the_cycles(twin, model_clocks, lut_bits, vcp_bits):
     cfg, scene, path, emu, p = twin("rtl-parallel", [
         ("volume.n", 4), ("screen.width", 8), ("screen.height", 6),
         ("lut.output_bits", lut_bits), ("vcp.datapath_bits", vcp_bits)])
@@ -31,5 +21,5 @@ def test_wide_words_keep_the_image_and_the_cycles(twin, lut_bits, vcp_bits):
     image = emu.render()
     words = np.rint(image.rgb * p.scale).astype(np.int64)
     assert np.array_equal(frame.image_words, words) and words.max() > 0
-    mc = _model(cfg, scene, path, frame)
+    mc = model_clocks(cfg, scene, path, frame)
     assert frame.cycles == mc
