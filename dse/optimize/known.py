@@ -34,14 +34,14 @@ def _design_cost(cfg) -> dict:
     return design_cost(cfg, parts, logic_resources(cfg) if parts.logic is not None else None)
 
 
-def _model_value(timing, name: str, cfg=None) -> Optional[float]:
+def _model_value(timing, name: str, part_cost) -> Optional[float]:
     """``name`` from the machine model ``timing`` (or, for the part costs of
-    :data:`dse.cost.COST_KEYS`, from machine ``cfg``'s parts), or None when it needs a
-    tier."""
+    :data:`dse.cost.COST_KEYS`, from ``part_cost()``, the machine's
+    :func:`_design_cost`), or None when it needs a tier."""
     if name.startswith("cost."):
         from ..cost import COST_KEYS
         key = name[len("cost."):]
-        v = _design_cost(cfg).get(key) if key in COST_KEYS else timing.cost_dict.get(key)
+        v = part_cost().get(key) if key in COST_KEYS else timing.cost_dict.get(key)
         return None if v is None else float(v)
     if name == "memory_bytes":
         return float(timing.memory_bytes)
@@ -54,7 +54,15 @@ def known_values(objectives, leaves: frozenset, point) -> list[Optional[float]]:
     """Per objective (each with ``name`` and ``sense``), its value for the resolved
     point ``point`` (a :class:`dse.sweep.spec.PlannedPoint`) to minimise (``max``
     negated), or None when only an evaluation tells it."""
-    timing = cfg = None
+    timing = cfg = cost = None
+
+    def part_cost() -> dict:
+        """The design's part cost, worked out once for all its cost objectives."""
+        nonlocal cost
+        if cost is None:
+            cost = _design_cost(cfg)
+        return cost
+
     out: list[Optional[float]] = []
     for o in objectives:
         v: Optional[float] = None
@@ -73,7 +81,7 @@ def known_values(objectives, leaves: frozenset, point) -> list[Optional[float]]:
                 from ..machine.timing import machine_timing
                 cfg = MachineConfig.model_validate_json(point.config_json)
                 timing = machine_timing(cfg)
-            v = _model_value(timing, o.name, cfg)
+            v = _model_value(timing, o.name, part_cost)
         out.append(None if v is None else (-v if o.sense == "max" else v))
     return out
 
