@@ -70,16 +70,13 @@ PYMOO_ALGORITHMS = ("pymoo-nsga2", "pymoo-nsga3", "pymoo-smsemoa")
 ALGORITHMS = ("auto",) + tuple(OPTUNA_SAMPLERS) + PYMOO_ALGORITHMS + ("random-numpy",)
 
 
-def _round_seed(seed: int, round_no: int) -> int:
-    """The sampler's seed of one round (as :func:`dse.optimize.engine._round_seed`)."""
-    return int(np.random.SeedSequence([seed, 0, round_no]).generate_state(1)[0])
-
-
 def _run_optuna(table, factory, budget: int, seed: int, batch: int) -> list[int]:
     """Evaluated design numbers, in order, of an Optuna sampler on ``table``."""
     import optuna
     from optuna.distributions import CategoricalDistribution
     from optuna.trial import TrialState
+
+    from ..optimize.proposers import round_seed
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     dists = {k: CategoricalDistribution(tuple(range(len(lv))))
              for k, lv in zip(table.keys, table.levels)}
@@ -89,7 +86,7 @@ def _run_optuna(table, factory, budget: int, seed: int, batch: int) -> list[int]
     proposals, round_no = 0, 0
     has_cons = any(s == "ok" and v > 0 for s, v in zip(table.status, table.violation))
     while len(done) < budget and proposals < MAX_PROPOSALS_PER_BUDGET * budget:
-        study.sampler = factory(_round_seed(seed, round_no), budget)
+        study.sampler = factory(round_seed(seed, 0, round_no), budget)
         round_no += 1
         trials = [study.ask(dists) for _ in range(min(batch, budget - len(done)))]
         for trial in trials:
