@@ -30,6 +30,7 @@ from ..errors import InputError
 from ..sweep.point import ChunkContext
 from ..sweep.spec import resolve_point
 from .fields import value_of
+from .pareto_local import _non_dominated
 from .proposers import typed
 
 __all__ = ["run_screen", "screen_designs", "screen_ranking"]
@@ -65,12 +66,7 @@ def _peel(v: np.ndarray) -> np.ndarray:
     left = np.arange(len(v))
     r = 0
     while len(left):
-        sub = v[left]
-        keep = np.ones(len(left), dtype=bool)
-        for i in range(len(left)):
-            le = np.all(sub <= sub[i], axis=1)
-            lt = np.any(sub < sub[i], axis=1)
-            keep[i] = not np.any(le & lt)
+        keep = _non_dominated(v[left])
         rank[left[keep]] = r
         left = left[~keep]
         r += 1
