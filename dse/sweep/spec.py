@@ -397,10 +397,12 @@ def _anchor_part_values(spec: SweepSpec, values: dict) -> None:
     """A part path a point takes from the sweep file (``memory.part``, ``logic.part``)
     made absolute against the sweep file's folder, in place."""
     from ..config.part import PART_KEYS, anchor_part_ref
+    keys = [k for k in PART_KEYS if k in values]
+    if not keys:                 # most sweeps swap no part: no path resolved a point
+        return
     base = spec.path.resolve().parent if spec.path is not None else Path.cwd()
-    for key in PART_KEYS:
-        if key in values:
-            values[key] = anchor_part_ref(values[key], base)
+    for key in keys:
+        values[key] = anchor_part_ref(values[key], base)
 
 
 def _read_parts(cfg: MachineConfig) -> None:
