@@ -72,7 +72,7 @@ def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
     from ..machine.dispatch import needs_stream
     from ..machine.timing import machine_timing
     parts = _parts(cfg)
-    dims = scene_entry.dims if scene_entry.dims is not None else (cfg.volume.n,) * 3
+    dims = scene_entry.volume_dims(cfg.volume.n)
     if fidelity == "analytic" and not needs_stream(cfg):
         from ..tiers.analytic import simulate_analytic
         pixels, dispatched = cache.counts(scene_entry, cfg)

@@ -60,6 +60,11 @@ class SceneEntry:
     key: str                         # sha256 of scene_json (geometry cache key)
     dims: Optional[tuple[int, int, int]]   # None for the standard view (n^3)
 
+    def volume_dims(self, n):
+        """The scene's volume dimensions on a machine of size ``n`` (n^3 for the standard
+        view)."""
+        return self.dims if self.dims is not None else (n, n, n)
+
 
 @dataclass(frozen=True)
 class PlannedPoint:
@@ -320,7 +325,7 @@ class _Env:
 def _scene_vars(scene: SceneEntry, n: Any) -> dict:
     """The scene variables of a point: the volume's dimensions (n^3 for the
     standard view) and the scene's name."""
-    dims = scene.dims if scene.dims is not None else (n, n, n)
+    dims = scene.volume_dims(n)
     return {"scene.nx": dims[0], "scene.ny": dims[1], "scene.nz": dims[2],
             "scene.name": scene.name}
 
