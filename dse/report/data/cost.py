@@ -21,7 +21,7 @@ from typing import Any, Mapping, Sequence
 
 from .results import is_number
 
-__all__ = ["COST_MEASURES", "PART_MEASURES", "PART_COST_LABELS", "point_cost",
+__all__ = ["COST_MEASURES", "PART_MEASURES", "PART_COST_LABELS", "COST_LABELS", "point_cost",
            "speed_cost_front"]
 
 #: Measures of what a design costs on its parts (dse.cost) beside ``cost_price_usd`` and
@@ -38,6 +38,8 @@ COST_MEASURES = (("memory_bytes", "volume memory (MiB, all copies)"),
                  ("vmu_nodes", "VMU nodes"),
                  ("vcp_nodes", "VCP nodes"),
                  ("luts", "c/α LUTs"))
+#: The label of every measure :func:`point_cost` names: the model's, then the parts'.
+COST_LABELS = {**dict(COST_MEASURES), **PART_COST_LABELS}
 
 
 def _model_cost(config_json: str) -> dict[str, int]:

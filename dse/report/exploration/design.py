@@ -12,7 +12,7 @@ among them are left out, since they measure the run, not the image."""
 
 from __future__ import annotations
 
-from ..data.cost import COST_MEASURES, PART_COST_LABELS, point_cost, speed_cost_front
+from ..data.cost import COST_LABELS, COST_MEASURES, point_cost, speed_cost_front
 from ..data.results import Axis, SweepResults
 from ..document import Document
 from ..figures import axis_label, cost_figure, response_figure, sensitivity_figure
@@ -40,7 +40,7 @@ def cost_section(doc: Document, res: SweepResults, inp: ReportInputs) -> None:
     costs = [point_cost(r) for r in done]
     keys = [k for k, _ in COST_MEASURES] + sorted({k for c in costs for k in c}
                                                   - {k for k, _ in COST_MEASURES})
-    labels = {**dict(COST_MEASURES), **PART_COST_LABELS}
+    labels = COST_LABELS
     doc.p("Hardware cost is counted in parts: the volume memory with all its copies "
           "(memory.copies x n³ x voxel bytes; the paper's 3 copies), VMU nodes, VCP tree "
           "nodes (n - 1 for a binary tree over n nodes) and c/α LUTs (one per VMU node). A "

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from typing import Optional
 
-from ..data.cost import COST_MEASURES, PART_COST_LABELS, point_cost, speed_cost_front
+from ..data.cost import COST_LABELS, COST_MEASURES, PART_COST_LABELS, point_cost, \
+    speed_cost_front
 from ..data.results import SweepResults
 from ..document.blocks import Document, Interactive
 from ..figures import axis_label
@@ -50,7 +51,7 @@ def _sweep_measures(rows: list[dict], costs: list[dict]) -> tuple[list[dict], li
     """``(measures, cost keys)`` of the view over the done ``rows`` and their ``costs``
     (:func:`~dse.report.data.cost.point_cost` of each): frame time (ms), every cost
     measure that varies and PSNR when stored."""
-    labels = {**dict(COST_MEASURES), **PART_COST_LABELS}
+    labels = COST_LABELS
     # What the designs cost on their parts first (price, chips, power), where stored.
     keys = [k for k in PART_COST_LABELS if all(k in c for c in costs)
             and len({c[k] for c in costs}) > 1]
