@@ -54,9 +54,9 @@ def _skew_modules(n: int, modules: int) -> np.ndarray:
 def bank_shapes(cfg) -> list[tuple[int, int]]:
     """[(banks, voxels in each)] of machine ``cfg``: every bank ``memory_bytes`` counts
     (see the module docstring), grouped by shape, largest shape first."""
+    from ..machine.hardware import volume_buffers
     n, nodes, m = cfg.volume.n, cfg.vmu_nodes, cfg.memory
-    h = cfg.host
-    times = cfg.pvm.count * (2 if (h.overlap and h.reload_per_frame) else 1)
+    times = cfg.pvm.count * volume_buffers(cfg)        # as memory_bytes counts them
     shapes: dict[int, int] = {}
     if m.organisation == "skewed":
         counts = _skew_modules(n, nodes).tolist()

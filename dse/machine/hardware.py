@@ -27,14 +27,20 @@ from __future__ import annotations
 from ..config.machine import MachineConfig
 from .tree import passes, vcp_depth, vcp_tree_nodes
 
-__all__ = ["memory_bytes", "hardware_cost", "vcp_tree_nodes"]
+__all__ = ["memory_bytes", "volume_buffers", "hardware_cost", "vcp_tree_nodes"]
+
+
+def volume_buffers(cfg: MachineConfig) -> int:
+    """Volume buffers a pipeline holds: 2 with a second buffer (``host.overlap`` with
+    ``host.reload_per_frame``), else 1."""
+    h = cfg.host
+    return 2 if (h.overlap and h.reload_per_frame) else 1
 
 
 def memory_bytes(cfg: MachineConfig) -> int:
     """Volume memory of ``cfg`` in bytes, every copy and buffer included."""
-    n, h = cfg.volume.n, cfg.host
-    buffers = 2 if (h.overlap and h.reload_per_frame) else 1
-    return cfg.pvm.count * buffers * cfg.memory.copies * n ** 3 * cfg.volume.voxel_bytes
+    n = cfg.volume.n
+    return cfg.pvm.count * volume_buffers(cfg) * cfg.memory.copies * n ** 3 * cfg.volume.voxel_bytes
 
 
 def hardware_cost(cfg: MachineConfig) -> dict[str, int]:
