@@ -60,6 +60,11 @@ class SceneEntry:
     key: str                         # sha256 of scene_json (geometry cache key)
     dims: Optional[tuple[int, int, int]]   # None for the standard view (n^3)
 
+    def volume_dims(self, n):
+        """The scene's volume dimensions on a machine of size ``n`` (n^3 for the standard
+        view)."""
+        return self.dims if self.dims is not None else (n, n, n)
+
 
 @dataclass(frozen=True)
 class PlannedPoint:
@@ -320,7 +325,7 @@ class _Env:
 def _scene_vars(scene: SceneEntry, n: Any) -> dict:
     """The scene variables of a point: the volume's dimensions (n^3 for the
     standard view) and the scene's name."""
-    dims = scene.dims if scene.dims is not None else (n, n, n)
+    dims = scene.volume_dims(n)
     return {"scene.nx": dims[0], "scene.ny": dims[1], "scene.nz": dims[2],
             "scene.name": scene.name}
 
@@ -397,10 +402,12 @@ def _anchor_part_values(spec: SweepSpec, values: dict) -> None:
     """A part path a point takes from the sweep file (``memory.part``, ``logic.part``)
     made absolute against the sweep file's folder, in place."""
     from ..config.part import PART_KEYS, anchor_part_ref
+    keys = [k for k in PART_KEYS if k in values]
+    if not keys:                 # most sweeps swap no part: no path resolved a point
+        return
     base = spec.path.resolve().parent if spec.path is not None else Path.cwd()
-    for key in PART_KEYS:
-        if key in values:
-            values[key] = anchor_part_ref(values[key], base)
+    for key in keys:
+        values[key] = anchor_part_ref(values[key], base)
 
 
 def _read_parts(cfg: MachineConfig) -> None:
