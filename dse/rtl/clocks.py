@@ -49,7 +49,8 @@ class RtlClocks:
     rdp_extra: int = 0
 
 
-def _refuse(key, value, rule, fix=None):
+def _refuse(key: str, value, rule: str, fix: str | None = None):
+    """Raise the InputError of a configuration the twin does not build."""
     raise InputError(rule, source="dse rtl", key=key, value=value, fix=fix)
 
 

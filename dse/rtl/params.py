@@ -13,12 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
 from ..geometry.rdpfixed import (COORD_LIMIT_BITS, FixedCamera, fixed_camera, fixed_setup,
                                  level_thresholds)
 from ..geometry.raysetup import IN_PLANE_AXES
 from ..machine.timing import vcp_depth
-from .clocks import rtl_clocks
+from .clocks import _refuse, rtl_clocks
 
 __all__ = ["RtlParams", "rtl_params", "MAX_N", "MAX_SCREEN_EDGE", "MAX_WORD_BITS",
            "round_div", "design_params", "view_loads"]
@@ -82,11 +81,6 @@ class RtlParams:
     def bank_shape(self, a: int) -> tuple:
         """(n_b, n_c): the sizes of axis a's planes along its in-plane axes b and c."""
         return _shape(self.dims, a)
-
-
-def _refuse(key: str, value, rule: str, fix: str | None = None):
-    """Raise the InputError of a configuration the twin does not build."""
-    raise InputError(rule, source="dse rtl", key=key, value=value, fix=fix)
 
 
 def check_size(cfg) -> None:
