@@ -53,13 +53,8 @@ def elaborate(cfg, scene, volume, source: str):
     """(params, emulator, camera, Verilog text) of the twin for machine ``cfg`` rendering
     ``scene`` with ``volume``'s voxels (``source``: the scene's name in messages).  Raises
     InputError for what the twin does not build."""
-    from ..geometry.camera import camera_from_config
-    from ..render.emulator import MachineEmulator
-    from .params import rtl_params
     from .sim import verilog
-    emu = MachineEmulator(cfg, scene, volume, source)
-    cam = camera_from_config(scene.camera)
-    p = rtl_params(cfg, scene, emu, cam)
+    p, emu, cam = _view(cfg, scene, volume, source)
     return p, emu, cam, verilog(p)
 
 
@@ -97,17 +92,12 @@ def compare_twin(cfg, scene, volume, source: str, base_dir, p=None, emu=None, ca
     twin, built here when None; ``frame``: its simulated frame, simulated here when None)
     against the event model of the same config and scene in the twin's clock (nothing
     from the simulation goes into it) and the emulator."""
-    from ..geometry.camera import camera_from_config
-    from ..render.emulator import MachineEmulator
     from .model import model_frame
-    from .params import rtl_params
     from .rdp import pipeline_depth
     from .sim import simulate_frame
     from .top import UNITS
     if p is None:
-        emu = MachineEmulator(cfg, scene, volume, source)
-        cam = camera_from_config(scene.camera)
-        p = rtl_params(cfg, scene, emu, cam)
+        p, emu, cam = _view(cfg, scene, volume, source)
     if frame is None:
         frame = simulate_frame(p)
     image = emu.render(cam)
