@@ -28,29 +28,21 @@ def load_rtl_results(folder: Path = RTL_DIR) -> dict:
     results in ``folder`` (default ``reports/rtl/``, or the wheel's copy): every
     readable ``n<N>.json`` by n, ``fit.json`` (None when missing or unreadable),
     ``variants.json`` ([] likewise) and ``regimes.json`` (None likewise)."""
-    runs = []
-    for f in sorted(Path(folder).glob("n*.json")):
-        try:
-            runs.append(json.loads(f.read_text()))
-        except (OSError, ValueError):
-            continue
+    folder = Path(folder)
+    skip = object()
+    runs = [r for f in sorted(folder.glob("n*.json")) if (r := _read_json(f, skip)) is not skip]
     runs.sort(key=lambda r: r.get("n", 0))
-    fit = None
+    return {"runs": runs, "fit": _read_json(folder / "fit.json"),
+            "variants": _read_json(folder / "variants.json", []),
+            "regimes": _read_json(folder / "regimes.json")}
+
+
+def _read_json(path: Path, default=None):
+    """``path``'s JSON; ``default`` when it is missing or unreadable."""
     try:
-        fit = json.loads((Path(folder) / "fit.json").read_text())
+        return json.loads(path.read_text())
     except (OSError, ValueError):
-        pass
-    variants = []
-    try:
-        variants = json.loads((Path(folder) / "variants.json").read_text())
-    except (OSError, ValueError):
-        pass
-    regimes = None
-    try:
-        regimes = json.loads((Path(folder) / "regimes.json").read_text())
-    except (OSError, ValueError):
-        pass
-    return {"runs": runs, "fit": fit, "variants": variants, "regimes": regimes}
+        return default
 
 
 def _num(x, fmt="{:,}"):
