@@ -21,18 +21,15 @@ def twin(models_dir, scenes_dir):
     of models/akashi92.yaml with the twin's fixed point and ``over`` (a list of (key,
     value)) rendering models/scenes/SCENE_NAME.yaml."""
     from dse.config import load_machine, load_scene
-    from dse.geometry.camera import camera_from_config
     from dse.io.volume import read_scene_volume
-    from dse.render.emulator import MachineEmulator
-    from dse.rtl.params import rtl_params
+    from dse.rtl.run import _view
 
     def build(scene_name: str, over: list):
         path = scenes_dir / f"{scene_name}.yaml"
         scene = load_scene(path)
         vol = read_scene_volume(scene, str(path), path.parent)
         cfg = load_machine(models_dir / "akashi92.yaml", FIXED + over)
-        emu = MachineEmulator(cfg, scene, vol)
-        p = rtl_params(cfg, scene, emu, camera_from_config(scene.camera))
+        p, emu, _cam = _view(cfg, scene, vol, str(path))
         return cfg, scene, path, emu, p
     return build
 
