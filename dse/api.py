@@ -54,7 +54,8 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
         parts, infeasible = NO_PARTS, str(exc)
     t0 = time.perf_counter()
     geom = resolve_geometry(cfg, scene, source, base_dir)
-    result = run_tier(fidelity, machine_timing(cfg), ray_stream(cfg, geom), kernel=kernel,
+    stream = ray_stream(cfg, geom)
+    result = run_tier(fidelity, machine_timing(cfg), stream, kernel=kernel,
                       allow=allow, seed=seed)
     cost = dict(result.cost)
     extra = {**result.extra, "scene": geom.name, "volume_dims": list(geom.dims)}
@@ -63,7 +64,8 @@ def simulate(cfg: MachineConfig, scene: SceneConfig | None = None, *, fidelity: 
     if fpga is not None and cost:
         cost.update(fpga[0])
         extra["cost_fpga_fit"] = fpga[1]
-    result = with_design_cost(cfg, replace(result, cost=cost, extra=extra), geom.dims, parts)
+    result = with_design_cost(cfg, replace(result, cost=cost, extra=extra), geom.dims, parts,
+                              reads=stream.memory_reads())
     if infeasible:
         result = replace(result, extra={**result.extra, "cost_infeasible": infeasible})
     return replace(result, wall_s=time.perf_counter() - t0)
@@ -89,14 +91,16 @@ def logic_resources(cfg: MachineConfig) -> dict | None:
 
 
 def with_design_cost(cfg: MachineConfig, result: TimingResult, dims, parts=None,
-                     source: str = "(machine)") -> TimingResult:
+                     source: str = "(machine)", reads: int | None = None) -> TimingResult:
     """``result`` with what the design costs (:func:`dse.cost.cost_fields`): in ``cost``
     memory_chips, logic_devices, price_usd, price_year; beside it memory_reads, energy_j,
     power_w, cost_sources.  ``dims``: the scene's volume; ``parts``: the config's parts
-    when already read (else read and checked here, an InputError naming ``source``)."""
+    when already read (else read and checked here, an InputError naming ``source``);
+    ``reads``: the bank reads the frame's ray stream counted (``RayStream.memory_reads()``;
+    None where every ray reads the machine's planes)."""
     parts = parts if parts is not None else machine_parts(cfg, source)
     resources = logic_resources(cfg) if parts.logic is not None else None
     cost, beside = cost_fields(cfg, parts, rays_dispatched=result.rays_dispatched,
                                frame_time_s=result.frame_time_s, dims=dims,
-                               resources=resources)
+                               resources=resources, reads=reads)
     return replace(result, cost={**result.cost, **cost}, extra={**result.extra, **beside})

@@ -7,7 +7,7 @@ name: tech-wide
 description: modern on-chip wide SRAM at 500 MHz, continuous model in one cycle, pipelined units
 
 memory:
-  part: null                 # null: no discrete chip has a 2 ns cycle; the banks are on-chip SRAM, not costed (docs/cost.md)
+  part: qdr4-72m-x36-1066     # the chip the banks are built of (models/parts/; docs/cost.md): a 72-Mbit QDR-IV SRAM, 0.94 ns a random read, the one kind of chip under this 2 ns cycle (every figure of it an assumption: models/parts/qdr4-72m-x36-1066.yaml)
   cycle_ns: 2            # ns; an on-chip SRAM block at 500 MHz (assumption)
 vmu:
   interpolation: continuous  # the 4-voxel bilinear model of the paper

@@ -93,18 +93,16 @@ def _inputs(n: int, screen: int, extra: tuple = ()):
 def synth_one(n: int, screen: int, work: Path, pnr: bool = True, nodsp: bool = False) -> dict:
     """Synthesis (and place and route) of the design ``run_one`` simulates, without the
     simulation: the ``synth`` part of its rtl.json, with the Verilog's SHA-256."""
-    from ..rtl.run import elaborate
-    from ..rtl.synth import synthesize
+    from ..rtl.run import elaborate, synthesize_design
     cfg, _applied, path, scene, vol = _inputs(n, screen)
     t0 = time.perf_counter()
-    _p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
     print(f"  n={n}: elaborated in {time.perf_counter() - t0:.0f} s; synthesising",
           file=sys.stderr, flush=True)
     t1 = time.perf_counter()
-    s = synthesize(vtext, work / f"n{n}" / ("synth-nodsp" if nodsp else "synth"),
-                   place_and_route=pnr, nodsp=nodsp)
+    s = synthesize_design(p, vtext, work / f"n{n}" / ("synth-nodsp" if nodsp else "synth"),
+                          place_and_route=pnr, nodsp=nodsp)
     s["wall_s"] = round(time.perf_counter() - t1, 1)
-    s["verilog_sha256"] = verilog_sha256(vtext)
     return s
 
 
@@ -253,7 +251,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="copy WORK/n<N>/rtl.json (and its Yosys statistics) into reports/rtl/")
     ap.add_argument("--restat", metavar="WORK", nargs="+",
                     help="re-read the Yosys statistics kept in WORK/n<N>/synth/stat.json "
-                         "(and the design hash of its machine.v) into reports/rtl/n<N>.json "
+                         "(and the design hash beside it) into reports/rtl/n<N>.json "
                          "(after a change of the parser)")
     ap.add_argument("--variants", action="store_true",
                     help="simulate the other configurations (continuous, split banks, spans, "
@@ -315,9 +313,9 @@ def restat(works) -> None:
             r = _read(n)
             if key in r:
                 r[key].update(parse_stat(json.loads(stat.read_text())))
-                v = stat.parent / "machine.v"
-                if v.exists():
-                    r[key]["verilog_sha256"] = verilog_sha256(v.read_text())
+                h = stat.parent / "verilog_sha256"      # the design simulated
+                if h.exists():
+                    r[key]["verilog_sha256"] = h.read_text().strip()
                 _write(n, r)
                 print(f"n={n}: re-read {stat}")
 
@@ -464,13 +462,13 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
     (nextpnr-ecp5): its row of reports/rtl/fmax.json (each seed's routed Fmax, their
     median, the resources, the wall times, the design hash).  ``done``: called with the
     row after each seed (to file partial results)."""
-    from ..rtl.run import elaborate
-    from ..rtl.synth import place_and_route_fmax, synthesize
+    from ..rtl.run import elaborate, synthesize_design
+    from ..rtl.synth import place_and_route_fmax
     cfg, _applied, _path, scene, vol = _inputs(n, screen, (f"vcp.node_pipeline_stages={stages}",))
-    *_, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
+    p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
     folder = work / "fmax" / f"n{n}-s{stages}"
     t0 = time.perf_counter()
-    s = synthesize(vtext, folder, place_and_route=False)
+    s = synthesize_design(p, vtext, folder, place_and_route=False)
     row = {"n": n, "stages": stages, "verilog_sha256": verilog_sha256(vtext),
            "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
            "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),

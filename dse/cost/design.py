@@ -108,10 +108,17 @@ def _devices(cfg, parts: Parts, resources: Optional[Mapping[str, float]]) -> Opt
         raise InputError(str(exc), key="logic.part", value=parts.logic_ref) from None
 
 
-def _sources(cfg, parts: Parts, resources_source: str) -> dict[str, str]:
-    """Which part and file gave each figure."""
-    out = {"memory_reads": f"the model: rays dispatched x {cfg.volume.n} planes x "
-                           f"{reads_per_sample(cfg)} reads a sample (beams: each voxel once)"}
+def _sources(cfg, parts: Parts, resources_source: str, counted: bool) -> dict[str, str]:
+    """Which part and file gave each figure (``counted``: the reads were counted ray by
+    ray by the memory's model)."""
+    if counted:
+        what = ("page-mode DRAM" if cfg.memory.kind == "page_dram" else "skewed memory")
+        reads = (f"the model: each ray's voxel reads on the {what} (stored voxels in front "
+                 "of the eye), summed over the frame's rays")
+    else:
+        reads = (f"the model: rays dispatched x {cfg.volume.n} planes x "
+                 f"{reads_per_sample(cfg)} reads a sample (beams: each voxel once)")
+    out = {"memory_reads": reads}
     mem = part_label(parts.memory, parts.memory_ref) if parts.memory else None
     dev = part_label(parts.logic, parts.logic_ref) if parts.logic else None
     if mem:
@@ -153,13 +160,17 @@ def design_cost(cfg, parts: Parts, resources: Optional[Mapping[str, float]] = No
 
 def cost_fields(cfg, parts: Parts, *, rays_dispatched: int, frame_time_s: float,
                 dims: Sequence[int], resources: Optional[Mapping[str, float]] = None,
-                resources_source: str = "reports/rtl/fit.json") -> tuple[dict, dict]:
+                resources_source: str = "reports/rtl/fit.json",
+                reads: Optional[int] = None) -> tuple[dict, dict]:
     """(the ``cost`` keys, the keys beside ``cost``) of one frame of ``cfg`` on its
     ``parts``: :data:`COST_KEYS` and :data:`RESULT_KEYS` plus ``cost_sources``.
 
     ``resources``: the logic's fitted FPGA resources (luts, ffs, brams, dsps), or None
-    without a fit; ``dims``: the scene's volume (what beams read)."""
-    reads = memory_reads(cfg, rays_dispatched, dims)
+    without a fit; ``dims``: the scene's volume (what beams read); ``reads``: the bank
+    reads the memory's model counted ray by ray (``RayStream.memory_reads()``), None
+    where it does not (:func:`dse.cost.rules.memory_reads`)."""
+    counted = reads is not None
+    reads = memory_reads(cfg, rays_dispatched, dims, reads)
     mem, dev = parts.memory, parts.logic
     voxel_bits = 8 * cfg.volume.voxel_bytes
     cost = design_cost(cfg, parts, resources)
@@ -176,6 +187,6 @@ def cost_fields(cfg, parts: Parts, *, rays_dispatched: int, frame_time_s: float,
             typical_w=dev.typical_power_w if devices is not None else 0.0)
         power = energy / frame_time_s if frame_time_s > 0 else None
     beside: dict[str, Any] = {"memory_reads": reads, "energy_j": energy, "power_w": power,
-                              "cost_sources": _sources(cfg, parts, resources_source)}
+                              "cost_sources": _sources(cfg, parts, resources_source, counted)}
     return cost, beside
 

@@ -9,9 +9,13 @@ every rule by hand):
   (x, y, z) with (x + y + z) mod modules = its index, counted exactly.
 * :func:`chips_per_bank`: ceil(voxel bits / width) chips side by side times
   ceil(voxels / words a chip) rows.
-* :func:`memory_reads`: the bank reads of one frame: every dispatched ray reads each
-  of the machine's n planes (4 voxels a plane for the continuous model, 1 for the
-  discrete); a beam reads each voxel of its column once.
+* :func:`memory_reads`: the bank reads of one frame.  On the triplicated memory every
+  node's banks cycle once a ray in lockstep (the model charges every ray the same
+  cycles), so every dispatched ray reads each of the machine's n planes (4 voxels a
+  plane for the continuous model, 1 for the discrete); a beam reads each voxel of its
+  column once.  The skewed memory's and page-mode DRAM's models count each ray's reads
+  (stored voxels in front of the eye, ``RayStream.reads``): the frame's reads are their
+  sum.
 * :func:`logic_devices`: the largest ratio of a fitted resource to the device's,
   rounded up.
 * :func:`frame_energy_j`: reads x chips a read x active power x the part's cycle, plus
@@ -90,9 +94,14 @@ def reads_per_sample(cfg) -> int:
     return 1 if cfg.vmu.interpolation == "discrete" else 4
 
 
-def memory_reads(cfg, rays_dispatched: int, dims: Sequence[int]) -> int:
+def memory_reads(cfg, rays_dispatched: int, dims: Sequence[int],
+                 counted: int | None = None) -> int:
     """Bank reads of one frame of ``cfg`` (see the module docstring); ``dims``, the
-    scene's volume, sets what beams read (each voxel of the volume once)."""
+    scene's volume, sets what beams read (each voxel of the volume once); ``counted``:
+    the reads the model counted ray by ray (``RayStream.memory_reads()``), which win
+    when given."""
+    if counted is not None:
+        return int(counted)
     r = reads_per_sample(cfg)
     if cfg.rdp.dispatch == "beams":
         n = cfg.volume.n

@@ -5,9 +5,11 @@ Three cases (docs/variants.md):
 * pixels, triplicated memory (the paper): one ray per screen pixel that meets the
   volume, every ray the same cost (``RayStream.pvm_cycles`` is None);
 * pixels, skewed memory: the same rays, each with the memory cycles of its busiest
-  module (``dse.machine.skew``), from the RDP's own set-up of every ray;
+  module (``dse.machine.skew``), from the RDP's own set-up of every ray, and its bank
+  reads (``RayStream.reads``);
 * pixels, page-mode DRAM (``memory.kind: page_dram``): the same rays, each with its
-  time in ps (``RayStream.pvm_ps``, ``dse.machine.pagedram``), costed in scan order;
+  time in ps (``RayStream.pvm_ps``, ``dse.machine.pagedram``), costed in scan order,
+  and its bank reads;
 * beams (``rdp.dispatch: beams``, object order as in Cube-4 and VolumePro): one beam
   per voxel column of the scene's volume along the principal axis of the view
   direction (ties to the lower axis), in row-major order over the base plane (the
@@ -126,21 +128,23 @@ def _beam_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
 
 
 def _skewed_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:
-    """(row-major pixel of each dispatched ray, its skewed-memory cycles)."""
+    """(row-major pixel of each dispatched ray, its skewed-memory cycles, its bank reads)."""
     w, h = cfg.screen.width, cfg.screen.height
     rows = max(1, CHUNK_PIXELS // max(w, 1))
-    pos, cyc = [], []
+    pos, cyc, reads = [], [], []
     for q0 in range(0, h, rows):
         band = slice(q0, min(h, q0 + rows))
         rs = setup_rays(camera, w, h, dims, cfg.rdp.culling, band)
         pos.append(rs.pixel)
+        reads.append(np.empty(len(rs), dtype=np.int64))
         cyc.append(setup_cycles(rs, dims, cfg.volume.n, cfg.vmu_nodes, cfg.vmu.interpolation,
-                                cfg.vmu.split_banks))
-    return np.concatenate(pos), np.concatenate(cyc)
+                                cfg.vmu.split_banks, reads=reads[-1]))
+    return np.concatenate(pos), np.concatenate(cyc), np.concatenate(reads)
 
 
 def _page_dram_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:
-    """(scan position of each dispatched ray, in scan order; its page-mode DRAM time)."""
+    """(scan position of each dispatched ray, in scan order; its page-mode DRAM time; its
+    bank reads)."""
     from .pagedram import page_dram_ray_ps
     from .timing import ns_to_ps
     w, h = cfg.screen.width, cfg.screen.height
@@ -149,9 +153,10 @@ def _page_dram_rays(cfg: MachineConfig, camera: Camera, dims) -> tuple:
     order = np.argsort(scan, kind="stable")
     rs = dataclasses.replace(rs, **{f: getattr(rs, f)[order] for f in _SETUP_ARRAYS})
     m = cfg.memory
+    reads = np.empty(len(rs), dtype=np.int64)
     ps = page_dram_ray_ps(rs, dims, cfg.volume.n, cfg.vmu_nodes, cfg.vmu.interpolation,
-                          m.row_voxels, ns_to_ps(m.page_hit_ns), ns_to_ps(m.cycle_ns))
-    return scan[order], ps
+                          m.row_voxels, ns_to_ps(m.page_hit_ns), ns_to_ps(m.cycle_ns), reads)
+    return scan[order], ps, reads
 
 
 _SETUP_ARRAYS = ("pixel", "origin", "direction", "axis", "sign", "entry", "step", "delta_d",
@@ -166,12 +171,12 @@ def build_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
     w, h = cfg.screen.width, cfg.screen.height
     r = cfg.rdp
     spans = segment_starts(w, h, r.order, r.tile_px) if r.culling else None
-    cyc = pps = None
+    cyc = reads = None
     if cfg.memory.kind == "page_dram":
-        pos, pps = _page_dram_rays(cfg, camera, dims)
-        return stream_from_positions(pos, w * h, None, 0, spans, pps)
+        pos, pps, reads = _page_dram_rays(cfg, camera, dims)
+        return stream_from_positions(pos, w * h, None, 0, spans, pps, reads)
     if cfg.memory.organisation == "skewed":
-        pix, cyc = _skewed_rays(cfg, camera, dims)
+        pix, cyc, reads = _skewed_rays(cfg, camera, dims)
     elif not r.culling:
         pix = np.arange(w * h, dtype=np.int64)
     elif r.setup_bits is not None:
@@ -185,4 +190,5 @@ def build_stream(cfg: MachineConfig, camera: Camera, dims) -> RayStream:
         order = np.argsort(pos, kind="stable")
         pos = pos[order]
         cyc = None if cyc is None else cyc[order]
-    return stream_from_positions(pos, w * h, cyc, 0, spans)
+        reads = None if reads is None else reads[order]
+    return stream_from_positions(pos, w * h, cyc, 0, spans, None, reads)

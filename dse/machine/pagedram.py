@@ -45,7 +45,7 @@ def _access(open_row, node, a, addr, row_voxels, hit_ps, miss_ps):
 
 @njit(cache=True, nogil=True)
 def _costs(axis, sign, o_a, entry, step, dims, n, nodes, continuous, row_voxels, hit_ps,
-           miss_ps, out):
+           miss_ps, out, reads):
     open_row = np.full((nodes, 3), -1, dtype=np.int64)
     node_ps = np.zeros(nodes, dtype=np.int64)
     nn = np.int64(n) * np.int64(n)
@@ -56,6 +56,7 @@ def _costs(axis, sign, o_a, entry, step, dims, n, nodes, continuous, row_voxels,
         eb, ec, sb, sc = entry[r, 0], entry[r, 1], step[r, 0], step[r, 1]
         for k in range(nodes):
             node_ps[k] = 0
+        voxels = 0
         for i in range(lo, hi + 1):
             node = i % nodes
             base = np.int64(i // nodes) * nn
@@ -66,6 +67,7 @@ def _costs(axis, sign, o_a, entry, step, dims, n, nodes, continuous, row_voxels,
                 vc = math.floor(z + 0.5)
                 if vb < 0 or vb >= nb or vc < 0 or vc >= nc:
                     continue
+                voxels += 1
                 node_ps[node] += _access(open_row, node, a, base + vb * n + vc, row_voxels,
                                          hit_ps, miss_ps)
                 continue
@@ -77,6 +79,7 @@ def _costs(axis, sign, o_a, entry, step, dims, n, nodes, continuous, row_voxels,
                     vc = fc + dc
                     if vb < 0 or vb >= nb or vc < 0 or vc >= nc:
                         continue
+                    voxels += 1
                     node_ps[node] += _access(open_row, node, a, base + vb * n + vc,
                                              row_voxels, hit_ps, miss_ps)
         best = 0
@@ -84,13 +87,18 @@ def _costs(axis, sign, o_a, entry, step, dims, n, nodes, continuous, row_voxels,
             if node_ps[k] > best:
                 best = node_ps[k]
         out[r] = best if best > 0 else hit_ps
+        reads[r] = voxels
 
 
 def page_dram_ray_ps(setup, dims, n: int, nodes: int, interpolation: str, row_voxels: int,
-                     hit_ps: int, miss_ps: int) -> np.ndarray:
-    """PVM time (ps) of each ray of a ``dse.geometry.RaySetup``, in the given (scan) order."""
+                     hit_ps: int, miss_ps: int, reads: np.ndarray | None = None) -> np.ndarray:
+    """PVM time (ps) of each ray of a ``dse.geometry.RaySetup``, in the given (scan) order;
+    ``reads``, when given (int64, one entry a ray), receives each ray's voxel reads over
+    all nodes."""
     R = len(setup)
     out = np.empty(R, dtype=np.int64)
+    if reads is None:
+        reads = np.empty(R, dtype=np.int64)
     if R == 0:
         return out
     axis = setup.axis.astype(np.int64)
@@ -100,5 +108,6 @@ def page_dram_ray_ps(setup, dims, n: int, nodes: int, interpolation: str, row_vo
            np.ascontiguousarray(setup.entry, dtype=np.float64),
            np.ascontiguousarray(setup.step, dtype=np.float64),
            np.asarray(dims, dtype=np.int64), int(n), int(nodes),
-           interpolation != "discrete", int(row_voxels), int(hit_ps), int(miss_ps), out)
+           interpolation != "discrete", int(row_voxels), int(hit_ps), int(miss_ps), out,
+           reads)
     return out

@@ -45,6 +45,11 @@ class RayStream:
     #: machine, sets them (beams of a volume shorter than the machine's n:
     #: ceil(extent / nodes)); None: the machine's ``MachineTiming.passes``.
     passes: Optional[int] = None
+    #: Per ray: the bank reads (voxels read, over every node or module) when the memory's
+    #: model counts them ray by ray (the skewed memory, page-mode DRAM: stored voxels in
+    #: front of the eye only); None: every ray reads the machine's planes
+    #: (``dse.cost.rules.memory_reads``).
+    reads: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         if self.pvm_cycles is not None and self.pvm_cycles.shape[0] != self.gaps.shape[0]:
@@ -52,6 +57,13 @@ class RayStream:
                              f"{self.gaps.shape[0]} rays")
         if self.pvm_ps is not None and self.pvm_ps.shape[0] != self.gaps.shape[0]:
             raise ValueError(f"{self.pvm_ps.shape[0]} pvm_ps for {self.gaps.shape[0]} rays")
+        if self.reads is not None and self.reads.shape[0] != self.gaps.shape[0]:
+            raise ValueError(f"{self.reads.shape[0]} reads for {self.gaps.shape[0]} rays")
+
+    def memory_reads(self) -> Optional[int]:
+        """Bank reads of the frame's rays when the stream counts them (``reads``), else
+        None."""
+        return None if self.reads is None else int(self.reads.sum())
 
     def span_leads(self) -> tuple[Optional[np.ndarray], int]:
         """(per ray: span set-ups the RDP does after the previous ray and before this one;
@@ -78,21 +90,26 @@ class RayStream:
 def stream_from_positions(pos: np.ndarray, pixels: int,
                           pvm_cycles: Optional[np.ndarray] = None,
                           first_pixel: int = 0, span_starts: Optional[np.ndarray] = None,
-                          pvm_ps: Optional[np.ndarray] = None) -> RayStream:
-    """Ray stream of the dispatched scan positions ``pos`` (increasing) out of ``pixels``."""
+                          pvm_ps: Optional[np.ndarray] = None,
+                          reads: Optional[np.ndarray] = None) -> RayStream:
+    """Ray stream of the dispatched scan positions ``pos`` (increasing) out of ``pixels``
+    (``pvm_cycles``, ``pvm_ps``, ``reads``: per ray, as in :class:`RayStream`)."""
     pos = np.asarray(pos, dtype=np.int64)
+    rd = None if reads is None else np.ascontiguousarray(reads, dtype=np.int64)
     spans = None if span_starts is None else np.ascontiguousarray(span_starts, dtype=np.int64)
     if pos.size == 0:
         return RayStream(pixels=int(pixels), gaps=np.zeros(0, dtype=np.int64),
                          trailing=int(pixels),
                          pvm_cycles=None if pvm_cycles is None else np.zeros(0, np.int64),
                          first_pixel=first_pixel, span_starts=spans,
-                         pvm_ps=None if pvm_ps is None else np.zeros(0, np.int64))
+                         pvm_ps=None if pvm_ps is None else np.zeros(0, np.int64),
+                         reads=None if reads is None else np.zeros(0, np.int64))
     gaps = np.diff(pos, prepend=-1).astype(np.int64)
     cyc = None if pvm_cycles is None else np.ascontiguousarray(pvm_cycles, dtype=np.int64)
     pps = None if pvm_ps is None else np.ascontiguousarray(pvm_ps, dtype=np.int64)
     return RayStream(pixels=int(pixels), gaps=gaps, trailing=int(pixels - 1 - pos[-1]),
-                     pvm_cycles=cyc, first_pixel=first_pixel, span_starts=spans, pvm_ps=pps)
+                     pvm_cycles=cyc, first_pixel=first_pixel, span_starts=spans, pvm_ps=pps,
+                     reads=rd)
 
 
 def stream_from_mask(mask: np.ndarray) -> RayStream:
@@ -109,16 +126,16 @@ def full_stream(pixels: int, pvm_cycles: Optional[np.ndarray] = None,
 
 
 def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: int = 0,
-             spans: Optional[np.ndarray] = None, pvm_ps: Optional[np.ndarray] = None
-             ) -> RayStream:
+             spans: Optional[np.ndarray] = None, pvm_ps: Optional[np.ndarray] = None,
+             reads: Optional[np.ndarray] = None) -> RayStream:
     """The pixel ranges ``pieces`` [(a, b), ...] of a frame, joined as one stream.
 
     ``q``: the frame's dispatched scan positions; ``cycles``: their PVM cycles (or
     None); ``spans``: the frame's span set-up positions (or None); ``pvm_ps``: the rays'
-    PVM times (or None).  The joined stream's first pixel is the first piece's ``a``
+    PVM times (or None); ``reads``: their bank reads (or None).  The joined stream's first pixel is the first piece's ``a``
     (plus ``first_pixel``).
     """
-    parts, cyc, sp, pp, base = [], [], [], [], 0
+    parts, cyc, sp, pp, rd, base = [], [], [], [], [], 0
     for a, b in pieces:
         lo, hi = np.searchsorted(q, [a, b])
         parts.append(q[lo:hi] - a + base)
@@ -126,6 +143,8 @@ def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: i
             cyc.append(cycles[lo:hi])
         if pvm_ps is not None:
             pp.append(pvm_ps[lo:hi])
+        if reads is not None:
+            rd.append(reads[lo:hi])
         if spans is not None:
             s0, s1 = np.searchsorted(spans, [a, b])
             sp.append(spans[s0:s1] - a + base)
@@ -135,5 +154,6 @@ def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: i
     c = (np.concatenate(cyc) if cyc else empty) if cycles is not None else None
     s = (np.concatenate(sp) if sp else empty) if spans is not None else None
     t = (np.concatenate(pp) if pp else empty) if pvm_ps is not None else None
+    r = (np.concatenate(rd) if rd else empty) if reads is not None else None
     first = first_pixel + (int(pieces[0][0]) if pieces else 0)
-    return stream_from_positions(pos, base, c, first, s, t)
+    return stream_from_positions(pos, base, c, first, s, t, r)

@@ -69,7 +69,7 @@ def _plane_range(sign, o_a, n_planes, n_a):
 
 @njit(cache=True, nogil=True)
 def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, front_only,
-           out):
+           out, reads):
     counts = np.zeros(modules, dtype=np.int32)
     touched = np.empty(4 * n_planes + 4, dtype=np.int64)
     # (i + b + c) mod modules by table: i + b + c + 2 < 3 * max(n_planes, dims) + 3.
@@ -90,6 +90,7 @@ def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, f
         eb, ec, sb, sc = entry[r, 0], entry[r, 1], step[r, 0], step[r, 1]
         nt = 0
         best = 0
+        voxels = 0
         for i in range(lo, hi + 1):
             y = eb + i * sb
             z = ec + i * sc
@@ -99,6 +100,7 @@ def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, f
                 if vb < 0 or vb >= nb or vc < 0 or vc >= nc:
                     continue
                 m = mod[i + vb + vc]
+                voxels += 1
                 if counts[m] == 0:
                     touched[nt] = m
                     nt += 1
@@ -118,6 +120,7 @@ def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, f
             r0 = 1 if (b0 and c0) else 0
             r1 = (1 if (b1 and c0) else 0) + (1 if (b0 and c1) else 0)
             r2 = 1 if (b1 and c1) else 0
+            voxels += r0 + r1 + r2
             for off in range(3):
                 k = r0 if off == 0 else (r1 if off == 1 else r2)
                 if k == 0:
@@ -132,13 +135,14 @@ def _count(axis, sign, o_a, entry, step, dims, n_planes, modules, mode, split, f
                 if counts[m] > best:
                     best = counts[m]
         out[r] = best if best > 0 else 1
+        reads[r] = voxels
         for t in range(nt):
             counts[touched[t]] = 0
 
 
 def skewed_ray_cycles(axis, sign, o_a, entry, step, dims, n_planes: int, modules: int,
                       interpolation: str, split_banks: bool,
-                      front_only: bool = True) -> np.ndarray:
+                      front_only: bool = True, reads: np.ndarray | None = None) -> np.ndarray:
     """Memory cycles of each ray on a skewed memory (arrays of R rays, dispatch order).
 
     ``axis``, ``sign``: principal axis and direction along it; ``o_a``: the origin's
@@ -148,12 +152,16 @@ def skewed_ray_cycles(axis, sign, o_a, entry, step, dims, n_planes: int, modules
     memory modules (the VMU node count); ``interpolation``: ``discrete``, or
     ``continuous`` / ``bilinear_literal`` (4 reads per sample); ``front_only``: count
     only samples in front of the eye (rays; beams read every plane).  Returns int64,
-    one entry per ray, each >= 1.
+    one entry per ray, each >= 1.  ``reads``, when given (int64, R entries), receives
+    each ray's voxel reads over all modules (stored voxels only; split banks read two
+    voxels of one module in one access, still two reads).
     """
     if modules < 1 or n_planes < 1:
         raise ValueError("modules and n_planes must be >= 1")
     R = int(np.shape(axis)[0])
     out = np.empty(R, dtype=np.int64)
+    if reads is None:
+        reads = np.empty(R, dtype=np.int64)
     if R == 0:
         return out
     mode = _DISCRETE if interpolation == "discrete" else _CONTINUOUS
@@ -162,14 +170,16 @@ def skewed_ray_cycles(axis, sign, o_a, entry, step, dims, n_planes: int, modules
            np.ascontiguousarray(entry, dtype=np.float64),
            np.ascontiguousarray(step, dtype=np.float64),
            np.asarray(dims, dtype=np.int64), int(n_planes), int(modules), mode,
-           bool(split_banks), bool(front_only), out)
+           bool(split_banks), bool(front_only), out, reads)
     return out
 
 
 def setup_cycles(setup, dims, n_planes: int, modules: int, interpolation: str,
-                 split_banks: bool) -> np.ndarray:
-    """:func:`skewed_ray_cycles` of a ``dse.geometry.RaySetup`` (rays in front of the eye)."""
+                 split_banks: bool, reads: np.ndarray | None = None) -> np.ndarray:
+    """:func:`skewed_ray_cycles` of a ``dse.geometry.RaySetup`` (rays in front of the eye;
+    ``reads``: as there)."""
     axis = setup.axis.astype(np.intp)
     o_a = setup.origin[np.arange(len(setup)), axis]
     return skewed_ray_cycles(axis, setup.sign, o_a, setup.entry, setup.step, dims, n_planes,
-                             modules, interpolation, split_banks, front_only=True)
+                             modules, interpolation, split_banks, front_only=True,
+                             reads=reads)

@@ -58,6 +58,23 @@ def elaborate(cfg, scene, volume, source: str):
     return p, emu, cam, verilog(p)
 
 
+def synthesize_design(p, vtext: str, folder: Path, place_and_route: bool = True,
+                      nodsp: bool = False) -> dict:
+    """Synthesis (and place and route) of the twin ``p`` whose simulated Verilog is
+    ``vtext``: the machine behind its host bus (``dse.rtl.shell``, the pins a board would
+    give it), top module ``machine_top``.  The result of ``dse.rtl.synth.synthesize``
+    with ``verilog_sha256`` (of ``vtext``, the design simulated; also written to
+    ``folder``/verilog_sha256) and ``top``."""
+    from .sim import SHELL_TOP, shell_verilog
+    from .synth import synthesize
+    s = synthesize(shell_verilog(p), folder, place_and_route=place_and_route, top=SHELL_TOP,
+                   nodsp=nodsp)
+    s["verilog_sha256"] = verilog_sha256(vtext)
+    (Path(folder) / "verilog_sha256").write_text(s["verilog_sha256"] + "\n")
+    s["top"] = f"{SHELL_TOP}: the machine behind a 16-bit host bus (dse/rtl/shell.py)"
+    return s
+
+
 def bottleneck_from_counters(units: dict) -> str:
     """The bottleneck the counters show: the unit furthest down the pipeline with no
     starved clock between its first take and its latest (``starved_active`` 0; the
@@ -199,12 +216,10 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
                 "files": files + ["rtl.json"], "verilog_sha256": verilog_sha256(vtext)})
     if synth:
         write_json(out_dir / "rtl.json", out)     # the simulation's results first
-        from .synth import synthesize
         say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
         t0 = time.perf_counter()
-        s = synthesize(vtext, out_dir / "synth", place_and_route=place_and_route)
+        s = synthesize_design(p0, vtext, out_dir / "synth", place_and_route=place_and_route)
         s["wall_s"] = round(time.perf_counter() - t0, 1)
-        s["verilog_sha256"] = out["verilog_sha256"]
         out["synth"] = s
     write_json(out_dir / "rtl.json", out)
     return out

@@ -57,6 +57,26 @@ def verilog(p) -> str:
     return text.replace(f'(* src = "{root}', '(* src = "')
 
 
+#: The Verilog module :func:`shell_verilog` gives (synthesised as the top).
+SHELL_TOP = "machine_top"
+
+
+def shell_verilog(p) -> str:
+    """The machine behind its host bus (``dse.rtl.shell.Shell``) as Verilog, top module
+    :data:`SHELL_TOP`: what is synthesised and placed, the pins a board would give it.
+    Its submodule ``machine`` is the design :func:`verilog` gives."""
+    from pathlib import Path
+
+    from amaranth.back import verilog as back
+    from .params import design_params
+    from .shell import Shell
+    from .top import Machine
+    top = Shell(Machine(design_params(p)))
+    text = back.convert(top, name=SHELL_TOP, ports=None)
+    root = str(Path(__file__).resolve().parents[2]) + "/"
+    return text.replace(f'(* src = "{root}', '(* src = "')
+
+
 def read_counters(names, values) -> tuple:
     """(cycles, units, fifos) from the counter port's ``names`` and their ``values``."""
     units, fifos, cycles = {}, {}, None

@@ -34,13 +34,10 @@ def _tool(name: str) -> list[str]:
 def _unit(module: str) -> str | None:
     """The unit a Yosys module belongs to (by its Amaranth submodule name), or None for
     the top."""
-    parts = module.split(".")
-    if len(parts) < 2:
-        return None
-    head = parts[1]
-    for prefix, unit in UNIT_OF:
-        if head.startswith(prefix):
-            return unit
+    for head in module.split(".")[1:]:          # machine.rdp..., machine_top.machine.rdp...
+        for prefix, unit in UNIT_OF:
+            if head.startswith(prefix):
+                return unit
     return None
 
 

@@ -73,15 +73,17 @@ def _timing_result(fidelity: str, cfg, scene_entry, seed: int):
     from ..machine.timing import machine_timing
     parts = _parts(cfg)
     dims = scene_entry.volume_dims(cfg.volume.n)
+    reads = None
     if fidelity == "analytic" and not needs_stream(cfg):
         from ..tiers.analytic import simulate_analytic
         pixels, dispatched = cache.counts(scene_entry, cfg)
         result = simulate_analytic(machine_timing(cfg), pixels=pixels, dispatched=dispatched)
     else:
         from ..tiers.dispatch import run_tier
-        result = run_tier(fidelity, machine_timing(cfg), cache.stream(scene_entry, cfg),
-                          seed=seed)
-    return with_design_cost(cfg, result, dims, parts)
+        stream = cache.stream(scene_entry, cfg)
+        result = run_tier(fidelity, machine_timing(cfg), stream, seed=seed)
+        reads = stream.memory_reads()
+    return with_design_cost(cfg, result, dims, parts, reads=reads)
 
 
 def evaluate_point(ctx: ChunkContext, task: tuple) -> Outcome:

@@ -15,5 +15,5 @@ sources:
   cycle_ns: "ISSI IS61WV12816DBLL data sheet, p. 1: access time 8, 10, 12, 20 ns; assumption: read cycle = access time, as for asynchronous SRAMs"
   active_power_w: "ISSI IS61WV12816DBLL data sheet, p. 1 (Features): low active power 135 mW (typical)"
   standby_power_w: "ISSI IS61WV12816DBLL data sheet, p. 1 (Features): low standby power 12 uW (typical), CMOS standby"
-  price_usd: "assumption: distributor price of a 2 Mbit asynchronous SRAM in thousands, 2024, about .50; not a quoted price"
+  price_usd: "assumption: distributor price of a 2 Mbit asynchronous SRAM in thousands, 2024, about $2.50; not a quoted price"
   year: "the year of the price's assumption"

@@ -82,7 +82,71 @@ def test_triplicated_takes_three_times_the_chips_of_skewed(small_machine):
     # Skewed: 16 modules, (x + y + z) mod 16 puts 16^3 / 16 = 256 voxels in each: 16 chips.
     assert skew["cost"]["memory_chips"] == 16
     assert tri["cost"]["memory_chips"] == 3 * skew["cost"]["memory_chips"]
-    assert skew["memory_reads"] == READS        # one read a sample, whichever module holds it
+    # The skewed memory's model counts stored voxels only: on the standard view with
+    # culling off, rays that miss the volume read nothing (the triplicated nodes cycle
+    # in lockstep for every ray: 4096).
+    assert 0 < skew["memory_reads"] < tri["memory_reads"] == READS
+
+
+#: An eye at the volume's centre (x = 7.5) looking down +x, a parallel view 8 voxels high
+#: on the 16 x 16 screen: every ray's samples on planes x = 8 ... 15 (in front of the
+#: eye) lie inside the volume, those on x = 0 ... 7 behind it.
+INSIDE = """\
+schema_version: 1
+name: inside
+camera: {eye: [7.5, 7.5, 7.5], look_at: [20, 7.5, 7.5], up: [0, 0, 1],
+         projection: parallel, parallel_scale: 4}
+volume: {synthetic: sphere, size: 16}
+"""
+SKEWED = "memory: {cycle_ns: 100, part: parts/sram100.yaml, organisation: skewed, copies: 1}\n"
+PAGE_DRAM = ("memory: {cycle_ns: 100, part: parts/dram100.yaml, kind: page_dram, "
+             "page_hit_ns: 50, row_voxels: 16}\n")
+
+
+@pytest.fixture
+def inside(tmp_path):
+    """The scene file of :data:`INSIDE`."""
+    path = tmp_path / "inside.yaml"
+    path.write_text(INSIDE)
+    return path
+
+
+@pytest.mark.parametrize("memory, interp, reads", [
+    (SKEWED, "discrete", 256 * 8),            # 256 rays x 8 planes in front x 1 voxel
+    (SKEWED, "continuous", 256 * 8 * 4),      # x 4 voxels, all stored (b, c in 3.5 ... 11.5)
+    (PAGE_DRAM, "discrete", 256 * 8),
+    (PAGE_DRAM, "continuous", 256 * 8 * 4),
+    # The triplicated memory's nodes cycle in lockstep once a ray: all 16 planes.
+    ("", "discrete", 256 * 16),
+])
+def test_reads_are_the_models_own_count_of_stored_voxels_in_front_of_the_eye(
+        run_dse, small_machine, inside, memory, interp, reads):
+    path = small_machine(memory + f"vmu: {{interpolation: {interp}}}\n", name="m")
+    for fidelity in ("event", "vector", "analytic"):
+        j = _json(run_dse, path, "--scene", inside, "--fidelity", fidelity)
+        assert j["rays_dispatched"] == 256
+        assert j["memory_reads"] == reads
+        chips = j["cost"]["memory_chips"]
+        frame = j["frame_time_s"]
+        # energy: those reads x 1 chip a read x 0.5 W x the part's 100 ns, plus standby.
+        assert j["energy_j"] == pytest.approx(reads * 0.5 * 100e-9 + chips * 0.01 * frame,
+                                              rel=1e-12)
+    counted = "voxel reads" in j["cost_sources"]["memory_reads"]
+    assert counted == bool(memory)
+
+
+def test_split_banks_on_a_skewed_memory_still_read_every_voxel(small_machine, inside):
+    # Split banks read a sample's two voxels of one module in one access (fewer cycles),
+    # but each is a read of its own parity bank: 256 x 8 x 4 reads, as unsplit.
+    from dse.config import load_scene
+    j = {}
+    for split in ("false", "true"):
+        path = small_machine(SKEWED + f"vmu: {{interpolation: continuous, split_banks: "
+                             f"{split}}}\n", name=f"s{split}")
+        j[split] = simulate(load_machine(path), load_scene(inside), fidelity="vector",
+                            base_dir=inside.parent).to_json()
+    assert j["false"]["memory_reads"] == j["true"]["memory_reads"] == 256 * 8 * 4
+    assert j["true"]["frame_time_s"] < j["false"]["frame_time_s"]
 
 
 def test_chips_grow_as_n_cubed_once_a_bank_outgrows_a_chip(small_machine):
