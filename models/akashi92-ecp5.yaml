@@ -1,15 +1,17 @@
 # The paper's machine as its register-transfer twin builds it on a Lattice ECP5 (LFE5U-85F):
-# n = 32 (the largest the twin builds), a 64 x 64 screen, the fixed-point datapath of
+# n = 16 (the largest that one LFE5U-85F holds), a 64 x 64 screen, the fixed-point datapath of
 # docs/rtl.md, in the paper's regime: a memory slower than the logic, the PVM the bottleneck,
 # one ray per memory cycle.  `dse simulate models/akashi92-ecp5.yaml` and
 # `dse rtl models/akashi92-ecp5.yaml --out DIR` agree to the clock (with any --set the twin
 # accepts).  Keys not set here are the paper's (models/akashi92.yaml).
 schema_version: 1
 name: akashi92-ecp5
-description: Akashi et al.'s machine as the RTL twin on an ECP5 at 20 MHz, 32^3, 64x64, the paper's 100 ns memory
+description: Akashi et al.'s machine as the RTL twin on an ECP5 at 20 MHz, 16^3, 64x64, the paper's 100 ns memory
 
 volume:
-  n: 32                  # voxels per edge: the largest machine dse rtl builds (docs/rtl.md)
+  n: 16                  # voxels per edge: the largest twin one LFE5U-85F holds; at n = 32 its
+                         # 193 DSP blocks exceed the device's 156 (reports/rtl/n32.json,
+                         # python -m dse.bench.rtl; docs/rtl.md)
 
 screen:
   width: 64              # pixels: the largest screen dse rtl simulates

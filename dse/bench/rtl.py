@@ -168,7 +168,7 @@ def markdown_tables(runs: list, fit: dict | None, variants: list = ()) -> str:
         for key, label in (("synth", ""), ("synth_nodsp", " (-nodsp)")):
             s = r.get(key)
             if s:
-                note = s.get("pnr_error", "")
+                note = s.get("pnr_error") or s.get("note", "")
                 over = [f"{k} {u[0]} of {u[1]}" for k, u in (s.get("utilisation") or {}).items()
                         if u[0] > u[1]]
                 if note and over:
@@ -446,6 +446,14 @@ FMAX_STAGES = (1, 2, 3)
 FMAX_SEEDS = (1, 2, 3)
 
 
+def fmax_sets(stages: int) -> tuple:
+    """The --set values of the Fmax study's design with ``stages`` VCP register stages a
+    level: a level's latency one clock a stage (the PINNED clock), so that the stages
+    divide it (``dse.rtl.clocks``); 1 stage is the bench's own design."""
+    clock = next(float(kv.split("=")[1]) for kv in PINNED if kv.startswith("rtl.clock_ns="))
+    return (f"vcp.node_pipeline_stages={stages}", f"vcp.node_latency_ns={clock * stages:g}")
+
+
 def _median(xs: list):
     """The median of the numbers ``xs`` (None when there are none; the mean of the middle
     two rounded to 3 decimals)."""
@@ -464,7 +472,7 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
     row after each seed (to file partial results)."""
     from ..rtl.run import elaborate, synthesize_design
     from ..rtl.synth import place_and_route_fmax
-    cfg, _applied, _path, scene, vol = _inputs(n, screen, (f"vcp.node_pipeline_stages={stages}",))
+    cfg, _applied, _path, scene, vol = _inputs(n, screen, fmax_sets(stages))
     p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
     folder = work / "fmax" / f"n{n}-s{stages}"
     t0 = time.perf_counter()
@@ -473,7 +481,7 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
            "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
            "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),
            "seeds": [], "fmax_mhz": [], "fmax_mhz_after_placement": [], "pnr_wall_s": [],
-           "command": command(n, screen, True, (f"vcp.node_pipeline_stages={stages}",))}
+           "command": command(n, screen, True, fmax_sets(stages))}
     for seed in seeds:
         t1 = time.perf_counter()
         r = place_and_route_fmax(folder, seed, f"nextpnr-seed{seed}.log")
@@ -560,7 +568,7 @@ def committed_designs() -> list:
             + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
                 v["verilog_sha256"]) for v in committed["variants"]]
             + [(f"n{r['n']} fmax, VCP stages {r['stages']}", r["n"],
-                (f"vcp.node_pipeline_stages={r['stages']}",), r["verilog_sha256"])
+                fmax_sets(r["stages"]), r["verilog_sha256"])
                for r in rows])
 
 

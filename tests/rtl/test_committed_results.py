@@ -56,10 +56,10 @@ def test_committed_regimes_are_exact_and_shown_in_the_report():
 
 def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
     # models/akashi92-ecp5.yaml: a 50 ns clock (20 MHz, below the committed routed Fmax
-    # of n = 8, 16 and 32), the paper's 100 ns memory as 2 clocks, every other unit time a
-    # whole number of clocks.  Its standard 64 x 64 view of the 32^3 volume is PVM-bound:
-    # 2,213 rays of 2 clocks keep the memory busy 4,426 clocks, and the RDP (1 clock a
-    # ray, 2 a row) waits on it.
+    # of every n), the paper's 100 ns memory as 2 clocks, every other unit time a whole
+    # number of clocks.  Its standard 64 x 64 view of the 16^3 volume is PVM-bound: 2,069
+    # rays of 2 clocks keep the memory busy 4,138 of the frame's 4,167 clocks, and the RDP
+    # (1 clock a ray, 2 a row) waits on it.
     from dse.api import simulate
     from dse.config import load_machine
     from dse.rtl.clocks import rtl_clocks
@@ -67,8 +67,9 @@ def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
     c = rtl_clocks(cfg)
     assert (c.clock_ps, c.memory_cycle, c.ray_setup, c.span_setup) == (50_000, 2, 1, 2)
     r = simulate(cfg, None, fidelity="event")
-    assert r.rays_dispatched == 2213 and r.bottleneck == "pvm"
-    assert r.units["pvm"].busy_ps == 2213 * 2 * 50_000
+    assert r.rays_dispatched == 2069 and r.bottleneck == "pvm"
+    assert r.units["pvm"].busy_ps == 2069 * 2 * 50_000
+    assert r.frame_time_ps == 4167 * 50_000
     assert r.units["rdp"].blocked_ps > 0
     assert r.frame_time_ps % 50_000 == 0
     # The clock is below every routed Fmax committed in reports/rtl/.
@@ -77,3 +78,24 @@ def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
               for x in ((run.get("synth") or {}).get("fmax_mhz"),
                         (run.get("synth_nodsp") or {}).get("fmax_mhz")) if x]
     assert routed and 1000.0 / cfg.rtl.clock_ns <= min(routed)
+
+
+def test_committed_results_are_of_the_present_design():
+    # The committed n = 4 design elaborated again (python -m dse.bench.rtl --check does
+    # every one, in minutes): its Verilog's hash is the one its simulation and synthesis
+    # carry, so the committed resources and Fmax are of this code's hardware.  The Fmax
+    # study's 1-stage rows are the bench's designs at the same n (VCP stages 1 is the
+    # default), so they carry the same hash.
+    import json
+    from dse.bench.rtl import OUT, SCENES, _inputs
+    from dse.rtl.run import elaborate, verilog_sha256
+    cfg, _applied, _path, scene, vol = _inputs(4, 32)
+    *_, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[4]}")
+    n4 = json.loads((OUT / "n4.json").read_text())
+    assert n4["verilog_sha256"] == n4["synth"]["verilog_sha256"] == verilog_sha256(vtext)
+    assert n4["synth"]["fmax_mhz"] and n4["synth"]["top"].startswith("machine_top")
+    rows = json.loads((OUT / "fmax.json").read_text())["rows"]
+    for r in rows:
+        if r["stages"] == 1 and (OUT / f"n{r['n']}.json").exists():
+            run = json.loads((OUT / f"n{r['n']}.json").read_text())
+            assert r["verilog_sha256"] == run["verilog_sha256"], r["n"]

@@ -19,14 +19,26 @@ def test_resource_fit_recovers_exact_laws_and_extrapolates_the_memory():
                                        else (n if u == "lut" else 1)),
                              "dsps": 4 * law[u](n) if u == "vcp" else 0} for u in units}}
            for n in (4, 8, 16, 32)}
+    # What no unit holds (the counters, the host bus): 300 LUT4s and 200 flip-flops at
+    # every n, in the total only.
+    for p in pts.values():
+        p["total"] = {r: sum(v[r] for v in p["units"].values()) for r in
+                      ("luts", "ffs", "brams", "dsps")}
+        p["total"]["luts"] += 300
+        p["total"]["ffs"] += 200
     fit = fit_resources(pts)
+    assert fit["units"]["top"]["luts"]["a"] == pytest.approx(300)
+    assert fit["units"]["top"]["ffs"]["a"] == pytest.approx(200)
+    # Exact laws: the totals too are predicted without error at every measured n.
+    assert all(v < 1e-9 for v in fit["total_max_rel_error"].values())
     assert fit["units"]["vcp"]["dsps"]["b"] == pytest.approx(4.0)
     assert all(fit["units"][u][r]["max_rel_error"] < 1e-9 for u in units
                for r in ("luts", "ffs", "dsps"))
     c = fpga_cost(512, fit)
-    # VCP DSPs: 4 per node, 511 nodes; LUT4s: 6 x 100 + 7 (1 + 3n + n + n - 1 + 1 + n).
+    # VCP DSPs: 4 per node, 511 nodes; LUT4s: 6 x 100 + 7 (1 + 3n + n + n - 1 + 1 + n),
+    # plus the 300 outside the units.
     assert c["fpga_dsps"] == 4 * 511
-    assert c["fpga_luts"] == 600 + 7 * (1 + 3 * 512 + 512 + 511 + 1 + 512)
+    assert c["fpga_luts"] == 600 + 7 * (1 + 3 * 512 + 512 + 511 + 1 + 512) + 300
     # Banks of 512^2 bytes need 128 blocks each: 3 x 512 x 128, plus the tables and SP.
     assert pvm_bram_law(512) == 3 * 512 * 128 and c["fpga_brams"] == 3 * 512 * 128 + 512 + 4
     assert pvm_bram_law(8) == 0 and pvm_bram_law(16) == 48 and pvm_bram_law(64) == 3 * 64 * 2

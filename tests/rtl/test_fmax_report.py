@@ -64,3 +64,16 @@ def test_critical_path_of_a_nextpnr_report_by_hand():
         "from": "fifo_lut_vcp.slot0", "to": "vcp.l0s0n0", "units": ["fifo_lut_vcp", "vcp"],
         "delay_ns": 4.5, "routing_ns": 3.25}
     assert critical_path({"critical_paths": []}) is None
+
+
+def test_every_design_of_the_fmax_study_is_one_the_twin_builds():
+    # Each stage count's design in whole clocks: a level's latency one clock a stage
+    # (the bench's 50 ns clock), so the stages divide it; 1 stage is the bench's design.
+    from dse.bench.rtl import PINNED, _inputs, fmax_sets
+    from dse.rtl.clocks import rtl_clocks
+    assert fmax_sets(1)[1] == "vcp.node_latency_ns=50" and "vcp.node_latency_ns=50" in PINNED
+    for stages in (1, 2, 3):
+        cfg, *_ = _inputs(8, 32, fmax_sets(stages))
+        assert cfg.vcp.node_pipeline_stages == stages
+        c = rtl_clocks(cfg)                       # raises InputError when refused
+        assert c.vcp_node_latency == stages

@@ -138,10 +138,14 @@ def against_rtl(doc: Document, res: dict) -> None:
     if fit:
         worst = max(f[k]["max_rel_error"] for f in fit["units"].values()
                     for k in ("luts", "ffs", "brams", "dsps"))
+        tot = fit.get("total_max_rel_error")
+        tot_txt = ("; of the totals at the measured n: " + ", ".join(
+            f"{tot[r]:.1%} ({r})" for r in ("luts", "ffs", "brams", "dsps"))) if tot else ""
         doc.p(f"Resources fitted per unit to the part-count laws over n = "
-              f"{', '.join(str(n) for n in fit['n'])} (largest relative residual "
-              f"{worst:.1%}); `dse simulate --json` reports the fit as `cost.fpga_luts`, "
-              "`fpga_ffs`, `fpga_brams`, `fpga_dsps` (docs/rtl.md says how far it extrapolates).")
+              f"{', '.join(str(n) for n in fit['n'])} (largest relative residual of a unit "
+              f"{worst:.1%}{tot_txt}); `dse simulate --json` reports the fit as "
+              "`cost.fpga_luts`, `fpga_ffs`, `fpga_brams`, `fpga_dsps` (docs/rtl.md says how "
+              "far it extrapolates).")
         h = fit.get("holdout")
         if h:
             doc.p(f"The extrapolation measured: fitted on n = {', '.join(map(str, h['fit_n']))} "

@@ -91,7 +91,10 @@ def cost_section(doc: Document, r: dict, fmt: str) -> None:
           "their part files' prices (docs/cost.md works each rule by hand; each part's "
           "figures name their data sheet or say they are assumptions). The logic is costed "
           "only on the ECP5 the register-transfer twin targets (its fitted resources, the "
-          "largest ratio to the device's rounded up); the paper's own boards are not.")
+          "largest ratio to the device's rounded up); the paper's own boards are not. The "
+          "triplicated memory's nodes cycle in lockstep, every plane of every ray; the skewed "
+          "memory's and page-mode DRAM's models read only the voxels stored in front of the "
+          "eye, ray by ray, so they count fewer reads for the same view.")
     doc.table(("design", "n", "chips", "FPGAs", "W", "mJ/frame", "price", "frame"),
               [(x["design"], str(x["n"]), f"{x['memory_chips']:,}",
                 "-" if x["logic_devices"] is None else str(x["logic_devices"]),
