@@ -18,7 +18,8 @@ DESCRIPTION = ("Elaborate the machine's register-transfer twin for this config (
                "DIR/rtl.json: the RTL's cycles and counters against those of dse simulate of the "
                "same config and scene (model_cycles, model_units, model_fifos), and the image "
                "against the machine emulator in the same fixed-point configuration; exit status "
-               "1 when any of them differ. Unset fixed-point keys get the twin's defaults "
+               "1 when any of them differ, or when --synth's tools fail (rtl.json keeps the "
+               "simulation and synth_error). Unset fixed-point keys get the twin's defaults "
                "(rdp.setup_bits 16, lut.output_bits 8, vcp.datapath_bits 8, lut.delta_d_levels 4). "
                "It builds the discrete and continuous models (single-ported or split banks), culling "
                "per pixel or by spans, in scanline order; what it does not build is refused with the "
@@ -92,4 +93,8 @@ def run(args) -> int:
         print(f"wrote {out_dir}/{', '.join(res['files'])}")
     for d in res["differences"]:
         print(f"dse rtl: DIFFERENT: {d}", file=sys.stderr)
+    if "synth_error" in res:
+        print(f"dse rtl: synthesis failed: {res['synth_error']} (the simulation's results "
+              f"are in {out_dir / 'rtl.json'})", file=sys.stderr)
+        return 1
     return 0 if res["equal"] else 1

@@ -132,8 +132,8 @@ def piece_of(q: np.ndarray, cycles: Optional[np.ndarray], pieces, first_pixel: i
 
     ``q``: the frame's dispatched scan positions; ``cycles``: their PVM cycles (or
     None); ``spans``: the frame's span set-up positions (or None); ``pvm_ps``: the rays'
-    PVM times (or None); ``reads``: their bank reads (or None).  The joined stream's first pixel is the first piece's ``a``
-    (plus ``first_pixel``).
+    PVM times (or None); ``reads``: their bank reads (or None).  The joined stream's
+    first pixel is the first piece's ``a`` (plus ``first_pixel``).
     """
     parts, cyc, sp, pp, rd, base = [], [], [], [], [], 0
     for a, b in pieces:

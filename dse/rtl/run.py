@@ -218,8 +218,13 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
         write_json(out_dir / "rtl.json", out)     # the simulation's results first
         say("synthesising (yosys synth_ecp5) and placing and routing (nextpnr-ecp5)")
         t0 = time.perf_counter()
-        s = synthesize_design(p0, vtext, out_dir / "synth", place_and_route=place_and_route)
-        s["wall_s"] = round(time.perf_counter() - t0, 1)
-        out["synth"] = s
+        try:
+            s = synthesize_design(p0, vtext, out_dir / "synth",
+                                  place_and_route=place_and_route)
+        except RuntimeError as exc:     # a tool failed: the simulation's results stand
+            out["synth_error"] = str(exc)
+        else:
+            s["wall_s"] = round(time.perf_counter() - t0, 1)
+            out["synth"] = s
     write_json(out_dir / "rtl.json", out)
     return out
