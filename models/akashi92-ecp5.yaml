@@ -18,10 +18,12 @@ screen:
   height: 64             # pixels
 
 rtl:
-  clock_ns: 50           # 20 MHz: a clock the twin meets, below every routed Fmax committed in
-                         # reports/rtl/ (n8.json synth.fmax_mhz 20.40, n16.json 21.02, n32.json
-                         # synth_nodsp.fmax_mhz 20.77: python -m dse.bench.rtl --synth-only);
-                         # measured on the design before its RDP was pipelined (docs/rtl.md)
+  clock_ns: 50           # 20 MHz: a clock the twin meets, below every routed Fmax of the
+                         # present design in reports/rtl/ (n4.json synth.fmax_mhz 26.15,
+                         # n8.json 22.63, n16.json 21.91: python -m dse.bench.rtl; and every
+                         # seed of the 1-stage designs in fmax.json: python -m dse.bench.rtl
+                         # --fmax); this file's own 64 x 64 design did not synthesise
+                         # (reports/rtl/akashi92-ecp5.json, synth_error; docs/rtl.md)
 
 memory:
   part: null             # null: the banks are the FPGA's block RAMs, costed with the logic

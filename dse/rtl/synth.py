@@ -127,7 +127,10 @@ def critical_path(report: dict) -> dict | None:
     cells = [st["from"]["cell"] for st in steps] + [steps[-1]["to"]["cell"]]
     units = []
     for c in cells:
-        u = c.split(".")[0] if "." in c else "top"
+        parts = c.split(".")
+        if parts[0] == "machine" and len(parts) > 2:    # under the host bus (dse.rtl.shell)
+            parts = parts[1:]
+        u = parts[0] if len(parts) > 1 else "top"
         if not units or units[-1] != u:
             units.append(u)
     total = sum(float(st.get("delay", 0.0)) for st in steps)

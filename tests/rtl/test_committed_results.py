@@ -78,6 +78,13 @@ def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
               for x in ((run.get("synth") or {}).get("fmax_mhz"),
                         (run.get("synth_nodsp") or {}).get("fmax_mhz")) if x]
     assert routed and 1000.0 / cfg.rtl.clock_ns <= min(routed)
+    # ... and below every placer seed's routed Fmax of the 1-stage designs (the ones
+    # its VCP has) in the Fmax study.
+    import json
+    from dse.bench.rtl import OUT
+    seeds = [x for r in json.loads((OUT / "fmax.json").read_text())["rows"]
+             if r["stages"] == cfg.vcp.node_pipeline_stages for x in r["fmax_mhz"] if x]
+    assert len(seeds) >= 3 and 1000.0 / cfg.rtl.clock_ns <= min(seeds)
 
 
 def test_committed_results_are_of_the_present_design():

@@ -64,6 +64,11 @@ def test_critical_path_of_a_nextpnr_report_by_hand():
         "from": "fifo_lut_vcp.slot0", "to": "vcp.l0s0n0", "units": ["fifo_lut_vcp", "vcp"],
         "delay_ns": 4.5, "routing_ns": 3.25}
     assert critical_path({"critical_paths": []}) is None
+    # Under the host bus (dse/rtl/shell.py) the cells are named machine.<unit>....
+    shell = {"critical_paths": [{"path": [
+        step("clk-to-q", "machine.fifo_vcp_sp.count_Q", "machine.fifo_vcp_sp.count_Q", 0.5),
+        step("routing", "machine.fifo_vcp_sp.count_Q", "machine.rdp.o0_Q", 3.0)]}]}
+    assert critical_path(shell)["units"] == ["fifo_vcp_sp", "rdp"]
 
 
 def test_every_design_of_the_fmax_study_is_one_the_twin_builds():
