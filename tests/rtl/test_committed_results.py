@@ -106,3 +106,13 @@ def test_committed_results_are_of_the_present_design():
         if r["stages"] == 1 and (OUT / f"n{r['n']}.json").exists():
             run = json.loads((OUT / f"n{r['n']}.json").read_text())
             assert r["verilog_sha256"] == run["verilog_sha256"], r["n"]
+
+
+def test_committed_results_name_no_path_of_the_machine_they_were_made_on():
+    # A user's clone has no /work, /tmp or ../shared: every path in reports/rtl/ is the
+    # project's own (relative), as the commands that made them print.
+    import re
+    from dse.bench.rtl import OUT
+    for f in sorted(OUT.glob("*.json")):
+        text = f.read_text()
+        assert not re.search(r'"(/work|/tmp|/root|/home)/|\.\./shared', text), f.name
