@@ -477,7 +477,7 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
     folder = work / "fmax" / f"n{n}-s{stages}"
     t0 = time.perf_counter()
     s = synthesize_design(p, vtext, folder, place_and_route=False)
-    row = {"n": n, "stages": stages, "verilog_sha256": verilog_sha256(vtext),
+    row = {"n": n, "stages": stages, "verilog_sha256": s["verilog_sha256"],
            "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
            "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),
            "seeds": [], "fmax_mhz": [], "fmax_mhz_after_placement": [], "pnr_wall_s": [],

@@ -42,19 +42,23 @@ class RtlFrame:
     traces: dict = field(default_factory=dict)
 
 
-def verilog(p) -> str:
-    """The machine as Verilog (Amaranth's back end, with its built-in Yosys).  The source
-    locations Amaranth writes (``(* src = "file:line" *)``) are made relative to the
-    project, so the text does not depend on where the project is installed."""
+def _convert(top, name: str) -> str:
+    """``top`` as Verilog module ``name`` (Amaranth's back end, with its built-in Yosys),
+    the source locations Amaranth writes (``(* src = "file:line" *)``) made relative to
+    the project, so the text does not depend on where the project is installed."""
     from pathlib import Path
 
     from amaranth.back import verilog as back
-    from .params import design_params
-    from .top import Machine
-    top = Machine(design_params(p))
-    text = back.convert(top, name="machine", ports=None)
+    text = back.convert(top, name=name, ports=None)
     root = str(Path(__file__).resolve().parents[2]) + "/"
     return text.replace(f'(* src = "{root}', '(* src = "')
+
+
+def verilog(p) -> str:
+    """The machine as Verilog (:func:`_convert`), top module ``machine``."""
+    from .params import design_params
+    from .top import Machine
+    return _convert(Machine(design_params(p)), "machine")
 
 
 #: The Verilog module :func:`shell_verilog` gives (synthesised as the top).
@@ -65,16 +69,10 @@ def shell_verilog(p) -> str:
     """The machine behind its host bus (``dse.rtl.shell.Shell``) as Verilog, top module
     :data:`SHELL_TOP`: what is synthesised and placed, the pins a board would give it.
     Its submodule ``machine`` is the design :func:`verilog` gives."""
-    from pathlib import Path
-
-    from amaranth.back import verilog as back
     from .params import design_params
     from .shell import Shell
     from .top import Machine
-    top = Shell(Machine(design_params(p)))
-    text = back.convert(top, name=SHELL_TOP, ports=None)
-    root = str(Path(__file__).resolve().parents[2]) + "/"
-    return text.replace(f'(* src = "{root}', '(* src = "')
+    return _convert(Shell(Machine(design_params(p))), SHELL_TOP)
 
 
 def read_counters(names, values) -> tuple:
