@@ -24,6 +24,8 @@ rtl:
                          # seed of the 1-stage designs in fmax.json: python -m dse.bench.rtl
                          # --fmax); this file's own 64 x 64 design did not synthesise
                          # (reports/rtl/akashi92-ecp5.json, synth_error; docs/rtl.md)
+  rdp_cross_stage: true  # the RDP's cross products a register stage of their own: TEST1's two
+                         # products in series were this design's longest path (docs/rtl.md)
 
 memory:
   part: null             # null: the banks are the FPGA's block RAMs, costed with the logic

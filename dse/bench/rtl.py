@@ -47,6 +47,7 @@ from ..rtl.run import run_twin, twin_defaults, verilog_sha256, write_json
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "reports" / "rtl"
 MODEL = ROOT / "models" / "akashi92.yaml"
+ECP5_MODEL = ROOT / "models" / "akashi92-ecp5.yaml"
 #: Scene per n: a volume that fills the machine where one is shipped (the sphere at 32).
 SCENES = {4: "rtl-parallel.yaml", 8: "rtl-blobs.yaml", 16: "rtl-blobs16.yaml",
           32: "rtl-sphere.yaml"}
@@ -574,8 +575,9 @@ def committed_designs() -> list:
 
 def check_designs(screen: int = SCREEN) -> bool:
     """Elaborate every committed design again (no simulation, no synthesis) and compare
-    its verilog_sha256 with the committed one; prints a line a design, returns whether
-    all agree.  Minutes: the sixteen-plane variants take the longest."""
+    its verilog_sha256 with the committed one, models/akashi92-ecp5.yaml's own design
+    (reports/rtl/akashi92-ecp5.json) included; prints a line a design, returns whether
+    all agree.  Minutes: the sixteen-plane designs take the longest."""
     from ..rtl.run import elaborate
     ok = True
     for label, n, extra, want in committed_designs():
@@ -584,6 +586,19 @@ def check_designs(screen: int = SCREEN) -> bool:
         got = verilog_sha256(vtext)
         ok &= got == want
         print(f"{'same' if got == want else 'DIFFERENT'}  {label}: {got}", flush=True)
+    ecp5 = OUT / "akashi92-ecp5.json"
+    if ecp5.exists():
+        # models/akashi92-ecp5.yaml's own design (dse rtl of that file, its scene).
+        r = json.loads(ecp5.read_text())
+        cfg, _applied = twin_defaults(load_machine(ECP5_MODEL), set())
+        path = ROOT / r["scene"]
+        scene = load_scene(path)
+        *_, vtext = elaborate(cfg, scene, read_scene_volume(scene, str(path), path.parent),
+                              r["scene"])
+        got = verilog_sha256(vtext)
+        ok &= got == r["verilog_sha256"]
+        print(f"{'same' if got == r['verilog_sha256'] else 'DIFFERENT'}  "
+              f"models/akashi92-ecp5.yaml: {got}", flush=True)
     return ok
 
 

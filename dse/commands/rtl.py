@@ -85,8 +85,14 @@ def run(args) -> int:
               f"{res['bottleneck_rtl']} (counters)")
         if "synth" in res:
             t = res["synth"]["total"]
+            met = res["synth"].get("clock_met")
+            clock = (f"rtl.clock_ns {res['clock_ns']:g} ({1000 / res['clock_ns']:g} MHz) "
+                     + {True: "met", False: "NOT met", None: "not routed"}[met])
             print(f"synth: {t['luts']} LUTs, {t['ffs']} FFs, {t['brams']} BRAMs, "
-                  f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz")
+                  f"{t['dsps']} DSPs; Fmax {res['synth'].get('fmax_mhz')} MHz; {clock}")
+        print(f"start-up {res['fill_clocks']} clocks from start to the frame's clock 0, "
+              "outside cycles and the model (the RDP's pipeline fill and, culling by "
+              "spans, its pre-pass; docs/rtl.md)")
         for k, f in enumerate(res.get("frames", [])[1:], start=1):
             print(f"frame {k} ({f['scene']}): cycles {f['cycles']}  model_cycles "
                   f"{f['model_cycles']:g}  {'equal' if f['equal'] else 'DIFFERENT'}")

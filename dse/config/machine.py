@@ -249,12 +249,18 @@ class RunCfg(Node):
 
 
 class RtlCfg(Node):
-    """The register-transfer twin (``dse rtl``, docs/rtl.md): its clock.  The event model
-    ignores this section."""
+    """The register-transfer twin (``dse rtl``, docs/rtl.md): its clock and a choice of its
+    structure the frame does not see.  The event model ignores this section."""
     clock_ns: Optional[float] = Field(
         None, gt=0, le=1e6, description="the twin's clock period; every unit time must be a "
                                         "whole number of clocks (null: not set, dse rtl "
                                         "refuses to run)")
+    rdp_cross_stage: bool = Field(
+        False, description="the twin's RDP computes its box test's cross products in a "
+                           "register stage of their own: one clock more of start-up, outside "
+                           "the frame, and its longest path (the volume's edges, two products "
+                           "in series) cut in two; the frame, the image and the event model "
+                           "are unchanged (docs/rtl.md)")
 
 
 class MachineConfig(Node):

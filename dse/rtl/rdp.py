@@ -13,6 +13,9 @@ moves on):
   DIVIDE stages (a restoring division, four quotient bits a stage), ENTRY
   (s = +-quotient, e = o_b - round(o_a s / 2^F)), TEST1 (segment end points and cross
   products) and TEST2 (bounding boxes, corner signs, the Delta-d table: hit or not);
+  with ``rtl.rdp_cross_stage`` TEST1's cross products are a stage of their own, CROSS
+  (D + 1 stages: TEST1's two products in series, n_a s then the cross product, were the
+  longest path of the span-culling design);
 * the **sequencer** takes the items from the pipeline's last stage in order and spends
   the config's times on them, as the event model's RDP does (one set-up register): a
   tested pixel T = ``rdp.pixel_test_ns`` clocks, then, when it hits, S =
@@ -56,8 +59,8 @@ def divide_clocks(p) -> int:
 
 
 def pipeline_depth(p) -> int:
-    """Stages of the test pipeline: SETUP, the divider, ENTRY, TEST1, TEST2."""
-    return divide_clocks(p) + 4
+    """Stages of the test pipeline: SETUP, the divider, ENTRY, TEST1, (CROSS,) TEST2."""
+    return divide_clocks(p) + 4 + bool(p.cross_stage)
 
 
 class Rdp(wiring.Component):
@@ -90,6 +93,7 @@ class Rdp(wiring.Component):
             "p0b": signed(W + 2), "p0c": signed(W + 2), "p1b": signed(W + 2),
             "p1c": signed(W + 2), "c0": signed(2 * W + 6), "ebhc": signed(2 * W + 6),
             "echb": signed(2 * W + 6), "nonempty": unsigned(1),
+            "e_b": signed(W + 3), "e_c": signed(W + 3),
             "sq": unsigned(2 * F + 4), "hit": unsigned(1),
             "level": self.o.payload.level.shape(), "pre": unsigned(1),
             "col": unsigned(max(1, (p.width - 1).bit_length()))}
@@ -99,7 +103,8 @@ class Rdp(wiring.Component):
         stages = [("setup", self._setup(item))]
         for k in range(divide_clocks(p)):
             stages.append((f"div{k}", None))
-        stages += [("entry", None), ("test1", None), ("test2", None)]
+        stages += [("entry", None), ("test1", None),
+                   *([("cross", None)] if p.cross_stage else []), ("test2", None)]
         regs = []
         prev = item
         for name, vals in stages:
@@ -359,10 +364,27 @@ class Rdp(wiring.Component):
         p1b, p1c = Mux(eye_hi, ob, eb + na * sb), Mux(eye_hi, oc, ec + na * sc)
         e_b, e_c = p1b - p0b, p1c - p0c
         out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        if self.p.cross_stage:         # the products in the next stage (_cross)
+            out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c, "e_b": e_b,
+                        "e_c": e_c, "nonempty": Mux(sgn, oa < ha, oa > 0),
+                        "sq": sb * sb + sc * sc})
+            return out
         out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c,
                     "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
                     "echb": e_c * (nb * one), "nonempty": Mux(sgn, oa < ha, oa > 0),
                     "sq": sb * sb + sc * sc})
+        return out
+
+    def _cross(self, r) -> dict:
+        """CROSS (``rtl.rdp_cross_stage``): TEST1's cross products, a stage of their own
+        (the same products as TEST1 computes without it)."""
+        one = 1 << self.p.frac_bits
+        _na, nb, nc = self._dims(r["ax"])
+        e_b, e_c, p0b, p0c = r["e_b"], r["e_c"], r["p0b"], r["p0c"]
+        out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
+        out.update({"p0b": p0b, "p0c": p0c, "p1b": r["p1b"], "p1c": r["p1c"],
+                    "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
+                    "echb": e_c * (nb * one), "nonempty": r["nonempty"], "sq": r["sq"]})
         return out
 
     def _test2(self, r) -> dict:

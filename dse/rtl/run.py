@@ -14,7 +14,7 @@ import numpy as np
 from ..io.atomic import atomic_write
 
 __all__ = ["twin_defaults", "run_twin", "compare_twin", "RTL_DEFAULTS", "elaborate",
-           "verilog_sha256", "write_json", "bottleneck_from_counters"]
+           "verilog_sha256", "write_json", "bottleneck_from_counters", "clock_met"]
 
 #: Fixed-point settings the twin needs, used where the model leaves them unset.
 RTL_DEFAULTS = (("rdp.setup_bits", 16), ("lut.output_bits", 8), ("vcp.datapath_bits", 8),
@@ -73,6 +73,14 @@ def synthesize_design(p, vtext: str, folder: Path, place_and_route: bool = True,
     (Path(folder) / "verilog_sha256").write_text(s["verilog_sha256"] + "\n")
     s["top"] = f"{SHELL_TOP}: the machine behind a 16-bit host bus (dse/rtl/shell.py)"
     return s
+
+
+def clock_met(fmax_mhz, clock_ns: float):
+    """Whether a routed Fmax (MHz) meets the twin's clock ``rtl.clock_ns`` (None when
+    there is no routed Fmax): 1000 / clock_ns MHz or more."""
+    if fmax_mhz is None:
+        return None
+    return bool(fmax_mhz * clock_ns >= 1000.0)
 
 
 def bottleneck_from_counters(units: dict) -> str:
@@ -225,6 +233,7 @@ def run_twin(cfg, scene, volume, source: str, base_dir, out_dir: Path, synth: bo
             out["synth_error"] = str(exc)
         else:
             s["wall_s"] = round(time.perf_counter() - t0, 1)
+            s["clock_met"] = clock_met(s.get("fmax_mhz"), out["clock_ns"])
             out["synth"] = s
     write_json(out_dir / "rtl.json", out)
     return out

@@ -121,3 +121,13 @@ def test_an_aiger_naming_assertion_is_synthesised_again_with_the_names_private(t
     with pytest.raises(RuntimeError, match="yosys failed"):
         synth.synthesize(ARRAY_NAMES, tmp_path / "b", place_and_route=False, top="t")
     assert len(scripts) == 1
+
+
+def test_clock_met_by_hand():
+    """The n = 16 bench design's 21.91 MHz meets a 50 ns clock (20 MHz); 19.22 MHz does
+    not; exactly 20 MHz does; an unrouted design has no answer."""
+    from dse.rtl.run import clock_met
+    assert clock_met(21.91, 50.0) is True
+    assert clock_met(19.22, 50.0) is False
+    assert clock_met(20.0, 50.0) is True
+    assert clock_met(None, 50.0) is None

@@ -31,7 +31,7 @@ def test_every_sweep_point_is_its_model_file(name, models_dir, sweeps_dir):
         seen.add(cfg.name)
     if name == "variants.yaml":
         # Every model file whose volume memory holds the largest scene (128^3 blobs) is in
-        # the comparison, on every scene; akashi92-ecp5 (the RTL twin's n = 32) holds none.
+        # the comparison, on every scene; akashi92-ecp5 (the RTL twin, n = 16) holds none.
         fits = {p.stem for p in models_dir.glob("*.yaml") if load_machine(p).volume.n >= 128}
         assert seen == fits and "akashi92-ecp5" not in fits
         assert spec.candidates == len(seen) * len(spec.scenes)
