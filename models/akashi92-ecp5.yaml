@@ -24,8 +24,11 @@ rtl:
                          # seed of the 1-stage designs in fmax.json: python -m dse.bench.rtl
                          # --fmax); this file's own 64 x 64 design did not synthesise
                          # (reports/rtl/akashi92-ecp5.json, synth_error; docs/rtl.md)
-  rdp_cross_stage: true  # the RDP's cross products a register stage of their own: TEST1's two
-                         # products in series were this design's longest path (docs/rtl.md)
+  retimed: true          # built for its clock (docs/rtl.md, "Retimed"): the RDP's cross
+                         # products a stage apart, a buffer before its sequencer, a constant
+                         # ready from the units that take an item every clock; the frame is
+                         # unchanged.  Without it this design routed at 19.18, 18.69 and
+                         # 18.04 MHz (seeds 1-3), below its 20 MHz clock
 
 memory:
   part: null             # null: the banks are the FPGA's block RAMs, costed with the logic

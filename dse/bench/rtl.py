@@ -8,6 +8,7 @@ reports/rtl/fit.json; prints a table.  Slow (synthesis at n = 32 takes many minu
     python -m dse.bench.rtl --fit-only      # refit from the committed n<N>.json
     python -m dse.bench.rtl --check         # every committed design's Verilog hash again
     python -m dse.bench.rtl --fmax          # Fmax at n = 8, 16 x VCP stages 1, 2, 3 x 3 seeds
+    python -m dse.bench.rtl --ecp5          # models/akashi92-ecp5.yaml's own design, 3 seeds
     python -m dse.bench.rtl --rounding      # the node's rounding, b = 1 ... 16, exhaustively
 
 The committed designs are models/akashi92.yaml at volume.n = n on a 32 x 32 screen (the
@@ -273,6 +274,10 @@ def _parser() -> argparse.ArgumentParser:
         "--fmax": "the Fmax study: --fmax-n machines x --fmax-stages VCP stages a level, one "
                   "synthesis each, place and route per --seeds placer seed, into "
                   "reports/rtl/fmax.json (no simulation, no refit)",
+        "--ecp5": "models/akashi92-ecp5.yaml's own design: dse rtl --synth of that file "
+                  "on models/scenes/rtl-blobs.yaml (in WORK/ecp5; a synthesis there of the "
+                  "same design is reused), then place and route per further --seeds "
+                  "placer seed, into reports/rtl/akashi92-ecp5.json",
         "--rounding": "check the VCP node's rounding by 2^b - 1 exhaustively for every word "
                       "width b = 1 ... 16 (exit 1 when it fails); writes nothing"}
     for flag, text in studies.items():
@@ -556,6 +561,70 @@ def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
     print(fmax_table(list(filed().values())))
 
 
+ECP5_SCENE = "models/scenes/rtl-blobs.yaml"
+ECP5_COMMAND = f"dse rtl models/akashi92-ecp5.yaml --scene {ECP5_SCENE} --out DIR --synth"
+
+
+def run_ecp5(seeds, work: Path) -> int:
+    """``--ecp5``: models/akashi92-ecp5.yaml's own design, ``dse rtl --synth`` of that
+    file in work/ecp5 (its synthesis and seed-1 route reused when work/ecp5/rtl.json is
+    of the same design), then nextpnr once more per other seed of ``seeds`` on the same
+    netlist; reports/rtl/akashi92-ecp5.json gets the run with ``synth.seeds``: each
+    seed's routed Fmax, after-placement estimate, critical path and wall time, their
+    median, and whether the median meets ``rtl.clock_ns`` (``clock_met_median``).  Exit
+    status 1 when a tool failed, 0 otherwise."""
+    from ..rtl.run import clock_met, elaborate
+    from ..rtl.synth import place_and_route_fmax
+    folder = work / "ecp5"
+    cfg, applied = twin_defaults(load_machine(ECP5_MODEL), set())
+    path = ROOT / ECP5_SCENE
+    scene = load_scene(path)
+    vol = read_scene_volume(scene, str(path), path.parent)
+    old = folder / "rtl.json"
+    prev = json.loads(old.read_text()) if old.exists() else None
+    *_, vtext = elaborate(cfg, scene, vol, ECP5_SCENE)
+    if not (prev and prev.get("synth") and prev["verilog_sha256"] == verilog_sha256(vtext)):
+        prev = run_twin(cfg, scene, vol, ECP5_SCENE, path.parent, folder, synth=True,
+                        applied=applied,
+                        progress=lambda m: print(f"  ecp5: {m}", file=sys.stderr, flush=True))
+    if "synth_error" in prev:
+        print(f"ecp5: {prev['synth_error']}", file=sys.stderr)
+        write_json(OUT / "akashi92-ecp5.json", dict(prev, command=ECP5_COMMAND))
+        return 1
+    s = prev["synth"]
+    per = {1: {"fmax_mhz": s.get("fmax_mhz"),
+               "fmax_mhz_after_placement": s.get("fmax_mhz_after_placement"),
+               "critical_path": s.get("critical_path"), "pnr_wall_s": None}}
+    for q in (x["seed"] for x in s.get("seeds", [])):
+        per[q] = next(x for x in s["seeds"] if x["seed"] == q)
+    for seed in seeds:
+        if seed in per and (seed != 1 or per[1]["fmax_mhz"] is not None):
+            continue
+        t0 = time.perf_counter()
+        r = place_and_route_fmax(folder / "synth", seed, f"nextpnr-seed{seed}.log")
+        per[seed] = {"fmax_mhz": r["fmax_mhz"],
+                     "fmax_mhz_after_placement": r["fmax_mhz_after_placement"],
+                     "critical_path": r.get("critical_path"),
+                     "pnr_wall_s": round(time.perf_counter() - t0, 1)}
+        print(f"ecp5 seed {seed}: fmax {r['fmax_mhz']} MHz", flush=True)
+    # Seeds another --ecp5 run filed meanwhile for the same design are kept.
+    now = json.loads(old.read_text()) if old.exists() else {}
+    if now.get("verilog_sha256") == prev["verilog_sha256"]:
+        for x in (now.get("synth") or {}).get("seeds", []):
+            per.setdefault(x["seed"], {k: v for k, v in x.items() if k != "seed"})
+    s["seeds"] = [dict(per[q], seed=q) for q in sorted(per)]
+    s["median_mhz"] = _median([x["fmax_mhz"] for x in s["seeds"] if x["fmax_mhz"]])
+    s["clock_met_median"] = clock_met(s["median_mhz"], prev["clock_ns"])
+    out = dict(prev, command=ECP5_COMMAND + " (then python -m dse.bench.rtl --ecp5: "
+               "nextpnr per placer seed on the same netlist)")
+    write_json(folder / "rtl.json", out)
+    write_json(OUT / "akashi92-ecp5.json", out)
+    print(f"ecp5: seeds {[x['fmax_mhz'] for x in s['seeds']]} MHz, median "
+          f"{s['median_mhz']}; rtl.clock_ns {prev['clock_ns']:g} "
+          f"{'met' if s['clock_met_median'] else 'NOT met'} by the median", flush=True)
+    return 0
+
+
 def committed_designs() -> list:
     """Every design of the committed results (:func:`load_rtl_results`): (label, n, extra
     --set values, its verilog_sha256) for each reports/rtl/n<N>.json with a hash, each
@@ -614,6 +683,8 @@ def main(argv=None) -> int:
     if a.fmax:
         run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work))
         return 0
+    if a.ecp5:
+        return run_ecp5(a.seeds, Path(a.work))
     OUT.mkdir(parents=True, exist_ok=True)
     work = Path(a.work)
     if a.collect:

@@ -255,12 +255,15 @@ class RtlCfg(Node):
         None, gt=0, le=1e6, description="the twin's clock period; every unit time must be a "
                                         "whole number of clocks (null: not set, dse rtl "
                                         "refuses to run)")
-    rdp_cross_stage: bool = Field(
-        False, description="the twin's RDP computes its box test's cross products in a "
-                           "register stage of their own: one clock more of start-up, outside "
-                           "the frame, and its longest path (the volume's edges, two products "
-                           "in series) cut in two; the frame, the image and the event model "
-                           "are unchanged (docs/rtl.md)")
+    retimed: bool = Field(
+        False, description="the twin built for its clock: the RDP's box-test cross products "
+                           "in a register stage of their own, a two-entry buffer between the "
+                           "RDP's test pipeline and its sequencer, and a constant ready from "
+                           "every unit that provably takes an item every clock (the SP at one "
+                           "clock a pixel, the LUT and the unfolded VCP at one clock a pass); "
+                           "the frame, the image and the counters are unchanged, the start-up "
+                           "(outside the frame) 2 clocks longer a pass of the RDP's pipeline "
+                           "(docs/rtl.md, 'Retimed')")
 
 
 class MachineConfig(Node):

@@ -67,7 +67,7 @@ class RtlParams:
     spans: bool = False         # rdp.cull_mode: spans (with culling): the RDP visits spans only
     span_table: tuple = ()      # per row (first, last) column dispatched, or None (none is)
     clocks: object = None       # the unit times in clocks (clocks.RtlClocks)
-    cross_stage: bool = False   # rtl.rdp_cross_stage: the RDP's cross products a stage apart
+    retimed: bool = False       # rtl.retimed: built for its clock (docs/rtl.md, "Retimed")
 
     @property
     def scale(self) -> int:
@@ -242,7 +242,7 @@ def rtl_params(cfg, scene, emulator, camera) -> RtlParams:
         vcp_stages=int(cfg.vcp.node_pipeline_stages),
         continuous=continuous, reads=4 if continuous and not split else 1,
         split_banks=split, spans=spans, span_table=table, clocks=rtl_clocks(cfg),
-        cross_stage=bool(cfg.rtl.rdp_cross_stage),
+        retimed=bool(cfg.rtl.retimed),
         split=split_banks(banks, tuple(_shape(dims, a) for a in range(3)), passes)
         if split else ())
 

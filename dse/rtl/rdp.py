@@ -13,9 +13,15 @@ moves on):
   DIVIDE stages (a restoring division, four quotient bits a stage), ENTRY
   (s = +-quotient, e = o_b - round(o_a s / 2^F)), TEST1 (segment end points and cross
   products) and TEST2 (bounding boxes, corner signs, the Delta-d table: hit or not);
-  with ``rtl.rdp_cross_stage`` TEST1's cross products are a stage of their own, CROSS
+  with ``rtl.retimed`` TEST1's cross products are a stage of their own, CROSS
   (D + 1 stages: TEST1's two products in series, n_a s then the cross product, were the
   longest path of the span-culling design);
+* with ``rtl.retimed``, a **buffer** of two items between the pipeline's last stage and
+  the sequencer: the pipeline moves on when the buffer has room (a register's state), no
+  longer when the sequencer takes its item, so the ready of the FIFO behind the RDP ends
+  at the sequencer instead of running back through every stage to the feeder.  The
+  sequencer still finds its next item waiting (the pipeline delivers one a clock, the
+  sequencer takes at most one), so only the start-up grows, by the buffer's clock;
 * the **sequencer** takes the items from the pipeline's last stage in order and spends
   the config's times on them, as the event model's RDP does (one set-up register): a
   tested pixel T = ``rdp.pixel_test_ns`` clocks, then, when it hits, S =
@@ -60,7 +66,7 @@ def divide_clocks(p) -> int:
 
 def pipeline_depth(p) -> int:
     """Stages of the test pipeline: SETUP, the divider, ENTRY, TEST1, (CROSS,) TEST2."""
-    return divide_clocks(p) + 4 + bool(p.cross_stage)
+    return divide_clocks(p) + 4 + bool(p.retimed)
 
 
 class Rdp(wiring.Component):
@@ -104,7 +110,7 @@ class Rdp(wiring.Component):
         for k in range(divide_clocks(p)):
             stages.append((f"div{k}", None))
         stages += [("entry", None), ("test1", None),
-                   *([("cross", None)] if p.cross_stage else []), ("test2", None)]
+                   *([("cross", None)] if p.retimed else []), ("test2", None)]
         regs = []
         prev = item
         for name, vals in stages:
@@ -121,9 +127,15 @@ class Rdp(wiring.Component):
                                 depth=p.height, init=[])
             m.submodules.spans = tab
             self._span_rp, self._span_wp = tab.read_port(), tab.write_port()
-        pop = self._sequencer(m, prev)
-        # A stage loads when it is empty or its item moves on (the last: is popped).
-        nxt = pop
+        if p.retimed:
+            head, buf = self._buffer_regs(prev)
+            pop = self._sequencer(m, head)
+            nxt = self._buffer(m, prev, buf, pop)
+        else:
+            pop = self._sequencer(m, prev)
+            nxt = pop
+        # A stage loads when it is empty or its item moves on (the last: is popped, or
+        # with the buffer: the buffer has room).
         readies = []
         for r, _vals, _src in reversed(regs):
             nxt = ~r["v"] | nxt
@@ -138,6 +150,41 @@ class Rdp(wiring.Component):
                 m.d.sync += r["v"].eq(0)
         self._feeder(m, item, feed_ready)
         return m
+
+    # The buffer (rtl.retimed) ----------------------------------------------------------
+
+    def _buffer_regs(self, last) -> tuple:
+        """The buffer's two entries and count, and the head the sequencer sees: entry 0,
+        valid while the buffer holds an item."""
+        keys = [k for k in last if k != "v"]
+        e0 = {k: Signal(self._shapes[k], name=f"buf0_{k}") for k in keys}
+        e1 = {k: Signal(self._shapes[k], name=f"buf1_{k}") for k in keys}
+        count = Signal(range(3), name="buf_count")
+        head = dict(e0, v=Signal(name="buf_v"))
+        return head, (e0, e1, count, head["v"])
+
+    def _buffer(self, m, last, buf, pop):
+        """The buffer's clock: the pipeline's last stage ``last`` moves in while it has room,
+        the sequencer's ``pop`` takes entry 0.  Returns its room (a function of its count
+        register only): the ready the pipeline's last stage sees."""
+        e0, e1, count, hv = buf
+        room = count != 2
+        push = last["v"] & room
+        m.d.comb += hv.eq(count != 0)
+        src = {k: last[k] for k in e0}
+        with m.If(pop):
+            with m.If(count == 2):
+                m.d.sync += [e0[k].eq(e1[k]) for k in e0]
+            with m.Elif(push):
+                m.d.sync += [e0[k].eq(src[k]) for k in e0]
+        with m.Elif(push & (count == 0)):
+            m.d.sync += [e0[k].eq(src[k]) for k in e0]
+        with m.If(push & ~pop & (count == 1)):
+            m.d.sync += [e1[k].eq(src[k]) for k in e0]
+        m.d.sync += count.eq(count + push - pop)
+        with m.If(self.start):
+            m.d.sync += count.eq(0)
+        return room
 
     # The feeder -------------------------------------------------------------------
 
@@ -364,7 +411,7 @@ class Rdp(wiring.Component):
         p1b, p1c = Mux(eye_hi, ob, eb + na * sb), Mux(eye_hi, oc, ec + na * sc)
         e_b, e_c = p1b - p0b, p1c - p0c
         out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
-        if self.p.cross_stage:         # the products in the next stage (_cross)
+        if self.p.retimed:             # the products in the next stage (_cross)
             out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c, "e_b": e_b,
                         "e_c": e_c, "nonempty": Mux(sgn, oa < ha, oa > 0),
                         "sq": sb * sb + sc * sc})
@@ -376,7 +423,7 @@ class Rdp(wiring.Component):
         return out
 
     def _cross(self, r) -> dict:
-        """CROSS (``rtl.rdp_cross_stage``): TEST1's cross products, a stage of their own
+        """CROSS (``rtl.retimed``): TEST1's cross products, a stage of their own
         (the same products as TEST1 computes without it)."""
         one = 1 << self.p.frac_bits
         _na, nb, nc = self._dims(r["ax"])

@@ -51,6 +51,22 @@ def paced_times(p) -> dict:
                               (P - 1) * c.vcp_node_interval + levels * c.vcp_node_latency)}
 
 
+def always_ready(p) -> dict:
+    """Per unit, whether it provably takes an item in every clock one is offered (only
+    with ``rtl.retimed``; docs/rtl.md, "Retimed"): the SP at one clock a pixel (its
+    ready is ``left <= 1`` of a count that never exceeds 1); the VCP when it is unfolded,
+    one clock a node stage and the SP always ready (its gate opens every clock: a ray
+    taken leaves exactly its latency later, so no more than its capacity are inside
+    unless one leaves; its elastic stages never wait); the LUT likewise at one pass of one
+    clock with the VCP always ready.  The PVM and the RDP are never claimed."""
+    c, P = p.clocks, p.passes
+    t = paced_times(p)
+    sp = bool(p.retimed) and c.sp_pixel == 1
+    vcp = sp and P == 1 and t["vcp"][0] == 1
+    lut = vcp and t["lut"][0] == 1
+    return {"rdp": False, "pvm": False, "lut": lut, "vcp": vcp, "sp": sp}
+
+
 class Machine(wiring.Component):
     """The whole twin for ``p`` (``params.RtlParams``): its five units and four FIFOs, with
     the ports of the module docstring."""
@@ -88,10 +104,17 @@ class Machine(wiring.Component):
         units = [self.rdp, self.pvm, self.lut, self.vcp, self.sp]
         for name, u in zip(UNITS, units):
             m.submodules[name] = u
+        always = always_ready(self.p)
         for k, (f, a, b) in enumerate(zip(self.fifos, units, units[1:])):
             m.submodules[f"fifo_{UNITS[k]}_{UNITS[k + 1]}"] = f
             wiring.connect(m, a.o, f.i)
-            wiring.connect(m, f.o, b.i)
+            if always[UNITS[k + 1]]:
+                # b takes an item every clock: the FIFO sees a constant ready (so does
+                # a, through the FIFO's pass-through ready), not b's logic.
+                m.d.comb += [b.i.valid.eq(f.o.valid), b.i.payload.eq(f.o.payload),
+                             f.o.ready.eq(1)]
+            else:
+                wiring.connect(m, f.o, b.i)
         m.d.comb += [self.scan_end.eq(self.rdp.scan_end), self.sp.rd_addr.eq(self.rd_addr),
                      self.rd_data.eq(self.sp.rd_data), self.rdp.start.eq(self.start),
                      self.sp.start.eq(self.start), self.rdp.cam.eq(self.cam),
