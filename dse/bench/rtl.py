@@ -283,6 +283,8 @@ def _parser() -> argparse.ArgumentParser:
     for flag, text in studies.items():
         ap.add_argument(flag, action="store_true", help=text)
     ap.add_argument("--fmax-n", type=int, nargs="+", default=list(FMAX_N))
+    ap.add_argument("--retimed", action="store_true",
+                    help="with --fmax: the designs built for their clock (rtl.retimed=true)")
     ap.add_argument("--fmax-stages", type=int, nargs="+", default=list(FMAX_STAGES))
     ap.add_argument("--seeds", type=int, nargs="+", default=list(FMAX_SEEDS))
     ap.add_argument("--work", default="/tmp/dse-bench-rtl")
@@ -452,12 +454,19 @@ FMAX_STAGES = (1, 2, 3)
 FMAX_SEEDS = (1, 2, 3)
 
 
-def fmax_sets(stages: int) -> tuple:
+def fmax_sets(stages: int, retimed: bool = False) -> tuple:
     """The --set values of the Fmax study's design with ``stages`` VCP register stages a
     level: a level's latency one clock a stage (the PINNED clock), so that the stages
-    divide it (``dse.rtl.clocks``); 1 stage is the bench's own design."""
+    divide it (``dse.rtl.clocks``); 1 stage is the bench's own design.  ``retimed``:
+    built for its clock (``rtl.retimed=true``; docs/rtl.md, "Retimed")."""
     clock = next(float(kv.split("=")[1]) for kv in PINNED if kv.startswith("rtl.clock_ns="))
-    return (f"vcp.node_pipeline_stages={stages}", f"vcp.node_latency_ns={clock * stages:g}")
+    return ((f"vcp.node_pipeline_stages={stages}", f"vcp.node_latency_ns={clock * stages:g}")
+            + (("rtl.retimed=true",) if retimed else ()))
+
+
+def fmax_key(r: dict) -> tuple:
+    """A row's design in the Fmax study: (n, VCP stages a level, retimed)."""
+    return r["n"], r["stages"], bool(r.get("retimed"))
 
 
 def _median(xs: list):
@@ -470,24 +479,27 @@ def _median(xs: list):
     return xs[k] if len(xs) % 2 else round((xs[k - 1] + xs[k]) / 2, 3)
 
 
-def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> dict:
+def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None,
+             retimed: bool = False) -> dict:
     """The committed design at ``n`` with ``stages`` VCP register stages a level,
     synthesised once (Yosys) and placed and routed once per placer seed of ``seeds``
     (nextpnr-ecp5): its row of reports/rtl/fmax.json (each seed's routed Fmax, their
     median, the resources, the wall times, the design hash).  ``done``: called with the
-    row after each seed (to file partial results)."""
+    row after each seed (to file partial results); ``retimed``: the design built for its
+    clock (``fmax_sets``)."""
     from ..rtl.run import elaborate, synthesize_design
     from ..rtl.synth import place_and_route_fmax
-    cfg, _applied, _path, scene, vol = _inputs(n, screen, fmax_sets(stages))
+    sets = fmax_sets(stages, retimed)
+    cfg, _applied, _path, scene, vol = _inputs(n, screen, sets)
     p, _emu, _cam, vtext = elaborate(cfg, scene, vol, f"models/scenes/{SCENES[n]}")
-    folder = work / "fmax" / f"n{n}-s{stages}"
+    folder = work / "fmax" / f"n{n}-s{stages}{'-retimed' if retimed else ''}"
     t0 = time.perf_counter()
     s = synthesize_design(p, vtext, folder, place_and_route=False)
-    row = {"n": n, "stages": stages, "verilog_sha256": s["verilog_sha256"],
+    row = {"n": n, "stages": stages, "retimed": retimed, "verilog_sha256": s["verilog_sha256"],
            "total": s["total"], "vcp": s["units"]["vcp"], "tool": s["tool"],
            "device": s["device"], "synth_wall_s": round(time.perf_counter() - t0, 1),
            "seeds": [], "fmax_mhz": [], "fmax_mhz_after_placement": [], "pnr_wall_s": [],
-           "command": command(n, screen, True, fmax_sets(stages))}
+           "command": command(n, screen, True, sets)}
     for seed in seeds:
         t1 = time.perf_counter()
         r = place_and_route_fmax(folder, seed, f"nextpnr-seed{seed}.log")
@@ -500,7 +512,7 @@ def fmax_row(n: int, stages: int, seeds, screen: int, work: Path, done=None) -> 
         if r.get("pnr_error"):
             row["pnr_error"] = r["pnr_error"]
         row["median_mhz"] = _median([x for x in row["fmax_mhz"] if x is not None])
-        print(f"n={n} stages={stages} seed={seed}: fmax {r['fmax_mhz']} MHz "
+        print(f"n={n} stages={stages} retimed={retimed} seed={seed}: fmax {r['fmax_mhz']} MHz "
               f"({row['pnr_wall_s'][-1]} s; synthesis {row['synth_wall_s']} s)", flush=True)
         if done:
             done(row)
@@ -525,39 +537,45 @@ def merge_seeds(old: dict | None, row: dict) -> dict:
 
 def fmax_table(rows: list) -> str:
     """docs/rtl.md's Fmax table from reports/rtl/fmax.json's rows, as Markdown."""
-    out = ["| n | VCP stages a level | Fmax routed, seeds (MHz) | median (MHz) | LUT4s | FFs "
-           "| DSPs | VCP LUT4s | VCP FFs |", "|---:|---:|---|---:|---:|---:|---:|---:|---:|"]
-    for r in sorted(rows, key=lambda r: (r["n"], r["stages"])):
+    out = ["| n | VCP stages a level | retimed | Fmax routed, seeds (MHz) | median (MHz) "
+           "| LUT4s | FFs | DSPs | VCP LUT4s | VCP FFs |",
+           "|---:|---:|---|---|---:|---:|---:|---:|---:|---:|"]
+    for r in sorted(rows, key=lambda r: (fmax_key(r)[2],) + fmax_key(r)):
         seeds = ", ".join(f"{x:.2f} ({s})" if x is not None else f"– ({s})"
                           for s, x in zip(r["seeds"], r["fmax_mhz"]))
         med = "–" if r.get("median_mhz") is None else f"{r['median_mhz']:.2f}"
         t, v = r["total"], r["vcp"]
-        out.append(f"| {r['n']} | {r['stages']} | {seeds} | {med} | {t['luts']:,} "
+        out.append(f"| {r['n']} | {r['stages']} | {'yes' if r.get('retimed') else 'no'} "
+                   f"| {seeds} | {med} | {t['luts']:,} "
                    f"| {t['ffs']:,} | {t['dsps']} | {v['luts']:,} | {v['ffs']:,} |")
     return "\n".join(out) + "\n"
 
 
-def run_fmax(ns, stages, seeds, screen: int, work: Path) -> None:
+def run_fmax(ns, stages, seeds, screen: int, work: Path, retimed: bool = False) -> None:
     """The Fmax study into reports/rtl/fmax.json, filed after every seed (rows of other
-    (n, stages) already there are kept), then its table printed."""
+    (n, stages, retimed) already there are kept, and the file's other fields), then its
+    table printed."""
     path = OUT / "fmax.json"
 
+    def old_top() -> dict:
+        return json.loads(path.read_text()) if path.exists() else {"rows": []}
+
     def filed() -> dict:
-        old = json.loads(path.read_text()) if path.exists() else {"rows": []}
-        return {(r["n"], r["stages"]): r for r in old["rows"]}
+        return {fmax_key(r): r for r in old_top()["rows"]}
 
     def done(row):
         # Read again before each write: another --fmax run may have filed rows meanwhile
         # (of the same design: its seeds are kept beside these).
         rows = filed()
-        rows[row["n"], row["stages"]] = merge_seeds(rows.get((row["n"], row["stages"])), row)
-        write_json(path, {"rows": sorted(rows.values(), key=lambda r: (r["n"], r["stages"])),
+        rows[fmax_key(row)] = merge_seeds(rows.get(fmax_key(row)), row)
+        write_json(path, {**{k: v for k, v in old_top().items() if k != "rows"},
+                          "rows": sorted(rows.values(), key=fmax_key),
                           "note": "python -m dse.bench.rtl --fmax: per n and VCP stages a "
                                   "level, one Yosys synthesis and one nextpnr-ecp5 place and "
                                   "route a placer seed"})
     for n in ns:
         for st in stages:
-            fmax_row(n, st, seeds, screen, work, done)
+            fmax_row(n, st, seeds, screen, work, done, retimed)
     print(fmax_table(list(filed().values())))
 
 
@@ -637,8 +655,9 @@ def committed_designs() -> list:
              for r in committed["runs"] if r.get("verilog_sha256")]
             + [(f"n{v['n']} {v['name']}", v["n"], extras[v["n"], v["name"]],
                 v["verilog_sha256"]) for v in committed["variants"]]
-            + [(f"n{r['n']} fmax, VCP stages {r['stages']}", r["n"],
-                fmax_sets(r["stages"]), r["verilog_sha256"])
+            + [(f"n{r['n']} fmax, VCP stages {r['stages']}"
+                f"{', retimed' if r.get('retimed') else ''}", r["n"],
+                fmax_sets(r["stages"], bool(r.get("retimed"))), r["verilog_sha256"])
                for r in rows])
 
 
@@ -681,7 +700,7 @@ def main(argv=None) -> int:
     if a.rounding:
         return 0 if check_rounding() else 1
     if a.fmax:
-        run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work))
+        run_fmax(a.fmax_n, a.fmax_stages, a.seeds, a.screen, Path(a.work), a.retimed)
         return 0
     if a.ecp5:
         return run_ecp5(a.seeds, Path(a.work))

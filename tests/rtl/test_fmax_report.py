@@ -16,8 +16,11 @@ def test_median_and_table_by_hand():
     assert _median([24.5, 22.25, 30.0]) == 24.5 and _median([24.5, 22.25]) == 23.375
     assert _median([]) is None
     lines = fmax_table([ROW]).splitlines()
-    assert lines[2] == ("| 8 | 2 | 24.50 (1), 22.25 (2), – (3) | 23.38 | 16,122 | 3,796 "
+    assert lines[2] == ("| 8 | 2 | no | 24.50 (1), 22.25 (2), – (3) | 23.38 | 16,122 | 3,796 "
                         "| 62 | 1,346 | 233 |")
+    # The retimed design of the same machine: a row of its own, after the others.
+    lines = fmax_table([dict(ROW, retimed=True), ROW]).splitlines()
+    assert lines[2].startswith("| 8 | 2 | no |") and lines[3].startswith("| 8 | 2 | yes |")
 
 
 def test_seeds_of_one_design_filed_by_two_runs_are_merged():
@@ -34,7 +37,7 @@ def test_seeds_of_one_design_filed_by_two_runs_are_merged():
 
 def test_committed_fmax_rows_are_complete_and_their_medians_right():
     rows = json.loads((OUT / "fmax.json").read_text())["rows"]
-    got = {(r["n"], r["stages"]) for r in rows}
+    got = {(r["n"], r["stages"]) for r in rows if not r.get("retimed")}
     # n = 8 at every stage count was run with three seeds (docs/rtl.md says what else).
     assert {(8, 1), (8, 2), (8, 3)} <= got
     for r in rows:
@@ -42,7 +45,7 @@ def test_committed_fmax_rows_are_complete_and_their_medians_right():
         routed = [x for x in r["fmax_mhz"] if x is not None]
         assert r["median_mhz"] == _median(routed)
         assert len(r["verilog_sha256"]) == 64 and r["vcp"]["dsps"] > 0
-    by = {(r["n"], r["stages"]): r for r in rows}
+    by = {(r["n"], r["stages"]): r for r in rows if not r.get("retimed")}
     assert all(len(by[8, s]["seeds"]) == 3 for s in (1, 2, 3))
     # One design a stage count: the hashes differ.
     assert len({r["verilog_sha256"] for r in rows}) == len(rows)
