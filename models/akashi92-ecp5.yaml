@@ -18,17 +18,15 @@ screen:
   height: 64             # pixels
 
 rtl:
-  clock_ns: 50           # 20 MHz: a clock the twin meets, below every routed Fmax of the
-                         # present design in reports/rtl/ (n4.json synth.fmax_mhz 26.15,
-                         # n8.json 22.63, n16.json 21.91: python -m dse.bench.rtl; and every
-                         # seed of the 1-stage designs in fmax.json: python -m dse.bench.rtl
-                         # --fmax); this file's own 64 x 64 design did not synthesise
-                         # (reports/rtl/akashi92-ecp5.json, synth_error; docs/rtl.md)
+  clock_ns: 50           # 20 MHz: met by this file's own design (retimed, below) at every
+                         # placer seed: 23.53, 24.14, 22.06 MHz routed, median 23.53
+                         # (reports/rtl/akashi92-ecp5.json synth.seeds: python -m
+                         # dse.bench.rtl --ecp5; docs/rtl.md)
   retimed: true          # built for its clock (docs/rtl.md, "Retimed"): the RDP's cross
                          # products a stage apart, a buffer before its sequencer, a constant
                          # ready from the units that take an item every clock; the frame is
-                         # unchanged.  Without it this design routed at 19.18, 18.69 and
-                         # 18.04 MHz (seeds 1-3), below its 20 MHz clock
+                         # unchanged.  Built plain the same design routed at 19.18, 18.69 and
+                         # 18.04 MHz, below this clock (reports/rtl/akashi92-ecp5-plain.json)
 
 memory:
   part: null             # null: the banks are the FPGA's block RAMs, costed with the logic

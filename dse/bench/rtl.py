@@ -674,11 +674,16 @@ def check_designs(screen: int = SCREEN) -> bool:
         got = verilog_sha256(vtext)
         ok &= got == want
         print(f"{'same' if got == want else 'DIFFERENT'}  {label}: {got}", flush=True)
-    ecp5 = OUT / "akashi92-ecp5.json"
-    if ecp5.exists():
-        # models/akashi92-ecp5.yaml's own design (dse rtl of that file, its scene).
-        r = json.loads(ecp5.read_text())
-        cfg, _applied = twin_defaults(load_machine(ECP5_MODEL), set())
+    # models/akashi92-ecp5.yaml's own design (dse rtl of that file, its scene), and the
+    # same built plain for comparison.
+    for name, sets in (("akashi92-ecp5.json", []), ("akashi92-ecp5-plain.json",
+                                                     ["rtl.retimed=false"])):
+        f = OUT / name
+        if not f.exists():
+            continue
+        r = json.loads(f.read_text())
+        over = parse_overrides(sets)
+        cfg, _applied = twin_defaults(load_machine(ECP5_MODEL, over), {k for k, _ in over})
         path = ROOT / r["scene"]
         scene = load_scene(path)
         *_, vtext = elaborate(cfg, scene, read_scene_volume(scene, str(path), path.parent),
@@ -686,7 +691,7 @@ def check_designs(screen: int = SCREEN) -> bool:
         got = verilog_sha256(vtext)
         ok &= got == r["verilog_sha256"]
         print(f"{'same' if got == r['verilog_sha256'] else 'DIFFERENT'}  "
-              f"models/akashi92-ecp5.yaml: {got}", flush=True)
+              f"models/akashi92-ecp5.yaml {' '.join(sets)}: {got}", flush=True)
     return ok
 
 

@@ -54,6 +54,35 @@ def test_committed_regimes_are_exact_and_shown_in_the_report():
     assert md.count("| yes | equal | 0 |") == len(entries) and "regimes.json" in md
 
 
+def test_ecp5_models_own_design_meets_its_clock(models_dir):
+    # reports/rtl/akashi92-ecp5.json (python -m dse.bench.rtl --ecp5): the design of
+    # models/akashi92-ecp5.yaml itself, retimed, simulated exactly and placed and routed
+    # with three placer seeds, each of which meets the file's 50 ns (20 MHz) clock.
+    import json
+
+    from dse.bench.rtl import OUT
+    from dse.config import load_machine
+    cfg = load_machine(models_dir / "akashi92-ecp5.yaml")
+    e = json.loads((OUT / "akashi92-ecp5.json").read_text())
+    assert cfg.rtl.retimed and e["clock_ns"] == cfg.rtl.clock_ns == 50
+    assert e["equal"] and e["cycles"] == e["model_cycles"] and e["image_max_abs_diff"] == 0
+    s = e["synth"]
+    assert s["verilog_sha256"] == e["verilog_sha256"] and "synth_error" not in e
+    fmax = [x["fmax_mhz"] for x in s["seeds"]]
+    assert [x["seed"] for x in s["seeds"]] == [1, 2, 3] and all(fmax), fmax
+    assert min(fmax) >= 1000.0 / cfg.rtl.clock_ns and s["clock_met_median"]
+    assert s["median_mhz"] == sorted(fmax)[1]
+    # It fits one LFE5U-85F (its utilisation, nextpnr's, below the device's counts).
+    assert all(used <= avail for used, avail in s["utilisation"].values())
+    # "Against RTL" of dse reproduce says so.
+    from dse.report.document import Document, to_markdown
+    from dse.report.reproduce.against_rtl import against_rtl, load_rtl_results
+    doc = Document("t")
+    against_rtl(doc, load_rtl_results())
+    md = to_markdown(doc, contents=False)
+    assert f"median {s['median_mhz']:.2f} MHz: its clock of 50 ns (20 MHz) is met" in md
+
+
 def test_ecp5_model_is_the_papers_regime_in_whole_clocks(models_dir):
     # models/akashi92-ecp5.yaml: a 50 ns clock (20 MHz, below the committed routed Fmax
     # of every n), the paper's 100 ns memory as 2 clocks, every other unit time a whole

@@ -27,14 +27,16 @@ def load_rtl_results(folder: Path = RTL_DIR) -> dict:
     """``{"runs", "fit", "variants", "regimes"}`` of the committed register-transfer
     results in ``folder`` (default ``reports/rtl/``, or the wheel's copy): every
     readable ``n<N>.json`` by n, ``fit.json`` (None when missing or unreadable),
-    ``variants.json`` ([] likewise) and ``regimes.json`` (None likewise)."""
+    ``variants.json`` ([] likewise), ``regimes.json`` (None likewise) and ``ecp5``:
+    ``akashi92-ecp5.json``, models/akashi92-ecp5.yaml's own design (None likewise)."""
     folder = Path(folder)
     skip = object()
     runs = [r for f in sorted(folder.glob("n*.json")) if (r := _read_json(f, skip)) is not skip]
     runs.sort(key=lambda r: r.get("n", 0))
     return {"runs": runs, "fit": _read_json(folder / "fit.json"),
             "variants": _read_json(folder / "variants.json", []),
-            "regimes": _read_json(folder / "regimes.json")}
+            "regimes": _read_json(folder / "regimes.json"),
+            "ecp5": _read_json(folder / "akashi92-ecp5.json")}
 
 
 def _read_json(path: Path, default=None):
@@ -101,6 +103,30 @@ def _regimes(doc: Document, reg) -> None:
                for e in reg["regimes"]])
 
 
+def _ecp5(doc: Document, e: dict | None) -> None:
+    """A paragraph on models/akashi92-ecp5.yaml's own design (``akashi92-ecp5.json``):
+    its frame against the model, its resources, each placer seed's routed Fmax and
+    whether the median meets the file's clock."""
+    if not e or not e.get("synth"):
+        return
+    s = e["synth"]
+    t = s["total"]
+    seeds = s.get("seeds") or [{"seed": 1, "fmax_mhz": s.get("fmax_mhz")}]
+    med = s.get("median_mhz", s.get("fmax_mhz"))
+    mhz = 1000.0 / e["clock_ns"]
+    met = med is not None and med >= mhz
+    doc.p(f"`models/akashi92-ecp5.yaml`'s own design (n = {e['n']}, "
+          f"{e['screen'][0]} x {e['screen'][1]}, `python -m dse.bench.rtl --ecp5`, "
+          f"`reports/rtl/akashi92-ecp5.json`): {e['cycles']:,} RTL cycles against "
+          f"{e['model_cycles']:,.0f} of the model "
+          f"({'equal' if e['cycles'] == e['model_cycles'] else 'DIFFERENT'}), image max "
+          f"diff {e['image_max_abs_diff']:g}; {t['luts']:,} LUT4s, {t['ffs']:,} FFs, "
+          f"{t['brams']} BRAMs, {t['dsps']} DSPs; routed Fmax "
+          + ", ".join(f"{_num(x['fmax_mhz'], '{:.2f}')} (seed {x['seed']})" for x in seeds)
+          + f", median {_num(med, '{:.2f}')} MHz: its clock of {e['clock_ns']:g} ns "
+          f"({mhz:g} MHz) {'is met' if met else 'is NOT met'}.")
+
+
 def against_rtl(doc: Document, res: dict) -> None:
     """Append the section "Against RTL" to ``doc`` from :func:`load_rtl_results`'s dict
     ``res``: the regimes' table, a table of each run (cycles against the model's,
@@ -123,6 +149,7 @@ def against_rtl(doc: Document, res: dict) -> None:
     doc.table(("n", "screen", "scene", "RTL cycles", "model cycles", "equal",
                "image max diff", "LUT4s", "FFs", "BRAMs", "DSPs", "Fmax (MHz)",
                "frame at Fmax (ms)"), rows)
+    _ecp5(doc, res.get("ecp5"))
     variants = res.get("variants") or []
     if variants:
         doc.p("Other configurations, simulated only (32 x 32 screens, the scenes above; "
