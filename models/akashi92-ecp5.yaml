@@ -21,7 +21,9 @@ rtl:
   clock_ns: 50           # 20 MHz: met by this file's own design (retimed, below) at every
                          # placer seed: 23.53, 24.14, 22.06 MHz routed, median 23.53
                          # (reports/rtl/akashi92-ecp5.json synth.seeds: python -m
-                         # dse.bench.rtl --ecp5; docs/rtl.md)
+                         # dse.bench.rtl --ecp5; docs/rtl.md).  The next faster clock that
+                         # keeps the paper's 100 ns memory whole clocks, 33.3 ns (3 clocks),
+                         # needs 30 MHz: above every seed
   retimed: true          # built for its clock (docs/rtl.md, "Retimed"): the RDP's cross
                          # products a stage apart, a buffer before its sequencer, a constant
                          # ready from the units that take an item every clock; the frame is

@@ -120,8 +120,8 @@ def test_committed_results_are_of_the_present_design():
     # The committed n = 4 design elaborated again (python -m dse.bench.rtl --check does
     # every one, in minutes): its Verilog's hash is the one its simulation and synthesis
     # carry, so the committed resources and Fmax are of this code's hardware.  The Fmax
-    # study's 1-stage rows are the bench's designs at the same n (VCP stages 1 is the
-    # default), so they carry the same hash.
+    # study's plain 1-stage rows are the bench's designs at the same n (VCP stages 1 is
+    # the default), so they carry the same hash; its retimed rows do not.
     import json
     from dse.bench.rtl import OUT, SCENES, _inputs
     from dse.rtl.run import elaborate, verilog_sha256
@@ -134,7 +134,9 @@ def test_committed_results_are_of_the_present_design():
     for r in rows:
         if r["stages"] == 1 and (OUT / f"n{r['n']}.json").exists():
             run = json.loads((OUT / f"n{r['n']}.json").read_text())
-            assert r["verilog_sha256"] == run["verilog_sha256"], r["n"]
+            # The retimed row is another design of the same machine (rtl.retimed).
+            same = r["verilog_sha256"] == run["verilog_sha256"]
+            assert same != bool(r.get("retimed")), (r["n"], r.get("retimed"))
 
 
 def test_committed_results_name_no_path_of_the_machine_they_were_made_on():
