@@ -140,10 +140,27 @@ def test_committed_results_are_of_the_present_design():
 
 
 def test_committed_results_name_no_path_of_the_machine_they_were_made_on():
-    # A user's clone has no /work, /tmp or ../shared: every path in reports/rtl/ is the
-    # project's own (relative), as the commands that made them print.
+    # A user's clone has only the project: every path named in reports/rtl/ (a word of
+    # a string value with a slash in it) is relative and stays inside the project, as the
+    # commands that made them print.  An absolute path, or one that climbs out with "..",
+    # names the machine the results were made on.
+    import json
     import re
     from dse.bench.rtl import OUT
+
+    def strings(x):
+        if isinstance(x, str):
+            yield x
+        elif isinstance(x, dict):
+            for k, v in x.items():
+                yield k
+                yield from strings(v)
+        elif isinstance(x, list):
+            for v in x:
+                yield from strings(v)
     for f in sorted(OUT.glob("*.json")):
-        text = f.read_text()
-        assert not re.search(r'"(/work|/tmp|/root|/home)/|\.\./shared', text), f.name
+        for s in strings(json.loads(f.read_text())):
+            for word in re.split(r"[\s,;()'\"`=]+", s):
+                if "/" in word.strip("/"):
+                    assert not word.startswith(("/", "~")), (f.name, word)
+                    assert ".." not in word.split("/"), (f.name, word)
