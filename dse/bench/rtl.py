@@ -560,27 +560,47 @@ def run_fmax(ns, stages, seeds, screen: int, work: Path, retimed: bool = False) 
     def old_top() -> dict:
         return json.loads(path.read_text()) if path.exists() else {"rows": []}
 
-    def filed() -> dict:
-        return {fmax_key(r): r for r in old_top()["rows"]}
+    def filed(top: dict) -> dict:
+        return {fmax_key(r): r for r in top["rows"]}
 
     def done(row):
         # Read again before each write: another --fmax run may have filed rows meanwhile
         # (of the same design: its seeds are kept beside these).
-        rows = filed()
+        top = old_top()
+        rows = filed(top)
         rows[fmax_key(row)] = merge_seeds(rows.get(fmax_key(row)), row)
-        write_json(path, {**{k: v for k, v in old_top().items() if k != "rows"},
-                          "rows": sorted(rows.values(), key=fmax_key),
+        write_json(path, {**top, "rows": sorted(rows.values(), key=fmax_key),
                           "note": "python -m dse.bench.rtl --fmax: per n and VCP stages a "
                                   "level, one Yosys synthesis and one nextpnr-ecp5 place and "
                                   "route a placer seed"})
     for n in ns:
         for st in stages:
             fmax_row(n, st, seeds, screen, work, done, retimed)
-    print(fmax_table(list(filed().values())))
+    print(fmax_table(list(filed(old_top()).values())))
 
 
 ECP5_SCENE = "models/scenes/rtl-blobs.yaml"
 ECP5_COMMAND = f"dse rtl models/akashi92-ecp5.yaml --scene {ECP5_SCENE} --out DIR --synth"
+
+
+def _ecp5_design(sets=(), scene_path: str = ECP5_SCENE) -> tuple:
+    """(cfg, defaults applied, scene, volume, Verilog) of models/akashi92-ecp5.yaml's own
+    design with the --set values ``sets``, rendering ``scene_path`` (project-relative)."""
+    from ..rtl.run import elaborate
+    over = parse_overrides(list(sets))
+    cfg, applied = twin_defaults(load_machine(ECP5_MODEL, over), {k for k, _ in over})
+    path = ROOT / scene_path
+    scene = load_scene(path)
+    vol = read_scene_volume(scene, str(path), path.parent)
+    *_, vtext = elaborate(cfg, scene, vol, scene_path)
+    return cfg, applied, scene, vol, vtext
+
+
+def _seed_entry(r: dict, wall_s=None) -> dict:
+    """A placer seed's entry in ``synth.seeds`` from a place and route's result ``r``."""
+    return {"fmax_mhz": r.get("fmax_mhz"),
+            "fmax_mhz_after_placement": r.get("fmax_mhz_after_placement"),
+            "critical_path": r.get("critical_path"), "pnr_wall_s": wall_s}
 
 
 def run_ecp5(seeds, work: Path) -> int:
@@ -591,45 +611,41 @@ def run_ecp5(seeds, work: Path) -> int:
     seed's routed Fmax, after-placement estimate, critical path and wall time, their
     median, and whether the median meets ``rtl.clock_ns`` (``clock_met_median``).  Exit
     status 1 when a tool failed, 0 otherwise."""
-    from ..rtl.run import clock_met, elaborate
+    from ..rtl.run import clock_met
     from ..rtl.synth import place_and_route_fmax
     folder = work / "ecp5"
-    cfg, applied = twin_defaults(load_machine(ECP5_MODEL), set())
-    path = ROOT / ECP5_SCENE
-    scene = load_scene(path)
-    vol = read_scene_volume(scene, str(path), path.parent)
+    cfg, applied, scene, vol, vtext = _ecp5_design()
+    design = verilog_sha256(vtext)
     old = folder / "rtl.json"
-    prev = json.loads(old.read_text()) if old.exists() else None
-    *_, vtext = elaborate(cfg, scene, vol, ECP5_SCENE)
-    if not (prev and prev.get("synth") and prev["verilog_sha256"] == verilog_sha256(vtext)):
-        prev = run_twin(cfg, scene, vol, ECP5_SCENE, path.parent, folder, synth=True,
-                        applied=applied,
+
+    def ours() -> dict | None:
+        """work/ecp5/rtl.json when it is of this design (None otherwise)."""
+        r = json.loads(old.read_text()) if old.exists() else None
+        return r if r and r.get("verilog_sha256") == design else None
+
+    def filed() -> dict:
+        """The seeds work/ecp5/rtl.json holds for this design (another --ecp5 run may
+        have filed some meanwhile)."""
+        return {x["seed"]: x for x in ((ours() or {}).get("synth") or {}).get("seeds", [])}
+    prev = ours()
+    if not (prev and prev.get("synth")):
+        prev = run_twin(cfg, scene, vol, ECP5_SCENE, (ROOT / ECP5_SCENE).parent, folder,
+                        synth=True, applied=applied,
                         progress=lambda m: print(f"  ecp5: {m}", file=sys.stderr, flush=True))
     if "synth_error" in prev:
         print(f"ecp5: {prev['synth_error']}", file=sys.stderr)
         write_json(OUT / "akashi92-ecp5.json", dict(prev, command=ECP5_COMMAND))
         return 1
     s = prev["synth"]
-    per = {1: {"fmax_mhz": s.get("fmax_mhz"),
-               "fmax_mhz_after_placement": s.get("fmax_mhz_after_placement"),
-               "critical_path": s.get("critical_path"), "pnr_wall_s": None}}
-    for q in (x["seed"] for x in s.get("seeds", [])):
-        per[q] = next(x for x in s["seeds"] if x["seed"] == q)
+    per = {1: _seed_entry(s), **filed()}        # run_twin routes seed 1
     for seed in seeds:
         if seed in per and (seed != 1 or per[1]["fmax_mhz"] is not None):
             continue
         t0 = time.perf_counter()
         r = place_and_route_fmax(folder / "synth", seed, f"nextpnr-seed{seed}.log")
-        per[seed] = {"fmax_mhz": r["fmax_mhz"],
-                     "fmax_mhz_after_placement": r["fmax_mhz_after_placement"],
-                     "critical_path": r.get("critical_path"),
-                     "pnr_wall_s": round(time.perf_counter() - t0, 1)}
+        per[seed] = _seed_entry(r, round(time.perf_counter() - t0, 1))
         print(f"ecp5 seed {seed}: fmax {r['fmax_mhz']} MHz", flush=True)
-    # Seeds another --ecp5 run filed meanwhile for the same design are kept.
-    now = json.loads(old.read_text()) if old.exists() else {}
-    if now.get("verilog_sha256") == prev["verilog_sha256"]:
-        for x in (now.get("synth") or {}).get("seeds", []):
-            per.setdefault(x["seed"], {k: v for k, v in x.items() if k != "seed"})
+    per = {**filed(), **per}            # and those filed meanwhile
     s["seeds"] = [dict(per[q], seed=q) for q in sorted(per)]
     s["median_mhz"] = _median([x["fmax_mhz"] for x in s["seeds"] if x["fmax_mhz"]])
     s["clock_met_median"] = clock_met(s["median_mhz"], prev["clock_ns"])
@@ -682,13 +698,7 @@ def check_designs(screen: int = SCREEN) -> bool:
         if not f.exists():
             continue
         r = json.loads(f.read_text())
-        over = parse_overrides(sets)
-        cfg, _applied = twin_defaults(load_machine(ECP5_MODEL, over), {k for k, _ in over})
-        path = ROOT / r["scene"]
-        scene = load_scene(path)
-        *_, vtext = elaborate(cfg, scene, read_scene_volume(scene, str(path), path.parent),
-                              r["scene"])
-        got = verilog_sha256(vtext)
+        got = verilog_sha256(_ecp5_design(sets, r["scene"])[-1])
         ok &= got == r["verilog_sha256"]
         print(f"{'same' if got == r['verilog_sha256'] else 'DIFFERENT'}  "
               f"models/akashi92-ecp5.yaml {' '.join(sets)}: {got}", flush=True)

@@ -411,27 +411,27 @@ class Rdp(wiring.Component):
         p1b, p1c = Mux(eye_hi, ob, eb + na * sb), Mux(eye_hi, oc, ec + na * sc)
         e_b, e_c = p1b - p0b, p1c - p0c
         out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
-        if self.p.retimed:             # the products in the next stage (_cross)
-            out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c, "e_b": e_b,
-                        "e_c": e_c, "nonempty": Mux(sgn, oa < ha, oa > 0),
-                        "sq": sb * sb + sc * sc})
-            return out
-        out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c,
-                    "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
-                    "echb": e_c * (nb * one), "nonempty": Mux(sgn, oa < ha, oa > 0),
-                    "sq": sb * sb + sc * sc})
+        out.update({"p0b": p0b, "p0c": p0c, "p1b": p1b, "p1c": p1c})
+        # Retimed, the products are the next stage's (_cross): the segment's direction
+        # is registered instead.
+        out.update({"e_b": e_b, "e_c": e_c} if self.p.retimed
+                   else self._products(e_b, e_c, p0b, p0c, nb, nc))
+        out.update({"nonempty": Mux(sgn, oa < ha, oa > 0), "sq": sb * sb + sc * sc})
         return out
 
-    def _cross(self, r) -> dict:
-        """CROSS (``rtl.retimed``): TEST1's cross products, a stage of their own
-        (the same products as TEST1 computes without it)."""
+    def _products(self, e_b, e_c, p0b, p0c, nb, nc) -> dict:
+        """The cross products of the segment's direction (e_b, e_c) with its start
+        (c0) and with the box's far edges (ebhc, echb)."""
         one = 1 << self.p.frac_bits
+        return {"c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
+                "echb": e_c * (nb * one)}
+
+    def _cross(self, r) -> dict:
+        """CROSS (``rtl.retimed``): TEST1's cross products, a stage of their own."""
         _na, nb, nc = self._dims(r["ax"])
-        e_b, e_c, p0b, p0c = r["e_b"], r["e_c"], r["p0b"], r["p0c"]
-        out = {k: r[k] for k in self._carried + ("ax", "sgn", "oa", "eb", "ec", "sb", "sc")}
-        out.update({"p0b": p0b, "p0c": p0c, "p1b": r["p1b"], "p1c": r["p1c"],
-                    "c0": e_b * p0c - e_c * p0b, "ebhc": e_b * (nc * one),
-                    "echb": e_c * (nb * one), "nonempty": r["nonempty"], "sq": r["sq"]})
+        out = {k: r[k] for k in r if k not in ("v", "e_b", "e_c", "nonempty", "sq")}
+        out.update(self._products(r["e_b"], r["e_c"], r["p0b"], r["p0c"], nb, nc))
+        out.update({"nonempty": r["nonempty"], "sq": r["sq"]})
         return out
 
     def _test2(self, r) -> dict:

@@ -107,6 +107,7 @@ def _ecp5(doc: Document, e: dict | None) -> None:
     """A paragraph on models/akashi92-ecp5.yaml's own design (``akashi92-ecp5.json``):
     its frame against the model, its resources, each placer seed's routed Fmax and
     whether the median meets the file's clock."""
+    from ...rtl.run import clock_met
     if not e or not e.get("synth"):
         return
     s = e["synth"]
@@ -114,7 +115,7 @@ def _ecp5(doc: Document, e: dict | None) -> None:
     seeds = s.get("seeds") or [{"seed": 1, "fmax_mhz": s.get("fmax_mhz")}]
     med = s.get("median_mhz", s.get("fmax_mhz"))
     mhz = 1000.0 / e["clock_ns"]
-    met = med is not None and med >= mhz
+    met = clock_met(med, e["clock_ns"])
     doc.p(f"`models/akashi92-ecp5.yaml`'s own design (n = {e['n']}, "
           f"{e['screen'][0]} x {e['screen'][1]}, `python -m dse.bench.rtl --ecp5`, "
           f"`reports/rtl/akashi92-ecp5.json`): {e['cycles']:,} RTL cycles against "
